@@ -1,0 +1,29 @@
+// Every example, in the order the index lists them. The pixel tests walk this list too.
+export interface ExampleEntry {
+	/** Folder under examples/. */
+	name: string;
+	title: string;
+	/** One line for the index page. */
+	description: string;
+	/** Frames the pixel test renders before it compares. */
+	testFrames: number;
+	/** Share of pixels that may differ from the golden image. */
+	pixelBudget: number;
+}
+
+export const EXAMPLES: ExampleEntry[] = [
+	{
+		name: 'reflections',
+		title: 'Parallax-corrected reflections',
+		description: 'A room with a reflective floor and spheres of several roughnesses; toggle the correction, move the probe, resize the box.',
+		testFrames: 3,
+		pixelBudget: 0.002,
+	},
+	{
+		name: 'shader-material',
+		title: 'The chunks in a ShaderMaterial',
+		description: 'A hand-written ShaderMaterial that #includes the registered localcubemap_* chunks.',
+		testFrames: 2,
+		pixelBudget: 0.002,
+	},
+];

@@ -1,0 +1,200 @@
+import type { Material, Texture, WebGLProgramParametersWithUniforms, WebGLRenderer } from 'three';
+import type { LocalCubemap } from '../probe/LocalCubemap.js';
+import { describe, fail } from '../probe/validation.js';
+import { CHUNK_PREFIX, registerLocalCubemapChunks } from './chunks.js';
+
+export interface LocalCubemapMaterialOptions {
+	/** Parallax-corrected reflections of the probe's cubemap. Default true. */
+	reflections?: boolean;
+}
+
+/** What applyLocalCubemap changed, to put back exactly. */
+interface Binding {
+	probe: LocalCubemap;
+	envMap: Texture | null;
+	defines: Record<string, unknown> | undefined;
+	ownOnBeforeCompile: boolean;
+	onBeforeCompile: Material[ 'onBeforeCompile' ];
+	ownCustomProgramCacheKey: boolean;
+	customProgramCacheKey: Material[ 'customProgramCacheKey' ];
+	onDispose: () => void;
+}
+
+type EnvMapped = Material & { envMap: Texture | null; defines?: Record<string, unknown> };
+
+const WHERE = 'applyLocalCubemap';
+const KNOWN_OPTIONS = new Set( [ 'reflections' ] );
+const bindings = new WeakMap<Material, Binding>();
+
+type Kind = 'basic' | 'lambert' | 'phong' | 'physical';
+
+function kindOf( material: Material ): Kind | null {
+
+	const m = material as unknown as Record<string, unknown>;
+	if ( m.isMeshStandardMaterial === true ) return 'physical'; // MeshPhysicalMaterial too
+	if ( m.isMeshPhongMaterial === true ) return 'phong';
+	if ( m.isMeshLambertMaterial === true ) return 'lambert';
+	if ( m.isMeshBasicMaterial === true ) return 'basic';
+	return null;
+
+}
+
+function replaceInclude( source: string, include: string, replacement: string, stage: string, material: Material ): string {
+
+	const line = `#include <${include}>`;
+	if ( ! source.includes( line ) ) {
+
+		fail( WHERE, `the ${stage} shader of ${material.type} has no \`${line}\` to extend; another onBeforeCompile removed it` );
+
+	}
+
+	return source.replace( line, replacement );
+
+}
+
+function patchShader( shader: WebGLProgramParametersWithUniforms, material: Material, kind: Kind ): void {
+
+	shader.vertexShader = replaceInclude( shader.vertexShader, 'common', `#include <common>\n#include <${CHUNK_PREFIX}pars_vertex>`, 'vertex', material );
+	shader.vertexShader = replaceInclude( shader.vertexShader, 'worldpos_vertex', `#include <worldpos_vertex>\n#include <${CHUNK_PREFIX}vertex>`, 'vertex', material );
+
+	let fragment = replaceInclude( shader.fragmentShader, 'envmap_common_pars_fragment', `#include <${CHUNK_PREFIX}pars_fragment>\n#include <envmap_common_pars_fragment>`, 'fragment', material );
+	fragment = kind === 'physical'
+		? replaceInclude( fragment, 'envmap_physical_pars_fragment', `#include <${CHUNK_PREFIX}envmap_physical_pars_fragment>`, 'fragment', material )
+		: replaceInclude( fragment, 'envmap_fragment', `#include <${CHUNK_PREFIX}envmap_fragment>`, 'fragment', material );
+	shader.fragmentShader = fragment;
+
+}
+
+function definesFor( kind: Kind, options: Required<LocalCubemapMaterialOptions> ): Record<string, string> {
+
+	const defines: Record<string, string> = { USE_LOCAL_CUBEMAP: '' };
+	if ( options.reflections ) {
+
+		defines.LOCAL_CUBEMAP_REFLECTION = '';
+		if ( kind === 'basic' ) defines.LOCAL_CUBEMAP_WORLD_NORMAL = '';
+
+	}
+
+	return defines;
+
+}
+
+function resolveOptions( options: LocalCubemapMaterialOptions ): Required<LocalCubemapMaterialOptions> {
+
+	if ( options === null || typeof options !== 'object' ) fail( WHERE, `options must be an object, got ${describe( options )}` );
+	for ( const key of Object.keys( options ) ) {
+
+		if ( ! KNOWN_OPTIONS.has( key ) ) fail( WHERE, `unknown option "${key}" (known: ${[ ...KNOWN_OPTIONS ].join( ', ' )})` );
+
+	}
+
+	const reflections = options.reflections ?? true;
+	if ( typeof reflections !== 'boolean' ) fail( WHERE, `option reflections must be a boolean, got ${describe( reflections )}` );
+	return { reflections };
+
+}
+
+/**
+ * Gives a built-in material parallax-corrected reflections of the probe (and the other effects
+ * the options turn on). Works on MeshBasic, MeshLambert, MeshPhong, MeshStandard and
+ * MeshPhysical materials. Chains the material's own onBeforeCompile and customProgramCacheKey;
+ * materials with the same type and options share one program. Applying again rebinds.
+ */
+export function applyLocalCubemap<T extends Material>( material: T, probe: LocalCubemap, options: LocalCubemapMaterialOptions = {} ): T {
+
+	if ( ! material || ( material as Material ).isMaterial !== true ) fail( WHERE, `material must be a THREE.Material, got ${describe( material )}` );
+	const kind = kindOf( material );
+	if ( kind === null ) {
+
+		fail( WHERE, `${material.type} cannot be extended; use MeshBasicMaterial, MeshLambertMaterial, MeshPhongMaterial, MeshStandardMaterial or MeshPhysicalMaterial (a ShaderMaterial can #include the chunks after registerLocalCubemapChunks())` );
+
+	}
+
+	if ( ! probe || ( probe as LocalCubemap ).isLocalCubemap !== true ) fail( WHERE, `probe must be a LocalCubemap, got ${describe( probe )}` );
+	const resolved = resolveOptions( options );
+
+	if ( bindings.has( material ) ) removeLocalCubemap( material );
+	registerLocalCubemapChunks();
+
+	const target = material as unknown as EnvMapped;
+	const own = ( name: string ) => Object.prototype.hasOwnProperty.call( material, name );
+	const previousOnBeforeCompile = material.onBeforeCompile;
+	const previousCacheKey = material.customProgramCacheKey;
+
+	const binding: Binding = {
+		probe,
+		envMap: target.envMap,
+		defines: target.defines,
+		ownOnBeforeCompile: own( 'onBeforeCompile' ),
+		onBeforeCompile: previousOnBeforeCompile,
+		ownCustomProgramCacheKey: own( 'customProgramCacheKey' ),
+		customProgramCacheKey: previousCacheKey,
+		onDispose: () => {
+
+			probe.materials.delete( material );
+
+		},
+	};
+
+	const defines = definesFor( kind, resolved );
+	const programKey = `local-cubemap:${Object.keys( defines ).join( ',' )}`;
+
+	target.defines = { ...( binding.defines ?? {} ), ...defines };
+	if ( resolved.reflections ) target.envMap = probe.envMapFor( material );
+
+	material.onBeforeCompile = function ( this: Material, shader: WebGLProgramParametersWithUniforms, renderer: WebGLRenderer ) {
+
+		previousOnBeforeCompile.call( this, shader, renderer );
+		patchShader( shader, material, kind );
+		shader.uniforms.localCubemap = probe.uniform;
+
+	};
+
+	material.customProgramCacheKey = function ( this: Material ) {
+
+		return `${previousCacheKey.call( this )}|${programKey}`;
+
+	};
+
+	bindings.set( material, binding );
+	probe.materials.add( material );
+	material.addEventListener( 'dispose', binding.onDispose );
+	material.needsUpdate = true;
+	return material;
+
+}
+
+/** Undoes applyLocalCubemap(): the material is as it was before, down to its own properties. */
+export function removeLocalCubemap<T extends Material>( material: T ): T {
+
+	const binding = bindings.get( material );
+	if ( ! binding ) return material;
+
+	const target = material as unknown as EnvMapped;
+	const restore = ( name: 'onBeforeCompile' | 'customProgramCacheKey', wasOwn: boolean, value: unknown ) => {
+
+		if ( wasOwn ) ( material as unknown as Record<string, unknown> )[ name ] = value;
+		else delete ( material as unknown as Record<string, unknown> )[ name ];
+
+	};
+
+	restore( 'onBeforeCompile', binding.ownOnBeforeCompile, binding.onBeforeCompile );
+	restore( 'customProgramCacheKey', binding.ownCustomProgramCacheKey, binding.customProgramCacheKey );
+	target.envMap = binding.envMap;
+	if ( binding.defines === undefined ) delete target.defines;
+	else target.defines = binding.defines;
+
+	material.removeEventListener( 'dispose', binding.onDispose );
+	binding.probe.materials.delete( material );
+	bindings.delete( material );
+	material.needsUpdate = true;
+	return material;
+
+}
+
+/** The probe a material is bound to, or null. */
+export function getLocalCubemap( material: Material ): LocalCubemap | null {
+
+	return bindings.get( material )?.probe ?? null;
+
+}

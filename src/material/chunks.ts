@@ -1,0 +1,48 @@
+import { ShaderChunk } from 'three';
+import * as chunks from '../shaders.js';
+
+/** Chunk names in THREE.ShaderChunk all start with this prefix. */
+export const CHUNK_PREFIX = 'localcubemap_';
+
+type ChunkTable = Record<string, string>;
+
+/** Anchors in three's chunks after which the correction goes, with the chunk each lives in. */
+const PHYSICAL_ANCHOR = /(reflectVec\s*=\s*(?:transformDirectionByInverseViewMatrix|inverseTransformDirection)\(\s*reflectVec\s*,\s*viewMatrix\s*\)\s*;)/;
+const BASIC_ANCHOR = /(\n[ \t]*#ifdef ENVMAP_TYPE_CUBE\b)/;
+
+let registered = false;
+
+function patchChunk( name: string, anchor: RegExp, insert: ( match: string ) => string ): string {
+
+	const source = ( ShaderChunk as unknown as ChunkTable )[ name ];
+	if ( typeof source !== 'string' || ! anchor.test( source ) ) {
+
+		throw new Error( `three-local-cubemap: THREE.ShaderChunk.${name} lacks the line the correction hooks onto (${anchor}); this three.js version is not supported` );
+
+	}
+
+	return source.replace( anchor, insert );
+
+}
+
+/**
+ * Registers the chunks in THREE.ShaderChunk as `localcubemap_*`, once, on first use — not at
+ * import, so the package stays free of side effects. Call it yourself before compiling a
+ * ShaderMaterial that `#include`s them.
+ */
+export function registerLocalCubemapChunks(): void {
+
+	if ( registered ) return;
+
+	const table = ShaderChunk as unknown as ChunkTable;
+	for ( const [ name, source ] of Object.entries( chunks ) ) table[ name ] = source;
+
+	// three's own chunks with the correction spliced in, for applyLocalCubemap().
+	table[ `${CHUNK_PREFIX}envmap_fragment` ] = patchChunk( 'envmap_fragment', BASIC_ANCHOR,
+		( m ) => `\n#include <${CHUNK_PREFIX}reflection_fragment>${m}` );
+	table[ `${CHUNK_PREFIX}envmap_physical_pars_fragment` ] = patchChunk( 'envmap_physical_pars_fragment', PHYSICAL_ANCHOR,
+		( m ) => `${m}\n#include <${CHUNK_PREFIX}physical_reflection_fragment>` );
+
+	registered = true;
+
+}

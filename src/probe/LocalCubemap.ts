@@ -1,0 +1,284 @@
+import {
+	Box3, CubeCamera, CubeTexture, DataTexture, HalfFloatType, Layers, LinearMipmapLinearFilter, Matrix4,
+	PMREMGenerator, RGBAFormat, Vector3, WebGLCubeRenderTarget,
+	type Material, type Object3D, type Texture, type TextureDataType, type WebGLRenderer,
+} from 'three';
+import { LocalCubemapUniforms } from './LocalCubemapUniforms.js';
+import { boxContains } from './boxIntersection.js';
+import { assertFiniteVector, assertInvertibleMatrix, assertValidBox, describe, fail } from './validation.js';
+
+export interface LocalCubemapOptions {
+	/** C: where the cubemap is (or was) baked, in world space. Must lie inside the box. */
+	position: Vector3;
+	/** The proxy box: world space, or the space of `boxMatrix` when given. */
+	box: Box3;
+	/** Box space → world, for an oriented (rotated, moved) box. */
+	boxMatrix?: Matrix4;
+	/** Face size of the cubemap `capture()` renders. Default 256. */
+	resolution?: number;
+	/** Texel type of the captured cubemap. Default HalfFloatType (HDR radiance). */
+	type?: TextureDataType;
+	/** A cubemap made elsewhere: a loaded CubeTexture, or a cube render target (capture() renders into it). */
+	texture?: CubeTexture | WebGLCubeRenderTarget;
+	/** Capture camera clip planes. Defaults 0.05 and 1000. */
+	near?: number;
+	far?: number;
+}
+
+export interface CaptureOptions {
+	/** Which layers the capture sees (e.g. static geometry only). Default: the capture camera's default layer 0. */
+	layers?: Layers;
+}
+
+const WHERE = 'LocalCubemap';
+
+function isCubeRenderTarget( value: unknown ): value is WebGLCubeRenderTarget {
+
+	return !! value && ( value as WebGLCubeRenderTarget ).isWebGLCubeRenderTarget === true;
+
+}
+
+function usesPMREM( material: Material ): boolean {
+
+	return ( material as { isMeshStandardMaterial?: boolean } ).isMeshStandardMaterial === true;
+
+}
+
+/**
+ * A cubemap baked at a known point C plus a proxy box around the scene: the data every
+ * local-cubemap effect reads. Mutate `position`, `box` or `boxMatrix`, then call `update()`:
+ * bound materials follow through uniforms, without recompiling.
+ */
+export class LocalCubemap {
+
+	readonly isLocalCubemap = true;
+
+	readonly position: Vector3;
+	readonly box: Box3;
+	readonly boxMatrix: Matrix4;
+
+	/** The struct the shaders read, as a three.js uniform shared by every bound material. */
+	readonly uniform: { value: LocalCubemapUniforms };
+
+	readonly near: number;
+	readonly far: number;
+
+	/** @internal Materials bound by applyLocalCubemap(); the probe refreshes their envMap after a capture. */
+	readonly materials = new Set<Material>();
+
+	private readonly renderTarget: WebGLCubeRenderTarget | null;
+	private readonly ownsRenderTarget: boolean;
+	private readonly externalTexture: CubeTexture | null;
+	private pmremTarget: WebGLCubeRenderTarget | null = null;
+	private cubeCamera: CubeCamera | null = null;
+	private feedbackPlaceholder: CubeTexture | null = null;
+
+	constructor( options: LocalCubemapOptions ) {
+
+		if ( ! options || typeof options !== 'object' ) fail( WHERE, `options must be an object with position and box, got ${describe( options )}` );
+
+		assertFiniteVector( WHERE, 'position', options.position );
+		assertValidBox( WHERE, options.box );
+		if ( options.boxMatrix !== undefined ) assertInvertibleMatrix( WHERE, 'boxMatrix', options.boxMatrix );
+
+		this.position = options.position.clone();
+		this.box = options.box.clone();
+		this.boxMatrix = options.boxMatrix ? options.boxMatrix.clone() : new Matrix4();
+
+		this.near = options.near ?? 0.05;
+		this.far = options.far ?? 1000;
+		if ( ! ( this.near > 0 ) || ! ( this.far > this.near ) || ! Number.isFinite( this.far ) ) {
+
+			fail( WHERE, `near and far must satisfy 0 < near < far < Infinity, got near ${this.near}, far ${this.far}` );
+
+		}
+
+		const texture = options.texture;
+		if ( texture !== undefined ) {
+
+			if ( isCubeRenderTarget( texture ) ) {
+
+				this.renderTarget = texture;
+				this.ownsRenderTarget = false;
+				this.externalTexture = null;
+
+			} else if ( texture && ( texture as CubeTexture ).isCubeTexture === true ) {
+
+				this.renderTarget = null;
+				this.ownsRenderTarget = false;
+				this.externalTexture = texture as CubeTexture;
+
+			} else {
+
+				fail( WHERE, `texture must be a CubeTexture or a WebGLCubeRenderTarget, got ${describe( texture )} (an equirectangular or 2D texture is not a cubemap)` );
+
+			}
+
+		} else {
+
+			const resolution = options.resolution ?? 256;
+			if ( ! Number.isInteger( resolution ) || resolution < 1 ) fail( WHERE, `resolution must be a positive integer, got ${resolution}` );
+			this.renderTarget = new WebGLCubeRenderTarget( resolution, {
+				type: options.type ?? HalfFloatType,
+				generateMipmaps: true,
+				minFilter: LinearMipmapLinearFilter,
+			} );
+			this.renderTarget.texture.name = 'LocalCubemap';
+			this.ownsRenderTarget = true;
+			this.externalTexture = null;
+
+		}
+
+		this.uniform = { value: new LocalCubemapUniforms() };
+		this.update();
+
+	}
+
+	/** The cubemap: rgb = radiance, alpha = transparency seen from C. */
+	get texture(): CubeTexture {
+
+		return this.externalTexture ?? ( this.renderTarget as WebGLCubeRenderTarget ).texture;
+
+	}
+
+	/**
+	 * What PBR materials sample: the probe's own PMREM once captured (roughness picks its mip),
+	 * a CubeTexture made elsewhere as is (three.js prefilters it), or null before the first capture.
+	 */
+	get environmentTexture(): Texture | null {
+
+		if ( this.pmremTarget ) return this.pmremTarget.texture;
+		if ( this.externalTexture ) return this.externalTexture;
+		return this.renderTarget && ! this.ownsRenderTarget ? this.renderTarget.texture : null;
+
+	}
+
+	/** The envMap a material of this type should carry. */
+	envMapFor( material: Material ): Texture | null {
+
+		return usesPMREM( material ) ? this.environmentTexture : this.texture;
+
+	}
+
+	/** Validates the probe's state and refreshes the uniforms. Call after changing position, box or boxMatrix. */
+	update(): this {
+
+		assertFiniteVector( WHERE, 'position', this.position );
+		assertValidBox( WHERE, this.box );
+		assertInvertibleMatrix( WHERE, 'boxMatrix', this.boxMatrix );
+
+		const uniforms = this.uniform.value.updateFrom( this );
+		if ( ! boxContains( uniforms, this.position ) ) {
+
+			const p = this.position;
+			fail( WHERE, `position (${p.x}, ${p.y}, ${p.z}) lies outside the box: the cubemap must be baked inside it` );
+
+		}
+
+		return this;
+
+	}
+
+	/**
+	 * Bakes the cubemap from C. The scene is rendered as is (rgb = radiance, alpha = opacity),
+	 * then prefiltered for PBR roughness.
+	 */
+	capture( renderer: WebGLRenderer, scene: Object3D, options: CaptureOptions = {} ): this {
+
+		const target = this.renderTarget;
+		if ( ! target ) fail( WHERE, 'capture(): this probe wraps a CubeTexture made elsewhere and has nothing to render into; give it a resolution or a WebGLCubeRenderTarget instead' );
+		if ( ! renderer || ( renderer as unknown as { isWebGLRenderer?: boolean } ).isWebGLRenderer !== true ) fail( WHERE, `capture() needs a THREE.WebGLRenderer, got ${describe( renderer )}` );
+		if ( ! scene || ( scene as Object3D ).isObject3D !== true ) fail( WHERE, `capture() needs a scene (Object3D), got ${describe( scene )}` );
+		const maxSize = renderer.capabilities.maxCubemapSize;
+		if ( target.width > maxSize ) fail( WHERE, `resolution ${target.width} exceeds this GPU's maxCubemapSize ${maxSize}` );
+		this.update();
+
+		const camera = this.cubeCamera ??= new CubeCamera( this.near, this.far, target );
+		camera.position.copy( this.position );
+		for ( const face of camera.children ) face.layers.mask = options.layers ? options.layers.mask : 1;
+		camera.updateMatrixWorld( true );
+
+		// A material sampling the very cubemap being rendered into is a WebGL feedback loop;
+		// give those a black stand-in of the same kind (same program) for the capture.
+		const placeholder = this.feedbackPlaceholder ??= createBlackCubeTexture();
+		const swapped: Array<{ envMap: Texture | null }> = [];
+		scene.traverse( ( object ) => {
+
+			const material = ( object as { material?: Material | Material[] } ).material;
+			if ( ! material ) return;
+			for ( const m of Array.isArray( material ) ? material : [ material ] ) {
+
+				const holder = m as unknown as { envMap?: Texture | null };
+				if ( holder.envMap === target.texture ) {
+
+					holder.envMap = placeholder;
+					swapped.push( holder as { envMap: Texture | null } );
+
+				}
+
+			}
+
+		} );
+
+		try {
+
+			camera.update( renderer, scene );
+
+		} finally {
+
+			for ( const holder of swapped ) holder.envMap = target.texture;
+
+		}
+
+		target.texture.needsPMREMUpdate = true;
+
+		const generator = new PMREMGenerator( renderer );
+		this.pmremTarget = generator.fromCubemap( target.texture, this.pmremTarget );
+		generator.dispose();
+
+		// PBR materials bound before the first capture had no PMREM to sample yet.
+		for ( const material of this.materials ) this.refreshEnvMap( material );
+
+		return this;
+
+	}
+
+	/** @internal Gives a bound material the texture it should sample now. */
+	refreshEnvMap( material: Material ): void {
+
+		const holder = material as unknown as { envMap: Texture | null };
+		const envMap = this.envMapFor( material );
+		if ( holder.envMap !== envMap ) holder.envMap = envMap;
+
+	}
+
+	/** Frees the GPU memory the probe owns (not a cubemap made elsewhere). */
+	dispose(): void {
+
+		if ( this.ownsRenderTarget ) this.renderTarget?.dispose();
+		this.pmremTarget?.dispose();
+		this.pmremTarget = null;
+		this.feedbackPlaceholder?.dispose();
+		this.feedbackPlaceholder = null;
+		this.cubeCamera = null;
+
+	}
+
+}
+
+function createBlackCubeTexture(): CubeTexture {
+
+	const faces = Array.from( { length: 6 }, () => {
+
+		const face = new DataTexture( new Uint8Array( [ 0, 0, 0, 255 ] ), 1, 1, RGBAFormat );
+		face.needsUpdate = true;
+		return face;
+
+	} );
+	const texture = new CubeTexture( faces as unknown as HTMLImageElement[] );
+	texture.format = RGBAFormat;
+	texture.generateMipmaps = false;
+	texture.needsUpdate = true;
+	return texture;
+
+}

@@ -1,0 +1,17 @@
+// The GLSL chunks as strings (the `three-local-cubemap/shaders` entry), one per file in shaders/.
+import parsVertex from '../shaders/localcubemap_pars_vertex.glsl?raw';
+import vertex from '../shaders/localcubemap_vertex.glsl?raw';
+import parsFragment from '../shaders/localcubemap_pars_fragment.glsl?raw';
+import reflectionFragment from '../shaders/localcubemap_reflection_fragment.glsl?raw';
+import physicalReflectionFragment from '../shaders/localcubemap_physical_reflection_fragment.glsl?raw';
+
+/** Varyings: world position (and, for MeshBasicMaterial, world normal). */
+export const localcubemap_pars_vertex: string = parsVertex;
+/** Writes the varyings; include after `worldpos_vertex` (needs `transformed`). */
+export const localcubemap_vertex: string = vertex;
+/** The `LocalCubemap` struct uniform and the box-intersection functions. */
+export const localcubemap_pars_fragment: string = parsFragment;
+/** Corrects `reflectVec` inside three's `envmap_fragment` (Basic, Lambert, Phong). */
+export const localcubemap_reflection_fragment: string = reflectionFragment;
+/** Corrects `reflectVec` inside three's `getIBLRadiance` (Standard, Physical). */
+export const localcubemap_physical_reflection_fragment: string = physicalReflectionFragment;

@@ -1,0 +1,24 @@
+// Library build: dist/three-local-cubemap.js, dist/shaders.js and their declarations.
+import { resolve } from 'node:path';
+import { defineConfig } from 'vite';
+import dts from 'vite-plugin-dts';
+
+export default defineConfig( {
+	build: {
+		lib: {
+			entry: {
+				'three-local-cubemap': resolve( import.meta.dirname, 'src/index.ts' ),
+				shaders: resolve( import.meta.dirname, 'src/shaders.ts' ),
+			},
+			formats: [ 'es' ],
+		},
+		outDir: 'dist',
+		emptyOutDir: true,
+		sourcemap: true,
+		minify: false,
+		rollupOptions: {
+			external: ( id ) => id === 'three' || id.startsWith( 'three/' ),
+		},
+	},
+	plugins: [ dts( { tsconfigPath: './tsconfig.build.json', entryRoot: 'src' } ) ],
+} );
