@@ -1,0 +1,39 @@
+// Parallax-corrected reflections against a CPU ray trace, with three.js's plain envMap as the
+// negative control in the same test.
+import { expect, test } from '@playwright/test';
+import { watchPage } from './support/page.js';
+import type { OracleResult, ReflectionVariant } from './pages/reflection-oracle.js';
+
+const CASES: Array<Omit<ReflectionVariant, 'correction'>> = [
+	{ material: 'basic', source: 'capture', oriented: false },
+	{ material: 'standard', source: 'capture', oriented: false },
+	{ material: 'basic', source: 'cubeTexture', oriented: false },
+	{ material: 'standard', source: 'cubeTexture', oriented: false },
+	{ material: 'basic', source: 'capture', oriented: true },
+	{ material: 'standard', source: 'cubeTexture', oriented: true },
+];
+
+for ( const c of CASES ) {
+
+	const name = `${c.material}, ${c.source === 'capture' ? 'captured render target' : 'loaded CubeTexture'}${c.oriented ? ', oriented box' : ''}`;
+	test( `reflection oracle: ${name}`, async ( { page } ) => {
+
+		const problems = await watchPage( page );
+		await page.goto( '/tests/browser/pages/reflection-oracle.html' );
+		await page.waitForFunction( () => typeof window.runReflectionOracle === 'function' );
+
+		const run = ( correction: boolean ) => page.evaluate( ( v ) => window.runReflectionOracle( v ), { ...c, correction } ) as Promise<OracleResult>;
+		const corrected = await run( true );
+		const plain = await run( false );
+		console.log( `${name}: corrected ${( corrected.fraction * 100 ).toFixed( 1 )}% of ${corrected.considered}, plain envMap ${( plain.fraction * 100 ).toFixed( 1 )}%` );
+
+		expect( problems.errors ).toEqual( [] );
+		expect( corrected.considered, 'enough sphere pixels away from edges' ).toBeGreaterThan( 3000 );
+		expect( corrected.fraction ).toBeGreaterThanOrEqual( 0.95 );
+		// Negative control: without the correction the same oracle must reject the image.
+		expect( plain.fraction ).toBeLessThan( 0.7 );
+		expect( corrected.fraction - plain.fraction ).toBeGreaterThan( 0.25 );
+
+	} );
+
+}
