@@ -2,10 +2,17 @@ import type { Material, Texture, WebGLProgramParametersWithUniforms, WebGLRender
 import type { LocalCubemap } from '../probe/LocalCubemap.js';
 import { describe, fail } from '../probe/validation.js';
 import { CHUNK_PREFIX, registerLocalCubemapChunks } from './chunks.js';
+import { createShadowUniforms, hasMipmaps, resolveShadows, type LocalCubemapShadowOptions } from '../shadow/shadowLights.js';
+import { registerShadowChunks, SHADOW_LIGHTS_CHUNK } from '../shadow/shadowChunks.js';
 
 export interface LocalCubemapMaterialOptions {
 	/** Parallax-corrected reflections of the probe's cubemap. Default true. */
 	reflections?: boolean;
+	/**
+	 * Lights whose direct light the cubemap's alpha attenuates (soft shadows through the box's
+	 * openings). Lambert, Phong, Standard and Physical materials. Default none.
+	 */
+	shadows?: LocalCubemapShadowOptions[];
 }
 
 /** What applyLocalCubemap changed, to put back exactly. */
@@ -17,13 +24,15 @@ interface Binding {
 	onBeforeCompile: Material[ 'onBeforeCompile' ];
 	ownCustomProgramCacheKey: boolean;
 	customProgramCacheKey: Material[ 'customProgramCacheKey' ];
+	/** EventDispatcher creates `_listeners` on first use; an exact restore removes it again. */
+	ownListeners: boolean;
 	onDispose: () => void;
 }
 
 type EnvMapped = Material & { envMap: Texture | null; defines?: Record<string, unknown> };
 
 const WHERE = 'applyLocalCubemap';
-const KNOWN_OPTIONS = new Set( [ 'reflections' ] );
+const KNOWN_OPTIONS = new Set( [ 'reflections', 'shadows' ] );
 const bindings = new WeakMap<Material, Binding>();
 
 type Kind = 'basic' | 'lambert' | 'phong' | 'physical';
@@ -52,7 +61,7 @@ function replaceInclude( source: string, include: string, replacement: string, s
 
 }
 
-function patchShader( shader: WebGLProgramParametersWithUniforms, material: Material, kind: Kind ): void {
+function patchShader( shader: WebGLProgramParametersWithUniforms, material: Material, kind: Kind, shadows: boolean ): void {
 
 	shader.vertexShader = replaceInclude( shader.vertexShader, 'common', `#include <common>\n#include <${CHUNK_PREFIX}pars_vertex>`, 'vertex', material );
 	shader.vertexShader = replaceInclude( shader.vertexShader, 'worldpos_vertex', `#include <worldpos_vertex>\n#include <${CHUNK_PREFIX}vertex>`, 'vertex', material );
@@ -61,6 +70,13 @@ function patchShader( shader: WebGLProgramParametersWithUniforms, material: Mate
 	fragment = kind === 'physical'
 		? replaceInclude( fragment, 'envmap_physical_pars_fragment', `#include <${CHUNK_PREFIX}envmap_physical_pars_fragment>`, 'fragment', material )
 		: replaceInclude( fragment, 'envmap_fragment', `#include <${CHUNK_PREFIX}envmap_fragment>`, 'fragment', material );
+	if ( shadows ) {
+
+		fragment = replaceInclude( fragment, 'lights_pars_begin', `#include <lights_pars_begin>\n#include <${CHUNK_PREFIX}shadow_pars_fragment>`, 'fragment', material );
+		fragment = replaceInclude( fragment, 'lights_fragment_begin', `#include <${SHADOW_LIGHTS_CHUNK}>`, 'fragment', material );
+
+	}
+
 	shader.fragmentShader = fragment;
 
 }
@@ -74,6 +90,9 @@ function definesFor( kind: Kind, options: Required<LocalCubemapMaterialOptions> 
 		if ( kind === 'basic' ) defines.LOCAL_CUBEMAP_WORLD_NORMAL = '';
 
 	}
+
+	// The count only: materials shadowing the same number of lights share a program.
+	if ( options.shadows.length > 0 ) defines.LOCAL_CUBEMAP_SHADOWS = String( options.shadows.length );
 
 	return defines;
 
@@ -90,7 +109,7 @@ function resolveOptions( options: LocalCubemapMaterialOptions ): Required<LocalC
 
 	const reflections = options.reflections ?? true;
 	if ( typeof reflections !== 'boolean' ) fail( WHERE, `option reflections must be a boolean, got ${describe( reflections )}` );
-	return { reflections };
+	return { reflections, shadows: resolveShadows( WHERE, options.shadows ) };
 
 }
 
@@ -112,9 +131,23 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 
 	if ( ! probe || ( probe as LocalCubemap ).isLocalCubemap !== true ) fail( WHERE, `probe must be a LocalCubemap, got ${describe( probe )}` );
 	const resolved = resolveOptions( options );
+	const shadowed = resolved.shadows.length > 0;
+	if ( shadowed && kind === 'basic' ) {
+
+		fail( WHERE, 'option shadows: MeshBasicMaterial has no direct lighting to shadow; use MeshLambertMaterial, MeshPhongMaterial, MeshStandardMaterial or MeshPhysicalMaterial' );
+
+	}
+
+	if ( shadowed && ! hasMipmaps( probe ) && resolved.shadows.some( ( s ) => s.softness > 0 ) ) {
+
+		fail( WHERE, 'option shadows: softness > 0 needs a mipmapped cubemap, but the probe\'s texture has no mipmaps (set generateMipmaps and a mipmap minFilter), or use softness 0' );
+
+	}
 
 	if ( bindings.has( material ) ) removeLocalCubemap( material );
 	registerLocalCubemapChunks();
+	if ( shadowed ) registerShadowChunks();
+	const shadowUniforms = shadowed ? createShadowUniforms( probe, resolved.shadows ) : null;
 
 	const target = material as unknown as EnvMapped;
 	const own = ( name: string ) => Object.prototype.hasOwnProperty.call( material, name );
@@ -129,6 +162,7 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 		onBeforeCompile: previousOnBeforeCompile,
 		ownCustomProgramCacheKey: own( 'customProgramCacheKey' ),
 		customProgramCacheKey: previousCacheKey,
+		ownListeners: own( '_listeners' ),
 		onDispose: () => {
 
 			probe.materials.delete( material );
@@ -137,7 +171,7 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 	};
 
 	const defines = definesFor( kind, resolved );
-	const programKey = `local-cubemap:${Object.keys( defines ).join( ',' )}`;
+	const programKey = `local-cubemap:${Object.entries( defines ).map( ( [ k, v ] ) => v ? `${k}=${v}` : k ).join( ',' )}`;
 
 	target.defines = { ...( binding.defines ?? {} ), ...defines };
 	if ( resolved.reflections ) target.envMap = probe.envMapFor( material );
@@ -145,8 +179,9 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 	material.onBeforeCompile = function ( this: Material, shader: WebGLProgramParametersWithUniforms, renderer: WebGLRenderer ) {
 
 		previousOnBeforeCompile.call( this, shader, renderer );
-		patchShader( shader, material, kind );
+		patchShader( shader, material, kind, shadowed );
 		shader.uniforms.localCubemap = probe.uniform;
+		if ( shadowUniforms ) Object.assign( shader.uniforms, shadowUniforms );
 
 	};
 
@@ -185,6 +220,13 @@ export function removeLocalCubemap<T extends Material>( material: T ): T {
 	else target.defines = binding.defines;
 
 	material.removeEventListener( 'dispose', binding.onDispose );
+	const listeners = ( material as unknown as { _listeners?: Record<string, unknown[]> } )._listeners;
+	if ( ! binding.ownListeners && listeners && Object.values( listeners ).every( ( list ) => list.length === 0 ) ) {
+
+		delete ( material as unknown as { _listeners?: unknown } )._listeners;
+
+	}
+
 	binding.probe.materials.delete( material );
 	bindings.delete( material );
 	material.needsUpdate = true;

@@ -21,6 +21,8 @@ export function assertFiniteVector( where: string, name: string, v: Vector3 | un
 export function assertValidBox( where: string, box: Box3 | undefined ): asserts box is Box3 {
 
 	if ( ! box || ( box as Box3 ).isBox3 !== true ) fail( where, `box must be a THREE.Box3, got ${describe( box )}` );
+	// new Box3() is "empty" as three defines it: min +Infinity, max -Infinity.
+	if ( box.isEmpty() && box.min.x === Infinity ) fail( where, 'box is empty or inverted: an empty Box3 (new Box3() with nothing expanded into it)' );
 	assertFiniteVector( where, 'box.min', box.min );
 	assertFiniteVector( where, 'box.max', box.max );
 	if ( box.max.x <= box.min.x || box.max.y <= box.min.y || box.max.z <= box.min.z ) {

@@ -1,0 +1,164 @@
+import { describe, expect, it, vi } from 'vitest';
+import {
+	Box3, MeshBasicMaterial, MeshLambertMaterial, MeshPhongMaterial, MeshPhysicalMaterial, MeshStandardMaterial,
+	ShaderChunk, ShaderLib, Vector3, type Material, type WebGLProgramParametersWithUniforms,
+} from 'three';
+import { LocalCubemap, applyLocalCubemap, getLocalCubemap, removeLocalCubemap } from 'three-local-cubemap';
+
+const probe = () => new LocalCubemap( { position: new Vector3( 0.5, 1, 0.2 ), box: new Box3( new Vector3( - 2, 0, - 2 ), new Vector3( 2, 3, 2 ) ) } );
+
+const SHADER_OF: Record<string, string> = {
+	MeshBasicMaterial: 'basic', MeshLambertMaterial: 'lambert', MeshPhongMaterial: 'phong',
+	MeshStandardMaterial: 'standard', MeshPhysicalMaterial: 'physical',
+};
+
+/** What three hands onBeforeCompile: the ShaderLib source, includes unexpanded. */
+function shaderFor( material: Material ): WebGLProgramParametersWithUniforms {
+
+	const lib = ShaderLib[ SHADER_OF[ material.type ] as keyof typeof ShaderLib ];
+	return { vertexShader: lib.vertexShader, fragmentShader: lib.fragmentShader, uniforms: {} } as unknown as WebGLProgramParametersWithUniforms;
+
+}
+
+/** Expands #include lines as three does, to see the final GLSL. */
+function expand( source: string ): string {
+
+	return source.replace( /^[ \t]*#include +<([\w\d./]+)>/gm, ( _, name: string ) => {
+
+		const chunk = ( ShaderChunk as unknown as Record<string, string> )[ name ];
+		if ( chunk === undefined ) throw new Error( `unknown chunk ${name}` );
+		return expand( chunk );
+
+	} );
+
+}
+
+const MATERIALS = [ MeshBasicMaterial, MeshLambertMaterial, MeshPhongMaterial, MeshStandardMaterial, MeshPhysicalMaterial ];
+
+describe( 'applyLocalCubemap', () => {
+
+	it( 'registers its chunks on first use, not at import', async () => {
+
+		// This file imported the package above; nothing may be registered before apply.
+		expect( ( ShaderChunk as unknown as Record<string, string> ).localcubemap_pars_fragment ).toBeUndefined();
+		applyLocalCubemap( new MeshBasicMaterial(), probe() );
+		expect( ( ShaderChunk as unknown as Record<string, string> ).localcubemap_pars_fragment ).toContain( 'localCubemapCorrectDirection' );
+
+	} );
+
+	for ( const Type of MATERIALS ) {
+
+		it( `patches ${Type.name}: the correction lands in the final shader, uniforms attached`, () => {
+
+			const material = new Type();
+			const p = probe();
+			applyLocalCubemap( material, p );
+			const shader = shaderFor( material );
+			material.onBeforeCompile( shader, {} as never );
+			const vertex = expand( shader.vertexShader );
+			const fragment = expand( shader.fragmentShader );
+			expect( vertex ).toContain( 'vLocalCubemapWorldPosition = ( modelMatrix * localCubemapWorldPosition ).xyz;' );
+			expect( fragment ).toContain( 'uniform LocalCubemap localCubemap;' );
+			expect( fragment ).toMatch( /reflectVec = localCubemapCorrectDirection\( vLocalCubemapWorldPosition, reflectVec \);/ );
+			expect( shader.uniforms.localCubemap ).toBe( p.uniform );
+			expect( ( material as MeshBasicMaterial ).defines ).toMatchObject( { USE_LOCAL_CUBEMAP: '', LOCAL_CUBEMAP_REFLECTION: '' } );
+
+		} );
+
+	}
+
+	it( 'corrects the PBR lookup after the roughness bend and the move to world space', () => {
+
+		const material = new MeshStandardMaterial();
+		applyLocalCubemap( material, probe() );
+		const shader = shaderFor( material );
+		material.onBeforeCompile( shader, {} as never );
+		const fragment = expand( shader.fragmentShader );
+		const bend = fragment.indexOf( 'reflectVec = normalize( mix( reflectVec, normal, pow4( roughness ) ) );' );
+		const toWorld = fragment.indexOf( 'reflectVec = transformDirectionByInverseViewMatrix( reflectVec, viewMatrix );' );
+		const correction = fragment.indexOf( 'reflectVec = localCubemapCorrectDirection' );
+		const lookup = fragment.indexOf( 'textureLod( envMap, envMapRotation * reflectVec, roughnessToMip( roughness ) )' );
+		expect( bend ).toBeGreaterThan( 0 );
+		expect( toWorld ).toBeGreaterThan( bend );
+		expect( correction ).toBeGreaterThan( toWorld );
+		expect( lookup ).toBeGreaterThan( correction );
+
+	} );
+
+	it( 'chains an existing onBeforeCompile and customProgramCacheKey', () => {
+
+		const material = new MeshPhongMaterial();
+		const previous = vi.fn( ( shader: WebGLProgramParametersWithUniforms ) => {
+
+			shader.fragmentShader = shader.fragmentShader.replace( '#include <dithering_fragment>', '#include <dithering_fragment>\n// user patch' );
+
+		} );
+		material.onBeforeCompile = previous;
+		material.customProgramCacheKey = () => 'user-key';
+		applyLocalCubemap( material, probe() );
+		const shader = shaderFor( material );
+		material.onBeforeCompile( shader, {} as never );
+		expect( previous ).toHaveBeenCalledOnce();
+		expect( shader.fragmentShader ).toContain( '// user patch' );
+		expect( shader.fragmentShader ).toContain( '#include <localcubemap_envmap_fragment>' );
+		expect( material.customProgramCacheKey() ).toMatch( /^user-key\|local-cubemap:/ );
+
+	} );
+
+	it( 'gives materials of one type and configuration the same program key, whatever the probe', () => {
+
+		const a = applyLocalCubemap( new MeshStandardMaterial( { roughness: 0.2 } ), probe() );
+		const b = applyLocalCubemap( new MeshStandardMaterial( { roughness: 0.7 } ), probe() );
+		expect( a.customProgramCacheKey() ).toBe( b.customProgramCacheKey() );
+		expect( a.defines ).toEqual( b.defines );
+		const c = applyLocalCubemap( new MeshStandardMaterial(), probe(), { reflections: false } );
+		expect( { ...c.defines, k: c.customProgramCacheKey() } ).not.toEqual( { ...a.defines, k: a.customProgramCacheKey() } );
+
+	} );
+
+	for ( const Type of MATERIALS ) {
+
+		it( `removeLocalCubemap restores ${Type.name} exactly`, () => {
+
+			const material = new Type();
+			const customKey = () => 'own';
+			if ( Type === MeshPhongMaterial ) material.customProgramCacheKey = customKey;
+			const before = { json: JSON.stringify( material.toJSON() ), own: Object.keys( material ).sort(), defines: ( material as MeshBasicMaterial ).defines };
+			const p = probe();
+			applyLocalCubemap( material, p );
+			expect( getLocalCubemap( material ) ).toBe( p );
+			expect( p.materials.has( material ) ).toBe( true );
+			removeLocalCubemap( material );
+			const json = JSON.parse( JSON.stringify( material.toJSON() ) );
+			const expected = JSON.parse( before.json );
+			delete json.uuid; delete expected.uuid;
+			expect( json ).toEqual( expected );
+			expect( Object.keys( material ).sort() ).toEqual( before.own );
+			expect( ( material as MeshBasicMaterial ).defines ).toBe( before.defines );
+			expect( material.onBeforeCompile ).toBe( Object.getPrototypeOf( material ).onBeforeCompile );
+			if ( Type === MeshPhongMaterial ) expect( material.customProgramCacheKey ).toBe( customKey );
+			else expect( Object.prototype.hasOwnProperty.call( material, 'customProgramCacheKey' ) ).toBe( false );
+			expect( getLocalCubemap( material ) ).toBeNull();
+			expect( p.materials.has( material ) ).toBe( false );
+
+		} );
+
+	}
+
+	it( 'rebinds when applied again, and forgets a disposed material', () => {
+
+		const material = new MeshLambertMaterial();
+		const first = probe(), second = probe();
+		applyLocalCubemap( material, first );
+		applyLocalCubemap( material, second );
+		expect( first.materials.has( material ) ).toBe( false );
+		expect( getLocalCubemap( material ) ).toBe( second );
+		removeLocalCubemap( material );
+		expect( material.onBeforeCompile ).toBe( Object.getPrototypeOf( material ).onBeforeCompile );
+		applyLocalCubemap( material, second );
+		material.dispose();
+		expect( second.materials.has( material ) ).toBe( false );
+
+	} );
+
+} );
