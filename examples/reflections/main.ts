@@ -17,20 +17,22 @@ const scene = new Scene();
 scene.background = new Color( '#202020' );
 
 const camera = new PerspectiveCamera( 60, innerWidth / innerHeight, 0.05, 100 );
-camera.position.set( 4.2, 2.6, 5.5 );
+camera.position.set( 3.9, 2.4, 3.6 );
 camera.layers.enable( DYNAMIC_LAYER );
 const controls = new OrbitControls( camera, renderer.domElement );
-controls.target.set( 0, 1, 0 );
+controls.target.set( - 0.6, 0.8, - 0.6 );
 controls.update();
 
 const room = createRoom( new Vector3( 10, 4, 8 ), new Vector3( 0, 2, 0 ) );
 scene.add( room.group );
+// A polished floor: mostly mirror, a little blur.
+Object.assign( room.floor.material as MeshStandardMaterial, { roughness: 0.04, metalness: 0.85 } );
 
 // Static furniture: gives the reflections parallax to get right or wrong.
 const furniture = [
 	{ size: [ 1.2, 2.4, 1.2 ], at: [ -3.6, 1.2, -2.6 ], colour: '#c27ba0' },
 	{ size: [ 2.2, 0.9, 0.9 ], at: [ 3.4, 0.45, -3.0 ], colour: '#f1c232' },
-	{ size: [ 0.6, 3.99, 0.6 ], at: [ 3.2, 2.0, 2.8 ], colour: '#45818e' },
+	{ size: [ 0.6, 3.99, 0.6 ], at: [ 1.6, 2.0, - 2.2 ], colour: '#45818e' },
 ];
 for ( const f of furniture ) {
 
