@@ -7,3 +7,4 @@ export type { ProxyBox } from './probe/boxIntersection.js';
 export { applyLocalCubemap, removeLocalCubemap, getLocalCubemap } from './material/applyLocalCubemap.js';
 export type { LocalCubemapMaterialOptions } from './material/applyLocalCubemap.js';
 export { registerLocalCubemapChunks, CHUNK_PREFIX } from './material/chunks.js';
+export type { LocalCubemapShadowOptions } from './shadow/shadowLights.js';

@@ -4,6 +4,7 @@ import vertex from '../shaders/localcubemap_vertex.glsl?raw';
 import parsFragment from '../shaders/localcubemap_pars_fragment.glsl?raw';
 import reflectionFragment from '../shaders/localcubemap_reflection_fragment.glsl?raw';
 import physicalReflectionFragment from '../shaders/localcubemap_physical_reflection_fragment.glsl?raw';
+import shadowParsFragment from '../shaders/localcubemap_shadow_pars_fragment.glsl?raw';
 
 /** Varyings: world position (and, for MeshBasicMaterial, world normal). */
 export const localcubemap_pars_vertex: string = parsVertex;
@@ -15,3 +16,9 @@ export const localcubemap_pars_fragment: string = parsFragment;
 export const localcubemap_reflection_fragment: string = reflectionFragment;
 /** Corrects `reflectVec` inside three's `getIBLRadiance` (Standard, Physical). */
 export const localcubemap_physical_reflection_fragment: string = physicalReflectionFragment;
+/**
+ * Soft shadows from the cubemap's alpha: the shadowed-light uniforms and the visibility functions
+ * (`localCubemapShadowVisibility`, and the per-light-type lookups three's light loops call). Needs
+ * `localcubemap_pars_fragment` before it and `LOCAL_CUBEMAP_SHADOWS` (the number of lights) defined.
+ */
+export const localcubemap_shadow_pars_fragment: string = shadowParsFragment;

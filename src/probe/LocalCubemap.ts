@@ -1,5 +1,5 @@
 import {
-	Box3, CubeCamera, CubeTexture, DataTexture, HalfFloatType, Layers, LinearMipmapLinearFilter, Matrix4,
+	Box3, Color, CubeCamera, CubeTexture, DataTexture, HalfFloatType, Layers, LinearMipmapLinearFilter, Matrix4,
 	PMREMGenerator, RGBAFormat, Vector3, WebGLCubeRenderTarget,
 	type Material, type Object3D, type Texture, type TextureDataType, type WebGLRenderer,
 } from 'three';
@@ -66,12 +66,19 @@ export class LocalCubemap {
 	/** @internal Materials bound by applyLocalCubemap(); the probe refreshes their envMap after a capture. */
 	readonly materials = new Set<Material>();
 
+	/**
+	 * @internal The cube texture shadow-receiving materials sample (raw, mipmapped, alpha = coverage),
+	 * one uniform shared by all of them: capture() swaps it for a transparent stand-in meanwhile.
+	 */
+	readonly shadowTexture: { value: Texture | null } = { value: null };
+
 	private readonly renderTarget: WebGLCubeRenderTarget | null;
 	private readonly ownsRenderTarget: boolean;
 	private readonly externalTexture: CubeTexture | null;
 	private pmremTarget: WebGLCubeRenderTarget | null = null;
 	private cubeCamera: CubeCamera | null = null;
 	private feedbackPlaceholder: CubeTexture | null = null;
+	private shadowPlaceholder: CubeTexture | null = null;
 
 	constructor( options: LocalCubemapOptions ) {
 
@@ -130,6 +137,7 @@ export class LocalCubemap {
 		}
 
 		this.uniform = { value: new LocalCubemapUniforms() };
+		this.shadowTexture.value = this.texture;
 		this.update();
 
 	}
@@ -180,8 +188,10 @@ export class LocalCubemap {
 	}
 
 	/**
-	 * Bakes the cubemap from C. The scene is rendered as is (rgb = radiance, alpha = opacity),
-	 * then prefiltered for PBR roughness.
+	 * Bakes the cubemap from C. rgb: the scene rendered as is (radiance). alpha: exact coverage from
+	 * a second, colour-masked pass over a cleared alpha of 0 (background 0, opaque 1, transparent
+	 * objects their opacity, composited "over"); the mipmaps are rebuilt after it. Then the rgb is
+	 * prefiltered for PBR roughness.
 	 */
 	capture( renderer: WebGLRenderer, scene: Object3D, options: CaptureOptions = {} ): this {
 
@@ -220,13 +230,18 @@ export class LocalCubemap {
 
 		} );
 
+		// Shadow receivers sample the cubemap too: a transparent stand-in leaves them lit meanwhile.
+		this.shadowTexture.value = this.shadowPlaceholder ??= createCubeTexture( 0 );
+
 		try {
 
 			camera.update( renderer, scene );
+			captureAlpha( renderer, scene, camera );
 
 		} finally {
 
 			for ( const holder of swapped ) holder.envMap = target.texture;
+			this.shadowTexture.value = this.texture;
 
 		}
 
@@ -260,7 +275,61 @@ export class LocalCubemap {
 		this.pmremTarget = null;
 		this.feedbackPlaceholder?.dispose();
 		this.feedbackPlaceholder = null;
+		this.shadowPlaceholder?.dispose();
+		this.shadowPlaceholder = null;
 		this.cubeCamera = null;
+
+	}
+
+}
+
+const _clearColor = new Color();
+
+/**
+ * The alpha pass: every object's own shader (so map/alphaMap alpha and alphaTest cut-outs count)
+ * with only alpha written, over a background cleared to alpha 0. Three's normal blending
+ * composites alpha as a + (1 - a)·dst, so stacked panes give 1 - Π(1 - opacity). Shadow maps are
+ * kept from the colour pass (their own targets must not be drawn colour-masked). Restores every
+ * piece of renderer and scene state it touches.
+ */
+function captureAlpha( renderer: WebGLRenderer, scene: Object3D, camera: CubeCamera ): void {
+
+	const gl = renderer.getContext();
+	const colorBuffer = renderer.state.buffers.color;
+	const holder = scene as Object3D & { isScene?: boolean; background?: unknown };
+	const background = holder.isScene === true ? holder.background : undefined;
+	const clearAlpha = renderer.getClearAlpha();
+	renderer.getClearColor( _clearColor );
+	const { autoClear, autoClearColor, autoClearDepth } = renderer;
+	const { autoUpdate: shadowAutoUpdate, needsUpdate: shadowNeedsUpdate } = renderer.shadowMap;
+
+	try {
+
+		if ( holder.isScene === true ) holder.background = null;
+		renderer.setClearColor( _clearColor, 0 );
+		renderer.autoClear = renderer.autoClearColor = renderer.autoClearDepth = true;
+		renderer.shadowMap.autoUpdate = false;
+		renderer.shadowMap.needsUpdate = false;
+
+		// Materials set the mask to colorWrite each draw; the lock keeps it alpha-only (clears too).
+		colorBuffer.setMask( true );
+		gl.colorMask( false, false, false, true );
+		colorBuffer.setLocked( true );
+
+		camera.update( renderer, scene );
+
+	} finally {
+
+		colorBuffer.setLocked( false );
+		colorBuffer.setMask( false ); // two calls: GL and three's cached mask agree again
+		colorBuffer.setMask( true );
+		if ( holder.isScene === true ) holder.background = background;
+		renderer.setClearColor( _clearColor, clearAlpha );
+		renderer.autoClear = autoClear;
+		renderer.autoClearColor = autoClearColor;
+		renderer.autoClearDepth = autoClearDepth;
+		renderer.shadowMap.autoUpdate = shadowAutoUpdate;
+		renderer.shadowMap.needsUpdate = shadowNeedsUpdate;
 
 	}
 
@@ -268,9 +337,16 @@ export class LocalCubemap {
 
 function createBlackCubeTexture(): CubeTexture {
 
+	return createCubeTexture( 255 );
+
+}
+
+/** A 1×1 black cube texture with the given alpha (0–255). */
+function createCubeTexture( alpha: number ): CubeTexture {
+
 	const faces = Array.from( { length: 6 }, () => {
 
-		const face = new DataTexture( new Uint8Array( [ 0, 0, 0, 255 ] ), 1, 1, RGBAFormat );
+		const face = new DataTexture( new Uint8Array( [ 0, 0, 0, alpha ] ), 1, 1, RGBAFormat );
 		face.needsUpdate = true;
 		return face;
 

@@ -1,0 +1,173 @@
+import { LinearFilter, NearestFilter, Vector3, type DirectionalLight, type Light, type PointLight, type SpotLight } from 'three';
+import type { LocalCubemap } from '../probe/LocalCubemap.js';
+import { describe, fail } from '../probe/validation.js';
+
+/** One light the local cubemap shadows: `applyLocalCubemap( material, probe, { shadows: [ { light, softness } ] } )`. */
+export interface LocalCubemapShadowOptions {
+	/** A PointLight, SpotLight or DirectionalLight (the ray to it follows its direction). */
+	light: PointLight | SpotLight | DirectionalLight;
+	/**
+	 * How fast the shadow blurs away from the opening: mip levels of the cubemap per world unit
+	 * between the shaded point and where its ray to the light leaves the box. 0 = sharp everywhere.
+	 * Read every frame from this object: assigning a new value takes effect without a recompile.
+	 */
+	softness: number;
+}
+
+export type ShadowLightType = 0 | 1 | 2;
+export const POINT_LIGHT: ShadowLightType = 0;
+export const SPOT_LIGHT: ShadowLightType = 1;
+export const DIRECTIONAL_LIGHT: ShadowLightType = 2;
+
+const KNOWN_KEYS = new Set( [ 'light', 'softness' ] );
+
+function lightType( light: unknown ): ShadowLightType | null {
+
+	const l = light as { isPointLight?: boolean; isSpotLight?: boolean; isDirectionalLight?: boolean } | null;
+	if ( ! l || typeof l !== 'object' ) return null;
+	if ( l.isSpotLight === true ) return SPOT_LIGHT;
+	if ( l.isPointLight === true ) return POINT_LIGHT;
+	if ( l.isDirectionalLight === true ) return DIRECTIONAL_LIGHT;
+	return null;
+
+}
+
+function assertSoftness( where: string, name: string, softness: unknown ): asserts softness is number {
+
+	if ( typeof softness !== 'number' || ! Number.isFinite( softness ) || softness < 0 ) {
+
+		fail( where, `${name} must be a finite number >= 0, got ${describe( softness )}` );
+
+	}
+
+}
+
+/** Checks the `shadows` option; returns the entries themselves (validated). */
+export function resolveShadows( where: string, shadows: unknown ): LocalCubemapShadowOptions[] {
+
+	if ( shadows === undefined ) return [];
+	if ( ! Array.isArray( shadows ) ) fail( where, `option shadows must be an array of { light, softness }, got ${describe( shadows )}` );
+
+	const seen = new Set<unknown>();
+	return shadows.map( ( entry: unknown, i ) => {
+
+		if ( ! entry || typeof entry !== 'object' ) fail( where, `shadows[${i}] must be an object { light, softness }, got ${describe( entry )}` );
+		for ( const key of Object.keys( entry ) ) {
+
+			if ( ! KNOWN_KEYS.has( key ) ) fail( where, `shadows[${i}] has unknown key "${key}" (known: light, softness)` );
+
+		}
+
+		const { light, softness } = entry as Partial<LocalCubemapShadowOptions>;
+		if ( lightType( light ) === null ) {
+
+			fail( where, `shadows[${i}].light must be a THREE.PointLight, SpotLight or DirectionalLight, got ${describe( light )}` );
+
+		}
+
+		assertSoftness( where, `shadows[${i}].softness`, softness );
+
+		if ( seen.has( light ) ) fail( where, `shadows[${i}].light is listed twice (${( light as Light ).type} "${( light as Light ).name}"): give each light once` );
+		seen.add( light );
+		return entry as LocalCubemapShadowOptions; // kept by reference: softness stays live
+
+	} );
+
+}
+
+/** The GLSL `LocalCubemapShadowLight` struct for one light, in world space. */
+export class ShadowLightUniform {
+
+	readonly position = new Vector3();
+	readonly direction = new Vector3();
+	softness = 0;
+	readonly type: ShadowLightType;
+	readonly light: LocalCubemapShadowOptions[ 'light' ];
+	private readonly options: LocalCubemapShadowOptions;
+
+	constructor( options: LocalCubemapShadowOptions ) {
+
+		this.options = options;
+		this.light = options.light;
+		this.type = lightType( options.light ) as ShadowLightType;
+		this.refresh();
+
+	}
+
+	/**
+	 * From the light's world matrices, exactly as three's WebGLLights derives its own view-space
+	 * uniforms (target minus position), so the shader can recognise the light.
+	 */
+	refresh(): void {
+
+		const softness = this.options.softness;
+		if ( softness !== this.softness ) {
+
+			assertSoftness( 'LocalCubemap shadows', 'softness', softness );
+			this.softness = softness;
+
+		}
+
+		this.position.setFromMatrixPosition( this.light.matrixWorld );
+		if ( this.type !== POINT_LIGHT ) {
+
+			const target = ( this.light as SpotLight | DirectionalLight ).target;
+			this.direction.setFromMatrixPosition( target.matrixWorld ).negate().add( this.position ).normalize();
+
+		}
+
+	}
+
+}
+
+export interface ShadowUniforms {
+	localCubemapShadowLights: { readonly value: ShadowLightUniform[] };
+	localCubemapShadowMap: { value: unknown };
+	localCubemapShadowMaxLevel: { readonly value: number };
+	localCubemapShadowFlipX: { readonly value: number };
+}
+
+/**
+ * The uniforms of one material's shadows. The light array refreshes itself from the lights' world
+ * matrices whenever three uploads it (each frame, after it updated the scene's matrices), so
+ * moving a light needs no call and never recompiles; nothing is allocated per frame.
+ */
+export function createShadowUniforms( probe: LocalCubemap, shadows: LocalCubemapShadowOptions[] ): ShadowUniforms {
+
+	const lights = shadows.map( ( s ) => new ShadowLightUniform( s ) );
+	return {
+		localCubemapShadowLights: {
+			get value() {
+
+				for ( const light of lights ) light.refresh();
+				return lights;
+
+			},
+		},
+		localCubemapShadowMap: probe.shadowTexture,
+		localCubemapShadowMaxLevel: { get value() { return maxMipLevel( probe ); } },
+		localCubemapShadowFlipX: { get value() { return probe.texture.isRenderTargetTexture ? 1 : - 1; } },
+	};
+
+}
+
+/** The last mip level of the probe's cubemap (0 when it has no mipmaps). */
+export function maxMipLevel( probe: LocalCubemap ): number {
+
+	const texture = probe.texture;
+	if ( ! hasMipmaps( probe ) ) return 0;
+	const image = texture.image as Array<{ width?: number }> | { width?: number } | undefined;
+	const first = Array.isArray( image ) ? image[ 0 ] : image;
+	const size = first?.width ?? 1;
+	return Math.max( 0, Math.floor( Math.log2( size ) ) );
+
+}
+
+/** Whether the probe's cubemap has (or will get) the mip chain the soft lookup needs. */
+export function hasMipmaps( probe: LocalCubemap ): boolean {
+
+	const texture = probe.texture;
+	const mipmapFilter = texture.minFilter !== LinearFilter && texture.minFilter !== NearestFilter;
+	return mipmapFilter && ( texture.generateMipmaps || texture.mipmaps.length > 1 );
+
+}
