@@ -13,6 +13,13 @@ export interface ExampleEntry {
 
 export const EXAMPLES: ExampleEntry[] = [
 	{
+		name: 'ice-cave',
+		title: 'The Ice Cave',
+		description: 'The flagship demo: sunlight through openings as soft cubemap shadows, icy reflections, a frozen pool reflecting per eye; desktop and WebXR (?emulate for an emulated headset).',
+		testFrames: 4,
+		pixelBudget: 0.004,
+	},
+	{
 		name: 'reflections',
 		title: 'Parallax-corrected reflections',
 		description: 'A room with a reflective floor and spheres of several roughnesses; toggle the correction, move the probe, resize the box.',
