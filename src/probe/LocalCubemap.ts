@@ -77,6 +77,8 @@ export class LocalCubemap {
 	private readonly externalTexture: CubeTexture | null;
 	private pmremTarget: WebGLCubeRenderTarget | null = null;
 	private cubeCamera: CubeCamera | null = null;
+	private lastCapture: { renderer: WebGLRenderer; scene: Object3D; options: CaptureOptions } | null = null;
+	private restoreCanvas: HTMLCanvasElement | OffscreenCanvas | null = null;
 	private feedbackPlaceholder: CubeTexture | null = null;
 	private shadowPlaceholder: CubeTexture | null = null;
 
@@ -254,12 +256,37 @@ export class LocalCubemap {
 		// PBR materials bound before the first capture had no PMREM to sample yet.
 		for ( const material of this.materials ) this.refreshEnvMap( material );
 
+		this.watchContextRestore( renderer, scene, options );
 		return this;
 
 	}
 
+	/** A lost WebGL context takes the cubemap's texels with it: bake again, as last time, when it comes back. */
+	private watchContextRestore( renderer: WebGLRenderer, scene: Object3D, options: CaptureOptions ): void {
+
+		this.lastCapture = { renderer, scene, options };
+		const canvas = renderer.domElement;
+		if ( this.restoreCanvas === canvas ) return;
+		this.restoreCanvas?.removeEventListener( 'webglcontextrestored', this.onContextRestored );
+		this.restoreCanvas = canvas;
+		// three.js listens since the renderer was made, so it has rebuilt its state when this runs.
+		canvas.addEventListener( 'webglcontextrestored', this.onContextRestored );
+
+	}
+
+	private readonly onContextRestored = (): void => {
+
+		const last = this.lastCapture;
+		if ( last ) this.capture( last.renderer, last.scene, last.options );
+
+	};
+
 	/** @internal Gives a bound material the texture it should sample now. */
 	refreshEnvMap( material: Material ): void {
+
+		// A material bound with { reflections: false } (shadows only) keeps its own envMap.
+		const defines = ( material as unknown as { defines?: Record<string, unknown> } ).defines;
+		if ( ! defines || ! ( 'LOCAL_CUBEMAP_REFLECTION' in defines ) ) return;
 
 		const holder = material as unknown as { envMap: Texture | null };
 		const envMap = this.envMapFor( material );
@@ -269,6 +296,10 @@ export class LocalCubemap {
 
 	/** Frees the GPU memory the probe owns (not a cubemap made elsewhere). */
 	dispose(): void {
+
+		this.restoreCanvas?.removeEventListener( 'webglcontextrestored', this.onContextRestored );
+		this.restoreCanvas = null;
+		this.lastCapture = null;
 
 		if ( this.ownsRenderTarget ) this.renderTarget?.dispose();
 		this.pmremTarget?.dispose();
