@@ -1,5 +1,5 @@
 import {
-	BufferGeometry, Color, CubeTexture, DataTexture, HalfFloatType, Layers, Matrix3, Matrix4, Mesh, OrthographicCamera,
+	Box3, BufferGeometry, Color, CubeTexture, DataTexture, HalfFloatType, Layers, Matrix3, Matrix4, Mesh, OrthographicCamera,
 	PerspectiveCamera, Plane, PlaneGeometry, RGBAFormat, ShaderMaterial, Sphere, Vector2, Vector3,
 	type Camera, type ColorRepresentation, type Vector4, type Object3D, type Scene, type Texture, type WebGLRenderer,
 	WebGLRenderTarget,
@@ -131,6 +131,7 @@ export class StereoReflector extends Mesh<BufferGeometry, ShaderMaterial> {
 	private probePlaceholder: CubeTexture | null = null;
 	private readonly plane = new Plane();
 	private readonly sphere = new Sphere();
+	private readonly box = new Box3();
 	private readonly prepare = ( renderer: WebGLRenderer, scene: Scene, eyes: readonly Camera[] ) => this.renderEyes( renderer, scene, eyes );
 
 	constructor( geometry?: BufferGeometry, options: StereoReflectorOptions = {} ) {
@@ -242,6 +243,20 @@ export class StereoReflector extends Mesh<BufferGeometry, ShaderMaterial> {
 
 	}
 
+	/**
+	 * render() updates the scene's matrices before it calls the per-eye hook, culled objects too:
+	 * the place to join the hook of the scene this mirror is in, so even its first visible frame
+	 * is prepared before the main pass.
+	 */
+	override updateMatrixWorld( force?: boolean ): void {
+
+		super.updateMatrixWorld( force );
+		let root: Object3D = this;
+		while ( root.parent !== null ) root = root.parent;
+		if ( root !== this.hookedScene && ( root as Scene ).isScene === true ) this.hookOnto( root as Scene );
+
+	}
+
 	/** Per eye: picks that eye's texture for this draw; renders one first when the hook has not. */
 	override onBeforeRender( renderer: WebGLRenderer, scene: Object3D, camera: Camera ): void {
 
@@ -260,7 +275,7 @@ export class StereoReflector extends Mesh<BufferGeometry, ShaderMaterial> {
 			reflection = this.fallback ??= this.createEye( camera );
 			this.fallbackUsedAt = this.hookRuns;
 			this.updatePlane();
-			if ( this.eyeMaySee( camera ) && eyeSeesMirror( camera, this.plane, this.sphere ) ) {
+			if ( this.eyeMaySee( camera ) && eyeSeesMirror( camera, this.plane, this.sphere, this.box ) ) {
 
 				this.renderPass( renderer, scene, camera, reflection );
 				this.info.nested ++;
@@ -346,7 +361,7 @@ export class StereoReflector extends Mesh<BufferGeometry, ShaderMaterial> {
 		for ( let i = 0; i < eyes.length; i ++ ) {
 
 			const eye = eyes[ i ];
-			if ( ! this.eyeMaySee( eye ) || ! eyeSeesMirror( eye, this.plane, this.sphere ) ) {
+			if ( ! this.eyeMaySee( eye ) || ! eyeSeesMirror( eye, this.plane, this.sphere, this.box ) ) {
 
 				this.info.skipped ++;
 				continue;
@@ -390,6 +405,8 @@ export class StereoReflector extends Mesh<BufferGeometry, ShaderMaterial> {
 		const geometry = this.geometry;
 		if ( geometry.boundingSphere === null ) geometry.computeBoundingSphere();
 		this.sphere.copy( geometry.boundingSphere as Sphere ).applyMatrix4( this.matrixWorld );
+		if ( geometry.boundingBox === null ) geometry.computeBoundingBox();
+		this.box.copy( geometry.boundingBox as Box3 ).applyMatrix4( this.matrixWorld );
 
 	}
 

@@ -1,7 +1,7 @@
 // The math of one planar reflection, for one eye: the mirrored camera, its oblique near plane,
 // the texture matrix the mirror samples with, and whether the eye sees the mirror at all.
 // Pure functions of matrices, so unit tests can check them without WebGL.
-import { Frustum, Matrix4, Plane, Sphere, Vector3, Vector4, type Camera } from 'three';
+import { Frustum, Matrix4, Plane, Vector3, Vector4, type Box3, type Camera, type Sphere } from 'three';
 
 /** Clip space → texture space: [-1, 1] → [0, 1] on x, y and z. */
 const CLIP_TO_TEXTURE = new Matrix4().set(
@@ -129,9 +129,10 @@ export function obliqueNearPlane( projection: Matrix4, worldPlane: Plane, worldT
 
 /**
  * Whether `eye` can see the mirror's front: the eye is on the side the normal points to and the
- * mirror's bounding sphere (world space) meets its frustum.
+ * mirror's bounds (world space) meet its frustum. The sphere alone is loose for a wide mirror;
+ * the box (when given) is tight for one lying along the axes, a floor or a wall.
  */
-export function eyeSeesMirror( eye: Camera, plane: Plane, worldSphere: Sphere ): boolean {
+export function eyeSeesMirror( eye: Camera, plane: Plane, worldSphere: Sphere, worldBox?: Box3 ): boolean {
 
 	_eyePosition.setFromMatrixPosition( eye.matrixWorld );
 	if ( ( eye as { isOrthographicCamera?: boolean } ).isOrthographicCamera === true ) {
@@ -148,6 +149,6 @@ export function eyeSeesMirror( eye: Camera, plane: Plane, worldSphere: Sphere ):
 
 	_viewProjection.multiplyMatrices( eye.projectionMatrix, eye.matrixWorldInverse );
 	_frustum.setFromProjectionMatrix( _viewProjection );
-	return _frustum.intersectsSphere( worldSphere );
+	return _frustum.intersectsSphere( worldSphere ) && ( worldBox === undefined || _frustum.intersectsBox( worldBox ) );
 
 }

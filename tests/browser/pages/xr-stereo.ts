@@ -1,0 +1,462 @@
+// Test page for StereoReflector in emulated WebXR (iwer, Quest 3, both eyes side by side on the
+// canvas). The spec drives it through window.__xrTest: build a scene, enter/leave XR, render
+// frames, read the canvas, the eye cameras and a log of framebuffer binds and draws.
+import { XRDevice, metaQuest3 } from 'iwer';
+import {
+	BoxGeometry, Box3, Color, Layers, Mesh, MeshBasicMaterial, PerspectiveCamera, PlaneGeometry, Quaternion,
+	Euler, Scene, SphereGeometry, Vector3, WebGLRenderer, BackSide, type Camera,
+} from 'three';
+import { Reflector } from 'three/examples/jsm/objects/Reflector.js';
+import { LocalCubemap, StereoReflector } from 'three-local-cubemap';
+
+const WIDTH = 512;
+const HEIGHT = 256;
+/** Layer of the objects only the reflections see (mirror scene) or of the dynamic objects (combined). */
+const MARKER_LAYER = 3;
+
+const device = new XRDevice( metaQuest3, { stereoEnabled: true, ipd: 0.3 } );
+device.installRuntime( { forceInstall: true } );
+device.stereoEnabled = true;
+device.ipd = 0.3;
+
+const renderer = new WebGLRenderer( { antialias: false, preserveDrawingBuffer: true } );
+renderer.setPixelRatio( 1 );
+renderer.setSize( WIDTH, HEIGHT );
+renderer.xr.enabled = true;
+renderer.xr.setReferenceSpaceType( 'local-floor' );
+document.body.appendChild( renderer.domElement );
+
+const camera = new PerspectiveCamera( 90, WIDTH / HEIGHT, 0.05, 100 );
+
+let scene = new Scene();
+let reflector: StereoReflector | null = null;
+let threeReflector: Reflector | null = null;
+let probe: LocalCubemap | null = null;
+let uncorrectedProbe: LocalCubemap | null = null;
+let disposeScene: () => void = () => {};
+
+export type SceneKind = 'mirror' | 'combined';
+export type MirrorPlacement = 'front' | 'behind' | 'backfacing';
+
+interface BuildOptions {
+	placement?: MirrorPlacement;
+	/** Negative control of the no-mid-pass-switch test: three's own Reflector, which renders inside the draw. */
+	threeReflector?: boolean;
+}
+
+function pose( position: Vector3, pitch: number ): void {
+
+	device.position.set( position.x, position.y, position.z );
+	const q = new Quaternion().setFromEuler( new Euler( pitch, 0, 0 ) );
+	device.quaternion.set( q.x, q.y, q.z, q.w );
+	camera.position.copy( position );
+	camera.quaternion.copy( q );
+	camera.updateMatrixWorld();
+
+}
+
+/** A vertical mirror at z = 0 and a red marker in front of it that only the reflection sees. */
+function buildMirror( options: BuildOptions ): void {
+
+	scene.background = new Color( 0x000000 );
+	pose( new Vector3( 0, 1.6, 2 ), 0 );
+	camera.layers.set( 0 );
+
+	const marker = new Mesh( new SphereGeometry( 0.08, 24, 12 ), new MeshBasicMaterial( { color: 0xff0000 } ) );
+	marker.position.set( 0.27, 1.53, 1.2 );
+	marker.layers.set( MARKER_LAYER );
+	marker.name = 'marker';
+	scene.add( marker );
+
+	// A dim wall behind the viewer, so the mirror is not all black.
+	const wall = new Mesh( new PlaneGeometry( 8, 6 ), new MeshBasicMaterial( { color: 0x202040 } ) );
+	wall.position.set( 0, 1.6, 5 );
+	wall.rotation.y = Math.PI;
+	scene.add( wall );
+
+	const layers = new Layers();
+	layers.enable( MARKER_LAYER );
+	const geometry = new PlaneGeometry( 6, 4 );
+	let mirror: Mesh;
+	if ( options.threeReflector ) {
+
+		mirror = threeReflector = new Reflector( geometry, { textureWidth: 256, textureHeight: 256, multisample: 0, color: 0xffffff } );
+		threeReflector.getReflectionCamera = ( ( original ) => function ( this: Reflector, cam: Camera ) {
+
+			const reflectionCamera = original.call( this, cam );
+			reflectionCamera.layers.mask = layers.mask;
+			return reflectionCamera;
+
+		} )( threeReflector.getReflectionCamera );
+
+	} else {
+
+		mirror = reflector = new StereoReflector( geometry, { resolutionScale: 1, layers } );
+
+	}
+
+	const placement = options.placement ?? 'front';
+	if ( placement === 'front' ) mirror.position.set( 0, 1.6, 0 );
+	if ( placement === 'behind' ) {
+
+		mirror.position.set( 0, 1.6, 8 );
+		mirror.rotation.y = Math.PI; // faces the viewer's back
+
+	}
+
+	if ( placement === 'backfacing' ) {
+
+		mirror.position.set( 0, 1.6, 0 );
+		mirror.rotation.y = Math.PI; // the viewer is behind its plane
+
+	}
+
+	mirror.name = 'mirror';
+	scene.add( mirror );
+
+	disposeScene = () => {
+
+		marker.geometry.dispose();
+		( marker.material as MeshBasicMaterial ).dispose();
+		wall.geometry.dispose();
+		( wall.material as MeshBasicMaterial ).dispose();
+		reflector?.dispose();
+		if ( threeReflector ) {
+
+			threeReflector.dispose();
+			threeReflector.geometry.dispose();
+
+		}
+
+	};
+
+}
+
+/** The combined scene's room: flat colours (unlit), so a pixel's colour names the wall it shows. */
+export const ROOM = { min: [ - 3, 0, - 4 ], max: [ 3, 3, 3 ] };
+export const STATIC_MARKER = [ 0.8, 0.7, - 3.99 ];
+export const DYNAMIC_MARKER = [ - 0.7, 0.5, - 1.5 ];
+export const PROBE_POSITION = [ 0, 1.5, - 0.5 ];
+
+/** A room with a floor mirror in combined mode: the room from a probe, a dynamic red sphere from the planar pass. */
+function buildCombined(): void {
+
+	scene.background = new Color( 0x000000 );
+	pose( new Vector3( 0, 1.6, 2 ), - 0.45 );
+	camera.layers.set( 0 );
+	camera.layers.enable( MARKER_LAYER );
+
+	const box = new Box3( new Vector3( ...ROOM.min ), new Vector3( ...ROOM.max ) );
+	const size = box.getSize( new Vector3() );
+	// +x, -x, +y, -y (the floor is the mirror), +z, -z
+	const colours = [ 0x3050a0, 0xa06020, 0x808080, 0x000000, 0x606030, 0x603080 ];
+	const wallMaterials = colours.map( ( color, i ) => new MeshBasicMaterial( { color, side: BackSide, visible: i !== 3 } ) );
+	const walls = new Mesh( new BoxGeometry( size.x, size.y, size.z ), wallMaterials );
+	box.getCenter( walls.position );
+	scene.add( walls );
+
+	const staticMarker = new Mesh( new PlaneGeometry( 0.4, 0.4 ), new MeshBasicMaterial( { color: 0x00ff00 } ) );
+	staticMarker.position.set( STATIC_MARKER[ 0 ], STATIC_MARKER[ 1 ], STATIC_MARKER[ 2 ] );
+	scene.add( staticMarker );
+
+	const dynamicMarker = new Mesh( new SphereGeometry( 0.12, 24, 12 ), new MeshBasicMaterial( { color: 0xff0000 } ) );
+	dynamicMarker.position.set( DYNAMIC_MARKER[ 0 ], DYNAMIC_MARKER[ 1 ], DYNAMIC_MARKER[ 2 ] );
+	dynamicMarker.layers.set( MARKER_LAYER );
+	scene.add( dynamicMarker );
+
+	probe = new LocalCubemap( { position: new Vector3( ...PROBE_POSITION ), box, resolution: 256 } );
+	// The uncorrected control: the same cubemap against a box so large that the correction vanishes.
+	uncorrectedProbe = new LocalCubemap( { position: probe.position, box: new Box3().setFromCenterAndSize( probe.position, new Vector3( 1e4, 1e4, 1e4 ) ), texture: probe.texture } );
+
+	const dynamicLayers = new Layers();
+	dynamicLayers.set( MARKER_LAYER );
+	reflector = new StereoReflector( new PlaneGeometry( size.x, size.z ), { resolutionScale: 1, layers: dynamicLayers, probe } );
+	reflector.rotation.x = - Math.PI / 2;
+	reflector.position.set( walls.position.x, box.min.y, walls.position.z );
+	reflector.name = 'mirror';
+	scene.add( reflector );
+	scene.updateMatrixWorld();
+
+	// Captured with the mirror in the room: it must not sample the cubemap it is drawn into.
+	probe.capture( renderer, scene );
+
+	disposeScene = () => {
+
+		walls.geometry.dispose();
+		for ( const m of wallMaterials ) m.dispose();
+		staticMarker.geometry.dispose();
+		( staticMarker.material as MeshBasicMaterial ).dispose();
+		dynamicMarker.geometry.dispose();
+		( dynamicMarker.material as MeshBasicMaterial ).dispose();
+		reflector?.geometry.dispose();
+		reflector?.dispose();
+		uncorrectedProbe?.dispose();
+		probe?.dispose();
+
+	};
+
+}
+
+/** Every bindFramebuffer and draw call of the frames rendered while recording. */
+interface GLEvent { kind: 'bind' | 'draw'; framebuffer: number; viewport?: number[] }
+let recording: GLEvent[] | null = null;
+{
+
+	const gl = renderer.getContext() as WebGL2RenderingContext;
+	const ids = new WeakMap<WebGLFramebuffer, number>();
+	let nextId = 1;
+	let drawFramebuffer = 0;
+	const idOf = ( fb: WebGLFramebuffer | null ) => {
+
+		if ( fb === null ) return 0;
+		let id = ids.get( fb );
+		if ( id === undefined ) ids.set( fb, id = nextId ++ );
+		return id;
+
+	};
+
+	const bind = gl.bindFramebuffer.bind( gl );
+	gl.bindFramebuffer = ( target: GLenum, fb: WebGLFramebuffer | null ) => {
+
+		if ( target === gl.FRAMEBUFFER || target === gl.DRAW_FRAMEBUFFER ) {
+
+			drawFramebuffer = idOf( fb );
+			recording?.push( { kind: 'bind', framebuffer: drawFramebuffer } );
+
+		}
+
+		bind( target, fb );
+
+	};
+
+	for ( const name of [ 'drawArrays', 'drawElements', 'drawArraysInstanced', 'drawElementsInstanced' ] as const ) {
+
+		const original = ( gl[ name ] as ( ...args: unknown[] ) => void ).bind( gl );
+		( gl as unknown as Record<string, unknown> )[ name ] = ( ...args: unknown[] ) => {
+
+			if ( recording ) recording.push( { kind: 'draw', framebuffer: drawFramebuffer, viewport: Array.from( gl.getParameter( gl.VIEWPORT ) as Int32Array ) } );
+			original( ...args );
+
+		};
+
+	}
+
+}
+
+let shareLeft = false;
+let lastPixels = '';
+
+/** The default framebuffer as a PNG, read right after the frame was drawn (bottom row first in GL, flipped here). */
+function readCanvas(): string {
+
+	const gl = renderer.getContext() as WebGL2RenderingContext;
+	const width = gl.drawingBufferWidth, height = gl.drawingBufferHeight;
+	const data = new Uint8Array( width * height * 4 );
+	const bound = gl.getParameter( gl.FRAMEBUFFER_BINDING ) as WebGLFramebuffer | null;
+	gl.bindFramebuffer( gl.READ_FRAMEBUFFER, null );
+	gl.readPixels( 0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, data );
+	gl.bindFramebuffer( gl.READ_FRAMEBUFFER, bound );
+	const canvas = document.createElement( 'canvas' );
+	canvas.width = width;
+	canvas.height = height;
+	const context = canvas.getContext( '2d' ) as CanvasRenderingContext2D;
+	const image = context.createImageData( width, height );
+	for ( let y = 0; y < height; y ++ ) image.data.set( data.subarray( ( height - 1 - y ) * width * 4, ( height - y ) * width * 4 ), y * width * 4 );
+	context.putImageData( image, 0, 0 );
+	return canvas.toDataURL( 'image/png' );
+
+}
+
+function installShareLeft(): void {
+
+	const r = reflector as StereoReflector;
+	const pick = r.onBeforeRender.bind( r );
+	// The negative control: every eye samples the left eye's texture with the left eye's matrix.
+	r.onBeforeRender = ( rend: WebGLRenderer, sc: Scene, cam: Camera ) => {
+
+		pick( rend, sc, cam );
+		if ( ! shareLeft ) return;
+		const texture = r.getEyeTexture( 0 );
+		const matrix = r.getEyeTextureMatrix( 0 );
+		if ( texture && matrix ) {
+
+			r.material.uniforms.reflectorMap.value = texture;
+			r.material.uniforms.reflectorTextureMatrix.value = matrix;
+
+		}
+
+	};
+
+}
+
+function frames( count: number, record = false ): Promise<GLEvent[]> {
+
+	return new Promise( ( resolve ) => {
+
+		let n = 0;
+		const log: GLEvent[] = [];
+		renderer.setAnimationLoop( () => {
+
+			n ++;
+			// Only the last frame is logged: the first ones may still compile programs.
+			recording = record && n === count ? log : null;
+			renderer.render( scene, camera );
+			recording = null;
+			for ( let e = renderer.getContext().getError(), i = 0; e !== 0 && i < 8; e = renderer.getContext().getError(), i ++ ) console.error( `WebGL error ${e} in frame ${n}` );
+			if ( n >= count ) {
+
+				lastPixels = readCanvas();
+
+				renderer.setAnimationLoop( null );
+				resolve( log );
+
+			}
+
+		} );
+
+	} );
+
+}
+
+const api = {
+
+	build( kind: SceneKind, options: BuildOptions = {} ): void {
+
+		disposeScene();
+		reflector = null;
+		threeReflector = null;
+		probe = uncorrectedProbe = null;
+		shareLeft = false;
+		scene = new Scene();
+		if ( kind === 'mirror' ) buildMirror( options );
+		else buildCombined();
+		if ( reflector ) installShareLeft();
+
+	},
+
+	async enter(): Promise<void> {
+
+		const session = await ( navigator as Navigator & { xr: XRSystem } ).xr.requestSession( 'immersive-vr', { requiredFeatures: [ 'local-floor' ] } );
+		await renderer.xr.setSession( session as unknown as XRSession );
+
+	},
+
+	async exit(): Promise<void> {
+
+		const session = renderer.xr.getSession();
+		if ( ! session ) return;
+		const ended = new Promise<void>( ( resolve ) => renderer.xr.addEventListener( 'sessionend', () => resolve() ) );
+		await session.end();
+		await ended;
+
+	},
+
+	frames( count: number ): Promise<void> {
+
+		return frames( count ).then( () => undefined );
+
+	},
+
+	/** Renders `count` frames and returns the GL calls of the last one. */
+	record( count: number ): Promise<GLEvent[]> {
+
+		return frames( count, true );
+
+	},
+
+	/** The canvas as drawn by the last frame of frames()/record(), as a PNG data URL. */
+	canvas(): string {
+
+		return lastPixels;
+
+	},
+
+	/** The cameras the last frame was drawn with: both eyes in XR, else the one camera. */
+	eyes(): Array<{ projection: number[]; view: number[]; viewport: number[] }> {
+
+		const cameras = renderer.xr.isPresenting ? renderer.xr.getCamera().cameras : [ camera ];
+		return cameras.map( ( c ) => {
+
+			const viewport = ( c as { viewport?: { x: number; y: number; z: number; w: number } } ).viewport;
+			return {
+				projection: c.projectionMatrix.toArray(),
+				view: c.matrixWorldInverse.toArray(),
+				viewport: viewport ? [ viewport.x, viewport.y, viewport.z, viewport.w ] : [ 0, 0, WIDTH, HEIGHT ],
+			};
+
+		} );
+
+	},
+
+	/** The mirror's plane (unit normal, constant) in world space. */
+	mirrorPlane(): number[] {
+
+		const mirror = scene.getObjectByName( 'mirror' ) as Mesh;
+		mirror.updateMatrixWorld();
+		const n = new Vector3( 0, 0, 1 ).transformDirection( mirror.matrixWorld );
+		const p = new Vector3().setFromMatrixPosition( mirror.matrixWorld );
+		return [ n.x, n.y, n.z, - n.dot( p ) ];
+
+	},
+
+	markerPosition(): number[] {
+
+		return ( scene.getObjectByName( 'marker' ) as Mesh ).position.toArray();
+
+	},
+
+	/** The combined scene's markers: a green patch on the far wall (static), a red sphere (dynamic layer). */
+	markers(): { STATIC_MARKER: number[]; DYNAMIC_MARKER: number[] } {
+
+		return { STATIC_MARKER, DYNAMIC_MARKER };
+
+	},
+
+	shareLeftTexture( on: boolean ): void {
+
+		shareLeft = on;
+
+	},
+
+	setProbeCorrection( on: boolean ): void {
+
+		if ( reflector && probe && uncorrectedProbe ) reflector.probe = on ? probe : uncorrectedProbe;
+
+	},
+
+	/** GPU resources and the renderer state a pass could leave wrong. */
+	state() {
+
+		const gl = renderer.getContext();
+		return {
+			memory: { ...renderer.info.memory },
+			programs: renderer.info.programs?.length ?? - 1,
+			renderTarget: renderer.getRenderTarget() === null ? null : 'set',
+			xrEnabled: renderer.xr.enabled,
+			presenting: renderer.xr.isPresenting,
+			shadowAutoUpdate: renderer.shadowMap.autoUpdate,
+			clearColor: renderer.getClearColor( new Color() ).getHex(),
+			clearAlpha: renderer.getClearAlpha(),
+			glViewport: Array.from( gl.getParameter( gl.VIEWPORT ) as Int32Array ),
+			glScissor: Array.from( gl.getParameter( gl.SCISSOR_BOX ) as Int32Array ),
+			scissorTest: gl.isEnabled( gl.SCISSOR_TEST ),
+			framebufferBound: gl.getParameter( gl.FRAMEBUFFER_BINDING ) !== null,
+			canvas: [ renderer.domElement.width, renderer.domElement.height ],
+		};
+
+	},
+
+	info() {
+
+		return reflector ? { ...reflector.info } : null;
+
+	},
+
+};
+
+declare global {
+	interface Window { __xrTest: typeof api; __xrTestReady?: boolean }
+}
+
+window.__xrTest = api;
+window.__xrTestReady = true;
