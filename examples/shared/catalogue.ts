@@ -27,6 +27,13 @@ export const EXAMPLES: ExampleEntry[] = [
 		pixelBudget: 0.002,
 	},
 	{
+		name: 'stereo-reflections',
+		title: 'Stereo reflections on a frozen lake',
+		description: 'A StereoReflector in combined mode: the room from a local cubemap, moving objects from one planar pass per eye; VRButton, and ?emulate for an emulated headset showing both eyes.',
+		testFrames: 3,
+		pixelBudget: 0.002,
+	},
+	{
 		name: 'shader-material',
 		title: 'The chunks in a ShaderMaterial',
 		description: 'A hand-written ShaderMaterial that #includes the registered localcubemap_* chunks.',

@@ -38,6 +38,13 @@ export interface LoopOptions {
 	/** Frames a test renders before it reports. */
 	testFrames?: number;
 	onResize?: ( width: number, height: number ) => void;
+	/** Test frames are counted only once this holds (e.g. an XR session has started). */
+	readyWhen?: () => boolean;
+	/**
+	 * The test image as a PNG data URL, taken right after the last test frame. Default: the
+	 * canvas's toDataURL(); an emulated XR session needs the framebuffer read inside its frame.
+	 */
+	capture?: () => string;
 }
 
 const GL_ERRORS: Record<number, string> = {
@@ -61,7 +68,7 @@ export function reportGLErrors( renderer: WebGLRenderer, when: string ): number 
 
 }
 
-export function startLoop( { renderer, frame, testFrames = 3, onResize }: LoopOptions ): void {
+export function startLoop( { renderer, frame, testFrames = 3, onResize, readyWhen, capture }: LoopOptions ): void {
 
 	window.addEventListener( 'resize', () => {
 
@@ -89,9 +96,11 @@ export function startLoop( { renderer, frame, testFrames = 3, onResize }: LoopOp
 
 		}
 
-		time += delta;
+		// A test's clock starts when it is ready, so the frames it compares are always the same.
+		const counting = ! readyWhen || readyWhen();
+		if ( counting || ! isTest ) time += delta;
 		frame( time, delta );
-		frames ++;
+		if ( counting ) frames ++;
 
 		if ( isTest ) {
 
@@ -99,7 +108,7 @@ export function startLoop( { renderer, frame, testFrames = 3, onResize }: LoopOp
 			if ( frames >= testFrames ) {
 
 				renderer.setAnimationLoop( null );
-				window.__exampleImage = renderer.domElement.toDataURL( 'image/png' );
+				window.__exampleImage = capture ? capture() : renderer.domElement.toDataURL( 'image/png' );
 				window.__exampleReady = true;
 
 			}
@@ -118,5 +127,27 @@ export function addInfo( html: string ): HTMLElement {
 	info.innerHTML = html;
 	document.body.appendChild( info );
 	return info;
+
+}
+
+/** The drawing buffer read with readPixels, as a PNG data URL: works inside an (emulated) XR frame. */
+export function readDrawingBuffer( renderer: WebGLRenderer ): string {
+
+	const gl = renderer.getContext() as WebGL2RenderingContext;
+	const width = gl.drawingBufferWidth, height = gl.drawingBufferHeight;
+	const pixels = new Uint8Array( width * height * 4 );
+	const bound = gl.getParameter( gl.READ_FRAMEBUFFER_BINDING ) as WebGLFramebuffer | null;
+	gl.bindFramebuffer( gl.READ_FRAMEBUFFER, null );
+	gl.readPixels( 0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, pixels );
+	gl.bindFramebuffer( gl.READ_FRAMEBUFFER, bound );
+	const canvas = document.createElement( 'canvas' );
+	canvas.width = width;
+	canvas.height = height;
+	const context = canvas.getContext( '2d' ) as CanvasRenderingContext2D;
+	const image = context.createImageData( width, height );
+	// GL rows run bottom to top.
+	for ( let y = 0; y < height; y ++ ) image.data.set( pixels.subarray( ( height - 1 - y ) * width * 4, ( height - y ) * width * 4 ), y * width * 4 );
+	context.putImageData( image, 0, 0 );
+	return canvas.toDataURL( 'image/png' );
 
 }
