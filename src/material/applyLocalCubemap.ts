@@ -2,7 +2,7 @@ import type { Material, Texture, WebGLProgramParametersWithUniforms, WebGLRender
 import type { LocalCubemap } from '../probe/LocalCubemap.js';
 import { describe, fail } from '../probe/validation.js';
 import { CHUNK_PREFIX, registerLocalCubemapChunks } from './chunks.js';
-import { createShadowUniforms, hasMipmaps, resolveShadows, type LocalCubemapShadowOptions } from '../shadow/shadowLights.js';
+import { createShadowUniforms, hasMipmaps, keepShadowUniforms, resolveShadows, type LocalCubemapShadowOptions } from '../shadow/shadowLights.js';
 import { registerShadowChunks, SHADOW_LIGHTS_CHUNK } from '../shadow/shadowChunks.js';
 
 export interface LocalCubemapMaterialOptions {
@@ -24,6 +24,9 @@ interface Binding {
 	onBeforeCompile: Material[ 'onBeforeCompile' ];
 	ownCustomProgramCacheKey: boolean;
 	customProgramCacheKey: Material[ 'customProgramCacheKey' ];
+	/** Only set when the binding has shadows (see keepShadowUniforms). */
+	ownOnBeforeRender: boolean;
+	onBeforeRender: Material[ 'onBeforeRender' ] | null;
 	/** EventDispatcher creates `_listeners` on first use; an exact restore removes it again. */
 	ownListeners: boolean;
 	onDispose: () => void;
@@ -153,6 +156,7 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 	const own = ( name: string ) => Object.prototype.hasOwnProperty.call( material, name );
 	const previousOnBeforeCompile = material.onBeforeCompile;
 	const previousCacheKey = material.customProgramCacheKey;
+	const previousOnBeforeRender = material.onBeforeRender;
 
 	const binding: Binding = {
 		probe,
@@ -162,6 +166,8 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 		onBeforeCompile: previousOnBeforeCompile,
 		ownCustomProgramCacheKey: own( 'customProgramCacheKey' ),
 		customProgramCacheKey: previousCacheKey,
+		ownOnBeforeRender: own( 'onBeforeRender' ),
+		onBeforeRender: shadowUniforms ? previousOnBeforeRender : null,
 		ownListeners: own( '_listeners' ),
 		onDispose: () => {
 
@@ -191,6 +197,17 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 
 	};
 
+	if ( shadowUniforms ) {
+
+		material.onBeforeRender = function ( this: Material, ...args: Parameters<Material[ 'onBeforeRender' ]> ) {
+
+			previousOnBeforeRender.apply( this, args );
+			keepShadowUniforms( args[ 0 ], material, shadowUniforms );
+
+		};
+
+	}
+
 	bindings.set( material, binding );
 	probe.materials.add( material );
 	material.addEventListener( 'dispose', binding.onDispose );
@@ -206,7 +223,7 @@ export function removeLocalCubemap<T extends Material>( material: T ): T {
 	if ( ! binding ) return material;
 
 	const target = material as unknown as EnvMapped;
-	const restore = ( name: 'onBeforeCompile' | 'customProgramCacheKey', wasOwn: boolean, value: unknown ) => {
+	const restore = ( name: 'onBeforeCompile' | 'customProgramCacheKey' | 'onBeforeRender', wasOwn: boolean, value: unknown ) => {
 
 		if ( wasOwn ) ( material as unknown as Record<string, unknown> )[ name ] = value;
 		else delete ( material as unknown as Record<string, unknown> )[ name ];
@@ -215,6 +232,7 @@ export function removeLocalCubemap<T extends Material>( material: T ): T {
 
 	restore( 'onBeforeCompile', binding.ownOnBeforeCompile, binding.onBeforeCompile );
 	restore( 'customProgramCacheKey', binding.ownCustomProgramCacheKey, binding.customProgramCacheKey );
+	if ( binding.onBeforeRender ) restore( 'onBeforeRender', binding.ownOnBeforeRender, binding.onBeforeRender );
 	target.envMap = binding.envMap;
 	if ( binding.defines === undefined ) delete target.defines;
 	else target.defines = binding.defines;

@@ -242,3 +242,50 @@ test( 'capture stores exact alpha (background 0, opaque 1, transparent its opaci
 	expect( r.canvasPixel.slice( 0, 3 ) ).toEqual( [ 255, 0, 0 ] );
 
 } );
+
+for ( const floorType of [ 'phong', 'standard', 'physical' ] as const ) {
+
+	test( `oracle on a ${floorType} floor`, async ( { page } ) => {
+
+		const softness = 0.25;
+		const result = await page.evaluate( ( [ a, s, t ] ) => window.shadowLab.oracle( [ a ], s, t ), [ LIGHT, softness, floorType ] as [ Vec3, number, typeof floorType ] );
+		expect( result.errors ).toEqual( [] );
+		const corrected = compareLitDark( ORACLE_ROOM, result.corrected[ 0 ], LIGHT, softness );
+		const uncorrected = compareLitDark( ORACLE_ROOM, result.uncorrected, LIGHT, softness );
+		console.log( `${floorType}: corrected ${( 100 * corrected.agreement ).toFixed( 2 )}%, uncorrected ${( 100 * uncorrected.agreement ).toFixed( 2 )}%` );
+		expect( corrected.agreement ).toBeGreaterThanOrEqual( 0.97 );
+		expect( uncorrected.agreement ).toBeLessThan( 0.85 );
+
+	} );
+
+}
+
+test( 'rebinding: shadows off and on again, or another light of the same count, sample the binding in force', async ( { page } ) => {
+
+	const other: Vec3 = [ - 4.5, 3.5, 0.5 ];
+	const r = await page.evaluate( ( [ a, b ] ) => window.shadowLab.rebinding( a, b ), [ LIGHT, other ] as [ Vec3, Vec3 ] );
+	expect( r.errorsAfterAgain, 'WebGL errors after shadows on → off → on' ).toEqual( [] );
+	expect( r.errors ).toEqual( [] );
+	const mean = ( v: number[] ) => v.reduce( ( s, x ) => s + x, 0 ) / v.length;
+	const maxDiff = ( p: number[], q: number[] ) => Math.max( ...p.map( ( x, k ) => Math.abs( x - q[ k ] ) ) );
+
+	expect( compareLitDark( ORACLE_ROOM, r.first, LIGHT, 0.25 ).agreement ).toBeGreaterThanOrEqual( 0.97 );
+	expect( mean( r.unbound ), 'unbound: no cubemap shadow' ).toBeGreaterThan( 0.99 );
+	expect( maxDiff( r.again, r.first ), 'bound again: the same shadow' ).toBeLessThan( 1e-3 );
+	expect( mean( r.aWhenBNamed ), 'the window light, no longer named, is unshadowed' ).toBeGreaterThan( 0.99 );
+	expect( mean( r.bWhenBNamed ), 'the newly named light behind the wall is blocked' ).toBeLessThan( 0.02 );
+
+} );
+
+test( 'a probe on a CubeTexture made elsewhere: the shadow lookup reads the face three shows in that direction', async ( { page } ) => {
+
+	const r = await page.evaluate( () => window.shadowLab.loadedCubeTexture() );
+	expect( r.errors ).toEqual( [] );
+	console.log( `background shows images ${r.shown.join( ', ' )} toward +x -x +y -y +z -z; shadow visibility ${r.visibility.map( ( v ) => v.toFixed( 3 ) ).join( ', ' )}` );
+	for ( const k of r.shown ) expect( k ).toBeGreaterThanOrEqual( 0 );
+	// The test can tell a mirrored lookup: opposite directions show images of different alpha.
+	expect( r.alphas[ r.shown[ 0 ] ] ).not.toBe( r.alphas[ r.shown[ 1 ] ] );
+	expect( r.alphas[ r.shown[ 2 ] ] ).not.toBe( r.alphas[ r.shown[ 3 ] ] );
+	r.visibility.forEach( ( v, k ) => expect( Math.abs( v - ( 1 - r.alphas[ r.shown[ k ] ] ) ), `direction ${k}` ).toBeLessThan( 0.02 ) );
+
+} );

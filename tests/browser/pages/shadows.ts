@@ -3,9 +3,10 @@
 // per-pixel visibility of the light, v = (shaded - lightOff) / (unshadowed - lightOff), which
 // does not depend on the BRDF; the spec compares it with tests/oracle/shadowRoom.ts.
 import {
-	AmbientLight, Box3, BoxGeometry, Color, DirectionalLight, DoubleSide, FloatType, Mesh, MeshBasicMaterial,
-	MeshLambertMaterial, OrthographicCamera, PlaneGeometry, PointLight, RGBAFormat, Scene, ShaderMaterial,
-	SpotLight, Vector3, WebGLRenderTarget, WebGLRenderer, type Light, type Material,
+	AmbientLight, Box3, BoxGeometry, Color, CubeTexture, DataTexture, DirectionalLight, DoubleSide, FloatType, Mesh,
+	MeshBasicMaterial, MeshLambertMaterial, MeshPhongMaterial, MeshPhysicalMaterial, MeshStandardMaterial,
+	OrthographicCamera, PerspectiveCamera, PlaneGeometry, PointLight, RGBAFormat, Scene, ShaderMaterial, SpotLight,
+	Vector3, WebGLRenderTarget, WebGLRenderer, type Light, type Material,
 } from 'three';
 import { LocalCubemap, applyLocalCubemap, removeLocalCubemap } from 'three-local-cubemap';
 import { ORACLE_ROOM, SOFTNESS_ROOM, type ShadowRoom, type Vec3 } from '../../oracle/shadowRoom.js';
@@ -36,13 +37,29 @@ interface Lab {
 	probe: LocalCubemap;
 	target: WebGLRenderTarget;
 	/** The floor's own material (shadows get applied to it) and a plain twin for the unshadowed reference. */
-	shadowed: MeshLambertMaterial;
-	plain: MeshLambertMaterial;
+	shadowed: FloorMaterial;
+	plain: FloorMaterial;
 	dispose(): void;
 }
 
-/** The room: walls (unlit, opaque, in the capture), a white Lambert floor, the window a hole in +x. */
-function makeLab( room: ShadowRoom ): Lab {
+type FloorMaterial = MeshLambertMaterial | MeshPhongMaterial | MeshStandardMaterial | MeshPhysicalMaterial;
+export type FloorType = 'lambert' | 'phong' | 'standard' | 'physical';
+
+function floorMaterial( type: FloorType ): FloorMaterial {
+
+	switch ( type ) {
+
+		case 'lambert': return new MeshLambertMaterial( { color: 0xffffff } );
+		case 'phong': return new MeshPhongMaterial( { color: 0xffffff, specular: 0x222222, shininess: 20 } );
+		case 'standard': return new MeshStandardMaterial( { color: 0xffffff, roughness: 0.7, metalness: 0 } );
+		case 'physical': return new MeshPhysicalMaterial( { color: 0xffffff, roughness: 0.7, metalness: 0, clearcoat: 0.5 } );
+
+	}
+
+}
+
+/** The room: walls (unlit, opaque, in the capture), a white floor, the window a hole in +x. */
+function makeLab( room: ShadowRoom, floorType: FloorType = 'lambert' ): Lab {
 
 	const scene = new Scene();
 	scene.background = new Color( 0x336699 ); // opaque background: alpha must still come out 0 there
@@ -81,8 +98,8 @@ function makeLab( room: ShadowRoom ): Lab {
 	rect( 'x', x1, - w.z[ 1 ], - w.z[ 0 ], y0, w.y[ 0 ] );
 	rect( 'x', x1, - w.z[ 1 ], - w.z[ 0 ], w.y[ 1 ], y1 );
 
-	const shadowed = new MeshLambertMaterial( { color: 0xffffff } );
-	const plain = new MeshLambertMaterial( { color: 0xffffff } );
+	const shadowed = floorMaterial( floorType );
+	const plain = floorMaterial( floorType );
 	const floorGeometry = new PlaneGeometry( x1 - x0, z1 - z0 );
 	const floor = new Mesh( floorGeometry, shadowed );
 	floor.rotation.x = - Math.PI / 2;
@@ -167,9 +184,9 @@ const api = {
 	 * first one also the uncorrected lookup. Programs are counted after the first position is
 	 * fully rendered and again after the last, the light moved in between.
 	 */
-	oracle( lights: Vec3[], softness: number ) {
+	oracle( lights: Vec3[], softness: number, floorType: FloorType = 'lambert' ) {
 
-		const lab = makeLab( ORACLE_ROOM );
+		const lab = makeLab( ORACLE_ROOM, floorType );
 		const light = new PointLight( 0xffffff, 3, 0, 0 );
 		light.position.set( ...lights[ 0 ] );
 		lab.scene.add( light );
@@ -296,6 +313,139 @@ const api = {
 
 		lab.dispose();
 		return { otherWhenUnnamed, otherWhenNamed, errors: glErrors() };
+
+	},
+
+	/**
+	 * Rebinding: shadows on → off (unbound) → on again, then the same material with another light
+	 * of the same count (three reuses the cached program without onBeforeCompile). Visibility of
+	 * the window light `a` and of `b` behind the solid wall after each step.
+	 */
+	rebinding( a: Vec3, b: Vec3 ) {
+
+		const lab = makeLab( ORACLE_ROOM );
+		const la = new PointLight( 0xffffff, 3, 0, 0 );
+		la.position.set( ...a );
+		const lb = new PointLight( 0xffffff, 3, 0, 0 );
+		lb.position.set( ...b );
+		lab.scene.add( la, lb );
+		lab.probe.capture( renderer, lab.scene );
+		const alone = ( light: Light, other: Light ) => {
+
+			const intensity = other.intensity;
+			other.intensity = 0;
+			const v = measure( lab, light, () => renderFloor( lab, lab.shadowed ) );
+			other.intensity = intensity;
+			return v;
+
+		};
+
+		applyLocalCubemap( lab.shadowed, lab.probe, { reflections: false, shadows: [ { light: la, softness: 0.25 } ] } );
+		const first = alone( la, lb );
+		removeLocalCubemap( lab.shadowed );
+		const unbound = alone( la, lb );
+		applyLocalCubemap( lab.shadowed, lab.probe, { reflections: false, shadows: [ { light: la, softness: 0.25 } ] } );
+		const again = alone( la, lb );
+		const errorsAfterAgain = glErrors();
+		applyLocalCubemap( lab.shadowed, lab.probe, { reflections: false, shadows: [ { light: lb, softness: 0.25 } ] } );
+		const aWhenBNamed = alone( la, lb );
+		const bWhenBNamed = alone( lb, la );
+		lab.dispose();
+		return { first, unbound, again, errorsAfterAgain, aWhenBNamed, bWhenBNamed, errors: glErrors() };
+
+	},
+
+	/**
+	 * A probe on a CubeTexture made elsewhere (six 4×4 faces, alpha 0 on +x and +y images, 1 on
+	 * the others): the alpha the shadow lookup reads toward ±x, ±y, ±z, and the colour three
+	 * itself shows in each direction as a scene background (its convention for such textures).
+	 */
+	loadedCubeTexture() {
+
+		const colours = [ [ 255, 0, 0 ], [ 0, 255, 0 ], [ 0, 0, 255 ], [ 255, 255, 0 ], [ 0, 255, 255 ], [ 255, 0, 255 ] ];
+		const alphas = [ 0, 255, 0, 255, 255, 255 ];
+		const faces = colours.map( ( c, k ) => {
+
+			const data = new Uint8Array( 4 * 4 * 4 );
+			for ( let p = 0; p < 16; p ++ ) data.set( [ ...c, alphas[ k ] ], p * 4 );
+			const face = new DataTexture( data, 4, 4, RGBAFormat );
+			face.needsUpdate = true;
+			return face;
+
+		} );
+		const cube = new CubeTexture( faces as unknown as HTMLImageElement[] );
+		cube.format = RGBAFormat;
+		cube.needsUpdate = true;
+
+		const directions: Vec3[] = [ [ 1, 0, 0 ], [ - 1, 0, 0 ], [ 0, 1, 0 ], [ 0, - 1, 0 ], [ 0, 0, 1 ], [ 0, 0, - 1 ] ];
+
+		// What three shows for this texture in each direction.
+		const backgroundScene = new Scene();
+		backgroundScene.background = cube;
+		const eye = new PerspectiveCamera( 30, 1, 0.1, 10 );
+		const pixel = new WebGLRenderTarget( 1, 1 );
+		const shown = directions.map( ( d ) => {
+
+			eye.position.set( 0, 0, 0 );
+			eye.up.set( ...( Math.abs( d[ 1 ] ) > 0.5 ? [ 0, 0, 1 ] as Vec3 : [ 0, 1, 0 ] as Vec3 ) );
+			eye.lookAt( ...d );
+			renderer.setRenderTarget( pixel );
+			renderer.render( backgroundScene, eye );
+			renderer.setRenderTarget( null );
+			const rgba = new Uint8Array( 4 );
+			renderer.readRenderTargetPixels( pixel, 0, 0, 1, 1, rgba );
+			return colours.findIndex( ( c ) => c.every( ( x, i ) => Math.abs( x - rgba[ i ] ) < 8 ) );
+
+		} );
+
+		// What the shadow lookup reads: a small plane at C facing the light, directional light along d.
+		const probe = new LocalCubemap( { position: new Vector3(), box: new Box3( new Vector3( - 1, - 1, - 1 ), new Vector3( 1, 1, 1 ) ), texture: cube } );
+		const scene = new Scene();
+		const light = new DirectionalLight( 0xffffff, 3 );
+		scene.add( light, light.target );
+		const shadowedMaterial = new MeshLambertMaterial( { color: 0xffffff } );
+		const plainMaterial = new MeshLambertMaterial( { color: 0xffffff } );
+		applyLocalCubemap( shadowedMaterial, probe, { reflections: false, shadows: [ { light, softness: 0 } ] } );
+		const card: Mesh = new Mesh( new PlaneGeometry( 0.02, 0.02 ), shadowedMaterial );
+		scene.add( card );
+		const target = new WebGLRenderTarget( 4, 4, { type: FloatType } );
+		const view = new OrthographicCamera( - 0.005, 0.005, 0.005, - 0.005, 0.01, 1 );
+		const read = ( material: Material ) => {
+
+			card.material = material;
+			renderer.setRenderTarget( target );
+			renderer.render( scene, view );
+			renderer.setRenderTarget( null );
+			const rgba = new Float32Array( 16 * 4 );
+			renderer.readRenderTargetPixels( target, 0, 0, 4, 4, rgba );
+			return rgba[ 0 ];
+
+		};
+		const visibility = directions.map( ( d ) => {
+
+			light.position.set( ...d );
+			card.position.set( 0, 0, 0 );
+			card.lookAt( ...d ); // the card's front faces the light
+			view.position.set( d[ 0 ] * 0.5, d[ 1 ] * 0.5, d[ 2 ] * 0.5 );
+			view.up.set( ...( Math.abs( d[ 1 ] ) > 0.5 ? [ 0, 0, 1 ] as Vec3 : [ 0, 1, 0 ] as Vec3 ) );
+			view.lookAt( 0, 0, 0 );
+			const lit = read( plainMaterial );
+			light.intensity = 0;
+			const dark = read( plainMaterial );
+			light.intensity = 3;
+			return ( read( shadowedMaterial ) - dark ) / ( lit - dark );
+
+		} );
+
+		const result = { shown, visibility, alphas: alphas.map( ( a ) => a / 255 ), errors: glErrors() };
+		pixel.dispose();
+		target.dispose();
+		shadowedMaterial.dispose();
+		plainMaterial.dispose();
+		card.geometry.dispose();
+		probe.dispose();
+		cube.dispose();
+		return result;
 
 	},
 
