@@ -136,7 +136,7 @@ test.describe( 'StereoReflector in WebXR', () => {
 
 	} );
 
-	test( 'combined: the dynamic sphere\'s and the static room\'s reflections are where the mirror and the projection put them; the uncorrected probe misses', async ( { page } ) => {
+	test( 'combined: the dynamic sphere\'s and the static room\'s reflections are where the mirror and the projection put them; the uncorrected probe and the probe alone miss', async ( { page } ) => {
 
 		const problems = await openStereoPage( page );
 		await build( page, 'combined' );
@@ -168,8 +168,13 @@ test.describe( 'StereoReflector in WebXR', () => {
 		await frames( page, 2 );
 		const uncorrected = find( await canvas( page ), STATIC_MARKER, isGreen );
 
+		// Without the planar pass, the sphere baked into the probe: the cubemap alone cannot place it.
+		await page.evaluate( () => window.__xrTest.dynamicFromProbe() );
+		await frames( page, 2 );
+		const probeOnly = find( await canvas( page ), DYNAMIC_MARKER, isRed );
+
 		const fmt = ( r: Array<{ error: number }> ) => r.map( ( e ) => e.error.toFixed( 2 ) ).join( ' / ' );
-		test.info().annotations.push( { type: 'measured', description: `combined, error L / R in px: dynamic (planar) ${fmt( dynamic )}, static (local cubemap) ${fmt( staticRoom )}, static uncorrected ${fmt( uncorrected )}` } );
+		test.info().annotations.push( { type: 'measured', description: `combined, error L / R in px: dynamic (planar) ${fmt( dynamic )}, static (local cubemap) ${fmt( staticRoom )}; controls: static uncorrected ${fmt( uncorrected )}, dynamic from the probe alone ${fmt( probeOnly )}` } );
 		console.log( test.info().annotations.at( - 1 )?.description );
 
 		for ( const r of [ ...dynamic, ...staticRoom ] ) {
@@ -179,7 +184,34 @@ test.describe( 'StereoReflector in WebXR', () => {
 
 		}
 
-		for ( const r of uncorrected ) expect( Number.isNaN( r.error ) || r.error > 3, `uncorrected lookup error ${r.error}` ).toBe( true );
+		// The controls show the markers in the mirror, in the wrong place.
+		for ( const r of [ ...uncorrected, ...probeOnly ] ) {
+
+			expect( r.blob.count ).toBeGreaterThan( 4 );
+			expect( r.error ).toBeGreaterThan( 3 );
+
+		}
+		expect( problems.errors ).toEqual( [] );
+
+	} );
+
+	test( 'the passes leave the renderer as they found it: target, viewport, scissor, clear colour, autoClear, xr, shadows, background', async ( { page } ) => {
+
+		const problems = await openStereoPage( page );
+		await build( page, 'combined' ); // the mode that changes the clear colour and hides the background
+		await frames( page, 2 );
+		for ( const intoTarget of [ false, true ] ) {
+
+			const { withPasses, passes, without, leaky } = await page.evaluate( ( t ) => window.__xrTest.stateAroundRender( t ), intoTarget );
+			expect( passes, 'the passes ran' ).toBe( 1 );
+			expect( withPasses ).toEqual( without );
+			expect( withPasses.renderTarget ).toBe( intoTarget ? 'user target' : 'canvas' );
+			expect( withPasses.viewport ).toEqual( [ 10, 20, 120, 60 ] );
+			// The control: a per-eye hook that forgets to restore the clear colour is caught.
+			expect( leaky.clearColor ).not.toBe( without.clearColor );
+
+		}
+
 		expect( problems.errors ).toEqual( [] );
 
 	} );

@@ -4,10 +4,10 @@
 import { XRDevice, metaQuest3 } from 'iwer';
 import {
 	BoxGeometry, Box3, Color, Layers, Mesh, MeshBasicMaterial, PerspectiveCamera, PlaneGeometry, Quaternion,
-	Euler, Scene, SphereGeometry, Vector3, WebGLRenderer, BackSide, type Camera,
+	Euler, Scene, SphereGeometry, Vector3, Vector4, WebGLRenderer, WebGLRenderTarget, BackSide, type Camera,
 } from 'three';
 import { Reflector } from 'three/examples/jsm/objects/Reflector.js';
-import { LocalCubemap, StereoReflector } from 'three-local-cubemap';
+import { LocalCubemap, StereoReflector, onEyeCameras } from 'three-local-cubemap';
 
 const WIDTH = 512;
 const HEIGHT = 256;
@@ -134,8 +134,8 @@ function buildMirror( options: BuildOptions ): void {
 
 /** The combined scene's room: flat colours (unlit), so a pixel's colour names the wall it shows. */
 export const ROOM = { min: [ - 3, 0, - 4 ], max: [ 3, 3, 3 ] };
-export const STATIC_MARKER = [ 0.8, 0.7, - 3.99 ];
-export const DYNAMIC_MARKER = [ - 0.7, 0.5, - 1.5 ];
+export const STATIC_MARKER = [ 0.8, 2.3, - 3.99 ];
+export const DYNAMIC_MARKER = [ - 0.7, 2.0, - 1.5 ];
 export const PROBE_POSITION = [ 0, 1.5, - 0.5 ];
 
 /** A room with a floor mirror in combined mode: the room from a probe, a dynamic red sphere from the planar pass. */
@@ -421,6 +421,90 @@ const api = {
 	setProbeCorrection( on: boolean ): void {
 
 		if ( reflector && probe && uncorrectedProbe ) reflector.probe = on ? probe : uncorrectedProbe;
+
+	},
+
+	/**
+	 * The control of the combined test: no planar pass, the dynamic sphere baked into the probe
+	 * instead, as a plain local cubemap would show it.
+	 */
+	dynamicFromProbe(): void {
+
+		if ( ! reflector || ! probe ) return;
+		const all = new Layers();
+		all.enableAll();
+		probe.capture( renderer, scene, { layers: all } );
+		const none = new Layers();
+		none.disableAll();
+		reflector.reflectionLayers = none;
+
+	},
+
+	/**
+	 * Renderer state after one desktop render with a user's own viewport, scissor, clear colour,
+	 * autoClear and render target: with the reflector's passes, without them (the mirror hidden),
+	 * and with a per-eye hook that changes the clear colour and forgets to put it back (the control).
+	 */
+	stateAroundRender( intoTarget: boolean ) {
+
+		const target = new WebGLRenderTarget( 200, 100 );
+		const read = () => {
+
+			const gl = renderer.getContext();
+			return {
+				renderTarget: renderer.getRenderTarget() === target ? 'user target' : renderer.getRenderTarget() === null ? 'canvas' : 'other',
+				viewport: renderer.getCurrentViewport( new Vector4() ).toArray(),
+				scissor: renderer.getScissor( new Vector4() ).toArray(),
+				scissorTest: renderer.getScissorTest(),
+				clearColor: renderer.getClearColor( new Color() ).getHex(),
+				clearAlpha: renderer.getClearAlpha(),
+				autoClear: renderer.autoClear,
+				xrEnabled: renderer.xr.enabled,
+				shadowAutoUpdate: renderer.shadowMap.autoUpdate,
+				glViewport: Array.from( gl.getParameter( gl.VIEWPORT ) as Int32Array ),
+				glScissor: Array.from( gl.getParameter( gl.SCISSOR_BOX ) as Int32Array ),
+				glScissorTest: gl.isEnabled( gl.SCISSOR_TEST ),
+				background: scene.background === null ? null : ( scene.background as Color ).getHex(),
+			};
+
+		};
+
+		const renderOnce = () => {
+
+			// A render target carries its own viewport and scissor; the canvas's are the renderer's.
+			target.viewport.set( 10, 20, 120, 60 );
+			target.scissor.set( 5, 6, 100, 50 );
+			target.scissorTest = true;
+			renderer.setViewport( 10, 20, 120, 60 );
+			renderer.setScissor( 5, 6, 100, 50 );
+			renderer.setScissorTest( true );
+			renderer.setRenderTarget( intoTarget ? target : null );
+			renderer.setClearColor( 0x123456, 0.5 );
+			renderer.autoClear = false;
+			renderer.clear();
+			renderer.render( scene, camera );
+			const state = read();
+			renderer.setRenderTarget( null );
+			renderer.setScissorTest( false );
+			renderer.setViewport( 0, 0, WIDTH, HEIGHT );
+			renderer.setScissor( 0, 0, WIDTH, HEIGHT );
+			renderer.setClearColor( 0x000000, 1 );
+			renderer.autoClear = true;
+			return state;
+
+		};
+
+		const r = reflector as StereoReflector;
+		const withPasses = renderOnce();
+		const passes = r.info.passes;
+		r.visible = false;
+		const without = renderOnce();
+		r.visible = true;
+		const off = onEyeCameras( scene, ( rend ) => rend.setClearColor( 0xff00ff, 1 ) );
+		const leaky = renderOnce();
+		off();
+		target.dispose();
+		return { withPasses, passes, without, leaky };
 
 	},
 
