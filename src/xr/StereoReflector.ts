@@ -8,7 +8,7 @@ import type { LocalCubemap } from '../probe/LocalCubemap.js';
 import { describe, fail } from '../probe/validation.js';
 import { CHUNK_PREFIX, registerLocalCubemapChunks } from '../material/chunks.js';
 import { eyeSeesMirror, mirrorCamera, type MirrorCameraMatrices } from './mirrorCamera.js';
-import { getEyeIndex, onEyeCameras } from './eyeCameras.js';
+import { getEyeCamerasGeneration, getEyeIndex, onEyeCameras } from './eyeCameras.js';
 
 export interface StereoReflectorOptions {
 	/** Reflection texture size as a share of the eye's viewport (each eye's own in XR). Default 0.5. */
@@ -125,6 +125,8 @@ export class StereoReflector extends Mesh<BufferGeometry, ShaderMaterial> {
 	private fallback: EyeReflection | null = null;
 	private fallbackUsedAt = 0;
 	private hookRuns = 0;
+	/** The scene render `info` describes. */
+	private infoGeneration = - 1;
 	private hookedScene: Scene | null = null;
 	private removeHook: ( () => void ) | null = null;
 	private currentProbe: LocalCubemap | null = null;
@@ -278,7 +280,7 @@ export class StereoReflector extends Mesh<BufferGeometry, ShaderMaterial> {
 			if ( this.eyeMaySee( camera ) && eyeSeesMirror( camera, this.plane, this.sphere, this.box ) ) {
 
 				this.renderPass( renderer, scene, camera, reflection );
-				this.info.nested ++;
+				this.countFor( scene ).nested ++;
 				// Back to the eye's viewport: restoring the render target reset it to the whole target.
 				const viewport = ( camera as { viewport?: Vector4 } ).viewport;
 				if ( viewport !== undefined ) renderer.state.viewport( viewport );
@@ -341,9 +343,7 @@ export class StereoReflector extends Mesh<BufferGeometry, ShaderMaterial> {
 	private renderEyes( renderer: WebGLRenderer, scene: Scene, eyes: readonly Camera[] ): void {
 
 		this.hookRuns ++;
-		this.info.passes = 0;
-		this.info.skipped = 0;
-		this.info.nested = 0;
+		this.countFor( scene );
 
 		if ( this.fallback && this.hookRuns - this.fallbackUsedAt > 2 ) {
 
@@ -373,6 +373,21 @@ export class StereoReflector extends Mesh<BufferGeometry, ShaderMaterial> {
 			this.info.passes ++;
 
 		}
+
+	}
+
+	/** `info`, reset when a new render of the scene began (passes nested in other mirrors' passes count in the same render). */
+	private countFor( scene: Object3D ): StereoReflectorInfo {
+
+		const generation = getEyeCamerasGeneration( scene );
+		if ( generation !== this.infoGeneration ) {
+
+			this.infoGeneration = generation;
+			this.info.passes = this.info.skipped = this.info.nested = 0;
+
+		}
+
+		return this.info;
 
 	}
 
@@ -471,6 +486,9 @@ export class StereoReflector extends Mesh<BufferGeometry, ShaderMaterial> {
 		const clearAlpha = renderer.getClearAlpha();
 		renderer.getClearColor( _savedClearColor );
 
+		// The frame's render() has just updated every matrix: the passes need not walk the scene again.
+		const matrixAutoUpdate = scene.matrixWorldAutoUpdate;
+		scene.matrixWorldAutoUpdate = false;
 		this.visible = false; // not in its own reflection
 		renderer.xr.enabled = false; // the reflection camera as it is, not the headset's
 		renderer.shadowMap.autoUpdate = false; // the shadow maps of the frame are the main pass's
@@ -502,6 +520,7 @@ export class StereoReflector extends Mesh<BufferGeometry, ShaderMaterial> {
 			renderer.setRenderTarget( previousTarget, previousFace, previousMipmap );
 			renderer.shadowMap.autoUpdate = shadowAutoUpdate;
 			renderer.xr.enabled = xrEnabled;
+			scene.matrixWorldAutoUpdate = matrixAutoUpdate;
 			this.visible = true;
 
 		}

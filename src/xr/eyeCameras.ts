@@ -26,6 +26,8 @@ interface Hook {
 	eyes: readonly Camera[];
 	renderer: WebGLRenderer | null;
 	frame: number;
+	/** Counts the scene's renders that ran the callbacks: what a "frame" of the scene is. */
+	generation: number;
 	single: Camera[];
 }
 
@@ -48,6 +50,7 @@ function install( scene: Scene ): Hook {
 		eyes: NO_EYES,
 		renderer: null,
 		frame: - 1,
+		generation: 0,
 		single: [],
 	};
 
@@ -68,6 +71,7 @@ function install( scene: Scene ): Hook {
 		}
 
 		hook.running = true;
+		hook.generation ++;
 		try {
 
 			// Adding and removing replace the array, so this loop sees the list as it was.
@@ -136,5 +140,12 @@ export function getEyeIndex( scene: Object3D, renderer: WebGLRenderer, camera: C
 	const hook = hooks.get( scene as Scene );
 	if ( ! hook || hook.renderer !== renderer || hook.frame !== renderer.info.render.frame ) return - 1;
 	return hook.eyes.indexOf( camera );
+
+}
+
+/** @internal Which render of `scene` the hook is in (or last ran for); −1 when the scene has no hook. */
+export function getEyeCamerasGeneration( scene: Object3D ): number {
+
+	return hooks.get( scene as Scene )?.generation ?? - 1;
 
 }

@@ -136,6 +136,26 @@ test.describe( 'StereoReflector in WebXR', () => {
 
 	} );
 
+	test( 'a mirror seen in another mirror renders its pass inside that mirror\'s pass, not inside the eye pass', async ( { page } ) => {
+
+		const problems = await openStereoPage( page );
+		await build( page, 'mirror', { facingMirror: true } );
+		await enter( page );
+		const log = await page.evaluate( () => window.__xrTest.record( 3 ) );
+		const first = await page.evaluate( () => window.__xrTest.info() );
+		const second = await page.evaluate( () => window.__xrTest.info( 'second mirror' ) );
+		await exit( page );
+
+		expect( first ).toMatchObject( { passes: 2, nested: 0 } );
+		// Behind the viewer: no pass of its own; one nested pass in each of the first mirror's eye passes.
+		expect( second ).toEqual( { passes: 0, skipped: 2, nested: 2 } );
+		const main = log.map( ( e, i ) => ( e.kind === 'draw' && e.framebuffer === 0 ? i : - 1 ) ).filter( ( i ) => i >= 0 );
+		const inside = log.slice( main[ 0 ], main[ main.length - 1 ] + 1 ).filter( ( e ) => e.kind === 'bind' && e.framebuffer !== 0 ).length;
+		expect( inside, 'framebuffer switches inside the eye pass' ).toBe( 0 );
+		expect( problems.errors, 'no feedback loop, no recursion' ).toEqual( [] );
+
+	} );
+
 	test( 'combined: the dynamic sphere\'s and the static room\'s reflections are where the mirror and the projection put them; the uncorrected probe and the probe alone miss', async ( { page } ) => {
 
 		const problems = await openStereoPage( page );

@@ -42,6 +42,8 @@ interface BuildOptions {
 	placement?: MirrorPlacement;
 	/** Negative control of the no-mid-pass-switch test: three's own Reflector, which renders inside the draw. */
 	threeReflector?: boolean;
+	/** A second StereoReflector behind the viewer, facing the first: a mirror seen in a mirror. */
+	facingMirror?: boolean;
 }
 
 function pose( position: Vector3, pitch: number ): void {
@@ -114,8 +116,21 @@ function buildMirror( options: BuildOptions ): void {
 	mirror.name = 'mirror';
 	scene.add( mirror );
 
+	let second: StereoReflector | null = null;
+	if ( options.facingMirror ) {
+
+		second = new StereoReflector( new PlaneGeometry( 6, 4 ), { resolutionScale: 0.5 } );
+		second.position.set( 0, 1.6, 4.5 );
+		second.rotation.y = Math.PI;
+		second.name = 'second mirror';
+		scene.add( second );
+
+	}
+
 	disposeScene = () => {
 
+		second?.dispose();
+		second?.geometry.dispose();
 		marker.geometry.dispose();
 		( marker.material as MeshBasicMaterial ).dispose();
 		wall.geometry.dispose();
@@ -530,9 +545,10 @@ const api = {
 
 	},
 
-	info() {
+	info( name = 'mirror' ) {
 
-		return reflector ? { ...reflector.info } : null;
+		const r = name === 'mirror' ? reflector : scene.getObjectByName( name ) as StereoReflector | undefined;
+		return r ? { ...r.info } : null;
 
 	},
 
