@@ -2,7 +2,7 @@
 // oblique near plane and texture matrix, culling, the per-eye hook, and option errors.
 import { describe, expect, it } from 'vitest';
 import {
-	ArrayCamera, Layers, Matrix4, PerspectiveCamera, Plane, PlaneGeometry, Scene, Sphere, Vector3, Vector4,
+	ArrayCamera, Layers, Matrix4, OrthographicCamera, PerspectiveCamera, Plane, PlaneGeometry, Scene, Sphere, Vector3, Vector4,
 	type WebGLRenderer,
 } from 'three';
 import { eyeSeesMirror, getEyeIndex, mirrorCamera, onEyeCameras, reflectionMatrix, StereoReflector, type MirrorCameraMatrices } from 'three-local-cubemap';
@@ -108,6 +108,30 @@ describe( 'mirrorCamera', () => {
 			expect( depth( front ) ).toBeGreaterThan( - 1 );
 			expect( depth( front ) ).toBeLessThan( 1 );
 			expect( Math.abs( depth( behind ) ) ).toBeGreaterThan( 1 );
+
+		}
+
+	} );
+
+	it( 'an orthographic eye: the same mirror image, the near plane on the mirror', () => {
+
+		const e = new OrthographicCamera( - 1.2, 0.8, 1, - 1, 0.1, 50 );
+		e.position.set( 0.2, 1.6, 3 );
+		e.lookAt( 0, 1.5, 0 );
+		e.updateMatrixWorld();
+		for ( const plane of [ wall, tilted ] ) {
+
+			const m = mirrorCamera( e, plane, 0, matrices() );
+			const p = new Vector3( 0.3, 1.5, 1.2 ).addScaledVector( plane.normal, 0.5 );
+			const viaMirror = clip( m, p );
+			const eyeOfImage = new Vector4( ...mirrorOf( p, plane ).toArray(), 1 ).applyMatrix4( e.matrixWorldInverse ).applyMatrix4( e.projectionMatrix );
+			expect( - viaMirror.x / viaMirror.w ).toBeCloseTo( eyeOfImage.x / eyeOfImage.w, 10 );
+			expect( viaMirror.y / viaMirror.w ).toBeCloseTo( eyeOfImage.y / eyeOfImage.w, 10 );
+			const on = plane.coplanarPoint( new Vector3() ).add( new Vector3( 0.1, 0.05, 0 ).projectOnPlane( plane.normal ) );
+			const c = clip( m, on );
+			expect( c.z / c.w ).toBeCloseTo( - 1, 6 );
+			const behind = clip( m, on.clone().addScaledVector( plane.normal, - 0.5 ) );
+			expect( behind.z / behind.w ).toBeLessThan( - 1 );
 
 		}
 
