@@ -40,4 +40,11 @@ export const EXAMPLES: ExampleEntry[] = [
 		testFrames: 2,
 		pixelBudget: 0.002,
 	},
+	{
+		name: 'soft-shadows',
+		title: 'Dynamic soft shadows',
+		description: 'A room lit through a window by a moving light: soft shadows from the cubemap\'s alpha for the room, an ordinary shadow map for the moving objects; softness and both techniques in the panel.',
+		testFrames: 3,
+		pixelBudget: 0.002,
+	},
 ];
