@@ -120,7 +120,8 @@ export class StereoReflector extends Mesh<BufferGeometry, ShaderMaterial> {
 	private readonly fixedSize: Vector2 | null;
 	private readonly samples: number;
 	private readonly ownsGeometry: boolean;
-	private readonly eyes: EyeReflection[] = [];
+	/** Per eye index; an eye that never saw the mirror has none yet. */
+	private readonly eyes: Array<EyeReflection | undefined> = [];
 	/** For a camera the hook has not seen; freed when unused for a while. */
 	private fallback: EyeReflection | null = null;
 	private fallbackUsedAt = 0;
@@ -320,7 +321,7 @@ export class StereoReflector extends Mesh<BufferGeometry, ShaderMaterial> {
 		this.removeHook?.();
 		this.removeHook = null;
 		this.hookedScene = null;
-		for ( const eye of this.eyes ) eye.target.dispose();
+		for ( const eye of this.eyes ) eye?.target.dispose(); // an eye never seen leaves a hole
 		this.eyes.length = 0;
 		this.fallback?.target.dispose();
 		this.fallback = null;
@@ -353,7 +354,19 @@ export class StereoReflector extends Mesh<BufferGeometry, ShaderMaterial> {
 		}
 
 		// Leaving XR: one eye again, the other's texture goes.
-		while ( this.eyes.length > eyes.length ) ( this.eyes.pop() as EyeReflection ).target.dispose();
+		while ( this.eyes.length > eyes.length ) this.eyes.pop()?.target.dispose();
+
+		let root: Object3D = this;
+		while ( root.parent !== null ) root = root.parent;
+		if ( root !== scene ) {
+
+			// Taken out of this scene: leave its hook (the scene should not keep the mirror alive).
+			this.removeHook?.();
+			this.removeHook = null;
+			this.hookedScene = null;
+			return;
+
+		}
 
 		if ( ! this.isShownIn( scene ) ) return;
 		this.updatePlane();

@@ -109,7 +109,7 @@ test.describe( 'StereoReflector in WebXR', () => {
 	test( 'a mirror no eye sees (behind the viewer, or seen from behind) gets zero reflection passes', async ( { page } ) => {
 
 		const problems = await openStereoPage( page );
-		const passesFor = async ( placement: 'front' | 'behind' | 'backfacing' ) => {
+		const passesFor = async ( placement: 'front' | 'behind' | 'backfacing' | 'rightEyeOnly' ) => {
 
 			await build( page, 'mirror', { placement } );
 			await enter( page );
@@ -124,6 +124,10 @@ test.describe( 'StereoReflector in WebXR', () => {
 		const front = await passesFor( 'front' );
 		expect( front, 'in front of both eyes: a pass per eye (the counter counts)' ).toMatchObject( { passes: 2, skipped: 0 } );
 		expect( front.offscreenDraws ).toBeGreaterThan( 0 );
+
+		const one = await passesFor( 'rightEyeOnly' );
+		expect( one, 'seen by the right eye only: one pass' ).toMatchObject( { passes: 1, skipped: 1 } );
+		expect( one.offscreenDraws ).toBeGreaterThan( 0 );
 
 		for ( const placement of [ 'behind', 'backfacing' ] as const ) {
 

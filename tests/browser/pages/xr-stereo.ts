@@ -36,7 +36,7 @@ let uncorrectedProbe: LocalCubemap | null = null;
 let disposeScene: () => void = () => {};
 
 export type SceneKind = 'mirror' | 'combined';
-export type MirrorPlacement = 'front' | 'behind' | 'backfacing';
+export type MirrorPlacement = 'front' | 'behind' | 'backfacing' | 'rightEyeOnly';
 
 interface BuildOptions {
 	placement?: MirrorPlacement;
@@ -78,7 +78,9 @@ function buildMirror( options: BuildOptions ): void {
 
 	const layers = new Layers();
 	layers.enable( MARKER_LAYER );
-	const geometry = new PlaneGeometry( 6, 4 );
+	const placement = options.placement ?? 'front';
+	// A small mirror just past the left eye's right frustum edge, inside the right eye's.
+	const geometry = placement === 'rightEyeOnly' ? new PlaneGeometry( 0.2, 0.2 ) : new PlaneGeometry( 6, 4 );
 	let mirror: Mesh;
 	if ( options.threeReflector ) {
 
@@ -97,8 +99,8 @@ function buildMirror( options: BuildOptions ): void {
 
 	}
 
-	const placement = options.placement ?? 'front';
 	if ( placement === 'front' ) mirror.position.set( 0, 1.6, 0 );
+	if ( placement === 'rightEyeOnly' ) mirror.position.set( 1.5, 1.6, 0.5 );
 	if ( placement === 'behind' ) {
 
 		mirror.position.set( 0, 1.6, 8 );
