@@ -67,8 +67,9 @@ export class LocalCubemap {
 	readonly materials = new Set<Material>();
 
 	/**
-	 * @internal The cube texture shadow-receiving materials sample (raw, mipmapped, alpha = coverage),
-	 * one uniform shared by all of them: capture() swaps it for a transparent stand-in meanwhile.
+	 * The uniform shadow receivers sample (`localCubemapShadowMap`): the raw, mipmapped cubemap
+	 * (alpha = coverage). Shared by every shadowed material; capture() swaps its value for a
+	 * transparent stand-in meanwhile (no feedback loop). A ShaderMaterial should use it too.
 	 */
 	readonly shadowTexture: { value: Texture | null } = { value: null };
 
