@@ -53,6 +53,9 @@ test( 'oracle: the floor is lit exactly where the segment to the light passes th
 	const corrected = compareLitDark( ORACLE_ROOM, result.corrected[ 0 ], LIGHT, softness );
 	const uncorrected = compareLitDark( ORACLE_ROOM, result.uncorrected, LIGHT, softness );
 	const moved = compareLitDark( ORACLE_ROOM, result.corrected[ 1 ], MOVED_LIGHT, softness );
+	const noBand = compareLitDark( ORACLE_ROOM, result.corrected[ 0 ], LIGHT, softness, 0 );
+	const halfBand = compareLitDark( ORACLE_ROOM, result.corrected[ 0 ], LIGHT, softness, 0.5 );
+	console.log( `shadow oracle, for information: ${( 100 * noBand.agreement ).toFixed( 2 )}% with no band left out, ${( 100 * halfBand.agreement ).toFixed( 2 )}% with half the band` );
 	console.log( `shadow oracle: corrected ${( 100 * corrected.agreement ).toFixed( 2 )}% of ${corrected.compared} px (${corrected.excluded} in the penumbra band left out, lit ${( 100 * corrected.litFraction ).toFixed( 1 )}%), ` +
 		`uncorrected ${( 100 * uncorrected.agreement ).toFixed( 2 )}%, moved light ${( 100 * moved.agreement ).toFixed( 2 )}%` );
 

@@ -141,16 +141,16 @@ export interface Agreement {
 
 /**
  * Lit/dark of a rendered visibility image (row-major, top row first) against the segment test,
- * leaving out the penumbra band. Lit in the render: visibility > 0.5.
+ * leaving out the penumbra band (scaled by bandScale). Lit in the render: visibility > 0.5.
  */
-export function compareLitDark( room: ShadowRoom, visibility: ArrayLike<number>, light: Vec3, softness: number ): Agreement {
+export function compareLitDark( room: ShadowRoom, visibility: ArrayLike<number>, light: Vec3, softness: number, bandScale = 1 ): Agreement {
 
 	let agree = 0, compared = 0, excluded = 0, lit = 0;
 	for ( let j = 0; j < room.size; j ++ ) for ( let i = 0; i < room.size; i ++ ) {
 
 		const from = floorPoint( room, i, j );
 		const crossing = windowCrossing( room, from, light );
-		if ( crossing.point && crossing.edgeDistance < penumbraBand( room, crossing, softness, light, from ) ) {
+		if ( crossing.point && crossing.edgeDistance < bandScale * penumbraBand( room, crossing, softness, light, from ) ) {
 
 			excluded ++;
 			continue;
