@@ -292,3 +292,14 @@ test( 'a probe on a CubeTexture made elsewhere: the shadow lookup reads the face
 	r.visibility.forEach( ( v, k ) => expect( Math.abs( v - ( 1 - r.alphas[ r.shown[ k ] ] ) ), `direction ${k}` ).toBeLessThan( 0.02 ) );
 
 } );
+
+test( 'the chunk in a hand-written ShaderMaterial gives the same oracle-exact shadow', async ( { page } ) => {
+
+	const r = await page.evaluate( ( [ l ] ) => window.shadowLab.shaderMaterial( l, 0.25 ), [ LIGHT ] as [ Vec3 ] );
+	expect( r.errors ).toEqual( [] );
+	const agreement = compareLitDark( ORACLE_ROOM, r.visibility, LIGHT, 0.25 );
+	console.log( `ShaderMaterial: ${( 100 * agreement.agreement ).toFixed( 2 )}%` );
+	expect( agreement.agreement ).toBeGreaterThanOrEqual( 0.97 );
+	expect( agreement.litFraction ).toBeGreaterThan( 0.15 );
+
+} );

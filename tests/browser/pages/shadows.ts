@@ -8,7 +8,7 @@ import {
 	OrthographicCamera, PerspectiveCamera, PlaneGeometry, PointLight, RGBAFormat, Scene, ShaderMaterial, SpotLight,
 	Vector3, WebGLRenderTarget, WebGLRenderer, type Light, type Material,
 } from 'three';
-import { LocalCubemap, applyLocalCubemap, removeLocalCubemap } from 'three-local-cubemap';
+import { LocalCubemap, applyLocalCubemap, registerLocalCubemapChunks, removeLocalCubemap } from 'three-local-cubemap';
 import { ORACLE_ROOM, SOFTNESS_ROOM, type ShadowRoom, type Vec3 } from '../../oracle/shadowRoom.js';
 
 const DYNAMIC_LAYER = 1;
@@ -313,6 +313,51 @@ const api = {
 
 		lab.dispose();
 		return { otherWhenUnnamed, otherWhenNamed, errors: glErrors() };
+
+	},
+
+	/**
+	 * A hand-written ShaderMaterial on the floor that calls localCubemapShadowVisibility() from
+	 * the registered chunk, writing the visibility of a point light as red.
+	 */
+	shaderMaterial( light: Vec3, softness: number ) {
+
+		const lab = makeLab( ORACLE_ROOM );
+		lab.probe.capture( renderer, lab.scene );
+		registerLocalCubemapChunks();
+		const material = new ShaderMaterial( {
+			defines: { USE_LOCAL_CUBEMAP: '', LOCAL_CUBEMAP_SHADOWS: 1 },
+			uniforms: {
+				localCubemap: lab.probe.uniform,
+				localCubemapShadowMap: lab.probe.shadowTexture,
+				localCubemapShadowMaxLevel: { value: Math.log2( ORACLE_ROOM.resolution ) },
+				localCubemapShadowFlipX: { value: 1 },
+				lightPosition: { value: new Vector3( ...light ) },
+				softness: { value: softness },
+			},
+			vertexShader: `
+				#include <common>
+				#include <localcubemap_pars_vertex>
+				void main() {
+					vec3 transformed = position;
+					#include <localcubemap_vertex>
+					gl_Position = projectionMatrix * viewMatrix * vec4( vLocalCubemapWorldPosition, 1.0 );
+				}`,
+			fragmentShader: `
+				#include <common>
+				#include <localcubemap_pars_fragment>
+				#include <localcubemap_shadow_pars_fragment>
+				uniform vec3 lightPosition;
+				uniform float softness;
+				void main() {
+					float v = localCubemapShadowVisibility( vLocalCubemapWorldPosition, lightPosition - vLocalCubemapWorldPosition, true, softness );
+					gl_FragColor = vec4( v, 0.0, 0.0, 1.0 );
+				}`,
+		} );
+		const visibility = Array.from( renderFloor( lab, material ) );
+		material.dispose();
+		lab.dispose();
+		return { visibility, errors: glErrors() };
 
 	},
 
