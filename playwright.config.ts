@@ -21,7 +21,7 @@ export default defineConfig( {
 		launchOptions: { executablePath: findChromium(), args: CHROMIUM_ARGS },
 	},
 	webServer: {
-		command: `npx vite --config vite.examples.config.ts --port ${PORT} --strictPort --bypass-lock`,
+		command: `TEST_SERVER=1 npx vite --config vite.examples.config.ts --port ${PORT} --strictPort --bypass-lock`,
 		url: `http://127.0.0.1:${PORT}/examples/`,
 		reuseExistingServer: ! process.env.CI,
 		timeout: 60_000,

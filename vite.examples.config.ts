@@ -12,6 +12,10 @@ export default defineConfig( {
 			{ find: /^three-local-cubemap$/, replacement: resolve( import.meta.dirname, 'src/index.ts' ) },
 		],
 	},
-	server: { host: '127.0.0.1', port: 5173 },
+	// The test server (TEST_SERVER=1) neither watches nor reloads: an edit elsewhere in the tree
+	// must not navigate a page in the middle of a test.
+	server: process.env.TEST_SERVER === '1'
+		? { host: '127.0.0.1', hmr: false, watch: { ignored: [ '**/*' ] } }
+		: { host: '127.0.0.1', port: 5173 },
 	optimizeDeps: { include: [ 'three', 'lil-gui', 'iwer' ] },
 } );

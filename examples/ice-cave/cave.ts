@@ -157,13 +157,7 @@ export function createIceCave( options: IceCaveOptions ): IceCave {
 
 	function buildPool(): void {
 
-		if ( pool ) {
-
-			scene.remove( pool );
-			( pool as unknown as { dispose(): void } ).dispose();
-			pool = null;
-
-		}
+		disposePool();
 
 		const geometry = new CircleGeometry( 1.9, 64 );
 		if ( techniques.pool === 'combined' || techniques.pool === 'mirror' ) {
@@ -196,6 +190,16 @@ export function createIceCave( options: IceCaveOptions ): IceCave {
 		pool.position.set( 1.3, 0.012, 1.5 );
 		pool.layers.set( POOL_LAYER );
 		scene.add( pool );
+
+	}
+
+	function disposePool(): void {
+
+		if ( ! pool ) return;
+		scene.remove( pool );
+		( pool as unknown as { dispose(): void } ).dispose();
+		( pool as Mesh ).geometry.dispose(); // the reflectors leave a geometry they were given to its owner
+		pool = null;
 
 	}
 
@@ -299,7 +303,7 @@ export function createIceCave( options: IceCaveOptions ): IceCave {
 		},
 		dispose() {
 
-			if ( pool ) ( pool as unknown as { dispose(): void } ).dispose();
+			disposePool();
 			for ( const material of reflective ) removeLocalCubemap( material );
 			for ( const d of disposables ) d.dispose();
 			cubeTarget?.dispose();

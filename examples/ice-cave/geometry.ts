@@ -115,7 +115,7 @@ export function createChamberGeometry( shape: CaveShape = CAVE, widthSegments = 
 export function createCrystalsGeometry( clusters: Array<{ at: Vector3; count: number; height: number }> ): BufferGeometry {
 
 	const positions: number[] = [];
-	const crystal = new OctahedronGeometry( 1, 0 ).toNonIndexed();
+	const crystal = new OctahedronGeometry( 1, 0 ); // non-indexed already: flat facets
 	const source = crystal.getAttribute( 'position' ) as BufferAttribute;
 	const m = new Matrix4();
 	const v = new Vector3();

@@ -24,7 +24,7 @@ controls.target.copy( cave.start.target );
 controls.maxDistance = 6;
 controls.update();
 
-const xr = setupXR( renderer, { start: new Vector3( - 3.8, 0, 3.4 ) } );
+const xr = setupXR( renderer, { start: new Vector3( - 3.8, 0, 3.4 ), lookAt: new Vector3( 1.0, 0, - 0.6 ) } );
 
 // Helpers: the proxy box and the probe, off by default.
 const boxHelper = new Box3Helper( probe.box, 0xffe066 );
@@ -93,31 +93,47 @@ let lastBudget: FrameBudget | null = null;
 let sinceBudget = 0;
 let time = 0;
 
+/** One measured frame, for the budget panel and the tests. */
+function measureBudget(): FrameBudget {
+
+	return measureFrame( renderer, () => renderer.render( scene, camera ), {
+		textureBytes: textureMemory(),
+		lights: [ cave.sun ],
+		cubemapsRenderedPerFrame: cave.techniques.reflections === 'cubeCamera' ? 1 : 0,
+	} );
+
+}
+
+// Tests read the budget of the last frame rendered (measured every frame in test mode).
 window.__example = { renderer, scene, camera, cave, settings, xr, budget: () => lastBudget };
+
+function renderFrame( delta: number ): void {
+
+	sinceBudget += delta;
+	if ( isTest || ( settings.budget && sinceBudget > 0.5 ) ) {
+
+		sinceBudget = 0;
+		lastBudget = measureBudget();
+		budgetPanel.innerHTML = formatBudget( lastBudget );
+
+	} else renderer.render( scene, camera );
+
+}
+
+const entering = params.has( 'emulate' ) && params.has( 'enter' );
 
 startLoop( {
 	renderer,
 	testFrames: 4,
+	readyWhen: entering ? () => renderer.xr.isPresenting : undefined,
 	frame: ( _t, delta ) => {
 
-		if ( ! settings.paused ) time += delta;
+		if ( ! settings.paused && ( ! entering || renderer.xr.isPresenting || ! isTest ) ) time += delta;
 		cave.update( time );
 		xr.locomotion( delta );
 		if ( ! isTest ) controls.update();
 
-		const render = () => renderer.render( scene, camera );
-		sinceBudget += delta;
-		if ( settings.budget && sinceBudget > 0.5 ) {
-
-			sinceBudget = 0;
-			lastBudget = measureFrame( renderer, render, {
-				textureBytes: textureMemory(),
-				lights: [ cave.sun ],
-				cubemapsRenderedPerFrame: cave.techniques.reflections === 'cubeCamera' ? 1 : 0,
-			} );
-			budgetPanel.innerHTML = formatBudget( lastBudget );
-
-		} else render();
+		renderFrame( delta );
 
 		budgetPanel.style.display = settings.budget ? '' : 'none';
 
@@ -131,4 +147,4 @@ startLoop( {
 } );
 
 info.innerHTML += renderer.xr.enabled ? '<br>Enter VR with the button below; move with the thumbstick.' : '';
-if ( params.has( 'emulate' ) && params.has( 'enter' ) ) xr.enter().catch( ( error ) => console.error( error ) );
+if ( entering ) xr.enter().catch( ( error ) => console.error( error ) );

@@ -18,6 +18,8 @@ export interface XRSetup {
 export interface XRSetupOptions {
 	/** Where the viewer's feet are when the session starts (world). */
 	start: Vector3;
+	/** What the viewer faces when the session starts (world). */
+	lookAt?: Vector3;
 	/** Emulated eye separation; exaggerate it to see the stereo difference. */
 	ipd?: number;
 	speed?: number;
@@ -35,7 +37,6 @@ export function setupXR( renderer: WebGLRenderer, options: XRSetupOptions ): XRS
 		device.installRuntime( { forceInstall: true } ); // Chromium has a native navigator.xr: replace it
 		device.stereoEnabled = true;
 		device.ipd = Number( params.get( 'ipd' ) ?? options.ipd ?? 0.063 );
-		device.position.set( 0, 1.6, 0 );
 
 	}
 
@@ -44,20 +45,36 @@ export function setupXR( renderer: WebGLRenderer, options: XRSetupOptions ): XRS
 	document.body.appendChild( button );
 
 	const offset = options.start.clone();
+	// Heading: the yaw that turns the default forward (-z) towards lookAt.
+	const toTarget = options.lookAt ? options.lookAt.clone().sub( options.start ) : new Vector3( 0, 0, - 1 );
+	const yaw = Math.atan2( - toTarget.x, - toTarget.z );
+	const heading = { x: 0, y: Math.sin( yaw / 2 ), z: 0, w: Math.cos( yaw / 2 ) };
 	const forward = new Vector3();
 	const right = new Vector3();
 	const speed = options.speed ?? 1.6;
 
 	const applyOffset = () => {
 
+		if ( device ) {
+
+			// iwer 2.5 builds offset spaces from the transform object instead of its matrix, so the
+			// emulated headset itself is moved there instead.
+			device.position.set( offset.x, offset.y + 1.6, offset.z );
+			device.quaternion.set( heading.x, heading.y, heading.z, heading.w );
+			return;
+
+		}
+
 		const base = baseSpace;
 		if ( ! base ) return;
-		// The offset space moves the world the other way round.
-		renderer.xr.setReferenceSpace( base.getOffsetReferenceSpace( new XRRigidTransform( { x: - offset.x, y: - offset.y, z: - offset.z } ) ) );
+		// The offset is the inverse of where the viewer's origin should stand in the world.
+		const viewer = new XRRigidTransform( { x: offset.x, y: offset.y, z: offset.z }, heading );
+		renderer.xr.setReferenceSpace( base.getOffsetReferenceSpace( viewer.inverse ) );
 
 	};
 
 	let baseSpace: XRReferenceSpace | null = null;
+	if ( device ) applyOffset();
 	renderer.xr.addEventListener( 'sessionstart', () => {
 
 		baseSpace = renderer.xr.getReferenceSpace();
