@@ -1,0 +1,164 @@
+// Cubemap shadows in emulated WebXR (iwer, both eyes side by side): three draws each eye with its
+// own view matrix and its own view-space light uniforms, and the shader must still recognise the
+// shadowed light in both. Returns, per eye, the floor point and brightness under every pixel.
+import { XRDevice, metaQuest3 } from 'iwer';
+import {
+	Box3, Color, DoubleSide, Euler, Mesh, MeshBasicMaterial, MeshLambertMaterial, PerspectiveCamera, PlaneGeometry,
+	PointLight, Quaternion, Scene, Vector3, WebGLRenderer,
+} from 'three';
+import { LocalCubemap, applyLocalCubemap } from 'three-local-cubemap';
+import { ORACLE_ROOM, type Vec3 } from '../../oracle/shadowRoom.js';
+
+const WIDTH = 512;
+const HEIGHT = 256;
+
+// A wide IPD: the eyes' view spaces differ by 30 cm, far beyond the light-matching tolerance.
+const device = new XRDevice( metaQuest3, { stereoEnabled: true, ipd: 0.3 } );
+device.installRuntime( { forceInstall: true } );
+device.stereoEnabled = true;
+device.ipd = 0.3;
+
+const renderer = new WebGLRenderer( { antialias: false, preserveDrawingBuffer: true } );
+renderer.setPixelRatio( 1 );
+renderer.setSize( WIDTH, HEIGHT );
+renderer.xr.enabled = true;
+renderer.xr.setReferenceSpaceType( 'local-floor' );
+document.body.appendChild( renderer.domElement );
+
+const camera = new PerspectiveCamera( 90, WIDTH / HEIGHT, 0.05, 20 );
+const scene = new Scene();
+scene.background = new Color( 0x000000 );
+
+// The oracle room: unlit walls with the window hole in +x, a white Lambert floor, no ambient light.
+const room = ORACLE_ROOM;
+const [ x0, y0, z0 ] = room.min;
+const [ x1, y1, z1 ] = room.max;
+const wallMaterial = new MeshBasicMaterial( { color: 0x404040, side: DoubleSide } );
+const rect = ( axis: 'x' | 'y' | 'z', at: number, a0: number, a1: number, b0: number, b1: number ) => {
+
+	const mesh = new Mesh( new PlaneGeometry( a1 - a0, b1 - b0 ), wallMaterial );
+	const ca = ( a0 + a1 ) / 2, cb = ( b0 + b1 ) / 2;
+	if ( axis === 'x' ) { mesh.rotation.y = Math.PI / 2; mesh.position.set( at, cb, - ca ); }
+	if ( axis === 'y' ) { mesh.rotation.x = Math.PI / 2; mesh.position.set( ca, at, cb ); }
+	if ( axis === 'z' ) mesh.position.set( ca, cb, at );
+	scene.add( mesh );
+
+};
+const w = room.window;
+rect( 'x', x0, - z1, - z0, y0, y1 );
+rect( 'z', z0, x0, x1, y0, y1 );
+rect( 'z', z1, x0, x1, y0, y1 );
+rect( 'y', y1, x0, x1, z0, z1 );
+rect( 'x', x1, - z1, - w.z[ 1 ], y0, y1 );
+rect( 'x', x1, - w.z[ 0 ], - z0, y0, y1 );
+rect( 'x', x1, - w.z[ 1 ], - w.z[ 0 ], y0, w.y[ 0 ] );
+rect( 'x', x1, - w.z[ 1 ], - w.z[ 0 ], w.y[ 1 ], y1 );
+const floorMaterial = new MeshLambertMaterial( { color: 0xffffff } );
+const floor = new Mesh( new PlaneGeometry( x1 - x0, z1 - z0 ), floorMaterial );
+floor.rotation.x = - Math.PI / 2;
+floor.position.set( ( x0 + x1 ) / 2, y0, ( z0 + z1 ) / 2 );
+scene.add( floor );
+
+const light = new PointLight( 0xffffff, 3, 0, 0 );
+scene.add( light );
+
+const probe = new LocalCubemap( { position: new Vector3( ...room.probe ), box: new Box3( new Vector3( ...room.min ), new Vector3( ...room.max ) ), resolution: room.resolution } );
+applyLocalCubemap( floorMaterial, probe, { reflections: false, shadows: [ { light, softness: 0.25 } ] } );
+
+let lastPixels = new Uint8Array( 0 );
+let lastSize = [ 0, 0 ];
+
+/** Renders `count` frames; reads the default framebuffer right after the last one is drawn. */
+function frames( count: number ): Promise<void> {
+
+	return new Promise( ( resolve ) => {
+
+		let n = 0;
+		renderer.setAnimationLoop( () => {
+
+			renderer.render( scene, camera );
+			for ( let e = renderer.getContext().getError(), i = 0; e !== 0 && i < 8; e = renderer.getContext().getError(), i ++ ) console.error( `WebGL error ${e} in frame ${n}` );
+			if ( ++ n >= count ) {
+
+				const gl = renderer.getContext() as WebGL2RenderingContext;
+				lastSize = [ gl.drawingBufferWidth, gl.drawingBufferHeight ];
+				lastPixels = new Uint8Array( lastSize[ 0 ] * lastSize[ 1 ] * 4 );
+				const bound = gl.getParameter( gl.FRAMEBUFFER_BINDING ) as WebGLFramebuffer | null;
+				gl.bindFramebuffer( gl.READ_FRAMEBUFFER, null );
+				gl.readPixels( 0, 0, lastSize[ 0 ], lastSize[ 1 ], gl.RGBA, gl.UNSIGNED_BYTE, lastPixels );
+				gl.bindFramebuffer( gl.READ_FRAMEBUFFER, bound );
+				renderer.setAnimationLoop( null );
+				resolve();
+
+			}
+
+		} );
+
+	} );
+
+}
+
+const api = {
+
+	/** `uncorrected`: the test-only negative control, the raw light direction looked up from C. */
+	async run( lightPosition: Vec3, uncorrected = false ) {
+
+		const defines = floorMaterial.defines as Record<string, string>;
+		if ( uncorrected ) defines.LOCAL_CUBEMAP_SHADOW_UNCORRECTED = '';
+		else delete defines.LOCAL_CUBEMAP_SHADOW_UNCORRECTED;
+		floorMaterial.needsUpdate = true;
+		light.position.set( ...lightPosition );
+		probe.capture( renderer, scene );
+
+		// Standing by the -x wall, looking down at the floor in front of the window.
+		device.position.set( - 1.2, 2.2, 0 );
+		const q = new Quaternion().setFromEuler( new Euler( - 1.0, - Math.PI / 2, 0, 'YXZ' ) );
+		device.quaternion.set( q.x, q.y, q.z, q.w );
+
+		const session = await ( navigator as Navigator & { xr: XRSystem } ).xr.requestSession( 'immersive-vr', { requiredFeatures: [ 'local-floor' ] } );
+		await renderer.xr.setSession( session as unknown as XRSession );
+		await frames( 4 );
+
+		const pixels = lastPixels;
+		const [ width ] = lastSize;
+		const eyes = renderer.xr.getCamera().cameras;
+		const eyeViews = eyes.map( ( eye ) => eye.matrixWorldInverse.toArray() );
+
+		// Every pixel of each eye whose ray meets the floor inside the room: [ x, z, red ].
+		const samples = eyes.map( ( eye ) => {
+
+			const viewport = ( eye as unknown as { viewport: { x: number; y: number; z: number; w: number } } ).viewport;
+			const out: number[][] = [];
+			const origin = new Vector3(), through = new Vector3();
+			for ( let py = viewport.y; py < viewport.y + viewport.w; py += 2 ) for ( let px = viewport.x; px < viewport.x + viewport.z; px += 2 ) {
+
+				const ndcX = ( px + 0.5 - viewport.x ) / viewport.z * 2 - 1;
+				const ndcY = ( py + 0.5 - viewport.y ) / viewport.w * 2 - 1;
+				origin.setFromMatrixPosition( eye.matrixWorld );
+				through.set( ndcX, ndcY, 0.5 ).applyMatrix4( eye.projectionMatrixInverse ).applyMatrix4( eye.matrixWorld );
+				const dy = through.y - origin.y;
+				if ( dy >= - 1e-6 ) continue;
+				const t = - origin.y / dy;
+				const x = origin.x + ( through.x - origin.x ) * t, z = origin.z + ( through.z - origin.z ) * t;
+				if ( x < x0 + 0.05 || x > x1 - 0.05 || z < z0 + 0.05 || z > z1 - 0.05 ) continue;
+				out.push( [ x, z, pixels[ ( py * width + px ) * 4 ] ] );
+
+			}
+
+			return out;
+
+		} );
+
+		await renderer.xr.getSession()?.end();
+		const viewports = eyes.map( ( eye ) => ( eye as unknown as { viewport: { toArray(): number[] } } ).viewport.toArray() );
+		return { samples, eyeViews, viewports, size: lastSize };
+
+	},
+
+};
+
+declare global {
+	interface Window { shadowsXR: typeof api }
+}
+
+window.shadowsXR = api;
