@@ -9,10 +9,13 @@ import { Reflector } from 'three/examples/jsm/objects/Reflector.js';
 import { LocalCubemap, StereoReflector, applyLocalCubemap, removeLocalCubemap } from 'three-local-cubemap';
 import { CAVE, createChamberGeometry, createCrystalsGeometry, fbm } from './geometry.js';
 
-/** Layer 0: static cave (captured). Layer 1: moving objects. Layer 2: the pool (never captured). */
+/**
+ * Layer 0: static cave (captured). Layer 3: moving objects. Layer 4: the pool (never captured).
+ * Layers 1 and 2 are three.js's own in WebXR: it puts the left and right eye cameras on them.
+ */
 export const STATIC_LAYER = 0;
-export const DYNAMIC_LAYER = 1;
-export const POOL_LAYER = 2;
+export const DYNAMIC_LAYER = 3;
+export const POOL_LAYER = 4;
 
 export interface CaveTechniques {
 	/** local: parallax-corrected; plain: three's envMap; cubeCamera: plain envMap re-captured every frame; none. */
@@ -120,12 +123,13 @@ export function createIceCave( options: IceCaveOptions ): IceCave {
 
 	// Light.
 	const sun = new DirectionalLight( '#fff1d6', 5.5 );
-	sun.layers.enableAll(); // lights the moving objects in the pool's dynamic-only pass too
+	// Seen by every viewing camera and by the pool's dynamic-only pass, not by the bake (layer 0).
+	sun.layers.set( DYNAMIC_LAYER );
 	sun.shadow.mapSize.set( 1024, 1024 );
 	Object.assign( sun.shadow.camera, { left: - 8, right: 8, top: 8, bottom: - 8, near: 1, far: 60 } );
 	sun.shadow.bias = - 0.0005;
 	scene.add( sun, sun.target );
-	const sky = new HemisphereLight( '#a9d8ff', '#28405a', 0.9 );
+	const sky = new HemisphereLight( '#b5dcff', '#3a5874', 1.6 );
 	sky.layers.enableAll();
 	scene.add( sky );
 	const lantern = new PointLight( '#ffb36b', 6, 9, 2 );
@@ -246,9 +250,11 @@ export function createIceCave( options: IceCaveOptions ): IceCave {
 
 	function capture(): void {
 
-		dynamic.visible = false;
-		probe.capture( renderer, scene );
-		dynamic.visible = true;
+		// The bake sees layer 0 only: not the moving objects, not the pool, and not the sun (its
+		// patch moves and is shadowed per frame), so it holds the ambient light. Two bounces let
+		// the walls' own reflections into the bake. The probe bakes the same way again by itself
+		// after a lost WebGL context.
+		probe.capture( renderer, scene, { bounces: 2 } );
 
 	}
 
@@ -273,17 +279,15 @@ export function createIceCave( options: IceCaveOptions ): IceCave {
 
 		if ( techniques.reflections === 'cubeCamera' && cubeCamera ) {
 
-			dynamic.visible = false;
-			cubeCamera.update( renderer, scene ); // what a user would do instead: re-render the cube every frame
-			dynamic.visible = true;
+			cubeCamera.update( renderer, scene ); // what a user would do instead: re-render the cube every frame (layer 0)
 
 		}
 
 	}
 
 	update( 0 );
-	capture();
 	applyTechniques();
+	capture();
 
 	return {
 		scene, probe, sun, techniques, viewLayers,

@@ -10,7 +10,7 @@ import { addInfo, createRenderer, isTest, startLoop } from '../shared/harness.js
 import { createRoom } from '../shared/room.js';
 import { EXAMPLES } from '../shared/catalogue.js';
 
-const DYNAMIC_LAYER = 1;
+const DYNAMIC_LAYER = 3; // 1 and 2 are three's left and right eye layers in WebXR
 
 const renderer = createRenderer();
 const scene = new Scene();

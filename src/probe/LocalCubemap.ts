@@ -28,6 +28,11 @@ export interface LocalCubemapOptions {
 export interface CaptureOptions {
 	/** Which layers the capture sees (e.g. static geometry only). Default: the capture camera's default layer 0. */
 	layers?: Layers;
+	/**
+	 * Bakes this many times in a row, so that PBR surfaces bound to the probe carry the previous
+	 * bake's reflections into the next (a second bounce). Default 1.
+	 */
+	bounces?: number;
 }
 
 const WHERE = 'LocalCubemap';
@@ -198,6 +203,16 @@ export class LocalCubemap {
 	 */
 	capture( renderer: WebGLRenderer, scene: Object3D, options: CaptureOptions = {} ): this {
 
+		const bounces = options.bounces ?? 1;
+		if ( ! Number.isInteger( bounces ) || bounces < 1 || bounces > 8 ) fail( WHERE, `capture(): bounces must be an integer from 1 to 8, got ${describe( bounces )}` );
+		for ( let bounce = 0; bounce < bounces; bounce ++ ) this.bake( renderer, scene, options );
+		this.watchContextRestore( renderer, scene, options );
+		return this;
+
+	}
+
+	private bake( renderer: WebGLRenderer, scene: Object3D, options: CaptureOptions ): void {
+
 		const target = this.renderTarget;
 		if ( ! target ) fail( WHERE, 'capture(): this probe wraps a CubeTexture made elsewhere and has nothing to render into; give it a resolution or a WebGLCubeRenderTarget instead' );
 		if ( ! renderer || ( renderer as unknown as { isWebGLRenderer?: boolean } ).isWebGLRenderer !== true ) fail( WHERE, `capture() needs a THREE.WebGLRenderer, got ${describe( renderer )}` );
@@ -256,9 +271,6 @@ export class LocalCubemap {
 
 		// PBR materials bound before the first capture had no PMREM to sample yet.
 		for ( const material of this.materials ) this.refreshEnvMap( material );
-
-		this.watchContextRestore( renderer, scene, options );
-		return this;
 
 	}
 
