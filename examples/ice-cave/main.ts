@@ -24,7 +24,7 @@ controls.target.copy( cave.start.target );
 controls.maxDistance = 6;
 controls.update();
 
-const xr = setupXR( renderer, { start: new Vector3( - 3.8, 0, 3.4 ), lookAt: new Vector3( 1.0, 0, - 0.6 ) } );
+const xr = setupXR( renderer, { scene, camera, start: new Vector3( - 3.8, 0, 3.4 ), lookAt: new Vector3( 1.0, 0, - 0.6 ) } );
 
 // Helpers: the proxy box and the probe, off by default.
 const boxHelper = new Box3Helper( probe.box, 0xffe066 );

@@ -1,6 +1,6 @@
 // WebXR for the examples: three.js's VRButton, an emulated headset (?emulate, iwer's Quest 3)
 // for desktop browsers and headless tests, and thumbstick locomotion.
-import { Vector3, type WebGLRenderer } from 'three';
+import { Group, Vector3, type PerspectiveCamera, type Scene, type WebGLRenderer } from 'three';
 import { VRButton } from 'three/examples/jsm/webxr/VRButton.js';
 import { XRDevice, metaQuest3 } from 'iwer';
 import { params } from './harness.js';
@@ -9,19 +9,24 @@ export interface XRSetup {
 	/** The emulated headset, when ?emulate. */
 	device: XRDevice | null;
 	button: HTMLElement;
-	/** Moves the viewer: call once per frame with the step in seconds. */
+	/** Carries the camera: where the viewer stands and faces while in XR. */
+	dolly: Group;
+	/** Moves the viewer with the thumbsticks: call once per frame with the step in seconds. */
 	locomotion( delta: number ): void;
 	/** Starts an immersive session without the button (tests, ?emulate&enter). */
 	enter(): Promise<void>;
 }
 
 export interface XRSetupOptions {
+	scene: Scene;
+	camera: PerspectiveCamera;
 	/** Where the viewer's feet are when the session starts (world). */
 	start: Vector3;
 	/** What the viewer faces when the session starts (world). */
 	lookAt?: Vector3;
-	/** Emulated eye separation; exaggerate it to see the stereo difference. */
+	/** Emulated eye separation (?ipd= overrides); exaggerate it to see the stereo difference. */
 	ipd?: number;
+	/** Walking speed, m/s. */
 	speed?: number;
 }
 
@@ -37,6 +42,7 @@ export function setupXR( renderer: WebGLRenderer, options: XRSetupOptions ): XRS
 		device.installRuntime( { forceInstall: true } ); // Chromium has a native navigator.xr: replace it
 		device.stereoEnabled = true;
 		device.ipd = Number( params.get( 'ipd' ) ?? options.ipd ?? 0.063 );
+		device.position.set( 0, 1.6, 0 );
 
 	}
 
@@ -44,56 +50,41 @@ export function setupXR( renderer: WebGLRenderer, options: XRSetupOptions ): XRS
 	const button = VRButton.createButton( renderer );
 	document.body.appendChild( button );
 
-	const offset = options.start.clone();
-	// Heading: the yaw that turns the default forward (-z) towards lookAt.
+	// three.js places the XR cameras under the camera's parent: moving that parent moves the viewer.
+	const dolly = new Group();
+	dolly.name = 'xr dolly';
+	options.scene.add( dolly );
+	dolly.add( options.camera );
+
 	const toTarget = options.lookAt ? options.lookAt.clone().sub( options.start ) : new Vector3( 0, 0, - 1 );
-	const yaw = Math.atan2( - toTarget.x, - toTarget.z );
-	const heading = { x: 0, y: Math.sin( yaw / 2 ), z: 0, w: Math.cos( yaw / 2 ) };
-	const forward = new Vector3();
-	const right = new Vector3();
-	const speed = options.speed ?? 1.6;
+	const yaw = Math.atan2( - toTarget.x, - toTarget.z ); // turns the default forward (-z) towards lookAt
 
-	const applyOffset = () => {
-
-		if ( device ) {
-
-			// iwer 2.5 builds offset spaces from the transform object instead of its matrix, so the
-			// emulated headset itself is moved there instead.
-			device.position.set( offset.x, offset.y + 1.6, offset.z );
-			device.quaternion.set( heading.x, heading.y, heading.z, heading.w );
-			return;
-
-		}
-
-		const base = baseSpace;
-		if ( ! base ) return;
-		// The offset is the inverse of where the viewer's origin should stand in the world.
-		const viewer = new XRRigidTransform( { x: offset.x, y: offset.y, z: offset.z }, heading );
-		renderer.xr.setReferenceSpace( base.getOffsetReferenceSpace( viewer.inverse ) );
-
-	};
-
-	let baseSpace: XRReferenceSpace | null = null;
-	if ( device ) applyOffset();
 	renderer.xr.addEventListener( 'sessionstart', () => {
 
-		baseSpace = renderer.xr.getReferenceSpace();
-		applyOffset();
+		dolly.position.copy( options.start );
+		dolly.rotation.set( 0, yaw, 0 );
 
 	} );
 	renderer.xr.addEventListener( 'sessionend', () => {
 
-		baseSpace = null;
+		dolly.position.set( 0, 0, 0 );
+		dolly.rotation.set( 0, 0, 0 );
 
 	} );
+
+	const forward = new Vector3();
+	const right = new Vector3();
+	const up = new Vector3( 0, 1, 0 );
+	const speed = options.speed ?? 1.6;
 
 	return {
 		device,
 		button,
+		dolly,
 		locomotion( delta: number ) {
 
 			const session = renderer.xr.getSession();
-			if ( ! session || ! baseSpace ) return;
+			if ( ! session ) return;
 			let x = 0, y = 0;
 			for ( const source of session.inputSources ) {
 
@@ -108,14 +99,12 @@ export function setupXR( renderer: WebGLRenderer, options: XRSetupOptions ): XRS
 			}
 
 			if ( Math.abs( x ) < 0.15 && Math.abs( y ) < 0.15 ) return;
-			const head = renderer.xr.getCamera();
-			head.getWorldDirection( forward );
+			renderer.xr.getCamera().getWorldDirection( forward );
 			forward.y = 0;
 			if ( forward.lengthSq() < 1e-6 ) return;
 			forward.normalize();
-			right.crossVectors( forward, head.up ).normalize();
-			offset.addScaledVector( forward, - y * speed * delta ).addScaledVector( right, x * speed * delta );
-			applyOffset();
+			right.crossVectors( forward, up ).normalize();
+			dolly.position.addScaledVector( forward, - y * speed * delta ).addScaledVector( right, x * speed * delta );
 
 		},
 		async enter() {

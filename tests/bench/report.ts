@@ -1,0 +1,98 @@
+// The benchmark's report: medians, ratios to each variant's baseline, targets, JSON and an SVG chart.
+import { VARIANTS } from './variants.js';
+
+export interface VariantResult {
+	name: string;
+	label: string;
+	baseline: string;
+	repetitions: number[];
+	medianMs: number;
+	ratio: number;
+	drawCalls: number;
+}
+
+export interface Target {
+	what: string;
+	/** The measured ratio the target is about. */
+	measured: number;
+	limit: string;
+	met: boolean;
+}
+
+export function median( values: number[] ): number {
+
+	const sorted = [ ...values ].sort( ( a, b ) => a - b );
+	const mid = sorted.length >> 1;
+	return sorted.length % 2 ? sorted[ mid ] : ( sorted[ mid - 1 ] + sorted[ mid ] ) / 2;
+
+}
+
+export function summarise( runs: Map<string, { repetitions: number[]; drawCalls: number }> ): VariantResult[] {
+
+	const medians = new Map( [ ...runs ].map( ( [ name, r ] ) => [ name, median( r.repetitions ) ] ) );
+	return VARIANTS.filter( ( v ) => runs.has( v.name ) ).map( ( v ) => {
+
+		const run = runs.get( v.name )!;
+		const medianMs = medians.get( v.name )!;
+		return { name: v.name, label: v.label, baseline: v.baseline, repetitions: run.repetitions, medianMs, ratio: medianMs / medians.get( v.baseline )!, drawCalls: run.drawCalls };
+
+	} );
+
+}
+
+export function targets( results: VariantResult[] ): Target[] {
+
+	const r = ( name: string ) => results.find( ( v ) => v.name === name )?.ratio ?? NaN;
+	const ms = ( name: string ) => results.find( ( v ) => v.name === name )?.medianMs ?? NaN;
+	const list: Target[] = [
+		{ what: 'local reflections vs baseline', measured: r( 'local-reflections' ), limit: '≤ 1.05', met: r( 'local-reflections' ) <= 1.05 },
+		{ what: 'reflections + shadows vs baseline', measured: r( 'local-reflections-shadows' ), limit: '≤ 1.10', met: r( 'local-reflections-shadows' ) <= 1.10 },
+		{ what: 'per-frame CubeCamera vs local reflections', measured: ms( 'cube-camera' ) / ms( 'local-reflections' ), limit: '≥ 5', met: ms( 'cube-camera' ) / ms( 'local-reflections' ) >= 5 },
+		// Both eyes' reflection passes against one: the extra cost over each baseline.
+		{ what: 'stereo reflection cost vs mono (extra over baseline)', measured: ( ms( 'xr-stereo-reflector' ) - ms( 'xr-baseline' ) ) / ( ms( 'stereo-reflector-mono' ) - ms( 'baseline' ) ), limit: '≤ 2', met: ( ms( 'xr-stereo-reflector' ) - ms( 'xr-baseline' ) ) / ( ms( 'stereo-reflector-mono' ) - ms( 'baseline' ) ) <= 2 },
+		{ what: 'XR combined vs XR full mirror', measured: ms( 'xr-combined' ) / ms( 'xr-stereo-reflector' ), limit: '< 1', met: ms( 'xr-combined' ) / ms( 'xr-stereo-reflector' ) < 1 },
+	];
+	return list;
+
+}
+
+export function table( results: VariantResult[] ): string {
+
+	const rows = results.map( ( v ) => `| ${v.label} | ${v.medianMs.toFixed( 2 )} | ${v.ratio.toFixed( 2 )}× ${v.baseline === 'baseline' ? '' : '(of XR baseline)'} | ${v.drawCalls} |` );
+	return [ '| variant | median ms / frame | ratio | draw calls |', '| --- | ---: | ---: | ---: |', ...rows ].join( '\n' );
+
+}
+
+function escape( text: string ): string {
+
+	return text.replace( /&/g, '&amp;' ).replace( /</g, '&lt;' ).replace( />/g, '&gt;' );
+
+}
+
+/** Horizontal bars of the ratios, a line at 1×. */
+export function chart( results: VariantResult[], title: string ): string {
+
+	const rowHeight = 26, left = 360, barWidth = 380, top = 40;
+	const max = Math.max( 2, ...results.map( ( v ) => v.ratio ) );
+	const scale = ( x: number ) => left + ( x / max ) * barWidth;
+	const height = top + results.length * rowHeight + 30;
+	const bars = results.map( ( v, i ) => {
+
+		const y = top + i * rowHeight;
+		const colour = v.name.includes( 'local' ) || v.name.includes( 'combined' ) || v.name.includes( 'stereo' ) ? '#3a8fd8' : v.name.includes( 'baseline' ) ? '#888' : '#d86a3a';
+		return `<text x="${left - 8}" y="${y + 16}" text-anchor="end">${escape( v.label )}</text>` +
+			`<rect x="${left}" y="${y + 4}" width="${( scale( v.ratio ) - left ).toFixed( 1 )}" height="${rowHeight - 8}" fill="${colour}"/>` +
+			`<text x="${( scale( v.ratio ) + 6 ).toFixed( 1 )}" y="${y + 16}">${v.ratio.toFixed( 2 )}×</text>`;
+
+	} ).join( '\n' );
+	const one = scale( 1 ).toFixed( 1 );
+	return `<svg xmlns="http://www.w3.org/2000/svg" width="${left + barWidth + 80}" height="${height}" font-family="system-ui, sans-serif" font-size="12">
+<rect width="100%" height="100%" fill="#fff"/>
+<text x="12" y="22" font-size="14" font-weight="bold">${escape( title )}</text>
+${bars}
+<line x1="${one}" y1="${top}" x2="${one}" y2="${height - 24}" stroke="#000" stroke-dasharray="3 3"/>
+<text x="${one}" y="${height - 8}" text-anchor="middle">1× (baseline)</text>
+</svg>
+`;
+
+}

@@ -1,0 +1,41 @@
+// `npm run bench` runs to the end on a tiny size and writes its JSON and SVG. The numbers are
+// not asserted: speed is for the benchmark's ratios, never a test's pass or fail.
+import { execFileSync } from 'node:child_process';
+import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join, resolve } from 'node:path';
+import { expect, test } from '@playwright/test';
+import { VARIANTS } from '../bench/variants.js';
+
+test( 'npm run bench completes on a tiny size and writes bench.json and bench.svg', async () => {
+
+	test.setTimeout( 10 * 60_000 );
+	const out = mkdtempSync( join( tmpdir(), 'bench-smoke-' ) );
+	try {
+
+		execFileSync( 'npm', [ 'run', 'bench' ], {
+			cwd: resolve( import.meta.dirname, '../..' ),
+			env: { ...process.env, BENCH_SIZE: 'tiny', BENCH_OUT: out, BENCH_PORT: String( 5300 + ( process.pid % 200 ) ) },
+			stdio: 'pipe',
+		} );
+		const report = JSON.parse( readFileSync( join( out, 'bench.json' ), 'utf8' ) );
+		expect( report.results.map( ( r: { name: string } ) => r.name ) ).toEqual( VARIANTS.map( ( v ) => v.name ) );
+		for ( const r of report.results ) {
+
+			expect( r.repetitions.length ).toBeGreaterThan( 0 );
+			expect( Number.isFinite( r.medianMs ) && r.medianMs > 0 ).toBe( true );
+			expect( Number.isFinite( r.ratio ) ).toBe( true );
+
+		}
+
+		expect( report.machine.cores ).toBeGreaterThan( 0 );
+		expect( existsSync( join( out, 'bench.svg' ) ) ).toBe( true );
+		expect( readFileSync( join( out, 'bench.svg' ), 'utf8' ) ).toContain( '<svg' );
+
+	} finally {
+
+		rmSync( out, { recursive: true, force: true } );
+
+	}
+
+} );
