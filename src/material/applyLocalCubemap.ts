@@ -37,6 +37,12 @@ type EnvMapped = Material & { envMap: Texture | null; defines?: Record<string, u
 const WHERE = 'applyLocalCubemap';
 const KNOWN_OPTIONS = new Set( [ 'reflections', 'shadows' ] );
 const bindings = new WeakMap<Material, Binding>();
+/**
+ * One `localCubemap` uniform object per material, for its whole life: three keeps the uniforms of
+ * a compiled program with the material and reuses them without calling onBeforeCompile again, so
+ * a rebinding to another probe changes this object's value instead of handing three a new one.
+ */
+const probeUniforms = new WeakMap<Material, { value: LocalCubemap[ 'uniform' ][ 'value' ] }>();
 
 type Kind = 'basic' | 'lambert' | 'phong' | 'physical';
 
@@ -182,11 +188,15 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 	target.defines = { ...( binding.defines ?? {} ), ...defines };
 	if ( resolved.reflections ) target.envMap = probe.envMapFor( material );
 
+	const probeUniform = probeUniforms.get( material ) ?? { value: probe.uniform.value };
+	probeUniform.value = probe.uniform.value; // the probe's struct itself: probe.update() reaches every material
+	probeUniforms.set( material, probeUniform );
+
 	material.onBeforeCompile = function ( this: Material, shader: WebGLProgramParametersWithUniforms, renderer: WebGLRenderer ) {
 
 		previousOnBeforeCompile.call( this, shader, renderer );
 		patchShader( shader, material, kind, shadowed );
-		shader.uniforms.localCubemap = probe.uniform;
+		shader.uniforms.localCubemap = probeUniform;
 		if ( shadowUniforms ) Object.assign( shader.uniforms, shadowUniforms );
 
 	};

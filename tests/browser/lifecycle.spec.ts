@@ -52,3 +52,12 @@ test( 'capture leaves the renderer state as it found it', async ( { page } ) => 
 	expect( result.after ).toEqual( result.before );
 
 } );
+
+test( 'a material rebound to another probe renders as one bound to it from the start', async ( { page } ) => {
+
+	const result = await page.evaluate( () => window.lifecycle.rebindToAnotherProbe() );
+	expect( result.errors ).toEqual( [] );
+	expect( result.rebind, 'the rebinding changed the image' ).not.toBe( result.withA );
+	expect( result.rebind ).toBe( result.fresh );
+
+} );

@@ -60,7 +60,7 @@ describe( 'applyLocalCubemap', () => {
 			expect( vertex ).toContain( 'vLocalCubemapWorldPosition = ( modelMatrix * localCubemapWorldPosition ).xyz;' );
 			expect( fragment ).toContain( 'uniform LocalCubemap localCubemap;' );
 			expect( fragment ).toMatch( /reflectVec = localCubemapCorrectDirection\( vLocalCubemapWorldPosition, reflectVec \);/ );
-			expect( shader.uniforms.localCubemap ).toBe( p.uniform );
+			expect( shader.uniforms.localCubemap.value ).toBe( p.uniform.value );
 			expect( ( material as MeshBasicMaterial ).defines ).toMatchObject( { USE_LOCAL_CUBEMAP: '', LOCAL_CUBEMAP_REFLECTION: '' } );
 
 		} );

@@ -130,6 +130,32 @@ const api = {
 
 	},
 
+	/**
+	 * Rebinding a rendered material to another probe with the same options (same program) must
+	 * render exactly what a material bound to that probe from the start renders.
+	 */
+	rebindToAnotherProbe() {
+
+		const room = makeRoom();
+		const probeA = new LocalCubemap( { position: new Vector3( - 2, 0.5, - 2 ), box: new Box3( new Vector3( - 3, 0, - 3 ), new Vector3( 3, 3, 3 ) ), resolution: 32 } ).capture( renderer, room.scene );
+		const probeB = new LocalCubemap( { position: new Vector3( 1, 2, 1 ), box: roomBox(), resolution: 32 } ).capture( renderer, room.scene );
+		const geometry = new SphereGeometry( 0.9, 32, 16 );
+		const rebound = applyLocalCubemap( new MeshStandardMaterial( { metalness: 1, roughness: 0 } ), probeA );
+		const mesh = new Mesh( geometry, rebound );
+		mesh.position.set( 0, 1, 0 );
+		room.scene.add( mesh );
+		renderer.render( room.scene, room.camera );
+		const withA = pixelsHash();
+		applyLocalCubemap( rebound, probeB );
+		renderer.render( room.scene, room.camera );
+		const rebind = pixelsHash();
+		mesh.material = applyLocalCubemap( new MeshStandardMaterial( { metalness: 1, roughness: 0 } ), probeB );
+		renderer.render( room.scene, room.camera );
+		const fresh = pixelsHash();
+		return { withA, rebind, fresh, errors: glErrors() };
+
+	},
+
 	/** Create/capture/apply/render/dispose cycles leave memory and programs where they started. */
 	disposeCycles( cycles: number ) {
 
