@@ -62,7 +62,7 @@ gui.add( settings, 'budget' ).name( 'show budget' );
 gui.add( settings, 'paused' ).name( 'pause' );
 if ( isTest ) gui.close();
 
-const info = addInfo( '<b>Ice Cave</b> · three-local-cubemap' );
+const info = addInfo( '<b>Ice Cave</b> · three-local-cubemap · <a href="../">all examples</a>' );
 const budgetPanel = document.createElement( 'div' );
 budgetPanel.className = 'info';
 Object.assign( budgetPanel.style, { top: 'auto', bottom: '8px', fontFamily: 'ui-monospace, monospace', fontSize: '12px' } );

@@ -14,7 +14,7 @@ import { tileTexture } from '../shared/room.js';
 import { EXAMPLES } from '../shared/catalogue.js';
 
 /** Static geometry lives on layer 0 (in the cubemap), moving objects on this one (in the shadow map). */
-const DYNAMIC_LAYER = 1;
+const DYNAMIC_LAYER = 3; // 1 and 2 are three's left and right eye layers in WebXR
 
 const renderer = createRenderer();
 renderer.shadowMap.enabled = true;
