@@ -37,3 +37,20 @@ for ( const c of CASES ) {
 	} );
 
 }
+
+test( 'roughness still selects the blur of the corrected PBR lookup', async ( { page } ) => {
+
+	const problems = await watchPage( page );
+	await page.goto( '/tests/browser/pages/reflection-oracle.html' );
+	await page.waitForFunction( () => typeof window.runReflectionOracle === 'function' );
+	const run = ( roughness: number ) => page.evaluate( ( v ) => window.runReflectionOracle( v ), { material: 'standard', source: 'capture', oriented: false, correction: true, roughness } as ReflectionVariant ) as Promise<OracleResult>;
+	const sharp = await run( 0 );
+	const rough = await run( 0.6 );
+	console.log( `neighbour contrast: roughness 0 ${sharp.sharpness.toFixed( 2 )}, roughness 0.6 ${rough.sharpness.toFixed( 2 )}; cells matched ${( rough.fraction * 100 ).toFixed( 1 )}%` );
+	expect( problems.errors ).toEqual( [] );
+	expect( sharp.fraction ).toBeGreaterThanOrEqual( 0.95 );
+	// The checker's edges wash out: far less contrast between neighbours, and the cells blur together.
+	expect( rough.sharpness ).toBeLessThan( 0.5 * sharp.sharpness );
+	expect( rough.fraction ).toBeLessThan( sharp.fraction );
+
+} );

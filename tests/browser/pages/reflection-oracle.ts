@@ -17,6 +17,8 @@ export interface ReflectionVariant {
 	correction: boolean;
 	/** Rotate the room and give the probe a boxMatrix. */
 	oriented: boolean;
+	/** Standard material only; default 0. */
+	roughness?: number;
 }
 
 export interface OracleResult {
@@ -24,6 +26,8 @@ export interface OracleResult {
 	matched: number;
 	fraction: number;
 	spherePixels: number;
+	/** Mean colour difference between horizontal neighbours on the sphere: how sharp the reflection is. */
+	sharpness: number;
 }
 
 declare global {
@@ -175,7 +179,7 @@ window.runReflectionOracle = async ( variant: ReflectionVariant ): Promise<Oracl
 
 	const material: Material = variant.material === 'basic'
 		? new MeshBasicMaterial( { color: 0xffffff } )
-		: new MeshStandardMaterial( { color: 0xffffff, metalness: 1, roughness: 0 } );
+		: new MeshStandardMaterial( { color: 0xffffff, metalness: 1, roughness: variant.roughness ?? 0 } );
 	if ( variant.correction ) applyLocalCubemap( material, probe );
 	else ( material as MeshBasicMaterial ).envMap = probe.envMapFor( material );
 
@@ -196,7 +200,8 @@ window.runReflectionOracle = async ( variant: ReflectionVariant ): Promise<Oracl
 
 	const inverse = matrix.clone().invert();
 	const sphereLocal = SPHERE_LOCAL;
-	let considered = 0, matched = 0, spherePixels = 0;
+	let considered = 0, matched = 0, spherePixels = 0, contrast = 0, pairs = 0;
+	let previousOnSphere = false;
 	for ( let y = 0; y < HEIGHT; y ++ ) for ( let x = 0; x < WIDTH; x ++ ) {
 
 		const ndc = new Vector3( ( x + 0.5 ) / WIDTH * 2 - 1, ( y + 0.5 ) / HEIGHT * 2 - 1, 0.5 );
@@ -204,6 +209,16 @@ window.runReflectionOracle = async ( variant: ReflectionVariant ): Promise<Oracl
 		const origin = camera.position.clone().applyMatrix4( inverse );
 		const direction = through.applyMatrix4( inverse ).sub( origin ).normalize();
 		const t = intersectSphere( { origin, direction }, sphereLocal, SPHERE_RADIUS );
+		const onSphere = t !== null;
+		if ( onSphere && previousOnSphere && x > 0 ) {
+
+			const k = ( y * WIDTH + x ) * 4;
+			contrast += Math.abs( pixels[ k ] - pixels[ k - 4 ] ) + Math.abs( pixels[ k + 1 ] - pixels[ k - 3 ] ) + Math.abs( pixels[ k + 2 ] - pixels[ k - 2 ] );
+			pairs ++;
+
+		}
+
+		previousOnSphere = onSphere;
 		if ( t === null ) continue;
 		spherePixels ++;
 
@@ -235,7 +250,7 @@ window.runReflectionOracle = async ( variant: ReflectionVariant ): Promise<Oracl
 	probe.dispose();
 	cubeTexture?.dispose();
 
-	return { considered, matched, fraction: considered ? matched / considered : 0, spherePixels };
+	return { considered, matched, fraction: considered ? matched / considered : 0, spherePixels, sharpness: pairs ? contrast / pairs : 0 };
 
 };
 
