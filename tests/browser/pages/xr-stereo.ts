@@ -8,6 +8,7 @@ import {
 } from 'three';
 import { Reflector } from 'three/examples/jsm/objects/Reflector.js';
 import { LocalCubemap, StereoReflector, onEyeCameras } from 'three-local-cubemap';
+import { readDrawingBuffer } from '../../../examples/shared/harness.js';
 
 const WIDTH = 512;
 const HEIGHT = 256;
@@ -263,27 +264,6 @@ let recording: GLEvent[] | null = null;
 let shareLeft = false;
 let lastPixels = '';
 
-/** The default framebuffer as a PNG, read right after the frame was drawn (bottom row first in GL, flipped here). */
-function readCanvas(): string {
-
-	const gl = renderer.getContext() as WebGL2RenderingContext;
-	const width = gl.drawingBufferWidth, height = gl.drawingBufferHeight;
-	const data = new Uint8Array( width * height * 4 );
-	const bound = gl.getParameter( gl.FRAMEBUFFER_BINDING ) as WebGLFramebuffer | null;
-	gl.bindFramebuffer( gl.READ_FRAMEBUFFER, null );
-	gl.readPixels( 0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, data );
-	gl.bindFramebuffer( gl.READ_FRAMEBUFFER, bound );
-	const canvas = document.createElement( 'canvas' );
-	canvas.width = width;
-	canvas.height = height;
-	const context = canvas.getContext( '2d' ) as CanvasRenderingContext2D;
-	const image = context.createImageData( width, height );
-	for ( let y = 0; y < height; y ++ ) image.data.set( data.subarray( ( height - 1 - y ) * width * 4, ( height - y ) * width * 4 ), y * width * 4 );
-	context.putImageData( image, 0, 0 );
-	return canvas.toDataURL( 'image/png' );
-
-}
-
 function installShareLeft(): void {
 
 	const r = reflector as StereoReflector;
@@ -322,7 +302,7 @@ function frames( count: number, record = false ): Promise<GLEvent[]> {
 			for ( let e = renderer.getContext().getError(), i = 0; e !== 0 && i < 8; e = renderer.getContext().getError(), i ++ ) console.error( `WebGL error ${e} in frame ${n}` );
 			if ( n >= count ) {
 
-				lastPixels = readCanvas();
+				lastPixels = readDrawingBuffer( renderer );
 
 				renderer.setAnimationLoop( null );
 				resolve( log );
