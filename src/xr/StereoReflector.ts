@@ -1,11 +1,12 @@
 import {
-	Box3, BufferGeometry, Color, CubeTexture, DataTexture, HalfFloatType, Layers, Matrix3, Matrix4, Mesh, OrthographicCamera,
-	PerspectiveCamera, Plane, PlaneGeometry, RGBAFormat, ShaderMaterial, Sphere, Vector2, Vector3,
+	Box3, BufferGeometry, Color, CubeTexture, HalfFloatType, Layers, Matrix3, Matrix4, Mesh, OrthographicCamera,
+	PerspectiveCamera, Plane, PlaneGeometry, ShaderMaterial, Sphere, Vector2, Vector3,
 	type Camera, type ColorRepresentation, type Vector4, type Object3D, type Scene, type Texture, type WebGLRenderer,
 	WebGLRenderTarget,
 } from 'three';
 import type { LocalCubemap } from '../probe/LocalCubemap.js';
 import { describe, fail } from '../probe/validation.js';
+import { createSolidCubeTexture } from '../probe/solidCubeTexture.js';
 import { CHUNK_PREFIX, registerLocalCubemapChunks } from '../material/chunks.js';
 import { eyeSeesMirror, mirrorCamera, type MirrorCameraMatrices } from './mirrorCamera.js';
 import { getEyeCamerasGeneration, getEyeIndex, onEyeCameras } from './eyeCameras.js';
@@ -304,7 +305,7 @@ export class StereoReflector extends Mesh<BufferGeometry, ShaderMaterial> {
 			// Drawn into the probe's own cubemap (a capture): sampling it would be a feedback loop.
 			const target = renderer.getRenderTarget();
 			const capturing = target !== null && target.texture === probe.texture;
-			uniforms.reflectorProbeMap.value = capturing ? ( this.probePlaceholder ??= createBlackCubeTexture() ) : probe.texture;
+			uniforms.reflectorProbeMap.value = capturing ? ( this.probePlaceholder ??= createSolidCubeTexture( 255 ) ) : probe.texture;
 			uniforms.reflectorProbeFlip.value = probe.texture.isRenderTargetTexture ? 1 : - 1;
 			uniforms.reflectorNormal.value.copy( this.plane.normal );
 
@@ -539,22 +540,5 @@ export class StereoReflector extends Mesh<BufferGeometry, ShaderMaterial> {
 		}
 
 	}
-
-}
-
-function createBlackCubeTexture(): CubeTexture {
-
-	const faces = Array.from( { length: 6 }, () => {
-
-		const face = new DataTexture( new Uint8Array( [ 0, 0, 0, 255 ] ), 1, 1, RGBAFormat );
-		face.needsUpdate = true;
-		return face;
-
-	} );
-	const texture = new CubeTexture( faces as unknown as HTMLImageElement[] );
-	texture.format = RGBAFormat;
-	texture.generateMipmaps = false;
-	texture.needsUpdate = true;
-	return texture;
 
 }
