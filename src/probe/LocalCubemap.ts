@@ -5,6 +5,7 @@ import {
 } from 'three';
 import { LocalCubemapUniforms } from './LocalCubemapUniforms.js';
 import { boxContains } from './boxIntersection.js';
+import { CoverageCube } from '../shadow/coverageCube.js';
 import { assertFiniteVector, assertInvertibleMatrix, assertValidBox, describe, fail } from './validation.js';
 
 export interface LocalCubemapOptions {
@@ -72,8 +73,9 @@ export class LocalCubemap {
 	readonly materials = new Set<Material>();
 
 	/**
-	 * The uniform shadow receivers sample (`localCubemapShadowMap`): the raw, mipmapped cubemap
-	 * (alpha = coverage). Shared by every shadowed material; capture() swaps its value for a
+	 * The uniform shadow receivers sample (`localCubemapShadowMap`), alpha = coverage, mipmapped:
+	 * after a capture an 8-bit copy of the cubemap's alpha (cheaper to filter than the half-float
+	 * cubemap), else the cubemap itself. Shared by every shadowed material; capture() swaps its value for a
 	 * transparent stand-in meanwhile (no feedback loop). A ShaderMaterial should use it too.
 	 */
 	readonly shadowTexture: { value: Texture | null } = { value: null };
@@ -87,6 +89,8 @@ export class LocalCubemap {
 	private restoreCanvas: HTMLCanvasElement | OffscreenCanvas | null = null;
 	private feedbackPlaceholder: CubeTexture | null = null;
 	private shadowPlaceholder: CubeTexture | null = null;
+	/** The 8-bit copy of the captured alpha that shadowTexture holds after a capture. */
+	private coverage: CoverageCube | null = null;
 
 	constructor( options: LocalCubemapOptions ) {
 
@@ -255,11 +259,12 @@ export class LocalCubemap {
 
 			camera.update( renderer, scene );
 			captureAlpha( renderer, scene, camera );
+			( this.coverage ??= new CoverageCube( target.width ) ).copy( renderer, target.texture, target.width );
 
 		} finally {
 
 			for ( const holder of swapped ) holder.envMap = target.texture;
-			this.shadowTexture.value = this.texture;
+			this.shadowTexture.value = this.coverage ? this.coverage.texture : this.texture;
 
 		}
 
@@ -321,6 +326,9 @@ export class LocalCubemap {
 		this.feedbackPlaceholder = null;
 		this.shadowPlaceholder?.dispose();
 		this.shadowPlaceholder = null;
+		this.coverage?.dispose();
+		this.coverage = null;
+		this.shadowTexture.value = this.texture;
 		this.cubeCamera = null;
 
 	}

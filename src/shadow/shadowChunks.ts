@@ -38,7 +38,8 @@ export function registerShadowChunks(): void {
 
 	}
 
-	table[ SHADOW_LIGHTS_CHUNK ] = source;
+	// Each shadowed light's visibility, once per fragment, before three's light loops pick it up.
+	table[ SHADOW_LIGHTS_CHUNK ] = `#ifdef LOCAL_CUBEMAP_SHADOWS\n\tlocalCubemapShadowsBegin();\n#endif\n${source}`;
 	registered = true;
 
 }
