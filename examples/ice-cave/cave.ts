@@ -219,6 +219,7 @@ export function createIceCave( options: IceCaveOptions ): IceCave {
 			const reflects = reflective.includes( material );
 			const local = techniques.reflections === 'local' && reflects;
 			if ( local || shadows.length > 0 ) applyLocalCubemap( material, probe, { reflections: local, shadows } );
+			// plain: three's own lookup of the same prefiltered cubemap (set again after each bake).
 			if ( reflects && techniques.reflections === 'plain' ) material.envMap = probe.environmentTexture;
 			if ( reflects && techniques.reflections === 'cubeCamera' ) material.envMap = ensureCubeCamera().texture;
 			material.needsUpdate = true;
@@ -255,6 +256,8 @@ export function createIceCave( options: IceCaveOptions ): IceCave {
 		// the walls' own reflections into the bake. The probe bakes the same way again by itself
 		// after a lost WebGL context.
 		probe.capture( renderer, scene, { bounces: 2 } );
+		// The PMREM exists from the first bake on; materials with plain reflections get it now.
+		if ( techniques.reflections === 'plain' ) for ( const material of reflective ) material.envMap = probe.environmentTexture;
 
 	}
 

@@ -1,9 +1,10 @@
 import {
-	Box3, Color, CubeCamera, CubeTexture, DataTexture, HalfFloatType, Layers, LinearMipmapLinearFilter, Matrix4,
-	PMREMGenerator, RGBAFormat, Vector3, WebGLCubeRenderTarget,
+	Box3, Color, CubeCamera, CubeTexture, HalfFloatType, Layers, LinearMipmapLinearFilter, Matrix4,
+	PMREMGenerator, Vector3, WebGLCubeRenderTarget,
 	type Material, type Object3D, type Texture, type TextureDataType, type WebGLRenderer,
 } from 'three';
 import { LocalCubemapUniforms } from './LocalCubemapUniforms.js';
+import { createSolidCubeTexture } from './solidCubeTexture.js';
 import { boxContains } from './boxIntersection.js';
 import { CoverageCube } from '../shadow/coverageCube.js';
 import { assertFiniteVector, assertInvertibleMatrix, assertValidBox, describe, fail } from './validation.js';
@@ -232,7 +233,7 @@ export class LocalCubemap {
 
 		// A material sampling the very cubemap being rendered into is a WebGL feedback loop;
 		// give those a black stand-in of the same kind (same program) for the capture.
-		const placeholder = this.feedbackPlaceholder ??= createBlackCubeTexture();
+		const placeholder = this.feedbackPlaceholder ??= createSolidCubeTexture( 255 );
 		const swapped: Array<{ envMap: Texture | null }> = [];
 		scene.traverse( ( object ) => {
 
@@ -253,7 +254,7 @@ export class LocalCubemap {
 		} );
 
 		// Shadow receivers sample the cubemap too: a transparent stand-in leaves them lit meanwhile.
-		this.shadowTexture.value = this.shadowPlaceholder ??= createCubeTexture( 0 );
+		this.shadowTexture.value = this.shadowPlaceholder ??= createSolidCubeTexture( 0 );
 
 		try {
 
@@ -384,29 +385,5 @@ function captureAlpha( renderer: WebGLRenderer, scene: Object3D, camera: CubeCam
 		renderer.shadowMap.needsUpdate = shadowNeedsUpdate;
 
 	}
-
-}
-
-function createBlackCubeTexture(): CubeTexture {
-
-	return createCubeTexture( 255 );
-
-}
-
-/** A 1×1 black cube texture with the given alpha (0–255). */
-function createCubeTexture( alpha: number ): CubeTexture {
-
-	const faces = Array.from( { length: 6 }, () => {
-
-		const face = new DataTexture( new Uint8Array( [ 0, 0, 0, alpha ] ), 1, 1, RGBAFormat );
-		face.needsUpdate = true;
-		return face;
-
-	} );
-	const texture = new CubeTexture( faces as unknown as HTMLImageElement[] );
-	texture.format = RGBAFormat;
-	texture.generateMipmaps = false;
-	texture.needsUpdate = true;
-	return texture;
 
 }
