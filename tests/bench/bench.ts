@@ -1,7 +1,7 @@
 // Runs one benchmark variant in this page: fixed frames of the Ice Cave, each timed from the
 // start of its render to the end of the GPU work (gl.finish plus a one-pixel read, so a
 // software rasterizer has really drawn it).
-import { PerspectiveCamera, WebGLRenderer } from 'three';
+import { PerspectiveCamera, WebGLRenderer, type Mesh, type MeshStandardMaterial } from 'three';
 import { XRDevice, metaQuest3 } from 'iwer';
 import { createIceCave, DYNAMIC_LAYER, POOL_LAYER, type IceCave } from '../../examples/ice-cave/cave.js';
 import { VARIANTS } from './variants.js';
@@ -88,6 +88,10 @@ async function run( name: string, frames: number, repetitions: number ): Promise
 	if ( xr ) await enterXR();
 
 	const cave: IceCave = createIceCave( { renderer, techniques: variant.techniques } );
+	// A variant that silently lost its technique would make every ratio a lie.
+	const walls = ( cave.scene.getObjectByName( 'chamber' ) as Mesh ).material as MeshStandardMaterial;
+	if ( variant.techniques.reflections !== 'none' && ! walls.envMap ) throw new Error( `variant ${name}: the cave walls have no envMap` );
+	if ( variant.techniques.pool !== 'none' && ! cave.pool ) throw new Error( `variant ${name}: no pool` );
 	if ( variant.pointLightShadowMap ) {
 
 		// What a user would do without cubemap shadows: the whole cave casts into a shadow map.
