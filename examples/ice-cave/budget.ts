@@ -2,6 +2,8 @@
 // texture memory. Aims: <= 60 draw calls per eye, <= 150k triangles, one shadow map, no cubemap
 // re-rendered per frame.
 import type { Light, Texture, WebGLRenderer, WebGLRenderTarget } from 'three';
+import type { StereoReflector } from 'three-local-cubemap';
+import type { IceCave } from './cave.js';
 
 export const BUDGET = { drawCallsPerEye: 60, trianglesPerEye: 150_000, shadowMaps: 1 };
 
@@ -52,7 +54,7 @@ export function measureFrame( renderer: WebGLRenderer, render: () => void, extra
 		trianglesPerEye: renderer.info.render.triangles / eyes,
 		programs: renderer.info.programs?.length ?? 0,
 		textureMegabytes: extra.textureBytes / ( 1024 * 1024 ),
-		shadowMaps: extra.lights.filter( ( l ) => l.castShadow ).length,
+		shadowMaps: extra.lights.filter( ( l ) => l.castShadow && ( l as { shadow?: unknown } ).shadow ).length, // a HemisphereLight has no shadow to cast
 		cubemapsRenderedPerFrame: extra.cubemapsRenderedPerFrame,
 	};
 	renderer.info.autoReset = autoReset;
@@ -72,5 +74,36 @@ export function formatBudget( b: FrameBudget ): string {
 		`cubemaps re-rendered / frame ${b.cubemapsRenderedPerFrame}${mark( b.cubemapsRenderedPerFrame === 0 )}`,
 		`eyes ${b.eyes}`,
 	].join( '<br>' );
+
+}
+
+function cubeBytes( texture: Texture | null ): number {
+
+	const face = ( texture?.image as Array<{ width: number }> | undefined )?.[ 0 ];
+	return texture && face ? textureBytes( texture, face.width, face.width, 6 ) : 0;
+
+}
+
+/** What the cave keeps on the GPU in textures: the probe (cube, PMREM, shadow coverage), the sun's shadow map, the pool's per-eye targets. */
+export function caveTextureBytes( cave: IceCave ): number {
+
+	const { probe } = cave;
+	let bytes = cubeBytes( probe.texture ) + cubeBytes( probe.environmentTexture );
+	if ( probe.shadowTexture.value !== probe.texture ) bytes += cubeBytes( probe.shadowTexture.value );
+	bytes += targetBytes( cave.sun.shadow.map as WebGLRenderTarget | null );
+	const pool = cave.pool as StereoReflector | null;
+	if ( pool && ( pool as { isStereoReflector?: boolean } ).isStereoReflector ) {
+
+		for ( let eye = 0; eye < 2; eye ++ ) {
+
+			const texture = pool.getEyeTexture( eye );
+			const image = texture?.image as { width: number; height: number } | undefined;
+			if ( texture && image ) bytes += textureBytes( texture, image.width, image.height ) + image.width * image.height * 4; // + depth
+
+		}
+
+	}
+
+	return bytes;
 
 }

@@ -1,14 +1,13 @@
 // The Ice Cave: sunlight through openings as soft cubemap shadows, icy walls and crystals with
 // parallax-corrected reflections, a frozen pool reflecting the cave (probe) and the moving
 // objects (planar, per eye), ordinary shadow maps for the moving objects. Desktop and WebXR.
-import { Box3Helper, Mesh, MeshBasicMaterial, PerspectiveCamera, SphereGeometry, Vector2, Vector3 } from 'three';
+import { Box3Helper, Mesh, MeshBasicMaterial, PerspectiveCamera, SphereGeometry, Vector3 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import GUI from 'lil-gui';
 import { addInfo, createRenderer, isTest, params, startLoop } from '../shared/harness.js';
 import { setupXR } from '../shared/xr.js';
 import { createIceCave, DYNAMIC_LAYER, POOL_LAYER } from './cave.js';
-import { formatBudget, measureFrame, targetBytes, textureBytes, type FrameBudget } from './budget.js';
-import type { CubeTexture, WebGLRenderTarget } from 'three';
+import { caveTextureBytes, formatBudget, measureFrame, type FrameBudget } from './budget.js';
 
 const renderer = createRenderer();
 renderer.shadowMap.enabled = true;
@@ -68,27 +67,7 @@ budgetPanel.className = 'info';
 Object.assign( budgetPanel.style, { top: 'auto', bottom: '8px', fontFamily: 'ui-monospace, monospace', fontSize: '12px' } );
 document.body.appendChild( budgetPanel );
 
-function textureMemory(): number {
 
-	const cube = probe.texture as CubeTexture & { image: Array<{ width: number }> };
-	const pmrem = probe.environmentTexture as ( CubeTexture & { image: Array<{ width: number }> } ) | null;
-	let bytes = textureBytes( probe.texture, cube.image[ 0 ].width, cube.image[ 0 ].width, 6 );
-	if ( pmrem ) bytes += textureBytes( pmrem, pmrem.image[ 0 ].width, pmrem.image[ 0 ].width, 6 );
-	bytes += targetBytes( cave.sun.shadow.map as WebGLRenderTarget | null );
-	if ( cave.pool ) {
-
-		// Per-eye reflection textures at half the eye's resolution.
-		const eyes = renderer.xr.isPresenting ? 2 : 1;
-		const size = renderer.getDrawingBufferSize( drawingBuffer );
-		bytes += eyes * ( size.x / eyes ) * 0.5 * size.y * 0.5 * 8;
-
-	}
-
-	return bytes;
-
-}
-
-const drawingBuffer = new Vector2();
 let lastBudget: FrameBudget | null = null;
 let sinceBudget = 0;
 let time = 0;
@@ -97,7 +76,7 @@ let time = 0;
 function measureBudget(): FrameBudget {
 
 	return measureFrame( renderer, () => renderer.render( scene, camera ), {
-		textureBytes: textureMemory(),
+		textureBytes: caveTextureBytes( cave ),
 		lights: [ cave.sun ],
 		cubemapsRenderedPerFrame: cave.techniques.reflections === 'cubeCamera' ? 1 : 0,
 	} );

@@ -38,7 +38,7 @@ test( 'benchmark', async ( { browser } ) => {
 
 	} );
 
-	const runs = new Map<string, { repetitions: number[]; drawCalls: number }>();
+	const runs = new Map<string, { repetitions: number[]; budget: BenchRun[ 'budget' ] }>();
 	// Rounds interleave the variants, so slow drift of the machine hits all of them alike.
 	for ( let round = 0; round < rounds; round ++ ) {
 
@@ -46,10 +46,10 @@ test( 'benchmark', async ( { browser } ) => {
 
 			const page = variant.xr ? pages.xr! : pages.desktop;
 			const run = await page.evaluate( ( [ name, n ] ) => window.bench.run( name as string, n as number, 1 ), [ variant.name, frames ] ) as BenchRun;
-			const entry = runs.get( variant.name ) ?? { repetitions: [], drawCalls: run.drawCalls };
+			const entry = runs.get( variant.name ) ?? { repetitions: [], budget: run.budget };
 			entry.repetitions.push( ...run.repetitions );
 			runs.set( variant.name, entry );
-			console.log( `round ${round + 1}/${rounds} ${variant.name}: ${run.repetitions.map( ( ms ) => ms.toFixed( 2 ) ).join( ', ' )} ms/frame, ${run.drawCalls} draw calls` );
+			console.log( `round ${round + 1}/${rounds} ${variant.name}: ${run.repetitions.map( ( ms ) => ms.toFixed( 2 ) ).join( ', ' )} ms/frame, ${run.budget.drawCallsPerEye} draw calls per eye` );
 
 		}
 

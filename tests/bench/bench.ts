@@ -1,17 +1,17 @@
 // Runs one benchmark variant in this page: fixed frames of the Ice Cave, each timed from the
 // start of its render to the end of the GPU work (gl.finish plus a one-pixel read, so a
 // software rasterizer has really drawn it).
-import { PerspectiveCamera, WebGLRenderer, type Mesh, type MeshStandardMaterial } from 'three';
+import { PerspectiveCamera, WebGLRenderer, type Light, type Mesh, type MeshStandardMaterial } from 'three';
 import { XRDevice, metaQuest3 } from 'iwer';
 import { createIceCave, DYNAMIC_LAYER, POOL_LAYER, type IceCave } from '../../examples/ice-cave/cave.js';
 import { VARIANTS } from './variants.js';
+import { caveTextureBytes, measureFrame, type FrameBudget } from '../../examples/ice-cave/budget.js';
 
 export interface BenchRun {
 	variant: string;
 	/** Milliseconds per frame, one entry per repetition (each the mean of `frames` frames). */
 	repetitions: number[];
-	drawCalls: number;
-	programs: number;
+	budget: FrameBudget;
 }
 
 const params = new URLSearchParams( location.search );
@@ -142,14 +142,25 @@ async function run( name: string, frames: number, repetitions: number ): Promise
 
 	}
 
-	renderer.info.autoReset = false;
-	renderer.info.reset();
-	await eachFrame( 1, render );
-	const drawCalls = renderer.info.render.calls;
-	renderer.info.autoReset = true;
-	const programs = renderer.info.programs?.length ?? 0;
+	// The demo's budget of one more frame, every pass counted.
+	const lights: Light[] = [];
+	cave.scene.traverse( ( o ) => {
+
+		if ( ( o as Light ).isLight ) lights.push( o as Light );
+
+	} );
+	let budget: FrameBudget | null = null;
+	await eachFrame( 1, () => {
+
+		budget = measureFrame( renderer, render, {
+			textureBytes: caveTextureBytes( cave ),
+			lights,
+			cubemapsRenderedPerFrame: variant.techniques.reflections === 'cubeCamera' ? 1 : 0,
+		} );
+
+	} );
 	cave.dispose();
-	return { variant: name, repetitions: results, drawCalls, programs };
+	return { variant: name, repetitions: results, budget: budget! };
 
 }
 

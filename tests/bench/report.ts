@@ -1,5 +1,6 @@
 // The benchmark's report: medians, ratios to each variant's baseline, targets, JSON and an SVG chart.
 import { VARIANTS } from './variants.js';
+import type { FrameBudget } from '../../examples/ice-cave/budget.js';
 
 export interface VariantResult {
 	name: string;
@@ -8,7 +9,8 @@ export interface VariantResult {
 	repetitions: number[];
 	medianMs: number;
 	ratio: number;
-	drawCalls: number;
+	/** The demo's budget for this variant (one frame, every pass counted). */
+	budget: FrameBudget;
 }
 
 export interface Target {
@@ -27,14 +29,14 @@ export function median( values: number[] ): number {
 
 }
 
-export function summarise( runs: Map<string, { repetitions: number[]; drawCalls: number }> ): VariantResult[] {
+export function summarise( runs: Map<string, { repetitions: number[]; budget: FrameBudget }> ): VariantResult[] {
 
 	const medians = new Map( [ ...runs ].map( ( [ name, r ] ) => [ name, median( r.repetitions ) ] ) );
 	return VARIANTS.filter( ( v ) => runs.has( v.name ) ).map( ( v ) => {
 
 		const run = runs.get( v.name )!;
 		const medianMs = medians.get( v.name )!;
-		return { name: v.name, label: v.label, baseline: v.baseline, repetitions: run.repetitions, medianMs, ratio: medianMs / medians.get( v.baseline )!, drawCalls: run.drawCalls };
+		return { name: v.name, label: v.label, baseline: v.baseline, repetitions: run.repetitions, medianMs, ratio: medianMs / medians.get( v.baseline )!, budget: run.budget };
 
 	} );
 
@@ -58,8 +60,17 @@ export function targets( results: VariantResult[] ): Target[] {
 
 export function table( results: VariantResult[] ): string {
 
-	const rows = results.map( ( v ) => `| ${v.label} | ${v.medianMs.toFixed( 2 )} | ${v.ratio.toFixed( 2 )}× ${v.baseline === 'baseline' ? '' : '(of XR baseline)'} | ${v.drawCalls} |` );
-	return [ '| variant | median ms / frame | ratio | draw calls |', '| --- | ---: | ---: | ---: |', ...rows ].join( '\n' );
+	const rows = results.map( ( v ) => {
+
+		const b = v.budget;
+		return `| ${v.label} | ${v.medianMs.toFixed( 1 )} | ${v.ratio.toFixed( 2 )}×${v.baseline === 'baseline' ? '' : ' (of XR baseline)'} | ${b.drawCallsPerEye.toFixed( 1 )} | ${( b.trianglesPerEye / 1000 ).toFixed( 1 )}k | ${b.programs} | ${b.textureMegabytes.toFixed( 1 )} | ${b.shadowMaps} | ${b.cubemapsRenderedPerFrame} |`;
+
+	} );
+	return [
+		'| variant | median ms / frame | ratio | draw calls / eye | triangles / eye | programs | texture MB | shadow maps | cubemaps / frame |',
+		'| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |',
+		...rows,
+	].join( '\n' );
 
 }
 
