@@ -99,7 +99,10 @@ export function setupXR( renderer: WebGLRenderer, options: XRSetupOptions ): XRS
 			}
 
 			if ( Math.abs( x ) < 0.15 && Math.abs( y ) < 0.15 ) return;
-			renderer.xr.getCamera().getWorldDirection( forward );
+			// The user camera, not xr.getCamera(): three keeps the former's world matrix in step with
+			// the headset under the dolly, while getWorldDirection() would recompute the ArrayCamera's
+			// without the dolly (it has no parent) and walk the wrong way once the dolly has turned.
+			options.camera.getWorldDirection( forward );
 			forward.y = 0;
 			if ( forward.lengthSq() < 1e-6 ) return;
 			forward.normalize();

@@ -105,3 +105,63 @@ test( 'disposing the demo scene returns renderer.info.memory and programs to the
 	expect( result.end ).toEqual( result.start );
 
 } );
+
+test( 'in the emulated headset the thumbstick walks the viewer the way the head faces', async ( { page } ) => {
+
+	const problems = await openExample( page, 'ice-cave', 'emulate&enter' );
+	const walked = await page.evaluate( async () => {
+
+		type Vec = { x: number; y: number; z: number };
+		const example = window.__example as {
+			renderer: import( 'three' ).WebGLRenderer;
+			scene: import( 'three' ).Scene;
+			camera: import( 'three' ).PerspectiveCamera;
+			xr: { device: { controllers: Record<string, { updateAxes( id: string, x: number, y: number ): void }> }; locomotion( delta: number ): void };
+		};
+		const { renderer, scene, camera, xr } = example;
+		// The viewer as three places it: the user camera follows the headset, under the dolly.
+		const head = (): Vec => {
+
+			const p = camera.getWorldPosition( camera.position.clone() );
+			return { x: p.x, y: p.y, z: p.z };
+
+		};
+
+		const facing = camera.getWorldDirection( camera.position.clone() );
+		const before = head();
+		xr.device.controllers.right.updateAxes( 'thumbstick', 0, - 1 ); // stick forward
+		// The test loop has stopped: run the XR session's frames by hand.
+		await new Promise<void>( ( resolve ) => {
+
+			let frames = 0;
+			renderer.setAnimationLoop( () => {
+
+				xr.locomotion( 1 / 60 );
+				renderer.render( scene, camera );
+				if ( ++ frames === 30 ) {
+
+					renderer.setAnimationLoop( null );
+					resolve();
+
+				}
+
+			} );
+
+		} );
+		xr.device.controllers.right.updateAxes( 'thumbstick', 0, 0 );
+		return { before, after: head(), facing: { x: facing.x, z: facing.z } };
+
+	} );
+
+	expect( problems.errors ).toEqual( [] );
+	const moved = { x: walked.after.x - walked.before.x, z: walked.after.z - walked.before.z };
+	const distance = Math.hypot( moved.x, moved.z );
+	const facingLength = Math.hypot( walked.facing.x, walked.facing.z );
+	// 30 frames at 1.6 m/s with the stick fully forward: about 0.8 m, along the head's facing on the floor
+	// (the viewer starts turned towards the pool, so a walk along the untouched -z would fail).
+	expect( distance ).toBeGreaterThan( 0.6 );
+	expect( distance ).toBeLessThan( 1.0 );
+	expect( ( moved.x * walked.facing.x + moved.z * walked.facing.z ) / ( distance * facingLength ) ).toBeGreaterThan( 0.95 );
+	expect( Math.abs( walked.facing.x ), 'the start heading is turned' ).toBeGreaterThan( 0.3 );
+
+} );
