@@ -1,29 +1,19 @@
 // Cubemap shadows in emulated WebXR (iwer, both eyes side by side): three draws each eye with its
 // own view matrix and its own view-space light uniforms, and the shader must still recognise the
 // shadowed light in both. Returns, per eye, the floor point and brightness under every pixel.
-import { XRDevice, metaQuest3 } from 'iwer';
 import {
 	Box3, Color, DoubleSide, Euler, Mesh, MeshBasicMaterial, MeshLambertMaterial, PerspectiveCamera, PlaneGeometry,
-	PointLight, Quaternion, Scene, Vector3, WebGLRenderer,
+	PointLight, Quaternion, Scene, Vector3,
 } from 'three';
 import { LocalCubemap, applyLocalCubemap } from 'three-local-cubemap';
+import { createEmulatedHeadset } from './emulatedHeadset.js';
 import { ORACLE_ROOM, type Vec3 } from '../../oracle/shadowRoom.js';
 
 const WIDTH = 512;
 const HEIGHT = 256;
 
 // A wide IPD: the eyes' view spaces differ by 30 cm, far beyond the light-matching tolerance.
-const device = new XRDevice( metaQuest3, { stereoEnabled: true, ipd: 0.3 } );
-device.installRuntime( { forceInstall: true } );
-device.stereoEnabled = true;
-device.ipd = 0.3;
-
-const renderer = new WebGLRenderer( { antialias: false, preserveDrawingBuffer: true } );
-renderer.setPixelRatio( 1 );
-renderer.setSize( WIDTH, HEIGHT );
-renderer.xr.enabled = true;
-renderer.xr.setReferenceSpaceType( 'local-floor' );
-document.body.appendChild( renderer.domElement );
+const { device, renderer } = createEmulatedHeadset( WIDTH, HEIGHT );
 
 const camera = new PerspectiveCamera( 90, WIDTH / HEIGHT, 0.05, 20 );
 const scene = new Scene();

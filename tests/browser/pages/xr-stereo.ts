@@ -1,13 +1,13 @@
 // Test page for StereoReflector in emulated WebXR (iwer, Quest 3, both eyes side by side on the
 // canvas). The spec drives it through window.__xrTest: build a scene, enter/leave XR, render
 // frames, read the canvas, the eye cameras and a log of framebuffer binds and draws.
-import { XRDevice, metaQuest3 } from 'iwer';
 import {
 	BoxGeometry, Box3, Color, Layers, Mesh, MeshBasicMaterial, PerspectiveCamera, PlaneGeometry, Quaternion,
-	Euler, Scene, SphereGeometry, Vector3, Vector4, WebGLRenderer, WebGLRenderTarget, BackSide, type Camera,
+	Euler, Scene, SphereGeometry, Vector3, Vector4, WebGLRenderTarget, BackSide, type Camera, type WebGLRenderer,
 } from 'three';
 import { Reflector } from 'three/examples/jsm/objects/Reflector.js';
 import { LocalCubemap, StereoReflector, onEyeCameras } from 'three-local-cubemap';
+import { createEmulatedHeadset } from './emulatedHeadset.js';
 import { readDrawingBuffer } from '../../../examples/shared/harness.js';
 
 const WIDTH = 512;
@@ -15,17 +15,7 @@ const HEIGHT = 256;
 /** Layer of the objects only the reflections see (mirror scene) or of the dynamic objects (combined). */
 const MARKER_LAYER = 3;
 
-const device = new XRDevice( metaQuest3, { stereoEnabled: true, ipd: 0.3 } );
-device.installRuntime( { forceInstall: true } );
-device.stereoEnabled = true;
-device.ipd = 0.3;
-
-const renderer = new WebGLRenderer( { antialias: false, preserveDrawingBuffer: true } );
-renderer.setPixelRatio( 1 );
-renderer.setSize( WIDTH, HEIGHT );
-renderer.xr.enabled = true;
-renderer.xr.setReferenceSpaceType( 'local-floor' );
-document.body.appendChild( renderer.domElement );
+const { device, renderer } = createEmulatedHeadset( WIDTH, HEIGHT );
 
 const camera = new PerspectiveCamera( 90, WIDTH / HEIGHT, 0.05, 100 );
 
