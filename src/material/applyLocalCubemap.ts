@@ -2,7 +2,8 @@ import type { Material, Texture, WebGLProgramParametersWithUniforms, WebGLRender
 import type { LocalCubemap } from '../probe/LocalCubemap.js';
 import { describe, fail } from '../probe/validation.js';
 import { CHUNK_PREFIX, registerLocalCubemapChunks } from './chunks.js';
-import { createShadowUniforms, hasMipmaps, keepShadowUniforms, resolveShadows, type LocalCubemapShadowOptions } from '../shadow/shadowLights.js';
+import { createShadowUniforms, hasMipmaps, resolveShadows, type LocalCubemapShadowOptions } from '../shadow/shadowLights.js';
+import { MaterialUniforms } from './materialUniforms.js';
 import { registerShadowChunks, SHADOW_LIGHTS_CHUNK } from '../shadow/shadowChunks.js';
 
 export interface LocalCubemapMaterialOptions {
@@ -24,9 +25,6 @@ interface Binding {
 	onBeforeCompile: Material[ 'onBeforeCompile' ];
 	ownCustomProgramCacheKey: boolean;
 	customProgramCacheKey: Material[ 'customProgramCacheKey' ];
-	/** Only set when the binding has shadows (see keepShadowUniforms). */
-	ownOnBeforeRender: boolean;
-	onBeforeRender: Material[ 'onBeforeRender' ] | null;
 	/** EventDispatcher creates `_listeners` on first use; an exact restore removes it again. */
 	ownListeners: boolean;
 	onDispose: () => void;
@@ -37,12 +35,8 @@ type EnvMapped = Material & { envMap: Texture | null; defines?: Record<string, u
 const WHERE = 'applyLocalCubemap';
 const KNOWN_OPTIONS = new Set( [ 'reflections', 'shadows' ] );
 const bindings = new WeakMap<Material, Binding>();
-/**
- * One `localCubemap` uniform object per material, for its whole life: three keeps the uniforms of
- * a compiled program with the material and reuses them without calling onBeforeCompile again, so
- * a rebinding to another probe changes this object's value instead of handing three a new one.
- */
-const probeUniforms = new WeakMap<Material, { value: LocalCubemap[ 'uniform' ][ 'value' ] }>();
+/** Each material's uniforms, kept across bindings (see MaterialUniforms). */
+const materialUniforms = new WeakMap<Material, MaterialUniforms>();
 
 type Kind = 'basic' | 'lambert' | 'phong' | 'physical';
 
@@ -162,7 +156,6 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 	const own = ( name: string ) => Object.prototype.hasOwnProperty.call( material, name );
 	const previousOnBeforeCompile = material.onBeforeCompile;
 	const previousCacheKey = material.customProgramCacheKey;
-	const previousOnBeforeRender = material.onBeforeRender;
 
 	const binding: Binding = {
 		probe,
@@ -172,8 +165,6 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 		onBeforeCompile: previousOnBeforeCompile,
 		ownCustomProgramCacheKey: own( 'customProgramCacheKey' ),
 		customProgramCacheKey: previousCacheKey,
-		ownOnBeforeRender: own( 'onBeforeRender' ),
-		onBeforeRender: shadowUniforms ? previousOnBeforeRender : null,
 		ownListeners: own( '_listeners' ),
 		onDispose: () => {
 
@@ -188,16 +179,16 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 	target.defines = { ...( binding.defines ?? {} ), ...defines };
 	if ( resolved.reflections ) target.envMap = probe.envMapFor( material );
 
-	const probeUniform = probeUniforms.get( material ) ?? { value: probe.uniform.value };
-	probeUniform.value = probe.uniform.value; // the probe's struct itself: probe.update() reaches every material
-	probeUniforms.set( material, probeUniform );
+	const uniforms = materialUniforms.get( material ) ?? new MaterialUniforms();
+	uniforms.bind( probe, shadowUniforms );
+	materialUniforms.set( material, uniforms );
 
 	material.onBeforeCompile = function ( this: Material, shader: WebGLProgramParametersWithUniforms, renderer: WebGLRenderer ) {
 
 		previousOnBeforeCompile.call( this, shader, renderer );
 		patchShader( shader, material, kind, shadowed );
-		shader.uniforms.localCubemap = probeUniform;
-		if ( shadowUniforms ) Object.assign( shader.uniforms, shadowUniforms );
+		// All entries, whatever this binding uses: a later binding may reuse this compile's uniforms.
+		Object.assign( shader.uniforms, uniforms.entries );
 
 	};
 
@@ -206,17 +197,6 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 		return `${previousCacheKey.call( this )}|${programKey}`;
 
 	};
-
-	if ( shadowUniforms ) {
-
-		material.onBeforeRender = function ( this: Material, ...args: Parameters<Material[ 'onBeforeRender' ]> ) {
-
-			previousOnBeforeRender.apply( this, args );
-			keepShadowUniforms( args[ 0 ], material, shadowUniforms );
-
-		};
-
-	}
 
 	bindings.set( material, binding );
 	probe.materials.add( material );
@@ -233,7 +213,7 @@ export function removeLocalCubemap<T extends Material>( material: T ): T {
 	if ( ! binding ) return material;
 
 	const target = material as unknown as EnvMapped;
-	const restore = ( name: 'onBeforeCompile' | 'customProgramCacheKey' | 'onBeforeRender', wasOwn: boolean, value: unknown ) => {
+	const restore = ( name: 'onBeforeCompile' | 'customProgramCacheKey', wasOwn: boolean, value: unknown ) => {
 
 		if ( wasOwn ) ( material as unknown as Record<string, unknown> )[ name ] = value;
 		else delete ( material as unknown as Record<string, unknown> )[ name ];
@@ -242,7 +222,6 @@ export function removeLocalCubemap<T extends Material>( material: T ): T {
 
 	restore( 'onBeforeCompile', binding.ownOnBeforeCompile, binding.onBeforeCompile );
 	restore( 'customProgramCacheKey', binding.ownCustomProgramCacheKey, binding.customProgramCacheKey );
-	if ( binding.onBeforeRender ) restore( 'onBeforeRender', binding.ownOnBeforeRender, binding.onBeforeRender );
 	target.envMap = binding.envMap;
 	if ( binding.defines === undefined ) delete target.defines;
 	else target.defines = binding.defines;

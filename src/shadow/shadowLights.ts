@@ -1,6 +1,6 @@
 import {
 	LinearFilter, NearestFilter, Vector3,
-	type DirectionalLight, type Light, type Material, type PointLight, type SpotLight, type WebGLRenderer,
+	type DirectionalLight, type Light, type PointLight, type SpotLight,
 } from 'three';
 import type { LocalCubemap } from '../probe/LocalCubemap.js';
 import { describe, fail } from '../probe/validation.js';
@@ -172,27 +172,5 @@ export function hasMipmaps( probe: LocalCubemap ): boolean {
 	const texture = probe.texture;
 	const mipmapFilter = texture.minFilter !== LinearFilter && texture.minFilter !== NearestFilter;
 	return mipmapFilter && ( texture.generateMipmaps || texture.mipmaps.length > 1 );
-
-}
-
-interface MaterialProperties {
-	uniforms?: Record<string, unknown>;
-	uniformsList?: unknown;
-}
-
-/**
- * three keeps one uniforms object per material, the one of its latest compile: a program found in
- * the material's own cache (shadows on → off → on, or rebinding with as many lights) is reused
- * without onBeforeCompile, and the uniforms of the binding in force would be missing (a sampler
- * left on unit 0 is a WebGL error). Called from the material's onBeforeRender, before three picks
- * the program: puts this binding's uniforms into that object, once per change.
- */
-export function keepShadowUniforms( renderer: WebGLRenderer, material: Material, uniforms: ShadowUniforms ): void {
-
-	const properties = ( renderer as unknown as { properties?: { get( o: object ): MaterialProperties } } ).properties?.get( material );
-	const current = properties?.uniforms;
-	if ( ! properties || ! current || current.localCubemapShadowLights === uniforms.localCubemapShadowLights ) return;
-	Object.assign( current, uniforms );
-	properties.uniformsList = null; // three rebuilds its upload list from the object
 
 }

@@ -127,14 +127,14 @@ describe( 'applyLocalCubemap shadows option', () => {
 
 	} );
 
-	it( 'removeLocalCubemap restores a shadowed material exactly, onBeforeRender included', () => {
+	it( 'removeLocalCubemap restores a shadowed material exactly, and its onBeforeRender is never touched', () => {
 
 		const material = new MeshPhongMaterial();
 		const ownRender = () => undefined;
 		material.onBeforeRender = ownRender;
 		const before = { own: Object.keys( material ).sort(), json: JSON.stringify( material.toJSON() ) };
 		applyLocalCubemap( material, probe(), { reflections: false, shadows: [ { light: new SpotLight(), softness: 1 } ] } );
-		expect( material.onBeforeRender ).not.toBe( ownRender );
+		expect( material.onBeforeRender ).toBe( ownRender );
 		removeLocalCubemap( material );
 		expect( material.onBeforeRender ).toBe( ownRender );
 		expect( Object.keys( material ).sort() ).toEqual( before.own );

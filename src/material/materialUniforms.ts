@@ -1,0 +1,41 @@
+import type { LocalCubemap } from '../probe/LocalCubemap.js';
+import type { ShadowLightUniform, ShadowUniforms } from '../shadow/shadowLights.js';
+
+const NO_LIGHTS: ShadowLightUniform[] = [];
+
+/**
+ * The uniforms applyLocalCubemap gives one material, for the material's whole life. three keeps a
+ * compiled program's uniforms with the material and, when it finds that program again in the
+ * material's cache (a rebinding to another probe, shadows switched off and on), reuses them
+ * without calling onBeforeCompile. So every entry is one object forever, and reads the binding
+ * in force when three uploads it.
+ */
+export class MaterialUniforms {
+
+	private probe: LocalCubemap | null = null;
+	private shadows: ShadowUniforms | null = null;
+	readonly entries: Readonly<Record<string, { readonly value: unknown }>>;
+
+	constructor() {
+
+		// eslint-disable-next-line @typescript-eslint/no-this-alias
+		const self = this;
+		this.entries = {
+			localCubemap: { get value() { return self.probe?.uniform.value ?? null; } },
+			localCubemapShadowLights: { get value() { return self.shadows?.localCubemapShadowLights.value ?? NO_LIGHTS; } },
+			localCubemapShadowMap: { get value() { return self.shadows?.localCubemapShadowMap.value ?? null; } },
+			localCubemapShadowMaxLevel: { get value() { return self.shadows?.localCubemapShadowMaxLevel.value ?? 0; } },
+			localCubemapShadowFlipX: { get value() { return self.shadows?.localCubemapShadowFlipX.value ?? 1; } },
+		};
+
+	}
+
+	/** Points every entry at this binding. */
+	bind( probe: LocalCubemap, shadows: ShadowUniforms | null ): void {
+
+		this.probe = probe;
+		this.shadows = shadows;
+
+	}
+
+}
