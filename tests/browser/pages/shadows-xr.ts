@@ -7,6 +7,7 @@ import {
 } from 'three';
 import { LocalCubemap, applyLocalCubemap } from 'three-local-cubemap';
 import { createEmulatedHeadset } from './emulatedHeadset.js';
+import { addShadowRoomWalls } from './shadowRoomWalls.js';
 import { ORACLE_ROOM, type Vec3 } from '../../oracle/shadowRoom.js';
 
 const WIDTH = 512;
@@ -22,27 +23,9 @@ scene.background = new Color( 0x000000 );
 // The oracle room: unlit walls with the window hole in +x, a white Lambert floor, no ambient light.
 const room = ORACLE_ROOM;
 const [ x0, y0, z0 ] = room.min;
-const [ x1, y1, z1 ] = room.max;
+const [ x1, , z1 ] = room.max;
 const wallMaterial = new MeshBasicMaterial( { color: 0x404040, side: DoubleSide } );
-const rect = ( axis: 'x' | 'y' | 'z', at: number, a0: number, a1: number, b0: number, b1: number ) => {
-
-	const mesh = new Mesh( new PlaneGeometry( a1 - a0, b1 - b0 ), wallMaterial );
-	const ca = ( a0 + a1 ) / 2, cb = ( b0 + b1 ) / 2;
-	if ( axis === 'x' ) { mesh.rotation.y = Math.PI / 2; mesh.position.set( at, cb, - ca ); }
-	if ( axis === 'y' ) { mesh.rotation.x = Math.PI / 2; mesh.position.set( ca, at, cb ); }
-	if ( axis === 'z' ) mesh.position.set( ca, cb, at );
-	scene.add( mesh );
-
-};
-const w = room.window;
-rect( 'x', x0, - z1, - z0, y0, y1 );
-rect( 'z', z0, x0, x1, y0, y1 );
-rect( 'z', z1, x0, x1, y0, y1 );
-rect( 'y', y1, x0, x1, z0, z1 );
-rect( 'x', x1, - z1, - w.z[ 1 ], y0, y1 );
-rect( 'x', x1, - w.z[ 0 ], - z0, y0, y1 );
-rect( 'x', x1, - w.z[ 1 ], - w.z[ 0 ], y0, w.y[ 0 ] );
-rect( 'x', x1, - w.z[ 1 ], - w.z[ 0 ], w.y[ 1 ], y1 );
+addShadowRoomWalls( scene, room, wallMaterial );
 const floorMaterial = new MeshLambertMaterial( { color: 0xffffff } );
 const floor = new Mesh( new PlaneGeometry( x1 - x0, z1 - z0 ), floorMaterial );
 floor.rotation.x = - Math.PI / 2;

@@ -9,6 +9,7 @@ import {
 	Vector3, WebGLRenderTarget, WebGLRenderer, type Light, type Material,
 } from 'three';
 import { LocalCubemap, applyLocalCubemap, registerLocalCubemapChunks, removeLocalCubemap } from 'three-local-cubemap';
+import { addShadowRoomWalls } from './shadowRoomWalls.js';
 import { ORACLE_ROOM, SOFTNESS_ROOM, type ShadowRoom, type Vec3 } from '../../oracle/shadowRoom.js';
 
 const DYNAMIC_LAYER = 1;
@@ -66,37 +67,11 @@ function makeLab( room: ShadowRoom, floorType: FloorType = 'lambert' ): Lab {
 	scene.add( new AmbientLight( 0xffffff, 0.2 ) );
 	const [ x0, y0, z0 ] = room.min;
 	const [ x1, y1, z1 ] = room.max;
-	const w = room.window;
 	const wallMaterial = new MeshBasicMaterial( { color: 0x808080, side: DoubleSide } );
-	const walls: Mesh[] = [];
-	const disposables: Array<{ dispose(): void }> = [ wallMaterial ];
-
-	// An axis-aligned rectangle on the plane axis = at, spanning [a0,a1] × [b0,b1] on the other two axes.
-	const rect = ( axis: 'x' | 'y' | 'z', at: number, a0: number, a1: number, b0: number, b1: number ) => {
-
-		if ( a1 - a0 <= 0 || b1 - b0 <= 0 ) return;
-		const geometry = new PlaneGeometry( a1 - a0, b1 - b0 );
-		const mesh = new Mesh( geometry, wallMaterial );
-		const ca = ( a0 + a1 ) / 2, cb = ( b0 + b1 ) / 2;
-		if ( axis === 'x' ) { mesh.rotation.y = Math.PI / 2; mesh.position.set( at, cb, - ca ); } // a = -z, b = y
-		if ( axis === 'y' ) { mesh.rotation.x = Math.PI / 2; mesh.position.set( ca, at, cb ); } // a = x, b = z
-		if ( axis === 'z' ) { mesh.position.set( ca, cb, at ); } // a = x, b = y
-		mesh.castShadow = true; // only the shadow camera's layers keep walls out of the shadow map
-		scene.add( mesh );
-		walls.push( mesh );
-		disposables.push( geometry );
-
-	};
-
-	rect( 'x', x0, - z1, - z0, y0, y1 );
-	rect( 'z', z0, x0, x1, y0, y1 );
-	rect( 'z', z1, x0, x1, y0, y1 );
-	rect( 'y', y1, x0, x1, z0, z1 );
-	// +x wall around the window (a runs along -z).
-	rect( 'x', x1, - z1, - w.z[ 1 ], y0, y1 );
-	rect( 'x', x1, - w.z[ 0 ], - z0, y0, y1 );
-	rect( 'x', x1, - w.z[ 1 ], - w.z[ 0 ], y0, w.y[ 0 ] );
-	rect( 'x', x1, - w.z[ 1 ], - w.z[ 0 ], w.y[ 1 ], y1 );
+	const walls = addShadowRoomWalls( scene, room, wallMaterial );
+	// Only the shadow camera's layers keep the walls out of the shadow map.
+	for ( const wall of walls ) wall.castShadow = true;
+	const disposables: Array<{ dispose(): void }> = [ wallMaterial, ...walls.map( ( wall ) => wall.geometry ) ];
 
 	const shadowed = floorMaterial( floorType );
 	const plain = floorMaterial( floorType );
