@@ -262,13 +262,14 @@ export function createIceCave( options: IceCaveOptions ): IceCave {
 	}
 
 	const sunDirection = new Vector3();
+	const sunDrift = new Vector3();
 	const mainOpening = CAVE.openings[ 0 ].direction;
 
 	function update( time: number ): void {
 
 		// The sun drifts around the main opening: its light patch wanders over the floor.
 		const a = time * 0.12;
-		sunDirection.copy( mainOpening ).add( new Vector3( 0.22 * Math.cos( a ), 0, 0.22 * Math.sin( a ) ) ).normalize();
+		sunDirection.copy( mainOpening ).add( sunDrift.set( 0.22 * Math.cos( a ), 0, 0.22 * Math.sin( a ) ) ).normalize();
 		sun.position.copy( sunDirection ).multiplyScalar( SUN_DISTANCE );
 		sun.target.position.set( 0, 0, 0 );
 		sun.target.updateMatrixWorld();
