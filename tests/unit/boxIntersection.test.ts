@@ -93,7 +93,7 @@ describe( 'corrected direction', () => {
 
 	} );
 
-	it( 'is what the GLSL computes, step for step (the chunk mirrors these functions)', async () => {
+	it( 'names the same functions and slab step as the GLSL chunk it mirrors (the oracle tests check the GLSL itself)', async () => {
 
 		const { localcubemap_pars_fragment: glsl } = await import( 'three-local-cubemap/shaders' );
 		for ( const name of [ 'localCubemapContains', 'localCubemapExitDistance', 'localCubemapExitPoint', 'localCubemapCorrectDirection', 'localCubemapSafeDirection' ] ) {
