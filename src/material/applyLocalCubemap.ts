@@ -1,6 +1,6 @@
 import type { Material, Texture, WebGLProgramParametersWithUniforms, WebGLRenderer } from 'three';
 import type { LocalCubemap } from '../probe/LocalCubemap.js';
-import { describe, fail } from '../probe/validation.js';
+import { describeValue, fail } from '../utils/validation.js';
 import { CHUNK_PREFIX, registerLocalCubemapChunks } from './chunks.js';
 import { createShadowUniforms, hasMipmaps, resolveShadows, type LocalCubemapShadowOptions } from '../shadow/shadowLights.js';
 import { MaterialUniforms } from './materialUniforms.js';
@@ -103,7 +103,7 @@ function definesFor( kind: Kind, options: Required<LocalCubemapMaterialOptions> 
 
 function resolveOptions( options: LocalCubemapMaterialOptions ): Required<LocalCubemapMaterialOptions> {
 
-	if ( options === null || typeof options !== 'object' ) fail( WHERE, `options must be an object, got ${describe( options )}` );
+	if ( options === null || typeof options !== 'object' ) fail( WHERE, `options must be an object, got ${describeValue( options )}` );
 	for ( const key of Object.keys( options ) ) {
 
 		if ( ! KNOWN_OPTIONS.has( key ) ) fail( WHERE, `unknown option "${key}" (known: ${[ ...KNOWN_OPTIONS ].join( ', ' )})` );
@@ -111,7 +111,7 @@ function resolveOptions( options: LocalCubemapMaterialOptions ): Required<LocalC
 	}
 
 	const reflections = options.reflections ?? true;
-	if ( typeof reflections !== 'boolean' ) fail( WHERE, `option reflections must be a boolean, got ${describe( reflections )}` );
+	if ( typeof reflections !== 'boolean' ) fail( WHERE, `option reflections must be a boolean, got ${describeValue( reflections )}` );
 	return { reflections, shadows: resolveShadows( WHERE, options.shadows ) };
 
 }
@@ -124,7 +124,7 @@ function resolveOptions( options: LocalCubemapMaterialOptions ): Required<LocalC
  */
 export function applyLocalCubemap<T extends Material>( material: T, probe: LocalCubemap, options: LocalCubemapMaterialOptions = {} ): T {
 
-	if ( ! material || ( material as Material ).isMaterial !== true ) fail( WHERE, `material must be a THREE.Material, got ${describe( material )}` );
+	if ( ! material || ( material as Material ).isMaterial !== true ) fail( WHERE, `material must be a THREE.Material, got ${describeValue( material )}` );
 	const kind = kindOf( material );
 	if ( kind === null ) {
 
@@ -132,7 +132,7 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 
 	}
 
-	if ( ! probe || ( probe as LocalCubemap ).isLocalCubemap !== true ) fail( WHERE, `probe must be a LocalCubemap, got ${describe( probe )}` );
+	if ( ! probe || ( probe as LocalCubemap ).isLocalCubemap !== true ) fail( WHERE, `probe must be a LocalCubemap, got ${describeValue( probe )}` );
 	const resolved = resolveOptions( options );
 	const shadowed = resolved.shadows.length > 0;
 	if ( shadowed && kind === 'basic' ) {

@@ -4,10 +4,10 @@ import {
 	type Material, type Object3D, type Texture, type TextureDataType, type WebGLRenderer,
 } from 'three';
 import { LocalCubemapUniforms } from './LocalCubemapUniforms.js';
-import { createSolidCubeTexture } from './solidCubeTexture.js';
+import { createSolidCubeTexture } from '../utils/solidCubeTexture.js';
 import { boxContains } from './boxIntersection.js';
 import { CoverageCube } from '../shadow/coverageCube.js';
-import { assertFiniteVector, assertInvertibleMatrix, assertValidBox, describe, fail } from './validation.js';
+import { assertFiniteVector, assertInvertibleMatrix, assertValidBox, describeValue, fail } from '../utils/validation.js';
 
 export interface LocalCubemapOptions {
 	/** C: where the cubemap is (or was) baked, in world space. Must lie inside the box. */
@@ -95,7 +95,7 @@ export class LocalCubemap {
 
 	constructor( options: LocalCubemapOptions ) {
 
-		if ( ! options || typeof options !== 'object' ) fail( WHERE, `options must be an object with position and box, got ${describe( options )}` );
+		if ( ! options || typeof options !== 'object' ) fail( WHERE, `options must be an object with position and box, got ${describeValue( options )}` );
 
 		assertFiniteVector( WHERE, 'position', options.position );
 		assertValidBox( WHERE, options.box );
@@ -130,7 +130,7 @@ export class LocalCubemap {
 
 			} else {
 
-				fail( WHERE, `texture must be a CubeTexture or a WebGLCubeRenderTarget, got ${describe( texture )} (an equirectangular or 2D texture is not a cubemap)` );
+				fail( WHERE, `texture must be a CubeTexture or a WebGLCubeRenderTarget, got ${describeValue( texture )} (an equirectangular or 2D texture is not a cubemap)` );
 
 			}
 
@@ -209,7 +209,7 @@ export class LocalCubemap {
 	capture( renderer: WebGLRenderer, scene: Object3D, options: CaptureOptions = {} ): this {
 
 		const bounces = options.bounces ?? 1;
-		if ( ! Number.isInteger( bounces ) || bounces < 1 || bounces > 8 ) fail( WHERE, `capture(): bounces must be an integer from 1 to 8, got ${describe( bounces )}` );
+		if ( ! Number.isInteger( bounces ) || bounces < 1 || bounces > 8 ) fail( WHERE, `capture(): bounces must be an integer from 1 to 8, got ${describeValue( bounces )}` );
 		for ( let bounce = 0; bounce < bounces; bounce ++ ) this.bake( renderer, scene, options );
 		this.watchContextRestore( renderer, scene, options );
 		return this;
@@ -220,8 +220,8 @@ export class LocalCubemap {
 
 		const target = this.renderTarget;
 		if ( ! target ) fail( WHERE, 'capture(): this probe wraps a CubeTexture made elsewhere and has nothing to render into; give it a resolution or a WebGLCubeRenderTarget instead' );
-		if ( ! renderer || ( renderer as unknown as { isWebGLRenderer?: boolean } ).isWebGLRenderer !== true ) fail( WHERE, `capture() needs a THREE.WebGLRenderer, got ${describe( renderer )}` );
-		if ( ! scene || ( scene as Object3D ).isObject3D !== true ) fail( WHERE, `capture() needs a scene (Object3D), got ${describe( scene )}` );
+		if ( ! renderer || ( renderer as unknown as { isWebGLRenderer?: boolean } ).isWebGLRenderer !== true ) fail( WHERE, `capture() needs a THREE.WebGLRenderer, got ${describeValue( renderer )}` );
+		if ( ! scene || ( scene as Object3D ).isObject3D !== true ) fail( WHERE, `capture() needs a scene (Object3D), got ${describeValue( scene )}` );
 		const maxSize = renderer.capabilities.maxCubemapSize;
 		if ( target.width > maxSize ) fail( WHERE, `resolution ${target.width} exceeds this GPU's maxCubemapSize ${maxSize}` );
 		this.update();

@@ -3,7 +3,7 @@ import {
 	type DirectionalLight, type Light, type PointLight, type SpotLight,
 } from 'three';
 import type { LocalCubemap } from '../probe/LocalCubemap.js';
-import { describe, fail } from '../probe/validation.js';
+import { describeValue, fail } from '../utils/validation.js';
 
 /** One light the local cubemap shadows: `applyLocalCubemap( material, probe, { shadows: [ { light, softness } ] } )`. */
 export interface LocalCubemapShadowOptions {
@@ -39,7 +39,7 @@ function assertSoftness( where: string, name: string, softness: unknown ): asser
 
 	if ( typeof softness !== 'number' || ! Number.isFinite( softness ) || softness < 0 ) {
 
-		fail( where, `${name} must be a finite number >= 0, got ${describe( softness )}` );
+		fail( where, `${name} must be a finite number >= 0, got ${describeValue( softness )}` );
 
 	}
 
@@ -49,12 +49,12 @@ function assertSoftness( where: string, name: string, softness: unknown ): asser
 export function resolveShadows( where: string, shadows: unknown ): LocalCubemapShadowOptions[] {
 
 	if ( shadows === undefined ) return [];
-	if ( ! Array.isArray( shadows ) ) fail( where, `option shadows must be an array of { light, softness }, got ${describe( shadows )}` );
+	if ( ! Array.isArray( shadows ) ) fail( where, `option shadows must be an array of { light, softness }, got ${describeValue( shadows )}` );
 
 	const seen = new Set<unknown>();
 	return shadows.map( ( entry: unknown, i ) => {
 
-		if ( ! entry || typeof entry !== 'object' ) fail( where, `shadows[${i}] must be an object { light, softness }, got ${describe( entry )}` );
+		if ( ! entry || typeof entry !== 'object' ) fail( where, `shadows[${i}] must be an object { light, softness }, got ${describeValue( entry )}` );
 		for ( const key of Object.keys( entry ) ) {
 
 			if ( ! KNOWN_KEYS.has( key ) ) fail( where, `shadows[${i}] has unknown key "${key}" (known: light, softness)` );
@@ -64,7 +64,7 @@ export function resolveShadows( where: string, shadows: unknown ): LocalCubemapS
 		const { light, softness } = entry as Partial<LocalCubemapShadowOptions>;
 		if ( lightType( light ) === null ) {
 
-			fail( where, `shadows[${i}].light must be a THREE.PointLight, SpotLight or DirectionalLight, got ${describe( light )}` );
+			fail( where, `shadows[${i}].light must be a THREE.PointLight, SpotLight or DirectionalLight, got ${describeValue( light )}` );
 
 		}
 

@@ -5,8 +5,8 @@ import {
 	WebGLRenderTarget,
 } from 'three';
 import type { LocalCubemap } from '../probe/LocalCubemap.js';
-import { describe, fail } from '../probe/validation.js';
-import { createSolidCubeTexture } from '../probe/solidCubeTexture.js';
+import { describeValue, fail } from '../utils/validation.js';
+import { createSolidCubeTexture } from '../utils/solidCubeTexture.js';
 import { CHUNK_PREFIX, registerLocalCubemapChunks } from '../material/chunks.js';
 import { eyeSeesMirror, mirrorCamera, type MirrorCameraMatrices } from './mirrorCamera.js';
 import { getEyeCamerasGeneration, getEyeIndex, onEyeCameras } from './eyeCameras.js';
@@ -93,7 +93,7 @@ function isOrthographic( camera: Camera ): boolean {
 
 function positiveInteger( name: string, value: unknown ): number {
 
-	if ( typeof value !== 'number' || ! Number.isInteger( value ) || value < 1 ) fail( WHERE, `${name} must be a positive integer, got ${describe( value )}` );
+	if ( typeof value !== 'number' || ! Number.isInteger( value ) || value < 1 ) fail( WHERE, `${name} must be a positive integer, got ${describeValue( value )}` );
 	return value;
 
 }
@@ -140,8 +140,8 @@ export class StereoReflector extends Mesh<BufferGeometry, ShaderMaterial> {
 
 	constructor( geometry?: BufferGeometry, options: StereoReflectorOptions = {} ) {
 
-		if ( geometry !== undefined && ( ! geometry || ( geometry as BufferGeometry ).isBufferGeometry !== true ) ) fail( WHERE, `geometry must be a THREE.BufferGeometry, got ${describe( geometry )}` );
-		if ( options === null || typeof options !== 'object' ) fail( WHERE, `options must be an object, got ${describe( options )}` );
+		if ( geometry !== undefined && ( ! geometry || ( geometry as BufferGeometry ).isBufferGeometry !== true ) ) fail( WHERE, `geometry must be a THREE.BufferGeometry, got ${describeValue( geometry )}` );
+		if ( options === null || typeof options !== 'object' ) fail( WHERE, `options must be an object, got ${describeValue( options )}` );
 		for ( const key of Object.keys( options ) ) {
 
 			if ( ! KNOWN_OPTIONS.has( key ) ) fail( WHERE, `unknown option "${key}" (known: ${[ ...KNOWN_OPTIONS ].join( ', ' )})` );
@@ -171,7 +171,7 @@ export class StereoReflector extends Mesh<BufferGeometry, ShaderMaterial> {
 		this.ownsGeometry = geometry === undefined;
 
 		const scale = options.resolutionScale ?? 0.5;
-		if ( typeof scale !== 'number' || ! ( scale > 0 ) || ! Number.isFinite( scale ) ) fail( WHERE, `resolutionScale must be a positive number, got ${describe( scale )}` );
+		if ( typeof scale !== 'number' || ! ( scale > 0 ) || ! Number.isFinite( scale ) ) fail( WHERE, `resolutionScale must be a positive number, got ${describeValue( scale )}` );
 		this.resolutionScale = scale;
 
 		if ( ( options.textureWidth === undefined ) !== ( options.textureHeight === undefined ) ) fail( WHERE, 'give both textureWidth and textureHeight, or neither' );
@@ -179,13 +179,13 @@ export class StereoReflector extends Mesh<BufferGeometry, ShaderMaterial> {
 			: new Vector2( positiveInteger( 'textureWidth', options.textureWidth ), positiveInteger( 'textureHeight', options.textureHeight ) );
 
 		const samples = options.samples ?? 0;
-		if ( ! Number.isInteger( samples ) || samples < 0 ) fail( WHERE, `samples must be a non-negative integer, got ${describe( samples )}` );
+		if ( ! Number.isInteger( samples ) || samples < 0 ) fail( WHERE, `samples must be a non-negative integer, got ${describeValue( samples )}` );
 		this.samples = samples;
 
 		this.clipBias = options.clipBias ?? 0;
-		if ( typeof this.clipBias !== 'number' || ! Number.isFinite( this.clipBias ) ) fail( WHERE, `clipBias must be a finite number, got ${describe( options.clipBias )}` );
+		if ( typeof this.clipBias !== 'number' || ! Number.isFinite( this.clipBias ) ) fail( WHERE, `clipBias must be a finite number, got ${describeValue( options.clipBias )}` );
 
-		if ( options.layers !== undefined && ( ! options.layers || ( options.layers as Layers ).mask === undefined ) ) fail( WHERE, `layers must be a THREE.Layers, got ${describe( options.layers )}` );
+		if ( options.layers !== undefined && ( ! options.layers || ( options.layers as Layers ).mask === undefined ) ) fail( WHERE, `layers must be a THREE.Layers, got ${describeValue( options.layers )}` );
 		this.reflectionLayers = options.layers ?? null;
 
 		if ( options.tint !== undefined ) this.tint.set( options.tint );
@@ -209,7 +209,7 @@ export class StereoReflector extends Mesh<BufferGeometry, ShaderMaterial> {
 
 	set probe( probe: LocalCubemap | null ) {
 
-		if ( probe !== null && ( ! probe || ( probe as LocalCubemap ).isLocalCubemap !== true ) ) fail( WHERE, `probe must be a LocalCubemap or null, got ${describe( probe )}` );
+		if ( probe !== null && ( ! probe || ( probe as LocalCubemap ).isLocalCubemap !== true ) ) fail( WHERE, `probe must be a LocalCubemap or null, got ${describeValue( probe )}` );
 		const material = this.material;
 		const uniforms = material.uniforms;
 		const defines = material.defines as Record<string, string>;

@@ -3,7 +3,7 @@
 // scene.onBeforeRender after xr.updateCamera() and before the shadow maps and the draws, with the
 // XR ArrayCamera when presenting; that is where the hook runs.
 import type { Camera, Object3D, Scene, WebGLRenderer, WebGLRenderTarget } from 'three';
-import { describe, fail } from '../probe/validation.js';
+import { describeValue, fail } from '../utils/validation.js';
 
 /**
  * Called once per render of the scene, before anything is drawn. `eyes` are the cameras the frame
@@ -105,8 +105,8 @@ function install( scene: Scene ): Hook {
  */
 export function onEyeCameras( scene: Scene, callback: EyeCamerasCallback ): () => void {
 
-	if ( ! scene || ( scene as Scene ).isScene !== true ) fail( 'onEyeCameras', `needs a THREE.Scene (only a Scene's render calls onBeforeRender), got ${describe( scene )}` );
-	if ( typeof callback !== 'function' ) fail( 'onEyeCameras', `callback must be a function, got ${describe( callback )}` );
+	if ( ! scene || ( scene as Scene ).isScene !== true ) fail( 'onEyeCameras', `needs a THREE.Scene (only a Scene's render calls onBeforeRender), got ${describeValue( scene )}` );
+	if ( typeof callback !== 'function' ) fail( 'onEyeCameras', `callback must be a function, got ${describeValue( callback )}` );
 
 	const hook = hooks.get( scene ) ?? install( scene );
 	hook.callbacks = [ ...hook.callbacks, callback ];

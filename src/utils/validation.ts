@@ -9,7 +9,7 @@ export function fail( where: string, message: string ): never {
 
 export function assertFiniteVector( where: string, name: string, v: Vector3 | undefined ): asserts v is Vector3 {
 
-	if ( ! v || ( v as Vector3 ).isVector3 !== true ) fail( where, `${name} must be a THREE.Vector3, got ${describe( v )}` );
+	if ( ! v || ( v as Vector3 ).isVector3 !== true ) fail( where, `${name} must be a THREE.Vector3, got ${describeValue( v )}` );
 	if ( ! Number.isFinite( v.x ) || ! Number.isFinite( v.y ) || ! Number.isFinite( v.z ) ) {
 
 		fail( where, `${name} has a non-finite component (${v.x}, ${v.y}, ${v.z})` );
@@ -20,7 +20,7 @@ export function assertFiniteVector( where: string, name: string, v: Vector3 | un
 
 export function assertValidBox( where: string, box: Box3 | undefined ): asserts box is Box3 {
 
-	if ( ! box || ( box as Box3 ).isBox3 !== true ) fail( where, `box must be a THREE.Box3, got ${describe( box )}` );
+	if ( ! box || ( box as Box3 ).isBox3 !== true ) fail( where, `box must be a THREE.Box3, got ${describeValue( box )}` );
 	// new Box3() is "empty" as three defines it: min +Infinity, max -Infinity.
 	if ( box.isEmpty() && box.min.x === Infinity ) fail( where, 'box is empty or inverted: an empty Box3 (new Box3() with nothing expanded into it)' );
 	assertFiniteVector( where, 'box.min', box.min );
@@ -35,13 +35,28 @@ export function assertValidBox( where: string, box: Box3 | undefined ): asserts 
 
 export function assertInvertibleMatrix( where: string, name: string, m: Matrix4 ): void {
 
-	if ( ! m || ( m as unknown as { isMatrix4?: boolean } ).isMatrix4 !== true ) fail( where, `${name} must be a THREE.Matrix4, got ${describe( m )}` );
+	if ( ! m || ( m as unknown as { isMatrix4?: boolean } ).isMatrix4 !== true ) fail( where, `${name} must be a THREE.Matrix4, got ${describeValue( m )}` );
 	if ( ! m.elements.every( Number.isFinite ) ) fail( where, `${name} has non-finite elements` );
 	if ( Math.abs( m.determinant() ) < 1e-12 ) fail( where, `${name} is singular (determinant 0): the box would collapse` );
 
 }
 
-export function describe( value: unknown ): string {
+/**
+ * Rejects keys an options object should not have (a typo such as `resolutoin` would otherwise be
+ * ignored silently). `what` names the object in the message, e.g. "option" or "shadows[0]".
+ */
+export function assertKnownKeys( where: string, what: string, options: object, known: readonly string[] ): void {
+
+	for ( const key of Object.keys( options ) ) {
+
+		if ( ! known.includes( key ) ) fail( where, `${what} has unknown key "${key}" (known: ${known.join( ', ' )})` );
+
+	}
+
+}
+
+/** A short description of a bad value for error messages: its three.js type, class, or type and value. */
+export function describeValue( value: unknown ): string {
 
 	if ( value === null ) return 'null';
 	if ( value === undefined ) return 'undefined';
