@@ -1,4 +1,4 @@
-// Library build: dist/three-local-cubemap.js, dist/shaders.js and their declarations.
+// Library build: dist/three-local-cubemap.js, dist/shaders.js and their declarations (dist/index.d.ts, dist/shaders/index.d.ts).
 import { resolve } from 'node:path';
 import { defineConfig } from 'vite';
 import dts from 'vite-plugin-dts';
@@ -8,7 +8,7 @@ export default defineConfig( {
 		lib: {
 			entry: {
 				'three-local-cubemap': resolve( import.meta.dirname, 'src/index.ts' ),
-				shaders: resolve( import.meta.dirname, 'src/shaders.ts' ),
+				shaders: resolve( import.meta.dirname, 'src/shaders/index.ts' ),
 			},
 			formats: [ 'es' ],
 		},

@@ -8,7 +8,7 @@ export default defineConfig( {
 	publicDir: 'public',
 	resolve: {
 		alias: [
-			{ find: /^three-local-cubemap\/shaders$/, replacement: resolve( import.meta.dirname, 'src/shaders.ts' ) },
+			{ find: /^three-local-cubemap\/shaders$/, replacement: resolve( import.meta.dirname, 'src/shaders/index.ts' ) },
 			{ find: /^three-local-cubemap$/, replacement: resolve( import.meta.dirname, 'src/index.ts' ) },
 		],
 	},

@@ -4,7 +4,7 @@ import { defineConfig } from 'vitest/config';
 export default defineConfig( {
 	resolve: {
 		alias: [
-			{ find: /^three-local-cubemap\/shaders$/, replacement: resolve( import.meta.dirname, 'src/shaders.ts' ) },
+			{ find: /^three-local-cubemap\/shaders$/, replacement: resolve( import.meta.dirname, 'src/shaders/index.ts' ) },
 			{ find: /^three-local-cubemap$/, replacement: resolve( import.meta.dirname, 'src/index.ts' ) },
 		],
 	},

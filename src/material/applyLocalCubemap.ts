@@ -1,10 +1,14 @@
 import type { Material, Texture, WebGLProgramParametersWithUniforms, WebGLRenderer } from 'three';
 import type { LocalCubemap } from '../probe/LocalCubemap.js';
-import { describeValue, fail } from '../utils/validation.js';
-import { CHUNK_PREFIX, registerLocalCubemapChunks } from './chunks.js';
-import { createShadowUniforms, hasMipmaps, resolveShadows, type LocalCubemapShadowOptions } from '../shadow/shadowLights.js';
+import { assertKnownKeys, describeValue, fail } from '../utils/validation.js';
+import { hasMipmaps } from '../utils/mipmaps.js';
+import {
+	CHUNK_PREFIX, ENVMAP_CHUNK, ENVMAP_PHYSICAL_CHUNK, SHADOW_LIGHTS_CHUNK, registerLocalCubemapChunks, registerShadowChunks,
+} from '../shaders/registry.js';
+import { replaceInclude as replaceIncludeLine } from '../shaders/patch.js';
+import { createShadowUniforms, resolveShadows, type LocalCubemapShadowOptions } from '../shadow/shadowLights.js';
 import { MaterialUniforms } from './materialUniforms.js';
-import { registerShadowChunks, SHADOW_LIGHTS_CHUNK } from '../shadow/shadowChunks.js';
+import { bindToProbe, unbindFromProbe } from './probeBindings.js';
 
 export interface LocalCubemapMaterialOptions {
 	/** Parallax-corrected reflections of the probe's cubemap. Default true. */
@@ -19,6 +23,8 @@ export interface LocalCubemapMaterialOptions {
 /** What applyLocalCubemap changed, to put back exactly. */
 interface Binding {
 	probe: LocalCubemap;
+	/** Whether the binding set envMap (reflections on): only then does a capture refresh it. */
+	reflections: boolean;
 	envMap: Texture | null;
 	defines: Record<string, unknown> | undefined;
 	ownOnBeforeCompile: boolean;
@@ -33,7 +39,7 @@ interface Binding {
 type EnvMapped = Material & { envMap: Texture | null; defines?: Record<string, unknown> };
 
 const WHERE = 'applyLocalCubemap';
-const KNOWN_OPTIONS = new Set( [ 'reflections', 'shadows' ] );
+const KNOWN_OPTIONS = [ 'reflections', 'shadows' ] as const;
 const bindings = new WeakMap<Material, Binding>();
 /** Each material's uniforms, kept across bindings (see MaterialUniforms). */
 const materialUniforms = new WeakMap<Material, MaterialUniforms>();
@@ -53,14 +59,7 @@ function kindOf( material: Material ): Kind | null {
 
 function replaceInclude( source: string, include: string, replacement: string, stage: string, material: Material ): string {
 
-	const line = `#include <${include}>`;
-	if ( ! source.includes( line ) ) {
-
-		fail( WHERE, `the ${stage} shader of ${material.type} has no \`${line}\` to extend; another onBeforeCompile removed it` );
-
-	}
-
-	return source.replace( line, replacement );
+	return replaceIncludeLine( source, include, replacement, ( line ) => fail( WHERE, `the ${stage} shader of ${material.type} has no ${line} to extend; another onBeforeCompile removed it` ) );
 
 }
 
@@ -71,8 +70,8 @@ function patchShader( shader: WebGLProgramParametersWithUniforms, material: Mate
 
 	let fragment = replaceInclude( shader.fragmentShader, 'envmap_common_pars_fragment', `#include <${CHUNK_PREFIX}pars_fragment>\n#include <envmap_common_pars_fragment>`, 'fragment', material );
 	fragment = kind === 'physical'
-		? replaceInclude( fragment, 'envmap_physical_pars_fragment', `#include <${CHUNK_PREFIX}envmap_physical_pars_fragment>`, 'fragment', material )
-		: replaceInclude( fragment, 'envmap_fragment', `#include <${CHUNK_PREFIX}envmap_fragment>`, 'fragment', material );
+		? replaceInclude( fragment, 'envmap_physical_pars_fragment', `#include <${ENVMAP_PHYSICAL_CHUNK}>`, 'fragment', material )
+		: replaceInclude( fragment, 'envmap_fragment', `#include <${ENVMAP_CHUNK}>`, 'fragment', material );
 	if ( shadows ) {
 
 		fragment = replaceInclude( fragment, 'lights_pars_begin', `#include <lights_pars_begin>\n#include <${CHUNK_PREFIX}shadow_pars_fragment>`, 'fragment', material );
@@ -104,11 +103,7 @@ function definesFor( kind: Kind, options: Required<LocalCubemapMaterialOptions> 
 function resolveOptions( options: LocalCubemapMaterialOptions ): Required<LocalCubemapMaterialOptions> {
 
 	if ( options === null || typeof options !== 'object' ) fail( WHERE, `options must be an object, got ${describeValue( options )}` );
-	for ( const key of Object.keys( options ) ) {
-
-		if ( ! KNOWN_OPTIONS.has( key ) ) fail( WHERE, `unknown option "${key}" (known: ${[ ...KNOWN_OPTIONS ].join( ', ' )})` );
-
-	}
+	assertKnownKeys( WHERE, 'options', options, KNOWN_OPTIONS );
 
 	const reflections = options.reflections ?? true;
 	if ( typeof reflections !== 'boolean' ) fail( WHERE, `option reflections must be a boolean, got ${describeValue( reflections )}` );
@@ -141,7 +136,7 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 
 	}
 
-	if ( shadowed && ! hasMipmaps( probe ) && resolved.shadows.some( ( s ) => s.softness > 0 ) ) {
+	if ( shadowed && ! hasMipmaps( probe.texture ) && resolved.shadows.some( ( s ) => s.softness > 0 ) ) {
 
 		fail( WHERE, 'option shadows: softness > 0 needs a mipmapped cubemap, but the probe\'s texture has no mipmaps (set generateMipmaps and a mipmap minFilter), or use softness 0' );
 
@@ -159,6 +154,7 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 
 	const binding: Binding = {
 		probe,
+		reflections: resolved.reflections,
 		envMap: target.envMap,
 		defines: target.defines,
 		ownOnBeforeCompile: own( 'onBeforeCompile' ),
@@ -168,7 +164,7 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 		ownListeners: own( '_listeners' ),
 		onDispose: () => {
 
-			probe.materials.delete( material );
+			unbindFromProbe( probe, material );
 
 		},
 	};
@@ -199,7 +195,7 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 	};
 
 	bindings.set( material, binding );
-	probe.materials.add( material );
+	bindToProbe( probe, material, probeEvents );
 	material.addEventListener( 'dispose', binding.onDispose );
 	material.needsUpdate = true;
 	return material;
@@ -234,7 +230,7 @@ export function removeLocalCubemap<T extends Material>( material: T ): T {
 
 	}
 
-	binding.probe.materials.delete( material );
+	unbindFromProbe( binding.probe, material );
 	bindings.delete( material );
 	material.needsUpdate = true;
 	return material;
@@ -247,3 +243,26 @@ export function getLocalCubemap( material: Material ): LocalCubemap | null {
 	return bindings.get( material )?.probe ?? null;
 
 }
+
+/** What a bound material does on its probe's events. */
+const probeEvents = {
+
+	/** A new bake: the material samples the new PMREM (PBR materials bound before the first capture had none). */
+	captured( material: Material ): void {
+
+		const binding = bindings.get( material );
+		if ( ! binding || ! binding.reflections ) return; // shadows only: the material keeps its own envMap
+		const target = material as unknown as EnvMapped;
+		const envMap = binding.probe.envMapFor( material );
+		if ( target.envMap !== envMap ) target.envMap = envMap;
+
+	},
+
+	/** The probe is being disposed: sampling it would render black, so the material goes back to what it was. */
+	disposed( material: Material ): void {
+
+		removeLocalCubemap( material );
+
+	},
+
+};

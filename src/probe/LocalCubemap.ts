@@ -1,13 +1,17 @@
 import {
-	Box3, Color, CubeCamera, CubeTexture, HalfFloatType, Layers, LinearMipmapLinearFilter, Matrix4,
-	PMREMGenerator, Vector3, WebGLCubeRenderTarget,
-	type Material, type Object3D, type Texture, type TextureDataType, type WebGLRenderer,
+	EventDispatcher, HalfFloatType, LinearMipmapLinearFilter, Matrix4, WebGLCubeRenderTarget,
+	type Box3, type CubeTexture, type Layers, type Material, type Object3D, type Texture, type TextureDataType,
+	type Vector3, type WebGLRenderer,
 } from 'three';
 import { LocalCubemapUniforms } from './LocalCubemapUniforms.js';
-import { createSolidCubeTexture } from '../utils/solidCubeTexture.js';
 import { boxContains } from './boxIntersection.js';
-import { CoverageCube } from '../shadow/coverageCube.js';
-import { assertFiniteVector, assertInvertibleMatrix, assertValidBox, describeValue, fail } from '../utils/validation.js';
+import { ProbeCapture } from './capture.js';
+import { CAPTURE_MEMORY_LIMIT, CAPTURE_MEMORY_WARNING, estimateCaptureBytes, formatBytes } from './captureMemory.js';
+import { cubeFlipX } from '../utils/cubeFlipX.js';
+import { maxMipLevel } from '../utils/mipmaps.js';
+import {
+	assertFiniteVector, assertInvertibleMatrix, assertKnownKeys, assertValidBox, describeValue, fail,
+} from '../utils/validation.js';
 
 export interface LocalCubemapOptions {
 	/** C: where the cubemap is (or was) baked, in world space. Must lie inside the box. */
@@ -28,7 +32,7 @@ export interface LocalCubemapOptions {
 }
 
 export interface CaptureOptions {
-	/** Which layers the capture sees (e.g. static geometry only). Default: the capture camera's default layer 0. */
+	/** Which layers the capture sees (e.g. static geometry only), a THREE.Layers. Default: layer 0 only. */
 	layers?: Layers;
 	/**
 	 * Bakes this many times in a row, so that PBR surfaces bound to the probe carry the previous
@@ -37,7 +41,33 @@ export interface CaptureOptions {
 	bounces?: number;
 }
 
+/**
+ * The probe's events (three's EventDispatcher): `capture` after each bake (each bounce), once the
+ * cubemap and its PMREM are new; `update` after update() refreshed the uniforms; `dispose` when
+ * dispose() is about to free the GPU memory. Whatever samples the probe listens to these.
+ */
+export interface LocalCubemapEventMap {
+	capture: object;
+	update: object;
+	dispose: object;
+}
+
+/**
+ * The shadow uniforms the library binds to every shadowed material, for a ShaderMaterial that
+ * `#include`s `localcubemap_shadow_pars_fragment`: spread them into its uniforms.
+ */
+export interface LocalCubemapShadowUniforms {
+	/** The coverage cube (probe.shadowTexture): capture() swaps its value, so bind this object itself. */
+	readonly localCubemapShadowMap: { value: Texture | null };
+	/** The last mip level of the cubemap (the softest lookup), 0 without mipmaps. */
+	readonly localCubemapShadowMaxLevel: { readonly value: number };
+	/** The x sign of the lookup: -1 for a CubeTexture of images (three mirrors those), 1 for a render target. */
+	readonly localCubemapShadowFlipX: { readonly value: number };
+}
+
 const WHERE = 'LocalCubemap';
+const OPTION_KEYS = [ 'position', 'box', 'boxMatrix', 'resolution', 'type', 'texture', 'near', 'far' ] as const;
+const CAPTURE_KEYS = [ 'layers', 'bounces' ] as const;
 
 function isCubeRenderTarget( value: unknown ): value is WebGLCubeRenderTarget {
 
@@ -45,9 +75,21 @@ function isCubeRenderTarget( value: unknown ): value is WebGLCubeRenderTarget {
 
 }
 
-function usesPMREM( material: Material ): boolean {
+/** THREE.Layers has no `isLayers` flag: a mask number and the test method tell it (a bare number has neither). */
+function isLayers( value: unknown ): value is Layers {
 
-	return ( material as { isMeshStandardMaterial?: boolean } ).isMeshStandardMaterial === true;
+	const layers = value as Layers | null;
+	return !! layers && typeof layers === 'object' && typeof layers.mask === 'number' && typeof layers.test === 'function';
+
+}
+
+/** Refuses (before anything is allocated) a capture too big for any GPU, warns about one too big for most. */
+function checkCaptureMemory( resolution: number, type: TextureDataType ): void {
+
+	const bytes = estimateCaptureBytes( resolution, type );
+	const what = `resolution ${resolution} needs about ${formatBytes( bytes )} of GPU memory to capture (radiance cube with mipmaps, PMREM, coverage copy)`;
+	if ( bytes > CAPTURE_MEMORY_LIMIT ) fail( WHERE, `${what}, above the limit of ${formatBytes( CAPTURE_MEMORY_LIMIT )}; use a smaller resolution (256–1024 is typical)` );
+	if ( bytes > CAPTURE_MEMORY_WARNING ) console.warn( `three-local-cubemap: ${WHERE}: ${what}, more than ${formatBytes( CAPTURE_MEMORY_WARNING )}: mobile GPUs and standalone headsets may run out` );
 
 }
 
@@ -56,7 +98,7 @@ function usesPMREM( material: Material ): boolean {
  * local-cubemap effect reads. Mutate `position`, `box` or `boxMatrix`, then call `update()`:
  * bound materials follow through uniforms, without recompiling.
  */
-export class LocalCubemap {
+export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 
 	readonly isLocalCubemap = true;
 
@@ -70,9 +112,6 @@ export class LocalCubemap {
 	readonly near: number;
 	readonly far: number;
 
-	/** @internal Materials bound by applyLocalCubemap(); the probe refreshes their envMap after a capture. */
-	readonly materials = new Set<Material>();
-
 	/**
 	 * The uniform shadow receivers sample (`localCubemapShadowMap`), alpha = coverage, mipmapped:
 	 * after a capture an 8-bit copy of the cubemap's alpha (cheaper to filter than the half-float
@@ -81,21 +120,21 @@ export class LocalCubemap {
 	 */
 	readonly shadowTexture: { value: Texture | null } = { value: null };
 
+	/** The shadow uniforms, ready for a ShaderMaterial (see LocalCubemapShadowUniforms). */
+	readonly shadowUniforms: LocalCubemapShadowUniforms;
+
 	private readonly renderTarget: WebGLCubeRenderTarget | null;
 	private readonly ownsRenderTarget: boolean;
 	private readonly externalTexture: CubeTexture | null;
-	private pmremTarget: WebGLCubeRenderTarget | null = null;
-	private cubeCamera: CubeCamera | null = null;
-	private lastCapture: { renderer: WebGLRenderer; scene: Object3D; options: CaptureOptions } | null = null;
-	private restoreCanvas: HTMLCanvasElement | OffscreenCanvas | null = null;
-	private feedbackPlaceholder: CubeTexture | null = null;
-	private shadowPlaceholder: CubeTexture | null = null;
-	/** The 8-bit copy of the captured alpha that shadowTexture holds after a capture. */
-	private coverage: CoverageCube | null = null;
+	private capturePipeline: ProbeCapture | null = null;
+	private memoryChecked = false;
 
 	constructor( options: LocalCubemapOptions ) {
 
+		super();
+
 		if ( ! options || typeof options !== 'object' ) fail( WHERE, `options must be an object with position and box, got ${describeValue( options )}` );
+		assertKnownKeys( WHERE, 'options', options, OPTION_KEYS );
 
 		assertFiniteVector( WHERE, 'position', options.position );
 		assertValidBox( WHERE, options.box );
@@ -138,8 +177,11 @@ export class LocalCubemap {
 
 			const resolution = options.resolution ?? 256;
 			if ( ! Number.isInteger( resolution ) || resolution < 1 ) fail( WHERE, `resolution must be a positive integer, got ${resolution}` );
+			const type = options.type ?? HalfFloatType;
+			checkCaptureMemory( resolution, type );
+			this.memoryChecked = true;
 			this.renderTarget = new WebGLCubeRenderTarget( resolution, {
-				type: options.type ?? HalfFloatType,
+				type,
 				generateMipmaps: true,
 				minFilter: LinearMipmapLinearFilter,
 			} );
@@ -151,6 +193,13 @@ export class LocalCubemap {
 
 		this.uniform = { value: new LocalCubemapUniforms() };
 		this.shadowTexture.value = this.texture;
+		// eslint-disable-next-line @typescript-eslint/no-this-alias
+		const probe = this;
+		this.shadowUniforms = {
+			localCubemapShadowMap: this.shadowTexture,
+			localCubemapShadowMaxLevel: { get value() { return maxMipLevel( probe.texture ); } },
+			localCubemapShadowFlipX: { get value() { return cubeFlipX( probe.texture ); } },
+		};
 		this.update();
 
 	}
@@ -168,16 +217,21 @@ export class LocalCubemap {
 	 */
 	get environmentTexture(): Texture | null {
 
-		if ( this.pmremTarget ) return this.pmremTarget.texture;
+		const pmrem = this.capturePipeline?.pmremTarget;
+		if ( pmrem ) return pmrem.texture;
 		if ( this.externalTexture ) return this.externalTexture;
 		return this.renderTarget && ! this.ownsRenderTarget ? this.renderTarget.texture : null;
 
 	}
 
-	/** The envMap a material of this type should carry. */
+	/**
+	 * The envMap a material of this type should carry: the PMREM (environmentTexture) for
+	 * MeshStandardMaterial and MeshPhysicalMaterial, which prefilter by roughness, else the cubemap.
+	 */
 	envMapFor( material: Material ): Texture | null {
 
-		return usesPMREM( material ) ? this.environmentTexture : this.texture;
+		const pbr = ( material as { isMeshStandardMaterial?: boolean } ).isMeshStandardMaterial === true;
+		return pbr ? this.environmentTexture : this.texture;
 
 	}
 
@@ -196,27 +250,28 @@ export class LocalCubemap {
 
 		}
 
+		this.dispatchEvent( { type: 'update' } );
 		return this;
 
 	}
 
 	/**
-	 * Bakes the cubemap from C. rgb: the scene rendered as is (radiance). alpha: exact coverage from
-	 * a second, colour-masked pass over a cleared alpha of 0 (background 0, opaque 1, transparent
-	 * objects their opacity, composited "over"); the mipmaps are rebuilt after it. Then the rgb is
-	 * prefiltered for PBR roughness.
+	 * Bakes the cubemap from C (see ProbeCapture.bake): rgb = radiance, alpha = exact coverage,
+	 * then the coverage copy and the PMREM. Dispatches `capture` after each bake.
 	 */
 	capture( renderer: WebGLRenderer, scene: Object3D, options: CaptureOptions = {} ): this {
 
+		if ( ! options || typeof options !== 'object' ) fail( WHERE, `capture(): options must be an object { layers, bounces }, got ${describeValue( options )}` );
+		assertKnownKeys( WHERE, 'capture() options', options, CAPTURE_KEYS );
+		const layers = options.layers;
+		if ( layers !== undefined && ! isLayers( layers ) ) {
+
+			fail( WHERE, `capture(): layers must be a THREE.Layers (e.g. const layers = new THREE.Layers(); layers.set( 3 )), got ${describeValue( layers )}; a layer number is not a layer mask` );
+
+		}
+
 		const bounces = options.bounces ?? 1;
 		if ( ! Number.isInteger( bounces ) || bounces < 1 || bounces > 8 ) fail( WHERE, `capture(): bounces must be an integer from 1 to 8, got ${describeValue( bounces )}` );
-		for ( let bounce = 0; bounce < bounces; bounce ++ ) this.bake( renderer, scene, options );
-		this.watchContextRestore( renderer, scene, options );
-		return this;
-
-	}
-
-	private bake( renderer: WebGLRenderer, scene: Object3D, options: CaptureOptions ): void {
 
 		const target = this.renderTarget;
 		if ( ! target ) fail( WHERE, 'capture(): this probe wraps a CubeTexture made elsewhere and has nothing to render into; give it a resolution or a WebGLCubeRenderTarget instead' );
@@ -224,165 +279,42 @@ export class LocalCubemap {
 		if ( ! scene || ( scene as Object3D ).isObject3D !== true ) fail( WHERE, `capture() needs a scene (Object3D), got ${describeValue( scene )}` );
 		const maxSize = renderer.capabilities.maxCubemapSize;
 		if ( target.width > maxSize ) fail( WHERE, `resolution ${target.width} exceeds this GPU's maxCubemapSize ${maxSize}` );
-		this.update();
+		if ( ! this.memoryChecked ) {
 
-		const camera = this.cubeCamera ??= new CubeCamera( this.near, this.far, target );
-		camera.position.copy( this.position );
-		for ( const face of camera.children ) face.layers.mask = options.layers ? options.layers.mask : 1;
-		camera.updateMatrixWorld( true );
-
-		// A material sampling the very cubemap being rendered into is a WebGL feedback loop;
-		// give those a black stand-in of the same kind (same program) for the capture.
-		const placeholder = this.feedbackPlaceholder ??= createSolidCubeTexture( 255 );
-		const swapped: Array<{ envMap: Texture | null }> = [];
-		scene.traverse( ( object ) => {
-
-			const material = ( object as { material?: Material | Material[] } ).material;
-			if ( ! material ) return;
-			for ( const m of Array.isArray( material ) ? material : [ material ] ) {
-
-				const holder = m as unknown as { envMap?: Texture | null };
-				if ( holder.envMap === target.texture ) {
-
-					holder.envMap = placeholder;
-					swapped.push( holder as { envMap: Texture | null } );
-
-				}
-
-			}
-
-		} );
-
-		// Shadow receivers sample the cubemap too: a transparent stand-in leaves them lit meanwhile.
-		this.shadowTexture.value = this.shadowPlaceholder ??= createSolidCubeTexture( 0 );
-
-		try {
-
-			camera.update( renderer, scene );
-			captureAlpha( renderer, scene, camera );
-			( this.coverage ??= new CoverageCube( target.width ) ).copy( renderer, target.texture, target.width );
-
-		} finally {
-
-			for ( const holder of swapped ) holder.envMap = target.texture;
-			this.shadowTexture.value = this.coverage ? this.coverage.texture : this.texture;
+			checkCaptureMemory( target.width, target.texture.type );
+			this.memoryChecked = true;
 
 		}
 
-		target.texture.needsPMREMUpdate = true;
+		this.update();
 
-		const generator = new PMREMGenerator( renderer );
-		this.pmremTarget = generator.fromCubemap( target.texture, this.pmremTarget );
-		generator.dispose();
+		const pipeline = this.capturePipeline ??= new ProbeCapture( target, this );
+		for ( let bounce = 0; bounce < bounces; bounce ++ ) {
 
-		// PBR materials bound before the first capture had no PMREM to sample yet.
-		for ( const material of this.materials ) this.refreshEnvMap( material );
+			pipeline.bake( renderer, scene, layers );
+			// PBR materials bound before the first capture had no PMREM to sample yet; a second
+			// bounce must see the first one's reflections.
+			this.dispatchEvent( { type: 'capture' } );
 
-	}
+		}
 
-	/** A lost WebGL context takes the cubemap's texels with it: bake again, as last time, when it comes back. */
-	private watchContextRestore( renderer: WebGLRenderer, scene: Object3D, options: CaptureOptions ): void {
-
-		this.lastCapture = { renderer, scene, options };
-		const canvas = renderer.domElement;
-		if ( this.restoreCanvas === canvas ) return;
-		this.restoreCanvas?.removeEventListener( 'webglcontextrestored', this.onContextRestored );
-		this.restoreCanvas = canvas;
-		// three.js listens since the renderer was made, so it has rebuilt its state when this runs.
-		canvas.addEventListener( 'webglcontextrestored', this.onContextRestored );
+		pipeline.watchContextRestore( renderer, () => this.capture( renderer, scene, options ) );
+		return this;
 
 	}
 
-	private readonly onContextRestored = (): void => {
-
-		const last = this.lastCapture;
-		if ( last ) this.capture( last.renderer, last.scene, last.options );
-
-	};
-
-	/** @internal Gives a bound material the texture it should sample now. */
-	refreshEnvMap( material: Material ): void {
-
-		// A material bound with { reflections: false } (shadows only) keeps its own envMap.
-		const defines = ( material as unknown as { defines?: Record<string, unknown> } ).defines;
-		if ( ! defines || ! ( 'LOCAL_CUBEMAP_REFLECTION' in defines ) ) return;
-
-		const holder = material as unknown as { envMap: Texture | null };
-		const envMap = this.envMapFor( material );
-		if ( holder.envMap !== envMap ) holder.envMap = envMap;
-
-	}
-
-	/** Frees the GPU memory the probe owns (not a cubemap made elsewhere). */
+	/**
+	 * Frees the GPU memory the probe owns (not a cubemap made elsewhere). Dispatches `dispose`
+	 * first: materials still bound are unbound then (see applyLocalCubemap).
+	 */
 	dispose(): void {
 
-		this.restoreCanvas?.removeEventListener( 'webglcontextrestored', this.onContextRestored );
-		this.restoreCanvas = null;
-		this.lastCapture = null;
+		this.dispatchEvent( { type: 'dispose' } );
 
 		if ( this.ownsRenderTarget ) this.renderTarget?.dispose();
-		this.pmremTarget?.dispose();
-		this.pmremTarget = null;
-		this.feedbackPlaceholder?.dispose();
-		this.feedbackPlaceholder = null;
-		this.shadowPlaceholder?.dispose();
-		this.shadowPlaceholder = null;
-		this.coverage?.dispose();
-		this.coverage = null;
+		this.capturePipeline?.dispose();
+		this.capturePipeline = null;
 		this.shadowTexture.value = this.texture;
-		this.cubeCamera = null;
-
-	}
-
-}
-
-const _clearColor = new Color();
-
-/**
- * The alpha pass: every object's own shader (so map/alphaMap alpha and alphaTest cut-outs count)
- * with only alpha written, over a background cleared to alpha 0. Three's normal blending
- * composites alpha as a + (1 - a)·dst, so stacked panes give 1 - Π(1 - opacity). Shadow maps are
- * kept from the colour pass (their own targets must not be drawn colour-masked). Restores every
- * piece of renderer and scene state it touches.
- */
-function captureAlpha( renderer: WebGLRenderer, scene: Object3D, camera: CubeCamera ): void {
-
-	const gl = renderer.getContext();
-	const colorBuffer = renderer.state.buffers.color;
-	const holder = scene as Object3D & { isScene?: boolean; background?: unknown };
-	const background = holder.isScene === true ? holder.background : undefined;
-	const clearAlpha = renderer.getClearAlpha();
-	renderer.getClearColor( _clearColor );
-	const { autoClear, autoClearColor, autoClearDepth } = renderer;
-	const { autoUpdate: shadowAutoUpdate, needsUpdate: shadowNeedsUpdate } = renderer.shadowMap;
-
-	try {
-
-		if ( holder.isScene === true ) holder.background = null;
-		renderer.setClearColor( _clearColor, 0 );
-		renderer.autoClear = renderer.autoClearColor = renderer.autoClearDepth = true;
-		renderer.shadowMap.autoUpdate = false;
-		renderer.shadowMap.needsUpdate = false;
-
-		// Materials set the mask to colorWrite each draw; the lock keeps it alpha-only (clears too).
-		colorBuffer.setMask( true );
-		gl.colorMask( false, false, false, true );
-		colorBuffer.setLocked( true );
-
-		camera.update( renderer, scene );
-
-	} finally {
-
-		colorBuffer.setLocked( false );
-		colorBuffer.setMask( false ); // two calls: GL and three's cached mask agree again
-		colorBuffer.setMask( true );
-		if ( holder.isScene === true ) holder.background = background;
-		renderer.setClearColor( _clearColor, clearAlpha );
-		renderer.autoClear = autoClear;
-		renderer.autoClearColor = autoClearColor;
-		renderer.autoClearDepth = autoClearDepth;
-		renderer.shadowMap.autoUpdate = shadowAutoUpdate;
-		renderer.shadowMap.needsUpdate = shadowNeedsUpdate;
 
 	}
 

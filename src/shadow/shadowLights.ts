@@ -1,9 +1,6 @@
-import {
-	LinearFilter, NearestFilter, Vector3,
-	type DirectionalLight, type Light, type PointLight, type SpotLight,
-} from 'three';
-import type { LocalCubemap } from '../probe/LocalCubemap.js';
-import { describeValue, fail } from '../utils/validation.js';
+import { Vector3, type DirectionalLight, type Light, type PointLight, type SpotLight } from 'three';
+import type { LocalCubemap, LocalCubemapShadowUniforms } from '../probe/LocalCubemap.js';
+import { assertKnownKeys, describeValue, fail } from '../utils/validation.js';
 
 /** One light the local cubemap shadows: `applyLocalCubemap( material, probe, { shadows: [ { light, softness } ] } )`. */
 export interface LocalCubemapShadowOptions {
@@ -17,20 +14,24 @@ export interface LocalCubemapShadowOptions {
 	softness: number;
 }
 
-export type ShadowLightType = 0 | 1 | 2;
-export const POINT_LIGHT: ShadowLightType = 0;
-export const SPOT_LIGHT: ShadowLightType = 1;
-export const DIRECTIONAL_LIGHT: ShadowLightType = 2;
+/**
+ * The `type` of a shadowed light in the GLSL struct; the shadow chunk `#define`s the same names
+ * with the same values (a unit test holds them together).
+ */
+export const LOCAL_CUBEMAP_POINT_LIGHT = 0;
+export const LOCAL_CUBEMAP_SPOT_LIGHT = 1;
+export const LOCAL_CUBEMAP_DIRECTIONAL_LIGHT = 2;
+export type ShadowLightType = typeof LOCAL_CUBEMAP_POINT_LIGHT | typeof LOCAL_CUBEMAP_SPOT_LIGHT | typeof LOCAL_CUBEMAP_DIRECTIONAL_LIGHT;
 
-const KNOWN_KEYS = new Set( [ 'light', 'softness' ] );
+const KNOWN_KEYS = [ 'light', 'softness' ] as const;
 
 function lightType( light: unknown ): ShadowLightType | null {
 
 	const l = light as { isPointLight?: boolean; isSpotLight?: boolean; isDirectionalLight?: boolean } | null;
 	if ( ! l || typeof l !== 'object' ) return null;
-	if ( l.isSpotLight === true ) return SPOT_LIGHT;
-	if ( l.isPointLight === true ) return POINT_LIGHT;
-	if ( l.isDirectionalLight === true ) return DIRECTIONAL_LIGHT;
+	if ( l.isSpotLight === true ) return LOCAL_CUBEMAP_SPOT_LIGHT;
+	if ( l.isPointLight === true ) return LOCAL_CUBEMAP_POINT_LIGHT;
+	if ( l.isDirectionalLight === true ) return LOCAL_CUBEMAP_DIRECTIONAL_LIGHT;
 	return null;
 
 }
@@ -55,11 +56,7 @@ export function resolveShadows( where: string, shadows: unknown ): LocalCubemapS
 	return shadows.map( ( entry: unknown, i ) => {
 
 		if ( ! entry || typeof entry !== 'object' ) fail( where, `shadows[${i}] must be an object { light, softness }, got ${describeValue( entry )}` );
-		for ( const key of Object.keys( entry ) ) {
-
-			if ( ! KNOWN_KEYS.has( key ) ) fail( where, `shadows[${i}] has unknown key "${key}" (known: light, softness)` );
-
-		}
+		assertKnownKeys( where, `shadows[${i}]`, entry, KNOWN_KEYS );
 
 		const { light, softness } = entry as Partial<LocalCubemapShadowOptions>;
 		if ( lightType( light ) === null ) {
@@ -112,7 +109,7 @@ export class ShadowLightUniform {
 		}
 
 		this.position.setFromMatrixPosition( this.light.matrixWorld );
-		if ( this.type !== POINT_LIGHT ) {
+		if ( this.type !== LOCAL_CUBEMAP_POINT_LIGHT ) {
 
 			const target = ( this.light as SpotLight | DirectionalLight ).target;
 			this.direction.setFromMatrixPosition( target.matrixWorld ).negate().add( this.position ).normalize();
@@ -123,17 +120,15 @@ export class ShadowLightUniform {
 
 }
 
-export interface ShadowUniforms {
+export interface ShadowUniforms extends LocalCubemapShadowUniforms {
 	localCubemapShadowLights: { readonly value: ShadowLightUniform[] };
-	localCubemapShadowMap: { value: unknown };
-	localCubemapShadowMaxLevel: { readonly value: number };
-	localCubemapShadowFlipX: { readonly value: number };
 }
 
 /**
- * The uniforms of one material's shadows. The light array refreshes itself from the lights' world
- * matrices whenever three uploads it (each frame, after it updated the scene's matrices), so
- * moving a light needs no call and never recompiles; nothing is allocated per frame.
+ * The uniforms of one material's shadows: its lights, and the probe's shadowUniforms. The light
+ * array refreshes itself from the lights' world matrices whenever three uploads it (each frame,
+ * after it updated the scene's matrices), so moving a light needs no call and never recompiles;
+ * nothing is allocated per frame.
  */
 export function createShadowUniforms( probe: LocalCubemap, shadows: LocalCubemapShadowOptions[] ): ShadowUniforms {
 
@@ -147,30 +142,7 @@ export function createShadowUniforms( probe: LocalCubemap, shadows: LocalCubemap
 
 			},
 		},
-		localCubemapShadowMap: probe.shadowTexture,
-		localCubemapShadowMaxLevel: { get value() { return maxMipLevel( probe ); } },
-		localCubemapShadowFlipX: { get value() { return probe.texture.isRenderTargetTexture ? 1 : - 1; } },
+		...probe.shadowUniforms,
 	};
-
-}
-
-/** The last mip level of the probe's cubemap (0 when it has no mipmaps). */
-export function maxMipLevel( probe: LocalCubemap ): number {
-
-	const texture = probe.texture;
-	if ( ! hasMipmaps( probe ) ) return 0;
-	const image = texture.image as Array<{ width?: number }> | { width?: number } | undefined;
-	const first = Array.isArray( image ) ? image[ 0 ] : image;
-	const size = first?.width ?? 1;
-	return Math.max( 0, Math.floor( Math.log2( size ) ) );
-
-}
-
-/** Whether the probe's cubemap has (or will get) the mip chain the soft lookup needs. */
-export function hasMipmaps( probe: LocalCubemap ): boolean {
-
-	const texture = probe.texture;
-	const mipmapFilter = texture.minFilter !== LinearFilter && texture.minFilter !== NearestFilter;
-	return mipmapFilter && ( texture.generateMipmaps || texture.mipmaps.length > 1 );
 
 }

@@ -7,7 +7,7 @@ import {
 import type { LocalCubemap } from '../probe/LocalCubemap.js';
 import { describeValue, fail } from '../utils/validation.js';
 import { createSolidCubeTexture } from '../utils/solidCubeTexture.js';
-import { CHUNK_PREFIX, registerLocalCubemapChunks } from '../material/chunks.js';
+import { CHUNK_PREFIX, registerLocalCubemapChunks } from '../shaders/registry.js';
 import { eyeSeesMirror, mirrorCamera, type MirrorCameraMatrices } from './mirrorCamera.js';
 import { getEyeCamerasGeneration, getEyeIndex, onEyeCameras } from './eyeCameras.js';
 

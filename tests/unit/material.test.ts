@@ -4,6 +4,7 @@ import {
 	ShaderChunk, ShaderLib, Vector3, type Material, type WebGLProgramParametersWithUniforms,
 } from 'three';
 import { LocalCubemap, applyLocalCubemap, getLocalCubemap, removeLocalCubemap } from 'three-local-cubemap';
+import { boundMaterialCount } from '../../src/material/probeBindings.js';
 
 const probe = () => new LocalCubemap( { position: new Vector3( 0.5, 1, 0.2 ), box: new Box3( new Vector3( - 2, 0, - 2 ), new Vector3( 2, 3, 2 ) ) } );
 
@@ -127,7 +128,7 @@ describe( 'applyLocalCubemap', () => {
 			const p = probe();
 			applyLocalCubemap( material, p );
 			expect( getLocalCubemap( material ) ).toBe( p );
-			expect( p.materials.has( material ) ).toBe( true );
+			expect( boundMaterialCount( p ) ).toBe( 1 );
 			removeLocalCubemap( material );
 			const json = JSON.parse( JSON.stringify( material.toJSON() ) );
 			const expected = JSON.parse( before.json );
@@ -139,7 +140,7 @@ describe( 'applyLocalCubemap', () => {
 			if ( Type === MeshPhongMaterial ) expect( material.customProgramCacheKey ).toBe( customKey );
 			else expect( Object.prototype.hasOwnProperty.call( material, 'customProgramCacheKey' ) ).toBe( false );
 			expect( getLocalCubemap( material ) ).toBeNull();
-			expect( p.materials.has( material ) ).toBe( false );
+			expect( boundMaterialCount( p ) ).toBe( 0 );
 
 		} );
 
@@ -151,13 +152,13 @@ describe( 'applyLocalCubemap', () => {
 		const first = probe(), second = probe();
 		applyLocalCubemap( material, first );
 		applyLocalCubemap( material, second );
-		expect( first.materials.has( material ) ).toBe( false );
+		expect( boundMaterialCount( first ) ).toBe( 0 );
 		expect( getLocalCubemap( material ) ).toBe( second );
 		removeLocalCubemap( material );
 		expect( material.onBeforeCompile ).toBe( Object.getPrototypeOf( material ).onBeforeCompile );
 		applyLocalCubemap( material, second );
 		material.dispose();
-		expect( second.materials.has( material ) ).toBe( false );
+		expect( boundMaterialCount( second ) ).toBe( 0 );
 
 	} );
 

@@ -5,7 +5,8 @@ import {
 	type Material, type WebGLProgramParametersWithUniforms,
 } from 'three';
 import { LocalCubemap, applyLocalCubemap, removeLocalCubemap } from 'three-local-cubemap';
-import { ShadowLightUniform, maxMipLevel } from '../../src/shadow/shadowLights.js';
+import { ShadowLightUniform } from '../../src/shadow/shadowLights.js';
+import { maxMipLevel } from '../../src/utils/mipmaps.js';
 
 const box = () => new Box3( new Vector3( - 2, 0, - 2 ), new Vector3( 2, 3, 2 ) );
 const probe = () => new LocalCubemap( { position: new Vector3( 0.5, 1, 0.2 ), box: box(), resolution: 64 } );
@@ -122,8 +123,10 @@ describe( 'applyLocalCubemap shadows option', () => {
 		const light = new PointLight();
 		expect( () => applyLocalCubemap( new MeshLambertMaterial(), p, { shadows: [ { light, softness: 0.5 } ] } ) ).toThrow( /softness > 0 needs a mipmapped cubemap/ );
 		expect( () => applyLocalCubemap( new MeshLambertMaterial(), p, { shadows: [ { light, softness: 0 } ] } ) ).not.toThrow();
-		expect( maxMipLevel( p ) ).toBe( 0 );
-		expect( maxMipLevel( probe() ) ).toBe( 6 ); // 64² faces: levels 0…6
+		expect( maxMipLevel( p.texture ) ).toBe( 0 );
+		expect( maxMipLevel( probe().texture ) ).toBe( 6 ); // 64² faces: levels 0…6
+		expect( p.shadowUniforms.localCubemapShadowMaxLevel.value ).toBe( 0 );
+		expect( probe().shadowUniforms.localCubemapShadowMaxLevel.value ).toBe( 6 );
 
 	} );
 

@@ -84,7 +84,7 @@ describe( 'applyLocalCubemap validation', () => {
 	it( 'names a bad probe or option', () => {
 
 		expect( () => applyLocalCubemap( new MeshBasicMaterial(), {} as never ) ).toThrow( /probe must be a LocalCubemap/ );
-		expect( () => applyLocalCubemap( new MeshBasicMaterial(), probe, { reflection: true } as never ) ).toThrow( /unknown option "reflection"/ );
+		expect( () => applyLocalCubemap( new MeshBasicMaterial(), probe, { reflection: true } as never ) ).toThrow( /options has unknown key "reflection"/ );
 		expect( () => applyLocalCubemap( new MeshBasicMaterial(), probe, { reflections: 'yes' } as never ) ).toThrow( /reflections must be a boolean/ );
 
 	} );

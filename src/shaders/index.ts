@@ -1,14 +1,14 @@
 // The GLSL chunks as strings (the `three-local-cubemap/shaders` entry), one per file in shaders/.
-import parsVertex from '../shaders/localcubemap_pars_vertex.glsl?raw';
-import vertex from '../shaders/localcubemap_vertex.glsl?raw';
-import parsFragment from '../shaders/localcubemap_pars_fragment.glsl?raw';
-import reflectionFragment from '../shaders/localcubemap_reflection_fragment.glsl?raw';
-import physicalReflectionFragment from '../shaders/localcubemap_physical_reflection_fragment.glsl?raw';
-import reflectorParsVertex from '../shaders/localcubemap_reflector_pars_vertex.glsl?raw';
-import reflectorVertex from '../shaders/localcubemap_reflector_vertex.glsl?raw';
-import reflectorParsFragment from '../shaders/localcubemap_reflector_pars_fragment.glsl?raw';
-import reflectorFragment from '../shaders/localcubemap_reflector_fragment.glsl?raw';
-import shadowParsFragment from '../shaders/localcubemap_shadow_pars_fragment.glsl?raw';
+import parsVertex from '../../shaders/localcubemap_pars_vertex.glsl?raw';
+import vertex from '../../shaders/localcubemap_vertex.glsl?raw';
+import parsFragment from '../../shaders/localcubemap_pars_fragment.glsl?raw';
+import reflectionFragment from '../../shaders/localcubemap_reflection_fragment.glsl?raw';
+import physicalReflectionFragment from '../../shaders/localcubemap_physical_reflection_fragment.glsl?raw';
+import reflectorParsVertex from '../../shaders/localcubemap_reflector_pars_vertex.glsl?raw';
+import reflectorVertex from '../../shaders/localcubemap_reflector_vertex.glsl?raw';
+import reflectorParsFragment from '../../shaders/localcubemap_reflector_pars_fragment.glsl?raw';
+import reflectorFragment from '../../shaders/localcubemap_reflector_fragment.glsl?raw';
+import shadowParsFragment from '../../shaders/localcubemap_shadow_pars_fragment.glsl?raw';
 
 /** Varyings: world position (and, for MeshBasicMaterial, world normal). */
 export const localcubemap_pars_vertex: string = parsVertex;

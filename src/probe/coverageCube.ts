@@ -2,6 +2,7 @@ import {
 	BackSide, BoxGeometry, CubeCamera, LinearMipmapLinearFilter, Mesh, NoBlending, Scene, ShaderMaterial,
 	UnsignedByteType, WebGLCubeRenderTarget, type Texture, type WebGLRenderer,
 } from 'three';
+import { COVERAGE_COPY_SHADER } from '../shaders/programs.js';
 
 /**
  * The cube the shadow lookups sample: an 8-bit copy of the probe cubemap's alpha (coverage), in
@@ -23,20 +24,7 @@ export class CoverageCube {
 		this.target.texture.name = 'LocalCubemap coverage';
 		this.material = new ShaderMaterial( {
 			uniforms: { source: { value: null } },
-			// The box around the cube camera: each fragment's direction from the centre is the
-			// lookup direction in both cubes.
-			vertexShader: /* glsl */`
-				varying vec3 vDirection;
-				void main() {
-					vDirection = position;
-					gl_Position = projectionMatrix * modelViewMatrix * vec4( position, 1.0 );
-				}`,
-			fragmentShader: /* glsl */`
-				uniform samplerCube source;
-				varying vec3 vDirection;
-				void main() {
-					gl_FragColor = vec4( textureLod( source, vDirection, 0.0 ).a );
-				}`,
+			...COVERAGE_COPY_SHADER,
 			side: BackSide,
 			blending: NoBlending,
 			depthTest: false,

@@ -1,0 +1,6 @@
+// Whole shaders the library runs itself (not chunks, so not in the published `./shaders` table).
+import coverageVertex from '../../shaders/localcubemap_coverage_vertex.glsl?raw';
+import coverageFragment from '../../shaders/localcubemap_coverage_fragment.glsl?raw';
+
+/** The capture's coverage copy: a box around a cube camera, writing the source cube's alpha. */
+export const COVERAGE_COPY_SHADER = { vertexShader: coverageVertex, fragmentShader: coverageFragment } as const;

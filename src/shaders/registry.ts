@@ -1,0 +1,107 @@
+import { ShaderChunk } from 'three';
+import * as chunks from './index.js';
+import { patchAtAnchor } from './patch.js';
+
+/** Chunk names in THREE.ShaderChunk all start with this prefix. */
+export const CHUNK_PREFIX = 'localcubemap_';
+
+/**
+ * The StereoReflector's chunks; registered with the others (the reflector's own GLSL lands in
+ * the published table under this prefix).
+ */
+export const STEREO_REFLECTOR_CHUNK_PREFIX = 'stereoreflector_';
+
+/** three's lights_fragment_begin with the cubemap visibility multiplied into each shadowed light. */
+export const SHADOW_LIGHTS_CHUNK = `${CHUNK_PREFIX}shadow_lights_fragment_begin`;
+
+/** three's envmap_fragment with the correction (Basic, Lambert, Phong). */
+export const ENVMAP_CHUNK = `${CHUNK_PREFIX}envmap_fragment`;
+
+/** three's envmap_physical_pars_fragment with the correction (Standard, Physical). */
+export const ENVMAP_PHYSICAL_CHUNK = `${CHUNK_PREFIX}envmap_physical_pars_fragment`;
+
+export type ChunkTable = Record<string, string>;
+
+/** THREE.ShaderChunk as the table it is. */
+export function shaderChunks(): ChunkTable {
+
+	return ShaderChunk as unknown as ChunkTable;
+
+}
+
+/** Anchors in three's chunks after which the correction goes, with the chunk each lives in. */
+const PHYSICAL_ANCHOR = /(reflectVec\s*=\s*(?:transformDirectionByInverseViewMatrix|inverseTransformDirection)\(\s*reflectVec\s*,\s*viewMatrix\s*\)\s*;)/;
+const BASIC_ANCHOR = /(\n[ \t]*#ifdef ENVMAP_TYPE_CUBE\b)/;
+
+/**
+ * Right after three fetched a light into `directLight` (and before its shadow map and RE_Direct),
+ * the loop light's view-space uniforms identify it among the shadowed ones.
+ */
+const LIGHT_HOOKS: Array<{ anchor: RegExp; call: string }> = [
+	{ anchor: /getPointLightInfo\(\s*pointLight\s*,\s*geometryPosition\s*,\s*directLight\s*\)\s*;/, call: 'localCubemapPointLightVisibility( pointLight.position )' },
+	{ anchor: /getSpotLightInfo\(\s*spotLight\s*,\s*geometryPosition\s*,\s*directLight\s*\)\s*;/, call: 'localCubemapSpotLightVisibility( spotLight.position, spotLight.direction )' },
+	{ anchor: /getDirectionalLightInfo\(\s*directionalLight\s*,\s*directLight\s*\)\s*;/, call: 'localCubemapDirectionalLightVisibility( directionalLight.direction )' },
+];
+
+/**
+ * A patch of one of three's own chunks (`source`: its text so far, by default as three ships it);
+ * the unsupported-version error names the chunk and the line.
+ */
+function patchThreeChunk( name: string, anchor: RegExp, insert: ( match: string ) => string, what: string, source: string = shaderChunks()[ name ] ): string {
+
+	const missing = ( line: string ): never => {
+
+		throw new Error( `three-local-cubemap: THREE.ShaderChunk.${name} lacks the line ${what} onto (${line}); this three.js version is not supported` );
+
+	};
+
+	if ( typeof source !== 'string' ) missing( String( anchor ) );
+	return patchAtAnchor( source, anchor, insert, missing );
+
+}
+
+let registered = false;
+let shadowsRegistered = false;
+
+/**
+ * Registers the chunks in THREE.ShaderChunk as `localcubemap_*`, once, on first use — not at
+ * import, so the package stays free of side effects. Call it yourself before compiling a
+ * ShaderMaterial that `#include`s them.
+ */
+export function registerLocalCubemapChunks(): void {
+
+	if ( registered ) return;
+
+	const table = shaderChunks();
+	for ( const [ name, source ] of Object.entries( chunks ) ) table[ name ] = source;
+
+	// three's own chunks with the correction spliced in, for applyLocalCubemap().
+	table[ ENVMAP_CHUNK ] = patchThreeChunk( 'envmap_fragment', BASIC_ANCHOR,
+		( m ) => `\n#include <${CHUNK_PREFIX}reflection_fragment>${m}`, 'the correction hooks' );
+	table[ ENVMAP_PHYSICAL_CHUNK ] = patchThreeChunk( 'envmap_physical_pars_fragment', PHYSICAL_ANCHOR,
+		( m ) => `${m}\n#include <${CHUNK_PREFIX}physical_reflection_fragment>`, 'the correction hooks' );
+
+	registered = true;
+
+}
+
+/** Registers the patched light loop (and the other chunks), once; only shadowed materials need it. */
+export function registerShadowChunks(): void {
+
+	if ( shadowsRegistered ) return;
+	registerLocalCubemapChunks();
+
+	const table = shaderChunks();
+	let source = table.lights_fragment_begin;
+	for ( const { anchor, call } of LIGHT_HOOKS ) {
+
+		source = patchThreeChunk( 'lights_fragment_begin', anchor,
+			( m ) => `${m}\n\t\t#ifdef LOCAL_CUBEMAP_SHADOWS\n\t\tdirectLight.color *= ${call};\n\t\t#endif`, 'the shadows hook', source );
+
+	}
+
+	// Each shadowed light's visibility, once per fragment, before three's light loops pick it up.
+	table[ SHADOW_LIGHTS_CHUNK ] = `#ifdef LOCAL_CUBEMAP_SHADOWS\n\tlocalCubemapShadowsBegin();\n#endif\n${source}`;
+	shadowsRegistered = true;
+
+}
