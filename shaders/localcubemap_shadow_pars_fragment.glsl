@@ -31,17 +31,7 @@
 		float exitDistance = localCubemapExitDistance( worldPosition, toLight );
 		vec3 exitPoint = worldPosition + toLight * exitDistance;
 
-		#ifdef LOCAL_CUBEMAP_SHADOW_UNCORRECTED
-
-			// Test-only negative control: the plain light direction, as if the fragment were at C.
-			vec3 lookup = toLight;
-
-		#else
-
-			vec3 lookup = exitPoint - localCubemap.position;
-
-		#endif
-
+		vec3 lookup = exitPoint - localCubemap.position;
 		lookup.x *= localCubemapShadowFlipX;
 
 		float level = clamp( softness * distance( exitPoint, worldPosition ), 0.0, localCubemapShadowMaxLevel );
