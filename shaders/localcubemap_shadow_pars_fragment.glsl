@@ -1,12 +1,17 @@
 #if defined( USE_LOCAL_CUBEMAP ) && defined( LOCAL_CUBEMAP_SHADOWS )
 
+	// LocalCubemapShadowLight.type, named as in TypeScript (LOCAL_CUBEMAP_POINT_LIGHT, … in shadowLights.ts).
+	#define LOCAL_CUBEMAP_POINT_LIGHT 0
+	#define LOCAL_CUBEMAP_SPOT_LIGHT 1
+	#define LOCAL_CUBEMAP_DIRECTIONAL_LIGHT 2
+
 	// A light the cubemap shadows, in world space. three's own light uniforms are in view space and
 	// sorted by three (shadow casters first), so a light is recognised by where it is, not by index.
 	struct LocalCubemapShadowLight {
 		vec3 position; // point, spot: the light's world position
 		vec3 direction; // spot, directional: unit vector from the target towards the light
 		float softness; // mip levels per world unit between the fragment and the opening
-		int type; // 0 point, 1 spot, 2 directional
+		int type; // LOCAL_CUBEMAP_POINT_LIGHT, LOCAL_CUBEMAP_SPOT_LIGHT or LOCAL_CUBEMAP_DIRECTIONAL_LIGHT
 	};
 
 	uniform LocalCubemapShadowLight localCubemapShadowLights[ LOCAL_CUBEMAP_SHADOWS ];
@@ -66,7 +71,7 @@
 
 	float localCubemapShadowLightVisibilityAt( const in LocalCubemapShadowLight light ) {
 
-		bool positional = light.type != 2;
+		bool positional = light.type != LOCAL_CUBEMAP_DIRECTIONAL_LIGHT;
 		vec3 toLight = mix( light.direction, light.position - vLocalCubemapWorldPosition, float( positional ) );
 		return localCubemapShadowVisibility( vLocalCubemapWorldPosition, toLight, positional, light.softness );
 
@@ -101,7 +106,7 @@
 
 		float visibility = 1.0;
 		#define LOCAL_CUBEMAP_SHADOW_STEP( i ) visibility = mix( visibility, localCubemapShadowLightVisibility[ i ], float( all( bvec2( \
-			localCubemapShadowLights[ i ].type == 0, \
+			localCubemapShadowLights[ i ].type == LOCAL_CUBEMAP_POINT_LIGHT, \
 			localCubemapShadowSamePosition( localCubemapShadowLights[ i ].position, viewPosition ) ) ) ) );
 		LOCAL_CUBEMAP_SHADOW_EACH
 		#undef LOCAL_CUBEMAP_SHADOW_STEP
@@ -113,7 +118,7 @@
 
 		float visibility = 1.0;
 		#define LOCAL_CUBEMAP_SHADOW_STEP( i ) visibility = mix( visibility, localCubemapShadowLightVisibility[ i ], float( all( bvec3( \
-			localCubemapShadowLights[ i ].type == 1, \
+			localCubemapShadowLights[ i ].type == LOCAL_CUBEMAP_SPOT_LIGHT, \
 			localCubemapShadowSamePosition( localCubemapShadowLights[ i ].position, viewPosition ), \
 			localCubemapShadowSameDirection( localCubemapShadowLights[ i ].direction, viewDirection ) ) ) ) );
 		LOCAL_CUBEMAP_SHADOW_EACH
@@ -126,7 +131,7 @@
 
 		float visibility = 1.0;
 		#define LOCAL_CUBEMAP_SHADOW_STEP( i ) visibility = mix( visibility, localCubemapShadowLightVisibility[ i ], float( all( bvec2( \
-			localCubemapShadowLights[ i ].type == 2, \
+			localCubemapShadowLights[ i ].type == LOCAL_CUBEMAP_DIRECTIONAL_LIGHT, \
 			localCubemapShadowSameDirection( localCubemapShadowLights[ i ].direction, viewDirection ) ) ) ) );
 		LOCAL_CUBEMAP_SHADOW_EACH
 		#undef LOCAL_CUBEMAP_SHADOW_STEP
