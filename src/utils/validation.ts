@@ -25,9 +25,18 @@ export function assertValidBox( where: string, box: Box3 | undefined ): asserts 
 	if ( box.isEmpty() && box.min.x === Infinity ) fail( where, 'box is empty or inverted: an empty Box3 (new Box3() with nothing expanded into it)' );
 	assertFiniteVector( where, 'box.min', box.min );
 	assertFiniteVector( where, 'box.max', box.max );
-	if ( box.max.x <= box.min.x || box.max.y <= box.min.y || box.max.z <= box.min.z ) {
+	const { min, max } = box;
+	if ( max.x < min.x || max.y < min.y || max.z < min.z ) {
 
-		fail( where, `box is empty or inverted: min (${box.min.x}, ${box.min.y}, ${box.min.z}) must be below max (${box.max.x}, ${box.max.y}, ${box.max.z}) on every axis` );
+		fail( where, `box is empty or inverted: min (${min.x}, ${min.y}, ${min.z}) must be below max (${max.x}, ${max.y}, ${max.z}) on every axis` );
+
+	}
+
+	// A plane's box (zero thickness on an axis) has no inside for the correction to trace in.
+	const flat = ( [ 'x', 'y', 'z' ] as const ).filter( ( axis ) => max[ axis ] === min[ axis ] );
+	if ( flat.length > 0 ) {
+
+		fail( where, `box is flat: zero thickness along ${flat.join( ' and ' )} (min (${min.x}, ${min.y}, ${min.z}), max (${max.x}, ${max.y}, ${max.z})); a proxy box needs volume, give it some thickness on every axis` );
 
 	}
 

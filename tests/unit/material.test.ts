@@ -4,6 +4,7 @@ import {
 	ShaderChunk, ShaderLib, Vector3, type Material, type WebGLProgramParametersWithUniforms,
 } from 'three';
 import { LocalCubemap, applyLocalCubemap, getLocalCubemap, removeLocalCubemap } from 'three-local-cubemap';
+import { expand } from './glsl.js';
 import { boundMaterialCount } from '../../src/material/probeBindings.js';
 
 const probe = () => new LocalCubemap( { position: new Vector3( 0.5, 1, 0.2 ), box: new Box3( new Vector3( - 2, 0, - 2 ), new Vector3( 2, 3, 2 ) ) } );
@@ -18,19 +19,6 @@ function shaderFor( material: Material ): WebGLProgramParametersWithUniforms {
 
 	const lib = ShaderLib[ SHADER_OF[ material.type ] as keyof typeof ShaderLib ];
 	return { vertexShader: lib.vertexShader, fragmentShader: lib.fragmentShader, uniforms: {} } as unknown as WebGLProgramParametersWithUniforms;
-
-}
-
-/** Expands #include lines as three does, to see the final GLSL. */
-function expand( source: string ): string {
-
-	return source.replace( /^[ \t]*#include +<([\w\d./]+)>/gm, ( _, name: string ) => {
-
-		const chunk = ( ShaderChunk as unknown as Record<string, string> )[ name ];
-		if ( chunk === undefined ) throw new Error( `unknown chunk ${name}` );
-		return expand( chunk );
-
-	} );
 
 }
 

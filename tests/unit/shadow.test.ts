@@ -1,10 +1,11 @@
 import { describe, expect, it } from 'vitest';
 import {
 	AmbientLight, Box3, CubeTexture, DirectionalLight, LinearFilter, MeshBasicMaterial, MeshLambertMaterial, MeshPhongMaterial,
-	MeshPhysicalMaterial, MeshStandardMaterial, PointLight, ShaderChunk, ShaderLib, SpotLight, Vector3, WebGLCubeRenderTarget,
+	MeshPhysicalMaterial, MeshStandardMaterial, PointLight, ShaderLib, SpotLight, Vector3, WebGLCubeRenderTarget,
 	type Material, type WebGLProgramParametersWithUniforms,
 } from 'three';
 import { LocalCubemap, applyLocalCubemap, removeLocalCubemap } from 'three-local-cubemap';
+import { expand } from './glsl.js';
 import { ShadowLightUniform } from '../../src/shadow/shadowLights.js';
 import { maxMipLevel } from '../../src/utils/mipmaps.js';
 
@@ -21,18 +22,6 @@ function compile( material: Material ): WebGLProgramParametersWithUniforms {
 	const shader = { vertexShader: lib.vertexShader, fragmentShader: lib.fragmentShader, uniforms: {} } as unknown as WebGLProgramParametersWithUniforms;
 	material.onBeforeCompile( shader, {} as never );
 	return shader;
-
-}
-
-function expand( source: string ): string {
-
-	return source.replace( /^[ \t]*#include +<([\w\d./]+)>/gm, ( _, name: string ) => {
-
-		const chunk = ( ShaderChunk as unknown as Record<string, string> )[ name ];
-		if ( chunk === undefined ) throw new Error( `unknown chunk ${name}` );
-		return expand( chunk );
-
-	} );
 
 }
 

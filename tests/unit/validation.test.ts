@@ -11,7 +11,7 @@ describe( 'LocalCubemap validation', () => {
 
 		expect( () => new LocalCubemap( { position: position(), box: new Box3() } ) ).toThrow( /box is empty or inverted/ );
 		expect( () => new LocalCubemap( { position: position(), box: new Box3( new Vector3( 1, 0, 0 ), new Vector3( - 1, 2, 2 ) ) } ) ).toThrow( /box is empty or inverted/ );
-		expect( () => new LocalCubemap( { position: position(), box: new Box3( new Vector3( 0, 0, 0 ), new Vector3( 2, 0, 2 ) ) } ) ).toThrow( /box is empty or inverted/ );
+		expect( () => new LocalCubemap( { position: position(), box: new Box3( new Vector3( 0, 0, 0 ), new Vector3( 2, 0, 2 ) ) } ) ).toThrow( /box is flat: zero thickness along y/ );
 
 	} );
 

@@ -7,6 +7,8 @@ import {
 } from 'three';
 import { LocalCubemap, applyLocalCubemap } from 'three-local-cubemap';
 import { createEmulatedHeadset } from './emulatedHeadset.js';
+import { logGLErrors } from './glErrors.js';
+import { setUncorrectedShadows } from './uncorrectedShadows.js';
 import { addShadowRoomWalls } from './shadowRoomWalls.js';
 import { ORACLE_ROOM, type Vec3 } from '../../oracle/shadowRoom.js';
 
@@ -50,7 +52,7 @@ function frames( count: number ): Promise<void> {
 		renderer.setAnimationLoop( () => {
 
 			renderer.render( scene, camera );
-			for ( let e = renderer.getContext().getError(), i = 0; e !== 0 && i < 8; e = renderer.getContext().getError(), i ++ ) console.error( `WebGL error ${e} in frame ${n}` );
+			logGLErrors( renderer, `in frame ${n}` );
 			if ( ++ n >= count ) {
 
 				const gl = renderer.getContext() as WebGL2RenderingContext;
@@ -76,10 +78,7 @@ const api = {
 	/** `uncorrected`: the test-only negative control, the raw light direction looked up from C. */
 	async run( lightPosition: Vec3, uncorrected = false ) {
 
-		const defines = floorMaterial.defines as Record<string, string>;
-		if ( uncorrected ) defines.LOCAL_CUBEMAP_SHADOW_UNCORRECTED = '';
-		else delete defines.LOCAL_CUBEMAP_SHADOW_UNCORRECTED;
-		floorMaterial.needsUpdate = true;
+		setUncorrectedShadows( floorMaterial, uncorrected );
 		light.position.set( ...lightPosition );
 		probe.capture( renderer, scene );
 
