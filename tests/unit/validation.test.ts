@@ -11,7 +11,7 @@ describe( 'LocalCubemap validation', () => {
 
 		expect( () => new LocalCubemap( { position: position(), box: new Box3() } ) ).toThrow( /box is empty or inverted/ );
 		expect( () => new LocalCubemap( { position: position(), box: new Box3( new Vector3( 1, 0, 0 ), new Vector3( - 1, 2, 2 ) ) } ) ).toThrow( /box is empty or inverted/ );
-		expect( () => new LocalCubemap( { position: position(), box: new Box3( new Vector3( 0, 0, 0 ), new Vector3( 2, 0, 2 ) ) } ) ).toThrow( /box is empty or inverted/ );
+		expect( () => new LocalCubemap( { position: position(), box: new Box3( new Vector3( 0, 0, 0 ), new Vector3( 2, 0, 2 ) ) } ) ).toThrow( /box is flat: zero thickness along y/ );
 
 	} );
 
@@ -84,7 +84,7 @@ describe( 'applyLocalCubemap validation', () => {
 	it( 'names a bad probe or option', () => {
 
 		expect( () => applyLocalCubemap( new MeshBasicMaterial(), {} as never ) ).toThrow( /probe must be a LocalCubemap/ );
-		expect( () => applyLocalCubemap( new MeshBasicMaterial(), probe, { reflection: true } as never ) ).toThrow( /unknown option "reflection"/ );
+		expect( () => applyLocalCubemap( new MeshBasicMaterial(), probe, { reflection: true } as never ) ).toThrow( /options has unknown key "reflection"/ );
 		expect( () => applyLocalCubemap( new MeshBasicMaterial(), probe, { reflections: 'yes' } as never ) ).toThrow( /reflections must be a boolean/ );
 
 	} );
