@@ -2,10 +2,9 @@
 // a probe in each: described once so the scene builder (tests/browser/pages/twoRoomWalls.ts) and
 // the CPU oracle agree on the geometry and on which cell has which colour, and nothing else. The
 // trace is plain ray–box geometry (tests/oracle/raytrace.ts), independent of src/.
-import { Vector3 } from 'three';
+import { Matrix4, Vector3 } from 'three';
 import { CELL_COUNT, cellAt, cellColour, cellIndex, type CellHit, type CheckerRoomDescription } from './checkerRoom.js';
 import { exitBox, type Ray } from './raytrace.js';
-import { Matrix4 } from 'three';
 
 export interface OracleRoom extends CheckerRoomDescription {
 	name: string;
@@ -15,7 +14,10 @@ export interface OracleRoom extends CheckerRoomDescription {
 	probe: Vector3;
 	/** A mirror sphere deep inside the room, away from the doorway. */
 	sphere: Vector3;
-	/** The probe's influence box and blend distance (world space): the rooms' influences overlap at the doorway. */
+	/**
+	 * The probe's influence box (world space): the room's box grown by blendDistance on every side,
+	 * so the weight is 1 everywhere in the room and fades out over blendDistance into the other one.
+	 */
 	influenceMin: Vector3;
 	influenceMax: Vector3;
 	blendDistance: number;
@@ -43,13 +45,13 @@ export const TWO_ROOMS: TwoRooms = {
 			name: 'west', paletteOffset: 0, matrix: identity,
 			min: new Vector3( - 4.2, 0, - 2 ), max: new Vector3( 0, 2.8, 2 ),
 			probe: new Vector3( - 1.6, 1.1, 0.5 ), sphere: new Vector3( - 2.9, 1.2, - 0.6 ),
-			influenceMin: new Vector3( - 4.2, 0, - 2 ), influenceMax: new Vector3( 0.8, 2.8, 2 ), blendDistance: 1.6,
+			influenceMin: new Vector3( - 5.2, - 1, - 3 ), influenceMax: new Vector3( 1, 3.8, 3 ), blendDistance: 1,
 		},
 		{
 			name: 'east', paletteOffset: 31, matrix: identity,
 			min: new Vector3( 0, 0, - 1.6 ), max: new Vector3( 3.6, 3.2, 2.4 ),
 			probe: new Vector3( 1.5, 1.4, 0.9 ), sphere: new Vector3( 2.5, 1.3, 1.1 ),
-			influenceMin: new Vector3( - 0.8, 0, - 1.6 ), influenceMax: new Vector3( 3.6, 3.2, 2.4 ), blendDistance: 1.6,
+			influenceMin: new Vector3( - 1, - 1, - 2.6 ), influenceMax: new Vector3( 4.6, 4.2, 3.4 ), blendDistance: 1,
 		},
 	],
 	door: { x: 0, y: [ 0, 2.1 ], z: [ - 0.7, 0.7 ] },

@@ -66,3 +66,18 @@ describe( 'two-room oracle', () => {
 	} );
 
 } );
+
+describe( 'two-room influences', () => {
+
+	it( 'are each room grown by its blend distance on every side', () => {
+
+		for ( const room of TWO_ROOMS.rooms ) {
+
+			expect( room.influenceMin.toArray() ).toEqual( room.min.clone().subScalar( room.blendDistance ).toArray() );
+			expect( room.influenceMax.toArray() ).toEqual( room.max.clone().addScalar( room.blendDistance ).toArray() );
+
+		}
+
+	} );
+
+} );
