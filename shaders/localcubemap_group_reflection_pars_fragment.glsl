@@ -1,0 +1,88 @@
+#if defined( LOCAL_CUBEMAP_GROUP ) && defined( LOCAL_CUBEMAP_REFLECTION )
+
+	// The probes a material blends, in blend order (slot i of every array is one probe): its box
+	// and C, its cubemap (rgb radiance; the PMREM for Standard and Physical) and the x sign of
+	// the lookup (-1 for a CubeTexture of images, which three mirrors; 1 for a render target).
+	uniform LocalCubemap localCubemaps[ LOCAL_CUBEMAP_GROUP ];
+	uniform samplerCube localCubemapGroupMaps[ LOCAL_CUBEMAP_GROUP ];
+	uniform float localCubemapGroupFlipX[ LOCAL_CUBEMAP_GROUP ];
+
+	// Exactly what that probe alone gives: its own box, C and correction.
+	vec3 localCubemapGroupDirection( const in LocalCubemap probe, const in float flipX, const in vec3 worldPosition, const in vec3 worldDir ) {
+
+		vec3 dir = localCubemapCorrectDirection( probe, worldPosition, worldDir );
+		return vec3( flipX * dir.x, dir.yz );
+
+	}
+
+	// Basic, Lambert, Phong: the weighted mix of the probes' cubemaps (implicit mip, so every slot
+	// is fetched: derivatives must not sit in a branch that differs between neighbouring pixels).
+	vec4 localCubemapGroupColor( const in vec3 worldPosition, const in vec3 worldDir ) {
+
+		float shares[ LOCAL_CUBEMAP_GROUP ];
+		localCubemapGroupShares( worldPosition, shares );
+		vec4 color = vec4( 0.0 );
+
+		color += shares[ 0 ] * texture( localCubemapGroupMaps[ 0 ], localCubemapGroupDirection( localCubemaps[ 0 ], localCubemapGroupFlipX[ 0 ], worldPosition, worldDir ) );
+		#if LOCAL_CUBEMAP_GROUP > 1
+		color += shares[ 1 ] * texture( localCubemapGroupMaps[ 1 ], localCubemapGroupDirection( localCubemaps[ 1 ], localCubemapGroupFlipX[ 1 ], worldPosition, worldDir ) );
+		#endif
+		#if LOCAL_CUBEMAP_GROUP > 2
+		color += shares[ 2 ] * texture( localCubemapGroupMaps[ 2 ], localCubemapGroupDirection( localCubemaps[ 2 ], localCubemapGroupFlipX[ 2 ], worldPosition, worldDir ) );
+		#endif
+		#if LOCAL_CUBEMAP_GROUP > 3
+		color += shares[ 3 ] * texture( localCubemapGroupMaps[ 3 ], localCubemapGroupDirection( localCubemaps[ 3 ], localCubemapGroupFlipX[ 3 ], worldPosition, worldDir ) );
+		#endif
+		#if LOCAL_CUBEMAP_GROUP > 4
+		color += shares[ 4 ] * texture( localCubemapGroupMaps[ 4 ], localCubemapGroupDirection( localCubemaps[ 4 ], localCubemapGroupFlipX[ 4 ], worldPosition, worldDir ) );
+		#endif
+		#if LOCAL_CUBEMAP_GROUP > 5
+		color += shares[ 5 ] * texture( localCubemapGroupMaps[ 5 ], localCubemapGroupDirection( localCubemaps[ 5 ], localCubemapGroupFlipX[ 5 ], worldPosition, worldDir ) );
+		#endif
+		#if LOCAL_CUBEMAP_GROUP > 6
+		color += shares[ 6 ] * texture( localCubemapGroupMaps[ 6 ], localCubemapGroupDirection( localCubemaps[ 6 ], localCubemapGroupFlipX[ 6 ], worldPosition, worldDir ) );
+		#endif
+		#if LOCAL_CUBEMAP_GROUP > 7
+		color += shares[ 7 ] * texture( localCubemapGroupMaps[ 7 ], localCubemapGroupDirection( localCubemaps[ 7 ], localCubemapGroupFlipX[ 7 ], worldPosition, worldDir ) );
+		#endif
+
+		return color;
+
+	}
+
+	// Standard, Physical: the weighted mix of the probes' PMREMs at the roughness's mip (an explicit
+	// level, so a probe without a share costs no fetch).
+	vec4 localCubemapGroupRadiance( const in vec3 worldPosition, const in vec3 worldDir, const in float mip ) {
+
+		float shares[ LOCAL_CUBEMAP_GROUP ];
+		localCubemapGroupShares( worldPosition, shares );
+		vec4 color = vec4( 0.0 );
+
+		if ( shares[ 0 ] > 0.0 ) color += shares[ 0 ] * textureLod( localCubemapGroupMaps[ 0 ], localCubemapGroupDirection( localCubemaps[ 0 ], localCubemapGroupFlipX[ 0 ], worldPosition, worldDir ), mip );
+		#if LOCAL_CUBEMAP_GROUP > 1
+		if ( shares[ 1 ] > 0.0 ) color += shares[ 1 ] * textureLod( localCubemapGroupMaps[ 1 ], localCubemapGroupDirection( localCubemaps[ 1 ], localCubemapGroupFlipX[ 1 ], worldPosition, worldDir ), mip );
+		#endif
+		#if LOCAL_CUBEMAP_GROUP > 2
+		if ( shares[ 2 ] > 0.0 ) color += shares[ 2 ] * textureLod( localCubemapGroupMaps[ 2 ], localCubemapGroupDirection( localCubemaps[ 2 ], localCubemapGroupFlipX[ 2 ], worldPosition, worldDir ), mip );
+		#endif
+		#if LOCAL_CUBEMAP_GROUP > 3
+		if ( shares[ 3 ] > 0.0 ) color += shares[ 3 ] * textureLod( localCubemapGroupMaps[ 3 ], localCubemapGroupDirection( localCubemaps[ 3 ], localCubemapGroupFlipX[ 3 ], worldPosition, worldDir ), mip );
+		#endif
+		#if LOCAL_CUBEMAP_GROUP > 4
+		if ( shares[ 4 ] > 0.0 ) color += shares[ 4 ] * textureLod( localCubemapGroupMaps[ 4 ], localCubemapGroupDirection( localCubemaps[ 4 ], localCubemapGroupFlipX[ 4 ], worldPosition, worldDir ), mip );
+		#endif
+		#if LOCAL_CUBEMAP_GROUP > 5
+		if ( shares[ 5 ] > 0.0 ) color += shares[ 5 ] * textureLod( localCubemapGroupMaps[ 5 ], localCubemapGroupDirection( localCubemaps[ 5 ], localCubemapGroupFlipX[ 5 ], worldPosition, worldDir ), mip );
+		#endif
+		#if LOCAL_CUBEMAP_GROUP > 6
+		if ( shares[ 6 ] > 0.0 ) color += shares[ 6 ] * textureLod( localCubemapGroupMaps[ 6 ], localCubemapGroupDirection( localCubemaps[ 6 ], localCubemapGroupFlipX[ 6 ], worldPosition, worldDir ), mip );
+		#endif
+		#if LOCAL_CUBEMAP_GROUP > 7
+		if ( shares[ 7 ] > 0.0 ) color += shares[ 7 ] * textureLod( localCubemapGroupMaps[ 7 ], localCubemapGroupDirection( localCubemaps[ 7 ], localCubemapGroupFlipX[ 7 ], worldPosition, worldDir ), mip );
+		#endif
+
+		return color;
+
+	}
+
+#endif

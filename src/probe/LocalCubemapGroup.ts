@@ -1,0 +1,284 @@
+import {
+	Box3, EventDispatcher, Vector3,
+	type CubeTexture, type Layers, type Object3D, type WebGLRenderer,
+} from 'three';
+import type { CaptureOptions, LocalCubemap } from './LocalCubemap.js';
+import {
+	influenceWorldVolume, probeOrder, sharesAt, type BlendShares, type InfluenceVolume,
+} from './probeWeights.js';
+import { assertKnownKeys, describeValue, fail } from '../utils/validation.js';
+
+export interface LocalCubemapGroupOptions {
+	/**
+	 * What gets the share the probes leave (outside every influence box, in the fade of the
+	 * outermost ones): null for none (black). Only null is supported so far.
+	 */
+	fallback?: CubeTexture | null;
+	/**
+	 * The most probes a material blends per pixel (the compiled maximum, 1 to 8). The group may
+	 * hold more; each material takes the first ones, in blend order, whose influence boxes reach its
+	 * objects. Default 4.
+	 */
+	maxProbesPerMaterial?: number;
+}
+
+/**
+ * The group's events: `update` after probes were added, removed, moved or resized (bound
+ * materials refresh their uniforms; no recompile within the compiled maximum), `capture` after
+ * capture() baked every probe, `dispose` before dispose() frees the probes.
+ */
+export interface LocalCubemapGroupEventMap {
+	update: object;
+	capture: object;
+	dispose: object;
+}
+
+const WHERE = 'LocalCubemapGroup';
+const OPTION_KEYS = [ 'fallback', 'maxProbesPerMaterial' ] as const;
+const CAPTURE_KEYS = [ 'layers', 'bounces' ] as const;
+/** The compiled maximum's ceiling: reflections need one sampler per probe, of WebGL2's 16. */
+export const MAX_PROBES_PER_MATERIAL = 8;
+
+const _box = new Box3();
+const _size = new Vector3();
+
+function isProbe( value: unknown ): value is LocalCubemap {
+
+	return !! value && ( value as LocalCubemap ).isLocalCubemap === true;
+
+}
+
+/** Face size of a probe's cubemap (the PMREMs of probes blended in one material must match). */
+export function probeFaceSize( probe: LocalCubemap ): number {
+
+	const image = ( probe.texture.image as Array<{ width?: number }> | undefined )?.[ 0 ];
+	return image?.width ?? 0;
+
+}
+
+/**
+ * Probes of several rooms, blended per pixel: a probe's weight fades over `blendDistance` inside
+ * its influence box; probes are ordered by priority, then smaller influence volume, then group
+ * order; front to back each takes min( weight, what is left ), the fallback the rest (see
+ * src/probe/probeWeights.ts). Bind with applyLocalCubemap( material, group ).
+ */
+export class LocalCubemapGroup extends EventDispatcher<LocalCubemapGroupEventMap> {
+
+	readonly isLocalCubemapGroup = true;
+
+	/** The probes, in group order. Change them with add() and remove(). */
+	readonly probes: readonly LocalCubemap[];
+	readonly fallback: CubeTexture | null;
+	readonly maxProbesPerMaterial: number;
+
+	private readonly list: LocalCubemap[] = [];
+	private readonly volumes = new Map<LocalCubemap, InfluenceVolume>();
+	private blendOrder: LocalCubemap[] = [];
+	private disposed = false;
+
+	constructor( probes: readonly LocalCubemap[], options: LocalCubemapGroupOptions = {} ) {
+
+		super();
+
+		if ( ! Array.isArray( probes ) ) fail( WHERE, `probes must be an array of LocalCubemap, got ${describeValue( probes )}` );
+		if ( ! options || typeof options !== 'object' ) fail( WHERE, `options must be an object { fallback, maxProbesPerMaterial }, got ${describeValue( options )}` );
+		assertKnownKeys( WHERE, 'options', options, OPTION_KEYS );
+
+		const fallback = options.fallback ?? null;
+		if ( fallback !== null ) {
+
+			fail( WHERE, `option fallback: an environment texture as the fallback is not supported yet; pass null (the share no probe takes stays black), got ${describeValue( fallback )}` );
+
+		}
+
+		this.fallback = fallback;
+
+		const max = options.maxProbesPerMaterial ?? 4;
+		if ( ! Number.isInteger( max ) || max < 1 || max > MAX_PROBES_PER_MATERIAL ) {
+
+			fail( WHERE, `option maxProbesPerMaterial must be an integer from 1 to ${MAX_PROBES_PER_MATERIAL}, got ${describeValue( max )}` );
+
+		}
+
+		this.maxProbesPerMaterial = max;
+		this.probes = this.list;
+		for ( const probe of probes ) this.add( probe, false );
+		this.refresh();
+
+	}
+
+	/** Adds a probe (its influence, blendDistance and priority place it in the blend order). */
+	add( probe: LocalCubemap, notify = true ): this {
+
+		this.assertUsable( 'add()' );
+		if ( ! isProbe( probe ) ) fail( WHERE, `add(): probe must be a LocalCubemap, got ${describeValue( probe )}` );
+		if ( this.list.includes( probe ) ) fail( WHERE, 'add(): this probe is already in the group' );
+		const first = this.list[ 0 ];
+		if ( first && probeFaceSize( first ) !== probeFaceSize( probe ) ) {
+
+			fail( WHERE, `add(): every probe of a group needs the same cubemap size (their PMREMs share one mip layout in a material), got ${probeFaceSize( probe )} after ${probeFaceSize( first )}` );
+
+		}
+
+		this.list.push( probe );
+		probe.addEventListener( 'update', this.onProbeUpdate );
+		probe.addEventListener( 'dispose', this.onProbeDispose );
+		if ( notify ) this.refresh();
+		return this;
+
+	}
+
+	/** Removes a probe (without disposing of it). */
+	remove( probe: LocalCubemap ): this {
+
+		const index = this.list.indexOf( probe );
+		if ( index < 0 ) return this;
+		this.list.splice( index, 1 );
+		this.volumes.delete( probe );
+		probe.removeEventListener( 'update', this.onProbeUpdate );
+		probe.removeEventListener( 'dispose', this.onProbeDispose );
+		this.refresh();
+		return this;
+
+	}
+
+	/** The probes in blend order (front first). */
+	get order(): readonly LocalCubemap[] {
+
+		return this.blendOrder;
+
+	}
+
+	/** The influence volume of a probe of the group, as the shaders read it (kept up to date). */
+	influenceOf( probe: LocalCubemap ): InfluenceVolume {
+
+		const volume = this.volumes.get( probe );
+		if ( ! volume ) fail( WHERE, 'influenceOf(): the probe is not in this group' );
+		return volume;
+
+	}
+
+	/**
+	 * The probes a material drawing objects within `worldBounds` blends: the first
+	 * maxProbesPerMaterial in blend order whose influence box (its world bounds) meets them. null
+	 * bounds: the first ones in blend order.
+	 */
+	select( worldBounds: Box3 | null, target: LocalCubemap[] = [] ): LocalCubemap[] {
+
+		target.length = 0;
+		for ( const probe of this.blendOrder ) {
+
+			if ( target.length === this.maxProbesPerMaterial ) break;
+			if ( worldBounds && ! worldBounds.isEmpty() && ! this.influenceWorldBounds( probe, _box ).intersectsBox( worldBounds ) ) continue;
+			target.push( probe );
+
+		}
+
+		return target;
+
+	}
+
+	/** The world-space bounds of a probe's influence box. */
+	influenceWorldBounds( probe: LocalCubemap, target = new Box3() ): Box3 {
+
+		return target.copy( probe.influence ?? probe.box ).applyMatrix4( probe.boxMatrix );
+
+	}
+
+	/** Every probe's share at a world point, in blend order, and the fallback's (the TypeScript twin of the shader). */
+	sharesAt( worldPoint: Vector3, target?: BlendShares ): BlendShares {
+
+		return sharesAt( this.blendOrder.map( ( probe ) => this.influenceOf( probe ) ), worldPoint, target );
+
+	}
+
+	/**
+	 * Bakes every probe, in blend order, `bounces` times round: in the second round each probe sees
+	 * the others' (and its own) first bake on the reflective surfaces bound to the group.
+	 */
+	capture( renderer: WebGLRenderer, scene: Object3D, options: CaptureOptions = {} ): this {
+
+		this.assertUsable( 'capture()' );
+		if ( ! options || typeof options !== 'object' ) fail( WHERE, `capture(): options must be an object { layers, bounces }, got ${describeValue( options )}` );
+		assertKnownKeys( WHERE, 'capture() options', options, CAPTURE_KEYS );
+		const bounces = options.bounces ?? 1;
+		if ( ! Number.isInteger( bounces ) || bounces < 1 || bounces > 8 ) fail( WHERE, `capture(): bounces must be an integer from 1 to 8, got ${describeValue( bounces )}` );
+		const layers: Layers | undefined = options.layers;
+
+		for ( let bounce = 0; bounce < bounces; bounce ++ ) {
+
+			for ( const probe of this.blendOrder ) probe.capture( renderer, scene, layers ? { layers } : {} );
+
+		}
+
+		this.dispatchEvent( { type: 'capture' } );
+		return this;
+
+	}
+
+	/** Frees every probe of the group (and the group's listeners); bound materials are unbound. */
+	dispose(): void {
+
+		if ( this.disposed ) return;
+		this.dispatchEvent( { type: 'dispose' } );
+		this.disposed = true;
+		for ( const probe of [ ...this.list ] ) {
+
+			probe.removeEventListener( 'update', this.onProbeUpdate );
+			probe.removeEventListener( 'dispose', this.onProbeDispose );
+			probe.dispose();
+
+		}
+
+		this.list.length = 0;
+		this.volumes.clear();
+		this.blendOrder = [];
+
+	}
+
+	private assertUsable( what: string ): void {
+
+		if ( this.disposed ) fail( WHERE, `${what}: the group was disposed` );
+
+	}
+
+	/** Rebuilds the influence volumes and the blend order, then tells bound materials. */
+	private refresh(): void {
+
+		for ( const probe of this.list ) {
+
+			const influence = probe.influence ?? probe.box;
+			const volume = this.volumes.get( probe ) ?? {
+				influenceMin: new Vector3(), influenceMax: new Vector3(),
+				// The probe's own uniform: box and influence share the box space.
+				worldToInfluence: probe.uniform.value.worldToBox,
+				blendDistance: 0, insideTolerance: 0,
+			};
+			volume.influenceMin.copy( influence.min );
+			volume.influenceMax.copy( influence.max );
+			volume.blendDistance = probe.blendDistance;
+			volume.insideTolerance = 1e-4 * influence.getSize( _size ).length();
+			this.volumes.set( probe, volume );
+
+		}
+
+		const keys = this.list.map( ( probe, index ) => ( { priority: probe.priority, volume: influenceWorldVolume( this.volumes.get( probe )! ), index } ) );
+		this.blendOrder = probeOrder( keys ).map( ( i ) => this.list[ i ] );
+		this.dispatchEvent( { type: 'update' } );
+
+	}
+
+	private readonly onProbeUpdate = (): void => {
+
+		this.refresh();
+
+	};
+
+	/** A probe disposed on its own leaves the group. */
+	private readonly onProbeDispose = ( event: { target: unknown } ): void => {
+
+		if ( ! this.disposed ) this.remove( event.target as LocalCubemap );
+
+	};
+
+}
