@@ -1,11 +1,12 @@
 // The two-room oracle: two checker rooms joined by a doorway, a probe baked in each, a mirror
 // sphere deep inside one room. Every sphere pixel's expected wall cell comes from a CPU ray trace
-// of both rooms (tests/oracle/twoRooms.ts); the test counts matches.
+// of both rooms (tests/oracle/twoRooms.ts); the test counts matches. Also: the blend zone (every
+// pixel the documented mix of the single-probe renders) and the doorway crossing (no seam).
 import {
-	LinearSRGBColorSpace, Mesh, MeshBasicMaterial, NoToneMapping, PerspectiveCamera, Scene, SphereGeometry, Vector3,
-	WebGLRenderer, Box3,
+	LinearSRGBColorSpace, Mesh, MeshBasicMaterial, MeshStandardMaterial, NoToneMapping, OrthographicCamera, PerspectiveCamera, Scene, SphereGeometry, Vector3,
+	WebGLRenderer, Box3, type Material,
 } from 'three';
-import { LocalCubemap, applyLocalCubemap } from 'three-local-cubemap';
+import { LocalCubemap, LocalCubemapGroup, applyLocalCubemap } from 'three-local-cubemap';
 import { classifyColour } from '../../oracle/checkerRoom.js';
 import { intersectSphere, reflect } from '../../oracle/raytrace.js';
 import { TWO_ROOMS, traceTwoRooms as traceOracle } from '../../oracle/twoRooms.js';
@@ -14,8 +15,8 @@ import { buildTwoRoomWalls } from './twoRoomWalls.js';
 export interface TwoRoomVariant {
 	/** The room the mirror sphere (and the camera) is in. */
 	room: number;
-	/** own: that room's probe alone; other: the other room's probe alone (the negative control). */
-	binding: 'own' | 'other';
+	/** own: that room's probe alone; other: the other room's probe alone (the negative control); group: both, blended. */
+	binding: 'own' | 'other' | 'group';
 }
 
 export interface TwoRoomResult {
@@ -44,27 +45,57 @@ renderer.outputColorSpace = LinearSRGBColorSpace;
 renderer.toneMapping = NoToneMapping;
 document.body.appendChild( renderer.domElement );
 
-/** The rooms and their captured probes, made once per page: captures are slow on a CPU rasterizer. */
-let cached: { scene: Scene; probes: LocalCubemap[] } | null = null;
+interface World {
+	scene: Scene;
+	/** One probe per room, with the oracle's influence and blend distance. */
+	probes: LocalCubemap[];
+	group: LocalCubemapGroup;
+	/** The same cubemaps with hard edges at the rooms' walls (influence = box, blendDistance 0): the seam's negative control. */
+	hardGroup: LocalCubemapGroup;
+}
 
-function world(): { scene: Scene; probes: LocalCubemap[] } {
+/** The rooms and their captured probes, made once per page: captures are slow on a CPU rasterizer. */
+let cached: World | null = null;
+
+function world(): World {
 
 	if ( cached ) return cached;
 	const scene = new Scene();
 	scene.add( ...buildTwoRoomWalls( TWO_ROOMS ) );
 	const probes = TWO_ROOMS.rooms.map( ( room ) => new LocalCubemap( {
 		position: room.probe, box: new Box3( room.min.clone(), room.max.clone() ), resolution: 256,
-	} ).capture( renderer, scene ) );
-	return cached = { scene, probes };
+		influence: new Box3( room.influenceMin.clone(), room.influenceMax.clone() ), blendDistance: room.blendDistance,
+	} ) );
+	const group = new LocalCubemapGroup( probes ).capture( renderer, scene );
+	const hard = TWO_ROOMS.rooms.map( ( room, i ) => new LocalCubemap( {
+		position: room.probe, box: new Box3( room.min.clone(), room.max.clone() ), texture: probes[ i ].texture,
+	} ) );
+	return cached = { scene, probes, group, hardGroup: new LocalCubemapGroup( hard ) };
+
+}
+
+function readPixels(): Uint8Array {
+
+	const gl = renderer.getContext();
+	const pixels = new Uint8Array( WIDTH * HEIGHT * 4 );
+	gl.readPixels( 0, 0, WIDTH, HEIGHT, gl.RGBA, gl.UNSIGNED_BYTE, pixels );
+	return pixels;
+
+}
+
+function mirrorMaterial( kind: 'basic' | 'standard' ): Material {
+
+	return kind === 'basic' ? new MeshBasicMaterial( { color: 0xffffff } ) : new MeshStandardMaterial( { color: 0xffffff, metalness: 1, roughness: 0 } );
 
 }
 
 window.runTwoRooms = async ( variant: TwoRoomVariant ): Promise<TwoRoomResult> => {
 
-	const { scene, probes } = world();
+	const { scene, probes, group } = world();
 	const room = TWO_ROOMS.rooms[ variant.room ];
 	const material = new MeshBasicMaterial( { color: 0xffffff } );
-	applyLocalCubemap( material, probes[ variant.binding === 'own' ? variant.room : 1 - variant.room ] );
+	if ( variant.binding === 'group' ) applyLocalCubemap( material, group );
+	else applyLocalCubemap( material, probes[ variant.binding === 'own' ? variant.room : 1 - variant.room ] );
 	const sphere = new Mesh( new SphereGeometry( TWO_ROOMS.sphereRadius, 128, 64 ), material );
 	sphere.position.copy( room.sphere );
 	scene.add( sphere );
@@ -75,9 +106,7 @@ window.runTwoRooms = async ( variant: TwoRoomVariant ): Promise<TwoRoomResult> =
 	camera.updateMatrixWorld();
 
 	renderer.render( scene, camera );
-	const gl = renderer.getContext();
-	const pixels = new Uint8Array( WIDTH * HEIGHT * 4 );
-	gl.readPixels( 0, 0, WIDTH, HEIGHT, gl.RGBA, gl.UNSIGNED_BYTE, pixels );
+	const pixels = readPixels();
 
 	let considered = 0, matched = 0, throughDoor = 0;
 	for ( let y = 0; y < HEIGHT; y ++ ) for ( let x = 0; x < WIDTH; x ++ ) {
@@ -123,5 +152,157 @@ function traceLocal( origin: Vector3, direction: Vector3, room: number ) {
 	return seen.throughDoor || Math.abs( seen.doorMargin ) < DOOR_MARGIN ? null : seen;
 
 }
+
+export interface BlendZoneResult {
+	/** Sphere pixels compared (silhouette left out). */
+	considered: number;
+	/** Sphere pixels where both probes have a share in (0.05, 0.95). */
+	mixed: number;
+	/** Largest |group render - documented mix| over every channel of every considered pixel, in 1/255. */
+	maxError: number;
+	/** The same against the mix with the blend order reversed (the negative control): fraction within 2/255. */
+	reversedWithin: number;
+	/** Largest difference between the two single-probe renders: the mix is not trivially either. */
+	probeContrast: number;
+}
+
+declare global {
+	interface Window {
+		runBlendZone: ( material: 'basic' | 'standard' ) => Promise<BlendZoneResult>;
+		runSeam: ( hard: boolean ) => Promise<SeamResult>;
+	}
+}
+
+/** A mirror ball in the west room's fade: the east probe's weight runs from about 0.2 to 0.8 across it. */
+const BLEND_SPHERE = new Vector3( - 0.5, 1.1, 0.05 );
+const BLEND_RADIUS = 0.3;
+
+window.runBlendZone = async ( kind: 'basic' | 'standard' ): Promise<BlendZoneResult> => {
+
+	const { scene, probes, group } = world();
+	const camera = new PerspectiveCamera( 40, WIDTH / HEIGHT, 0.05, 50 );
+	camera.position.set( - 1.6, 1.5, 1.6 );
+	camera.lookAt( BLEND_SPHERE );
+	camera.updateMatrixWorld();
+
+	const renderWith = ( source: LocalCubemap | LocalCubemapGroup ): Uint8Array => {
+
+		const material = applyLocalCubemap( mirrorMaterial( kind ), source as LocalCubemap );
+		const sphere = new Mesh( new SphereGeometry( BLEND_RADIUS, 128, 64 ), material );
+		sphere.position.copy( BLEND_SPHERE );
+		scene.add( sphere );
+		renderer.render( scene, camera );
+		const pixels = readPixels();
+		scene.remove( sphere );
+		sphere.geometry.dispose();
+		material.dispose();
+		return pixels;
+
+	};
+
+	const blended = renderWith( group );
+	const alone = probes.map( ( probe ) => renderWith( probe ) );
+	// Slot of each probe in the blend order.
+	const slot = probes.map( ( probe ) => group.order.indexOf( probe ) );
+
+	let considered = 0, mixed = 0, maxError = 0, reversedOk = 0, probeContrast = 0;
+	for ( let y = 0; y < HEIGHT; y ++ ) for ( let x = 0; x < WIDTH; x ++ ) {
+
+		const origin = camera.position.clone();
+		const direction = new Vector3( ( x + 0.5 ) / WIDTH * 2 - 1, ( y + 0.5 ) / HEIGHT * 2 - 1, 0.5 ).unproject( camera ).sub( origin ).normalize();
+		const t = intersectSphere( { origin, direction }, BLEND_SPHERE, BLEND_RADIUS );
+		if ( t === null ) continue;
+		const hit = origin.clone().addScaledVector( direction, t );
+		const normal = hit.clone().sub( BLEND_SPHERE ).divideScalar( BLEND_RADIUS );
+		if ( Math.abs( direction.dot( normal ) ) < 0.3 ) continue;
+
+		const { shares } = group.sharesAt( hit );
+		const weights = probes.map( ( _, i ) => shares[ slot[ i ] ] );
+		// The other blend order (west first): west, inside its room, takes everything.
+		const reversed = [ Math.min( weights[ 0 ] + weights[ 1 ], 1 ), 0 ];
+		if ( weights.every( ( w ) => w > 0.05 && w < 0.95 ) ) mixed ++;
+		considered ++;
+
+		const k = ( y * WIDTH + x ) * 4;
+		let reversedError = 0;
+		for ( let c = 0; c < 3; c ++ ) {
+
+			const expected = weights[ 0 ] * alone[ 0 ][ k + c ] + weights[ 1 ] * alone[ 1 ][ k + c ];
+			const wrong = reversed[ 0 ] * alone[ 0 ][ k + c ] + reversed[ 1 ] * alone[ 1 ][ k + c ];
+			maxError = Math.max( maxError, Math.abs( blended[ k + c ] - expected ) );
+			reversedError = Math.max( reversedError, Math.abs( blended[ k + c ] - wrong ) );
+			probeContrast = Math.max( probeContrast, Math.abs( alone[ 0 ][ k + c ] - alone[ 1 ][ k + c ] ) );
+
+		}
+
+		if ( reversedError <= 2 ) reversedOk ++;
+
+	}
+
+	return { considered, mixed, maxError, reversedWithin: considered ? reversedOk / considered : 0, probeContrast };
+
+};
+
+export interface SeamResult {
+	steps: number;
+	/** Largest mean absolute frame-to-frame change (0–255) of a step with the ball in the fade zone. */
+	maxInZone: number;
+	/** The same over the steps outside the fade zone. */
+	maxOutside: number;
+}
+
+/**
+ * A mirror ball moves from deep in the west room through the doorway into the east room, in small
+ * steps, seen from the west room along the way; each step's image is compared with the last.
+ * `hard`: probes with hard edges at the walls (the negative control: a seam at the doorway).
+ */
+window.runSeam = async ( hard: boolean ): Promise<SeamResult> => {
+
+	const { scene, group, hardGroup } = world();
+	// Orthographic, along the path: the ball keeps its place and size on screen, so what changes
+	// from step to step is its reflection only.
+	const camera = new OrthographicCamera( - 0.5, 0.5, 0.375, - 0.375, 0.05, 50 );
+	camera.position.set( - 3.9, 1.0, 0 );
+	camera.lookAt( 1, 1.0, 0 );
+	camera.updateMatrixWorld();
+
+	const radius = 0.3;
+	const material = applyLocalCubemap( new MeshBasicMaterial( { color: 0xffffff } ), ( hard ? hardGroup : group ) as unknown as LocalCubemap );
+	const sphere = new Mesh( new SphereGeometry( radius, 96, 48 ), material );
+	scene.add( sphere );
+
+	// Ball centres for which some of its surface lies in the fade (x from -blendDistance to the doorway at 0).
+	const blendZone = [ - TWO_ROOMS.rooms[ 1 ].blendDistance - radius, radius ];
+	let previous: Uint8Array | null = null;
+	let maxInZone = 0, maxOutside = 0, steps = 0;
+	for ( let x = - 2.4; x <= 1.6 + 1e-9; x += 0.05 ) {
+
+		sphere.position.set( x, 1.0, 0 );
+		sphere.updateMatrixWorld();
+		renderer.render( scene, camera );
+		const pixels = readPixels();
+		if ( previous ) {
+
+			let sum = 0;
+			for ( let i = 0; i < pixels.length; i += 4 ) sum += Math.abs( pixels[ i ] - previous[ i ] ) + Math.abs( pixels[ i + 1 ] - previous[ i + 1 ] ) + Math.abs( pixels[ i + 2 ] - previous[ i + 2 ] );
+			const change = sum / ( WIDTH * HEIGHT * 3 );
+			// A step belongs to the zone when either of its positions lies in it (the hard switch sits at its end).
+			const inZone = [ x - 0.05, x ].some( ( p ) => p >= blendZone[ 0 ] - 1e-9 && p <= blendZone[ 1 ] + 1e-9 );
+			if ( inZone ) maxInZone = Math.max( maxInZone, change );
+			else maxOutside = Math.max( maxOutside, change );
+			steps ++;
+
+		}
+
+		previous = pixels;
+
+	}
+
+	scene.remove( sphere );
+	sphere.geometry.dispose();
+	material.dispose();
+	return { steps, maxInZone, maxOutside };
+
+};
 
 document.title = 'ready';
