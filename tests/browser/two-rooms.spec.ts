@@ -2,7 +2,7 @@
 // trace; the other room's probe alone, the negative control, fails the same oracle.
 import { expect, test } from '@playwright/test';
 import { watchPage } from './support/page.js';
-import type { TwoRoomResult, TwoRoomVariant } from './pages/two-rooms.js';
+import type { BlendZoneResult, SeamResult, TwoRoomResult, TwoRoomVariant } from './pages/two-rooms.js';
 
 for ( const room of [ 0, 1 ] ) {
 
@@ -28,3 +28,59 @@ for ( const room of [ 0, 1 ] ) {
 	} );
 
 }
+
+for ( const room of [ 0, 1 ] ) {
+
+	test( `two-room oracle through a group: mirror sphere deep in the ${room === 0 ? 'west' : 'east'} room matches that room's trace`, async ( { page } ) => {
+
+		test.setTimeout( 240_000 );
+		const problems = await watchPage( page );
+		await page.goto( '/tests/browser/pages/two-rooms.html' );
+		await page.waitForFunction( () => typeof window.runTwoRooms === 'function' );
+		const grouped = await page.evaluate( ( v ) => window.runTwoRooms( v ), { room, binding: 'group' } as TwoRoomVariant ) as TwoRoomResult;
+		console.log( `room ${room}: group ${( grouped.fraction * 100 ).toFixed( 2 )}% of ${grouped.considered}` );
+		expect( problems.errors ).toEqual( [] );
+		expect( grouped.considered ).toBeGreaterThan( 3000 );
+		expect( grouped.fraction ).toBeGreaterThanOrEqual( 0.99 );
+
+	} );
+
+}
+
+for ( const material of [ 'basic', 'standard' ] as const ) {
+
+	test( `blend zone (${material}): every pixel is the documented mix of the single-probe renders`, async ( { page } ) => {
+
+		test.setTimeout( 240_000 );
+		const problems = await watchPage( page );
+		await page.goto( '/tests/browser/pages/two-rooms.html' );
+		await page.waitForFunction( () => typeof window.runBlendZone === 'function' );
+		const result = await page.evaluate( ( m ) => window.runBlendZone( m ), material ) as BlendZoneResult;
+		console.log( `blend zone ${material}: ${result.considered} pixels, ${result.mixed} mixing both probes; max error ${result.maxError.toFixed( 2 )}/255; probes differ by up to ${result.probeContrast}; reversed order within 2/255 at ${( result.reversedWithin * 100 ).toFixed( 1 )}%` );
+		expect( problems.errors ).toEqual( [] );
+		expect( result.considered ).toBeGreaterThan( 2000 );
+		expect( result.mixed ).toBeGreaterThan( 0.8 * result.considered );
+		expect( result.probeContrast ).toBeGreaterThan( 100 );
+		expect( result.maxError ).toBeLessThanOrEqual( 2 );
+		// Negative control: the mix of the other blend order is rejected by the same comparison.
+		expect( result.reversedWithin ).toBeLessThan( 0.5 );
+
+	} );
+
+}
+
+test( 'no seam: a mirror ball crossing the doorway changes no faster in the fade zone than outside; hard-edged probes do', async ( { page } ) => {
+
+	test.setTimeout( 300_000 );
+	const problems = await watchPage( page );
+	await page.goto( '/tests/browser/pages/two-rooms.html' );
+	await page.waitForFunction( () => typeof window.runSeam === 'function' );
+	const blended = await page.evaluate( () => window.runSeam( false ) ) as SeamResult;
+	const hard = await page.evaluate( () => window.runSeam( true ) ) as SeamResult;
+	console.log( `seam: blended in zone ${blended.maxInZone.toFixed( 3 )} vs outside ${blended.maxOutside.toFixed( 3 )}; hard edges in zone ${hard.maxInZone.toFixed( 3 )} vs outside ${hard.maxOutside.toFixed( 3 )} (${blended.steps} steps)` );
+	expect( problems.errors ).toEqual( [] );
+	expect( blended.maxInZone ).toBeLessThanOrEqual( blended.maxOutside );
+	// Negative control: the hard switch at the doorway is caught by the same measure.
+	expect( hard.maxInZone ).toBeGreaterThan( 1.5 * hard.maxOutside );
+
+} );

@@ -1,0 +1,50 @@
+// A probe group on WebGL2: uniforms, not programs, as probes move, grow and are added within the
+// compiled maximum; dispose returns renderer.info.memory to its start; a group of one is the probe.
+import { expect, test } from '@playwright/test';
+import { watchPage, type PageProblems } from './support/page.js';
+
+let problems: PageProblems;
+
+test.beforeEach( async ( { page } ) => {
+
+	problems = await watchPage( page );
+	await page.goto( '/tests/browser/pages/group-lifecycle.html' );
+	await page.waitForFunction( () => window.groupLifecycle !== undefined );
+
+} );
+
+test.afterEach( () => {
+
+	expect( problems.errors ).toEqual( [] );
+
+} );
+
+test( 'moving C, growing an influence and adding a probe change the image, not the program count', async ( { page } ) => {
+
+	const frames = await page.evaluate( () => window.groupLifecycle.programsWhileProbesChange() );
+	console.log( `programs per frame: ${frames.map( ( f ) => f.programs ).join( ', ' )}` );
+	expect( new Set( frames.map( ( f ) => f.programs ) ).size ).toBe( 1 );
+	// Each change shows: the test would not pass on a frozen image.
+	expect( new Set( frames.map( ( f ) => f.hash ) ).size ).toBe( frames.length );
+
+} );
+
+test( 'disposing of the group (and its material) returns renderer.info.memory to its start', async ( { page } ) => {
+
+	const { before, during, after } = await page.evaluate( () => window.groupLifecycle.memoryAfterDispose() );
+	console.log( `memory before ${JSON.stringify( before )}, during ${JSON.stringify( during )}, after ${JSON.stringify( after )}` );
+	expect( during.textures ).toBeGreaterThan( before.textures );
+	expect( after ).toEqual( before );
+
+} );
+
+for ( const kind of [ 'basic', 'standard' ] as const ) {
+
+	test( `a group of one renders as its probe alone, bit for bit (${kind})`, async ( { page } ) => {
+
+		const result = await page.evaluate( ( k ) => window.groupLifecycle.groupOfOne( k ), kind );
+		expect( result ).toEqual( { differing: 0, maxDifference: 0 } );
+
+	} );
+
+}

@@ -1,0 +1,185 @@
+// A probe group's lifecycle on WebGL2: programs while probes move, grow and are added; memory
+// after dispose; a group of one against the probe alone.
+import {
+	AmbientLight, Box3, BoxGeometry, Color, Mesh, MeshBasicMaterial, MeshLambertMaterial, MeshStandardMaterial,
+	PerspectiveCamera, Scene, SphereGeometry, Vector3, type Material,
+} from 'three';
+import { WebGLRenderer } from 'three';
+import { LocalCubemap, LocalCubemapGroup, applyLocalCubemap } from 'three-local-cubemap';
+
+const WIDTH = 128, HEIGHT = 96;
+const renderer = new WebGLRenderer( { antialias: false, preserveDrawingBuffer: true } );
+renderer.setPixelRatio( 1 );
+renderer.setSize( WIDTH, HEIGHT );
+document.body.appendChild( renderer.domElement );
+
+function makeScene(): { scene: Scene; camera: PerspectiveCamera; dispose(): void } {
+
+	const scene = new Scene();
+	scene.background = new Color( 0x102030 );
+	const disposables: Array<{ dispose(): void }> = [];
+	const add = ( geometry: BoxGeometry, colour: number, at: Vector3, backSide = false ) => {
+
+		const material = new MeshLambertMaterial( { color: colour, side: backSide ? 1 : 0 } );
+		const mesh = new Mesh( geometry, material );
+		mesh.position.copy( at );
+		scene.add( mesh );
+		disposables.push( geometry, material );
+
+	};
+
+	add( new BoxGeometry( 12, 4, 6 ), 0x887766, new Vector3( 0, 2, 0 ), true );
+	add( new BoxGeometry( 1, 1, 1 ), 0xff3300, new Vector3( - 3, 0.5, - 2 ) );
+	add( new BoxGeometry( 1, 2, 1 ), 0x0066ff, new Vector3( 3, 1, 1.5 ) );
+	scene.add( new AmbientLight( 0xffffff, 2 ) );
+	const camera = new PerspectiveCamera( 60, WIDTH / HEIGHT, 0.05, 50 );
+	camera.position.set( 0, 1.6, 2.8 );
+	camera.lookAt( 0, 1, 0 );
+	return { scene, camera, dispose: () => disposables.forEach( ( d ) => d.dispose() ) };
+
+}
+
+function probeAt( x: number, influence?: Box3 ): LocalCubemap {
+
+	return new LocalCubemap( {
+		position: new Vector3( x, 1.5, 0 ), box: new Box3( new Vector3( - 6, 0, - 3 ), new Vector3( 6, 4, 3 ) ),
+		influence: influence ?? new Box3( new Vector3( x - 3, 0, - 3 ), new Vector3( x + 3, 4, 3 ) ), blendDistance: 1, resolution: 32,
+	} );
+
+}
+
+function pixels(): Uint8Array {
+
+	const gl = renderer.getContext();
+	const out = new Uint8Array( WIDTH * HEIGHT * 4 );
+	gl.readPixels( 0, 0, WIDTH, HEIGHT, gl.RGBA, gl.UNSIGNED_BYTE, out );
+	return out;
+
+}
+
+function hash( data: Uint8Array ): number {
+
+	let h = 0;
+	for ( let i = 0; i < data.length; i ++ ) h = ( h * 31 + data[ i ] ) >>> 0;
+	return h;
+
+}
+
+const api = {
+
+	/** Programs and images while the group changes within its compiled maximum. */
+	programsWhileProbesChange() {
+
+		const { scene, camera, dispose } = makeScene();
+		const group = new LocalCubemapGroup( [ probeAt( - 2 ), probeAt( 2 ) ], { maxProbesPerMaterial: 4 } ).capture( renderer, scene );
+		const materials: Material[] = [ new MeshBasicMaterial(), new MeshStandardMaterial( { metalness: 1, roughness: 0.1 } ) ];
+		const geometry = new SphereGeometry( 0.5, 32, 16 );
+		materials.forEach( ( m, i ) => {
+
+			applyLocalCubemap( m, group );
+			const mesh = new Mesh( geometry, m );
+			mesh.position.set( i ? 0.8 : - 0.8, 1, 0 );
+			scene.add( mesh );
+
+		} );
+
+		const frames: Array<{ programs: number; hash: number }> = [];
+		const frame = () => {
+
+			renderer.render( scene, camera );
+			frames.push( { programs: renderer.info.programs!.length, hash: hash( pixels() ) } );
+
+		};
+
+		frame();
+		group.probes[ 0 ].position.x += 0.7; // move C
+		group.probes[ 0 ].update();
+		frame();
+		group.probes[ 1 ].influence!.min.x -= 1.5; // grow an influence
+		group.probes[ 1 ].update();
+		frame();
+		const third = probeAt( 0, new Box3( new Vector3( - 1, 0, - 3 ), new Vector3( 1, 4, 3 ) ) );
+		third.priority = 1;
+		third.capture( renderer, scene );
+		group.add( third ); // a probe added within the maximum
+		frame();
+
+		geometry.dispose();
+		for ( const m of materials ) m.dispose();
+		group.dispose();
+		dispose();
+		return frames;
+
+	},
+
+	/** renderer.info.memory before a group exists and after it is disposed. */
+	memoryAfterDispose() {
+
+		const { scene, camera, dispose } = makeScene();
+		renderer.render( scene, camera );
+		const before = { ...renderer.info.memory };
+		const group = new LocalCubemapGroup( [ probeAt( - 2 ), probeAt( 0 ), probeAt( 2 ) ] ).capture( renderer, scene, { bounces: 2 } );
+		const material = applyLocalCubemap( new MeshStandardMaterial( { metalness: 1, roughness: 0.2 } ), group );
+		const geometry = new SphereGeometry( 0.5, 16, 8 );
+		const mesh = new Mesh( geometry, material );
+		scene.add( mesh );
+		renderer.render( scene, camera );
+		const during = { ...renderer.info.memory };
+		scene.remove( mesh );
+		geometry.dispose();
+		material.dispose();
+		group.dispose();
+		renderer.render( scene, camera );
+		const after = { ...renderer.info.memory };
+		dispose();
+		return { before, during, after };
+
+	},
+
+	/** A group of one (influence = box, no fade) renders the probe alone bit for bit. */
+	groupOfOne( kind: 'basic' | 'standard' ) {
+
+		const { scene, camera, dispose } = makeScene();
+		const probe = new LocalCubemap( { position: new Vector3( 0.5, 1.5, 0.3 ), box: new Box3( new Vector3( - 6, 0, - 3 ), new Vector3( 6, 4, 3 ) ), resolution: 64 } ).capture( renderer, scene );
+		const render = ( source: LocalCubemap | LocalCubemapGroup ) => {
+
+			const material = kind === 'basic' ? new MeshBasicMaterial() : new MeshStandardMaterial( { metalness: 1, roughness: 0.25 } );
+			applyLocalCubemap( material, source as LocalCubemap );
+			const mesh = new Mesh( new SphereGeometry( 0.8, 48, 24 ), material );
+			mesh.position.set( - 0.5, 1.1, - 0.4 );
+			scene.add( mesh );
+			renderer.render( scene, camera );
+			const out = pixels();
+			scene.remove( mesh );
+			mesh.geometry.dispose();
+			material.dispose();
+			return out;
+
+		};
+
+		const alone = render( probe );
+		const group = new LocalCubemapGroup( [ probe ] );
+		const grouped = render( group );
+		let differing = 0, maxDifference = 0;
+		for ( let i = 0; i < alone.length; i ++ ) {
+
+			const d = Math.abs( alone[ i ] - grouped[ i ] );
+			if ( d > 0 ) differing ++;
+			maxDifference = Math.max( maxDifference, d );
+
+		}
+
+		group.dispose();
+		dispose();
+		return { differing, maxDifference };
+
+	},
+
+};
+
+declare global {
+	interface Window { groupLifecycle: typeof api }
+}
+
+window.groupLifecycle = api;
+document.title = 'ready';
