@@ -2,6 +2,11 @@
 
 	// After the roughness bend and the move to world space, before the PMREM lookup:
 	// roughness still picks the blur, the correction picks the direction.
-	reflectVec = localCubemapCorrectDirection( vLocalCubemapWorldPosition, reflectVec );
+	#ifndef LOCAL_CUBEMAP_GROUP
+
+		// A group corrects per probe, in its blend.
+		reflectVec = localCubemapCorrectDirection( vLocalCubemapWorldPosition, reflectVec );
+
+	#endif
 
 #endif

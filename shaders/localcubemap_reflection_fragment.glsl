@@ -31,6 +31,11 @@
 
 	#endif
 
-	reflectVec = localCubemapCorrectDirection( vLocalCubemapWorldPosition, reflectVec );
+	#ifndef LOCAL_CUBEMAP_GROUP
+
+		// A group corrects per probe, in its blend.
+		reflectVec = localCubemapCorrectDirection( vLocalCubemapWorldPosition, reflectVec );
+
+	#endif
 
 #endif

@@ -1,5 +1,9 @@
 export { LocalCubemap } from './probe/LocalCubemap.js';
 export type { LocalCubemapOptions, CaptureOptions, LocalCubemapEventMap, LocalCubemapShadowUniforms } from './probe/LocalCubemap.js';
+export { LocalCubemapGroup } from './probe/LocalCubemapGroup.js';
+export type { LocalCubemapGroupOptions, LocalCubemapGroupEventMap } from './probe/LocalCubemapGroup.js';
+export { influenceWeight, influenceDistance, blendShares, probeOrder, compareProbeOrder } from './probe/probeWeights.js';
+export type { InfluenceVolume, ProbeOrderKey, BlendShares } from './probe/probeWeights.js';
 export { estimateCaptureBytes } from './probe/captureMemory.js';
 export { LocalCubemapUniforms } from './probe/LocalCubemapUniforms.js';
 export type { LocalCubemapState } from './probe/LocalCubemapUniforms.js';
@@ -8,6 +12,8 @@ export type { ProxyBox } from './probe/boxIntersection.js';
 export { applyLocalCubemap, removeLocalCubemap, getLocalCubemap } from './material/applyLocalCubemap.js';
 export type { LocalCubemapMaterialOptions } from './material/applyLocalCubemap.js';
 export { registerLocalCubemapChunks, CHUNK_PREFIX } from './shaders/registry.js';
+export { LocalCubemapHelper } from './helpers/LocalCubemapHelper.js';
+export type { LocalCubemapHelperOptions, LocalCubemapHelperProbe, LocalCubemapHelperGroup } from './helpers/LocalCubemapHelper.js';
 export { StereoReflector } from './xr/StereoReflector.js';
 export type { StereoReflectorOptions, StereoReflectorInfo } from './xr/StereoReflector.js';
 export { onEyeCameras, getEyeIndex } from './xr/eyeCameras.js';

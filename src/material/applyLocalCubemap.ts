@@ -1,14 +1,17 @@
 import type { Material, Texture, WebGLProgramParametersWithUniforms, WebGLRenderer } from 'three';
 import type { LocalCubemap } from '../probe/LocalCubemap.js';
+import type { LocalCubemapGroup } from '../probe/LocalCubemapGroup.js';
 import { assertKnownKeys, describeValue, fail } from '../utils/validation.js';
 import { hasMipmaps } from '../utils/mipmaps.js';
 import {
-	CHUNK_PREFIX, ENVMAP_CHUNK, ENVMAP_PHYSICAL_CHUNK, SHADOW_LIGHTS_CHUNK, registerLocalCubemapChunks, registerShadowChunks,
+	CHUNK_PREFIX, ENVMAP_CHUNK, ENVMAP_PHYSICAL_CHUNK, GROUP_ENVMAP_CHUNK, GROUP_ENVMAP_PHYSICAL_CHUNK, SHADOW_LIGHTS_CHUNK,
+	registerLocalCubemapChunks, registerShadowChunks,
 } from '../shaders/registry.js';
 import { replaceInclude as replaceIncludeLine } from '../shaders/patch.js';
 import { createShadowUniforms, resolveShadows, type LocalCubemapShadowOptions } from '../shadow/shadowLights.js';
 import { MaterialUniforms } from './materialUniforms.js';
 import { bindToProbe, unbindFromProbe } from './probeBindings.js';
+import { GroupSlots } from './groupSlots.js';
 
 export interface LocalCubemapMaterialOptions {
 	/** Parallax-corrected reflections of the probe's cubemap. Default true. */
@@ -20,9 +23,21 @@ export interface LocalCubemapMaterialOptions {
 	shadows?: LocalCubemapShadowOptions[];
 }
 
+/** The parts of a binding to a LocalCubemapGroup. */
+interface GroupBinding {
+	group: LocalCubemapGroup;
+	slots: GroupSlots;
+	ownOnBeforeRender: boolean;
+	onBeforeRender: Material[ 'onBeforeRender' ];
+	onUpdate: () => void;
+	onDispose: () => void;
+}
+
 /** What applyLocalCubemap changed, to put back exactly. */
 interface Binding {
+	/** The probe, or for a group the front probe of the material's selection. */
 	probe: LocalCubemap;
+	group: GroupBinding | null;
 	/** Whether the binding set envMap (reflections on): only then does a capture refresh it. */
 	reflections: boolean;
 	envMap: Texture | null;
@@ -63,15 +78,18 @@ function replaceInclude( source: string, include: string, replacement: string, s
 
 }
 
-function patchShader( shader: WebGLProgramParametersWithUniforms, material: Material, kind: Kind, shadows: boolean ): void {
+function patchShader( shader: WebGLProgramParametersWithUniforms, material: Material, kind: Kind, shadows: boolean, group: boolean ): void {
 
 	shader.vertexShader = replaceInclude( shader.vertexShader, 'common', `#include <common>\n#include <${CHUNK_PREFIX}pars_vertex>`, 'vertex', material );
 	shader.vertexShader = replaceInclude( shader.vertexShader, 'worldpos_vertex', `#include <worldpos_vertex>\n#include <${CHUNK_PREFIX}vertex>`, 'vertex', material );
 
-	let fragment = replaceInclude( shader.fragmentShader, 'envmap_common_pars_fragment', `#include <${CHUNK_PREFIX}pars_fragment>\n#include <envmap_common_pars_fragment>`, 'fragment', material );
+	const pars = group
+		? `#include <${CHUNK_PREFIX}pars_fragment>\n#include <${CHUNK_PREFIX}group_pars_fragment>\n#include <${CHUNK_PREFIX}group_reflection_pars_fragment>`
+		: `#include <${CHUNK_PREFIX}pars_fragment>`;
+	let fragment = replaceInclude( shader.fragmentShader, 'envmap_common_pars_fragment', `${pars}\n#include <envmap_common_pars_fragment>`, 'fragment', material );
 	fragment = kind === 'physical'
-		? replaceInclude( fragment, 'envmap_physical_pars_fragment', `#include <${ENVMAP_PHYSICAL_CHUNK}>`, 'fragment', material )
-		: replaceInclude( fragment, 'envmap_fragment', `#include <${ENVMAP_CHUNK}>`, 'fragment', material );
+		? replaceInclude( fragment, 'envmap_physical_pars_fragment', `#include <${group ? GROUP_ENVMAP_PHYSICAL_CHUNK : ENVMAP_PHYSICAL_CHUNK}>`, 'fragment', material )
+		: replaceInclude( fragment, 'envmap_fragment', `#include <${group ? GROUP_ENVMAP_CHUNK : ENVMAP_CHUNK}>`, 'fragment', material );
 	if ( shadows ) {
 
 		fragment = replaceInclude( fragment, 'lights_pars_begin', `#include <lights_pars_begin>\n#include <${CHUNK_PREFIX}shadow_pars_fragment>`, 'fragment', material );
@@ -83,9 +101,11 @@ function patchShader( shader: WebGLProgramParametersWithUniforms, material: Mate
 
 }
 
-function definesFor( kind: Kind, options: Required<LocalCubemapMaterialOptions> ): Record<string, string> {
+function definesFor( kind: Kind, options: Required<LocalCubemapMaterialOptions>, groupSlots: number ): Record<string, string> {
 
 	const defines: Record<string, string> = { USE_LOCAL_CUBEMAP: '' };
+	// The compiled maximum only: the probes in it are uniforms.
+	if ( groupSlots > 0 ) defines.LOCAL_CUBEMAP_GROUP = String( groupSlots );
 	if ( options.reflections ) {
 
 		defines.LOCAL_CUBEMAP_REFLECTION = '';
@@ -117,7 +137,7 @@ function resolveOptions( options: LocalCubemapMaterialOptions ): Required<LocalC
  * MeshPhysical materials. Chains the material's own onBeforeCompile and customProgramCacheKey;
  * materials with the same type and options share one program. Applying again rebinds.
  */
-export function applyLocalCubemap<T extends Material>( material: T, probe: LocalCubemap, options: LocalCubemapMaterialOptions = {} ): T {
+export function applyLocalCubemap<T extends Material>( material: T, source: LocalCubemap | LocalCubemapGroup, options: LocalCubemapMaterialOptions = {} ): T {
 
 	if ( ! material || ( material as Material ).isMaterial !== true ) fail( WHERE, `material must be a THREE.Material, got ${describeValue( material )}` );
 	const kind = kindOf( material );
@@ -127,8 +147,19 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 
 	}
 
-	if ( ! probe || ( probe as LocalCubemap ).isLocalCubemap !== true ) fail( WHERE, `probe must be a LocalCubemap, got ${describeValue( probe )}` );
+	const group = source && ( source as LocalCubemapGroup ).isLocalCubemapGroup === true ? source as LocalCubemapGroup : null;
+	if ( ! group && ( ! source || ( source as LocalCubemap ).isLocalCubemap !== true ) ) fail( WHERE, `probe must be a LocalCubemap or a LocalCubemapGroup, got ${describeValue( source )}` );
 	const resolved = resolveOptions( options );
+	if ( group ) {
+
+		if ( resolved.shadows.length > 0 ) fail( WHERE, 'option shadows: shadows from a LocalCubemapGroup are not supported yet; bind each room\'s surfaces to that room\'s own probe for its shadows' );
+		if ( ! resolved.reflections ) fail( WHERE, 'option reflections: a LocalCubemapGroup gives reflections only so far, so reflections: false would bind nothing' );
+		if ( group.probes.length === 0 ) fail( WHERE, 'the LocalCubemapGroup has no probes' );
+
+	}
+
+	const slots = group ? new GroupSlots( group, material, kind === 'physical' ) : null;
+	const probe = group ? slots!.selection[ 0 ] : source as LocalCubemap;
 	const shadowed = resolved.shadows.length > 0;
 	if ( shadowed && kind === 'basic' ) {
 
@@ -154,6 +185,7 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 
 	const binding: Binding = {
 		probe,
+		group: null,
 		reflections: resolved.reflections,
 		envMap: target.envMap,
 		defines: target.defines,
@@ -164,25 +196,26 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 		ownListeners: own( '_listeners' ),
 		onDispose: () => {
 
-			unbindFromProbe( probe, material );
+			if ( group ) removeLocalCubemap( material );
+			else unbindFromProbe( probe, material );
 
 		},
 	};
 
-	const defines = definesFor( kind, resolved );
+	const defines = definesFor( kind, resolved, slots ? slots.size : 0 );
 	const programKey = `local-cubemap:${Object.entries( defines ).map( ( [ k, v ] ) => v ? `${k}=${v}` : k ).join( ',' )}`;
 
 	target.defines = { ...( binding.defines ?? {} ), ...defines };
 	if ( resolved.reflections ) target.envMap = probe.envMapFor( material );
 
 	const uniforms = materialUniforms.get( material ) ?? new MaterialUniforms();
-	uniforms.bind( probe, shadowUniforms );
+	uniforms.bind( probe, shadowUniforms, slots );
 	materialUniforms.set( material, uniforms );
 
 	material.onBeforeCompile = function ( this: Material, shader: WebGLProgramParametersWithUniforms, renderer: WebGLRenderer ) {
 
 		previousOnBeforeCompile.call( this, shader, renderer );
-		patchShader( shader, material, kind, shadowed );
+		patchShader( shader, material, kind, shadowed, slots !== null );
 		// All entries, whatever this binding uses: a later binding may reuse this compile's uniforms.
 		Object.assign( shader.uniforms, uniforms.entries );
 
@@ -195,10 +228,55 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 	};
 
 	bindings.set( material, binding );
-	bindToProbe( probe, material, probeEvents );
+	if ( group && slots ) binding.group = bindGroup( material, group, slots );
+	else bindToProbe( probe, material, probeEvents );
 	material.addEventListener( 'dispose', binding.onDispose );
 	material.needsUpdate = true;
 	return material;
+
+}
+
+/**
+ * A group binding: the slots are refreshed before each draw (material.onBeforeRender, chained),
+ * the envMap follows the front probe of the selection (three then defines the envmap code the
+ * blend sits in, and PBR irradiance comes from that probe), and the group's events keep both
+ * current.
+ */
+function bindGroup( material: Material, group: LocalCubemapGroup, slots: GroupSlots ): GroupBinding {
+
+	const previousOnBeforeRender = material.onBeforeRender;
+	const refreshEnvMap = () => {
+
+		const binding = bindings.get( material );
+		if ( ! binding ) return;
+		slots.refresh( null, null );
+		const front = slots.selection[ 0 ];
+		if ( front ) binding.probe = front;
+		const target = material as unknown as EnvMapped;
+		const envMap = binding.probe.envMapFor( material );
+		if ( target.envMap !== envMap ) target.envMap = envMap;
+
+	};
+
+	const bound: GroupBinding = {
+		group, slots,
+		ownOnBeforeRender: Object.prototype.hasOwnProperty.call( material, 'onBeforeRender' ),
+		onBeforeRender: previousOnBeforeRender,
+		onUpdate: refreshEnvMap,
+		onDispose: () => removeLocalCubemap( material ),
+	};
+
+	material.onBeforeRender = function ( this: Material, renderer, scene, camera, geometry, object, renderGroup ) {
+
+		previousOnBeforeRender.call( this, renderer, scene, camera, geometry, object, renderGroup );
+		slots.beforeRender( renderer, scene );
+
+	};
+
+	group.addEventListener( 'update', bound.onUpdate );
+	group.addEventListener( 'capture', bound.onUpdate );
+	group.addEventListener( 'dispose', bound.onDispose );
+	return bound;
 
 }
 
@@ -230,17 +308,33 @@ export function removeLocalCubemap<T extends Material>( material: T ): T {
 
 	}
 
-	unbindFromProbe( binding.probe, material );
+	const group = binding.group;
+	if ( group ) {
+
+		if ( group.ownOnBeforeRender ) material.onBeforeRender = group.onBeforeRender;
+		else delete ( material as unknown as Record<string, unknown> ).onBeforeRender;
+		group.group.removeEventListener( 'update', group.onUpdate );
+		group.group.removeEventListener( 'capture', group.onUpdate );
+		group.group.removeEventListener( 'dispose', group.onDispose );
+
+	} else {
+
+		unbindFromProbe( binding.probe, material );
+
+	}
+
 	bindings.delete( material );
 	material.needsUpdate = true;
 	return material;
 
 }
 
-/** The probe a material is bound to, or null. */
-export function getLocalCubemap( material: Material ): LocalCubemap | null {
+/** The probe or group a material is bound to, or null. */
+export function getLocalCubemap( material: Material ): LocalCubemap | LocalCubemapGroup | null {
 
-	return bindings.get( material )?.probe ?? null;
+	const binding = bindings.get( material );
+	if ( ! binding ) return null;
+	return binding.group ? binding.group.group : binding.probe;
 
 }
 

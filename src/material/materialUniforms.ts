@@ -1,5 +1,6 @@
 import type { LocalCubemap } from '../probe/LocalCubemap.js';
 import type { ShadowLightUniform, ShadowUniforms } from '../shadow/shadowLights.js';
+import type { GroupSlots } from './groupSlots.js';
 
 const NO_LIGHTS: ShadowLightUniform[] = [];
 
@@ -14,6 +15,7 @@ export class MaterialUniforms {
 
 	private probe: LocalCubemap | null = null;
 	private shadows: ShadowUniforms | null = null;
+	private slots: GroupSlots | null = null;
 	readonly entries: Readonly<Record<string, { readonly value: unknown }>>;
 
 	constructor() {
@@ -26,15 +28,22 @@ export class MaterialUniforms {
 			localCubemapShadowMap: { get value() { return self.shadows?.localCubemapShadowMap.value ?? null; } },
 			localCubemapShadowMaxLevel: { get value() { return self.shadows?.localCubemapShadowMaxLevel.value ?? 0; } },
 			localCubemapShadowFlipX: { get value() { return self.shadows?.localCubemapShadowFlipX.value ?? 1; } },
+			// A probe group's slots (see GroupSlots); read only by programs compiled for a group.
+			localCubemaps: { get value() { return self.slots?.projections ?? null; } },
+			localCubemapInfluences: { get value() { return self.slots?.influences ?? null; } },
+			localCubemapGroupCount: { get value() { return self.slots?.count ?? 0; } },
+			localCubemapGroupMaps: { get value() { return self.slots?.maps ?? null; } },
+			localCubemapGroupFlipX: { get value() { return self.slots?.flips ?? null; } },
 		};
 
 	}
 
 	/** Points every entry at this binding. */
-	bind( probe: LocalCubemap, shadows: ShadowUniforms | null ): void {
+	bind( probe: LocalCubemap, shadows: ShadowUniforms | null, slots: GroupSlots | null = null ): void {
 
 		this.probe = probe;
 		this.shadows = shadows;
+		this.slots = slots;
 
 	}
 

@@ -29,6 +29,15 @@ export interface LocalCubemapOptions {
 	/** Capture camera clip planes. Defaults 0.05 and 1000. */
 	near?: number;
 	far?: number;
+	/**
+	 * Where the probe applies in a LocalCubemapGroup, in the same space as `box`. Default: the box.
+	 * A probe alone ignores it.
+	 */
+	influence?: Box3;
+	/** In a group: the width of the fade inside the influence box (box-space units). Default 0: no fade. */
+	blendDistance?: number;
+	/** In a group: higher priorities blend over lower ones. Default 0. */
+	priority?: number;
 }
 
 export interface CaptureOptions {
@@ -66,7 +75,7 @@ export interface LocalCubemapShadowUniforms {
 }
 
 const WHERE = 'LocalCubemap';
-const OPTION_KEYS = [ 'position', 'box', 'boxMatrix', 'resolution', 'type', 'texture', 'near', 'far' ] as const;
+const OPTION_KEYS = [ 'position', 'box', 'boxMatrix', 'resolution', 'type', 'texture', 'near', 'far', 'influence', 'blendDistance', 'priority' ] as const;
 const CAPTURE_KEYS = [ 'layers', 'bounces' ] as const;
 
 function isCubeRenderTarget( value: unknown ): value is WebGLCubeRenderTarget {
@@ -105,6 +114,12 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 	readonly position: Vector3;
 	readonly box: Box3;
 	readonly boxMatrix: Matrix4;
+	/** In a group: where the probe applies (same space as box), or null for the box itself. Call update() after changing it. */
+	influence: Box3 | null;
+	/** In a group: the width of the fade inside the influence box. Call update() after changing it. */
+	blendDistance: number;
+	/** In a group: the blend order (higher first). Call update() after changing it. */
+	priority: number;
 
 	/** The struct the shaders read, as a three.js uniform shared by every bound material. */
 	readonly uniform: { value: LocalCubemapUniforms };
@@ -143,6 +158,10 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 		this.position = options.position.clone();
 		this.box = options.box.clone();
 		this.boxMatrix = options.boxMatrix ? options.boxMatrix.clone() : new Matrix4();
+		if ( options.influence !== undefined ) assertValidBox( WHERE, options.influence, 'influence' );
+		this.influence = options.influence ? options.influence.clone() : null;
+		this.blendDistance = options.blendDistance ?? 0;
+		this.priority = options.priority ?? 0;
 
 		this.near = options.near ?? 0.05;
 		this.far = options.far ?? 1000;
@@ -241,6 +260,14 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 		assertFiniteVector( WHERE, 'position', this.position );
 		assertValidBox( WHERE, this.box );
 		assertInvertibleMatrix( WHERE, 'boxMatrix', this.boxMatrix );
+		if ( this.influence !== null ) assertValidBox( WHERE, this.influence, 'influence' );
+		if ( typeof this.blendDistance !== 'number' || ! ( this.blendDistance >= 0 ) || ! Number.isFinite( this.blendDistance ) ) {
+
+			fail( WHERE, `blendDistance must be a finite number >= 0, got ${describeValue( this.blendDistance )}` );
+
+		}
+
+		if ( typeof this.priority !== 'number' || ! Number.isFinite( this.priority ) ) fail( WHERE, `priority must be a finite number, got ${describeValue( this.priority )}` );
 
 		const uniforms = this.uniform.value.updateFrom( this );
 		if ( ! boxContains( uniforms, this.position ) ) {

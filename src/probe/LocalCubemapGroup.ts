@@ -25,7 +25,8 @@ export interface LocalCubemapGroupOptions {
 /**
  * The group's events: `update` after probes were added, removed, moved or resized (bound
  * materials refresh their uniforms; no recompile within the compiled maximum), `capture` after
- * capture() baked every probe, `dispose` before dispose() frees the probes.
+ * any probe of the group was baked (by the group's capture() or its own), `dispose` before
+ * dispose() frees the probes.
  */
 export interface LocalCubemapGroupEventMap {
 	update: object;
@@ -122,6 +123,7 @@ export class LocalCubemapGroup extends EventDispatcher<LocalCubemapGroupEventMap
 
 		this.list.push( probe );
 		probe.addEventListener( 'update', this.onProbeUpdate );
+		probe.addEventListener( 'capture', this.onProbeCapture );
 		probe.addEventListener( 'dispose', this.onProbeDispose );
 		if ( notify ) this.refresh();
 		return this;
@@ -135,8 +137,7 @@ export class LocalCubemapGroup extends EventDispatcher<LocalCubemapGroupEventMap
 		if ( index < 0 ) return this;
 		this.list.splice( index, 1 );
 		this.volumes.delete( probe );
-		probe.removeEventListener( 'update', this.onProbeUpdate );
-		probe.removeEventListener( 'dispose', this.onProbeDispose );
+		this.unlisten( probe );
 		this.refresh();
 		return this;
 
@@ -211,7 +212,6 @@ export class LocalCubemapGroup extends EventDispatcher<LocalCubemapGroupEventMap
 
 		}
 
-		this.dispatchEvent( { type: 'capture' } );
 		return this;
 
 	}
@@ -224,8 +224,7 @@ export class LocalCubemapGroup extends EventDispatcher<LocalCubemapGroupEventMap
 		this.disposed = true;
 		for ( const probe of [ ...this.list ] ) {
 
-			probe.removeEventListener( 'update', this.onProbeUpdate );
-			probe.removeEventListener( 'dispose', this.onProbeDispose );
+			this.unlisten( probe );
 			probe.dispose();
 
 		}
@@ -233,6 +232,14 @@ export class LocalCubemapGroup extends EventDispatcher<LocalCubemapGroupEventMap
 		this.list.length = 0;
 		this.volumes.clear();
 		this.blendOrder = [];
+
+	}
+
+	private unlisten( probe: LocalCubemap ): void {
+
+		probe.removeEventListener( 'update', this.onProbeUpdate );
+		probe.removeEventListener( 'capture', this.onProbeCapture );
+		probe.removeEventListener( 'dispose', this.onProbeDispose );
 
 	}
 
@@ -271,6 +278,12 @@ export class LocalCubemapGroup extends EventDispatcher<LocalCubemapGroupEventMap
 	private readonly onProbeUpdate = (): void => {
 
 		this.refresh();
+
+	};
+
+	private readonly onProbeCapture = (): void => {
+
+		this.dispatchEvent( { type: 'capture' } );
 
 	};
 

@@ -9,6 +9,8 @@ import reflectorVertex from '../../shaders/localcubemap_reflector_vertex.glsl?ra
 import reflectorParsFragment from '../../shaders/localcubemap_reflector_pars_fragment.glsl?raw';
 import reflectorFragment from '../../shaders/localcubemap_reflector_fragment.glsl?raw';
 import shadowParsFragment from '../../shaders/localcubemap_shadow_pars_fragment.glsl?raw';
+import groupParsFragment from '../../shaders/localcubemap_group_pars_fragment.glsl?raw';
+import groupReflectionParsFragment from '../../shaders/localcubemap_group_reflection_pars_fragment.glsl?raw';
 
 /** Varyings: world position (and, for MeshBasicMaterial, world normal). */
 export const localcubemap_pars_vertex: string = parsVertex;
@@ -26,6 +28,18 @@ export const localcubemap_physical_reflection_fragment: string = physicalReflect
  * `localcubemap_pars_fragment` before it and `LOCAL_CUBEMAP_SHADOWS` (the number of lights) defined.
  */
 export const localcubemap_shadow_pars_fragment: string = shadowParsFragment;
+/**
+ * A probe group's blend rule (the twin of src/probe/probeWeights.ts): the influence uniforms, the
+ * weight of a probe at a point and the front-to-back shares. `LOCAL_CUBEMAP_GROUP` = the number of
+ * probe slots.
+ */
+export const localcubemap_group_pars_fragment: string = groupParsFragment;
+/**
+ * A probe group's reflections: the per-slot probes and cubemaps, and the blended lookups
+ * (`localCubemapGroupColor`, `localCubemapGroupRadiance`). Needs `localcubemap_pars_fragment` and
+ * `localcubemap_group_pars_fragment` before it.
+ */
+export const localcubemap_group_reflection_pars_fragment: string = groupReflectionParsFragment;
 /** StereoReflector: the per-eye texture matrix and the projective coordinates it gives. */
 export const localcubemap_reflector_pars_vertex: string = reflectorParsVertex;
 /** Writes `vReflectorCoord`; needs `transformed`. */

@@ -20,6 +20,12 @@ export const ENVMAP_CHUNK = `${CHUNK_PREFIX}envmap_fragment`;
 /** three's envmap_physical_pars_fragment with the correction (Standard, Physical). */
 export const ENVMAP_PHYSICAL_CHUNK = `${CHUNK_PREFIX}envmap_physical_pars_fragment`;
 
+/** three's envmap_fragment with the group's blended lookup in place of its one (Basic, Lambert, Phong). */
+export const GROUP_ENVMAP_CHUNK = `${CHUNK_PREFIX}group_envmap_fragment`;
+
+/** three's envmap_physical_pars_fragment with the group's blended radiance (Standard, Physical). */
+export const GROUP_ENVMAP_PHYSICAL_CHUNK = `${CHUNK_PREFIX}group_envmap_physical_pars_fragment`;
+
 export type ChunkTable = Record<string, string>;
 
 /** THREE.ShaderChunk as the table it is. */
@@ -32,6 +38,9 @@ export function shaderChunks(): ChunkTable {
 /** Anchors in three's chunks after which the correction goes, with the chunk each lives in. */
 const PHYSICAL_ANCHOR = /(reflectVec\s*=\s*(?:transformDirectionByInverseViewMatrix|inverseTransformDirection)\(\s*reflectVec\s*,\s*viewMatrix\s*\)\s*;)/;
 const BASIC_ANCHOR = /(\n[ \t]*#ifdef ENVMAP_TYPE_CUBE\b)/;
+/** The one lookup of envmap_fragment, and getIBLRadiance's: a group replaces them with its blend. */
+const BASIC_LOOKUP = /vec4\s+envColor\s*=\s*textureCube\(\s*envMap\s*,\s*envMapRotation\s*\*\s*reflectVec\s*\)\s*;/;
+const PHYSICAL_LOOKUP = /vec4\s+envMapColor\s*=\s*textureLod\(\s*envMap\s*,\s*envMapRotation\s*\*\s*reflectVec\s*,\s*roughnessToMip\(\s*roughness\s*\)\s*\)\s*;/;
 
 /**
  * Right after three fetched a light into `directLight` (and before its shadow map and RE_Direct),
@@ -80,6 +89,10 @@ export function registerLocalCubemapChunks(): void {
 		( m ) => `\n#include <${CHUNK_PREFIX}reflection_fragment>${m}`, 'the correction hooks' );
 	table[ ENVMAP_PHYSICAL_CHUNK ] = patchThreeChunk( 'envmap_physical_pars_fragment', PHYSICAL_ANCHOR,
 		( m ) => `${m}\n#include <${CHUNK_PREFIX}physical_reflection_fragment>`, 'the correction hooks' );
+	table[ GROUP_ENVMAP_CHUNK ] = patchThreeChunk( 'envmap_fragment', BASIC_LOOKUP,
+		() => 'vec4 envColor = localCubemapGroupColor( vLocalCubemapWorldPosition, reflectVec );', 'the group blend replaces', table[ ENVMAP_CHUNK ] );
+	table[ GROUP_ENVMAP_PHYSICAL_CHUNK ] = patchThreeChunk( 'envmap_physical_pars_fragment', PHYSICAL_LOOKUP,
+		() => 'vec4 envMapColor = localCubemapGroupRadiance( vLocalCubemapWorldPosition, reflectVec, roughnessToMip( roughness ) );', 'the group blend replaces', table[ ENVMAP_PHYSICAL_CHUNK ] );
 
 	registered = true;
 

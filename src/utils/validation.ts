@@ -18,17 +18,18 @@ export function assertFiniteVector( where: string, name: string, v: Vector3 | un
 
 }
 
-export function assertValidBox( where: string, box: Box3 | undefined ): asserts box is Box3 {
+/** `name` says which box in the messages (a probe's box, its influence…). */
+export function assertValidBox( where: string, box: Box3 | undefined, name = 'box' ): asserts box is Box3 {
 
-	if ( ! box || ( box as Box3 ).isBox3 !== true ) fail( where, `box must be a THREE.Box3, got ${describeValue( box )}` );
+	if ( ! box || ( box as Box3 ).isBox3 !== true ) fail( where, `${name} must be a THREE.Box3, got ${describeValue( box )}` );
 	// new Box3() is "empty" as three defines it: min +Infinity, max -Infinity.
-	if ( box.isEmpty() && box.min.x === Infinity ) fail( where, 'box is empty or inverted: an empty Box3 (new Box3() with nothing expanded into it)' );
-	assertFiniteVector( where, 'box.min', box.min );
-	assertFiniteVector( where, 'box.max', box.max );
+	if ( box.isEmpty() && box.min.x === Infinity ) fail( where, `${name} is empty or inverted: an empty Box3 (new Box3() with nothing expanded into it)` );
+	assertFiniteVector( where, `${name}.min`, box.min );
+	assertFiniteVector( where, `${name}.max`, box.max );
 	const { min, max } = box;
 	if ( max.x < min.x || max.y < min.y || max.z < min.z ) {
 
-		fail( where, `box is empty or inverted: min (${min.x}, ${min.y}, ${min.z}) must be below max (${max.x}, ${max.y}, ${max.z}) on every axis` );
+		fail( where, `${name} is empty or inverted: min (${min.x}, ${min.y}, ${min.z}) must be below max (${max.x}, ${max.y}, ${max.z}) on every axis` );
 
 	}
 
@@ -36,7 +37,7 @@ export function assertValidBox( where: string, box: Box3 | undefined ): asserts 
 	const flat = ( [ 'x', 'y', 'z' ] as const ).filter( ( axis ) => max[ axis ] === min[ axis ] );
 	if ( flat.length > 0 ) {
 
-		fail( where, `box is flat: zero thickness along ${flat.join( ' and ' )} (min (${min.x}, ${min.y}, ${min.z}), max (${max.x}, ${max.y}, ${max.z})); a proxy box needs volume, give it some thickness on every axis` );
+		fail( where, `${name} is flat: zero thickness along ${flat.join( ' and ' )} (min (${min.x}, ${min.y}, ${min.z}), max (${max.x}, ${max.y}, ${max.z})); a proxy box needs volume, give it some thickness on every axis` );
 
 	}
 

@@ -26,7 +26,7 @@ describe( 'cube faces: render target → images', () => {
 			return data;
 
 		} );
-		const images = renderTargetToImageFaces( faces, size, ( n ) => new Array<number>( n ).fill( - 1 ), 3 );
+		const images = renderTargetToImageFaces<number[]>( faces, size, ( n ) => new Array<number>( n ).fill( - 1 ), 3 );
 		for ( let face = 0; face < 6; face ++ ) for ( let row = 0; row < size; row ++ ) for ( let column = 0; column < size; column ++ ) {
 
 			// three samples the images at (-x, y, z) for the world direction (x, y, z).
@@ -45,7 +45,7 @@ describe( 'cube faces: render target → images', () => {
 
 	it( 'wants six faces', () => {
 
-		expect( () => renderTargetToImageFaces( [ [] ], 1, ( n ) => new Array<number>( n ) ) ).toThrow( /expected 6 faces, got 1/ );
+		expect( () => renderTargetToImageFaces<number[]>( [ [] ], 1, ( n ) => new Array<number>( n ) ) ).toThrow( /expected 6 faces, got 1/ );
 
 	} );
 

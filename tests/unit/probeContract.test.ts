@@ -38,7 +38,7 @@ describe( 'unknown option keys and a layer number (finding 3)', () => {
 
 	it( 'LocalCubemap options: a misspelt key is an error naming it and the known keys', () => {
 
-		expect( () => probe( { resolutoin: 64 } ) ).toThrow( /LocalCubemap: options has unknown key "resolutoin" \(known: position, box, boxMatrix, resolution, type, texture, near, far\)/ );
+		expect( () => probe( { resolutoin: 64 } ) ).toThrow( /LocalCubemap: options has unknown key "resolutoin" \(known: position, box, boxMatrix, resolution, type, texture, near, far, influence, blendDistance, priority\)/ );
 		expect( () => probe( { resolution: 64 } ) ).not.toThrow();
 
 	} );
