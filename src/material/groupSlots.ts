@@ -119,7 +119,9 @@ export class GroupSlots {
 		this.count = this.selection.length;
 		for ( let i = 0; i < this.size; i ++ ) {
 
-			const probe = this.selection[ i ];
+			// An unused slot (no share) samples the front probe's map: a null sampler would make three
+			// bind a texture of its own, which nothing ever frees.
+			const probe = this.selection[ i ] ?? this.selection[ 0 ];
 			if ( ! probe ) {
 
 				this.maps[ i ] = null;
@@ -136,7 +138,7 @@ export class GroupSlots {
 			slot.blendDistance = volume.blendDistance;
 			slot.insideTolerance = volume.insideTolerance;
 			const map = this.pbr ? probe.environmentTexture : probe.texture;
-			this.maps[ i ] = map && map === renderTargetTexture ? null : map;
+			this.maps[ i ] = map && map === renderTargetTexture ? group.feedbackPlaceholder : map;
 			this.flips[ i ] = map ? cubeFlipX( map ) : 1;
 
 		}

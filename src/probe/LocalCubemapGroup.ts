@@ -7,6 +7,7 @@ import {
 	influenceWorldVolume, probeOrder, sharesAt, type BlendShares, type InfluenceVolume,
 } from './probeWeights.js';
 import { assertKnownKeys, describeValue, fail } from '../utils/validation.js';
+import { createSolidCubeTexture } from '../utils/solidCubeTexture.js';
 
 export interface LocalCubemapGroupOptions {
 	/**
@@ -76,6 +77,7 @@ export class LocalCubemapGroup extends EventDispatcher<LocalCubemapGroupEventMap
 	private readonly volumes = new Map<LocalCubemap, InfluenceVolume>();
 	private blendOrder: LocalCubemap[] = [];
 	private disposed = false;
+	private placeholder: CubeTexture | null = null;
 
 	constructor( probes: readonly LocalCubemap[], options: LocalCubemapGroupOptions = {} ) {
 
@@ -216,6 +218,16 @@ export class LocalCubemapGroup extends EventDispatcher<LocalCubemapGroupEventMap
 
 	}
 
+	/**
+	 * @internal A black cube the group owns: what a material samples in place of a probe's cubemap
+	 * while that cubemap is being rendered into (no WebGL feedback loop).
+	 */
+	get feedbackPlaceholder(): CubeTexture {
+
+		return this.placeholder ??= createSolidCubeTexture( 255 );
+
+	}
+
 	/** Frees every probe of the group (and the group's listeners); bound materials are unbound. */
 	dispose(): void {
 
@@ -232,6 +244,8 @@ export class LocalCubemapGroup extends EventDispatcher<LocalCubemapGroupEventMap
 		this.list.length = 0;
 		this.volumes.clear();
 		this.blendOrder = [];
+		this.placeholder?.dispose();
+		this.placeholder = null;
 
 	}
 

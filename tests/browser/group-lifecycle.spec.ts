@@ -22,7 +22,7 @@ test.afterEach( () => {
 test( 'moving C, growing an influence and adding a probe change the image, not the program count', async ( { page } ) => {
 
 	const frames = await page.evaluate( () => window.groupLifecycle.programsWhileProbesChange() );
-	console.log( `programs per frame: ${frames.map( ( f ) => f.programs ).join( ', ' )}` );
+	console.log( `programs per frame: ${frames.map( ( f ) => f.programs ).join( ', ' )}\n${frames.map( ( f ) => f.keys ).join( '\n' )}` );
 	expect( new Set( frames.map( ( f ) => f.programs ) ).size ).toBe( 1 );
 	// Each change shows: the test would not pass on a frozen image.
 	expect( new Set( frames.map( ( f ) => f.hash ) ).size ).toBe( frames.length );
@@ -31,10 +31,13 @@ test( 'moving C, growing an influence and adding a probe change the image, not t
 
 test( 'disposing of the group (and its material) returns renderer.info.memory to its start', async ( { page } ) => {
 
-	const { before, during, after } = await page.evaluate( () => window.groupLifecycle.memoryAfterDispose() );
-	console.log( `memory before ${JSON.stringify( before )}, during ${JSON.stringify( during )}, after ${JSON.stringify( after )}` );
-	expect( during.textures ).toBeGreaterThan( before.textures );
-	expect( after ).toEqual( before );
+	const { first, second } = await page.evaluate( () => window.groupLifecycle.memoryAfterDispose() );
+	console.log( `memory, first cycle ${JSON.stringify( first )}; second ${JSON.stringify( second )}` );
+	expect( second.during.textures ).toBeGreaterThan( second.before.textures + 6 );
+	expect( second.after ).toEqual( second.before );
+	// The first cycle leaves at most three's one-off texture (see the page), never a probe's worth.
+	expect( first.after.geometries ).toBe( first.before.geometries );
+	expect( first.after.textures - first.before.textures ).toBeLessThanOrEqual( 1 );
 
 } );
 

@@ -69,7 +69,7 @@ for ( const material of [ 'basic', 'standard' ] as const ) {
 
 }
 
-test( 'no seam: a mirror ball crossing the doorway changes no faster in the fade zone than outside; hard-edged probes do', async ( { page } ) => {
+test( 'no seam: a mirror ball rolling through the doorway fade zone changes no faster in the fade zone than outside; hard-edged probes do', async ( { page } ) => {
 
 	test.setTimeout( 300_000 );
 	const problems = await watchPage( page );
@@ -78,6 +78,7 @@ test( 'no seam: a mirror ball crossing the doorway changes no faster in the fade
 	const blended = await page.evaluate( () => window.runSeam( false ) ) as SeamResult;
 	const hard = await page.evaluate( () => window.runSeam( true ) ) as SeamResult;
 	console.log( `seam: blended in zone ${blended.maxInZone.toFixed( 3 )} vs outside ${blended.maxOutside.toFixed( 3 )}; hard edges in zone ${hard.maxInZone.toFixed( 3 )} vs outside ${hard.maxOutside.toFixed( 3 )} (${blended.steps} steps)` );
+	console.log( `blended: ${blended.changes.map( ( c ) => c.toFixed( 2 ) ).join( ' ' )}\nhard:    ${hard.changes.map( ( c ) => c.toFixed( 2 ) ).join( ' ' )}` );
 	expect( problems.errors ).toEqual( [] );
 	expect( blended.maxInZone ).toBeLessThanOrEqual( blended.maxOutside );
 	// Negative control: the hard switch at the doorway is caught by the same measure.

@@ -23,6 +23,8 @@ function makeScene(): { scene: Scene; camera: PerspectiveCamera; dispose(): void
 		const material = new MeshLambertMaterial( { color: colour, side: backSide ? 1 : 0 } );
 		const mesh = new Mesh( geometry, material );
 		mesh.position.copy( at );
+		// Uploaded by the first render, whatever the camera sees: memory counts start complete.
+		mesh.frustumCulled = false;
 		scene.add( mesh );
 		disposables.push( geometry, material );
 
@@ -71,7 +73,7 @@ const api = {
 	programsWhileProbesChange() {
 
 		const { scene, camera, dispose } = makeScene();
-		const group = new LocalCubemapGroup( [ probeAt( - 2 ), probeAt( 2 ) ], { maxProbesPerMaterial: 4 } ).capture( renderer, scene );
+		const group = new LocalCubemapGroup( [ probeAt( - 2 ), probeAt( 2 ) ], { maxProbesPerMaterial: 4 } );
 		const materials: Material[] = [ new MeshBasicMaterial(), new MeshStandardMaterial( { metalness: 1, roughness: 0.1 } ) ];
 		const geometry = new SphereGeometry( 0.5, 32, 16 );
 		materials.forEach( ( m, i ) => {
@@ -83,11 +85,14 @@ const api = {
 
 		} );
 
-		const frames: Array<{ programs: number; hash: number }> = [];
+		// Captured with the materials bound: their render-target variants (no tone mapping, linear
+		// output) are compiled now, not when the third probe is captured below.
+		group.capture( renderer, scene );
+		const frames: Array<{ programs: number; hash: number; keys: string }> = [];
 		const frame = () => {
 
 			renderer.render( scene, camera );
-			frames.push( { programs: renderer.info.programs!.length, hash: hash( pixels() ) } );
+			frames.push( { programs: renderer.info.programs!.length, hash: hash( pixels() ), keys: renderer.info.programs!.map( ( p ) => ( p as unknown as { name: string } ).name ).join( ',' ) } );
 
 		};
 
@@ -112,27 +117,44 @@ const api = {
 
 	},
 
-	/** renderer.info.memory before a group exists and after it is disposed. */
+	/**
+	 * renderer.info.memory before a group exists and after it (and its material) is disposed, for
+	 * two cycles: three keeps one texture after the very first PBR probe use (with a single probe
+	 * too, not the group's doing), so the second cycle is the one that must return exactly.
+	 */
 	memoryAfterDispose() {
 
 		const { scene, camera, dispose } = makeScene();
 		renderer.render( scene, camera );
-		const before = { ...renderer.info.memory };
-		const group = new LocalCubemapGroup( [ probeAt( - 2 ), probeAt( 0 ), probeAt( 2 ) ] ).capture( renderer, scene, { bounces: 2 } );
-		const material = applyLocalCubemap( new MeshStandardMaterial( { metalness: 1, roughness: 0.2 } ), group );
-		const geometry = new SphereGeometry( 0.5, 16, 8 );
-		const mesh = new Mesh( geometry, material );
-		scene.add( mesh );
-		renderer.render( scene, camera );
-		const during = { ...renderer.info.memory };
-		scene.remove( mesh );
-		geometry.dispose();
-		material.dispose();
-		group.dispose();
-		renderer.render( scene, camera );
-		const after = { ...renderer.info.memory };
+		const cycle = () => {
+
+			const before = { ...renderer.info.memory };
+			const group = new LocalCubemapGroup( [ probeAt( - 2 ), probeAt( 0 ), probeAt( 2 ) ] );
+			const materials = [ new MeshStandardMaterial( { metalness: 1, roughness: 0.2 } ), new MeshBasicMaterial() ];
+			const geometry = new SphereGeometry( 0.5, 16, 8 );
+			for ( const material of materials ) {
+
+				applyLocalCubemap( material, group );
+				scene.add( new Mesh( geometry, material ) );
+
+			}
+
+			group.capture( renderer, scene, { bounces: 2 } ); // bound materials in the scene: the feedback guard
+			renderer.render( scene, camera );
+			const during = { ...renderer.info.memory };
+			for ( const mesh of scene.children.filter( ( o ) => ( o as Mesh ).geometry === geometry ) ) scene.remove( mesh );
+			geometry.dispose();
+			for ( const material of materials ) material.dispose();
+			group.dispose();
+			renderer.render( scene, camera );
+			return { before, during, after: { ...renderer.info.memory } };
+
+		};
+
+		const first = cycle();
+		const second = cycle();
 		dispose();
-		return { before, during, after };
+		return { first, second };
 
 	},
 
@@ -144,7 +166,7 @@ const api = {
 		const render = ( source: LocalCubemap | LocalCubemapGroup ) => {
 
 			const material = kind === 'basic' ? new MeshBasicMaterial() : new MeshStandardMaterial( { metalness: 1, roughness: 0.25 } );
-			applyLocalCubemap( material, source as LocalCubemap );
+			applyLocalCubemap( material, source );
 			const mesh = new Mesh( new SphereGeometry( 0.8, 48, 24 ), material );
 			mesh.position.set( - 0.5, 1.1, - 0.4 );
 			scene.add( mesh );

@@ -3,7 +3,7 @@
 // of both rooms (tests/oracle/twoRooms.ts); the test counts matches. Also: the blend zone (every
 // pixel the documented mix of the single-probe renders) and the doorway crossing (no seam).
 import {
-	LinearSRGBColorSpace, Mesh, MeshBasicMaterial, MeshStandardMaterial, NoToneMapping, OrthographicCamera, PerspectiveCamera, Scene, SphereGeometry, Vector3,
+	LinearSRGBColorSpace, Mesh, MeshBasicMaterial, MeshStandardMaterial, NoToneMapping, PerspectiveCamera, Scene, SphereGeometry, Vector3,
 	WebGLRenderer, Box3, type Material,
 } from 'three';
 import { LocalCubemap, LocalCubemapGroup, applyLocalCubemap } from 'three-local-cubemap';
@@ -187,7 +187,7 @@ window.runBlendZone = async ( kind: 'basic' | 'standard' ): Promise<BlendZoneRes
 
 	const renderWith = ( source: LocalCubemap | LocalCubemapGroup ): Uint8Array => {
 
-		const material = applyLocalCubemap( mirrorMaterial( kind ), source as LocalCubemap );
+		const material = applyLocalCubemap( mirrorMaterial( kind ), source );
 		const sphere = new Mesh( new SphereGeometry( BLEND_RADIUS, 128, 64 ), material );
 		sphere.position.copy( BLEND_SPHERE );
 		scene.add( sphere );
@@ -245,38 +245,42 @@ window.runBlendZone = async ( kind: 'basic' | 'standard' ): Promise<BlendZoneRes
 
 export interface SeamResult {
 	steps: number;
-	/** Largest mean absolute frame-to-frame change (0–255) of a step with the ball in the fade zone. */
+	/** Largest mean absolute frame-to-frame change (0–255) of a step with part of the ball in the fade zone. */
 	maxInZone: number;
-	/** The same over the steps outside the fade zone. */
+	/** The same over the steps with the ball wholly outside it. */
 	maxOutside: number;
+	/** Every step's change, for the log. */
+	changes: number[];
 }
 
 /**
- * A mirror ball moves from deep in the west room through the doorway into the east room, in small
- * steps, seen from the west room along the way; each step's image is compared with the last.
- * `hard`: probes with hard edges at the walls (the negative control: a seam at the doorway).
+ * A mirror ball rolls along the west room towards the doorway wall and on through the fade zone
+ * (the east probe's weight rises from 0 at x = -blendDistance to 1 at the doorway plane), in small
+ * steps, seen from the side; each step's image is compared with the last. `hard`: the same
+ * cubemaps with hard edges at the walls (the negative control: a seam at x = 0).
  */
 window.runSeam = async ( hard: boolean ): Promise<SeamResult> => {
 
 	const { scene, group, hardGroup } = world();
-	// Orthographic, along the path: the ball keeps its place and size on screen, so what changes
-	// from step to step is its reflection only.
-	const camera = new OrthographicCamera( - 0.5, 0.5, 0.375, - 0.375, 0.05, 50 );
-	camera.position.set( - 3.9, 1.0, 0 );
-	camera.lookAt( 1, 1.0, 0 );
+	const camera = new PerspectiveCamera( 60, WIDTH / HEIGHT, 0.05, 50 );
+	camera.position.set( - 1.3, 1.1, 1.9 );
+	camera.lookAt( - 1.3, 1.0, 0 );
 	camera.updateMatrixWorld();
 
 	const radius = 0.3;
-	const material = applyLocalCubemap( new MeshBasicMaterial( { color: 0xffffff } ), ( hard ? hardGroup : group ) as unknown as LocalCubemap );
+	const material = applyLocalCubemap( new MeshBasicMaterial( { color: 0xffffff } ), hard ? hardGroup : group );
 	const sphere = new Mesh( new SphereGeometry( radius, 96, 48 ), material );
 	scene.add( sphere );
 
-	// Ball centres for which some of its surface lies in the fade (x from -blendDistance to the doorway at 0).
-	const blendZone = [ - TWO_ROOMS.rooms[ 1 ].blendDistance - radius, radius ];
+	// Ball centres for which part of its surface lies in the fade (x from -blendDistance to 0), or beyond the plane for the hard edges.
+	const zone = [ - TWO_ROOMS.rooms[ 1 ].blendDistance - radius, radius ];
+	const step = 0.04;
 	let previous: Uint8Array | null = null;
 	let maxInZone = 0, maxOutside = 0, steps = 0;
-	for ( let x = - 2.4; x <= 1.6 + 1e-9; x += 0.05 ) {
+	const changes: number[] = [];
+	for ( let i = 0; i <= 60; i ++ ) {
 
+		const x = - 2.45 + i * step;
 		sphere.position.set( x, 1.0, 0 );
 		sphere.updateMatrixWorld();
 		renderer.render( scene, camera );
@@ -284,10 +288,10 @@ window.runSeam = async ( hard: boolean ): Promise<SeamResult> => {
 		if ( previous ) {
 
 			let sum = 0;
-			for ( let i = 0; i < pixels.length; i += 4 ) sum += Math.abs( pixels[ i ] - previous[ i ] ) + Math.abs( pixels[ i + 1 ] - previous[ i + 1 ] ) + Math.abs( pixels[ i + 2 ] - previous[ i + 2 ] );
+			for ( let k = 0; k < pixels.length; k += 4 ) sum += Math.abs( pixels[ k ] - previous[ k ] ) + Math.abs( pixels[ k + 1 ] - previous[ k + 1 ] ) + Math.abs( pixels[ k + 2 ] - previous[ k + 2 ] );
 			const change = sum / ( WIDTH * HEIGHT * 3 );
-			// A step belongs to the zone when either of its positions lies in it (the hard switch sits at its end).
-			const inZone = [ x - 0.05, x ].some( ( p ) => p >= blendZone[ 0 ] - 1e-9 && p <= blendZone[ 1 ] + 1e-9 );
+			changes.push( change );
+			const inZone = [ x - step, x ].some( ( p ) => p > zone[ 0 ] && p < zone[ 1 ] );
 			if ( inZone ) maxInZone = Math.max( maxInZone, change );
 			else maxOutside = Math.max( maxOutside, change );
 			steps ++;
@@ -301,7 +305,7 @@ window.runSeam = async ( hard: boolean ): Promise<SeamResult> => {
 	scene.remove( sphere );
 	sphere.geometry.dispose();
 	material.dispose();
-	return { steps, maxInZone, maxOutside };
+	return { steps, maxInZone, maxOutside, changes };
 
 };
 
