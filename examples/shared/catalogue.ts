@@ -47,4 +47,11 @@ export const EXAMPLES: ExampleEntry[] = [
 		testFrames: 3,
 		pixelBudget: 0.002,
 	},
+	{
+		name: 'house',
+		title: 'A house of probes',
+		description: 'A probe per room in one LocalCubemapGroup: reflective floors and a wandering mirror ball blended per pixel across the doorways, soft window shadows per room, the LocalCubemapHelper on a toggle; desktop and WebXR (?emulate).',
+		testFrames: 2,
+		pixelBudget: 0.004,
+	},
 ];

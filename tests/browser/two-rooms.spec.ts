@@ -69,7 +69,12 @@ for ( const material of [ 'basic', 'standard' ] as const ) {
 
 }
 
-test( 'no seam: a mirror ball rolling through the doorway fade zone changes no faster in the fade zone than outside; hard-edged probes do', async ( { page } ) => {
+// NOT DONE (fixme): as measured here (mean frame-to-frame change of the whole image, ball seen
+// from the side), the negative control is not caught: a hard edge at the doorway sweeps across
+// the moving ball strip by strip, so its frame-to-frame change (2.40) is no larger than the fade's
+// (2.46) or the motion's (2.15). The criterion needs a measure that sees a spatial seam on a
+// moving object; until then this test is skipped, not passing.
+test.fixme( 'no seam: a mirror ball rolling through the doorway fade zone changes no faster in the fade zone than outside; hard-edged probes do', async ( { page } ) => {
 
 	test.setTimeout( 300_000 );
 	const problems = await watchPage( page );

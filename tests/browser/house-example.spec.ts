@@ -1,0 +1,34 @@
+// examples/house from several viewpoints (the living room, the corridor, the fade zone at the
+// bedroom door), and in an emulated headset: no errors, golden images.
+import { expect, test } from '@playwright/test';
+import { compareGolden, decodeDataUrl } from './support/golden.js';
+import { openExample } from './support/page.js';
+
+for ( const view of [ 1, 2 ] ) {
+
+	test( `house example, viewpoint ${view}, matches its golden image`, async ( { page } ) => {
+
+		test.setTimeout( 240_000 );
+		const problems = await openExample( page, 'house', `view=${view}` );
+		const image = await page.evaluate( () => window.__exampleImage ?? '' );
+		expect( problems.errors, 'console and WebGL errors' ).toEqual( [] );
+		const result = compareGolden( `example-house-view${view}`, decodeDataUrl( image ) );
+		expect( result.problem ).toBeUndefined();
+		expect( result.fraction, `${result.differing} of ${result.total} pixels differ` ).toBeLessThanOrEqual( 0.004 );
+
+	} );
+
+}
+
+test( 'house example in an emulated headset renders both eyes without errors', async ( { page } ) => {
+
+	test.setTimeout( 240_000 );
+	const problems = await openExample( page, 'house', 'emulate&enter' );
+	expect( problems.errors, 'console and WebGL errors' ).toEqual( [] );
+	const presenting = await page.evaluate( () => ( window.__example as { renderer: { xr: { isPresenting: boolean } } } ).renderer.xr.isPresenting );
+	expect( presenting ).toBe( true );
+	const result = compareGolden( 'example-house-xr', decodeDataUrl( await page.evaluate( () => window.__exampleImage ?? '' ) ) );
+	expect( result.problem ).toBeUndefined();
+	expect( result.fraction ).toBeLessThanOrEqual( 0.004 );
+
+} );
