@@ -41,7 +41,7 @@ scene.add( sun );
 // A probe per room: the room is its box, its influence the room grown by the blend distance.
 const probes = house.rooms.map( ( room ) => new LocalCubemap( {
 	position: room.probe, box: room.box, influence: room.influence, blendDistance: room.blendDistance,
-	priority: room.spec.priority, resolution: isTest ? 64 : 256,
+	priority: room.spec.priority, resolution: isTest ? 32 : 256,
 } ) );
 const group = new LocalCubemapGroup( probes, { maxProbesPerMaterial: 4 } );
 
@@ -50,9 +50,18 @@ house.rooms.forEach( ( room, i ) => applyLocalCubemap( room.walls, probes[ i ], 
 // The floors reflect the house, blended per pixel across the doorways.
 for ( const room of house.rooms ) applyLocalCubemap( room.floor.material, group );
 
-const start = performance.now();
-group.capture( renderer, scene, { bounces: 2 } );
-const captureMs = performance.now() - start;
+// Captured in the first frame, after the page has loaded (a second bounce shows the floors in
+// each other's reflections; tests take one, on a CPU rasterizer).
+let captureMs = - 1;
+function captureOnce(): void {
+
+	if ( captureMs >= 0 ) return;
+	const start = performance.now();
+	group.capture( renderer, scene, { bounces: isTest ? 1 : 2 } );
+	captureMs = performance.now() - start;
+	info.innerHTML += `<br>Captured in ${captureMs.toFixed( 0 )} ms.`;
+
+}
 
 // A mirror ball that wanders from room to room (not in the cubemaps).
 const ball = new Mesh( new SphereGeometry( 0.35, 48, 24 ), applyLocalCubemap( new MeshStandardMaterial( { metalness: 1, roughness: 0.05 } ), group ) );
@@ -114,9 +123,9 @@ if ( ! isTest ) {
 }
 
 const example = EXAMPLES.find( ( e ) => e.name === 'house' );
-addInfo( `<b>${example?.title ?? 'The house'}</b><br>${probes.length} probes in one group, blended per pixel (up to ${group.maxProbesPerMaterial} per material); captured in ${captureMs.toFixed( 0 )} ms.<br>Walk: WASD / arrows, drag to look.${renderer.xr.enabled ? ' VR: the button below, thumbstick to move.' : ''}` );
+const info = addInfo( `<b>${example?.title ?? 'The house'}</b><br>${probes.length} probes in one group, blended per pixel (up to ${group.maxProbesPerMaterial} per material).<br>Walk: WASD / arrows, drag to look.${renderer.xr.enabled ? ' VR: the button below, thumbstick to move.' : ''}` );
 
-window.__example = { renderer, scene, camera, group, probes, helper, captureMs };
+window.__example = { renderer, scene, camera, group, probes, helper, captureMs: () => captureMs };
 
 const entering = params.has( 'emulate' ) && params.has( 'enter' );
 let time = 0;
@@ -129,6 +138,7 @@ startLoop( {
 	capture: entering ? () => readDrawingBuffer( renderer ) : undefined,
 	frame: ( _t, delta ) => {
 
+		captureOnce();
 		if ( settings.moving ) {
 
 			time += delta;
