@@ -41,7 +41,8 @@ const WHERE = 'LocalCubemap';
 
 function isCubeRenderTarget( value: unknown ): value is WebGLCubeRenderTarget {
 
-	return !! value && ( value as WebGLCubeRenderTarget ).isWebGLCubeRenderTarget === true;
+	// Read structurally: @types/three 0.170 does not declare the flag (three sets it in every release).
+	return !! value && ( value as { isWebGLCubeRenderTarget?: boolean } ).isWebGLCubeRenderTarget === true;
 
 }
 
@@ -84,7 +85,8 @@ export class LocalCubemap {
 	private readonly renderTarget: WebGLCubeRenderTarget | null;
 	private readonly ownsRenderTarget: boolean;
 	private readonly externalTexture: CubeTexture | null;
-	private pmremTarget: WebGLCubeRenderTarget | null = null;
+	// fromCubemap's own type: @types/three 0.170 says WebGLRenderTarget, later releases WebGLCubeRenderTarget.
+	private pmremTarget: ReturnType<PMREMGenerator[ 'fromCubemap' ]> | null = null;
 	private cubeCamera: CubeCamera | null = null;
 	private lastCapture: { renderer: WebGLRenderer; scene: Object3D; options: CaptureOptions } | null = null;
 	private restoreCanvas: HTMLCanvasElement | OffscreenCanvas | null = null;

@@ -171,6 +171,6 @@ export function hasMipmaps( probe: LocalCubemap ): boolean {
 
 	const texture = probe.texture;
 	const mipmapFilter = texture.minFilter !== LinearFilter && texture.minFilter !== NearestFilter;
-	return mipmapFilter && ( texture.generateMipmaps || texture.mipmaps.length > 1 );
+	return mipmapFilter && ( texture.generateMipmaps || ( texture.mipmaps?.length ?? 0 ) > 1 ); // optional in @types/three 0.170
 
 }
