@@ -76,13 +76,25 @@ function buildMirror( options: BuildOptions ): void {
 	if ( options.threeReflector ) {
 
 		mirror = threeReflector = new Reflector( geometry, { textureWidth: 256, textureHeight: 256, multisample: 0, color: 0xffffff } );
-		threeReflector.getReflectionCamera = ( ( original ) => function ( this: Reflector, cam: Camera ) {
+		// The marker layer in three's reflection too. r187 clones one reflection camera per viewing
+		// camera (getReflectionCamera, which copies its layers); three 0.170 renders with one fixed
+		// `reflector.camera`, whose layers stay as set here.
+		const versioned = threeReflector as unknown as { getReflectionCamera?: ( cam: Camera ) => Camera; camera: Camera };
+		if ( versioned.getReflectionCamera ) {
 
-			const reflectionCamera = original.call( this, cam );
-			reflectionCamera.layers.mask = layers.mask;
-			return reflectionCamera;
+			versioned.getReflectionCamera = ( ( original ) => function ( this: Reflector, cam: Camera ) {
 
-		} )( threeReflector.getReflectionCamera );
+				const reflectionCamera = original.call( this, cam );
+				reflectionCamera.layers.mask = layers.mask;
+				return reflectionCamera;
+
+			} )( versioned.getReflectionCamera );
+
+		} else {
+
+			versioned.camera.layers.mask = layers.mask;
+
+		}
 
 	} else {
 
