@@ -23,7 +23,8 @@ export default defineConfig( {
 	webServer: {
 		command: `TEST_SERVER=1 npx vite --config vite.examples.config.ts --port ${PORT} --strictPort --bypass-lock`,
 		url: `http://127.0.0.1:${PORT}/examples/`,
-		reuseExistingServer: ! process.env.CI,
+		// A reused server could serve another three.js release: the matrix's legs start their own.
+		reuseExistingServer: ! process.env.CI && ! process.env.THREE_VERSION,
 		timeout: 60_000,
 		stdout: 'ignore',
 		stderr: 'pipe',

@@ -1,11 +1,13 @@
 import { resolve } from 'node:path';
 import { defineConfig } from 'vitest/config';
+import { threeAliases } from './three-versions.config.js';
 
 export default defineConfig( {
 	resolve: {
 		alias: [
 			{ find: /^three-local-cubemap\/shaders$/, replacement: resolve( import.meta.dirname, 'src/shaders.ts' ) },
 			{ find: /^three-local-cubemap$/, replacement: resolve( import.meta.dirname, 'src/index.ts' ) },
+			...threeAliases(),
 		],
 	},
 	test: {
