@@ -5,7 +5,7 @@
 import {
 	AmbientLight, Box3, BoxGeometry, Color, CubeTexture, DataTexture, DirectionalLight, DoubleSide, FloatType, Mesh,
 	MeshBasicMaterial, MeshLambertMaterial, MeshPhongMaterial, MeshPhysicalMaterial, MeshStandardMaterial,
-	OrthographicCamera, PerspectiveCamera, PlaneGeometry, PointLight, RGBAFormat, Scene, ShaderMaterial, SpotLight,
+	OrthographicCamera, PerspectiveCamera, PlaneGeometry, PointLight, REVISION, RGBAFormat, Scene, ShaderMaterial, SpotLight,
 	Vector3, WebGLRenderTarget, WebGLRenderer, type Light, type Material,
 } from 'three';
 import { LocalCubemap, applyLocalCubemap, registerLocalCubemapChunks, removeLocalCubemap } from 'three-local-cubemap';
@@ -220,6 +220,12 @@ const api = {
 	combined( lightPosition: Vec3, lightTarget: Vec3, boxCentre: Vec3, boxSize: number, softness: number ) {
 
 		const lab = makeLab( ORACLE_ROOM );
+		// three before r176 renders a shadow map with the viewing camera's layers and ignores
+		// shadow.camera.layers (three.js #30877). There the walls keep out by their castShadow flag
+		// (the README's flag way) and the camera sees the box's layer (its footprint is off the
+		// points this test reads).
+		const shadowCameraLayers = Number( REVISION ) >= 176;
+		if ( ! shadowCameraLayers ) lab.camera.layers.enable( DYNAMIC_LAYER );
 		const light = new SpotLight( 0xffffff, 3, 0, 0.7, 0, 0 );
 		light.position.set( ...lightPosition );
 		light.target.position.set( ...lightTarget );
@@ -245,8 +251,10 @@ const api = {
 
 			light.castShadow = shadowMap;
 			if ( wallsInShadowMap ) light.shadow.camera.layers.enable( 0 );
+			if ( ! shadowCameraLayers ) for ( const wall of lab.walls ) wall.castShadow = wallsInShadowMap;
 			const image = renderFloor( lab, material );
 			light.shadow.camera.layers.set( DYNAMIC_LAYER );
+			if ( ! shadowCameraLayers ) for ( const wall of lab.walls ) wall.castShadow = true;
 			light.castShadow = false;
 			return image;
 
