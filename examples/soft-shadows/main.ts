@@ -3,7 +3,7 @@
 // a moving object casts an ordinary shadow map into the same light.
 import {
 	AmbientLight, Box3, BoxGeometry, Color, DoubleSide, HemisphereLight, Mesh, MeshLambertMaterial, MeshStandardMaterial,
-	PCFSoftShadowMap, PerspectiveCamera, PlaneGeometry, PointLight, Scene, SphereGeometry, TorusKnotGeometry, Vector3,
+	PCFShadowMap, PerspectiveCamera, PlaneGeometry, PointLight, Scene, SphereGeometry, TorusKnotGeometry, Vector3,
 	type Material,
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
@@ -18,7 +18,8 @@ const DYNAMIC_LAYER = 3; // 1 and 2 are three's left and right eye layers in Web
 
 const renderer = createRenderer();
 renderer.shadowMap.enabled = true;
-renderer.shadowMap.type = PCFSoftShadowMap;
+// PCFShadowMap, not PCFSoftShadowMap: r187 removed the soft one (and warns, falling back to this).
+renderer.shadowMap.type = PCFShadowMap;
 const scene = new Scene();
 scene.background = new Color( '#9cc9ef' ); // sky behind the window: alpha 0 in the capture all the same
 

@@ -1,0 +1,145 @@
+// The static site `npm run build:examples` writes, served from a sub-path the way a project page
+// is (/three-local-cubemap/), in the pixel tests' browser: the index links every example, every
+// example renders its test frames (a non-blank canvas, the same image as its golden), with no
+// console errors, no three.js warnings and no request outside the sub-path.
+import { execFileSync } from 'node:child_process';
+import { readFile } from 'node:fs/promises';
+import { createServer, type Server } from 'node:http';
+import type { AddressInfo } from 'node:net';
+import { extname, join, normalize, resolve } from 'node:path';
+import { expect, test } from '@playwright/test';
+import { PNG } from 'pngjs';
+import { EXAMPLES } from '../../examples/shared/catalogue.js';
+import { UPDATE_GOLDEN, compareGolden, decodeDataUrl } from './support/golden.js';
+import { watchPage } from './support/page.js';
+import { watchLibraryWarnings } from './support/warnings.js';
+
+const ROOT = resolve( import.meta.dirname, '../..' );
+const SITE = resolve( ROOT, 'test-results/built-site' );
+const SUB_PATH = '/three-local-cubemap/';
+const TYPES: Record<string, string> = {
+	'.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.png': 'image/png',
+	'.webmanifest': 'application/manifest+json', '.svg': 'image/svg+xml', '.map': 'application/json',
+};
+
+let server: Server;
+let origin = '';
+
+test.describe.configure( { mode: 'serial' } );
+
+test.beforeAll( async () => {
+
+	test.setTimeout( 120_000 );
+	execFileSync( 'npx', [ 'vite', 'build', '--config', 'vite.examples.config.ts', '--logLevel', 'warn' ], {
+		cwd: ROOT, env: { ...process.env, EXAMPLES_OUT_DIR: SITE }, stdio: 'pipe',
+	} );
+
+	// A static file server that knows nothing but the sub-path: anything else is a 404.
+	server = createServer( async ( request, response ) => {
+
+		const path = decodeURIComponent( new URL( request.url ?? '/', 'http://x' ).pathname );
+		if ( ! path.startsWith( SUB_PATH ) ) {
+
+			response.writeHead( 404 ).end();
+			return;
+
+		}
+
+		let file = normalize( join( SITE, path.slice( SUB_PATH.length ) ) );
+		if ( path.endsWith( '/' ) ) file = join( file, 'index.html' );
+		if ( ! file.startsWith( SITE ) ) {
+
+			response.writeHead( 403 ).end();
+			return;
+
+		}
+
+		try {
+
+			const body = await readFile( file );
+			response.writeHead( 200, { 'Content-Type': TYPES[ extname( file ) ] ?? 'application/octet-stream' } ).end( body );
+
+		} catch {
+
+			response.writeHead( 404 ).end();
+
+		}
+
+	} );
+	await new Promise<void>( ( done ) => server.listen( 0, '127.0.0.1', done ) );
+	origin = `http://127.0.0.1:${( server.address() as AddressInfo ).port}`;
+
+} );
+
+test.afterAll( () => new Promise<void>( ( done ) => server ? server.close( () => done() ) : done() ) );
+
+/** Every response that failed: a path that is not relative would miss the sub-path and 404. */
+function watchFailedRequests( page: import( '@playwright/test' ).Page ): string[] {
+
+	const failed: string[] = [];
+	page.on( 'response', ( response ) => {
+
+		if ( response.status() >= 400 ) failed.push( `${response.status()} ${response.url()}` );
+
+	} );
+	page.on( 'requestfailed', ( request ) => failed.push( `failed ${request.url()}` ) );
+	return failed;
+
+}
+
+test( 'the built index links every example, the icons and the manifest, all under the sub-path', async ( { page } ) => {
+
+	const failed = watchFailedRequests( page );
+	await page.goto( `${origin}${SUB_PATH}` );
+	await expect( page.locator( '#examples a' ) ).toHaveCount( EXAMPLES.length );
+	for ( const example of EXAMPLES ) {
+
+		const href = await page.locator( `#examples a[href="./${example.name}/"]` ).evaluate( ( a: HTMLAnchorElement ) => a.href );
+		expect( href ).toBe( `${origin}${SUB_PATH}${example.name}/` );
+		expect( ( await page.request.get( href ) ).status(), href ).toBe( 200 );
+
+	}
+
+	for ( const rel of [ 'icon', 'apple-touch-icon', 'manifest' ] ) {
+
+		const href = await page.locator( `link[rel="${rel}"]` ).evaluate( ( link: HTMLLinkElement ) => link.href );
+		expect( href.startsWith( `${origin}${SUB_PATH}` ), `${rel}: ${href}` ).toBe( true );
+		expect( ( await page.request.get( href ) ).status(), href ).toBe( 200 );
+
+	}
+
+	const manifest = await ( await page.request.get( `${origin}${SUB_PATH}manifest.webmanifest` ) ).json() as { icons: Array<{ src: string }> };
+	for ( const icon of manifest.icons ) expect( ( await page.request.get( `${origin}${SUB_PATH}${icon.src}` ) ).status(), icon.src ).toBe( 200 );
+	expect( failed ).toEqual( [] );
+
+} );
+
+for ( const example of EXAMPLES ) {
+
+	test( `built example ${example.name} renders from the sub-path`, async ( { page } ) => {
+
+		const failed = watchFailedRequests( page );
+		const warnings = watchLibraryWarnings( page );
+		const problems = await watchPage( page );
+		await page.goto( `${origin}${SUB_PATH}${example.name}/?test` );
+		await page.waitForFunction( () => window.__exampleReady === true || document.querySelector( '.fatal' ) !== null, null, { timeout: 90_000 } );
+		expect( problems.errors, 'console and WebGL errors' ).toEqual( [] );
+		expect( warnings, 'warnings of three.js or three-local-cubemap' ).toEqual( [] );
+		expect( failed, 'requests outside the built site' ).toEqual( [] );
+
+		const png = decodeDataUrl( await page.evaluate( () => window.__exampleImage ?? '' ) );
+		const image = PNG.sync.read( png );
+		const colours = new Set<number>();
+		for ( let i = 0; i < image.data.length; i += 4 * 97 ) colours.add( ( image.data[ i ] << 16 ) | ( image.data[ i + 1 ] << 8 ) | image.data[ i + 2 ] );
+		expect( colours.size, 'distinct colours in a sample of the canvas (a blank one has 1)' ).toBeGreaterThan( 100 );
+
+		// The bundle is the same code as the dev server's: the same image as the golden (which
+		// only examples.spec.ts rewrites).
+		if ( UPDATE_GOLDEN ) return;
+		const result = compareGolden( `example-${example.name}`, png, 12, 'test-results/built-site-golden' );
+		expect( result.problem ).toBeUndefined();
+		expect( result.fraction, `${result.differing} of ${result.total} pixels differ from the golden` ).toBeLessThanOrEqual( example.pixelBudget );
+
+	} );
+
+}
