@@ -1,9 +1,10 @@
 // npm pack produces a package that a separate project installs, imports and type-checks.
 import { execFileSync } from 'node:child_process';
-import { mkdtempSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
+import { THREE_PACKAGE, THREE_REVISION } from '../../three-versions.config.js';
 
 const ROOT = resolve( import.meta.dirname, '../..' );
 const work = mkdtempSync( join( tmpdir(), 'three-local-cubemap-pack-' ) );
@@ -16,13 +17,13 @@ describe( 'the packed package', () => {
 	let tarball = '';
 	let files: string[] = [];
 
-	it( 'packs dist, shaders and the README, and nothing of the sources or tests', () => {
+	it( 'packs dist, shaders, the README and the LICENSE, and nothing of the sources or tests', () => {
 
 		npm( [ 'run', 'build' ], ROOT );
 		const report = JSON.parse( npm( [ 'pack', '--json', '--ignore-scripts', '--pack-destination', work ], ROOT ) ) as Array<{ filename: string; files: Array<{ path: string }> }>;
 		tarball = join( work, report[ 0 ].filename );
 		files = report[ 0 ].files.map( ( f ) => f.path );
-		for ( const expected of [ 'package.json', 'README.md', 'dist/three-local-cubemap.js', 'dist/index.d.ts', 'dist/shaders.js', 'dist/shaders.d.ts', 'shaders/localcubemap_pars_fragment.glsl' ] ) {
+		for ( const expected of [ 'package.json', 'README.md', 'LICENSE', 'dist/three-local-cubemap.js', 'dist/index.d.ts', 'dist/shaders.js', 'dist/shaders.d.ts', 'shaders/localcubemap_pars_fragment.glsl' ] ) {
 
 			expect( files ).toContain( expected );
 
@@ -32,13 +33,17 @@ describe( 'the packed package', () => {
 
 	} );
 
-	it( 'installs into a fresh project, imports by name and type-checks', () => {
+	it( `installs into a fresh project with three r${THREE_REVISION} and its types, imports by name and type-checks (skipLibCheck false)`, () => {
 
 		const app = join( work, 'app' );
 		execFileSync( 'mkdir', [ '-p', app ] );
 		writeFileSync( join( app, 'package.json' ), JSON.stringify( { name: 'consumer', private: true, type: 'module' } ) );
-		// three and its types from this checkout: no registry needed.
-		npm( [ 'install', '--offline', '--no-audit', '--no-fund', tarball, join( ROOT, 'node_modules/three' ), join( ROOT, 'node_modules/@types/three' ) ], app );
+		// three and its types from this checkout, the release under test (THREE_VERSION): no registry needed.
+		const types = THREE_PACKAGE === 'three' ? '@types/three' : `@types/${THREE_PACKAGE}`;
+		npm( [ 'install', '--offline', '--no-audit', '--no-fund', tarball, join( ROOT, 'node_modules', THREE_PACKAGE ), join( ROOT, 'node_modules', types ) ], app );
+		const installed = ( name: string ) => JSON.parse( readFileSync( join( app, 'node_modules', name, 'package.json' ), 'utf8' ) ) as { version: string };
+		expect( installed( 'three' ).version ).toBe( `0.${THREE_REVISION}.0` );
+		expect( installed( '@types/three' ).version.startsWith( `0.${THREE_REVISION}.` ) ).toBe( true );
 		expect( readdirSync( join( app, 'node_modules' ) ) ).toContain( 'three-local-cubemap' );
 
 		const consumer = `
@@ -62,6 +67,15 @@ describe( 'the packed package', () => {
 
 		const out = execFileSync( 'node', [ 'consumer.mjs' ], { cwd: app, encoding: 'utf8' } );
 		expect( JSON.parse( out.trim() ) ).toEqual( { ok: true } );
+
+		// The GLSL files are exported as they are: the same text as the shaders module's strings.
+		writeFileSync( join( app, 'glsl.mjs' ), `
+			import { readFileSync } from 'node:fs';
+			import { localcubemap_pars_fragment } from 'three-local-cubemap/shaders';
+			const file = readFileSync( new URL( import.meta.resolve( 'three-local-cubemap/shaders/localcubemap_pars_fragment.glsl' ) ), 'utf8' );
+			console.log( JSON.stringify( { same: file === localcubemap_pars_fragment } ) );
+		` );
+		expect( JSON.parse( execFileSync( 'node', [ 'glsl.mjs' ], { cwd: app, encoding: 'utf8' } ).trim() ) ).toEqual( { same: true } );
 		execFileSync( 'node', [ join( ROOT, 'node_modules/typescript/bin/tsc' ), '-p', 'tsconfig.json' ], { cwd: app, encoding: 'utf8' } );
 
 	} );
