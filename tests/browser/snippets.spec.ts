@@ -90,7 +90,10 @@ test( 'together with shadow maps: the ball\'s shadow-map shadow lies inside the 
 	await waitFrames( page );
 	const measure = async () => {
 
-		const { sun, lit } = await windowFloorPoints( page );
+		const { sun } = await windowFloorPoints( page );
+		// Lit reference: the floor under the window's side away from the sun's z (the window's
+		// centre lies almost on the ball's own shadow line).
+		const lit = onPlaneY( sun, [ 3, 1.6, sun[ 2 ] >= 0 ? - 0.8 : 0.8 ] );
 		const ball = await positionOf( page, 'SphereGeometry' );
 		const shadow = onPlaneY( sun, ball );
 		return { sun, lit: luminance( await colourAt( page, lit ) ), shadow: luminance( await colourAt( page, shadow ) ) };
