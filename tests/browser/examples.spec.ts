@@ -33,14 +33,15 @@ test( 'the index lists every example', async ( { page } ) => {
 
 } );
 
-test( 'every example links the shared favicon, icons and web app manifest', async ( { page, request } ) => {
+test( 'every example links the shared favicon, icons and web app manifest', async ( { request } ) => {
 
+	// The pages' HTML only (opening them would start every example's renderer).
 	for ( const path of [ '/examples/', ...EXAMPLES.map( ( example ) => `/examples/${example.name}/` ) ] ) {
 
-		await page.goto( path );
+		const html = await ( await request.get( path ) ).text();
 		for ( const [ rel, href ] of [ [ 'icon', '/favicon.png' ], [ 'apple-touch-icon', '/icon-180.png' ], [ 'manifest', '/manifest.webmanifest' ] ] ) {
 
-			await expect( page.locator( `link[rel="${rel}"]` ), `${path} links ${href}` ).toHaveAttribute( 'href', href );
+			expect( html, `${path} links ${href}` ).toContain( `<link rel="${rel}" href="${href}">` );
 
 		}
 

@@ -1,5 +1,5 @@
 // npm pack produces a package that a separate project installs, imports and type-checks.
-import { execFileSync } from 'node:child_process';
+import { execFileSync, spawnSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
@@ -76,7 +76,9 @@ describe( 'the packed package', () => {
 			console.log( JSON.stringify( { same: file === localcubemap_pars_fragment } ) );
 		` );
 		expect( JSON.parse( execFileSync( 'node', [ 'glsl.mjs' ], { cwd: app, encoding: 'utf8' } ).trim() ) ).toEqual( { same: true } );
-		execFileSync( 'node', [ join( ROOT, 'node_modules/typescript/bin/tsc' ), '-p', 'tsconfig.json' ], { cwd: app, encoding: 'utf8' } );
+		const tsc = spawnSync( 'node', [ join( ROOT, 'node_modules/typescript/bin/tsc' ), '-p', 'tsconfig.json' ], { cwd: app, encoding: 'utf8' } );
+		expect( `${tsc.stdout}${tsc.stderr}`, 'tsc of the consumer, declarations included' ).toBe( '' );
+		expect( tsc.status ).toBe( 0 );
 
 	} );
 
