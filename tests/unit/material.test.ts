@@ -74,7 +74,11 @@ describe( 'applyLocalCubemap', () => {
 		const shader = shaderFor( material );
 		material.onBeforeCompile( shader, {} as never );
 		const fragment = expand( shader.fragmentShader );
-		const bend = fragment.indexOf( 'reflectVec = normalize( mix( reflectVec, normal, pow4( roughness ) ) );' );
+		// The bend's text differs by release: pow4( roughness ) in r187, roughness * roughness in 0.170.
+		const bend = Math.max(
+			fragment.indexOf( 'reflectVec = normalize( mix( reflectVec, normal, pow4( roughness ) ) );' ),
+			fragment.indexOf( 'reflectVec = normalize( mix( reflectVec, normal, roughness * roughness) );' ),
+		);
 		const toWorld = fragment.indexOf( 'reflectVec = transformDirectionByInverseViewMatrix( reflectVec, viewMatrix );' );
 		const correction = fragment.indexOf( 'reflectVec = localCubemapCorrectDirection' );
 		const lookup = fragment.indexOf( 'textureLod( envMap, envMapRotation * reflectVec, roughnessToMip( roughness ) )' );
