@@ -74,14 +74,20 @@ describe( 'applyLocalCubemap', () => {
 		const shader = shaderFor( material );
 		material.onBeforeCompile( shader, {} as never );
 		const fragment = expand( shader.fragmentShader );
-		// The bend's text differs by release: pow4( roughness ) in r187, roughness * roughness in 0.170.
+		// The chunk's text differs by release (r187 / 0.170): the bend, the move to world space, the lookup.
 		const bend = Math.max(
 			fragment.indexOf( 'reflectVec = normalize( mix( reflectVec, normal, pow4( roughness ) ) );' ),
 			fragment.indexOf( 'reflectVec = normalize( mix( reflectVec, normal, roughness * roughness) );' ),
 		);
-		const toWorld = fragment.indexOf( 'reflectVec = transformDirectionByInverseViewMatrix( reflectVec, viewMatrix );' );
+		const toWorld = Math.max(
+			fragment.indexOf( 'reflectVec = transformDirectionByInverseViewMatrix( reflectVec, viewMatrix );' ),
+			fragment.indexOf( 'reflectVec = inverseTransformDirection( reflectVec, viewMatrix );' ), // 0.170
+		);
 		const correction = fragment.indexOf( 'reflectVec = localCubemapCorrectDirection' );
-		const lookup = fragment.indexOf( 'textureLod( envMap, envMapRotation * reflectVec, roughnessToMip( roughness ) )' );
+		const lookup = Math.max(
+			fragment.indexOf( 'textureLod( envMap, envMapRotation * reflectVec, roughnessToMip( roughness ) )' ),
+			fragment.indexOf( 'textureCubeUV( envMap, envMapRotation * reflectVec, roughness )' ), // 0.170
+		);
 		expect( bend ).toBeGreaterThan( 0 );
 		expect( toWorld ).toBeGreaterThan( bend );
 		expect( correction ).toBeGreaterThan( toWorld );
