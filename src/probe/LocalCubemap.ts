@@ -71,7 +71,8 @@ const CAPTURE_KEYS = [ 'layers', 'bounces' ] as const;
 
 function isCubeRenderTarget( value: unknown ): value is WebGLCubeRenderTarget {
 
-	return !! value && ( value as WebGLCubeRenderTarget ).isWebGLCubeRenderTarget === true;
+	// Read structurally: @types/three 0.170 does not declare the flag (three sets it in every release).
+	return !! value && ( value as { isWebGLCubeRenderTarget?: boolean } ).isWebGLCubeRenderTarget === true;
 
 }
 
