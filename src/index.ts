@@ -10,6 +10,8 @@ export type { LocalCubemapMaterialOptions } from './material/applyLocalCubemap.j
 export { registerLocalCubemapChunks, CHUNK_PREFIX } from './shaders/registry.js';
 export { StereoReflector } from './xr/StereoReflector.js';
 export type { StereoReflectorOptions, StereoReflectorInfo } from './xr/StereoReflector.js';
+export { StereoReflectorMaterial } from './xr/StereoReflectorMaterial.js';
+export type { ReflectorShader, StereoReflectorBlend, StereoReflectorMaterialParameters, StereoReflectorUniforms } from './xr/StereoReflectorMaterial.js';
 export { onEyeCameras, getEyeIndex } from './xr/eyeCameras.js';
 export type { EyeCamerasCallback } from './xr/eyeCameras.js';
 export { mirrorCamera, obliqueNearPlane, reflectionMatrix, eyeSeesMirror } from './xr/mirrorCamera.js';

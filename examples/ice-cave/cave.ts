@@ -172,6 +172,7 @@ export function createIceCave( options: IceCaveOptions ): IceCave {
 				resolutionScale: options.poolResolutionScale ?? 0.5,
 				tint: '#d6f1ff',
 				clipBias: 0.003,
+				multisample: 0, // the look of its golden images (the default is three's 4)
 				probe: techniques.pool === 'combined' ? probe : null,
 				layers: techniques.pool === 'combined' ? dynamicOnly : undefined,
 			} );

@@ -4,10 +4,10 @@ import vertex from '../../shaders/localcubemap_vertex.glsl?raw';
 import parsFragment from '../../shaders/localcubemap_pars_fragment.glsl?raw';
 import reflectionFragment from '../../shaders/localcubemap_reflection_fragment.glsl?raw';
 import physicalReflectionFragment from '../../shaders/localcubemap_physical_reflection_fragment.glsl?raw';
-import reflectorParsVertex from '../../shaders/localcubemap_reflector_pars_vertex.glsl?raw';
-import reflectorVertex from '../../shaders/localcubemap_reflector_vertex.glsl?raw';
-import reflectorParsFragment from '../../shaders/localcubemap_reflector_pars_fragment.glsl?raw';
-import reflectorFragment from '../../shaders/localcubemap_reflector_fragment.glsl?raw';
+import reflectorParsVertex from '../../shaders/stereoreflector_pars_vertex.glsl?raw';
+import reflectorVertex from '../../shaders/stereoreflector_vertex.glsl?raw';
+import reflectorParsFragment from '../../shaders/stereoreflector_pars_fragment.glsl?raw';
+import reflectorFragment from '../../shaders/stereoreflector_fragment.glsl?raw';
 import shadowParsFragment from '../../shaders/localcubemap_shadow_pars_fragment.glsl?raw';
 
 /** Varyings: world position (and, for MeshBasicMaterial, world normal). */
@@ -26,11 +26,11 @@ export const localcubemap_physical_reflection_fragment: string = physicalReflect
  * `localcubemap_pars_fragment` before it and `LOCAL_CUBEMAP_SHADOWS` (the number of lights) defined.
  */
 export const localcubemap_shadow_pars_fragment: string = shadowParsFragment;
-/** StereoReflector: the per-eye texture matrix and the projective coordinates it gives. */
-export const localcubemap_reflector_pars_vertex: string = reflectorParsVertex;
+/** StereoReflector: `textureMatrix` (mirror-local → the drawn eye's texture, as three's Reflector's) and `vReflectorCoord`. */
+export const stereoreflector_pars_vertex: string = reflectorParsVertex;
 /** Writes `vReflectorCoord`; needs `transformed`. */
-export const localcubemap_reflector_vertex: string = reflectorVertex;
-/** StereoReflector: the eye's reflection texture, the tint, and in combined mode the probe. */
-export const localcubemap_reflector_pars_fragment: string = reflectorParsFragment;
-/** Computes `reflectorColor`: the planar reflection, over the corrected probe lookup in combined mode. */
-export const localcubemap_reflector_fragment: string = reflectorFragment;
+export const stereoreflector_vertex: string = reflectorVertex;
+/** StereoReflector: the eye's reflection texture `tDiffuse`, the blend `color`, and in combined mode the probe. */
+export const stereoreflector_pars_fragment: string = reflectorParsFragment;
+/** Computes `reflectorColor`: the planar reflection (over the corrected probe lookup in combined mode), blended with `color`. */
+export const stereoreflector_fragment: string = reflectorFragment;

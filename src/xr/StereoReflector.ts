@@ -1,26 +1,43 @@
 import {
-	Box3, BufferGeometry, Color, CubeTexture, HalfFloatType, Layers, Matrix3, Matrix4, Mesh, OrthographicCamera,
-	PerspectiveCamera, Plane, PlaneGeometry, ShaderMaterial, Sphere, Vector2, Vector3,
-	type Camera, type ColorRepresentation, type Vector4, type Object3D, type Scene, type Texture, type WebGLRenderer,
-	WebGLRenderTarget,
+	Box3, Layers, Matrix3, Mesh, Plane, PlaneGeometry, Sphere, Vector2, Vector3,
+	type BufferGeometry, type Camera, type ColorRepresentation, type Color, type Vector4, type Object3D, type Scene, type Texture,
+	type WebGLRenderer, type WebGLRenderTarget, type Matrix4,
 } from 'three';
 import type { LocalCubemap } from '../probe/LocalCubemap.js';
-import { describeValue, fail } from '../utils/validation.js';
-import { createSolidCubeTexture } from '../utils/solidCubeTexture.js';
-import { CHUNK_PREFIX, registerLocalCubemapChunks } from '../shaders/registry.js';
-import { eyeSeesMirror, mirrorCamera, type MirrorCameraMatrices } from './mirrorCamera.js';
+import { assertKnownKeys, describeValue, fail } from '../utils/validation.js';
+import { createRendererState, restoreRendererState, saveRendererState } from '../utils/rendererState.js';
+import { eyeSeesMirror, mirrorCamera } from './mirrorCamera.js';
 import { getEyeCamerasGeneration, getEyeIndex, onEyeCameras } from './eyeCameras.js';
+import { EyeReflections, type EyeReflection } from './eyeReflections.js';
+import { StereoReflectorMaterial, type ReflectorShader, type StereoReflectorBlend } from './StereoReflectorMaterial.js';
 
+/**
+ * The options of three's `Reflector` (same names, meanings and defaults), and the stereo ones.
+ * `new StereoReflector( geometry, options )` takes what `new Reflector( geometry, options )` takes.
+ */
 export interface StereoReflectorOptions {
-	/** Reflection texture size as a share of the eye's viewport (each eye's own in XR). Default 0.5. */
-	resolutionScale?: number;
-	/** A fixed texture size instead, in pixels; give both. */
+	/** Blended with the reflection by overlay, as three's Reflector does. Default 0x7F7F7F (three's). */
+	color?: ColorRepresentation;
+	/** Multiplies the reflection instead (the colour of the ice, the water): `color` with `blend: 'multiply'`. */
+	tint?: ColorRepresentation;
+	/** How `color` combines with the reflection: `overlay` (default, three's) or `multiply`. */
+	blend?: StereoReflectorBlend;
+	/** A fixed texture size per eye, in pixels (fractional sizes are floored, as WebGL does with three's). Default 512 (three's), unless `resolutionScale`. */
 	textureWidth?: number;
 	textureHeight?: number;
+	/** Texture size as a share of each eye's viewport instead of a fixed size. */
+	resolutionScale?: number;
 	/** Moves the oblique near plane off the mirror, against seams where objects touch it. Default 0. */
 	clipBias?: number;
-	/** Multiplies the reflection (the colour of the ice, the water). Default white. */
-	tint?: ColorRepresentation;
+	/** MSAA samples of the reflection textures. Default 4 (three's); 0 turns MSAA off. */
+	multisample?: number;
+	/** The package's earlier name of `multisample`. */
+	samples?: number;
+	/**
+	 * A shader in three's Reflector contract (a `ReflectorShader`: uniforms `color`, `tDiffuse`,
+	 * `textureMatrix`), e.g. `Reflector.ReflectorShader`. Typed `object` as in three's `ReflectorOptions`.
+	 */
+	shader?: ReflectorShader | object;
 	/**
 	 * The layers the reflection passes render. Default: each eye's own layers. With a probe, give the
 	 * dynamic objects' layer here (and enable it on the lights that should light them).
@@ -28,8 +45,6 @@ export interface StereoReflectorOptions {
 	layers?: Layers;
 	/** Combined mode: static surroundings from this probe's parallax-corrected cubemap, the planar pass over them. */
 	probe?: LocalCubemap | null;
-	/** MSAA samples of the reflection textures. Default 0. */
-	samples?: number;
 }
 
 /** What the last render of the scene did. */
@@ -42,64 +57,67 @@ export interface StereoReflectorInfo {
 	nested: number;
 }
 
-/** One eye's reflection: its camera, target and texture matrix. */
-interface EyeReflection {
-	camera: PerspectiveCamera | OrthographicCamera;
-	target: WebGLRenderTarget;
-	matrices: MirrorCameraMatrices;
-}
-
 const WHERE = 'StereoReflector';
-const KNOWN_OPTIONS = new Set( [ 'resolutionScale', 'textureWidth', 'textureHeight', 'clipBias', 'tint', 'layers', 'probe', 'samples' ] );
-
-const VERTEX = /* glsl */`
-#include <common>
-#include <${CHUNK_PREFIX}pars_vertex>
-#include <${CHUNK_PREFIX}reflector_pars_vertex>
-#include <logdepthbuf_pars_vertex>
-void main() {
-	vec3 transformed = vec3( position );
-	#include <${CHUNK_PREFIX}vertex>
-	#include <${CHUNK_PREFIX}reflector_vertex>
-	gl_Position = projectionMatrix * modelViewMatrix * vec4( transformed, 1.0 );
-	#include <logdepthbuf_vertex>
-}`;
-
-const FRAGMENT = /* glsl */`
-#include <common>
-#include <${CHUNK_PREFIX}pars_fragment>
-#include <${CHUNK_PREFIX}reflector_pars_fragment>
-#include <logdepthbuf_pars_fragment>
-void main() {
-	#include <logdepthbuf_fragment>
-	#include <${CHUNK_PREFIX}reflector_fragment>
-	gl_FragColor = vec4( reflectorColor, 1.0 );
-	#include <tonemapping_fragment>
-	#include <colorspace_fragment>
-}`;
+const KNOWN_OPTIONS = [ 'color', 'tint', 'blend', 'textureWidth', 'textureHeight', 'resolutionScale', 'clipBias', 'multisample', 'samples', 'shader', 'layers', 'probe' ] as const;
+/** three's Reflector's texture size when none is given. */
+const DEFAULT_TEXTURE_SIZE = 512;
+/** three's Reflector's MSAA samples when none are given. */
+const DEFAULT_MULTISAMPLE = 4;
 
 const _normalMatrix = new Matrix3();
 const _normal = new Vector3();
 const _point = new Vector3();
-const _size = new Vector2();
-const _savedClearColor = new Color();
-const _black = new Color( 0, 0, 0 );
 
-function isOrthographic( camera: Camera ): boolean {
+/** A texture side: a positive number, floored (WebGL truncates three's fractional sizes the same way). */
+function textureSide( name: string, value: unknown ): number {
 
-	return ( camera as { isOrthographicCamera?: boolean } ).isOrthographicCamera === true;
+	if ( typeof value !== 'number' || ! Number.isFinite( value ) || Math.floor( value ) < 1 ) fail( WHERE, `${name} must be a number of pixels, at least 1, got ${describeValue( value )}` );
+	return Math.floor( value );
 
 }
 
-function positiveInteger( name: string, value: unknown ): number {
+function textureSize( options: StereoReflectorOptions ): { fixed: Vector2 | null; scale: number } {
 
-	if ( typeof value !== 'number' || ! Number.isInteger( value ) || value < 1 ) fail( WHERE, `${name} must be a positive integer, got ${describeValue( value )}` );
-	return value;
+	const { textureWidth, textureHeight, resolutionScale } = options;
+	const fixed = textureWidth !== undefined || textureHeight !== undefined;
+	if ( resolutionScale !== undefined ) {
+
+		if ( fixed ) fail( WHERE, 'give resolutionScale or textureWidth/textureHeight, not both' );
+		if ( typeof resolutionScale !== 'number' || ! ( resolutionScale > 0 ) || ! Number.isFinite( resolutionScale ) ) fail( WHERE, `resolutionScale must be a positive number, got ${describeValue( resolutionScale )}` );
+		return { fixed: null, scale: resolutionScale };
+
+	}
+
+	// As three's Reflector: a side not given is 512.
+	return { fixed: new Vector2( textureSide( 'textureWidth', textureWidth ?? DEFAULT_TEXTURE_SIZE ), textureSide( 'textureHeight', textureHeight ?? DEFAULT_TEXTURE_SIZE ) ), scale: 1 };
+
+}
+
+function multisample( options: StereoReflectorOptions ): number {
+
+	const { multisample: value, samples } = options;
+	if ( value !== undefined && samples !== undefined && value !== samples ) fail( WHERE, `multisample (${describeValue( value )}) and its alias samples (${describeValue( samples )}) disagree: give one` );
+	const chosen = value ?? samples ?? DEFAULT_MULTISAMPLE;
+	if ( typeof chosen !== 'number' || ! Number.isInteger( chosen ) || chosen < 0 ) fail( WHERE, `${value !== undefined ? 'multisample' : 'samples'} must be a non-negative integer, got ${describeValue( chosen )}` );
+	return chosen;
+
+}
+
+/** The material's colour and blend from `color`, `tint` and `blend`. */
+function colorAndBlend( options: StereoReflectorOptions ): { color: ColorRepresentation | undefined; blend: StereoReflectorBlend | undefined } {
+
+	const { color, tint, blend } = options;
+	if ( tint === undefined ) return { color, blend };
+	if ( color !== undefined ) fail( WHERE, 'give color (blended by overlay, as three\'s Reflector) or tint (multiplied), not both' );
+	if ( blend !== undefined && blend !== 'multiply' ) fail( WHERE, `tint multiplies the reflection; with blend '${String( blend )}' give color instead` );
+	return { color: tint, blend: 'multiply' };
 
 }
 
 /**
- * A planar mirror (ice, water, a mirror on a wall) that reflects per eye in WebXR.
+ * A planar mirror (ice, water, a mirror on a wall) that reflects per eye in WebXR, and takes three's
+ * `Reflector`'s options: `new StereoReflector( geometry, options )` is a drop-in for
+ * `new Reflector( geometry, options )`.
  *
  * The geometry lies in its local z = 0 plane and reflects towards +z (like PlaneGeometry). Before
  * every render of the scene it is in, from the per-eye hook (onEyeCameras), it renders one
@@ -107,7 +125,7 @@ function positiveInteger( name: string, value: unknown ): number {
  * draws both eyes without a framebuffer switch — and each eye's draw samples its own texture.
  * Eyes that do not see its front get no pass.
  */
-export class StereoReflector extends Mesh<BufferGeometry, ShaderMaterial> {
+export class StereoReflector extends Mesh<BufferGeometry, StereoReflectorMaterial> {
 
 	readonly isStereoReflector = true;
 
@@ -117,70 +135,39 @@ export class StereoReflector extends Mesh<BufferGeometry, ShaderMaterial> {
 	reflectionLayers: Layers | null;
 	readonly info: StereoReflectorInfo = { passes: 0, skipped: 0, nested: 0 };
 
-	private readonly resolutionScale: number;
-	private readonly fixedSize: Vector2 | null;
-	private readonly samples: number;
+	private readonly reflections: EyeReflections;
 	private readonly ownsGeometry: boolean;
-	/** Per eye index; an eye that never saw the mirror has none yet. */
-	private readonly eyes: Array<EyeReflection | undefined> = [];
-	/** For a camera the hook has not seen; freed when unused for a while. */
-	private fallback: EyeReflection | null = null;
-	private fallbackUsedAt = 0;
-	private hookRuns = 0;
 	/** The scene render `info` describes. */
 	private infoGeneration = - 1;
 	private hookedScene: Scene | null = null;
 	private removeHook: ( () => void ) | null = null;
+	/** The top of the mirror's tree while that is not a scene: its `added` event says when it joins one. */
+	private watchedRoot: Object3D | null = null;
 	private currentProbe: LocalCubemap | null = null;
-	private probePlaceholder: CubeTexture | null = null;
+	private readonly savedState = createRendererState();
 	private readonly plane = new Plane();
 	private readonly sphere = new Sphere();
 	private readonly box = new Box3();
 	private readonly prepare = ( renderer: WebGLRenderer, scene: Scene, eyes: readonly Camera[] ) => this.renderEyes( renderer, scene, eyes );
+	private readonly followScene = () => this.joinSceneHook();
 
 	constructor( geometry?: BufferGeometry, options: StereoReflectorOptions = {} ) {
 
 		if ( geometry !== undefined && ( ! geometry || ( geometry as BufferGeometry ).isBufferGeometry !== true ) ) fail( WHERE, `geometry must be a THREE.BufferGeometry, got ${describeValue( geometry )}` );
 		if ( options === null || typeof options !== 'object' ) fail( WHERE, `options must be an object, got ${describeValue( options )}` );
-		for ( const key of Object.keys( options ) ) {
+		assertKnownKeys( WHERE, 'options', options, KNOWN_OPTIONS );
 
-			if ( ! KNOWN_OPTIONS.has( key ) ) fail( WHERE, `unknown option "${key}" (known: ${[ ...KNOWN_OPTIONS ].join( ', ' )})` );
+		const size = textureSize( options );
+		const samples = multisample( options );
+		const { color, blend } = colorAndBlend( options );
+		const { shader } = options;
+		if ( shader !== undefined && blend !== undefined ) fail( WHERE, 'with a shader of your own, give color and blend it in the shader: tint and blend need the built-in one' );
+		if ( shader !== undefined && options.probe ) fail( WHERE, 'combined mode (probe) needs the built-in shader: leave out shader, or sample the probe in your own' );
 
-		}
-
-		registerLocalCubemapChunks();
-
-		const material = new ShaderMaterial( {
-			name: 'StereoReflector',
-			defines: { USE_STEREO_REFLECTOR: '' },
-			uniforms: {
-				reflectorMap: { value: null },
-				reflectorTextureMatrix: { value: new Matrix4() },
-				reflectorTint: { value: new Color( 0xffffff ) },
-				reflectorProbeMap: { value: null },
-				reflectorProbeFlip: { value: 1 },
-				reflectorNormal: { value: new Vector3( 0, 0, 1 ) },
-				localCubemap: { value: null },
-			},
-			vertexShader: VERTEX,
-			fragmentShader: FRAGMENT,
-		} );
-
-		super( geometry ?? new PlaneGeometry( 1, 1 ), material );
+		super( geometry ?? new PlaneGeometry( 1, 1 ), new StereoReflectorMaterial( { color, blend, shader: shader as ReflectorShader | undefined } ) );
 		( this as { type: string } ).type = 'StereoReflector';
 		this.ownsGeometry = geometry === undefined;
-
-		const scale = options.resolutionScale ?? 0.5;
-		if ( typeof scale !== 'number' || ! ( scale > 0 ) || ! Number.isFinite( scale ) ) fail( WHERE, `resolutionScale must be a positive number, got ${describeValue( scale )}` );
-		this.resolutionScale = scale;
-
-		if ( ( options.textureWidth === undefined ) !== ( options.textureHeight === undefined ) ) fail( WHERE, 'give both textureWidth and textureHeight, or neither' );
-		this.fixedSize = options.textureWidth === undefined ? null
-			: new Vector2( positiveInteger( 'textureWidth', options.textureWidth ), positiveInteger( 'textureHeight', options.textureHeight ) );
-
-		const samples = options.samples ?? 0;
-		if ( ! Number.isInteger( samples ) || samples < 0 ) fail( WHERE, `samples must be a non-negative integer, got ${describeValue( samples )}` );
-		this.samples = samples;
+		this.reflections = new EyeReflections( { ...size, samples } );
 
 		this.clipBias = options.clipBias ?? 0;
 		if ( typeof this.clipBias !== 'number' || ! Number.isFinite( this.clipBias ) ) fail( WHERE, `clipBias must be a finite number, got ${describeValue( options.clipBias )}` );
@@ -188,15 +175,26 @@ export class StereoReflector extends Mesh<BufferGeometry, ShaderMaterial> {
 		if ( options.layers !== undefined && ( ! options.layers || ( options.layers as Layers ).mask === undefined ) ) fail( WHERE, `layers must be a THREE.Layers, got ${describeValue( options.layers )}` );
 		this.reflectionLayers = options.layers ?? null;
 
-		if ( options.tint !== undefined ) this.tint.set( options.tint );
 		this.probe = options.probe ?? null;
+
+		// Joining and leaving a scene's hook: when the mirror (or the top of its tree) is added or removed,
+		// not by a walk to the root every frame.
+		this.addEventListener( 'added', this.followScene );
+		this.addEventListener( 'removed', this.followScene );
 
 	}
 
-	/** Multiplies the reflection. */
+	/** The colour the reflection is blended with (`material.uniforms.color.value`); in multiply mode, the tint. */
+	get color(): Color {
+
+		return this.material.color;
+
+	}
+
+	/** The same `Color` as `color`: the package's earlier name, from when the reflection was only multiplied. */
 	get tint(): Color {
 
-		return this.material.uniforms.reflectorTint.value as Color;
+		return this.material.color;
 
 	}
 
@@ -210,74 +208,51 @@ export class StereoReflector extends Mesh<BufferGeometry, ShaderMaterial> {
 	set probe( probe: LocalCubemap | null ) {
 
 		if ( probe !== null && ( ! probe || ( probe as LocalCubemap ).isLocalCubemap !== true ) ) fail( WHERE, `probe must be a LocalCubemap or null, got ${describeValue( probe )}` );
-		const material = this.material;
-		const uniforms = material.uniforms;
-		const defines = material.defines as Record<string, string>;
-		const wasCombined = this.currentProbe !== null;
+		this.material.setProbe( probe );
 		this.currentProbe = probe;
-		if ( probe ) {
 
-			uniforms.localCubemap = probe.uniform; // shared: probe.update() moves the box without a recompile
-			defines.USE_LOCAL_CUBEMAP = '';
-			defines.STEREO_REFLECTOR_PROBE = '';
+	}
 
-		} else {
+	/**
+	 * As three's Reflector's: the render target the mirror samples — the one of the eye being drawn
+	 * (during its draw), else of the eye drawn last; eye 0's before the first draw.
+	 */
+	getRenderTarget(): WebGLRenderTarget {
 
-			uniforms.localCubemap = { value: null };
-			delete defines.USE_LOCAL_CUBEMAP;
-			delete defines.STEREO_REFLECTOR_PROBE;
-
-		}
-
-		if ( wasCombined !== ( probe !== null ) ) material.needsUpdate = true;
+		return ( this.reflections.current ?? this.reflections.eye( 0, null ) ).target;
 
 	}
 
 	/** The reflection texture of eye `index` (0 left or the only camera, 1 right), or null before its first pass. */
 	getEyeTexture( index: number ): Texture | null {
 
-		return this.eyes[ index ]?.target.texture ?? null;
+		return this.reflections.peek( index )?.target.texture ?? null;
 
 	}
 
 	/** World position → projective coordinates into eye `index`'s texture, or null before its first pass. */
 	getEyeTextureMatrix( index: number ): Matrix4 | null {
 
-		return this.eyes[ index ]?.matrices.textureMatrix ?? null;
-
-	}
-
-	/**
-	 * render() updates the scene's matrices before it calls the per-eye hook, culled objects too:
-	 * the place to join the hook of the scene this mirror is in, so even its first visible frame
-	 * is prepared before the main pass.
-	 */
-	override updateMatrixWorld( force?: boolean ): void {
-
-		super.updateMatrixWorld( force );
-		let root: Object3D = this;
-		while ( root.parent !== null ) root = root.parent;
-		if ( root !== this.hookedScene && ( root as Scene ).isScene === true ) this.hookOnto( root as Scene );
+		return this.reflections.peek( index )?.matrices.textureMatrix ?? null;
 
 	}
 
 	/** Per eye: picks that eye's texture for this draw; renders one first when the hook has not. */
 	override onBeforeRender( renderer: WebGLRenderer, scene: Object3D, camera: Camera ): void {
 
-		if ( ( scene as Scene ).isScene === true && scene !== this.hookedScene ) this.hookOnto( scene as Scene );
-
 		let reflection: EyeReflection | undefined;
-		const index = getEyeIndex( scene, renderer, camera );
+		const index = scene === this.hookedScene ? getEyeIndex( scene, renderer, camera ) : - 1;
 		if ( index >= 0 ) {
 
-			reflection = this.eyes[ index ];
+			reflection = this.reflections.peek( index );
 
 		} else {
 
-			// No pass was made for this camera before the draw (the first frame, another mirror's
-			// pass, a render of a non-Scene root): make one now, the way three's Reflector does.
-			reflection = this.fallback ??= this.createEye( camera );
-			this.fallbackUsedAt = this.hookRuns;
+			// No pass was made for this camera before the draw (another mirror's pass, a render of a
+			// non-Scene root, a scene the mirror moved into as part of a group): make one now, the way
+			// three's Reflector does, and join that scene's hook for the next frames.
+			if ( ( scene as Scene ).isScene === true && scene !== this.hookedScene ) this.hookOnto( scene as Scene );
+			reflection = this.reflections.fallback( camera );
 			this.updatePlane();
 			if ( this.eyeMaySee( camera ) && eyeSeesMirror( camera, this.plane, this.sphere, this.box ) ) {
 
@@ -291,45 +266,53 @@ export class StereoReflector extends Mesh<BufferGeometry, ShaderMaterial> {
 
 		}
 
-		const uniforms = this.material.uniforms;
+		const material = this.material;
 		if ( reflection ) {
 
-			uniforms.reflectorMap.value = reflection.target.texture;
-			uniforms.reflectorTextureMatrix.value = reflection.matrices.textureMatrix;
+			this.reflections.current = reflection;
+			material.uniforms.tDiffuse.value = reflection.target.texture;
+			// Reflector's contract: from the mirror's local position (its vertex shader has no modelMatrix).
+			material.textureMatrix.multiplyMatrices( reflection.matrices.textureMatrix, this.matrixWorld );
 
 		}
 
-		const probe = this.currentProbe;
-		if ( probe ) {
-
-			// Drawn into the probe's own cubemap (a capture): sampling it would be a feedback loop.
-			const target = renderer.getRenderTarget();
-			const capturing = target !== null && target.texture === probe.texture;
-			uniforms.reflectorProbeMap.value = capturing ? ( this.probePlaceholder ??= createSolidCubeTexture( 255 ) ) : probe.texture;
-			uniforms.reflectorProbeFlip.value = probe.texture.isRenderTargetTexture ? 1 : - 1;
-			uniforms.reflectorNormal.value.copy( this.plane.normal );
-
-		}
+		if ( this.currentProbe ) material.updateProbe( renderer, this.currentProbe, this.plane.normal );
 
 		// Same material in both eyes: make three upload the uniforms for each eye's draw.
-		this.material.uniformsNeedUpdate = true;
+		material.uniformsNeedUpdate = true;
 
 	}
 
 	/** Frees the reflection textures, the material, the default geometry, and leaves the scene's hook. */
 	dispose(): void {
 
-		this.removeHook?.();
-		this.removeHook = null;
-		this.hookedScene = null;
-		for ( const eye of this.eyes ) eye?.target.dispose(); // an eye never seen leaves a hole
-		this.eyes.length = 0;
-		this.fallback?.target.dispose();
-		this.fallback = null;
-		this.probePlaceholder?.dispose();
-		this.probePlaceholder = null;
+		this.leaveHook();
+		this.watch( null );
+		this.reflections.dispose();
 		this.material.dispose();
 		if ( this.ownsGeometry ) this.geometry.dispose();
+
+	}
+
+	/** Joins the hook of the scene at the top of the mirror's tree, or leaves any and waits for the tree to join one. */
+	private joinSceneHook(): void {
+
+		let root: Object3D = this;
+		while ( root.parent !== null ) root = root.parent;
+		const inScene = ( root as Scene ).isScene === true;
+		// The mirror's own `added` covers a mirror with no parent.
+		this.watch( inScene || root === this ? null : root );
+		if ( ! inScene ) this.leaveHook();
+		else if ( root !== this.hookedScene ) this.hookOnto( root as Scene );
+
+	}
+
+	private watch( root: Object3D | null ): void {
+
+		if ( root === this.watchedRoot ) return;
+		this.watchedRoot?.removeEventListener( 'added', this.followScene );
+		this.watchedRoot = root;
+		root?.addEventListener( 'added', this.followScene );
 
 	}
 
@@ -341,35 +324,31 @@ export class StereoReflector extends Mesh<BufferGeometry, ShaderMaterial> {
 
 	}
 
+	/** The scene should not keep a mirror taken out of it alive. */
+	private leaveHook(): void {
+
+		this.removeHook?.();
+		this.removeHook = null;
+		this.hookedScene = null;
+
+	}
+
 	/** The per-eye hook: one pass per eye that sees the mirror, before the main pass. */
 	private renderEyes( renderer: WebGLRenderer, scene: Scene, eyes: readonly Camera[] ): void {
 
-		this.hookRuns ++;
 		this.countFor( scene );
+		this.reflections.begin( eyes.length );
 
-		if ( this.fallback && this.hookRuns - this.fallbackUsedAt > 2 ) {
+		const shown = this.shownIn( scene );
+		if ( shown === undefined ) {
 
-			this.fallback.target.dispose();
-			this.fallback = null;
-
-		}
-
-		// Leaving XR: one eye again, the other's texture goes.
-		while ( this.eyes.length > eyes.length ) this.eyes.pop()?.target.dispose();
-
-		let root: Object3D = this;
-		while ( root.parent !== null ) root = root.parent;
-		if ( root !== scene ) {
-
-			// Taken out of this scene: leave its hook (the scene should not keep the mirror alive).
-			this.removeHook?.();
-			this.removeHook = null;
-			this.hookedScene = null;
+			// A tree above the mirror left this scene: follow it to wherever it is now.
+			this.joinSceneHook();
 			return;
 
 		}
 
-		if ( ! this.isShownIn( scene ) ) return;
+		if ( ! shown ) return;
 		this.updatePlane();
 
 		for ( let i = 0; i < eyes.length; i ++ ) {
@@ -382,8 +361,7 @@ export class StereoReflector extends Mesh<BufferGeometry, ShaderMaterial> {
 
 			}
 
-			const reflection = this.eyes[ i ] ??= this.createEye( eye );
-			this.renderPass( renderer, scene, eye, reflection );
+			this.renderPass( renderer, scene, eye, this.reflections.eye( i, eye ) );
 			this.info.passes ++;
 
 		}
@@ -405,16 +383,18 @@ export class StereoReflector extends Mesh<BufferGeometry, ShaderMaterial> {
 
 	}
 
-	private isShownIn( scene: Scene ): boolean {
+	/** Whether the mirror and its ancestors up to `scene` are visible; undefined when `scene` is not among them. */
+	private shownIn( scene: Scene ): boolean | undefined {
 
+		let visible = true;
 		for ( let object: Object3D | null = this; object !== null; object = object.parent ) {
 
-			if ( ! object.visible ) return false;
-			if ( object === scene ) return true;
+			visible &&= object.visible;
+			if ( object === scene ) return visible;
 
 		}
 
-		return false;
+		return undefined;
 
 	}
 
@@ -439,42 +419,6 @@ export class StereoReflector extends Mesh<BufferGeometry, ShaderMaterial> {
 
 	}
 
-	private createEye( eye: Camera ): EyeReflection {
-
-		const camera = isOrthographic( eye ) ? new OrthographicCamera() : new PerspectiveCamera();
-		// Posed from matrices below: render() must not recompute them from position/rotation.
-		camera.matrixAutoUpdate = false;
-		camera.matrixWorldAutoUpdate = false;
-		const target = new WebGLRenderTarget( 1, 1, { type: HalfFloatType, samples: this.samples } );
-		target.texture.name = 'StereoReflector';
-		return {
-			camera,
-			target,
-			matrices: {
-				matrixWorld: camera.matrixWorld,
-				matrixWorldInverse: camera.matrixWorldInverse,
-				projectionMatrix: camera.projectionMatrix,
-				projectionMatrixInverse: camera.projectionMatrixInverse,
-				textureMatrix: new Matrix4(),
-			},
-		};
-
-	}
-
-	private textureSize( renderer: WebGLRenderer, eye: Camera, target: Vector2 ): Vector2 {
-
-		if ( this.fixedSize ) return target.copy( this.fixedSize );
-
-		const viewport = ( eye as { viewport?: Vector4 } ).viewport;
-		const current = renderer.getRenderTarget();
-		if ( viewport !== undefined ) target.set( viewport.z, viewport.w );
-		else if ( current !== null ) target.set( current.width, current.height );
-		else renderer.getDrawingBufferSize( target );
-
-		return target.set( Math.max( 1, Math.round( target.x * this.resolutionScale ) ), Math.max( 1, Math.round( target.y * this.resolutionScale ) ) );
-
-	}
-
 	/** Renders the mirror image for `eye` into `reflection`, and leaves the renderer as it found it. */
 	private renderPass( renderer: WebGLRenderer, scene: Object3D, eye: Camera, reflection: EyeReflection ): void {
 
@@ -486,19 +430,12 @@ export class StereoReflector extends Mesh<BufferGeometry, ShaderMaterial> {
 		if ( eyeRange.far !== undefined ) camera.far = eyeRange.far; // WebGLBackground reads far
 		camera.layers.mask = ( this.reflectionLayers ?? eye.layers ).mask;
 
-		this.textureSize( renderer, eye, _size );
-		if ( target.width !== _size.x || target.height !== _size.y ) target.setSize( _size.x, _size.y );
+		this.reflections.resize( renderer, eye, reflection );
 
-		const previousTarget = renderer.getRenderTarget();
-		const previousFace = renderer.getActiveCubeFace();
-		const previousMipmap = renderer.getActiveMipmapLevel();
-		const xrEnabled = renderer.xr.enabled;
-		const shadowAutoUpdate = renderer.shadowMap.autoUpdate;
+		const state = saveRendererState( renderer, this.savedState );
 		const combined = this.currentProbe !== null;
 		const sceneWithBackground = scene as Partial<Scene>;
 		const background = sceneWithBackground.background;
-		const clearAlpha = renderer.getClearAlpha();
-		renderer.getClearColor( _savedClearColor );
 
 		// The frame's render() has just updated every matrix: the passes need not walk the scene again.
 		const matrixAutoUpdate = scene.matrixWorldAutoUpdate;
@@ -513,7 +450,7 @@ export class StereoReflector extends Mesh<BufferGeometry, ShaderMaterial> {
 
 				// Only the dynamic layer, over alpha 0: where it is 0 the probe shows through.
 				if ( background !== undefined ) sceneWithBackground.background = null;
-				renderer.setClearColor( _black, 0 );
+				renderer.setClearColor( 0x000000, 0 );
 
 			}
 
@@ -524,16 +461,8 @@ export class StereoReflector extends Mesh<BufferGeometry, ShaderMaterial> {
 
 		} finally {
 
-			if ( combined ) {
-
-				if ( background !== undefined ) sceneWithBackground.background = background;
-				renderer.setClearColor( _savedClearColor, clearAlpha );
-
-			}
-
-			renderer.setRenderTarget( previousTarget, previousFace, previousMipmap );
-			renderer.shadowMap.autoUpdate = shadowAutoUpdate;
-			renderer.xr.enabled = xrEnabled;
+			if ( combined && background !== undefined ) sceneWithBackground.background = background;
+			restoreRendererState( renderer, state );
 			scene.matrixWorldAutoUpdate = matrixAutoUpdate;
 			this.visible = true;
 

@@ -2,10 +2,17 @@
 // oblique near plane and texture matrix, culling, the per-eye hook, and option errors.
 import { describe, expect, it } from 'vitest';
 import {
-	ArrayCamera, Layers, Matrix4, OrthographicCamera, PerspectiveCamera, Plane, PlaneGeometry, Scene, Sphere, Vector3, Vector4,
-	type WebGLRenderer,
+	ArrayCamera, Box3, Group, Layers, Matrix4, OrthographicCamera, PerspectiveCamera, Plane, PlaneGeometry, Scene, ShaderChunk, Sphere, Vector3, Vector4,
+	type ShaderMaterial, type WebGLRenderer,
 } from 'three';
-import { eyeSeesMirror, getEyeIndex, mirrorCamera, onEyeCameras, reflectionMatrix, StereoReflector, type MirrorCameraMatrices } from 'three-local-cubemap';
+import { Reflector, type ReflectorOptions } from 'three/examples/jsm/objects/Reflector.js';
+import {
+	eyeSeesMirror, getEyeIndex, LocalCubemap, mirrorCamera, onEyeCameras, reflectionMatrix, StereoReflector, type MirrorCameraMatrices,
+	type ReflectorShader as ReflectorShaderContract,
+} from 'three-local-cubemap';
+
+/** three's own shader; @types/three does not declare the static. */
+const ReflectorShader = ( Reflector as unknown as { ReflectorShader: ReflectorShaderContract } ).ReflectorShader;
 
 function mirrorOf( p: Vector3, plane: Plane ): Vector3 {
 
@@ -233,26 +240,164 @@ describe( 'StereoReflector options', () => {
 	it( 'rejects bad options with the name of the problem', () => {
 
 		expect( () => new StereoReflector( undefined, { resolutionScale: 0 } ) ).toThrow( /StereoReflector: resolutionScale must be a positive number/ );
-		expect( () => new StereoReflector( undefined, { textureWidth: 256 } ) ).toThrow( /give both textureWidth and textureHeight/ );
-		expect( () => new StereoReflector( undefined, { textureWidth: 1.5, textureHeight: 2 } ) ).toThrow( /textureWidth must be a positive integer/ );
+		expect( () => new StereoReflector( undefined, { resolutionScale: 0.5, textureWidth: 256 } ) ).toThrow( /give resolutionScale or textureWidth\/textureHeight, not both/ );
+		expect( () => new StereoReflector( undefined, { textureWidth: 0.5, textureHeight: 2 } ) ).toThrow( /textureWidth must be a number of pixels, at least 1, got number 0.5/ );
+		expect( () => new StereoReflector( undefined, { textureHeight: NaN } ) ).toThrow( /textureHeight must be a number of pixels/ );
 		expect( () => new StereoReflector( undefined, { clipBias: NaN } ) ).toThrow( /clipBias must be a finite number/ );
 		expect( () => new StereoReflector( undefined, { probe: {} as never } ) ).toThrow( /probe must be a LocalCubemap/ );
 		expect( () => new StereoReflector( undefined, { layers: 3 as never } ) ).toThrow( /layers must be a THREE.Layers/ );
-		expect( () => new StereoReflector( undefined, { colour: 1 } as never ) ).toThrow( /unknown option "colour"/ );
+		expect( () => new StereoReflector( undefined, { colour: 1 } as never ) ).toThrow( /options has unknown key "colour"/ );
 		expect( () => new StereoReflector( {} as never ) ).toThrow( /geometry must be a THREE.BufferGeometry/ );
+		expect( () => new StereoReflector( undefined, { multisample: 2.5 } ) ).toThrow( /multisample must be a non-negative integer, got number 2.5/ );
+		expect( () => new StereoReflector( undefined, { samples: - 1 } ) ).toThrow( /samples must be a non-negative integer/ );
+		expect( () => new StereoReflector( undefined, { multisample: 4, samples: 0 } ) ).toThrow( /multisample \(number 4\) and its alias samples \(number 0\) disagree/ );
+		expect( () => new StereoReflector( undefined, { color: 0xff0000, tint: 0x00ff00 } ) ).toThrow( /give color .* or tint .*, not both/ );
+		expect( () => new StereoReflector( undefined, { tint: 0x00ff00, blend: 'overlay' } ) ).toThrow( /tint multiplies the reflection; with blend 'overlay' give color instead/ );
+		expect( () => new StereoReflector( undefined, { blend: 'screen' as never } ) ).toThrow( /blend must be 'overlay' or 'multiply', got string screen/ );
 
 	} );
 
-	it( 'takes good ones', () => {
+	it( 'takes the package\'s own options as before: tint multiplies, resolutionScale, layers', () => {
 
 		const layers = new Layers();
 		layers.set( 3 );
-		const r = new StereoReflector( new PlaneGeometry( 2, 2 ), { tint: '#ff0000', layers, clipBias: 0.01 } );
+		const r = new StereoReflector( new PlaneGeometry( 2, 2 ), { tint: '#ff0000', layers, clipBias: 0.01, resolutionScale: 0.5 } );
 		expect( r.tint.getHex() ).toBe( 0xff0000 );
+		expect( r.tint ).toBe( r.material.uniforms.color.value );
+		expect( r.material.blend ).toBe( 'multiply' );
 		expect( r.reflectionLayers ).toBe( layers );
-		expect( r.material.defines ).toEqual( { USE_STEREO_REFLECTOR: '' } );
+		expect( r.clipBias ).toBe( 0.01 );
+		expect( r.material.defines ).toEqual( { USE_STEREO_REFLECTOR: '', STEREO_REFLECTOR_MULTIPLY: '' } );
 		expect( r.getEyeTexture( 0 ) ).toBeNull();
+		// Sized per eye from its viewport: 1×1 until the first pass.
+		expect( [ r.getRenderTarget().width, r.getRenderTarget().height ] ).toEqual( [ 1, 1 ] );
 		r.dispose();
+
+	} );
+
+	it( 'defaults as three\'s Reflector: color 0x7F7F7F by overlay, 512 × 512, multisample 4, clipBias 0', () => {
+
+		const ours = new StereoReflector( new PlaneGeometry( 2, 2 ) );
+		const theirs = new Reflector( new PlaneGeometry( 2, 2 ) );
+		expect( ours.material.blend ).toBe( 'overlay' );
+		expect( ours.material.uniforms.color.value.getHex() ).toBe( ( theirs.material as ShaderMaterial ).uniforms.color.value.getHex() );
+		expect( ours.material.uniforms.color.value.getHex() ).toBe( 0x7f7f7f );
+		const target = ours.getRenderTarget(), theirTarget = theirs.getRenderTarget();
+		expect( [ target.width, target.height, target.samples, target.texture.type ] ).toEqual( [ theirTarget.width, theirTarget.height, theirTarget.samples, theirTarget.texture.type ] );
+		expect( [ target.width, target.height, target.samples ] ).toEqual( [ 512, 512, 4 ] );
+		expect( ours.clipBias ).toBe( 0 );
+		ours.dispose();
+		theirs.dispose();
+
+	} );
+
+	it( 'takes Reflector\'s options as Reflector does: fractional sizes (floored, as WebGL does with three\'s), one side alone, multisample and its alias samples', () => {
+
+		// innerWidth * devicePixelRatio on some phones.
+		// Typed as three's own options: the one-line swap type-checks too.
+		const options: ReflectorOptions = { textureWidth: 1078.875, textureHeight: 2340.25, color: 0xc1cbcb, clipBias: 0.003, multisample: 0 };
+		const phone = new StereoReflector( undefined, options );
+		expect( [ phone.getRenderTarget().width, phone.getRenderTarget().height, phone.getRenderTarget().samples ] ).toEqual( [ 1078, 2340, 0 ] );
+		expect( phone.color.getHex() ).toBe( 0xc1cbcb );
+		expect( phone.clipBias ).toBe( 0.003 );
+		phone.dispose();
+
+		const wide = new StereoReflector( undefined, { textureWidth: 1024 } );
+		expect( [ wide.getRenderTarget().width, wide.getRenderTarget().height ] ).toEqual( [ 1024, 512 ] );
+		wide.dispose();
+
+		const alias = new StereoReflector( undefined, { samples: 2 } );
+		expect( alias.getRenderTarget().samples ).toBe( 2 );
+		alias.dispose();
+		const both = new StereoReflector( undefined, { samples: 2, multisample: 2 } );
+		expect( both.getRenderTarget().samples ).toBe( 2 );
+		both.dispose();
+
+	} );
+
+	it( 'runs a shader in Reflector\'s contract (its own uniform copy, name, color) and says what to do where it cannot', () => {
+
+		const r = new StereoReflector( undefined, { shader: ReflectorShader, color: 0x336699 } );
+		expect( r.material.builtIn ).toBe( false );
+		expect( r.material.name ).toBe( 'ReflectorShader' );
+		expect( r.material.fragmentShader ).toBe( ReflectorShader.fragmentShader );
+		expect( r.material.uniforms.color.value.getHex() ).toBe( 0x336699 );
+		expect( r.material.uniforms.textureMatrix.value ).not.toBe( ReflectorShader.uniforms.textureMatrix.value );
+		expect( ReflectorShader.uniforms.color.value ).toBeNull(); // the shared shader object is untouched
+		expect( () => { r.material.blend = 'multiply'; } ).toThrow( /blend is the business of your own shader/ );
+		r.dispose();
+
+		const noTexture = { ...ReflectorShader, uniforms: { color: { value: null }, textureMatrix: { value: null } } };
+		expect( () => new StereoReflector( undefined, { shader: noTexture } ) ).toThrow( /shader.uniforms lacks "tDiffuse": a Reflector shader declares color, tDiffuse and textureMatrix/ );
+		expect( () => new StereoReflector( undefined, { shader: { uniforms: {} } as never } ) ).toThrow( /shader needs vertexShader and fragmentShader strings/ );
+		expect( () => new StereoReflector( undefined, { shader: ReflectorShader, tint: 0xffffff } ) ).toThrow( /with a shader of your own, give color/ );
+		const probe = new LocalCubemap( { position: new Vector3(), box: new Box3( new Vector3( - 1, - 1, - 1 ), new Vector3( 1, 1, 1 ) ), resolution: 16 } );
+		expect( () => new StereoReflector( undefined, { shader: ReflectorShader, probe } ) ).toThrow( /combined mode \(probe\) needs the built-in shader/ );
+		const custom = new StereoReflector( undefined, { shader: ReflectorShader } );
+		expect( () => { custom.probe = probe; } ).toThrow( /combined mode \(probe\) needs the built-in shader/ );
+		custom.dispose();
+		probe.dispose();
+
+	} );
+
+	it( 'registers its chunks under stereoreflector_*', () => {
+
+		const r = new StereoReflector();
+		for ( const name of [ 'stereoreflector_pars_vertex', 'stereoreflector_vertex', 'stereoreflector_pars_fragment', 'stereoreflector_fragment' ] ) {
+
+			expect( ( ShaderChunk as unknown as Record<string, string> )[ name ], name ).toContain( 'USE_STEREO_REFLECTOR' );
+
+		}
+
+		expect( r.material.vertexShader ).toContain( '#include <stereoreflector_vertex>' );
+		r.dispose();
+
+	} );
+
+} );
+
+describe( 'StereoReflector and the scene\'s per-eye hook', () => {
+
+	const fakeRenderer = () => ( { info: { render: { frame: 0 } } } ) as unknown as WebGLRenderer;
+	type BeforeRender = ( renderer: WebGLRenderer, scene: Scene, camera: unknown, target: null ) => void;
+	const render = ( scene: Scene, renderer: WebGLRenderer ) => ( scene.onBeforeRender as unknown as BeforeRender )( renderer, scene, new PerspectiveCamera(), null );
+
+	it( 'joins when added (directly or with its group), leaves when removed, follows a group moved to another scene', () => {
+
+		const a = new Scene(), b = new Scene();
+		const own = a.onBeforeRender;
+		const mirror = new StereoReflector();
+		mirror.visible = false; // no pass (no WebGL here): only the hook's bookkeeping runs
+
+		a.add( mirror );
+		expect( a.onBeforeRender, 'joined when added' ).not.toBe( own );
+		a.remove( mirror );
+		expect( a.onBeforeRender, 'left when removed' ).toBe( own );
+
+		const group = new Group();
+		group.add( mirror );
+		expect( a.onBeforeRender ).toBe( own );
+		a.add( group );
+		expect( a.onBeforeRender, 'joined with its group' ).not.toBe( own );
+
+		// Moving the group: the mirror gets no event; A's next render finds it gone and follows it to B.
+		b.add( group );
+		expect( b.onBeforeRender ).toBe( own );
+		render( a, fakeRenderer() );
+		expect( a.onBeforeRender, 'left A' ).toBe( own );
+		expect( b.onBeforeRender, 'joined B' ).not.toBe( own );
+
+		// A group of groups that joins a scene later.
+		b.remove( group );
+		const outer = new Group();
+		outer.add( group );
+		render( b, fakeRenderer() );
+		expect( b.onBeforeRender, 'left B' ).toBe( own );
+		a.add( outer );
+		expect( a.onBeforeRender, 'joined A with the outer group' ).not.toBe( own );
+
+		mirror.dispose();
+		expect( a.onBeforeRender, 'dispose leaves the hook' ).toBe( own );
 
 	} );
 

@@ -267,8 +267,8 @@ function installShareLeft(): void {
 		const matrix = r.getEyeTextureMatrix( 0 );
 		if ( texture && matrix ) {
 
-			r.material.uniforms.reflectorMap.value = texture;
-			r.material.uniforms.reflectorTextureMatrix.value = matrix;
+			r.material.uniforms.tDiffuse.value = texture;
+			r.material.uniforms.textureMatrix.value.multiplyMatrices( matrix, r.matrixWorld );
 
 		}
 
