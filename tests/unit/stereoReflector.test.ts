@@ -11,6 +11,8 @@ import {
 	type ReflectorShader as ReflectorShaderContract,
 } from 'three-local-cubemap';
 
+import { EyeReflections, type EyeReflection } from '../../src/xr/eyeReflections.js';
+
 /** three's own shader; @types/three does not declare the static. */
 const ReflectorShader = ( Reflector as unknown as { ReflectorShader: ReflectorShaderContract } ).ReflectorShader;
 
@@ -398,6 +400,55 @@ describe( 'StereoReflector and the scene\'s per-eye hook', () => {
 
 		mirror.dispose();
 		expect( a.onBeforeRender, 'dispose leaves the hook' ).toBe( own );
+
+	} );
+
+} );
+
+describe( 'EyeReflections (the per-eye targets)', () => {
+
+	const disposed = ( reflection: EyeReflection ) => {
+
+		const state = { disposed: false };
+		reflection.target.addEventListener( 'dispose', () => { state.disposed = true; } );
+		return state;
+
+	};
+
+	it( 'makes an eye on first use, trims the eyes beyond the count (leaving XR), frees an unused fallback, and tears down once', () => {
+
+		const reflections = new EyeReflections( { fixed: null, scale: 0.5, samples: 4 } );
+		const left = reflections.eye( 0, new PerspectiveCamera() );
+		const right = reflections.eye( 1, new PerspectiveCamera() );
+		expect( reflections.eye( 0, new PerspectiveCamera() ) ).toBe( left );
+		expect( left.target.samples ).toBe( 4 );
+		const rightGone = disposed( right );
+		reflections.current = right;
+
+		reflections.begin( 1 ); // one eye again
+		expect( rightGone.disposed ).toBe( true );
+		expect( reflections.peek( 1 ) ).toBeUndefined();
+		expect( reflections.current, 'the drawn eye was freed' ).toBeNull();
+
+		const fallback = reflections.fallback( new PerspectiveCamera() );
+		const fallbackGone = disposed( fallback );
+		reflections.begin( 1 );
+		reflections.begin( 1 );
+		expect( fallbackGone.disposed, 'still recent' ).toBe( false );
+		reflections.begin( 1 );
+		expect( fallbackGone.disposed, 'unused for three runs' ).toBe( true );
+
+		// An orthographic eye gets an orthographic camera; the texture matrix object stays.
+		const matrix = left.matrices.textureMatrix;
+		reflections.eye( 0, new OrthographicCamera() );
+		expect( ( left.camera as OrthographicCamera ).isOrthographicCamera ).toBe( true );
+		expect( left.matrices.textureMatrix ).toBe( matrix );
+		expect( left.matrices.projectionMatrix ).toBe( left.camera.projectionMatrix );
+
+		const leftGone = disposed( left );
+		reflections.dispose();
+		expect( leftGone.disposed ).toBe( true );
+		expect( reflections.peek( 0 ) ).toBeUndefined();
 
 	} );
 
