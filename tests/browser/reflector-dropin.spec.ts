@@ -23,14 +23,14 @@ async function open( page: Page ) {
 
 }
 
-interface EyeComparison { pixels: number; maxDifference: number; meanDifference: number; over1: number; meanA: number[]; meanB: number[] }
+interface EyeComparison { pixels: number; maxDifference: number; meanDifference: number; over0: number; over1: number; meanA: number[]; meanB: number[] }
 
 /** Per eye (0 left, 1 right), over the pixels the flat stand-in of the mirror covered. */
 function compare( mask: Pixels, a: Pixels, b: Pixels ): EyeComparison[] {
 
 	return [ 0, 1 ].map( ( eye ) => {
 
-		let pixels = 0, max = 0, sum = 0, over1 = 0;
+		let pixels = 0, max = 0, sum = 0, over0 = 0, over1 = 0;
 		const meanA = [ 0, 0, 0 ], meanB = [ 0, 0, 0 ];
 		for ( let y = 0; y < HEIGHT; y ++ ) for ( let x = eye * HALF; x < ( eye + 1 ) * HALF; x ++ ) {
 
@@ -49,12 +49,13 @@ function compare( mask: Pixels, a: Pixels, b: Pixels ): EyeComparison[] {
 			}
 
 			max = Math.max( max, worst );
+			if ( worst > 0 ) over0 ++;
 			if ( worst > 1 ) over1 ++;
 
 		}
 
 		return {
-			pixels, maxDifference: max, meanDifference: sum / ( 3 * Math.max( 1, pixels ) ), over1,
+			pixels, maxDifference: max, meanDifference: sum / ( 3 * Math.max( 1, pixels ) ), over0, over1,
 			meanA: meanA.map( ( v ) => Math.round( v / Math.max( 1, pixels ) ) ), meanB: meanB.map( ( v ) => Math.round( v / Math.max( 1, pixels ) ) ),
 		};
 
@@ -62,7 +63,7 @@ function compare( mask: Pixels, a: Pixels, b: Pixels ): EyeComparison[] {
 
 }
 
-const describe = ( label: string, r: EyeComparison[] ) => `${label}: ` + r.map( ( e, i ) => `${i === 0 ? 'L' : 'R'} ${e.pixels} px, max ${e.maxDifference}/255, mean ${e.meanDifference.toFixed( 3 )}, >1: ${e.over1}, mean colour three (${e.meanA}) vs ours (${e.meanB})` ).join( '; ' );
+const describe = ( label: string, r: EyeComparison[] ) => `${label}: ` + r.map( ( e, i ) => `${i === 0 ? 'L' : 'R'} ${e.pixels} px, max ${e.maxDifference}/255, mean ${e.meanDifference.toFixed( 3 )}, px >0: ${e.over0}, >1: ${e.over1}, mean colour three (${e.meanA}) vs ours (${e.meanB})` ).join( '; ' );
 
 test( 'the sandbox example with StereoReflector swapped in for three\'s Reflector: the same mirror pixels in each eye; the old look and a shared texture differ', async ( { page } ) => {
 
