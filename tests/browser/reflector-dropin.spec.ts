@@ -8,7 +8,7 @@ import { watchPage } from './support/page.js';
 
 const WIDTH = 512, HEIGHT = 256, HALF = WIDTH / 2;
 
-type Pixels = number[];
+type Pixels = Uint8Array;
 type Render = ( kind: 'three' | 'stereo' | 'stereo-shader' | 'stand-in', options?: Record<string, unknown> | null, shareLeftEye?: boolean ) => Promise<Pixels>;
 
 async function open( page: Page ) {
@@ -18,7 +18,8 @@ async function open( page: Page ) {
 	await page.goto( '/tests/browser/pages/reflector-dropin.html' );
 	await page.waitForFunction( () => window.__dropInReady === true );
 	await page.evaluate( () => window.__dropIn.enter() );
-	const render: Render = ( kind, options = null, shareLeftEye = false ) => page.evaluate( ( [ k, o, s ] ) => window.__dropIn.render( k, o, s ), [ kind, options, shareLeftEye ] as const );
+	const render: Render = async ( kind, options = null, shareLeftEye = false ) => new Uint8Array( Buffer.from(
+		await page.evaluate( ( [ k, o, s ] ) => window.__dropIn.render( k, o, s ), [ kind, options, shareLeftEye ] as const ), 'base64' ) );
 	return { problems, render };
 
 }
@@ -67,7 +68,7 @@ const describe = ( label: string, r: EyeComparison[] ) => `${label}: ` + r.map( 
 
 test( 'the sandbox example with StereoReflector swapped in for three\'s Reflector: the same mirror pixels in each eye; the old look and a shared texture differ', async ( { page } ) => {
 
-	test.setTimeout( 300_000 );
+	test.setTimeout( 600_000 ); // eight renders of the scene in both eyes on a CPU rasterizer
 	const { problems, render } = await open( page );
 	expect( await page.evaluate( () => window.__dropIn.presenting() ) ).toBe( true );
 

@@ -174,9 +174,9 @@ const api = {
 
 	/**
 	 * Puts in the mirror of `kind` built from `options` (the example's own by default), renders
-	 * `count` frames and returns the canvas of the last one (GL rows, bottom first) as bytes.
+	 * three frames and returns the canvas of the last one (GL rows, bottom first) as base64 RGBA bytes.
 	 */
-	async render( kind: MirrorKind, options: ReflectorOptions & { tint?: number } | null = null, shareLeftEye = false ): Promise<number[]> {
+	async render( kind: MirrorKind, options: ReflectorOptions & { tint?: number } | null = null, shareLeftEye = false ): Promise<string> {
 
 		disposeMirror();
 		// The example's options: a texture the size of the canvas, fractional on some phones.
@@ -187,7 +187,11 @@ const api = {
 		else mirror = new Mesh( mirrorGeometry, standInMaterial );
 		place( mirror );
 		if ( shareLeftEye ) shareLeft( mirror as StereoReflector );
-		return Array.from( await frames( 3 ) );
+		// Base64: half a million numbers as JSON would cost more than the frames.
+		const pixels = await frames( 3 );
+		let binary = '';
+		for ( let i = 0; i < pixels.length; i += 0x8000 ) binary += String.fromCharCode( ...pixels.subarray( i, i + 0x8000 ) );
+		return btoa( binary );
 
 	},
 
