@@ -10,6 +10,7 @@ import {
 import { Reflector, type ReflectorOptions } from 'three/examples/jsm/objects/Reflector.js';
 import { StereoReflector } from 'three-local-cubemap';
 import { createEmulatedHeadset } from './emulatedHeadset.js';
+import { logGLErrors } from './glErrors.js';
 
 const WIDTH = 512;
 const HEIGHT = 256;
@@ -130,7 +131,7 @@ function frames( count: number ): Promise<Uint8Array> {
 
 			renderer.render( scene, camera );
 			const gl = renderer.getContext() as WebGL2RenderingContext;
-			for ( let e = gl.getError(), i = 0; e !== 0 && i < 8; e = gl.getError(), i ++ ) console.error( `WebGL error ${e} in frame ${n}` );
+			logGLErrors( renderer, `in frame ${n}` );
 			if ( ++ n < count ) return;
 			renderer.setAnimationLoop( null );
 			const pixels = new Uint8Array( WIDTH * HEIGHT * 4 );
