@@ -142,6 +142,36 @@ test( 'StereoReflector: the red ball shows in the mirror where its mirror image 
 
 } );
 
+test( 'StereoReflector as a drop-in: the same options give three\'s Reflector\'s pixels', async ( { page } ) => {
+
+	const sample = async ( query: string ) => {
+
+		const problems = await openSnippet( page, `reflector-swap${query}` );
+		const ball = await positionOf( page, 'SphereGeometry' );
+		const image: Vec3 = [ ball[ 0 ], ball[ 1 ], - 4 - ball[ 2 ] ]; // mirrored in the plane z = -2
+		const beside: Vec3 = [ - 1, 1.5, - 2 ]; // the mirror away from the ball's image
+		return { problems, image: await colourAt( page, image ), beside: await colourAt( page, beside ) };
+
+	};
+
+	const ours = await sample( '' );
+	const three = await sample( '&three' );
+	console.log( `reflector swap: StereoReflector ${ours.image} / ${ours.beside}, three's Reflector ${three.image} / ${three.beside}` );
+	expect( ours.problems.errors ).toEqual( [] );
+	expect( ours.problems.warnings ).toEqual( [] );
+	expect( ours.image[ 0 ] - Math.max( ours.image[ 1 ], ours.image[ 2 ] ), 'the ball shows in the mirror' ).toBeGreaterThan( 40 );
+	for ( let c = 0; c < 3; c ++ ) {
+
+		expect( Math.abs( ours.image[ c ] - three.image[ c ] ), `channel ${c} at the ball's image` ).toBeLessThanOrEqual( 2 );
+		expect( Math.abs( ours.beside[ c ] - three.beside[ c ] ), `channel ${c} beside it` ).toBeLessThanOrEqual( 2 );
+
+	}
+
+	// Control: the ball's image is not the mirror's colour elsewhere (the comparison can see a difference).
+	expect( Math.abs( ours.image[ 0 ] - ours.beside[ 0 ] ) ).toBeGreaterThan( 40 );
+
+} );
+
 test( 'combined mode: the moving ball\'s reflection in the lake is lit on its underside (the ambient shares its layer)', async ( { page } ) => {
 
 	const problems = await openSnippet( page, 'combined' );
