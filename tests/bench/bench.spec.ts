@@ -3,34 +3,79 @@ import { mkdirSync, writeFileSync } from 'node:fs';
 import { cpus } from 'node:os';
 import { join, resolve } from 'node:path';
 import { test, type Page } from '@playwright/test';
-import { VARIANTS } from './variants.js';
+import { VARIANTS, type BenchVariant } from './variants.js';
 import { chart, summarise, table, targets } from './report.js';
 import type { BenchRun } from './bench.js';
+import { cpuNanoseconds, descendants, HAS_PROC } from './cpuTime.js';
 
 const tiny = process.env.BENCH_SIZE === 'tiny';
 const width = tiny ? 160 : 1280;
 const height = tiny ? 90 : 720;
+/** The spheres scene's square canvas (512² as in issue 11). */
+const spheresSize = Number( process.env.BENCH_SPHERES_SIZE ?? ( tiny ? 128 : 512 ) );
 const rounds = Number( process.env.BENCH_ROUNDS ?? ( tiny ? 1 : 3 ) );
 const frames = Number( process.env.BENCH_FRAMES ?? ( tiny ? 2 : 8 ) );
 const outDir = resolve( process.env.BENCH_OUT ?? join( import.meta.dirname, 'results' ) );
-/** BENCH_VARIANTS=a,b runs only those (their baselines come along). */
+/** BENCH_VARIANTS=a,b runs only those (their baselines and minimal references come along). */
 const only = process.env.BENCH_VARIANTS?.split( ',' ).filter( Boolean );
-const selected = only ? VARIANTS.filter( ( v ) => only.includes( v.name ) || VARIANTS.some( ( w ) => only.includes( w.name ) && w.baseline === v.name ) ) : VARIANTS;
+const selected = only ? VARIANTS.filter( ( v ) => only.includes( v.name ) || VARIANTS.some( ( w ) => only.includes( w.name ) && ( w.baseline === v.name || w.reference === v.name ) ) ) : VARIANTS;
+
+type PageKind = 'desktop' | 'xr' | 'spheres';
+const pageKind = ( v: BenchVariant ): PageKind => ( v.spheres ? 'spheres' : v.xr ? 'xr' : 'desktop' );
+
+/** Mean absolute difference (0–255) of two thumbnails. */
+function imageDifference( a: number[], b: number[] ): number {
+
+	let sum = 0;
+	for ( let i = 0; i < a.length; i ++ ) sum += Math.abs( a[ i ] - b[ i ] );
+	return sum / a.length;
+
+}
+
+/**
+ * A reference that renders something else than the package would make its ratio meaningless:
+ * the package must draw what its minimal reference draws, and each technique must change the image.
+ */
+function checkImages( thumbnails: Map<string, number[]> ): string[] {
+
+	const lines: string[] = [];
+	const pairs: Array<[ string, string, 'same' | 'different' ]> = [
+		[ 'spheres-package', 'spheres-minimal', 'same' ],
+		[ 'spheres-package-shadow', 'spheres-minimal-shadow', 'same' ],
+		[ 'spheres-minimal', 'spheres-plain', 'different' ],
+		[ 'spheres-minimal-shadow', 'spheres-minimal', 'different' ],
+	];
+	for ( const [ a, b, expect ] of pairs ) {
+
+		const ta = thumbnails.get( a ), tb = thumbnails.get( b );
+		if ( ! ta || ! tb ) continue;
+		const d = imageDifference( ta, tb );
+		const ok = expect === 'same' ? d < 1.0 : d > 4.0;
+		lines.push( `image ${a} vs ${b}: mean |difference| ${d.toFixed( 2 )} / 255 (expected ${expect === 'same' ? '< 1' : '> 4'})` );
+		if ( ! ok ) throw new Error( `bench self-check: ${a} and ${b} should draw ${expect === 'same' ? 'the same image' : 'different images'}, mean |difference| ${d.toFixed( 2 )} / 255` );
+
+	}
+
+	return lines;
+
+}
 
 test( 'benchmark', async ( { browser } ) => {
 
-	const open = async ( xr: boolean ): Promise<Page> => {
+	const open = async ( kind: PageKind ): Promise<Page> => {
 
-		const page = await browser.newPage( { viewport: { width, height } } );
+		const [ w, h ] = kind === 'spheres' ? [ spheresSize, spheresSize ] : [ width, height ];
+		const page = await browser.newPage( { viewport: { width: w, height: h } } );
 		page.on( 'pageerror', ( error ) => console.error( 'page error:', error.message ) );
-		await page.goto( `/tests/bench/bench.html?width=${width}&height=${height}${xr ? '&xr' : ''}` );
+		await page.goto( `/tests/bench/bench.html?width=${w}&height=${h}${kind === 'xr' ? '&xr' : ''}${kind === 'spheres' ? '&scene=spheres' : ''}` );
 		await page.waitForFunction( () => window.bench !== undefined );
 		return page;
 
 	};
 
-	const pages = { desktop: await open( false ), xr: selected.some( ( v ) => v.xr ) ? await open( true ) : null };
-	const gpu = await pages.desktop.evaluate( () => {
+	const pages = new Map<PageKind, Page>();
+	for ( const kind of new Set( selected.map( pageKind ) ) ) pages.set( kind, await open( kind ) );
+	const gpu = await [ ...pages.values() ][ 0 ].evaluate( () => {
 
 		const gl = document.createElement( 'canvas' ).getContext( 'webgl2' )!;
 		const info = gl.getExtension( 'WEBGL_debug_renderer_info' );
@@ -38,32 +83,43 @@ test( 'benchmark', async ( { browser } ) => {
 
 	} );
 
-	const runs = new Map<string, { repetitions: number[]; budget: BenchRun[ 'budget' ] }>();
+	const runs = new Map<string, { repetitions: number[]; wall: number[]; budget: BenchRun[ 'budget' ] }>();
+	const thumbnails = new Map<string, number[]>();
+	const clock = HAS_PROC ? 'cpu' : 'wall';
 	// Rounds interleave the variants, so slow drift of the machine hits all of them alike.
 	for ( let round = 0; round < rounds; round ++ ) {
 
 		for ( const variant of selected ) {
 
-			const page = variant.xr ? pages.xr! : pages.desktop;
+			const page = pages.get( pageKind( variant ) )!;
+			await page.evaluate( ( name ) => window.bench.prepare( name ), variant.name );
+			const pids = HAS_PROC ? descendants( process.pid ) : [];
+			const before = HAS_PROC ? cpuNanoseconds( pids ) : 0;
 			const run = await page.evaluate( ( [ name, n ] ) => window.bench.run( name as string, n as number, 1 ), [ variant.name, frames ] ) as BenchRun;
-			const entry = runs.get( variant.name ) ?? { repetitions: [], budget: run.budget };
-			entry.repetitions.push( ...run.repetitions );
+			const cpuMs = HAS_PROC ? ( cpuNanoseconds( pids ) - before ) / 1e6 / frames : NaN;
+			await page.evaluate( ( name ) => window.bench.release( name ), variant.name );
+			const entry = runs.get( variant.name ) ?? { repetitions: [], wall: [], budget: run.budget };
+			entry.repetitions.push( clock === 'cpu' ? cpuMs : run.repetitions[ 0 ] );
+			entry.wall.push( ...run.repetitions );
 			runs.set( variant.name, entry );
-			console.log( `round ${round + 1}/${rounds} ${variant.name}: ${run.repetitions.map( ( ms ) => ms.toFixed( 2 ) ).join( ', ' )} ms/frame, ${run.budget.drawCallsPerEye} draw calls per eye` );
+			if ( run.thumbnail ) thumbnails.set( variant.name, run.thumbnail );
+			console.log( `round ${round + 1}/${rounds} ${variant.name}: ${run.repetitions.map( ( ms ) => ms.toFixed( 2 ) ).join( ', ' )} ms/frame wall, ${cpuMs.toFixed( 2 )} ms/frame CPU, ${run.budget.drawCallsPerEye} draw calls per eye` );
 
 		}
 
 	}
 
+	const imageChecks = checkImages( thumbnails );
 	const results = summarise( runs );
 	const goals = targets( results );
 	const machine = { cpu: cpus()[ 0 ]?.model ?? 'unknown', cores: cpus().length, gpu, browser: browser.version(), node: process.version };
-	const report = { date: new Date().toISOString(), machine, width, height, rounds, framesPerMeasurement: frames, results, targets: goals };
+	const report = { date: new Date().toISOString(), machine, clock, width, height, spheresSize, rounds, framesPerMeasurement: frames, results, targets: goals, imageChecks };
 
 	mkdirSync( outDir, { recursive: true } );
 	writeFileSync( join( outDir, 'bench.json' ), JSON.stringify( report, null, 2 ) + '\n' );
-	writeFileSync( join( outDir, 'bench.svg' ), chart( results, `Frame time relative to the baseline · ${width}×${height} · ${machine.gpu.slice( 0, 60 )}` ) );
-	console.log( `\n${table( results )}\n` );
+	writeFileSync( join( outDir, 'bench.svg' ), chart( results, `${clock === 'cpu' ? 'CPU' : 'Wall'} time per frame relative to the baseline · ${width}×${height} (spheres ${spheresSize}²) · ${machine.gpu.slice( 0, 60 )}` ) );
+	console.log( `\n${table( results, clock )}\n` );
+	for ( const line of imageChecks ) console.log( line );
 	for ( const g of goals ) console.log( `${g.met ? 'met    ' : 'NOT MET'} ${g.what}: ${g.measured.toFixed( 2 )} (target ${g.limit})` );
 	console.log( `\nwritten: ${join( outDir, 'bench.json' )}, bench.svg` );
 

@@ -1,23 +1,42 @@
-// Runs one benchmark variant in this page: fixed frames of the Ice Cave, each timed from the
-// start of its render to the end of the GPU work (gl.finish plus a one-pixel read, so a
-// software rasterizer has really drawn it).
-import { PerspectiveCamera, WebGLRenderer, type Light, type Mesh, type MeshStandardMaterial } from 'three';
+// Runs one benchmark variant in this page: fixed frames of the Ice Cave (or, with ?scene=spheres,
+// of the spheres scene), each timed from the start of its render to the end of the GPU work
+// (gl.finish plus a one-pixel read, so a software rasterizer has really drawn it).
+import { PerspectiveCamera, WebGLRenderer, type Camera, type Light, type Mesh, type MeshStandardMaterial, type Scene, type Texture } from 'three';
 import { XRDevice, metaQuest3 } from 'iwer';
 import { createIceCave, DYNAMIC_LAYER, POOL_LAYER, type IceCave } from '../../examples/ice-cave/cave.js';
-import { VARIANTS } from './variants.js';
-import { caveTextureBytes, measureFrame, type FrameBudget } from '../../examples/ice-cave/budget.js';
+import { VARIANTS, type BenchVariant } from './variants.js';
+import { caveTextureBytes, measureFrame, textureBytes, type FrameBudget } from '../../examples/ice-cave/budget.js';
+import { createSpheresBench } from './spheres.js';
 
 export interface BenchRun {
 	variant: string;
 	/** Milliseconds per frame, one entry per repetition (each the mean of `frames` frames). */
 	repetitions: number[];
 	budget: FrameBudget;
+	/** Spheres scene: the last frame in 8×8 blocks of mean RGB (0–255), row by row, to compare variants' images. */
+	thumbnail?: number[];
+	/** The scene stays prepared between rounds. */
+	keep: boolean;
+}
+
+/** One variant's scene, whichever it is. */
+interface Setup {
+	scene: Scene;
+	camera: Camera;
+	update( time: number ): void;
+	lights: Light[];
+	textureBytes: number;
+	cubemapsRenderedPerFrame: number;
+	/** Throws unless the compiled programs carry the variant's technique (after the warm-up). */
+	check?(): void;
+	dispose(): void;
 }
 
 const params = new URLSearchParams( location.search );
 const width = Number( params.get( 'width' ) ?? 1280 );
 const height = Number( params.get( 'height' ) ?? 720 );
 const xr = params.has( 'xr' );
+const spheresPage = params.get( 'scene' ) === 'spheres';
 
 let device: XRDevice | null = null;
 if ( xr ) {
@@ -80,19 +99,14 @@ async function enterXR(): Promise<void> {
 
 }
 
-async function run( name: string, frames: number, repetitions: number ): Promise<BenchRun> {
+function setupCave( name: string, techniques: IceCave[ 'techniques' ], pointLightShadowMap: boolean ): Setup {
 
-	const variant = VARIANTS.find( ( v ) => v.name === name );
-	if ( ! variant ) throw new Error( `unknown variant ${name}` );
-	if ( variant.xr !== xr ) throw new Error( `variant ${name} needs a page ${variant.xr ? 'with' : 'without'} ?xr` );
-	if ( xr ) await enterXR();
-
-	const cave: IceCave = createIceCave( { renderer, techniques: variant.techniques } );
+	const cave: IceCave = createIceCave( { renderer, techniques } );
 	// A variant that silently lost its technique would make every ratio a lie.
 	const walls = ( cave.scene.getObjectByName( 'chamber' ) as Mesh ).material as MeshStandardMaterial;
-	if ( variant.techniques.reflections !== 'none' && ! walls.envMap ) throw new Error( `variant ${name}: the cave walls have no envMap` );
-	if ( variant.techniques.pool !== 'none' && ! cave.pool ) throw new Error( `variant ${name}: no pool` );
-	if ( variant.pointLightShadowMap ) {
+	if ( techniques.reflections !== 'none' && ! walls.envMap ) throw new Error( `variant ${name}: the cave walls have no envMap` );
+	if ( techniques.pool !== 'none' && ! cave.pool ) throw new Error( `variant ${name}: no pool` );
+	if ( pointLightShadowMap ) {
 
 		// What a user would do without cubemap shadows: the whole cave casts into a shadow map.
 		cave.scene.traverse( ( o ) => {
@@ -109,12 +123,104 @@ async function run( name: string, frames: number, repetitions: number ): Promise
 	camera.layers.enable( DYNAMIC_LAYER );
 	camera.layers.enable( POOL_LAYER );
 
+	const lights: Light[] = [];
+	cave.scene.traverse( ( o ) => {
+
+		if ( ( o as Light ).isLight ) lights.push( o as Light );
+
+	} );
+	return {
+		scene: cave.scene,
+		camera,
+		update: ( time ) => cave.update( time ),
+		lights,
+		textureBytes: caveTextureBytes( cave ),
+		cubemapsRenderedPerFrame: techniques.reflections === 'cubeCamera' ? 1 : 0,
+		dispose: () => cave.dispose(),
+	};
+
+}
+
+function setupSpheres( technique: NonNullable<BenchVariant[ 'spheres' ]> ): Setup {
+
+	const spheres = createSpheresBench( renderer, technique, width, height );
+	const { probe } = spheres;
+	const cube = ( texture: Texture | null ) => {
+
+		const face = ( texture?.image as Array<{ width: number }> | undefined )?.[ 0 ];
+		return texture && face ? textureBytes( texture, face.width, face.width, 6 ) : 0;
+
+	};
+	return {
+		scene: spheres.scene,
+		camera: spheres.camera,
+		update: () => {},
+		check: () => spheres.check(),
+		lights: spheres.lights,
+		textureBytes: cube( probe.texture ) + cube( probe.environmentTexture ),
+		cubemapsRenderedPerFrame: 0,
+		dispose: () => spheres.dispose(),
+	};
+
+}
+
+/** The canvas in 8×8 blocks of mean RGB. */
+function readThumbnail(): number[] {
+
+	const pixels = new Uint8Array( width * height * 4 );
+	gl.readPixels( 0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, pixels );
+	const block = 8, columns = Math.floor( width / block ), rows = Math.floor( height / block );
+	const out: number[] = [];
+	for ( let by = 0; by < rows; by ++ ) for ( let bx = 0; bx < columns; bx ++ ) {
+
+		const sum = [ 0, 0, 0 ];
+		for ( let y = 0; y < block; y ++ ) for ( let x = 0; x < block; x ++ ) {
+
+			const i = ( ( by * block + y ) * width + bx * block + x ) * 4;
+			for ( let c = 0; c < 3; c ++ ) sum[ c ] += pixels[ i + c ];
+
+		}
+
+		out.push( ...sum.map( ( v ) => v / ( block * block ) ) );
+
+	}
+
+	return out;
+
+}
+
+/** A variant's scene, warmed up, checked and counted, ready for timed frames. */
+interface Prepared {
+	render(): void;
+	budget: FrameBudget;
+	thumbnail?: number[];
+	dispose(): void;
+}
+
+/** Prepared variants. The spheres scenes stay between rounds: their set-up (capture, PMREM, compiles) costs far more than the frames timed. */
+const prepared = new Map<string, Prepared>();
+
+function variantFor( name: string ): BenchVariant {
+
+	const variant = VARIANTS.find( ( v ) => v.name === name );
+	if ( ! variant ) throw new Error( `unknown variant ${name}` );
+	if ( variant.xr !== xr ) throw new Error( `variant ${name} needs a page ${variant.xr ? 'with' : 'without'} ?xr` );
+	if ( ( variant.spheres !== undefined ) !== spheresPage ) throw new Error( `variant ${name} needs a page ${variant.spheres ? 'with' : 'without'} ?scene=spheres` );
+	return variant;
+
+}
+
+async function build( variant: BenchVariant ): Promise<Prepared> {
+
+	const setup = variant.spheres ? setupSpheres( variant.spheres ) : setupCave( variant.name, variant.techniques!, variant.pointLightShadowMap === true );
+	const { scene, camera } = setup;
+
 	let time = 0;
 	const render = () => {
 
 		time += 1 / 60;
-		cave.update( time );
-		renderer.render( cave.scene, camera );
+		setup.update( time );
+		renderer.render( scene, camera );
 
 	};
 
@@ -126,6 +232,44 @@ async function run( name: string, frames: number, repetitions: number ): Promise
 
 	} );
 
+	setup.check?.();
+
+	// The demo's budget of one more frame, every pass counted.
+	let budget: FrameBudget | null = null;
+	let thumbnail: number[] | undefined;
+	await eachFrame( 1, () => {
+
+		budget = measureFrame( renderer, render, {
+			textureBytes: setup.textureBytes,
+			lights: setup.lights,
+			cubemapsRenderedPerFrame: setup.cubemapsRenderedPerFrame,
+		} );
+		finishFrame();
+		// Within the frame: the drawing buffer is not preserved past it.
+		if ( variant.spheres ) thumbnail = readThumbnail();
+
+	} );
+
+	return { render, budget: budget!, thumbnail, dispose: () => setup.dispose() };
+
+}
+
+/** Builds, warms up, checks and counts the variant (once for a spheres variant): run() then only times frames. */
+async function prepare( name: string ): Promise<void> {
+
+	const variant = variantFor( name );
+	if ( xr ) await enterXR();
+	if ( ! prepared.has( name ) ) prepared.set( name, await build( variant ) );
+
+}
+
+/** Times `repetitions` means of `frames` frames of a prepared variant. */
+async function run( name: string, frames: number, repetitions: number ): Promise<BenchRun> {
+
+	const variant = variantFor( name );
+	const ready = prepared.get( name );
+	if ( ! ready ) throw new Error( `variant ${name}: call bench.prepare() first` );
+
 	const results: number[] = [];
 	for ( let r = 0; r < repetitions; r ++ ) {
 
@@ -133,7 +277,7 @@ async function run( name: string, frames: number, repetitions: number ): Promise
 		await eachFrame( frames, () => {
 
 			const start = performance.now();
-			render();
+			ready.render();
 			finishFrame();
 			total += performance.now() - start;
 
@@ -142,30 +286,22 @@ async function run( name: string, frames: number, repetitions: number ): Promise
 
 	}
 
-	// The demo's budget of one more frame, every pass counted.
-	const lights: Light[] = [];
-	cave.scene.traverse( ( o ) => {
+	return { variant: name, repetitions: results, budget: ready.budget, thumbnail: ready.thumbnail, keep: variant.spheres !== undefined };
 
-		if ( ( o as Light ).isLight ) lights.push( o as Light );
+}
 
-	} );
-	let budget: FrameBudget | null = null;
-	await eachFrame( 1, () => {
+/** Disposes a prepared variant, unless it is kept between rounds. */
+function release( name: string ): void {
 
-		budget = measureFrame( renderer, render, {
-			textureBytes: caveTextureBytes( cave ),
-			lights,
-			cubemapsRenderedPerFrame: variant.techniques.reflections === 'cubeCamera' ? 1 : 0,
-		} );
-
-	} );
-	cave.dispose();
-	return { variant: name, repetitions: results, budget: budget! };
+	const ready = prepared.get( name );
+	if ( ! ready || variantFor( name ).spheres !== undefined ) return;
+	ready.dispose();
+	prepared.delete( name );
 
 }
 
 declare global {
-	interface Window { bench: { run: typeof run; xr: boolean } }
+	interface Window { bench: { prepare: typeof prepare; run: typeof run; release: typeof release; xr: boolean } }
 }
 
-window.bench = { run, xr };
+window.bench = { prepare, run, release, xr };

@@ -1,17 +1,24 @@
-// The benchmark's variants: one scene (the Ice Cave), techniques swapped one at a time.
+// The benchmark's variants: two scenes (the Ice Cave; nine metal spheres in a checker room, see
+// spheres.ts), techniques swapped one at a time.
 import type { CaveTechniques } from '../../examples/ice-cave/cave.js';
+import type { SpheresTechnique } from './spheres.js';
 
 export interface BenchVariant {
 	name: string;
 	/** What the row of the table says. */
 	label: string;
-	techniques: CaveTechniques;
+	/** The Ice Cave's techniques; absent for a spheres variant. */
+	techniques?: CaveTechniques;
+	/** The spheres scene (512², its own page) with this technique on the spheres. */
+	spheres?: SpheresTechnique;
 	/** Emulated WebXR session, both eyes. */
 	xr: boolean;
 	/** Everything casts into the lantern's cube shadow map, re-rendered every frame. */
 	pointLightShadowMap?: boolean;
 	/** The variant this one is divided by in the ratio table. */
 	baseline: string;
+	/** The minimal reference this one is also divided by: the least its technique can cost. */
+	reference?: string;
 }
 
 const none: CaveTechniques = { reflections: 'plain', cubemapShadows: false, shadowMaps: 'none', pool: 'none' };
@@ -29,4 +36,10 @@ export const VARIANTS: BenchVariant[] = [
 	{ name: 'xr-three-reflector', label: "XR: three.js's Reflector", techniques: { ...none, pool: 'threeReflector' }, xr: true, baseline: 'xr-baseline' },
 	// Same scene as the full mirror but for the pool's mode: the static cave from the probe.
 	{ name: 'xr-combined', label: 'XR: StereoReflector combined (probe + dynamic layer)', techniques: { ...none, pool: 'combined' }, xr: true, baseline: 'xr-baseline' },
+	// The held-out scene: the package against minimal references written in spheres.ts.
+	{ name: 'spheres-plain', label: "spheres: three's plain envMap", spheres: 'plain', xr: false, baseline: 'spheres-plain' },
+	{ name: 'spheres-minimal', label: 'spheres: minimal box correction (world AABB slab)', spheres: 'minimal', xr: false, baseline: 'spheres-plain' },
+	{ name: 'spheres-package', label: 'spheres: this package\'s reflections', spheres: 'package', xr: false, baseline: 'spheres-plain', reference: 'spheres-minimal' },
+	{ name: 'spheres-minimal-shadow', label: 'spheres: minimal correction + one minimal shadowed point light', spheres: 'minimal-shadow', xr: false, baseline: 'spheres-plain' },
+	{ name: 'spheres-package-shadow', label: 'spheres: this package\'s reflections + one shadowed point light', spheres: 'package-shadow', xr: false, baseline: 'spheres-plain', reference: 'spheres-minimal-shadow' },
 ];
