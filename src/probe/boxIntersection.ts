@@ -13,11 +13,16 @@ export interface ProxyBox {
 	worldToBox: Matrix4;
 	/** How far outside the box (box units) a point still counts as inside. */
 	insideTolerance: number;
+	/** boxMin and boxMax grown by insideTolerance: what the containment test compares with. */
+	insideMin: Vector3;
+	insideMax: Vector3;
 }
 
 const TINY = 1e-8;
 const _origin = new Vector3();
 const _dir = new Vector3();
+const _originInBox = new Vector3();
+const _corrected = new Vector3();
 const _linear = new Matrix3();
 
 function safeComponent( v: number ): number {
@@ -26,13 +31,38 @@ function safeComponent( v: number ): number {
 
 }
 
+/** Mirrors `localCubemapContainsBoxPoint`: a box-space point against the grown box. */
+function boxContainsBoxPoint( box: ProxyBox, p: Vector3 ): boolean {
+
+	return p.x >= box.insideMin.x && p.y >= box.insideMin.y && p.z >= box.insideMin.z &&
+		p.x <= box.insideMax.x && p.y <= box.insideMax.y && p.z <= box.insideMax.z;
+
+}
+
 /** Mirrors `localCubemapContains`. */
 export function boxContains( box: ProxyBox, worldPoint: Vector3 ): boolean {
 
-	const p = _origin.copy( worldPoint ).applyMatrix4( box.worldToBox );
-	const t = box.insideTolerance;
-	return p.x >= box.boxMin.x - t && p.y >= box.boxMin.y - t && p.z >= box.boxMin.z - t &&
-		p.x <= box.boxMax.x + t && p.y <= box.boxMax.y + t && p.z <= box.boxMax.z + t;
+	return boxContainsBoxPoint( box, _origin.copy( worldPoint ).applyMatrix4( box.worldToBox ) );
+
+}
+
+/** Mirrors `localCubemapBoxExitDistance`: from the box-space origin and direction. */
+function boxExitDistanceInBox( box: ProxyBox, o: Vector3, boxDir: Vector3 ): number {
+
+	const d = _dir.set( safeComponent( boxDir.x ), safeComponent( boxDir.y ), safeComponent( boxDir.z ) );
+
+	const fx = Math.max( ( box.boxMax.x - o.x ) / d.x, ( box.boxMin.x - o.x ) / d.x );
+	const fy = Math.max( ( box.boxMax.y - o.y ) / d.y, ( box.boxMin.y - o.y ) / d.y );
+	const fz = Math.max( ( box.boxMax.z - o.z ) / d.z, ( box.boxMin.z - o.z ) / d.z );
+
+	return Math.max( Math.min( fx, fy, fz ), 0 );
+
+}
+
+/** Mirrors `localCubemapDirectionToBox`: mat3( worldToBox ) * dir, the linear part only, no normalisation, as in GLSL. */
+function directionToBox( box: ProxyBox, worldDir: Vector3 ): Vector3 {
+
+	return _dir.copy( worldDir ).applyMatrix3( _linear.setFromMatrix4( box.worldToBox ) );
 
 }
 
@@ -40,15 +70,7 @@ export function boxContains( box: ProxyBox, worldPoint: Vector3 ): boolean {
 export function boxExitDistance( box: ProxyBox, worldOrigin: Vector3, worldDir: Vector3 ): number {
 
 	const o = _origin.copy( worldOrigin ).applyMatrix4( box.worldToBox );
-	// mat3( worldToBox ) * dir: the linear part only, no normalisation, as in GLSL.
-	const d = _dir.copy( worldDir ).applyMatrix3( _linear.setFromMatrix4( box.worldToBox ) );
-	d.set( safeComponent( d.x ), safeComponent( d.y ), safeComponent( d.z ) );
-
-	const fx = Math.max( ( box.boxMax.x - o.x ) / d.x, ( box.boxMin.x - o.x ) / d.x );
-	const fy = Math.max( ( box.boxMax.y - o.y ) / d.y, ( box.boxMin.y - o.y ) / d.y );
-	const fz = Math.max( ( box.boxMax.z - o.z ) / d.z, ( box.boxMin.z - o.z ) / d.z );
-
-	return Math.max( Math.min( fx, fy, fz ), 0 );
+	return boxExitDistanceInBox( box, o, directionToBox( box, worldDir ) );
 
 }
 
@@ -63,9 +85,10 @@ export function boxExitPoint( box: ProxyBox, worldOrigin: Vector3, worldDir: Vec
 /** Mirrors `localCubemapCorrectDirection`: the cubemap lookup direction C→P (unnormalised). */
 export function correctDirection( box: ProxyBox, probePosition: Vector3, worldOrigin: Vector3, worldDir: Vector3, target = new Vector3() ): Vector3 {
 
-	if ( ! boxContains( box, worldOrigin ) ) return target.copy( worldDir );
+	const origin = _originInBox.copy( worldOrigin ).applyMatrix4( box.worldToBox );
+	const t = boxExitDistanceInBox( box, origin, directionToBox( box, worldDir ) );
+	const corrected = _corrected.copy( worldDir ).multiplyScalar( t ).add( worldOrigin ).sub( probePosition );
 
-	boxExitPoint( box, worldOrigin, worldDir, target ).sub( probePosition );
-	return target.lengthSq() > 1e-12 ? target : target.copy( worldDir );
+	return boxContainsBoxPoint( box, origin ) && corrected.lengthSq() > 1e-12 ? target.copy( corrected ) : target.copy( worldDir );
 
 }
