@@ -84,9 +84,13 @@ function patchShader( shader: WebGLProgramParametersWithUniforms, material: Mate
 
 }
 
-function definesFor( kind: Kind, options: Required<LocalCubemapMaterialOptions> ): Record<string, string> {
+/** Set while the probe's boxMatrix is the identity: the shaders skip the box transform. The probe toggles it on update() (one recompile). */
+export const AXIS_ALIGNED_DEFINE = 'LOCAL_CUBEMAP_AXIS_ALIGNED';
+
+function definesFor( kind: Kind, options: Required<LocalCubemapMaterialOptions>, probe: LocalCubemap ): Record<string, string> {
 
 	const defines: Record<string, string> = { USE_LOCAL_CUBEMAP: '' };
+	if ( probe.uniform.value.axisAligned ) defines[ AXIS_ALIGNED_DEFINE ] = '';
 	if ( options.reflections ) {
 
 		defines.LOCAL_CUBEMAP_REFLECTION = '';
@@ -173,8 +177,9 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 		},
 	};
 
-	const defines = definesFor( kind, resolved );
-	const programKey = `local-cubemap:${Object.entries( defines ).map( ( [ k, v ] ) => v ? `${k}=${v}` : k ).join( ',' )}`;
+	const defines = definesFor( kind, resolved, probe );
+	// three's key holds the defines too; this one keeps out the box define, which the probe toggles.
+	const programKey = `local-cubemap:${Object.entries( defines ).filter( ( [ k ] ) => k !== AXIS_ALIGNED_DEFINE ).map( ( [ k, v ] ) => v ? `${k}=${v}` : k ).join( ',' )}`;
 
 	target.defines = { ...( binding.defines ?? {} ), ...defines };
 	if ( resolved.reflections ) target.envMap = probe.envMapFor( material );

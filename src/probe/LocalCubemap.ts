@@ -188,6 +188,7 @@ export class LocalCubemap {
 		assertValidBox( WHERE, this.box );
 		assertInvertibleMatrix( WHERE, 'boxMatrix', this.boxMatrix );
 
+		const wasAxisAligned = this.uniform.value.axisAligned;
 		const uniforms = this.uniform.value.updateFrom( this );
 		if ( ! boxContains( uniforms, this.position ) ) {
 
@@ -195,6 +196,10 @@ export class LocalCubemap {
 			fail( WHERE, `position (${p.x}, ${p.y}, ${p.z}) lies outside the box: the cubemap must be baked inside it` );
 
 		}
+
+		// A box turned from world-aligned to oriented (or back) switches the bound materials'
+		// shader path: one recompile (or a cached program) at the next frame.
+		if ( uniforms.axisAligned !== wasAxisAligned ) for ( const material of this.materials ) this.refreshBoxDefine( material );
 
 		return this;
 
@@ -310,6 +315,16 @@ export class LocalCubemap {
 		const holder = material as unknown as { envMap: Texture | null };
 		const envMap = this.envMapFor( material );
 		if ( holder.envMap !== envMap ) holder.envMap = envMap;
+
+	}
+
+	private refreshBoxDefine( material: Material ): void {
+
+		const defines = ( material as unknown as { defines?: Record<string, unknown> } ).defines;
+		if ( ! defines || ! ( 'USE_LOCAL_CUBEMAP' in defines ) ) return;
+		if ( this.uniform.value.axisAligned ) defines.LOCAL_CUBEMAP_AXIS_ALIGNED = '';
+		else delete defines.LOCAL_CUBEMAP_AXIS_ALIGNED;
+		material.needsUpdate = true;
 
 	}
 
