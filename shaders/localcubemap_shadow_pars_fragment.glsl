@@ -2,11 +2,14 @@
 
 	// A light the cubemap shadows, in world space. three's own light uniforms are in view space and
 	// sorted by three (shadow casters first), so a light is recognised by where it is, not by index.
+	// Declared the same in localcubemap_pars_vertex (a uniform's struct must match across stages).
 	struct LocalCubemapShadowLight {
 		vec3 position; // point, spot: the light's world position
 		vec3 direction; // spot, directional: unit vector from the target towards the light
 		float softness; // mip levels per world unit between the fragment and the opening
 		int type; // 0 point, 1 spot, 2 directional
+		vec3 origin; // position (point, spot) or direction (directional): toLight = origin - fragment * positional
+		float positional; // 1 point, spot; 0 directional
 	};
 
 	uniform LocalCubemapShadowLight localCubemapShadowLights[ LOCAL_CUBEMAP_SHADOWS ];
@@ -21,6 +24,40 @@
 	// How close (relative) three's view-space light must be to ours to be the same light.
 	#define LOCAL_CUBEMAP_SHADOW_MATCH 1e-3
 
+	// Where three's view-space uniforms put each shadowed light: per vertex for up to four lights
+	// (flat varyings, uniform over the draw), per fragment beyond. Position: xyz in view space, w the
+	// squared distance within which a point loop light is this one (-1 unless a point light).
+	// Direction: xyz in view space, w the same for a spot loop light's position (-1 unless a spot).
+	#if LOCAL_CUBEMAP_SHADOWS <= 4
+
+		flat varying vec4 vLocalCubemapShadowViewPosition[ LOCAL_CUBEMAP_SHADOWS ];
+		flat varying vec4 vLocalCubemapShadowViewDirection[ LOCAL_CUBEMAP_SHADOWS ];
+		#define LOCAL_CUBEMAP_SHADOW_VIEW_POSITION( i ) vLocalCubemapShadowViewPosition[ i ]
+		#define LOCAL_CUBEMAP_SHADOW_VIEW_DIRECTION( i ) vLocalCubemapShadowViewDirection[ i ]
+
+	#else
+
+		vec4 localCubemapShadowViewPosition( const in LocalCubemapShadowLight light ) {
+
+			vec3 expected = ( viewMatrix * vec4( light.position, 1.0 ) ).xyz;
+			float tolerance = LOCAL_CUBEMAP_SHADOW_MATCH * ( 1.0 + length( expected ) );
+			return vec4( expected, light.type == 0 ? tolerance * tolerance : - 1.0 );
+
+		}
+
+		vec4 localCubemapShadowViewDirection( const in LocalCubemapShadowLight light ) {
+
+			vec3 expected = ( viewMatrix * vec4( light.position, 1.0 ) ).xyz;
+			float tolerance = LOCAL_CUBEMAP_SHADOW_MATCH * ( 1.0 + length( expected ) );
+			return vec4( normalize( mat3( viewMatrix ) * light.direction ), light.type == 1 ? tolerance * tolerance : - 1.0 );
+
+		}
+
+		#define LOCAL_CUBEMAP_SHADOW_VIEW_POSITION( i ) localCubemapShadowViewPosition( localCubemapShadowLights[ i ] )
+		#define LOCAL_CUBEMAP_SHADOW_VIEW_DIRECTION( i ) localCubemapShadowViewDirection( localCubemapShadowLights[ i ] )
+
+	#endif
+
 	// 1 - alpha where the ray from the fragment towards the light leaves the box at P, looked up
 	// along C→P at a mip level that grows with |P - fragment|: sharp near the opening, soft far away.
 	// toLight need not be unit length; for a positional light it ends at the light.
@@ -28,7 +65,8 @@
 	// 1 afterwards (a branch around a texture lookup is slow on software rasterizers).
 	float localCubemapShadowVisibility( const in vec3 worldPosition, const in vec3 toLight, const in bool positional, const in float softness ) {
 
-		float exitDistance = localCubemapExitDistance( worldPosition, toLight );
+		vec3 origin = localCubemapPointToBox( worldPosition );
+		float exitDistance = localCubemapBoxExitDistance( origin, localCubemapDirectionToBox( toLight ) );
 		vec3 exitPoint = worldPosition + toLight * exitDistance;
 
 		#ifdef LOCAL_CUBEMAP_SHADOW_UNCORRECTED
@@ -44,13 +82,14 @@
 
 		lookup.x *= localCubemapShadowFlipX;
 
-		float level = clamp( softness * distance( exitPoint, worldPosition ), 0.0, localCubemapShadowMaxLevel );
+		// |P - fragment| = t |toLight|; the level is never negative (softness >= 0).
+		float level = min( softness * exitDistance * length( toLight ), localCubemapShadowMaxLevel );
 		float visibility = 1.0 - textureLod( localCubemapShadowMap, lookup, level ).a;
 
 		// Outside the box the cubemap says nothing about what lies between fragment and light; for a
 		// light inside the box there is no wall between them (the alpha would be the wall behind it).
-		bool throughWall = all( bvec2( localCubemapContains( worldPosition ), ! all( bvec2( positional, exitDistance >= 1.0 ) ) ) );
-		return mix( 1.0, visibility, float( throughWall ) );
+		bool throughWall = all( bvec2( localCubemapContainsBoxPoint( origin ), ! all( bvec2( positional, exitDistance >= 1.0 ) ) ) );
+		return throughWall ? visibility : 1.0;
 
 	}
 
@@ -72,34 +111,45 @@
 	// Each shadowed light's visibility at this fragment, computed once before three's light loops
 	// (localCubemapShadowsBegin(), from the patched lights_fragment_begin): one lookup per shadowed
 	// light, none per loop light.
-	float localCubemapShadowLightVisibility[ LOCAL_CUBEMAP_SHADOWS ];
+	// Up to four lights, one global float each (##: the step's literal index): a global array may
+	// live in memory on software rasterizers. Beyond four, the array the loop indexes.
+	#if LOCAL_CUBEMAP_SHADOWS <= 4
+
+		float localCubemapShadowLightVisibility0, localCubemapShadowLightVisibility1, localCubemapShadowLightVisibility2, localCubemapShadowLightVisibility3;
+		#define LOCAL_CUBEMAP_SHADOW_VISIBILITY( i ) localCubemapShadowLightVisibility ## i
+
+	#else
+
+		float localCubemapShadowLightVisibility[ LOCAL_CUBEMAP_SHADOWS ];
+		#define LOCAL_CUBEMAP_SHADOW_VISIBILITY( i ) localCubemapShadowLightVisibility[ i ]
+
+	#endif
 
 	float localCubemapShadowLightVisibilityAt( const in LocalCubemapShadowLight light ) {
 
-		bool positional = light.type != 2;
-		vec3 toLight = mix( light.direction, light.position - vLocalCubemapWorldPosition, float( positional ) );
-		return localCubemapShadowVisibility( vLocalCubemapWorldPosition, toLight, positional, light.softness );
+		vec3 toLight = light.origin - vLocalCubemapWorldPosition * light.positional;
+		return localCubemapShadowVisibility( vLocalCubemapWorldPosition, toLight, light.positional > 0.5, light.softness );
 
 	}
 
 	void localCubemapShadowsBegin() {
 
-		#define LOCAL_CUBEMAP_SHADOW_STEP( i ) localCubemapShadowLightVisibility[ i ] = localCubemapShadowLightVisibilityAt( localCubemapShadowLights[ i ] );
+		#define LOCAL_CUBEMAP_SHADOW_STEP( i ) LOCAL_CUBEMAP_SHADOW_VISIBILITY( i ) = localCubemapShadowLightVisibilityAt( localCubemapShadowLights[ i ] );
 		LOCAL_CUBEMAP_SHADOW_EACH
 		#undef LOCAL_CUBEMAP_SHADOW_STEP
 
 	}
 
-	bool localCubemapShadowSamePosition( const in vec3 world, const in vec3 view ) {
+	bool localCubemapShadowSamePosition( const in vec3 expected, const in float squaredTolerance, const in vec3 view ) {
 
-		vec3 expected = ( viewMatrix * vec4( world, 1.0 ) ).xyz;
-		return distance( expected, view ) <= LOCAL_CUBEMAP_SHADOW_MATCH * ( 1.0 + length( expected ) );
+		vec3 d = expected - view;
+		return dot( d, d ) <= squaredTolerance;
 
 	}
 
-	bool localCubemapShadowSameDirection( const in vec3 world, const in vec3 view ) {
+	bool localCubemapShadowSameDirection( const in vec3 expected, const in vec3 view ) {
 
-		return dot( normalize( mat3( viewMatrix ) * world ), view ) >= 1.0 - LOCAL_CUBEMAP_SHADOW_MATCH * 0.01;
+		return dot( expected, view ) >= 1.0 - LOCAL_CUBEMAP_SHADOW_MATCH * 0.01;
 
 	}
 
@@ -110,9 +160,8 @@
 	float localCubemapPointLightVisibility( const in vec3 viewPosition ) {
 
 		float visibility = 1.0;
-		#define LOCAL_CUBEMAP_SHADOW_STEP( i ) visibility = mix( visibility, localCubemapShadowLightVisibility[ i ], float( all( bvec2( \
-			localCubemapShadowLights[ i ].type == 0, \
-			localCubemapShadowSamePosition( localCubemapShadowLights[ i ].position, viewPosition ) ) ) ) );
+		#define LOCAL_CUBEMAP_SHADOW_STEP( i ) visibility = localCubemapShadowSamePosition( LOCAL_CUBEMAP_SHADOW_VIEW_POSITION( i ).xyz, LOCAL_CUBEMAP_SHADOW_VIEW_POSITION( i ).w, viewPosition ) \
+			? LOCAL_CUBEMAP_SHADOW_VISIBILITY( i ) : visibility;
 		LOCAL_CUBEMAP_SHADOW_EACH
 		#undef LOCAL_CUBEMAP_SHADOW_STEP
 		return visibility;
@@ -122,10 +171,9 @@
 	float localCubemapSpotLightVisibility( const in vec3 viewPosition, const in vec3 viewDirection ) {
 
 		float visibility = 1.0;
-		#define LOCAL_CUBEMAP_SHADOW_STEP( i ) visibility = mix( visibility, localCubemapShadowLightVisibility[ i ], float( all( bvec3( \
-			localCubemapShadowLights[ i ].type == 1, \
-			localCubemapShadowSamePosition( localCubemapShadowLights[ i ].position, viewPosition ), \
-			localCubemapShadowSameDirection( localCubemapShadowLights[ i ].direction, viewDirection ) ) ) ) );
+		#define LOCAL_CUBEMAP_SHADOW_STEP( i ) visibility = all( bvec2( \
+			localCubemapShadowSamePosition( LOCAL_CUBEMAP_SHADOW_VIEW_POSITION( i ).xyz, LOCAL_CUBEMAP_SHADOW_VIEW_DIRECTION( i ).w, viewPosition ), \
+			localCubemapShadowSameDirection( LOCAL_CUBEMAP_SHADOW_VIEW_DIRECTION( i ).xyz, viewDirection ) ) ) ? LOCAL_CUBEMAP_SHADOW_VISIBILITY( i ) : visibility;
 		LOCAL_CUBEMAP_SHADOW_EACH
 		#undef LOCAL_CUBEMAP_SHADOW_STEP
 		return visibility;
@@ -135,9 +183,9 @@
 	float localCubemapDirectionalLightVisibility( const in vec3 viewDirection ) {
 
 		float visibility = 1.0;
-		#define LOCAL_CUBEMAP_SHADOW_STEP( i ) visibility = mix( visibility, localCubemapShadowLightVisibility[ i ], float( all( bvec2( \
+		#define LOCAL_CUBEMAP_SHADOW_STEP( i ) visibility = all( bvec2( \
 			localCubemapShadowLights[ i ].type == 2, \
-			localCubemapShadowSameDirection( localCubemapShadowLights[ i ].direction, viewDirection ) ) ) ) );
+			localCubemapShadowSameDirection( LOCAL_CUBEMAP_SHADOW_VIEW_DIRECTION( i ).xyz, viewDirection ) ) ) ? LOCAL_CUBEMAP_SHADOW_VISIBILITY( i ) : visibility;
 		LOCAL_CUBEMAP_SHADOW_EACH
 		#undef LOCAL_CUBEMAP_SHADOW_STEP
 		return visibility;

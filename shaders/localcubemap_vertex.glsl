@@ -24,4 +24,20 @@
 
 	#endif
 
+	#if defined( LOCAL_CUBEMAP_SHADOWS ) && LOCAL_CUBEMAP_SHADOWS <= 4
+
+		// The same for every vertex of the draw: the fragment's light loops compare with these.
+		for ( int i = 0; i < LOCAL_CUBEMAP_SHADOWS; i ++ ) {
+
+			vec3 localCubemapShadowView = ( viewMatrix * vec4( localCubemapShadowLights[ i ].position, 1.0 ) ).xyz;
+			float localCubemapShadowTolerance = 1e-3 * ( 1.0 + length( localCubemapShadowView ) ); // LOCAL_CUBEMAP_SHADOW_MATCH
+			float localCubemapShadowSquaredTolerance = localCubemapShadowTolerance * localCubemapShadowTolerance;
+			// w: -1 where the light is not of the loop's type (point for the position, spot for the direction).
+			vLocalCubemapShadowViewPosition[ i ] = vec4( localCubemapShadowView, localCubemapShadowLights[ i ].type == 0 ? localCubemapShadowSquaredTolerance : - 1.0 );
+			vLocalCubemapShadowViewDirection[ i ] = vec4( normalize( mat3( viewMatrix ) * localCubemapShadowLights[ i ].direction ), localCubemapShadowLights[ i ].type == 1 ? localCubemapShadowSquaredTolerance : - 1.0 );
+
+		}
+
+	#endif
+
 #endif

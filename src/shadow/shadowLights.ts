@@ -85,6 +85,9 @@ export class ShadowLightUniform {
 	readonly direction = new Vector3();
 	softness = 0;
 	readonly type: ShadowLightType;
+	/** toLight = origin - fragment * positional: one multiply-add per component whatever the type. */
+	readonly origin = new Vector3();
+	readonly positional: number;
 	readonly light: LocalCubemapShadowOptions[ 'light' ];
 	private readonly options: LocalCubemapShadowOptions;
 
@@ -93,6 +96,7 @@ export class ShadowLightUniform {
 		this.options = options;
 		this.light = options.light;
 		this.type = lightType( options.light ) as ShadowLightType;
+		this.positional = this.type === DIRECTIONAL_LIGHT ? 0 : 1;
 		this.refresh();
 
 	}
@@ -118,6 +122,8 @@ export class ShadowLightUniform {
 			this.direction.setFromMatrixPosition( target.matrixWorld ).negate().add( this.position ).normalize();
 
 		}
+
+		this.origin.copy( this.type === DIRECTIONAL_LIGHT ? this.direction : this.position );
 
 	}
 

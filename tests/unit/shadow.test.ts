@@ -180,6 +180,24 @@ describe( 'applyLocalCubemap shadows option', () => {
 
 	} );
 
+	it( 'the light uniform gives the ray to the light as one multiply-add: origin - fragment * positional', () => {
+
+		const point = new PointLight();
+		point.position.set( 0, 3, 0 );
+		point.updateMatrixWorld();
+		const p = new ShadowLightUniform( { light: point, softness: 0 } );
+		expect( p.origin.toArray() ).toEqual( [ 0, 3, 0 ] );
+		expect( p.positional ).toBe( 1 );
+
+		const sun = new DirectionalLight();
+		sun.position.set( 0, 10, 0 );
+		sun.updateMatrixWorld();
+		const d = new ShadowLightUniform( { light: sun, softness: 0 } );
+		expect( d.origin.toArray() ).toEqual( [ 0, 1, 0 ] ); // the direction, whatever the fragment
+		expect( d.positional ).toBe( 0 );
+
+	} );
+
 	it( 'a probe on a CubeTexture made elsewhere flips x in the lookup; a render target does not', () => {
 
 		const loaded = new LocalCubemap( { position: new Vector3( 0, 1, 0 ), box: box(), texture: new CubeTexture() } );
