@@ -145,6 +145,41 @@ describe( 'applyLocalCubemap', () => {
 
 	}
 
+	it( 'takes the box as a world-space AABB while boxMatrix is the identity, and recompiles once when it turns oriented or back', () => {
+
+		const p = probe();
+		const material = new MeshStandardMaterial();
+		const own = material.defines;
+		applyLocalCubemap( material, p );
+		const defines = () => ( material as unknown as { defines: Record<string, string> } ).defines;
+		expect( 'LOCAL_CUBEMAP_AXIS_ALIGNED' in defines() ).toBe( true );
+		const key = material.customProgramCacheKey();
+
+		let version = material.version;
+		p.boxMatrix.makeRotationY( 0.3 );
+		p.update();
+		expect( 'LOCAL_CUBEMAP_AXIS_ALIGNED' in defines() ).toBe( false );
+		expect( material.version ).toBe( version + 1 );
+		expect( material.customProgramCacheKey() ).toBe( key ); // three's own key holds the defines
+
+		version = material.version;
+		p.boxMatrix.makeRotationY( 0.5 ); // still oriented: nothing to recompile
+		p.update();
+		expect( material.version ).toBe( version );
+
+		p.boxMatrix.identity();
+		p.update();
+		expect( 'LOCAL_CUBEMAP_AXIS_ALIGNED' in defines() ).toBe( true );
+		expect( material.version ).toBe( version + 1 );
+
+		removeLocalCubemap( material );
+		expect( material.defines ).toBe( own );
+		p.boxMatrix.makeRotationY( 0.3 );
+		p.update(); // no longer bound: left alone
+		expect( material.defines ).toEqual( { STANDARD: '' } );
+
+	} );
+
 	it( 'rebinds when applied again, and forgets a disposed material', () => {
 
 		const material = new MeshLambertMaterial();
