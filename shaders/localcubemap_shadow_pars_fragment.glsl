@@ -111,12 +111,12 @@
 	// Each shadowed light's visibility at this fragment, computed once before three's light loops
 	// (localCubemapShadowsBegin(), from the patched lights_fragment_begin): one lookup per shadowed
 	// light, none per loop light.
-	// Up to four lights, one global float each (##: the step's literal index): a global array may
-	// live in memory on software rasterizers. Beyond four, the array the loop indexes.
+	// Up to four lights, the components of one global vec4 (indexed by the step's literal): a global
+	// array may live in memory on software rasterizers. Beyond four, the array the loop indexes.
 	#if LOCAL_CUBEMAP_SHADOWS <= 4
 
-		float localCubemapShadowLightVisibility0, localCubemapShadowLightVisibility1, localCubemapShadowLightVisibility2, localCubemapShadowLightVisibility3;
-		#define LOCAL_CUBEMAP_SHADOW_VISIBILITY( i ) localCubemapShadowLightVisibility ## i
+		vec4 localCubemapShadowLightVisibilities;
+		#define LOCAL_CUBEMAP_SHADOW_VISIBILITY( i ) localCubemapShadowLightVisibilities[ i ]
 
 	#else
 
