@@ -83,9 +83,13 @@ function patchShader( shader: WebGLProgramParametersWithUniforms, material: Mate
 
 }
 
-function definesFor( kind: Kind, options: Required<LocalCubemapMaterialOptions> ): Record<string, string> {
+/** Set while the probe's boxMatrix is the identity: the shaders skip the box transform. The binding toggles it when the probe's update() changes that (one recompile). */
+export const AXIS_ALIGNED_DEFINE = 'LOCAL_CUBEMAP_AXIS_ALIGNED';
+
+function definesFor( kind: Kind, options: Required<LocalCubemapMaterialOptions>, probe: LocalCubemap ): Record<string, string> {
 
 	const defines: Record<string, string> = { USE_LOCAL_CUBEMAP: '' };
+	if ( probe.uniform.value.axisAligned ) defines[ AXIS_ALIGNED_DEFINE ] = '';
 	if ( options.reflections ) {
 
 		defines.LOCAL_CUBEMAP_REFLECTION = '';
@@ -169,8 +173,9 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 		},
 	};
 
-	const defines = definesFor( kind, resolved );
-	const programKey = `local-cubemap:${Object.entries( defines ).map( ( [ k, v ] ) => v ? `${k}=${v}` : k ).join( ',' )}`;
+	const defines = definesFor( kind, resolved, probe );
+	// three's key holds the defines too; this one keeps out the box define, which the probe toggles.
+	const programKey = `local-cubemap:${Object.entries( defines ).filter( ( [ k ] ) => k !== AXIS_ALIGNED_DEFINE ).map( ( [ k, v ] ) => v ? `${k}=${v}` : k ).join( ',' )}`;
 
 	target.defines = { ...( binding.defines ?? {} ), ...defines };
 	if ( resolved.reflections ) target.envMap = probe.envMapFor( material );
@@ -255,6 +260,20 @@ const probeEvents = {
 		const target = material as unknown as EnvMapped;
 		const envMap = binding.probe.envMapFor( material );
 		if ( target.envMap !== envMap ) target.envMap = envMap;
+
+	},
+
+	/** The probe moved: uniforms carry that, but a box turned oriented (or back) switches the shader path. */
+	updated( material: Material ): void {
+
+		const defines = ( material as unknown as EnvMapped ).defines;
+		const probe = bindings.get( material )?.probe;
+		if ( ! defines || ! probe ) return;
+		const axisAligned = probe.uniform.value.axisAligned;
+		if ( axisAligned === ( AXIS_ALIGNED_DEFINE in defines ) ) return;
+		if ( axisAligned ) defines[ AXIS_ALIGNED_DEFINE ] = '';
+		else delete defines[ AXIS_ALIGNED_DEFINE ];
+		material.needsUpdate = true;
 
 	},
 

@@ -251,6 +251,8 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 
 		}
 
+		// Bound materials follow through the shared uniforms; a box turned from world-aligned to
+		// oriented (or back) also switches their shader path (they listen: one recompile).
 		this.dispatchEvent( { type: 'update' } );
 		return this;
 

@@ -8,6 +8,7 @@ import reflectorParsVertex from '../../shaders/stereoreflector_pars_vertex.glsl?
 import reflectorVertex from '../../shaders/stereoreflector_vertex.glsl?raw';
 import reflectorParsFragment from '../../shaders/stereoreflector_pars_fragment.glsl?raw';
 import reflectorFragment from '../../shaders/stereoreflector_fragment.glsl?raw';
+import shadowLightPars from '../../shaders/localcubemap_shadow_light_pars.glsl?raw';
 import shadowParsFragment from '../../shaders/localcubemap_shadow_pars_fragment.glsl?raw';
 
 /** Varyings: world position (and, for MeshBasicMaterial, world normal). */
@@ -26,6 +27,11 @@ export const localcubemap_physical_reflection_fragment: string = physicalReflect
  * `localcubemap_pars_fragment` before it and `LOCAL_CUBEMAP_SHADOWS` (the number of lights) defined.
  */
 export const localcubemap_shadow_pars_fragment: string = shadowParsFragment;
+/**
+ * The shadowed lights' struct, uniform array and light-type names, declared once for both stages;
+ * `localcubemap_pars_vertex` and `localcubemap_shadow_pars_fragment` include it (register the chunks first).
+ */
+export const localcubemap_shadow_light_pars: string = shadowLightPars;
 /** StereoReflector: `textureMatrix` (mirror-local → the drawn eye's texture, as three's Reflector's) and `vReflectorCoord`. */
 export const stereoreflector_pars_vertex: string = reflectorParsVertex;
 /** Writes `vReflectorCoord`; needs `transformed`. */
