@@ -1,10 +1,13 @@
 #ifdef USE_LOCAL_CUBEMAP
 
 	// The probe: C (where the cubemap was baked) and the proxy box, an AABB in box space.
+	// insideMin/insideMax: the box grown by insideTolerance, so the containment test is two compares.
 	struct LocalCubemap {
 		vec3 position;
 		vec3 boxMin;
 		vec3 boxMax;
+		vec3 insideMin;
+		vec3 insideMax;
 		mat4 worldToBox;
 		float insideTolerance;
 	};
@@ -26,6 +29,36 @@
 
 	#endif
 
+	// LOCAL_CUBEMAP_AXIS_ALIGNED (applyLocalCubemap sets it while the probe's boxMatrix is the
+	// identity): box space is world space, and the transforms below cost nothing.
+	vec3 localCubemapPointToBox( const in vec3 worldPoint ) {
+
+		#ifdef LOCAL_CUBEMAP_AXIS_ALIGNED
+
+			return worldPoint;
+
+		#else
+
+			return ( localCubemap.worldToBox * vec4( worldPoint, 1.0 ) ).xyz;
+
+		#endif
+
+	}
+
+	vec3 localCubemapDirectionToBox( const in vec3 worldDir ) {
+
+		#ifdef LOCAL_CUBEMAP_AXIS_ALIGNED
+
+			return worldDir;
+
+		#else
+
+			return mat3( localCubemap.worldToBox ) * worldDir;
+
+		#endif
+
+	}
+
 	// A zero component would make the slab distances 0/0 = NaN; a tiny positive value
 	// instead puts that pair of planes at a huge distance, so it is never the exit.
 	vec3 localCubemapSafeDirection( const in vec3 dir ) {
@@ -38,73 +71,68 @@
 
 	}
 
-	// Each function takes the probe (a group blends several); the overloads without one read
-	// the material's own probe, `localCubemap`.
-	bool localCubemapContains( const in LocalCubemap probe, const in vec3 worldPoint ) {
+	bool localCubemapContainsBoxPoint( const in vec3 p ) {
 
-		vec3 p = ( probe.worldToBox * vec4( worldPoint, 1.0 ) ).xyz;
-		vec3 tolerance = vec3( probe.insideTolerance );
-
-		return all( greaterThanEqual( p, probe.boxMin - tolerance ) ) && all( lessThanEqual( p, probe.boxMax + tolerance ) );
+		return all( greaterThanEqual( p, localCubemap.insideMin ) ) && all( lessThanEqual( p, localCubemap.insideMax ) );
 
 	}
 
-	// Ray parameter t at which origin + t * dir leaves the box. The box transform is affine,
-	// so t is the same in box space and in world space.
-	float localCubemapExitDistance( const in LocalCubemap probe, const in vec3 worldOrigin, const in vec3 worldDir ) {
+	bool localCubemapContains( const in vec3 worldPoint ) {
 
-		vec3 origin = ( probe.worldToBox * vec4( worldOrigin, 1.0 ) ).xyz;
-		vec3 dir = localCubemapSafeDirection( mat3( probe.worldToBox ) * worldDir );
+		return localCubemapContainsBoxPoint( localCubemapPointToBox( worldPoint ) );
 
-		vec3 toMax = ( probe.boxMax - origin ) / dir;
-		vec3 toMin = ( probe.boxMin - origin ) / dir;
+	}
+
+	// Ray parameter t at which origin + t * dir leaves the box, from the box-space origin and
+	// direction. The box transform is affine, so t is the same in box space and in world space.
+	float localCubemapBoxExitDistance( const in vec3 origin, const in vec3 boxDir ) {
+
+		vec3 dir = localCubemapSafeDirection( boxDir );
+		vec3 toMax = ( localCubemap.boxMax - origin ) / dir;
+		vec3 toMin = ( localCubemap.boxMin - origin ) / dir;
 		vec3 furthest = max( toMax, toMin );
 
 		return max( min( min( furthest.x, furthest.y ), furthest.z ), 0.0 );
 
 	}
 
-	// The point where the ray from worldOrigin along worldDir leaves the box.
-	vec3 localCubemapExitPoint( const in LocalCubemap probe, const in vec3 worldOrigin, const in vec3 worldDir ) {
+	float localCubemapExitDistance( const in vec3 worldOrigin, const in vec3 worldDir ) {
 
-		return worldOrigin + worldDir * localCubemapExitDistance( probe, worldOrigin, worldDir );
+		return localCubemapBoxExitDistance( localCubemapPointToBox( worldOrigin ), localCubemapDirectionToBox( worldDir ) );
+
+	}
+
+	// The point where the ray from worldOrigin along worldDir leaves the box.
+	vec3 localCubemapExitPoint( const in vec3 worldOrigin, const in vec3 worldDir ) {
+
+		return worldOrigin + worldDir * localCubemapExitDistance( worldOrigin, worldDir );
 
 	}
 
 	// The direction to sample the cubemap with: from C to where the ray leaves the box.
-	// Outside the box there is no exit to find; the uncorrected direction is the fallback.
-	vec3 localCubemapCorrectDirection( const in LocalCubemap probe, const in vec3 worldOrigin, const in vec3 worldDir ) {
-
-		if ( ! localCubemapContains( probe, worldOrigin ) ) return worldDir;
-
-		vec3 corrected = localCubemapExitPoint( probe, worldOrigin, worldDir ) - probe.position;
-
-		// C on the box wall itself can coincide with the exit point.
-		return dot( corrected, corrected ) > 1e-12 ? corrected : worldDir;
-
-	}
-
-	bool localCubemapContains( const in vec3 worldPoint ) {
-
-		return localCubemapContains( localCubemap, worldPoint );
-
-	}
-
-	float localCubemapExitDistance( const in vec3 worldOrigin, const in vec3 worldDir ) {
-
-		return localCubemapExitDistance( localCubemap, worldOrigin, worldDir );
-
-	}
-
-	vec3 localCubemapExitPoint( const in vec3 worldOrigin, const in vec3 worldDir ) {
-
-		return localCubemapExitPoint( localCubemap, worldOrigin, worldDir );
-
-	}
-
+	// Outside the box there is no exit to find, and C on the box wall itself can coincide with
+	// the exit point: the uncorrected direction is the fallback of both, chosen by one select.
 	vec3 localCubemapCorrectDirection( const in vec3 worldOrigin, const in vec3 worldDir ) {
 
-		return localCubemapCorrectDirection( localCubemap, worldOrigin, worldDir );
+		vec3 origin = localCubemapPointToBox( worldOrigin );
+		vec3 corrected = worldOrigin + worldDir * localCubemapBoxExitDistance( origin, localCubemapDirectionToBox( worldDir ) ) - localCubemap.position;
+
+		return all( bvec2( localCubemapContainsBoxPoint( origin ), dot( corrected, corrected ) > 1e-12 ) ) ? corrected : worldDir;
+
+	}
+
+	// The same correction for a probe given as an argument (a group blends several, oriented or
+	// not, so the box transform is always applied).
+	vec3 localCubemapCorrectDirection( const in LocalCubemap probe, const in vec3 worldOrigin, const in vec3 worldDir ) {
+
+		vec3 origin = ( probe.worldToBox * vec4( worldOrigin, 1.0 ) ).xyz;
+		vec3 dir = localCubemapSafeDirection( mat3( probe.worldToBox ) * worldDir );
+		vec3 furthest = max( ( probe.boxMax - origin ) / dir, ( probe.boxMin - origin ) / dir );
+		float exit = max( min( min( furthest.x, furthest.y ), furthest.z ), 0.0 );
+		vec3 corrected = worldOrigin + worldDir * exit - probe.position;
+		bool inside = all( greaterThanEqual( origin, probe.insideMin ) ) && all( lessThanEqual( origin, probe.insideMax ) );
+
+		return all( bvec2( inside, dot( corrected, corrected ) > 1e-12 ) ) ? corrected : worldDir;
 
 	}
 

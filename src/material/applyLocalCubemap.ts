@@ -101,9 +101,14 @@ function patchShader( shader: WebGLProgramParametersWithUniforms, material: Mate
 
 }
 
-function definesFor( kind: Kind, options: Required<LocalCubemapMaterialOptions>, groupSlots: number ): Record<string, string> {
+/** Set while the probe's boxMatrix is the identity: the shaders skip the box transform. The binding toggles it when the probe's update() changes that (one recompile). */
+export const AXIS_ALIGNED_DEFINE = 'LOCAL_CUBEMAP_AXIS_ALIGNED';
+
+function definesFor( kind: Kind, options: Required<LocalCubemapMaterialOptions>, probe: LocalCubemap, groupSlots: number ): Record<string, string> {
 
 	const defines: Record<string, string> = { USE_LOCAL_CUBEMAP: '' };
+	// A group's probes are each transformed in its own lookups: the one-probe fast path is not for it.
+	if ( groupSlots === 0 && probe.uniform.value.axisAligned ) defines[ AXIS_ALIGNED_DEFINE ] = '';
 	// The compiled maximum only: the probes in it are uniforms.
 	if ( groupSlots > 0 ) defines.LOCAL_CUBEMAP_GROUP = String( groupSlots );
 	if ( options.reflections ) {
@@ -202,8 +207,9 @@ export function applyLocalCubemap<T extends Material>( material: T, source: Loca
 		},
 	};
 
-	const defines = definesFor( kind, resolved, slots ? slots.size : 0 );
-	const programKey = `local-cubemap:${Object.entries( defines ).map( ( [ k, v ] ) => v ? `${k}=${v}` : k ).join( ',' )}`;
+	const defines = definesFor( kind, resolved, probe, slots ? slots.size : 0 );
+	// three's key holds the defines too; this one keeps out the box define, which the probe toggles.
+	const programKey = `local-cubemap:${Object.entries( defines ).filter( ( [ k ] ) => k !== AXIS_ALIGNED_DEFINE ).map( ( [ k, v ] ) => v ? `${k}=${v}` : k ).join( ',' )}`;
 
 	target.defines = { ...( binding.defines ?? {} ), ...defines };
 	if ( resolved.reflections ) target.envMap = probe.envMapFor( material );
@@ -349,6 +355,20 @@ const probeEvents = {
 		const target = material as unknown as EnvMapped;
 		const envMap = binding.probe.envMapFor( material );
 		if ( target.envMap !== envMap ) target.envMap = envMap;
+
+	},
+
+	/** The probe moved: uniforms carry that, but a box turned oriented (or back) switches the shader path. */
+	updated( material: Material ): void {
+
+		const defines = ( material as unknown as EnvMapped ).defines;
+		const probe = bindings.get( material )?.probe;
+		if ( ! defines || ! probe ) return;
+		const axisAligned = probe.uniform.value.axisAligned;
+		if ( axisAligned === ( AXIS_ALIGNED_DEFINE in defines ) ) return;
+		if ( axisAligned ) defines[ AXIS_ALIGNED_DEFINE ] = '';
+		else delete defines[ AXIS_ALIGNED_DEFINE ];
+		material.needsUpdate = true;
 
 	},
 

@@ -80,7 +80,8 @@ const CAPTURE_KEYS = [ 'layers', 'bounces' ] as const;
 
 function isCubeRenderTarget( value: unknown ): value is WebGLCubeRenderTarget {
 
-	return !! value && ( value as WebGLCubeRenderTarget ).isWebGLCubeRenderTarget === true;
+	// Read structurally: @types/three 0.170 does not declare the flag (three sets it in every release).
+	return !! value && ( value as { isWebGLCubeRenderTarget?: boolean } ).isWebGLCubeRenderTarget === true;
 
 }
 
@@ -277,6 +278,8 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 
 		}
 
+		// Bound materials follow through the shared uniforms; a box turned from world-aligned to
+		// oriented (or back) also switches their shader path (they listen: one recompile).
 		this.dispatchEvent( { type: 'update' } );
 		return this;
 

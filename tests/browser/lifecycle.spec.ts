@@ -27,12 +27,14 @@ test( 'materials with one configuration share one program per material type', as
 
 } );
 
-test( 'moving the probe, the box or its matrix changes the image without a recompile', async ( { page } ) => {
+test( 'moving the probe, the box or its matrix changes the image without a recompile (an AABB turned oriented: once)', async ( { page } ) => {
 
 	const result = await page.evaluate( () => window.lifecycle.moveWithoutRecompile() );
 	expect( result.errors ).toEqual( [] );
-	expect( result.distinctImages, 'each move changed the render' ).toBe( 4 );
-	expect( result.programsAfter ).toBe( result.programsBefore );
+	expect( result.distinctImages, 'each move changed the render' ).toBe( 5 );
+	expect( result.programsAfterMoves, 'moving the probe and its box' ).toBe( result.programsBefore );
+	expect( result.programsAfterOriented, 'world-aligned to oriented: one program per material type (Basic, Standard)' ).toBe( result.programsBefore + 2 );
+	expect( result.programsAfter, 'turning an oriented box further' ).toBe( result.programsAfterOriented );
 
 } );
 

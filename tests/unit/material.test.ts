@@ -63,10 +63,20 @@ describe( 'applyLocalCubemap', () => {
 		const shader = shaderFor( material );
 		material.onBeforeCompile( shader, {} as never );
 		const fragment = expand( shader.fragmentShader );
-		const bend = fragment.indexOf( 'reflectVec = normalize( mix( reflectVec, normal, pow4( roughness ) ) );' );
-		const toWorld = fragment.indexOf( 'reflectVec = transformDirectionByInverseViewMatrix( reflectVec, viewMatrix );' );
+		// The chunk's text differs by release (r187 / 0.170): the bend, the move to world space, the lookup.
+		const bend = Math.max(
+			fragment.indexOf( 'reflectVec = normalize( mix( reflectVec, normal, pow4( roughness ) ) );' ),
+			fragment.indexOf( 'reflectVec = normalize( mix( reflectVec, normal, roughness * roughness) );' ),
+		);
+		const toWorld = Math.max(
+			fragment.indexOf( 'reflectVec = transformDirectionByInverseViewMatrix( reflectVec, viewMatrix );' ),
+			fragment.indexOf( 'reflectVec = inverseTransformDirection( reflectVec, viewMatrix );' ), // 0.170
+		);
 		const correction = fragment.indexOf( 'reflectVec = localCubemapCorrectDirection' );
-		const lookup = fragment.indexOf( 'textureLod( envMap, envMapRotation * reflectVec, roughnessToMip( roughness ) )' );
+		const lookup = Math.max(
+			fragment.indexOf( 'textureLod( envMap, envMapRotation * reflectVec, roughnessToMip( roughness ) )' ),
+			fragment.indexOf( 'textureCubeUV( envMap, envMapRotation * reflectVec, roughness )' ), // 0.170
+		);
 		expect( bend ).toBeGreaterThan( 0 );
 		expect( toWorld ).toBeGreaterThan( bend );
 		expect( correction ).toBeGreaterThan( toWorld );
@@ -133,6 +143,41 @@ describe( 'applyLocalCubemap', () => {
 		} );
 
 	}
+
+	it( 'takes the box as a world-space AABB while boxMatrix is the identity, and recompiles once when it turns oriented or back', () => {
+
+		const p = probe();
+		const material = new MeshStandardMaterial();
+		const own = material.defines;
+		applyLocalCubemap( material, p );
+		const defines = () => ( material as unknown as { defines: Record<string, string> } ).defines;
+		expect( 'LOCAL_CUBEMAP_AXIS_ALIGNED' in defines() ).toBe( true );
+		const key = material.customProgramCacheKey();
+
+		let version = material.version;
+		p.boxMatrix.makeRotationY( 0.3 );
+		p.update();
+		expect( 'LOCAL_CUBEMAP_AXIS_ALIGNED' in defines() ).toBe( false );
+		expect( material.version ).toBe( version + 1 );
+		expect( material.customProgramCacheKey() ).toBe( key ); // three's own key holds the defines
+
+		version = material.version;
+		p.boxMatrix.makeRotationY( 0.5 ); // still oriented: nothing to recompile
+		p.update();
+		expect( material.version ).toBe( version );
+
+		p.boxMatrix.identity();
+		p.update();
+		expect( 'LOCAL_CUBEMAP_AXIS_ALIGNED' in defines() ).toBe( true );
+		expect( material.version ).toBe( version + 1 );
+
+		removeLocalCubemap( material );
+		expect( material.defines ).toBe( own );
+		p.boxMatrix.makeRotationY( 0.3 );
+		p.update(); // no longer bound: left alone
+		expect( material.defines ).toEqual( { STANDARD: '' } );
+
+	} );
 
 	it( 'rebinds when applied again, and forgets a disposed material', () => {
 

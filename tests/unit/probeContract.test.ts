@@ -10,7 +10,7 @@ import {
 	LOCAL_CUBEMAP_DIRECTIONAL_LIGHT, LOCAL_CUBEMAP_POINT_LIGHT, LOCAL_CUBEMAP_SPOT_LIGHT, LocalCubemap, applyLocalCubemap,
 	estimateCaptureBytes, getLocalCubemap,
 } from 'three-local-cubemap';
-import { localcubemap_shadow_pars_fragment } from 'three-local-cubemap/shaders';
+import { localcubemap_shadow_light_pars } from 'three-local-cubemap/shaders';
 import { boundMaterialCount } from '../../src/material/probeBindings.js';
 
 const box = () => new Box3( new Vector3( - 2, 0, - 2 ), new Vector3( 2, 3, 2 ) );
@@ -185,9 +185,9 @@ describe( 'probe events and shadow uniforms', () => {
 
 	} );
 
-	it( 'the light types have the same names and values in TypeScript and in the shadow chunk', () => {
+	it( 'the light types have the same names and values in TypeScript and in the shadow lights chunk (shared by both stages)', () => {
 
-		const defines = Object.fromEntries( [ ...localcubemap_shadow_pars_fragment.matchAll( /#define (LOCAL_CUBEMAP_\w+_LIGHT) (\d+)/g ) ].map( ( m ) => [ m[ 1 ], Number( m[ 2 ] ) ] ) );
+		const defines = Object.fromEntries( [ ...localcubemap_shadow_light_pars.matchAll( /#define (LOCAL_CUBEMAP_\w+_LIGHT) (\d+)/g ) ].map( ( m ) => [ m[ 1 ], Number( m[ 2 ] ) ] ) );
 		expect( defines ).toEqual( { LOCAL_CUBEMAP_POINT_LIGHT, LOCAL_CUBEMAP_SPOT_LIGHT, LOCAL_CUBEMAP_DIRECTIONAL_LIGHT } );
 		expect( new Set( Object.values( defines ) ).size ).toBe( 3 );
 

@@ -36,7 +36,11 @@ export const programScenarios = {
 
 	},
 
-	/** Moving the probe, its box or the box matrix changes the image and compiles nothing. */
+	/**
+	 * Moving the probe, its box or an oriented box's matrix changes the image and compiles nothing;
+	 * turning a world-aligned box oriented switches to the oriented shader path once (the AABB
+	 * fast path is a define): one program per material type, then none again.
+	 */
 	moveWithoutRecompile() {
 
 		const room = makeRoom();
@@ -47,8 +51,9 @@ export const programScenarios = {
 		ball.position.set( 0, 1, 0 );
 		room.scene.add( floor, ball );
 
+		const programs = () => renderer.info.programs?.length ?? 0;
 		renderer.render( room.scene, room.camera );
-		const programs = renderer.info.programs?.length ?? 0;
+		const programsBefore = programs();
 		const hashes = [ pixelsHash() ];
 
 		probe.position.set( 1.2, 1.1, - 0.8 );
@@ -60,13 +65,20 @@ export const programScenarios = {
 		probe.update();
 		renderer.render( room.scene, room.camera );
 		hashes.push( pixelsHash() );
+		const programsAfterMoves = programs();
 
 		probe.boxMatrix.makeRotationY( 0.3 );
 		probe.update();
 		renderer.render( room.scene, room.camera );
 		hashes.push( pixelsHash() );
+		const programsAfterOriented = programs();
 
-		return { programsBefore: programs, programsAfter: renderer.info.programs?.length ?? 0, distinctImages: new Set( hashes ).size, errors: glErrors( renderer ) };
+		probe.boxMatrix.makeRotationY( 0.5 );
+		probe.update();
+		renderer.render( room.scene, room.camera );
+		hashes.push( pixelsHash() );
+
+		return { programsBefore, programsAfterMoves, programsAfterOriented, programsAfter: programs(), distinctImages: new Set( hashes ).size, errors: glErrors( renderer ) };
 
 	},
 

@@ -1,6 +1,6 @@
 // Which lights are shadowed: combined with a shadow map, only the named ones, and the binding in
 // force after rebinding.
-import { BoxGeometry, Mesh, MeshLambertMaterial, PointLight, SpotLight, type Light, type Material } from 'three';
+import { BoxGeometry, Mesh, MeshLambertMaterial, PointLight, REVISION, SpotLight, type Light, type Material } from 'three';
 import { applyLocalCubemap, removeLocalCubemap } from 'three-local-cubemap';
 import { glErrors } from '../glErrors.js';
 import { renderer, makeLab, renderFloor, measure, DYNAMIC_LAYER } from './lab.js';
@@ -16,6 +16,12 @@ export const lightScenarios = {
 	combined( lightPosition: Vec3, lightTarget: Vec3, boxCentre: Vec3, boxSize: number, softness: number ) {
 
 		const lab = makeLab( ORACLE_ROOM );
+		// three before r176 renders a shadow map with the viewing camera's layers and ignores
+		// shadow.camera.layers (three.js #30877). There the walls keep out by their castShadow flag
+		// (the README's flag way) and the camera sees the box's layer (its footprint is off the
+		// points this test reads).
+		const shadowCameraLayers = Number( REVISION ) >= 176;
+		if ( ! shadowCameraLayers ) lab.camera.layers.enable( DYNAMIC_LAYER );
 		const light = new SpotLight( 0xffffff, 3, 0, 0.7, 0, 0 );
 		light.position.set( ...lightPosition );
 		light.target.position.set( ...lightTarget );
@@ -41,8 +47,10 @@ export const lightScenarios = {
 
 			light.castShadow = shadowMap;
 			if ( wallsInShadowMap ) light.shadow.camera.layers.enable( 0 );
+			if ( ! shadowCameraLayers ) for ( const wall of lab.walls ) wall.castShadow = wallsInShadowMap;
 			const image = renderFloor( lab, material );
 			light.shadow.camera.layers.set( DYNAMIC_LAYER );
+			if ( ! shadowCameraLayers ) for ( const wall of lab.walls ) wall.castShadow = true;
 			light.castShadow = false;
 			return image;
 
