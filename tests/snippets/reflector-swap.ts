@@ -2,7 +2,7 @@ import {
 	BoxGeometry, Color, HemisphereLight, Mesh, MeshLambertMaterial, PerspectiveCamera, PlaneGeometry, Scene,
 	SphereGeometry, WebGLRenderer,
 } from 'three';
-import { Reflector } from 'three/addons/objects/Reflector.js';
+import { Reflector } from 'three/examples/jsm/objects/Reflector.js';
 import { StereoReflector } from 'three-local-cubemap';
 
 const renderer = new WebGLRenderer( { antialias: true } );
