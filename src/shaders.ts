@@ -9,6 +9,7 @@ import reflectorVertex from '../shaders/localcubemap_reflector_vertex.glsl?raw';
 import reflectorParsFragment from '../shaders/localcubemap_reflector_pars_fragment.glsl?raw';
 import reflectorFragment from '../shaders/localcubemap_reflector_fragment.glsl?raw';
 import shadowParsFragment from '../shaders/localcubemap_shadow_pars_fragment.glsl?raw';
+import mirrorParsFragment from '../shaders/localcubemap_mirror_pars_fragment.glsl?raw';
 
 /** Varyings: world position (and, for MeshBasicMaterial, world normal). */
 export const localcubemap_pars_vertex: string = parsVertex;
@@ -34,3 +35,8 @@ export const localcubemap_reflector_vertex: string = reflectorVertex;
 export const localcubemap_reflector_pars_fragment: string = reflectorParsFragment;
 /** Computes `reflectorColor`: the planar reflection, over the corrected probe lookup in combined mode. */
 export const localcubemap_reflector_fragment: string = reflectorFragment;
+/**
+ * `localCubemapSampleMirror( corrected )`: the non-PBR lookup in the probe's cubemap, its level
+ * from the shorter axis of the pixel's footprint. Include after `envmap_common_pars_fragment`.
+ */
+export const localcubemap_mirror_pars_fragment: string = mirrorParsFragment;

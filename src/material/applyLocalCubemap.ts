@@ -69,7 +69,7 @@ function patchShader( shader: WebGLProgramParametersWithUniforms, material: Mate
 	shader.vertexShader = replaceInclude( shader.vertexShader, 'common', `#include <common>\n#include <${CHUNK_PREFIX}pars_vertex>`, 'vertex', material );
 	shader.vertexShader = replaceInclude( shader.vertexShader, 'worldpos_vertex', `#include <worldpos_vertex>\n#include <${CHUNK_PREFIX}vertex>`, 'vertex', material );
 
-	let fragment = replaceInclude( shader.fragmentShader, 'envmap_common_pars_fragment', `#include <${CHUNK_PREFIX}pars_fragment>\n#include <envmap_common_pars_fragment>`, 'fragment', material );
+	let fragment = replaceInclude( shader.fragmentShader, 'envmap_common_pars_fragment', `#include <${CHUNK_PREFIX}pars_fragment>\n#include <envmap_common_pars_fragment>\n#include <${CHUNK_PREFIX}mirror_pars_fragment>`, 'fragment', material );
 	fragment = kind === 'physical'
 		? replaceInclude( fragment, 'envmap_physical_pars_fragment', `#include <${CHUNK_PREFIX}envmap_physical_pars_fragment>`, 'fragment', material )
 		: replaceInclude( fragment, 'envmap_fragment', `#include <${CHUNK_PREFIX}envmap_fragment>`, 'fragment', material );

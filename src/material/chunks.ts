@@ -9,12 +9,13 @@ type ChunkTable = Record<string, string>;
 /** Anchors in three's chunks after which the correction goes, with the chunk each lives in. */
 const PHYSICAL_ANCHOR = /(reflectVec\s*=\s*(?:transformDirectionByInverseViewMatrix|inverseTransformDirection)\(\s*reflectVec\s*,\s*viewMatrix\s*\)\s*;)/;
 const BASIC_ANCHOR = /(\n[ \t]*#ifdef ENVMAP_TYPE_CUBE\b)/;
+/** The non-PBR cubemap lookup, filtered by the footprint's shorter axis. */
+const BASIC_LOOKUP = /textureCube\(\s*envMap\s*,\s*envMapRotation\s*\*\s*reflectVec\s*\)/;
 
 let registered = false;
 
-function patchChunk( name: string, anchor: RegExp, insert: ( match: string ) => string ): string {
+function patchChunk( name: string, anchor: RegExp, insert: ( match: string ) => string, source = ( ShaderChunk as unknown as ChunkTable )[ name ] ): string {
 
-	const source = ( ShaderChunk as unknown as ChunkTable )[ name ];
 	if ( typeof source !== 'string' || ! anchor.test( source ) ) {
 
 		throw new Error( `three-local-cubemap: THREE.ShaderChunk.${name} lacks the line the correction hooks onto (${anchor}); this three.js version is not supported` );
@@ -38,8 +39,9 @@ export function registerLocalCubemapChunks(): void {
 	for ( const [ name, source ] of Object.entries( chunks ) ) table[ name ] = source;
 
 	// three's own chunks with the correction spliced in, for applyLocalCubemap().
-	table[ `${CHUNK_PREFIX}envmap_fragment` ] = patchChunk( 'envmap_fragment', BASIC_ANCHOR,
+	const envmap = patchChunk( 'envmap_fragment', BASIC_ANCHOR,
 		( m ) => `\n#include <${CHUNK_PREFIX}reflection_fragment>${m}` );
+	table[ `${CHUNK_PREFIX}envmap_fragment` ] = patchChunk( 'envmap_fragment', BASIC_LOOKUP, () => 'localCubemapSampleMirror( reflectVec )', envmap );
 	table[ `${CHUNK_PREFIX}envmap_physical_pars_fragment` ] = patchChunk( 'envmap_physical_pars_fragment', PHYSICAL_ANCHOR,
 		( m ) => `${m}\n#include <${CHUNK_PREFIX}physical_reflection_fragment>` );
 

@@ -1,0 +1,16 @@
+#if defined( USE_LOCAL_CUBEMAP ) && defined( ENVMAP_TYPE_CUBE )
+
+	// A mirror's lookup in the probe's (mipmapped) cubemap, for Basic, Lambert and Phong. The GPU's
+	// own level comes from the longer axis of the pixel's footprint and blurs a curved mirror far
+	// more than a supersampled truth (the footprint is long and thin where the mirror curves away);
+	// the shorter axis keeps it sharp, and still filters where both axes minify (no sparkle).
+	// Texel angle: a face spans 2 units of tangent over its size.
+	vec4 localCubemapSampleMirror( const in vec3 corrected ) {
+
+		vec3 direction = envMapRotation * normalize( corrected );
+		float footprint = min( length( dFdx( direction ) ), length( dFdy( direction ) ) ) * 0.5 * float( textureSize( envMap, 0 ).x );
+		return textureLod( envMap, direction, max( log2( max( footprint, 1e-8 ) ), 0.0 ) );
+
+	}
+
+#endif
