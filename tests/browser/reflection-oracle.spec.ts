@@ -11,6 +11,9 @@ const CASES: Array<Omit<ReflectionVariant, 'correction'>> = [
 	{ material: 'standard', source: 'cubeTexture', oriented: false },
 	{ material: 'basic', source: 'capture', oriented: true },
 	{ material: 'standard', source: 'cubeTexture', oriented: true },
+	{ material: 'lambert', source: 'capture', oriented: false },
+	{ material: 'phong', source: 'capture', oriented: true },
+	{ material: 'physical', source: 'capture', oriented: false },
 ];
 
 for ( const c of CASES ) {
@@ -54,3 +57,39 @@ test( 'roughness still selects the blur of the corrected PBR lookup', async ( { 
 	expect( rough.fraction ).toBeLessThan( sharp.fraction );
 
 } );
+
+// The filtering: against a 4×4 supersampled trace of every sphere pixel (edges and silhouette
+// included), the default mipmapped probe must be at least as close as a cube target without
+// mipmaps (no blur, but aliasing where the mirror minifies the room), for every material.
+for ( const material of [ 'basic', 'lambert', 'phong', 'standard', 'physical' ] as const ) {
+
+	test( `mirror filtering matches a supersampled trace: ${material}`, async ( { page } ) => {
+
+		const problems = await watchPage( page );
+		await page.goto( '/tests/browser/pages/reflection-oracle.html' );
+		await page.waitForFunction( () => typeof window.runReflectionOracle === 'function' );
+		const run = ( v: Partial<ReflectionVariant> ) => page.evaluate( ( variant ) => window.runReflectionOracle( variant ), { material, source: 'capture', oriented: false, correction: true, ...v } as ReflectionVariant ) as Promise<OracleResult>;
+		const mipmapped = await run( {} );
+		const flat = await run( { mipmaps: false } );
+		const plain = await run( { correction: false } );
+		// The GPU's own level (implicit derivatives), the lookup before this fix: blurrier than the truth.
+		const implicit = await run( { mirrorLookup: 'return textureCube( envMap, envMapRotation * corrected );' } );
+		const f = ( r: OracleResult ) => `${r.supersampledError.toFixed( 2 )}/255 (silhouette ${r.silhouetteError.toFixed( 2 )}, cells ${( r.fraction * 100 ).toFixed( 1 )}%)`;
+		console.log( `${material}: default probe ${f( mipmapped )}; no-mipmap target ${f( flat )}; plain envMap ${f( plain )}; implicit level ${f( implicit )}` );
+
+		expect( problems.errors ).toEqual( [] );
+		expect( mipmapped.supersampledError ).toBeLessThanOrEqual( flat.supersampledError + 0.05 );
+		// No aliasing traded for the sharpness: the minified band is no worse than the no-mipmap target's either.
+		expect( mipmapped.silhouetteError ).toBeLessThanOrEqual( flat.silhouetteError + 0.05 );
+		// Negative control: the uncorrected envMap is far from the truth by the same measure.
+		expect( plain.supersampledError ).toBeGreaterThan( 2 * mipmapped.supersampledError );
+		if ( material === 'basic' || material === 'lambert' || material === 'phong' ) {
+
+			// Negative control of the filtering itself: the implicit level must fail the first bound.
+			expect( implicit.supersampledError ).toBeGreaterThan( flat.supersampledError + 1 );
+
+		}
+
+	} );
+
+}

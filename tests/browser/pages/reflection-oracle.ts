@@ -1,16 +1,21 @@
 // The reflection oracle: a checker room, an off-centre mirror sphere, a probe baked off-centre.
 // Every sphere pixel's expected wall cell comes from a CPU ray trace; the test counts matches.
+// A 4×4 supersampled trace of every sphere pixel measures the filtering too (blur and aliasing).
 import {
-	BufferGeometry, CubeTexture, DataTexture, DoubleSide, Float32BufferAttribute, LinearSRGBColorSpace, Matrix4, Mesh,
-	MeshBasicMaterial, MeshStandardMaterial, NoToneMapping, PerspectiveCamera, RGBAFormat, Scene, SphereGeometry, Vector3,
-	WebGLRenderer, Box3, type Material,
+	CubeTexture, DataTexture, HalfFloatType, LinearFilter, LinearSRGBColorSpace, Matrix4, Mesh, MeshBasicMaterial,
+	MeshLambertMaterial, MeshPhongMaterial, MeshPhysicalMaterial, MeshStandardMaterial, MixOperation, NoToneMapping,
+	PerspectiveCamera, RGBAFormat, Scene, SphereGeometry, Vector3, WebGLCubeRenderTarget, WebGLRenderer, Box3, type Material,
 } from 'three';
-import { LocalCubemap, applyLocalCubemap } from 'three-local-cubemap';
-import { CELLS, cellAt, cellColour, cellIndex, classifyColour, wallAxes, type CheckerRoomDescription } from '../../oracle/checkerRoom.js';
+import { LocalCubemap, applyLocalCubemap, registerLocalCubemapChunks } from 'three-local-cubemap';
+import { ShaderChunk } from 'three';
+import { cellAt, cellIndex, classifyColour, type CheckerRoomDescription } from '../../oracle/checkerRoom.js';
 import { exitBox, intersectSphere, reflect } from '../../oracle/raytrace.js';
+import { buildWalls, traceRoom } from './checkerRoomWalls.js';
+
+export type OracleMaterial = 'basic' | 'lambert' | 'phong' | 'standard' | 'physical';
 
 export interface ReflectionVariant {
-	material: 'basic' | 'standard';
+	material: OracleMaterial;
 	/** capture: probe.capture() into a cube render target; cubeTexture: a CubeTexture made from images. */
 	source: 'capture' | 'cubeTexture';
 	/** false: three.js's plain envMap, the negative control. */
@@ -19,6 +24,10 @@ export interface ReflectionVariant {
 	oriented: boolean;
 	/** Standard material only; default 0. */
 	roughness?: number;
+	/** false: capture into a cube target without mipmaps (the reference the default must match). Default true. */
+	mipmaps?: boolean;
+	/** Test-injected body of `localCubemapSampleMirror` (a negative control: the implicit-derivative lookup). */
+	mirrorLookup?: string;
 }
 
 export interface OracleResult {
@@ -28,6 +37,10 @@ export interface OracleResult {
 	spherePixels: number;
 	/** Mean colour difference between horizontal neighbours on the sphere: how sharp the reflection is. */
 	sharpness: number;
+	/** Mean |rendered − 4×4 supersampled trace| over every sphere pixel and channel, in 1/255. */
+	supersampledError: number;
+	/** The same over the silhouette band (|cos| < 0.3), where a mirror minifies the room most. */
+	silhouetteError: number;
 }
 
 declare global {
@@ -48,66 +61,6 @@ function roomMatrix( oriented: boolean ): Matrix4 {
 
 	const m = oriented ? new Matrix4().makeRotationY( 0.45 ).multiply( new Matrix4().makeRotationX( 0.12 ) ) : new Matrix4();
 	return m.setPosition( 1.3, 0.9, - 0.6 );
-
-}
-
-/** Six walls of CELLS×CELLS flat-coloured quads, in box space. */
-function buildWalls( room: CheckerRoomDescription ): Mesh[] {
-
-	const lo = [ room.min.x, room.min.y, room.min.z ];
-	const hi = [ room.max.x, room.max.y, room.max.z ];
-	const walls: Mesh[] = [];
-	for ( let wall = 0; wall < 6; wall ++ ) {
-
-		const [ axis, a, b ] = wallAxes( wall );
-		const fixed = wall % 2 === 0 ? hi[ axis ] : lo[ axis ];
-		const positions: number[] = [];
-		const colours: number[] = [];
-		const corner = ( u: number, v: number ) => {
-
-			const p = [ 0, 0, 0 ];
-			p[ axis ] = fixed;
-			p[ a ] = lo[ a ] + ( hi[ a ] - lo[ a ] ) * u / CELLS;
-			p[ b ] = lo[ b ] + ( hi[ b ] - lo[ b ] ) * v / CELLS;
-			return p;
-
-		};
-
-		for ( let i = 0; i < CELLS; i ++ ) for ( let j = 0; j < CELLS; j ++ ) {
-
-			const c = cellColour( cellIndex( { wall, i, j } ) );
-			const quad = [ corner( i, j ), corner( i + 1, j ), corner( i + 1, j + 1 ), corner( i, j ), corner( i + 1, j + 1 ), corner( i, j + 1 ) ];
-			for ( const p of quad ) {
-
-				positions.push( ...p );
-				colours.push( ...c );
-
-			}
-
-		}
-
-		const geometry = new BufferGeometry();
-		geometry.setAttribute( 'position', new Float32BufferAttribute( positions, 3 ) );
-		geometry.setAttribute( 'color', new Float32BufferAttribute( colours, 3 ) );
-		const mesh = new Mesh( geometry, new MeshBasicMaterial( { vertexColors: true, side: DoubleSide } ) );
-		mesh.matrixAutoUpdate = false;
-		mesh.matrix.copy( room.matrix );
-		walls.push( mesh );
-
-	}
-
-	return walls;
-
-}
-
-/** The colour the room shows along a world direction from a world point (CPU trace). */
-function traceRoom( room: CheckerRoomDescription, worldOrigin: Vector3, worldDirection: Vector3 ): [ number, number, number ] {
-
-	const inverse = room.matrix.clone().invert();
-	const origin = worldOrigin.clone().applyMatrix4( inverse );
-	const direction = worldDirection.clone().transformDirection( inverse );
-	const t = exitBox( { origin, direction }, room.min, room.max );
-	return cellColour( cellIndex( cellAt( room, origin.addScaledVector( direction, t ) ) ) );
 
 }
 
@@ -152,6 +105,44 @@ function paintCubeTexture( room: CheckerRoomDescription, probeWorld: Vector3, si
 
 }
 
+/** A mirror of each kind: Lambert and Phong mix the envMap in fully (MixOperation), PBR is a smooth metal. */
+function createMirror( kind: OracleMaterial, roughness = 0 ): Material {
+
+	switch ( kind ) {
+
+		case 'basic': return new MeshBasicMaterial( { color: 0xffffff } );
+		case 'lambert': return new MeshLambertMaterial( { color: 0xffffff, combine: MixOperation, reflectivity: 1 } );
+		case 'phong': return new MeshPhongMaterial( { color: 0xffffff, combine: MixOperation, reflectivity: 1, specular: 0x000000 } );
+		case 'standard': return new MeshStandardMaterial( { color: 0xffffff, metalness: 1, roughness } );
+		case 'physical': return new MeshPhysicalMaterial( { color: 0xffffff, metalness: 1, roughness } );
+
+	}
+
+}
+
+/** Replaces the mirror lookup's body for this material's program only (its own cache key). */
+function injectMirrorLookup( material: Material, body: string ): void {
+
+	registerLocalCubemapChunks();
+	const table = ShaderChunk as unknown as Record<string, string>;
+	const name = 'localcubemap_mirror_pars_fragment';
+	const original = table[ name ];
+	const injected = original.replace( /(vec4 localCubemapSampleMirror\([^)]*\)\s*\{)[\s\S]*?\n\t\}/, `$1\n${body}\n\t}` );
+	if ( injected === original ) throw new Error( 'mirror lookup not found in the chunk' );
+	material.onBeforeCompile = () => {
+
+		table[ name ] = injected;
+		queueMicrotask( () => {
+
+			table[ name ] = original;
+
+		} );
+
+	};
+	material.customProgramCacheKey = () => `mirror-injected:${body}`;
+
+}
+
 const renderer = new WebGLRenderer( { antialias: false, preserveDrawingBuffer: true } );
 renderer.setPixelRatio( 1 );
 renderer.setSize( WIDTH, HEIGHT );
@@ -174,12 +165,12 @@ window.runReflectionOracle = async ( variant: ReflectionVariant ): Promise<Oracl
 	const box = variant.oriented ? new Box3( LOCAL_MIN.clone(), LOCAL_MAX.clone() ) : new Box3( LOCAL_MIN.clone(), LOCAL_MAX.clone() ).applyMatrix4( matrix );
 	const boxMatrix = variant.oriented ? matrix : undefined;
 	const cubeTexture = variant.source === 'cubeTexture' ? paintCubeTexture( room, probeWorld, 128 ) : undefined;
-	const probe = new LocalCubemap( { position: probeWorld, box, boxMatrix, resolution: 256, texture: cubeTexture } );
+	const flatTarget = variant.mipmaps === false ? new WebGLCubeRenderTarget( 256, { type: HalfFloatType, generateMipmaps: false, minFilter: LinearFilter } ) : undefined;
+	const probe = new LocalCubemap( { position: probeWorld, box, boxMatrix, resolution: 256, texture: cubeTexture ?? flatTarget } );
 	if ( variant.source === 'capture' ) probe.capture( renderer, scene );
 
-	const material: Material = variant.material === 'basic'
-		? new MeshBasicMaterial( { color: 0xffffff } )
-		: new MeshStandardMaterial( { color: 0xffffff, metalness: 1, roughness: variant.roughness ?? 0 } );
+	const material = createMirror( variant.material, variant.roughness ?? 0 );
+	if ( variant.mirrorLookup !== undefined ) injectMirrorLookup( material, variant.mirrorLookup );
 	if ( variant.correction ) applyLocalCubemap( material, probe );
 	else ( material as MeshBasicMaterial ).envMap = probe.envMapFor( material );
 
@@ -201,6 +192,20 @@ window.runReflectionOracle = async ( variant: ReflectionVariant ): Promise<Oracl
 	const inverse = matrix.clone().invert();
 	const sphereLocal = SPHERE_LOCAL;
 	let considered = 0, matched = 0, spherePixels = 0, contrast = 0, pairs = 0;
+	let error = 0, silhouetteError = 0, silhouettePixels = 0;
+	const cameraLocal = camera.position.clone().applyMatrix4( inverse );
+	const truth = ( px: number, py: number ): [ number, number, number ] => {
+
+		const through = new Vector3( px / WIDTH * 2 - 1, py / HEIGHT * 2 - 1, 0.5 ).unproject( camera ).applyMatrix4( inverse );
+		const direction = through.sub( cameraLocal ).normalize();
+		const hit = intersectSphere( { origin: cameraLocal, direction }, SPHERE_LOCAL, SPHERE_RADIUS );
+		if ( hit === null ) return traceRoom( { ...room, matrix: new Matrix4() }, cameraLocal, direction );
+		const point = cameraLocal.clone().addScaledVector( direction, hit );
+		const normal = point.clone().sub( SPHERE_LOCAL ).divideScalar( SPHERE_RADIUS );
+		return traceRoom( { ...room, matrix: new Matrix4() }, point, reflect( direction, normal ) );
+
+	};
+
 	let previousOnSphere = false;
 	for ( let y = 0; y < HEIGHT; y ++ ) for ( let x = 0; x < WIDTH; x ++ ) {
 
@@ -224,7 +229,26 @@ window.runReflectionOracle = async ( variant: ReflectionVariant ): Promise<Oracl
 
 		const hit = origin.clone().addScaledVector( direction, t );
 		const normal = hit.clone().sub( sphereLocal ).divideScalar( SPHERE_RADIUS );
-		if ( Math.abs( direction.dot( normal ) ) < 0.3 ) continue; // silhouette: leave out
+
+		// The supersampled truth of every sphere pixel: 4×4 rays, averaged.
+		const expected = [ 0, 0, 0 ];
+		for ( let sy = 0; sy < 4; sy ++ ) for ( let sx = 0; sx < 4; sx ++ ) {
+
+			const c = truth( x + ( sx + 0.5 ) / 4, y + ( sy + 0.5 ) / 4 );
+			for ( let ch = 0; ch < 3; ch ++ ) expected[ ch ] += c[ ch ] / 16;
+
+		}
+
+		const p = ( y * WIDTH + x ) * 4;
+		const pixelError = ( Math.abs( pixels[ p ] - 255 * expected[ 0 ] ) + Math.abs( pixels[ p + 1 ] - 255 * expected[ 1 ] ) + Math.abs( pixels[ p + 2 ] - 255 * expected[ 2 ] ) ) / 3;
+		error += pixelError;
+		if ( Math.abs( direction.dot( normal ) ) < 0.3 ) {
+
+			silhouetteError += pixelError;
+			silhouettePixels ++;
+			continue; // silhouette: left out of the cell count
+
+		}
 
 		const reflected = reflect( direction, normal );
 		const exit = exitBox( { origin: hit, direction: reflected }, LOCAL_MIN, LOCAL_MAX );
@@ -249,8 +273,12 @@ window.runReflectionOracle = async ( variant: ReflectionVariant ): Promise<Oracl
 	material.dispose();
 	probe.dispose();
 	cubeTexture?.dispose();
+	flatTarget?.dispose();
 
-	return { considered, matched, fraction: considered ? matched / considered : 0, spherePixels, sharpness: pairs ? contrast / pairs : 0 };
+	return {
+		considered, matched, fraction: considered ? matched / considered : 0, spherePixels, sharpness: pairs ? contrast / pairs : 0,
+		supersampledError: spherePixels ? error / spherePixels : 0, silhouetteError: silhouettePixels ? silhouetteError / silhouettePixels : 0,
+	};
 
 };
 
