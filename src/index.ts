@@ -14,3 +14,6 @@ export type { EyeCamerasCallback } from './xr/eyeCameras.js';
 export { mirrorCamera, obliqueNearPlane, reflectionMatrix, eyeSeesMirror } from './xr/mirrorCamera.js';
 export type { MirrorCameraMatrices } from './xr/mirrorCamera.js';
 export type { LocalCubemapShadowOptions } from './shadow/shadowLights.js';
+export type { LocalCubemapRefractionOptions } from './refraction/refractionOptions.js';
+export { refractDirection, refractRay, refractedLookup, schlickFresnel, dispersionIors, transmittance } from './refraction/refractionModels.js';
+export type { RefractedRay } from './refraction/refractionModels.js';

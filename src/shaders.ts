@@ -10,6 +10,9 @@ import reflectorParsFragment from '../shaders/localcubemap_reflector_pars_fragme
 import reflectorFragment from '../shaders/localcubemap_reflector_fragment.glsl?raw';
 import shadowParsFragment from '../shaders/localcubemap_shadow_pars_fragment.glsl?raw';
 import mirrorParsFragment from '../shaders/localcubemap_mirror_pars_fragment.glsl?raw';
+import refractionParsFragment from '../shaders/localcubemap_refraction_pars_fragment.glsl?raw';
+import refractionFragment from '../shaders/localcubemap_refraction_fragment.glsl?raw';
+import refractionPhysicalFragment from '../shaders/localcubemap_refraction_physical_fragment.glsl?raw';
 
 /** Varyings: world position (and, for MeshBasicMaterial, world normal). */
 export const localcubemap_pars_vertex: string = parsVertex;
@@ -40,3 +43,13 @@ export const localcubemap_reflector_fragment: string = reflectorFragment;
  * from the shorter axis of the pixel's footprint. Include after `envmap_common_pars_fragment`.
  */
 export const localcubemap_mirror_pars_fragment: string = mirrorParsFragment;
+/**
+ * Refraction: the `localCubemapRefraction` uniform and the one- and two-interface models
+ * (`localCubemapRefractRay`, `localCubemapRefractedRadiance`, `localCubemapSchlickFresnel`). Needs
+ * `LOCAL_CUBEMAP_REFRACTION`, and after `localcubemap_mirror_pars_fragment` for non-PBR materials.
+ */
+export const localcubemap_refraction_pars_fragment: string = refractionParsFragment;
+/** Basic, Lambert, Phong: the refraction (mixed with `envColor` by Fresnel) in place of three's envmap blend. */
+export const localcubemap_refraction_fragment: string = refractionFragment;
+/** Standard, Physical: the refraction in the diffuse term, after `transmission_fragment`. */
+export const localcubemap_refraction_physical_fragment: string = refractionPhysicalFragment;

@@ -5,6 +5,8 @@ import { CHUNK_PREFIX, registerLocalCubemapChunks } from './chunks.js';
 import { createShadowUniforms, hasMipmaps, resolveShadows, type LocalCubemapShadowOptions } from '../shadow/shadowLights.js';
 import { MaterialUniforms } from './materialUniforms.js';
 import { registerShadowChunks, SHADOW_LIGHTS_CHUNK } from '../shadow/shadowChunks.js';
+import { createRefractionUniform, resolveRefraction, type LocalCubemapRefractionOptions, type RefractionUniform } from '../refraction/refractionOptions.js';
+import { takeOverTransmission } from '../refraction/physicalTransmission.js';
 
 export interface LocalCubemapMaterialOptions {
 	/** Parallax-corrected reflections of the probe's cubemap. Default true. */
@@ -14,6 +16,17 @@ export interface LocalCubemapMaterialOptions {
 	 * openings). Lambert, Phong, Standard and Physical materials. Default none.
 	 */
 	shadows?: LocalCubemapShadowOptions[];
+	/**
+	 * Refraction of the room through the object, corrected against the box like the reflections
+	 * (mixed with them by Fresnel when both are on). All five materials. Default none.
+	 */
+	refraction?: LocalCubemapRefractionOptions | null;
+}
+
+interface ResolvedOptions {
+	reflections: boolean;
+	shadows: ReturnType<typeof resolveShadows>;
+	refraction: Required<LocalCubemapRefractionOptions> | null;
 }
 
 /** What applyLocalCubemap changed, to put back exactly. */
@@ -28,12 +41,14 @@ interface Binding {
 	/** EventDispatcher creates `_listeners` on first use; an exact restore removes it again. */
 	ownListeners: boolean;
 	onDispose: () => void;
+	/** Puts back a MeshPhysicalMaterial's transmission the refraction took over. */
+	restoreTransmission: ( () => void ) | null;
 }
 
 type EnvMapped = Material & { envMap: Texture | null; defines?: Record<string, unknown> };
 
 const WHERE = 'applyLocalCubemap';
-const KNOWN_OPTIONS = new Set( [ 'reflections', 'shadows' ] );
+const KNOWN_OPTIONS = new Set( [ 'reflections', 'shadows', 'refraction' ] );
 const bindings = new WeakMap<Material, Binding>();
 /** Each material's uniforms, kept across bindings (see MaterialUniforms). */
 const materialUniforms = new WeakMap<Material, MaterialUniforms>();
@@ -64,15 +79,21 @@ function replaceInclude( source: string, include: string, replacement: string, s
 
 }
 
-function patchShader( shader: WebGLProgramParametersWithUniforms, material: Material, kind: Kind, shadows: boolean ): void {
+function patchShader( shader: WebGLProgramParametersWithUniforms, material: Material, kind: Kind, shadows: boolean, refraction: boolean ): void {
 
 	shader.vertexShader = replaceInclude( shader.vertexShader, 'common', `#include <common>\n#include <${CHUNK_PREFIX}pars_vertex>`, 'vertex', material );
 	shader.vertexShader = replaceInclude( shader.vertexShader, 'worldpos_vertex', `#include <worldpos_vertex>\n#include <${CHUNK_PREFIX}vertex>`, 'vertex', material );
 
-	let fragment = replaceInclude( shader.fragmentShader, 'envmap_common_pars_fragment', `#include <${CHUNK_PREFIX}pars_fragment>\n#include <envmap_common_pars_fragment>\n#include <${CHUNK_PREFIX}mirror_pars_fragment>`, 'fragment', material );
+	let fragment = replaceInclude( shader.fragmentShader, 'envmap_common_pars_fragment', `#include <${CHUNK_PREFIX}pars_fragment>\n#include <envmap_common_pars_fragment>\n#include <${CHUNK_PREFIX}mirror_pars_fragment>\n#include <${CHUNK_PREFIX}refraction_pars_fragment>`, 'fragment', material );
 	fragment = kind === 'physical'
 		? replaceInclude( fragment, 'envmap_physical_pars_fragment', `#include <${CHUNK_PREFIX}envmap_physical_pars_fragment>`, 'fragment', material )
 		: replaceInclude( fragment, 'envmap_fragment', `#include <${CHUNK_PREFIX}envmap_fragment>`, 'fragment', material );
+	if ( refraction && kind === 'physical' ) {
+
+		fragment = replaceInclude( fragment, 'transmission_fragment', `#include <transmission_fragment>\n#include <${CHUNK_PREFIX}refraction_physical_fragment>`, 'fragment', material );
+
+	}
+
 	if ( shadows ) {
 
 		fragment = replaceInclude( fragment, 'lights_pars_begin', `#include <lights_pars_begin>\n#include <${CHUNK_PREFIX}shadow_pars_fragment>`, 'fragment', material );
@@ -84,15 +105,13 @@ function patchShader( shader: WebGLProgramParametersWithUniforms, material: Mate
 
 }
 
-function definesFor( kind: Kind, options: Required<LocalCubemapMaterialOptions> ): Record<string, string> {
+function definesFor( kind: Kind, options: ResolvedOptions ): Record<string, string> {
 
 	const defines: Record<string, string> = { USE_LOCAL_CUBEMAP: '' };
-	if ( options.reflections ) {
-
-		defines.LOCAL_CUBEMAP_REFLECTION = '';
-		if ( kind === 'basic' ) defines.LOCAL_CUBEMAP_WORLD_NORMAL = '';
-
-	}
+	if ( options.reflections ) defines.LOCAL_CUBEMAP_REFLECTION = '';
+	// ior, thickness, dispersion and absorption are uniforms: every refracting material of a type shares one program.
+	if ( options.refraction ) defines.LOCAL_CUBEMAP_REFRACTION = '';
+	if ( kind === 'basic' && ( options.reflections || options.refraction ) ) defines.LOCAL_CUBEMAP_WORLD_NORMAL = '';
 
 	// The count only: materials shadowing the same number of lights share a program.
 	if ( options.shadows.length > 0 ) defines.LOCAL_CUBEMAP_SHADOWS = String( options.shadows.length );
@@ -101,7 +120,7 @@ function definesFor( kind: Kind, options: Required<LocalCubemapMaterialOptions> 
 
 }
 
-function resolveOptions( options: LocalCubemapMaterialOptions ): Required<LocalCubemapMaterialOptions> {
+function resolveOptions( options: LocalCubemapMaterialOptions ): ResolvedOptions {
 
 	if ( options === null || typeof options !== 'object' ) fail( WHERE, `options must be an object, got ${describeValue( options )}` );
 	for ( const key of Object.keys( options ) ) {
@@ -112,7 +131,8 @@ function resolveOptions( options: LocalCubemapMaterialOptions ): Required<LocalC
 
 	const reflections = options.reflections ?? true;
 	if ( typeof reflections !== 'boolean' ) fail( WHERE, `option reflections must be a boolean, got ${describeValue( reflections )}` );
-	return { reflections, shadows: resolveShadows( WHERE, options.shadows ) };
+	const refraction = options.refraction === undefined || options.refraction === null ? null : resolveRefraction( WHERE, options.refraction );
+	return { reflections, shadows: resolveShadows( WHERE, options.shadows ), refraction };
 
 }
 
@@ -151,6 +171,8 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 	registerLocalCubemapChunks();
 	if ( shadowed ) registerShadowChunks();
 	const shadowUniforms = shadowed ? createShadowUniforms( probe, resolved.shadows ) : null;
+	const refraction: RefractionUniform | null = resolved.refraction ? createRefractionUniform( resolved.refraction ) : null;
+	const refracting = refraction !== null;
 
 	const target = material as unknown as EnvMapped;
 	const own = ( name: string ) => Object.prototype.hasOwnProperty.call( material, name );
@@ -171,22 +193,24 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 			probe.materials.delete( material );
 
 		},
+		restoreTransmission: refraction ? takeOverTransmission( material, refraction ) : null,
 	};
 
 	const defines = definesFor( kind, resolved );
 	const programKey = `local-cubemap:${Object.entries( defines ).map( ( [ k, v ] ) => v ? `${k}=${v}` : k ).join( ',' )}`;
 
 	target.defines = { ...( binding.defines ?? {} ), ...defines };
-	if ( resolved.reflections ) target.envMap = probe.envMapFor( material );
+	// Refraction samples the probe through the envMap too.
+	if ( resolved.reflections || refracting ) target.envMap = probe.envMapFor( material );
 
 	const uniforms = materialUniforms.get( material ) ?? new MaterialUniforms();
-	uniforms.bind( probe, shadowUniforms );
+	uniforms.bind( probe, shadowUniforms, refraction );
 	materialUniforms.set( material, uniforms );
 
 	material.onBeforeCompile = function ( this: Material, shader: WebGLProgramParametersWithUniforms, renderer: WebGLRenderer ) {
 
 		previousOnBeforeCompile.call( this, shader, renderer );
-		patchShader( shader, material, kind, shadowed );
+		patchShader( shader, material, kind, shadowed, refracting );
 		// All entries, whatever this binding uses: a later binding may reuse this compile's uniforms.
 		Object.assign( shader.uniforms, uniforms.entries );
 
@@ -222,6 +246,7 @@ export function removeLocalCubemap<T extends Material>( material: T ): T {
 
 	restore( 'onBeforeCompile', binding.ownOnBeforeCompile, binding.onBeforeCompile );
 	restore( 'customProgramCacheKey', binding.ownCustomProgramCacheKey, binding.customProgramCacheKey );
+	binding.restoreTransmission?.();
 	target.envMap = binding.envMap;
 	if ( binding.defines === undefined ) delete target.defines;
 	else target.defines = binding.defines;

@@ -9,8 +9,9 @@ type ChunkTable = Record<string, string>;
 /** Anchors in three's chunks after which the correction goes, with the chunk each lives in. */
 const PHYSICAL_ANCHOR = /(reflectVec\s*=\s*(?:transformDirectionByInverseViewMatrix|inverseTransformDirection)\(\s*reflectVec\s*,\s*viewMatrix\s*\)\s*;)/;
 const BASIC_ANCHOR = /(\n[ \t]*#ifdef ENVMAP_TYPE_CUBE\b)/;
-/** The non-PBR cubemap lookup, filtered by the footprint's shorter axis. */
+/** The non-PBR cubemap lookup (filtered by the footprint's shorter axis) and the blend (refraction replaces it). */
 const BASIC_LOOKUP = /textureCube\(\s*envMap\s*,\s*envMapRotation\s*\*\s*reflectVec\s*\)/;
+const BASIC_BLEND = /(\n[ \t]*#ifdef ENVMAP_BLENDING_MULTIPLY\b[\s\S]*?#endif)/;
 
 let registered = false;
 
@@ -39,9 +40,11 @@ export function registerLocalCubemapChunks(): void {
 	for ( const [ name, source ] of Object.entries( chunks ) ) table[ name ] = source;
 
 	// three's own chunks with the correction spliced in, for applyLocalCubemap().
-	const envmap = patchChunk( 'envmap_fragment', BASIC_ANCHOR,
+	let envmap = patchChunk( 'envmap_fragment', BASIC_ANCHOR,
 		( m ) => `\n#include <${CHUNK_PREFIX}reflection_fragment>${m}` );
-	table[ `${CHUNK_PREFIX}envmap_fragment` ] = patchChunk( 'envmap_fragment', BASIC_LOOKUP, () => 'localCubemapSampleMirror( reflectVec )', envmap );
+	envmap = patchChunk( 'envmap_fragment', BASIC_LOOKUP, () => 'localCubemapSampleMirror( reflectVec )', envmap );
+	table[ `${CHUNK_PREFIX}envmap_fragment` ] = patchChunk( 'envmap_fragment', BASIC_BLEND,
+		( m ) => `\n#ifdef LOCAL_CUBEMAP_REFRACTION\n#include <${CHUNK_PREFIX}refraction_fragment>\n#else${m}\n#endif`, envmap );
 	table[ `${CHUNK_PREFIX}envmap_physical_pars_fragment` ] = patchChunk( 'envmap_physical_pars_fragment', PHYSICAL_ANCHOR,
 		( m ) => `${m}\n#include <${CHUNK_PREFIX}physical_reflection_fragment>` );
 

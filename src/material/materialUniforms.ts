@@ -1,5 +1,6 @@
 import type { LocalCubemap } from '../probe/LocalCubemap.js';
 import type { ShadowLightUniform, ShadowUniforms } from '../shadow/shadowLights.js';
+import { NO_REFRACTION, type RefractionUniform } from '../refraction/refractionOptions.js';
 
 const NO_LIGHTS: ShadowLightUniform[] = [];
 
@@ -14,6 +15,7 @@ export class MaterialUniforms {
 
 	private probe: LocalCubemap | null = null;
 	private shadows: ShadowUniforms | null = null;
+	private refraction: RefractionUniform | null = null;
 	readonly entries: Readonly<Record<string, { readonly value: unknown }>>;
 
 	constructor() {
@@ -26,15 +28,17 @@ export class MaterialUniforms {
 			localCubemapShadowMap: { get value() { return self.shadows?.localCubemapShadowMap.value ?? null; } },
 			localCubemapShadowMaxLevel: { get value() { return self.shadows?.localCubemapShadowMaxLevel.value ?? 0; } },
 			localCubemapShadowFlipX: { get value() { return self.shadows?.localCubemapShadowFlipX.value ?? 1; } },
+			localCubemapRefraction: { get value() { return self.refraction ?? NO_REFRACTION; } },
 		};
 
 	}
 
 	/** Points every entry at this binding. */
-	bind( probe: LocalCubemap, shadows: ShadowUniforms | null ): void {
+	bind( probe: LocalCubemap, shadows: ShadowUniforms | null, refraction: RefractionUniform | null = null ): void {
 
 		this.probe = probe;
 		this.shadows = shadows;
+		this.refraction = refraction;
 
 	}
 

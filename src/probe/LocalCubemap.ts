@@ -303,9 +303,9 @@ export class LocalCubemap {
 	/** @internal Gives a bound material the texture it should sample now. */
 	refreshEnvMap( material: Material ): void {
 
-		// A material bound with { reflections: false } (shadows only) keeps its own envMap.
+		// A material bound with { reflections: false } and no refraction (shadows only) keeps its own envMap.
 		const defines = ( material as unknown as { defines?: Record<string, unknown> } ).defines;
-		if ( ! defines || ! ( 'LOCAL_CUBEMAP_REFLECTION' in defines ) ) return;
+		if ( ! defines || ! ( 'LOCAL_CUBEMAP_REFLECTION' in defines || 'LOCAL_CUBEMAP_REFRACTION' in defines ) ) return;
 
 		const holder = material as unknown as { envMap: Texture | null };
 		const envMap = this.envMapFor( material );
