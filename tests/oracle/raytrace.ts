@@ -53,3 +53,18 @@ export function reflect( incident: Vector3, normal: Vector3 ): Vector3 {
 	return incident.clone().sub( normal.clone().multiplyScalar( 2 * incident.dot( normal ) ) );
 
 }
+
+/**
+ * Snell's law for a unit incident direction and a unit normal facing against it, eta = n1 / n2:
+ * the tangential part scales by eta, the normal part is what keeps the result unit length.
+ * null on total internal reflection.
+ */
+export function snell( incident: Vector3, normal: Vector3, eta: number ): Vector3 | null {
+
+	const cosIncident = - incident.dot( normal );
+	const tangential = incident.clone().addScaledVector( normal, cosIncident ).multiplyScalar( eta );
+	const sin2 = tangential.lengthSq();
+	if ( sin2 > 1 ) return null;
+	return tangential.addScaledVector( normal, - Math.sqrt( 1 - sin2 ) );
+
+}
