@@ -10,6 +10,8 @@ import reflectorParsFragment from '../shaders/localcubemap_reflector_pars_fragme
 import reflectorFragment from '../shaders/localcubemap_reflector_fragment.glsl?raw';
 import shadowParsFragment from '../shaders/localcubemap_shadow_pars_fragment.glsl?raw';
 import mirrorParsFragment from '../shaders/localcubemap_mirror_pars_fragment.glsl?raw';
+import distanceRoughnessParsFragment from '../shaders/localcubemap_distance_roughness_pars_fragment.glsl?raw';
+import distanceRoughnessFragment from '../shaders/localcubemap_distance_roughness_fragment.glsl?raw';
 import refractionParsFragment from '../shaders/localcubemap_refraction_pars_fragment.glsl?raw';
 import refractionFragment from '../shaders/localcubemap_refraction_fragment.glsl?raw';
 import refractionPhysicalFragment from '../shaders/localcubemap_refraction_physical_fragment.glsl?raw';
@@ -53,3 +55,7 @@ export const localcubemap_refraction_pars_fragment: string = refractionParsFragm
 export const localcubemap_refraction_fragment: string = refractionFragment;
 /** Standard, Physical: the refraction in the diffuse term, after `transmission_fragment`. */
 export const localcubemap_refraction_physical_fragment: string = refractionPhysicalFragment;
+/** The probe's distance-based roughness (`localCubemapLookupRoughness`); needs `localcubemap_pars_fragment` before it. */
+export const localcubemap_distance_roughness_pars_fragment: string = distanceRoughnessParsFragment;
+/** Declares `localCubemapRoughness` inside three's getIBLRadiance, before the correction. */
+export const localcubemap_distance_roughness_fragment: string = distanceRoughnessFragment;

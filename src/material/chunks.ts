@@ -11,11 +11,13 @@ const PHYSICAL_ANCHOR = /(reflectVec\s*=\s*(?:transformDirectionByInverseViewMat
 const BASIC_ANCHOR = /(\n[ \t]*#ifdef ENVMAP_TYPE_CUBE\b)/;
 /** The non-PBR cubemap lookup (filtered by the footprint's shorter axis) and the blend (refraction replaces it). */
 const BASIC_LOOKUP = /textureCube\(\s*envMap\s*,\s*envMapRotation\s*\*\s*reflectVec\s*\)/;
+/** The PBR radiance lookup's level: the distance-based roughness picks it. */
+const PHYSICAL_LOOKUP = /(textureLod\(\s*envMap\s*,\s*envMapRotation\s*\*\s*reflectVec\s*,\s*roughnessToMip\(\s*)roughness(\s*\)\s*\))/;
 const BASIC_BLEND = /(\n[ \t]*#ifdef ENVMAP_BLENDING_MULTIPLY\b[\s\S]*?#endif)/;
 
 let registered = false;
 
-function patchChunk( name: string, anchor: RegExp, insert: ( match: string ) => string, source = ( ShaderChunk as unknown as ChunkTable )[ name ] ): string {
+function patchChunk( name: string, anchor: RegExp, insert: ( match: string, ...groups: string[] ) => string, source = ( ShaderChunk as unknown as ChunkTable )[ name ] ): string {
 
 	if ( typeof source !== 'string' || ! anchor.test( source ) ) {
 
@@ -45,8 +47,10 @@ export function registerLocalCubemapChunks(): void {
 	envmap = patchChunk( 'envmap_fragment', BASIC_LOOKUP, () => 'localCubemapSampleMirror( reflectVec )', envmap );
 	table[ `${CHUNK_PREFIX}envmap_fragment` ] = patchChunk( 'envmap_fragment', BASIC_BLEND,
 		( m ) => `\n#ifdef LOCAL_CUBEMAP_REFRACTION\n#include <${CHUNK_PREFIX}refraction_fragment>\n#else${m}\n#endif`, envmap );
-	table[ `${CHUNK_PREFIX}envmap_physical_pars_fragment` ] = patchChunk( 'envmap_physical_pars_fragment', PHYSICAL_ANCHOR,
-		( m ) => `${m}\n#include <${CHUNK_PREFIX}physical_reflection_fragment>` );
+	const physical = patchChunk( 'envmap_physical_pars_fragment', PHYSICAL_ANCHOR,
+		( m ) => `${m}\n#include <${CHUNK_PREFIX}distance_roughness_fragment>\n#include <${CHUNK_PREFIX}physical_reflection_fragment>` );
+	table[ `${CHUNK_PREFIX}envmap_physical_pars_fragment` ] = `#include <${CHUNK_PREFIX}distance_roughness_pars_fragment>\n` +
+		patchChunk( 'envmap_physical_pars_fragment', PHYSICAL_LOOKUP, ( _, before: string, after: string ) => `${before}localCubemapRoughness${after}`, physical );
 
 	registered = true;
 

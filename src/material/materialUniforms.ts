@@ -24,6 +24,7 @@ export class MaterialUniforms {
 		const self = this;
 		this.entries = {
 			localCubemap: { get value() { return self.probe?.uniform.value ?? null; } },
+			localCubemapDistanceRoughness: { get value() { return self.probe?.distanceRoughness ?? 0; } },
 			localCubemapShadowLights: { get value() { return self.shadows?.localCubemapShadowLights.value ?? NO_LIGHTS; } },
 			localCubemapShadowMap: { get value() { return self.shadows?.localCubemapShadowMap.value ?? null; } },
 			localCubemapShadowMaxLevel: { get value() { return self.shadows?.localCubemapShadowMaxLevel.value ?? 0; } },

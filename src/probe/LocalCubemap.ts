@@ -70,6 +70,26 @@ export class LocalCubemap {
 	readonly near: number;
 	readonly far: number;
 
+	private distanceRoughnessAmount = 0;
+
+	/**
+	 * Distance-based roughness of PBR reflections (Unity HDRP's, after Frostbite): 0 (default) keeps
+	 * the material's roughness; 1 sharpens a rough reflection where it touches what it reflects
+	 * (contact), the full roughness far away. A uniform: changing it recompiles nothing.
+	 */
+	get distanceRoughness(): number {
+
+		return this.distanceRoughnessAmount;
+
+	}
+
+	set distanceRoughness( value: number ) {
+
+		if ( typeof value !== 'number' || ! ( value >= 0 && value <= 1 ) ) fail( WHERE, `distanceRoughness must be a number from 0 to 1, got ${describeValue( value )}` );
+		this.distanceRoughnessAmount = value;
+
+	}
+
 	/** @internal Materials bound by applyLocalCubemap(); the probe refreshes their envMap after a capture. */
 	readonly materials = new Set<Material>();
 

@@ -77,7 +77,7 @@ describe( 'applyLocalCubemap', () => {
 		const bend = fragment.indexOf( 'reflectVec = normalize( mix( reflectVec, normal, pow4( roughness ) ) );' );
 		const toWorld = fragment.indexOf( 'reflectVec = transformDirectionByInverseViewMatrix( reflectVec, viewMatrix );' );
 		const correction = fragment.indexOf( 'reflectVec = localCubemapCorrectDirection' );
-		const lookup = fragment.indexOf( 'textureLod( envMap, envMapRotation * reflectVec, roughnessToMip( roughness ) )' );
+		const lookup = fragment.indexOf( 'textureLod( envMap, envMapRotation * reflectVec, roughnessToMip( localCubemapRoughness ) )' );
 		expect( bend ).toBeGreaterThan( 0 );
 		expect( toWorld ).toBeGreaterThan( bend );
 		expect( correction ).toBeGreaterThan( toWorld );
