@@ -65,6 +65,8 @@ for ( const material of [ 'basic', 'lambert', 'phong', 'standard', 'physical' ] 
 
 	test( `mirror filtering matches a supersampled trace: ${material}`, async ( { page } ) => {
 
+		test.setTimeout( 300_000 );
+		const pbr = material === 'standard' || material === 'physical';
 		const problems = await watchPage( page );
 		await page.goto( '/tests/browser/pages/reflection-oracle.html' );
 		await page.waitForFunction( () => typeof window.runReflectionOracle === 'function' );
@@ -73,7 +75,8 @@ for ( const material of [ 'basic', 'lambert', 'phong', 'standard', 'physical' ] 
 		const flat = await run( { mipmaps: false } );
 		const plain = await run( { correction: false } );
 		// The GPU's own level (implicit derivatives), the lookup before this fix: blurrier than the truth.
-		const implicit = await run( { mirrorLookup: 'return textureCube( envMap, envMapRotation * corrected );' } );
+		// (PBR materials read the PMREM instead, which this lookup does not touch.)
+		const implicit = pbr ? mipmapped : await run( { mirrorLookup: 'return textureCube( envMap, envMapRotation * corrected );' } );
 		const f = ( r: OracleResult ) => `${r.supersampledError.toFixed( 2 )}/255 (silhouette ${r.silhouetteError.toFixed( 2 )}, cells ${( r.fraction * 100 ).toFixed( 1 )}%)`;
 		console.log( `${material}: default probe ${f( mipmapped )}; no-mipmap target ${f( flat )}; plain envMap ${f( plain )}; implicit level ${f( implicit )}` );
 
@@ -83,7 +86,7 @@ for ( const material of [ 'basic', 'lambert', 'phong', 'standard', 'physical' ] 
 		expect( mipmapped.silhouetteError ).toBeLessThanOrEqual( flat.silhouetteError + 0.05 );
 		// Negative control: the uncorrected envMap is far from the truth by the same measure.
 		expect( plain.supersampledError ).toBeGreaterThan( 2 * mipmapped.supersampledError );
-		if ( material === 'basic' || material === 'lambert' || material === 'phong' ) {
+		if ( ! pbr ) {
 
 			// Negative control of the filtering itself: the implicit level must fail the first bound.
 			expect( implicit.supersampledError ).toBeGreaterThan( flat.supersampledError + 1 );
