@@ -1,7 +1,8 @@
 // Runs one benchmark variant in this page: fixed frames of the Ice Cave, each timed from the
 // start of its render to the end of the GPU work (gl.finish plus a one-pixel read, so a
 // software rasterizer has really drawn it).
-import { PerspectiveCamera, WebGLRenderer, type Light, type Mesh, type MeshStandardMaterial } from 'three';
+import { Mesh, MeshPhysicalMaterial, PerspectiveCamera, SphereGeometry, WebGLRenderer, type Light, type MeshStandardMaterial } from 'three';
+import { applyLocalCubemap } from 'three-local-cubemap';
 import { XRDevice, metaQuest3 } from 'iwer';
 import { createIceCave, DYNAMIC_LAYER, POOL_LAYER, type IceCave } from '../../examples/ice-cave/cave.js';
 import { VARIANTS } from './variants.js';
@@ -103,6 +104,18 @@ async function run( name: string, frames: number, repetitions: number ): Promise
 
 	}
 
+	let glass: Mesh<SphereGeometry, MeshPhysicalMaterial> | null = null;
+	if ( variant.glass ) {
+
+		// In front of the viewer, out of the capture (dynamic layer): the same object both ways.
+		glass = new Mesh( new SphereGeometry( 0.6, 64, 32 ), new MeshPhysicalMaterial( { roughness: 0, metalness: 0, transmission: 1, thickness: 1.2 } ) );
+		glass.position.lerpVectors( cave.start.position, cave.start.target, 0.45 );
+		glass.layers.set( DYNAMIC_LAYER );
+		cave.scene.add( glass );
+		if ( variant.glass === 'localRefraction' ) applyLocalCubemap( glass.material, cave.probe, { refraction: { ior: 1.5, thickness: 1.2 } } );
+
+	}
+
 	const camera = new PerspectiveCamera( 65, width / height, 0.05, 100 );
 	camera.position.copy( cave.start.position );
 	camera.lookAt( cave.start.target );
@@ -160,6 +173,8 @@ async function run( name: string, frames: number, repetitions: number ): Promise
 
 	} );
 	cave.dispose();
+	glass?.geometry.dispose();
+	glass?.material.dispose();
 	return { variant: name, repetitions: results, budget: budget! };
 
 }

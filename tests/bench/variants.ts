@@ -12,6 +12,8 @@ export interface BenchVariant {
 	pointLightShadowMap?: boolean;
 	/** The variant this one is divided by in the ratio table. */
 	baseline: string;
+	/** A glass sphere in view: local-cubemap refraction, or three.js's MeshPhysicalMaterial transmission. */
+	glass?: 'localRefraction' | 'threeTransmission';
 }
 
 const none: CaveTechniques = { reflections: 'plain', cubemapShadows: false, shadowMaps: 'none', pool: 'none' };
@@ -24,6 +26,9 @@ export const VARIANTS: BenchVariant[] = [
 	{ name: 'three-reflector', label: "instead: three.js's Reflector for the pool", techniques: { ...none, pool: 'threeReflector' }, xr: false, baseline: 'baseline' },
 	{ name: 'point-shadow-map', label: 'instead: point light shadow map every frame', techniques: { ...none, shadowMaps: 'sunAndPointLight' }, xr: false, pointLightShadowMap: true, baseline: 'baseline' },
 	{ name: 'stereo-reflector-mono', label: 'StereoReflector (full mirror), mono', techniques: { ...none, pool: 'mirror' }, xr: false, baseline: 'baseline' },
+	// The same glass sphere both ways: the ratio of the two rows is what the refraction saves.
+	{ name: 'glass-three-transmission', label: "glass sphere: three.js's MeshPhysicalMaterial transmission", techniques: none, xr: false, glass: 'threeTransmission', baseline: 'baseline' },
+	{ name: 'glass-local-refraction', label: 'glass sphere: local cubemap refraction (transmission pass replaced)', techniques: none, xr: false, glass: 'localRefraction', baseline: 'baseline' },
 	{ name: 'xr-baseline', label: 'XR baseline: both eyes, no pool', techniques: none, xr: true, baseline: 'xr-baseline' },
 	{ name: 'xr-stereo-reflector', label: 'XR: StereoReflector (full mirror), both eyes', techniques: { ...none, pool: 'mirror' }, xr: true, baseline: 'xr-baseline' },
 	{ name: 'xr-three-reflector', label: "XR: three.js's Reflector", techniques: { ...none, pool: 'threeReflector' }, xr: true, baseline: 'xr-baseline' },
