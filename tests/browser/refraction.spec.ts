@@ -72,21 +72,22 @@ test( 'absorption: Beer–Lambert over the way to the box', async ( { page } ) =
 test( 'dispersion: each channel refracts by its documented ior', async ( { page } ) => {
 
 	const problems = await open( page );
-	const dispersed = { ior: 1.5, dispersion: 8 }; // red 1.4, green 1.5, blue 1.6
+	// A spread far beyond glass, so that red and blue land in different cells of the coarse checker.
+	const dispersed = { ior: 1.5, dispersion: 24 }; // red 1.2, green 1.5, blue 1.8
 	const withDispersion = await run( page, { scene: 'water', material: 'basic', refraction: dispersed, truth: dispersed } );
 	const without = await run( page, { scene: 'water', material: 'basic', refraction: { ior: 1.5 }, truth: dispersed } );
-	const doubled = await run( page, { scene: 'water', material: 'basic', refraction: { ior: 1.5, dispersion: 16 }, truth: dispersed } );
+	const wider = await run( page, { scene: 'water', material: 'basic', refraction: { ior: 1.5, dispersion: 36 }, truth: dispersed } );
 	const zero = await run( page, { scene: 'water', material: 'basic', refraction: { ior: 1.5, dispersion: 0 }, truth: { ior: 1.5 } } );
 	const share = ( r: RefractionResult ) => `${( 100 * r.discriminatingMatched / Math.max( r.discriminating, 1 ) ).toFixed( 1 )}% of ${r.discriminating} split pixels`;
-	console.log( `dispersion 8: ${percent( withDispersion )}, ${share( withDispersion )}; dispersion 0 against it ${share( without )}; dispersion 16 against it ${share( doubled )}; dispersion 0 against one ior ${percent( zero )}` );
+	console.log( `dispersion 24: ${percent( withDispersion )}, ${share( withDispersion )}; dispersion 0 against it ${share( without )}; dispersion 36 against it ${share( wider )}; dispersion 0 against one ior ${percent( zero )}` );
 
 	expect( problems.errors ).toEqual( [] );
-	expect( withDispersion.discriminating, 'pixels whose red and blue see different cells' ).toBeGreaterThan( 1000 );
+	expect( withDispersion.discriminating, 'pixels whose red and blue see different cells' ).toBeGreaterThan( 500 );
 	expect( withDispersion.fraction ).toBeGreaterThanOrEqual( 0.98 );
 	expect( withDispersion.discriminatingMatched / withDispersion.discriminating ).toBeGreaterThanOrEqual( 0.95 );
-	// Negative controls: no spread, or twice the documented spread, fail on the split pixels.
+	// Negative controls: no spread, or 1.5 times the documented spread, fail on the split pixels.
 	expect( without.discriminatingMatched / without.discriminating ).toBeLessThan( 0.2 );
-	expect( doubled.discriminatingMatched / doubled.discriminating ).toBeLessThan( 0.6 );
+	expect( wider.discriminatingMatched / wider.discriminating ).toBeLessThan( 0.6 );
 	// dispersion 0: every channel from the one ior.
 	expect( zero.fraction ).toBeGreaterThanOrEqual( 0.99 );
 

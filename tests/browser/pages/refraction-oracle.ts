@@ -138,7 +138,7 @@ function buildStage( kind: 'water' | 'sphere' ): Stage {
 
 	} else {
 
-		geometry = new SphereGeometry( SPHERE_RADIUS, 128, 64 ).translate( SPHERE.x, SPHERE.y, SPHERE.z );
+		geometry = new SphereGeometry( SPHERE_RADIUS, 256, 128 ).translate( SPHERE.x, SPHERE.y, SPHERE.z );
 		// ARM's set-up: the probe at the object's centre, the box the room.
 		probePosition = SPHERE;
 
@@ -343,7 +343,7 @@ window.runFresnelOracle = async (): Promise<FresnelResult> => {
 		const surface = hitSurface( 'sphere', cameraRay( stage.camera, x, y ) );
 		if ( ! surface ) continue;
 		const normal = surface.cosine > 0.95;
-		const grazing = surface.cosine > 0.15 && surface.cosine < 0.35;
+		const grazing = surface.cosine > 0.2 && surface.cosine < 0.4;
 		if ( ! normal && ! grazing ) continue;
 
 		const fresnel = f0 + ( 1 - f0 ) * ( 1 - surface.cosine ) ** 5;
