@@ -1,6 +1,9 @@
 // The checker room of the oracles as three.js meshes, and the CPU trace of the colour it shows:
 // shared by the reflection and refraction oracle pages so both see the same room.
-import { BufferGeometry, DoubleSide, Float32BufferAttribute, Mesh, MeshBasicMaterial, type Vector3 } from 'three';
+import {
+	BufferGeometry, DoubleSide, Float32BufferAttribute, LinearSRGBColorSpace, Mesh, MeshBasicMaterial, NoToneMapping,
+	PlaneGeometry, WebGLRenderer, type Vector3,
+} from 'three';
 import { CELLS, cellAt, cellColour, cellIndex, wallAxes, type CheckerRoomDescription } from '../../oracle/checkerRoom.js';
 import { exitBox } from '../../oracle/raytrace.js';
 
@@ -61,5 +64,27 @@ export function traceRoom( room: CheckerRoomDescription, worldOrigin: Vector3, w
 	const direction = worldDirection.clone().transformDirection( inverse );
 	const t = exitBox( { origin, direction }, room.min, room.max );
 	return cellColour( cellIndex( cellAt( room, origin.addScaledVector( direction, t ) ) ) );
+
+}
+
+/** The oracle pages' renderer: no antialiasing, linear output, no tone mapping, so colours read back as painted. */
+export function createOracleRenderer( width: number, height: number ): WebGLRenderer {
+
+	const renderer = new WebGLRenderer( { antialias: false, preserveDrawingBuffer: true } );
+	renderer.setPixelRatio( 1 );
+	renderer.setSize( width, height );
+	renderer.outputColorSpace = LinearSRGBColorSpace;
+	renderer.toneMapping = NoToneMapping;
+	document.body.appendChild( renderer.domElement );
+	return renderer;
+
+}
+
+/** A horizontal plane at box-space height y spanning the whole room (water, a floor), facing up. */
+export function roomLevelPlane( room: CheckerRoomDescription, y: number, segments = 1 ): PlaneGeometry {
+
+	const size = room.max.clone().sub( room.min );
+	return new PlaneGeometry( size.x, size.z, segments, segments ).rotateX( - Math.PI / 2 )
+		.translate( ( room.min.x + room.max.x ) / 2, y, ( room.min.z + room.max.z ) / 2 );
 
 }

@@ -2,13 +2,13 @@
 // The CPU trace sorts the floor's pixels by |hit − x| / |hit − C|: near the contact line (small)
 // the reflection must be as sharp as a mirror's, where the ratio reaches 1 exactly the plain roughness.
 import {
-	Box3, LinearSRGBColorSpace, Matrix4, Mesh, MeshStandardMaterial, NoToneMapping, PerspectiveCamera, PlaneGeometry, Scene,
-	ShaderChunk, Vector3, WebGLRenderer, type Material,
+	Box3, Matrix4, Mesh, MeshStandardMaterial, PerspectiveCamera, Scene,
+	ShaderChunk, Vector3, type Material,
 } from 'three';
 import { LocalCubemap, applyLocalCubemap, registerLocalCubemapChunks } from 'three-local-cubemap';
 import type { CheckerRoomDescription } from '../../oracle/checkerRoom.js';
 import { exitBox, reflect } from '../../oracle/raytrace.js';
-import { buildWalls } from './checkerRoomWalls.js';
+import { buildWalls, createOracleRenderer, roomLevelPlane } from './checkerRoomWalls.js';
 
 export interface DistanceRoughnessVariant {
 	roughness: number;
@@ -42,17 +42,11 @@ const FLOOR_Y = ROOM.min.y + 0.002;
 const PROBE = new Vector3( 0.6, 0.3, 0.5 );
 const FLOOR_LAYER = 1;
 
-const renderer = new WebGLRenderer( { antialias: false, preserveDrawingBuffer: true } );
-renderer.setPixelRatio( 1 );
-renderer.setSize( WIDTH, HEIGHT );
-renderer.outputColorSpace = LinearSRGBColorSpace;
-renderer.toneMapping = NoToneMapping;
-document.body.appendChild( renderer.domElement );
+const renderer = createOracleRenderer( WIDTH, HEIGHT );
 
 const scene = new Scene();
 scene.add( ...buildWalls( ROOM ) );
-const size = ROOM.max.clone().sub( ROOM.min );
-const floor = new Mesh( new PlaneGeometry( size.x, size.z ).rotateX( - Math.PI / 2 ).translate( ( ROOM.min.x + ROOM.max.x ) / 2, FLOOR_Y, ( ROOM.min.z + ROOM.max.z ) / 2 ) );
+const floor = new Mesh( roomLevelPlane( ROOM, FLOOR_Y ) );
 floor.layers.set( FLOOR_LAYER );
 scene.add( floor );
 const probe = new LocalCubemap( { position: PROBE.clone(), box: new Box3( ROOM.min.clone(), ROOM.max.clone() ), resolution: 256 } );

@@ -3,14 +3,13 @@
 // A 4×4 supersampled trace of every sphere pixel measures the filtering too (blur and aliasing).
 import {
 	CubeTexture, DataTexture, HalfFloatType, LinearFilter, LinearSRGBColorSpace, Matrix4, Mesh, MeshBasicMaterial,
-	MeshLambertMaterial, MeshPhongMaterial, MeshPhysicalMaterial, MeshStandardMaterial, MixOperation, NoToneMapping,
-	PerspectiveCamera, RGBAFormat, Scene, SphereGeometry, Vector3, WebGLCubeRenderTarget, WebGLRenderer, Box3, type Material,
+	MeshLambertMaterial, MeshPhongMaterial, MeshPhysicalMaterial, MeshStandardMaterial, MixOperation, PerspectiveCamera, RGBAFormat, Scene, SphereGeometry, Vector3, WebGLCubeRenderTarget, Box3, type Material,
 } from 'three';
 import { LocalCubemap, applyLocalCubemap, registerLocalCubemapChunks } from 'three-local-cubemap';
 import { ShaderChunk } from 'three';
 import { cellAt, cellIndex, classifyColour, type CheckerRoomDescription } from '../../oracle/checkerRoom.js';
 import { exitBox, intersectSphere, reflect } from '../../oracle/raytrace.js';
-import { buildWalls, traceRoom } from './checkerRoomWalls.js';
+import { buildWalls, createOracleRenderer, traceRoom } from './checkerRoomWalls.js';
 
 export type OracleMaterial = 'basic' | 'lambert' | 'phong' | 'standard' | 'physical';
 
@@ -143,12 +142,7 @@ function injectMirrorLookup( material: Material, body: string ): void {
 
 }
 
-const renderer = new WebGLRenderer( { antialias: false, preserveDrawingBuffer: true } );
-renderer.setPixelRatio( 1 );
-renderer.setSize( WIDTH, HEIGHT );
-renderer.outputColorSpace = LinearSRGBColorSpace;
-renderer.toneMapping = NoToneMapping;
-document.body.appendChild( renderer.domElement );
+const renderer = createOracleRenderer( WIDTH, HEIGHT );
 
 window.runReflectionOracle = async ( variant: ReflectionVariant ): Promise<OracleResult> => {
 

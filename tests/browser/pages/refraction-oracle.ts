@@ -3,14 +3,14 @@
 // a CPU ray trace (tests/oracle, never src/): Snell at every interface, the box exit, the wall
 // cell, per colour channel with its own ior (dispersion) and Beer–Lambert over the way inside.
 import {
-	Box3, Color, CubeRefractionMapping, LinearSRGBColorSpace, Mesh, MeshBasicMaterial, MeshLambertMaterial,
-	MeshPhongMaterial, MeshPhysicalMaterial, MeshStandardMaterial, NoToneMapping, PerspectiveCamera, PlaneGeometry, Scene,
-	SphereGeometry, Vector3, WebGLRenderer, Matrix4, type BufferGeometry, type Material,
+	Box3, Color, CubeRefractionMapping, Mesh, MeshBasicMaterial, MeshLambertMaterial,
+	MeshPhongMaterial, MeshPhysicalMaterial, MeshStandardMaterial, PerspectiveCamera, Scene,
+	SphereGeometry, Vector3, Matrix4, type BufferGeometry, type Material,
 } from 'three';
 import { LocalCubemap, applyLocalCubemap, removeLocalCubemap, type LocalCubemapRefractionOptions } from 'three-local-cubemap';
 import { cellAt, cellColour, cellIndex, type CheckerRoomDescription } from '../../oracle/checkerRoom.js';
 import { exitBox, intersectSphere, snell } from '../../oracle/raytrace.js';
-import { buildWalls } from './checkerRoomWalls.js';
+import { buildWalls, createOracleRenderer, roomLevelPlane } from './checkerRoomWalls.js';
 
 export type RefractionMaterial = 'basic' | 'lambert' | 'phong' | 'standard' | 'physical';
 
@@ -85,12 +85,7 @@ const SPHERE_RADIUS = 0.75;
 const SPHERE_CAMERA = new Vector3( 1.7, 0.45, 1.65 );
 const UP = new Vector3( 0, 1, 0 );
 
-const renderer = new WebGLRenderer( { antialias: false, preserveDrawingBuffer: true } );
-renderer.setPixelRatio( 1 );
-renderer.setSize( WIDTH, HEIGHT );
-renderer.outputColorSpace = LinearSRGBColorSpace;
-renderer.toneMapping = NoToneMapping;
-document.body.appendChild( renderer.domElement );
+const renderer = createOracleRenderer( WIDTH, HEIGHT );
 
 function createMaterial( kind: RefractionMaterial ): Material {
 
@@ -132,8 +127,7 @@ function buildStage( kind: 'water' | 'sphere' ): Stage {
 	let probePosition: Vector3;
 	if ( kind === 'water' ) {
 
-		const size = ROOM.max.clone().sub( ROOM.min );
-		geometry = new PlaneGeometry( size.x, size.z, 64, 64 ).rotateX( - Math.PI / 2 ).translate( ( ROOM.min.x + ROOM.max.x ) / 2, WATER_Y, ( ROOM.min.z + ROOM.max.z ) / 2 );
+		geometry = roomLevelPlane( ROOM, WATER_Y, 64 );
 		probePosition = WATER_PROBE;
 
 	} else {
