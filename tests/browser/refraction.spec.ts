@@ -13,6 +13,9 @@ async function open( page: Page ) {
 
 }
 
+// Each run builds and bakes a room: slow on a shared software rasterizer.
+test.describe.configure( { timeout: 300_000 } );
+
 const run = ( page: Page, variant: RefractionVariant ) => page.evaluate( ( v ) => window.runRefractionOracle( v ), variant ) as Promise<RefractionResult>;
 const percent = ( r: RefractionResult ) => `${( r.fraction * 100 ).toFixed( 1 )}% of ${r.considered}`;
 
@@ -72,22 +75,32 @@ test( 'absorption: Beer–Lambert over the way to the box', async ( { page } ) =
 test( 'dispersion: each channel refracts by its documented ior', async ( { page } ) => {
 
 	const problems = await open( page );
-	// A spread far beyond glass, so that red and blue land in different cells of the coarse checker.
+	// A spread far beyond glass, so that the channels land in different cells of the coarse checker.
 	const dispersed = { ior: 1.5, dispersion: 24 }; // red 1.2, green 1.5, blue 1.8
-	const withDispersion = await run( page, { scene: 'water', material: 'basic', refraction: dispersed, truth: dispersed } );
-	const without = await run( page, { scene: 'water', material: 'basic', refraction: { ior: 1.5 }, truth: dispersed } );
-	const wider = await run( page, { scene: 'water', material: 'basic', refraction: { ior: 1.5, dispersion: 36 }, truth: dispersed } );
-	const zero = await run( page, { scene: 'water', material: 'basic', refraction: { ior: 1.5, dispersion: 0 }, truth: { ior: 1.5 } } );
-	const share = ( r: RefractionResult ) => `${( 100 * r.discriminatingMatched / Math.max( r.discriminating, 1 ) ).toFixed( 1 )}% of ${r.discriminating} split pixels`;
-	console.log( `dispersion 24: ${percent( withDispersion )}, ${share( withDispersion )}; dispersion 0 against it ${share( without )}; dispersion 36 against it ${share( wider )}; dispersion 0 against one ior ${percent( zero )}` );
+	const undispersed = { ior: 1.5 };
+	const wider = { ior: 1.5, dispersion: 36 };
+	const water = ( refraction: RefractionVariant[ 'refraction' ], rival: RefractionVariant[ 'rival' ] ) => run( page, { scene: 'water', material: 'basic', refraction, truth: dispersed, rival } );
+	// Judged where the documented spread and a rival (none, or 1.5 times it) predict different cells.
+	const right = await water( dispersed, undispersed );
+	const none = await water( undispersed, undispersed );
+	const rightAgainstWider = await water( dispersed, wider );
+	const tooWide = await water( wider, wider );
+	const zero = await run( page, { scene: 'water', material: 'basic', refraction: { ior: 1.5, dispersion: 0 }, truth: undispersed } );
+	const share = ( r: RefractionResult ) => `${( 100 * r.discriminatingMatched / Math.max( r.discriminating, 1 ) ).toFixed( 1 )}% of ${r.discriminating}`;
+	console.log( `dispersion 24: ${percent( right )} overall; where no spread predicts otherwise: dispersion 24 ${share( right )}, dispersion 0 ${share( none )}; where spread 36 predicts otherwise: dispersion 24 ${share( rightAgainstWider )}, dispersion 36 ${share( tooWide )}; dispersion 0 against one ior ${percent( zero )}` );
 
 	expect( problems.errors ).toEqual( [] );
-	expect( withDispersion.discriminating, 'pixels whose red and blue see different cells' ).toBeGreaterThan( 500 );
-	expect( withDispersion.fraction ).toBeGreaterThanOrEqual( 0.98 );
-	expect( withDispersion.discriminatingMatched / withDispersion.discriminating ).toBeGreaterThanOrEqual( 0.95 );
-	// Negative controls: no spread, or 1.5 times the documented spread, fail on the split pixels.
-	expect( without.discriminatingMatched / without.discriminating ).toBeLessThan( 0.2 );
-	expect( wider.discriminatingMatched / wider.discriminating ).toBeLessThan( 0.6 );
+	expect( right.fraction ).toBeGreaterThanOrEqual( 0.98 );
+	for ( const r of [ right, rightAgainstWider ] ) {
+
+		expect( r.discriminating, 'pixels the spread decides' ).toBeGreaterThan( 300 );
+		expect( r.discriminatingMatched / r.discriminating ).toBeGreaterThanOrEqual( 0.95 );
+
+	}
+
+	// Negative controls: no spread, or 1.5 times the documented spread, fail where they differ.
+	expect( none.discriminatingMatched / none.discriminating ).toBeLessThan( 0.3 );
+	expect( tooWide.discriminatingMatched / tooWide.discriminating ).toBeLessThan( 0.3 );
 	// dispersion 0: every channel from the one ior.
 	expect( zero.fraction ).toBeGreaterThanOrEqual( 0.99 );
 

@@ -28,6 +28,8 @@ export interface RefractionVariant {
 	refraction: RefractionSettings | 'plain';
 	/** The optics the image is held to: the water's one interface, or the sphere's two. */
 	truth: Omit<RefractionSettings, 'thickness'>;
+	/** Other optics: the pixels where they and the truth see a different cell in some channel are counted apart. */
+	rival?: Omit<RefractionSettings, 'thickness'>;
 }
 
 export interface RefractionResult {
@@ -35,7 +37,7 @@ export interface RefractionResult {
 	considered: number;
 	matched: number;
 	fraction: number;
-	/** Of those, the pixels whose channels see different cells (dispersion). */
+	/** Of those, the pixels where the rival optics would see a different cell in some channel. */
 	discriminating: number;
 	discriminatingMatched: number;
 }
@@ -267,6 +269,7 @@ window.runRefractionOracle = async ( variant: RefractionVariant ): Promise<Refra
 	const pixels = render( stage );
 
 	const iors = channelIors( variant.truth.ior, variant.truth.dispersion ?? 0 );
+	const rivalIors = variant.rival ? channelIors( variant.rival.ior, variant.rival.dispersion ?? 0 ) : null;
 	const absorption = variant.truth.absorption ?? [ 1, 1, 1 ];
 	let considered = 0, matched = 0, discriminating = 0, discriminatingMatched = 0;
 	for ( let y = 0; y < HEIGHT; y ++ ) for ( let x = 0; x < WIDTH; x ++ ) {
@@ -275,8 +278,7 @@ window.runRefractionOracle = async ( variant: RefractionVariant ): Promise<Refra
 		const surface = hitSurface( variant.scene, ray );
 		if ( ! surface || surface.cosine < 0.25 ) continue; // silhouette: leave out
 
-		let usable = true, matches = true;
-		const cells: number[] = [];
+		let usable = true, matches = true, split = false;
 		for ( let channel = 0; channel < 3 && usable; channel ++ ) {
 
 			const path = traceChannel( variant.scene, surface, ray.direction, iors[ channel ] );
@@ -290,7 +292,15 @@ window.runRefractionOracle = async ( variant: RefractionVariant ): Promise<Refra
 			const cell = cellAt( ROOM, path.local );
 			if ( cell.edge < 0.12 ) usable = false; // cell edges: leave out
 			const index = cellIndex( cell );
-			cells.push( index );
+			if ( rivalIors ) {
+
+				const rivalPath = traceChannel( variant.scene, surface, ray.direction, rivalIors[ channel ] );
+				const rivalCell = rivalPath ? cellAt( ROOM, rivalPath.local ) : null;
+				if ( ! rivalCell || rivalCell.edge < 0.12 ) usable = false;
+				else if ( cellIndex( rivalCell ) !== index ) split = true;
+
+			}
+
 			const expected = cellColour( index )[ channel ] * Math.pow( absorption[ channel ], path.inside );
 			if ( Math.abs( pixels[ ( y * WIDTH + x ) * 4 + channel ] / 255 - expected ) > 0.08 ) matches = false;
 
@@ -299,7 +309,7 @@ window.runRefractionOracle = async ( variant: RefractionVariant ): Promise<Refra
 		if ( ! usable ) continue;
 		considered ++;
 		if ( matches ) matched ++;
-		if ( cells[ 0 ] !== cells[ 2 ] ) {
+		if ( split ) {
 
 			discriminating ++;
 			if ( matches ) discriminatingMatched ++;
