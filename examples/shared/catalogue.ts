@@ -47,4 +47,11 @@ export const EXAMPLES: ExampleEntry[] = [
 		testFrames: 3,
 		pixelBudget: 0.002,
 	},
+	{
+		name: 'refraction',
+		title: 'Refraction through local cubemaps',
+		description: 'A glass sphere, a water pool over a tiled floor and a dispersive crystal refract the room through corrected cubemaps, mixed with reflections by Fresnel; sliders for ior, thickness, dispersion and absorption.',
+		testFrames: 2,
+		pixelBudget: 0.002,
+	},
 ];
