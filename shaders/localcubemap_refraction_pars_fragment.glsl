@@ -67,13 +67,17 @@
 		LocalCubemapRefractedRay ray = localCubemapRefractRay( position, view, normal, ior, localCubemapRefraction.thickness );
 		vec3 direction = localCubemapCorrectDirection( ray.origin, ray.direction );
 
-		#ifdef ENVMAP_TYPE_PMREM
+		#if defined( ENVMAP_TYPE_PMREM )
 
 			vec3 radiance = textureLod( envMap, envMapRotation * direction, roughnessToMip( roughness ) ).rgb;
 
+		#elif defined( ENVMAP_TYPE_CUBE_UV ) // three 0.170's PMREM
+
+			vec3 radiance = textureCubeUV( envMap, envMapRotation * direction, roughness ).rgb;
+
 		#else
 
-			vec3 radiance = localCubemapSampleMirror( direction ).rgb;
+			vec3 radiance = localCubemapSampleMirror( LOCAL_CUBEMAP_ENVMAP_DIRECTION( direction ) ).rgb;
 
 		#endif
 

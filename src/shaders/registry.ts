@@ -33,10 +33,10 @@ export function shaderChunks(): ChunkTable {
 const PHYSICAL_ANCHOR = /(reflectVec\s*=\s*(?:transformDirectionByInverseViewMatrix|inverseTransformDirection)\(\s*reflectVec\s*,\s*viewMatrix\s*\)\s*;)/;
 const BASIC_ANCHOR = /(\n[ \t]*#ifdef ENVMAP_TYPE_CUBE\b)/;
 /** The non-PBR cubemap lookup (filtered by the footprint's shorter axis) and the blend (refraction replaces it). */
-const BASIC_LOOKUP = /textureCube\(\s*envMap\s*,\s*envMapRotation\s*\*\s*reflectVec\s*\)/;
+const BASIC_LOOKUP = /textureCube\(\s*envMap\s*,\s*(envMapRotation\s*\*\s*(?:reflectVec|vec3\(\s*flipEnvMap\s*\*\s*reflectVec\.x\s*,\s*reflectVec\.yz\s*\)))\s*\)/;
 const BASIC_BLEND = /(\n[ \t]*#ifdef ENVMAP_BLENDING_MULTIPLY\b[\s\S]*?#endif)/;
 /** The PBR radiance lookup's level: the distance-based roughness picks it. */
-const PHYSICAL_LOOKUP = /(textureLod\(\s*envMap\s*,\s*envMapRotation\s*\*\s*reflectVec\s*,\s*roughnessToMip\(\s*)roughness(\s*\)\s*\))/;
+const PHYSICAL_LOOKUP = /(textureLod\(\s*envMap\s*,\s*envMapRotation\s*\*\s*reflectVec\s*,\s*roughnessToMip\(\s*|textureCubeUV\(\s*envMap\s*,\s*envMapRotation\s*\*\s*reflectVec\s*,\s*)roughness\b/; // r187 | 0.170
 
 /**
  * Right after three fetched a light into `directLight` (and before its shadow map and RE_Direct),
@@ -83,13 +83,16 @@ export function registerLocalCubemapChunks(): void {
 	// three's own chunks with the correction spliced in, for applyLocalCubemap().
 	let envmap = patchThreeChunk( 'envmap_fragment', BASIC_ANCHOR,
 		( m ) => `\n#include <${CHUNK_PREFIX}reflection_fragment>${m}`, 'the correction hooks' );
-	envmap = patchThreeChunk( 'envmap_fragment', BASIC_LOOKUP, () => 'localCubemapSampleMirror( reflectVec )', 'the mirror lookup replaces', envmap );
+	envmap = patchThreeChunk( 'envmap_fragment', BASIC_LOOKUP, ( _, direction: string ) => `localCubemapSampleMirror( ${direction} )`, 'the mirror lookup replaces', envmap );
+	// 0.170 flips loaded cubes with a uniform; later releases fold the flip into envMapRotation.
+	const flip = /flipEnvMap/.test( table.envmap_fragment );
+	table[ `${CHUNK_PREFIX}mirror_pars_fragment` ] = `#define LOCAL_CUBEMAP_ENVMAP_DIRECTION( d ) ( envMapRotation * ${flip ? 'vec3( flipEnvMap * ( d ).x, ( d ).yz )' : '( d )'} )\n${table[ `${CHUNK_PREFIX}mirror_pars_fragment` ]}`;
 	table[ ENVMAP_CHUNK ] = patchThreeChunk( 'envmap_fragment', BASIC_BLEND,
 		( m ) => `\n#ifdef LOCAL_CUBEMAP_REFRACTION\n#include <${CHUNK_PREFIX}refraction_fragment>\n#else${m}\n#endif`, 'the refraction replaces', envmap );
 	const physical = patchThreeChunk( 'envmap_physical_pars_fragment', PHYSICAL_ANCHOR,
 		( m ) => `${m}\n#include <${CHUNK_PREFIX}distance_roughness_fragment>\n#include <${CHUNK_PREFIX}physical_reflection_fragment>`, 'the correction hooks' );
 	table[ ENVMAP_PHYSICAL_CHUNK ] = `#include <${CHUNK_PREFIX}distance_roughness_pars_fragment>\n` + patchThreeChunk( 'envmap_physical_pars_fragment', PHYSICAL_LOOKUP,
-		( _, before: string, after: string ) => `${before}localCubemapRoughness${after}`, 'the distance-based roughness picks the level of', physical );
+		( _, before: string ) => `${before}localCubemapRoughness`, 'the distance-based roughness picks the level of', physical );
 
 	registered = true;
 

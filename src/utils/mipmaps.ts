@@ -4,7 +4,7 @@ import { LinearFilter, NearestFilter, type Texture } from 'three';
 export function hasMipmaps( texture: Texture ): boolean {
 
 	const mipmapFilter = texture.minFilter !== LinearFilter && texture.minFilter !== NearestFilter;
-	return mipmapFilter && ( texture.generateMipmaps || texture.mipmaps.length > 1 );
+	return mipmapFilter && ( texture.generateMipmaps || ( texture.mipmaps?.length ?? 0 ) > 1 );
 
 }
 

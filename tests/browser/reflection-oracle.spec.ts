@@ -76,7 +76,7 @@ for ( const material of [ 'basic', 'lambert', 'phong', 'standard', 'physical' ] 
 		const plain = await run( { correction: false } );
 		// The GPU's own level (implicit derivatives), the lookup before this fix: blurrier than the truth.
 		// (PBR materials read the PMREM instead, which this lookup does not touch.)
-		const implicit = pbr ? mipmapped : await run( { mirrorLookup: 'return textureCube( envMap, envMapRotation * corrected );' } );
+		const implicit = pbr ? mipmapped : await run( { mirrorLookup: 'return textureCube( envMap, environmentDirection );' } );
 		const f = ( r: OracleResult ) => `${r.supersampledError.toFixed( 2 )}/255 (silhouette ${r.silhouetteError.toFixed( 2 )}, cells ${( r.fraction * 100 ).toFixed( 1 )}%)`;
 		console.log( `${material}: default probe ${f( mipmapped )}; no-mipmap target ${f( flat )}; plain envMap ${f( plain )}; implicit level ${f( implicit )}` );
 
