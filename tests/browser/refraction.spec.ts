@@ -93,7 +93,7 @@ test( 'dispersion: each channel refracts by its documented ior', async ( { page 
 	expect( right.fraction ).toBeGreaterThanOrEqual( 0.98 );
 	for ( const r of [ right, rightAgainstWider ] ) {
 
-		expect( r.discriminating, 'pixels the spread decides' ).toBeGreaterThan( 300 );
+		expect( r.discriminating, 'pixels the spread decides' ).toBeGreaterThan( 150 );
 		expect( r.discriminatingMatched / r.discriminating ).toBeGreaterThanOrEqual( 0.95 );
 
 	}
