@@ -104,9 +104,13 @@ function patchShader( shader: WebGLProgramParametersWithUniforms, material: Mate
 
 }
 
-function definesFor( kind: Kind, options: ResolvedOptions ): Record<string, string> {
+/** Set while the probe's boxMatrix is the identity: the shaders skip the box transform. The binding toggles it when the probe's update() changes that (one recompile). */
+export const AXIS_ALIGNED_DEFINE = 'LOCAL_CUBEMAP_AXIS_ALIGNED';
+
+function definesFor( kind: Kind, options: ResolvedOptions, probe: LocalCubemap ): Record<string, string> {
 
 	const defines: Record<string, string> = { USE_LOCAL_CUBEMAP: '' };
+	if ( probe.uniform.value.axisAligned ) defines[ AXIS_ALIGNED_DEFINE ] = '';
 	if ( options.reflections ) defines.LOCAL_CUBEMAP_REFLECTION = '';
 	// ior, thickness, dispersion and absorption are uniforms: every refracting material of a type shares one program.
 	if ( options.refraction ) defines.LOCAL_CUBEMAP_REFRACTION = '';
@@ -192,8 +196,9 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 		restoreTransmission: refraction ? takeOverTransmission( material, refraction ) : null,
 	};
 
-	const defines = definesFor( kind, resolved );
-	const programKey = `local-cubemap:${Object.entries( defines ).map( ( [ k, v ] ) => v ? `${k}=${v}` : k ).join( ',' )}`;
+	const defines = definesFor( kind, resolved, probe );
+	// three's key holds the defines too; this one keeps out the box define, which the probe toggles.
+	const programKey = `local-cubemap:${Object.entries( defines ).filter( ( [ k ] ) => k !== AXIS_ALIGNED_DEFINE ).map( ( [ k, v ] ) => v ? `${k}=${v}` : k ).join( ',' )}`;
 
 	target.defines = { ...( binding.defines ?? {} ), ...defines };
 	// Refraction samples the probe through the envMap too.
@@ -280,6 +285,20 @@ const probeEvents = {
 		const target = material as unknown as EnvMapped;
 		const envMap = binding.probe.envMapFor( material );
 		if ( target.envMap !== envMap ) target.envMap = envMap;
+
+	},
+
+	/** The probe moved: uniforms carry that, but a box turned oriented (or back) switches the shader path. */
+	updated( material: Material ): void {
+
+		const defines = ( material as unknown as EnvMapped ).defines;
+		const probe = bindings.get( material )?.probe;
+		if ( ! defines || ! probe ) return;
+		const axisAligned = probe.uniform.value.axisAligned;
+		if ( axisAligned === ( AXIS_ALIGNED_DEFINE in defines ) ) return;
+		if ( axisAligned ) defines[ AXIS_ALIGNED_DEFINE ] = '';
+		else delete defines[ AXIS_ALIGNED_DEFINE ];
+		material.needsUpdate = true;
 
 	},
 

@@ -4,6 +4,7 @@ import type { LocalCubemap } from '../probe/LocalCubemap.js';
 /** What a binding does when its probe dispatches an event. */
 export interface ProbeEventHandlers {
 	captured( material: Material ): void;
+	updated( material: Material ): void;
 	disposed( material: Material ): void;
 }
 
@@ -11,6 +12,7 @@ export interface ProbeEventHandlers {
 interface ProbeListeners {
 	materials: Set<Material>;
 	onCapture: () => void;
+	onUpdate: () => void;
 	onDispose: () => void;
 }
 
@@ -18,7 +20,8 @@ const WHERE = 'LocalCubemap.dispose()';
 const listeners = new WeakMap<LocalCubemap, ProbeListeners>();
 
 /**
- * Listens to the probe for this material: after each capture the material refreshes its own envMap;
+ * Listens to the probe for this material: after each capture the material refreshes its own envMap,
+ * after each update its box define;
  * when the probe is disposed under it, it is unbound (one warning per probe, naming the count).
  */
 export function bindToProbe( probe: LocalCubemap, material: Material, handlers: ProbeEventHandlers ): void {
@@ -34,6 +37,11 @@ export function bindToProbe( probe: LocalCubemap, material: Material, handlers: 
 				for ( const m of [ ...materials ] ) handlers.captured( m );
 
 			},
+			onUpdate: () => {
+
+				for ( const m of materials ) handlers.updated( m );
+
+			},
 			onDispose: () => {
 
 				const bound = [ ...materials ];
@@ -45,6 +53,7 @@ export function bindToProbe( probe: LocalCubemap, material: Material, handlers: 
 		};
 		listeners.set( probe, entry );
 		probe.addEventListener( 'capture', entry.onCapture );
+		probe.addEventListener( 'update', entry.onUpdate );
 		probe.addEventListener( 'dispose', entry.onDispose );
 
 	}
@@ -60,6 +69,7 @@ export function unbindFromProbe( probe: LocalCubemap, material: Material ): void
 	if ( ! entry || ! entry.materials.delete( material ) ) return;
 	if ( entry.materials.size > 0 ) return;
 	probe.removeEventListener( 'capture', entry.onCapture );
+	probe.removeEventListener( 'update', entry.onUpdate );
 	probe.removeEventListener( 'dispose', entry.onDispose );
 	listeners.delete( probe );
 
