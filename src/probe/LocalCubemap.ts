@@ -113,6 +113,26 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 	readonly near: number;
 	readonly far: number;
 
+	private distanceRoughnessAmount = 0;
+
+	/**
+	 * Distance-based roughness of PBR reflections (Unity HDRP's, after Frostbite): 0 (default) keeps
+	 * the material's roughness; 1 sharpens a rough reflection where it touches what it reflects
+	 * (contact), the full roughness far away. A uniform: changing it recompiles nothing.
+	 */
+	get distanceRoughness(): number {
+
+		return this.distanceRoughnessAmount;
+
+	}
+
+	set distanceRoughness( value: number ) {
+
+		if ( typeof value !== 'number' || ! ( value >= 0 && value <= 1 ) ) fail( WHERE, `distanceRoughness must be a number from 0 to 1, got ${describeValue( value )}` );
+		this.distanceRoughnessAmount = value;
+
+	}
+
 	/**
 	 * The uniform shadow receivers sample (`localCubemapShadowMap`), alpha = coverage, mipmapped:
 	 * after a capture an 8-bit copy of the cubemap's alpha (cheaper to filter than the half-float

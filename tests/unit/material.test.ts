@@ -74,8 +74,8 @@ describe( 'applyLocalCubemap', () => {
 		);
 		const correction = fragment.indexOf( 'reflectVec = localCubemapCorrectDirection' );
 		const lookup = Math.max(
-			fragment.indexOf( 'textureLod( envMap, envMapRotation * reflectVec, roughnessToMip( roughness ) )' ),
-			fragment.indexOf( 'textureCubeUV( envMap, envMapRotation * reflectVec, roughness )' ), // 0.170
+			fragment.indexOf( 'textureLod( envMap, envMapRotation * reflectVec, roughnessToMip( localCubemapRoughness ) )' ),
+			fragment.indexOf( 'textureCubeUV( envMap, envMapRotation * reflectVec, localCubemapRoughness )' ), // 0.170
 		);
 		expect( bend ).toBeGreaterThan( 0 );
 		expect( toWorld ).toBeGreaterThan( bend );
