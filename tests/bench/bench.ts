@@ -1,7 +1,8 @@
 // Runs one benchmark variant in this page: fixed frames of the Ice Cave (or, with ?scene=spheres,
 // of the spheres scene), each timed from the start of its render to the end of the GPU work
 // (gl.finish plus a one-pixel read, so a software rasterizer has really drawn it).
-import { PerspectiveCamera, WebGLRenderer, type Camera, type Light, type Mesh, type MeshStandardMaterial, type Scene, type Texture } from 'three';
+import { Mesh, MeshPhysicalMaterial, PerspectiveCamera, SphereGeometry, WebGLRenderer, type Camera, type Light, type MeshStandardMaterial, type Scene, type Texture } from 'three';
+import { applyLocalCubemap, getLocalCubemap } from 'three-local-cubemap';
 import { XRDevice, metaQuest3 } from 'iwer';
 import { createIceCave, DYNAMIC_LAYER, POOL_LAYER, type IceCave } from '../../examples/ice-cave/cave.js';
 import { VARIANTS, type BenchVariant } from './variants.js';
@@ -99,9 +100,33 @@ async function enterXR(): Promise<void> {
 
 }
 
-function setupCave( name: string, techniques: IceCave[ 'techniques' ], pointLightShadowMap: boolean ): Setup {
+/** A glass sphere (r 0.6) on the dynamic layer, 45 % of the way from the cave's start to its target: in view, never captured. */
+function addGlass( name: string, cave: IceCave, glass: NonNullable<BenchVariant[ 'glass' ]> ): () => void {
+
+	const geometry = new SphereGeometry( 0.6, 48, 24 );
+	const material = new MeshPhysicalMaterial( { color: 0xffffff, roughness: 0, metalness: 0, transmission: 1, thickness: 1.2, ior: 1.5 } );
+	if ( glass === 'local-refraction' ) applyLocalCubemap( material, cave.probe, { refraction: { ior: 1.5, thickness: 1.2 } } );
+	// A variant that silently lost its technique would make every ratio a lie.
+	if ( ( glass === 'local-refraction' ) !== ( getLocalCubemap( material ) === cave.probe ) ) throw new Error( `variant ${name}: the glass is not bound as it should be` );
+	if ( glass === 'transmission' && ! ( material.transmission > 0 ) ) throw new Error( `variant ${name}: the glass has no transmission` );
+	const sphere = new Mesh( geometry, material );
+	sphere.position.lerpVectors( cave.start.position, cave.start.target, 0.45 );
+	sphere.layers.set( DYNAMIC_LAYER );
+	cave.scene.add( sphere );
+	return () => {
+
+		sphere.removeFromParent();
+		geometry.dispose();
+		material.dispose();
+
+	};
+
+}
+
+function setupCave( name: string, techniques: IceCave[ 'techniques' ], pointLightShadowMap: boolean, glass?: BenchVariant[ 'glass' ] ): Setup {
 
 	const cave: IceCave = createIceCave( { renderer, techniques } );
+	const removeGlass = glass ? addGlass( name, cave, glass ) : () => {};
 	// A variant that silently lost its technique would make every ratio a lie.
 	const walls = ( cave.scene.getObjectByName( 'chamber' ) as Mesh ).material as MeshStandardMaterial;
 	if ( techniques.reflections !== 'none' && ! walls.envMap ) throw new Error( `variant ${name}: the cave walls have no envMap` );
@@ -136,7 +161,12 @@ function setupCave( name: string, techniques: IceCave[ 'techniques' ], pointLigh
 		lights,
 		textureBytes: caveTextureBytes( cave ),
 		cubemapsRenderedPerFrame: techniques.reflections === 'cubeCamera' ? 1 : 0,
-		dispose: () => cave.dispose(),
+		dispose: () => {
+
+			removeGlass();
+			cave.dispose();
+
+		},
 	};
 
 }
@@ -212,7 +242,7 @@ function variantFor( name: string ): BenchVariant {
 
 async function build( variant: BenchVariant ): Promise<Prepared> {
 
-	const setup = variant.spheres ? setupSpheres( variant.spheres ) : setupCave( variant.name, variant.techniques!, variant.pointLightShadowMap === true );
+	const setup = variant.spheres ? setupSpheres( variant.spheres ) : setupCave( variant.name, variant.techniques!, variant.pointLightShadowMap === true, variant.glass );
 	const { scene, camera } = setup;
 
 	let time = 0;

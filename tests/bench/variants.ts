@@ -15,6 +15,8 @@ export interface BenchVariant {
 	xr: boolean;
 	/** Everything casts into the lantern's cube shadow map, re-rendered every frame. */
 	pointLightShadowMap?: boolean;
+	/** A glass sphere in view: three's MeshPhysicalMaterial transmission, or this package's refraction of the probe. */
+	glass?: 'transmission' | 'local-refraction';
 	/** The variant this one is divided by in the ratio table. */
 	baseline: string;
 	/** The minimal reference this one is also divided by: the least its technique can cost. */
@@ -36,6 +38,9 @@ export const VARIANTS: BenchVariant[] = [
 	{ name: 'xr-three-reflector', label: "XR: three.js's Reflector", techniques: { ...none, pool: 'threeReflector' }, xr: true, baseline: 'xr-baseline' },
 	// Same scene as the full mirror but for the pool's mode: the static cave from the probe.
 	{ name: 'xr-combined', label: 'XR: StereoReflector combined (probe + dynamic layer)', techniques: { ...none, pool: 'combined' }, xr: true, baseline: 'xr-baseline' },
+	// The same glass sphere in view: three's screen-space transmission pass vs the local cubemap's refraction.
+	{ name: 'glass-three-transmission', label: "glass sphere: three.js's MeshPhysicalMaterial transmission", techniques: none, glass: 'transmission', xr: false, baseline: 'baseline' },
+	{ name: 'glass-local-refraction', label: 'glass sphere: local cubemap refraction (two interfaces)', techniques: none, glass: 'local-refraction', xr: false, baseline: 'baseline' },
 	// The held-out scene: the package against minimal references written in spheres.ts.
 	{ name: 'spheres-plain', label: "spheres: three's plain envMap", spheres: 'plain', xr: false, baseline: 'spheres-plain' },
 	{ name: 'spheres-minimal', label: 'spheres: minimal box correction (world AABB slab)', spheres: 'minimal', xr: false, baseline: 'spheres-plain' },
