@@ -1,11 +1,11 @@
 // The mobile-headset budget, measured per frame: draw calls and triangles per eye, programs,
 // texture memory. Aims: <= 60 draw calls per eye, <= 150k triangles, one shadow map, no cubemap
-// re-rendered per frame.
+// re-rendered per frame, under 48 MB of textures.
 import type { Light, Texture, WebGLRenderer, WebGLRenderTarget } from 'three';
 import type { StereoReflector } from 'three-local-cubemap';
 import type { IceCave } from './cave.js';
 
-export const BUDGET = { drawCallsPerEye: 60, trianglesPerEye: 150_000, shadowMaps: 1 };
+export const BUDGET = { drawCallsPerEye: 60, trianglesPerEye: 150_000, shadowMaps: 1, textureMegabytes: 48 };
 
 export interface FrameBudget {
 	eyes: number;
@@ -69,7 +69,7 @@ export function formatBudget( b: FrameBudget ): string {
 		`draw calls / eye ${b.drawCallsPerEye.toFixed( 0 )}${mark( b.drawCallsPerEye <= BUDGET.drawCallsPerEye )} (≤ ${BUDGET.drawCallsPerEye})`,
 		`triangles / eye ${( b.trianglesPerEye / 1000 ).toFixed( 1 )}k${mark( b.trianglesPerEye <= BUDGET.trianglesPerEye )} (≤ 150k)`,
 		`programs ${b.programs}`,
-		`texture memory ${b.textureMegabytes.toFixed( 1 )} MB`,
+		`texture memory ${b.textureMegabytes.toFixed( 1 )} MB${mark( b.textureMegabytes < BUDGET.textureMegabytes )} (< ${BUDGET.textureMegabytes} MB)`,
 		`shadow maps ${b.shadowMaps}${mark( b.shadowMaps <= BUDGET.shadowMaps )} (≤ 1)`,
 		`cubemaps re-rendered / frame ${b.cubemapsRenderedPerFrame}${mark( b.cubemapsRenderedPerFrame === 0 )}`,
 		`eyes ${b.eyes}`,
@@ -77,18 +77,24 @@ export function formatBudget( b: FrameBudget ): string {
 
 }
 
+/** A cube's six faces, or a 2D texture's one (three's PMREM is a 2D atlas of the cube's mips). */
 function cubeBytes( texture: Texture | null ): number {
 
-	const face = ( texture?.image as Array<{ width: number }> | undefined )?.[ 0 ];
-	return texture && face ? textureBytes( texture, face.width, face.width, 6 ) : 0;
+	if ( ! texture ) return 0;
+	const image = texture.image as Array<{ width: number }> | { width: number; height: number } | undefined;
+	if ( Array.isArray( image ) ) return image[ 0 ] ? textureBytes( texture, image[ 0 ].width, image[ 0 ].width, 6 ) : 0;
+	return image ? textureBytes( texture, image.width, image.height ) : 0;
 
 }
 
-/** What the cave keeps on the GPU in textures: the probe (cube, PMREM, shadow coverage), the sun's shadow map, the pool's per-eye targets. */
+/**
+ * What the cave keeps on the GPU in textures: the probe (cube, PMREM, shadow coverage), the sun's
+ * shadow map, the pool's per-eye targets, the walls' generated normal map.
+ */
 export function caveTextureBytes( cave: IceCave ): number {
 
 	const { probe } = cave;
-	let bytes = cubeBytes( probe.texture ) + cubeBytes( probe.environmentTexture );
+	let bytes = cubeBytes( probe.texture ) + cubeBytes( probe.environmentTexture ) + cave.generatedTextureBytes;
 	if ( probe.shadowTexture.value !== probe.texture ) bytes += cubeBytes( probe.shadowTexture.value );
 	bytes += targetBytes( cave.sun.shadow.map as WebGLRenderTarget | null );
 	const pool = cave.pool as StereoReflector | null;

@@ -1,21 +1,25 @@
 // The Ice Cave scene, shared by the demo and the benchmark: one builder, techniques as options.
 import {
-	BufferAttribute, CircleGeometry, Color, CubeCamera, DirectionalLight, DodecahedronGeometry, Group, HalfFloatType,
-	HemisphereLight, Layers, LinearMipmapLinearFilter, Mesh, MeshStandardMaterial, Object3D, PointLight, Scene,
-	SphereGeometry, Vector3, WebGLCubeRenderTarget, Box3, IcosahedronGeometry, type BufferGeometry,
-	type WebGLRenderer,
+	ACESFilmicToneMapping, BufferAttribute, CircleGeometry, Color, CubeCamera, DirectionalLight, DodecahedronGeometry,
+	Group, HalfFloatType, HemisphereLight, Layers, LinearMipmapLinearFilter, Mesh, MeshStandardMaterial, Object3D,
+	PointLight, Scene, SphereGeometry, Vector2, Vector3, WebGLCubeRenderTarget, Box3, IcosahedronGeometry,
+	type BufferGeometry, type Material, type ToneMapping, type WebGLRenderer,
 } from 'three';
 import { Reflector } from 'three/examples/jsm/objects/Reflector.js';
 import { LocalCubemap, StereoReflector, applyLocalCubemap, removeLocalCubemap } from 'three-local-cubemap';
-import { CAVE, createChamberGeometry, createCrystalsGeometry, fbm } from './geometry.js';
+import { CAVE, createChamberGeometry, createCrystalsGeometry, createIceNormalMap, createStatueGeometry, fbm, floorHeight, ridged } from './geometry.js';
+import { createLightShafts, createParticles, createSky } from './effects.js';
 
 /**
- * Layer 0: static cave (captured). Layer 3: moving objects. Layer 4: the pool (never captured).
+ * Layer 0: static cave and the sky (captured). Layer 3: moving objects, the statue, the light
+ * shafts, snow and fireflies (never captured; the pool reflects them per eye). Layer 4: the pool.
  * Layers 1 and 2 are three.js's own in WebXR: it puts the left and right eye cameras on them.
  */
 export const STATIC_LAYER = 0;
 export const DYNAMIC_LAYER = 3;
 export const POOL_LAYER = 4;
+/** Lights only the probe's bake sees (no viewing camera enables it): the sunlit floor's bounce. */
+export const BAKE_LAYER = 5;
 
 export interface CaveTechniques {
 	/** local: parallax-corrected; plain: three's envMap; cubeCamera: plain envMap re-captured every frame; none. */
@@ -53,23 +57,57 @@ export interface IceCave {
 	setTechniques( techniques: Partial<CaveTechniques> ): void;
 	/** Re-bakes the probe (e.g. after the static scene changed). */
 	capture(): void;
+	/**
+	 * The comparison view: true swaps every surface to three.js's plain equivalent (the same
+	 * prefiltered cubemap as a plain envMap, no cubemap shadows, a plain envMap mirror for the
+	 * pool); false puts this package's techniques back. Cheap: both sets of materials are kept.
+	 */
+	showPlain( plain: boolean ): void;
+	/** The refractive ice statue's mesh (layer 3, not captured). */
+	statue: Mesh;
+	/** Bytes of the textures the scene made itself (normal map), for the budget. */
+	generatedTextureBytes: number;
 	dispose(): void;
 }
 
 const SUN_DISTANCE = 30;
+/** ACES filmic tone mapping; the exposure keeps the sunlit floor and the sky out of white. */
+export const CAVE_TONE_MAPPING: ToneMapping = ACESFilmicToneMapping;
+export const CAVE_EXPOSURE = 0.9;
+/** Where the statue stands (on the floor, beside the sun's patch). */
+const STATUE_AT = new Vector3( 0.6, 0, - 1.7 );
 
+const clamp01 = ( x: number ) => Math.min( 1, Math.max( 0, x ) );
+
+/** Rock, deep and pale ice on the walls, snow with blue ice on the floor: vertex colours. */
 function frostColours( geometry: BufferGeometry ): void {
 
 	const position = geometry.getAttribute( 'position' ) as BufferAttribute;
 	const colours = new Float32Array( position.count * 3 );
-	const p = new Vector3();
-	const ice = new Color( '#cfeeff' ), rock = new Color( '#5f7f99' ), snow = new Color( '#f2f8ff' ), c = new Color();
+	const p = new Vector3(), q = new Vector3();
+	const rock = new Color( '#27313f' ), deepIce = new Color( '#1c5f8f' ), paleIce = new Color( '#9fd6f2' );
+	const snow = new Color( '#c6d9ea' ), floorIce = new Color( '#4f84b0' ), c = new Color();
 	for ( let i = 0; i < position.count; i ++ ) {
 
 		p.fromBufferAttribute( position, i );
-		const n = 0.5 + 0.5 * fbm( p.clone().multiplyScalar( 0.45 ), 3 );
-		c.copy( rock ).lerp( ice, Math.min( 1, Math.max( 0, n * 1.4 - 0.1 ) ) );
-		if ( p.y < 0.001 ) c.lerp( snow, 0.55 );
+		const n = 0.5 + 0.5 * fbm( q.copy( p ).multiplyScalar( 0.45 ), 3 );
+		const crest = ridged( q.copy( p ).multiplyScalar( 0.9 ), 2 );
+		if ( p.y < 0.35 && Math.hypot( p.x / CAVE.radii.x, p.z / CAVE.radii.z ) < 0.9 ) {
+
+			// The floor: snow, blue ice where the drifts thin out.
+			c.copy( floorIce ).lerp( snow, clamp01( ( n - 0.38 ) * 3 ) );
+
+		} else {
+
+			// Walls: bands of rock and ice up the chamber, pale ice on the crests of the ridges.
+			const band = 0.5 + 0.5 * Math.sin( p.y * 1.7 + 4 * n );
+			c.copy( rock ).lerp( deepIce, clamp01( band * 1.3 - 0.15 ) );
+			c.lerp( paleIce, clamp01( ( crest - 0.55 ) * 2.5 ) * 0.85 );
+			// Frost near the floor.
+			c.lerp( snow, clamp01( 1 - p.y / 0.9 ) * 0.6 );
+
+		}
+
 		colours.set( [ c.r, c.g, c.b ], i * 3 );
 
 	}
@@ -83,34 +121,62 @@ export function createIceCave( options: IceCaveOptions ): IceCave {
 	const { renderer } = options;
 	const techniques: CaveTechniques = { ...DEFAULT_TECHNIQUES, ...options.techniques };
 	const scene = new Scene();
-	scene.background = new Color( '#9fd4ff' ); // the sky, seen through the openings
+	scene.background = new Color( '#7fb8e8' ); // beyond the sky dome's far side only
 	const disposables: Array<{ dispose(): void }> = [];
 	const keep = <T extends { dispose(): void }>( d: T ) => ( disposables.push( d ), d );
+	const toneMapping = renderer.toneMapping, toneMappingExposure = renderer.toneMappingExposure;
+	renderer.toneMapping = CAVE_TONE_MAPPING;
+	renderer.toneMappingExposure = CAVE_EXPOSURE;
 
 	const viewLayers = new Layers();
 	viewLayers.enableAll();
 
+	// The sky outside the openings: captured (it glints in the walls), open in the probe's alpha.
+	const mainOpening = CAVE.openings[ 0 ].direction;
+	const sky = createSky( mainOpening );
+	keep( sky.geometry );
+	keep( sky.material as Material );
+	scene.add( sky );
+
 	// Static cave: captured into the probe, shadowed by it, casting no shadow-map shadows.
 	const chamberGeometry = keep( createChamberGeometry() );
 	frostColours( chamberGeometry );
-	const wallMaterial = keep( new MeshStandardMaterial( { vertexColors: true, roughness: 0.32, metalness: 0.05 } ) );
+	const normalMap = keep( createIceNormalMap( 512 ) );
+	const wallMaterial = keep( new MeshStandardMaterial( {
+		name: 'ice walls', vertexColors: true, roughness: 0.22, metalness: 0.2, normalMap, normalScale: new Vector2( 1.1, 1.1 ),
+	} ) );
 	const chamber = new Mesh( chamberGeometry, wallMaterial );
 	chamber.name = 'chamber';
 	chamber.receiveShadow = true;
 	scene.add( chamber );
 
+	const onFloor = ( x: number, z: number ) => new Vector3( x, floorHeight( x, z ) - 0.08, z );
 	const crystals = new Mesh(
 		keep( createCrystalsGeometry( [
-			{ at: new Vector3( - 4.6, 0, - 2.4 ), count: 7, height: 1.5 },
-			{ at: new Vector3( 3.8, 0, - 3.4 ), count: 6, height: 1.9 },
-			{ at: new Vector3( - 2.2, 0, 3.9 ), count: 5, height: 1.2 },
-			{ at: new Vector3( 5.2, 0, 1.6 ), count: 4, height: 1.0 },
+			{ at: onFloor( - 4.6, - 2.4 ), count: 9, height: 1.7 },
+			{ at: onFloor( 3.8, - 3.4 ), count: 8, height: 2.1 },
+			{ at: onFloor( 2.6, 4.2 ), count: 6, height: 1.3 },
+			{ at: onFloor( 5.2, 1.6 ), count: 6, height: 1.2 },
+			{ at: onFloor( - 5.4, 1.2 ), count: 5, height: 1.0 },
 		] ) ),
-		keep( new MeshStandardMaterial( { color: '#9fdcff', roughness: 0.06, metalness: 0.35, emissive: '#0b2a44' } ) ),
+		keep( new MeshStandardMaterial( { name: 'crystals', color: '#8fd3ff', roughness: 0.05, metalness: 0.45, emissive: '#0e3a66', emissiveIntensity: 0.9 } ) ),
 	);
 	crystals.name = 'crystals';
 	crystals.receiveShadow = true;
 	scene.add( crystals );
+
+	// STATUE: the refractive ice statue (a crystal cluster). Layer 3: never in the probe's capture
+	// (refraction looks through it at the cave the probe holds). Bound with reflections until the
+	// refraction option of applyLocalCubemap lands, then with { refraction: { ior, thickness, … } }.
+	const statue = new Mesh(
+		keep( createStatueGeometry( onFloor( STATUE_AT.x, STATUE_AT.z ), 2.3 ) ),
+		keep( new MeshStandardMaterial( { name: 'ice statue', color: '#bfeaff', roughness: 0.03, metalness: 0.6, emissive: '#123f63', emissiveIntensity: 0.6 } ) ),
+	);
+	statue.name = 'statue';
+	statue.castShadow = true;
+	statue.receiveShadow = true;
+	statue.layers.set( DYNAMIC_LAYER );
+	scene.add( statue );
 
 	// The proxy box: the chamber's bounds pulled in to where most of the wall is.
 	const bounds = new Box3().setFromObject( chamber );
@@ -122,21 +188,30 @@ export function createIceCave( options: IceCaveOptions ): IceCave {
 	const probe = new LocalCubemap( { position: new Vector3( 0.3, 1.7, 0.2 ), box, resolution: options.probeResolution ?? 256 } );
 
 	// Light.
-	const sun = new DirectionalLight( '#fff1d6', 5.5 );
+	const sun = new DirectionalLight( '#ffdcaa', 6 );
 	// Seen by every viewing camera and by the pool's dynamic-only pass, not by the bake (layer 0).
 	sun.layers.set( DYNAMIC_LAYER );
 	sun.shadow.mapSize.set( 1024, 1024 );
 	Object.assign( sun.shadow.camera, { left: - 8, right: 8, top: 8, bottom: - 8, near: 1, far: 60 } );
 	sun.shadow.bias = - 0.0005;
 	scene.add( sun, sun.target );
-	const sky = new HemisphereLight( '#b5dcff', '#3a5874', 1.6 );
-	sky.layers.enableAll();
-	scene.add( sky );
-	const lantern = new PointLight( '#ffb36b', 6, 9, 2 );
+	const skyLight = new HemisphereLight( '#9fd0ff', '#1d3346', 1.1 );
+	skyLight.layers.enableAll();
+	scene.add( skyLight );
+	const lantern = new PointLight( '#ffb36b', 9, 9, 2 );
 	lantern.position.set( - 3.2, 1.3, 1.2 );
 	lantern.layers.enableAll();
 	lantern.shadow.mapSize.set( 256, 256 );
 	scene.add( lantern );
+	// The sun is not in the bake (its patch moves); the warm light its patch throws back onto the
+	// walls is, so that the pool and the walls reflect a cave lit from the floor, not a dark one.
+	const bounce = new PointLight( '#ffc98f', 14, 12, 1.5 );
+	bounce.position.set( 0.3, 0.6, 0 );
+	bounce.layers.set( BAKE_LAYER );
+	scene.add( bounce );
+	const bakeLayers = new Layers();
+	bakeLayers.set( STATIC_LAYER );
+	bakeLayers.enable( BAKE_LAYER );
 
 	// Moving objects: not in the cubemap, shadowed by shadow maps, reflected by the pool's planar pass.
 	const dynamic = new Group();
@@ -153,7 +228,30 @@ export function createIceCave( options: IceCaveOptions ): IceCave {
 
 	scene.add( dynamic );
 
-	const reflective: MeshStandardMaterial[] = [ wallMaterial, crystals.material as MeshStandardMaterial, shard.material as MeshStandardMaterial, orb.material as MeshStandardMaterial ];
+	// The air: light shafts under the openings, drifting snow and fireflies. Added light, never captured.
+	const shafts = createLightShafts();
+	const particles = createParticles( 360 );
+	for ( const effect of [ shafts.mesh, particles.points ] ) {
+
+		keep( effect.geometry );
+		keep( effect.material as Material );
+		effect.layers.set( DYNAMIC_LAYER );
+		scene.add( effect );
+
+	}
+
+	const statueMaterial = statue.material as MeshStandardMaterial;
+	const reflective: MeshStandardMaterial[] = [ wallMaterial, crystals.material as MeshStandardMaterial, shard.material as MeshStandardMaterial, orb.material as MeshStandardMaterial, statueMaterial ];
+
+	// The comparison set: each surface's plain twin (three's envMap of the same prefiltered cube, no
+	// cubemap shadows), made before any binding so it carries none.
+	const plainTwins = new Map<Mesh, { ours: Material; plain: MeshStandardMaterial }>();
+	for ( const mesh of [ chamber, crystals, statue, ...dynamic.children as Mesh[] ] ) {
+
+		const ours = mesh.material as MeshStandardMaterial;
+		plainTwins.set( mesh, { ours, plain: keep( ours.clone() ) } );
+
+	}
 
 	let cubeCamera: CubeCamera | null = null;
 	let cubeTarget: WebGLCubeRenderTarget | null = null;
@@ -163,14 +261,14 @@ export function createIceCave( options: IceCaveOptions ): IceCave {
 
 		disposePool();
 
-		const geometry = new CircleGeometry( 1.9, 64 );
+		const geometry = new CircleGeometry( CAVE.pool.radius, 64 );
 		if ( techniques.pool === 'combined' || techniques.pool === 'mirror' ) {
 
 			const dynamicOnly = new Layers();
 			dynamicOnly.set( DYNAMIC_LAYER );
 			pool = new StereoReflector( geometry, {
 				resolutionScale: options.poolResolutionScale ?? 0.5,
-				tint: '#d6f1ff',
+				tint: '#bfe4f7',
 				clipBias: 0.003,
 				probe: techniques.pool === 'combined' ? probe : null,
 				layers: techniques.pool === 'combined' ? dynamicOnly : undefined,
@@ -180,7 +278,7 @@ export function createIceCave( options: IceCaveOptions ): IceCave {
 
 			const width = renderer.domElement.width * ( options.poolResolutionScale ?? 0.5 );
 			const height = renderer.domElement.height * ( options.poolResolutionScale ?? 0.5 );
-			pool = new Reflector( geometry, { textureWidth: width, textureHeight: height, color: 0xd6f1ff, clipBias: 0.003 } );
+			pool = new Reflector( geometry, { textureWidth: width, textureHeight: height, color: 0xbfe4f7, clipBias: 0.003 } );
 
 		} else {
 
@@ -191,7 +289,7 @@ export function createIceCave( options: IceCaveOptions ): IceCave {
 
 		pool.name = 'pool';
 		pool.rotation.x = - Math.PI / 2;
-		pool.position.set( 1.3, 0.012, 1.5 );
+		pool.position.set( CAVE.pool.x, 0.012, CAVE.pool.z );
 		pool.layers.set( POOL_LAYER );
 		scene.add( pool );
 
@@ -211,7 +309,7 @@ export function createIceCave( options: IceCaveOptions ): IceCave {
 
 		// Reflections and cubemap shadows on the static surfaces and the moving objects.
 		const shadows = techniques.cubemapShadows ? [ { light: sun, softness: 0.55 } ] : [];
-		const allShadowed = [ wallMaterial, crystals.material as MeshStandardMaterial, ...dynamic.children.map( ( m ) => ( m as Mesh ).material as MeshStandardMaterial ) ];
+		const allShadowed = [ wallMaterial, crystals.material as MeshStandardMaterial, statueMaterial, ...dynamic.children.map( ( m ) => ( m as Mesh ).material as MeshStandardMaterial ) ];
 		for ( const material of new Set( [ ...reflective, ...allShadowed ] ) ) {
 
 			removeLocalCubemap( material );
@@ -251,19 +349,47 @@ export function createIceCave( options: IceCaveOptions ): IceCave {
 
 	function capture(): void {
 
-		// The bake sees layer 0 only: not the moving objects, not the pool, and not the sun (its
-		// patch moves and is shadowed per frame), so it holds the ambient light. Two bounces let
-		// the walls' own reflections into the bake. The probe bakes the same way again by itself
-		// after a lost WebGL context.
-		probe.capture( renderer, scene, { bounces: 2 } );
+		// The bake sees layer 0 (and the bounce light): not the moving objects, not the pool, and not
+		// the sun (its patch moves and is shadowed per frame), so it holds the ambient light. One bounce: a
+		// second (the walls' reflections in the bake) doubled the start-up for a change hardly seen.
+		// The probe bakes the same way again by itself after a lost WebGL context.
+		probe.capture( renderer, scene, { bounces: 1, layers: bakeLayers } );
 		// The PMREM exists from the first bake on; materials with plain reflections get it now.
 		if ( techniques.reflections === 'plain' ) for ( const material of reflective ) material.envMap = probe.environmentTexture;
+		for ( const { plain } of plainTwins.values() ) {
+
+			plain.envMap = probe.environmentTexture;
+			plain.needsUpdate = true;
+
+		}
+
+		plainPool.material.envMap = probe.environmentTexture;
+		plainPool.material.needsUpdate = true;
+
+	}
+
+	// The comparison's pool: three's plain envMap on a mirror-like surface (no planar pass).
+	const plainPool = new Mesh( keep( new CircleGeometry( CAVE.pool.radius, 64 ) ), keep( new MeshStandardMaterial( { color: '#bfe4f7', roughness: 0.04, metalness: 1 } ) ) );
+	plainPool.name = 'plain pool';
+	plainPool.rotation.x = - Math.PI / 2;
+	plainPool.position.set( CAVE.pool.x, 0.012, CAVE.pool.z );
+	plainPool.layers.set( POOL_LAYER );
+	plainPool.visible = false;
+	scene.add( plainPool );
+	let plainShown = false;
+
+	function showPlain( plain: boolean ): void {
+
+		if ( plain === plainShown ) return;
+		plainShown = plain;
+		for ( const [ mesh, twins ] of plainTwins ) mesh.material = plain ? twins.plain : twins.ours;
+		plainPool.visible = plain && pool !== null;
+		if ( pool ) pool.visible = ! plain;
 
 	}
 
 	const sunDirection = new Vector3();
 	const sunDrift = new Vector3();
-	const mainOpening = CAVE.openings[ 0 ].direction;
 
 	function update( time: number ): void {
 
@@ -273,10 +399,12 @@ export function createIceCave( options: IceCaveOptions ): IceCave {
 		sun.position.copy( sunDirection ).multiplyScalar( SUN_DISTANCE );
 		sun.target.position.set( 0, 0, 0 );
 		sun.target.updateMatrixWorld();
+		shafts.update( sunDirection, time );
+		particles.update( sunDirection, time );
 
 		orb.position.set( 2.6 * Math.cos( time * 0.5 ), 1.4 + 0.25 * Math.sin( time * 1.7 ), 2.2 * Math.sin( time * 0.5 ) );
 		const roll = Math.sin( time * 0.35 );
-		snowball.position.set( 1.3 + 2.4 * roll, 0.35, 1.6 - 1.2 * roll );
+		snowball.position.set( CAVE.pool.x + 1.5 * roll, 0.35, CAVE.pool.z - 0.8 * roll ); // rolls on the frozen pool
 		snowball.rotation.z = - roll * 6;
 		shard.position.set( - 1.5 + 1.6 * Math.sin( time * 0.8 ), 1.1 + 0.3 * Math.sin( time * 1.1 ), 0.8 * Math.sin( time * 1.6 ) );
 		shard.rotation.set( time * 0.9, time * 0.6, 0 );
@@ -294,7 +422,9 @@ export function createIceCave( options: IceCaveOptions ): IceCave {
 	capture();
 
 	return {
-		scene, probe, sun, techniques, viewLayers,
+		scene, probe, sun, techniques, viewLayers, statue,
+		generatedTextureBytes: normalMap.image.width * normalMap.image.height * 4 * 4 / 3,
+		showPlain,
 		get pool() {
 
 			return pool;
@@ -311,14 +441,18 @@ export function createIceCave( options: IceCaveOptions ): IceCave {
 		},
 		dispose() {
 
+			showPlain( false );
 			disposePool();
 			for ( const material of reflective ) removeLocalCubemap( material );
 			for ( const d of disposables ) d.dispose();
 			cubeTarget?.dispose();
 			probe.dispose();
 			renderer.shadowMap.enabled = false;
+			renderer.toneMapping = toneMapping;
+			renderer.toneMappingExposure = toneMappingExposure;
 			sun.dispose();
 			lantern.dispose();
+			bounce.dispose();
 
 		},
 	};

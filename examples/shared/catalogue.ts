@@ -9,15 +9,22 @@ export interface ExampleEntry {
 	testFrames: number;
 	/** Share of pixels that may differ from the golden image. */
 	pixelBudget: number;
+	/** The pixel test's page size, when not the default 640×480. */
+	viewport?: { width: number; height: number };
+	/** How long the pixel test waits for the page's test frames, ms (default 90 s). */
+	loadTimeout?: number;
 }
 
 export const EXAMPLES: ExampleEntry[] = [
 	{
 		name: 'ice-cave',
 		title: 'The Ice Cave',
-		description: 'The flagship demo: sunlight through openings as soft cubemap shadows, icy reflections, a frozen pool reflecting per eye; desktop and WebXR (?emulate for an emulated headset).',
+		description: 'The flagship demo: sunlight through the openings as soft cubemap shadows and shafts in the air, ridged ice walls with parallax-corrected glints, a frozen pool reflecting per eye, an ice statue, snow and fireflies, a fly-through and a side-by-side comparison with three.js; desktop and WebXR (?emulate for an emulated headset).',
 		testFrames: 4,
 		pixelBudget: 0.004,
+		viewport: { width: 1280, height: 720 },
+		// Start-up bakes the probe and compiles ~18 programs: on a shared CPU rasterizer that is slow.
+		loadTimeout: 240_000,
 	},
 	{
 		name: 'reflections',

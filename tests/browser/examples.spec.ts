@@ -8,7 +8,9 @@ for ( const example of EXAMPLES ) {
 
 	test( `example ${example.name} matches its golden image`, async ( { page } ) => {
 
-		const problems = await openExample( page, example.name );
+		if ( example.loadTimeout ) test.setTimeout( example.loadTimeout + 60_000 );
+		if ( example.viewport ) await page.setViewportSize( example.viewport );
+		const problems = await openExample( page, example.name, '', example.loadTimeout );
 		const image = await page.evaluate( () => window.__exampleImage ?? '' );
 		expect( problems.errors, 'console and WebGL errors' ).toEqual( [] );
 		const result = compareGolden( `example-${example.name}`, decodeDataUrl( image ) );

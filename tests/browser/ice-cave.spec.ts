@@ -1,39 +1,68 @@
-// The Ice Cave demo: its budget, stereo in an emulated headset, context loss, and disposal.
-import { expect, test } from '@playwright/test';
+// The Ice Cave demo: its budget, stereo in an emulated headset, the picture's detail and
+// contrast, the panel's views, context loss, and disposal. At 1280×720, the README's size.
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { expect, test, type Page } from '@playwright/test';
 import { PNG } from 'pngjs';
-import { compareGolden, decodeDataUrl } from './support/golden.js';
+import { BUDGET } from '../../examples/ice-cave/budget.js';
+import { EXAMPLES } from '../../examples/shared/catalogue.js';
+import { compareGolden, decodeDataUrl, GOLDEN_DIR } from './support/golden.js';
+import { imageStats, pictureProblems, washOut, type Region } from './support/imageStats.js';
 import { openExample, watchPage } from './support/page.js';
 
-interface Budget { eyes: number; drawCallsPerEye: number; trianglesPerEye: number; programs: number; shadowMaps: number; cubemapsRenderedPerFrame: number }
+test.use( { viewport: { width: 1280, height: 720 } } );
+// Each test opens the demo: a probe bake and ~18 programs compiled on a CPU rasterizer.
+const LOAD_TIMEOUT = EXAMPLES.find( ( e ) => e.name === 'ice-cave' )!.loadTimeout!;
+test.beforeEach( () => test.setTimeout( LOAD_TIMEOUT + 120_000 ) );
+
+interface Budget { eyes: number; drawCallsPerEye: number; trianglesPerEye: number; programs: number; textureMegabytes: number; shadowMaps: number; cubemapsRenderedPerFrame: number }
 
 const measure = () => ( window.__example!.budget as () => Budget )();
 
+/** Opens the demo and says how long it took to its last test frame (the page's own clock is frozen). */
+async function openTimed( page: Page, query = '' ) {
+
+	const started = Date.now();
+	const problems = await openExample( page, 'ice-cave', query, LOAD_TIMEOUT );
+	return { problems, readyMs: Date.now() - started };
+
+}
+
+function expectWithinBudget( budget: Budget ): void {
+
+	expect( budget.drawCallsPerEye ).toBeLessThanOrEqual( BUDGET.drawCallsPerEye );
+	expect( budget.trianglesPerEye ).toBeLessThanOrEqual( BUDGET.trianglesPerEye );
+	expect( budget.shadowMaps ).toBeLessThanOrEqual( BUDGET.shadowMaps );
+	expect( budget.cubemapsRenderedPerFrame ).toBe( 0 );
+	expect( budget.textureMegabytes ).toBeLessThan( BUDGET.textureMegabytes );
+
+}
+
+/** The two eyes of a side-by-side stereo frame. */
+const eyes = ( png: PNG ): Region[] => [ { x: 0, y: 0, width: png.width / 2, height: png.height }, { x: png.width / 2, y: 0, width: png.width / 2, height: png.height } ];
+
 test( 'the demo stays within the mobile budget on desktop', async ( { page } ) => {
 
-	const problems = await openExample( page, 'ice-cave' );
+	const { problems, readyMs } = await openTimed( page );
 	const budget = await page.evaluate( measure );
-	console.log( 'desktop budget', JSON.stringify( budget ) );
+	console.log( 'desktop budget', JSON.stringify( budget ), `ready (start-up + 4 test frames) after ${readyMs} ms` );
 	expect( problems.errors ).toEqual( [] );
 	expect( budget.eyes ).toBe( 1 );
-	expect( budget.drawCallsPerEye ).toBeLessThanOrEqual( 60 );
-	expect( budget.trianglesPerEye ).toBeLessThanOrEqual( 150_000 );
-	expect( budget.shadowMaps ).toBeLessThanOrEqual( 1 );
-	expect( budget.cubemapsRenderedPerFrame ).toBe( 0 );
+	expectWithinBudget( budget );
 
 } );
 
 test( 'the demo in an emulated headset: both eyes, within budget, matching the golden image', async ( { page } ) => {
 
-	const problems = await openExample( page, 'ice-cave', 'emulate&enter&ipd=0.3' );
+	const { problems, readyMs } = await openTimed( page, 'emulate&enter&ipd=0.3' );
 	const state = await page.evaluate( () => ( { presenting: ( window.__example!.renderer as { xr: { isPresenting: boolean } } ).xr.isPresenting } ) );
 	expect( state.presenting ).toBe( true );
 	const image = decodeDataUrl( await page.evaluate( () => window.__exampleImage ?? '' ) );
 	const budget = await page.evaluate( measure );
-	console.log( 'xr budget', JSON.stringify( budget ) );
+	console.log( 'xr budget', JSON.stringify( budget ), `ready after ${readyMs} ms` );
 	expect( problems.errors ).toEqual( [] );
 	expect( budget.eyes ).toBe( 2 );
-	expect( budget.drawCallsPerEye ).toBeLessThanOrEqual( 60 );
-	expect( budget.trianglesPerEye ).toBeLessThanOrEqual( 150_000 );
+	expectWithinBudget( budget );
 
 	// Two different eyes side by side: the halves must not be the same picture.
 	const png = PNG.sync.read( image );
@@ -51,11 +80,138 @@ test( 'the demo in an emulated headset: both eyes, within budget, matching the g
 	expect( result.problem ).toBeUndefined();
 	expect( result.fraction, `${result.differing} of ${result.total} pixels differ` ).toBeLessThanOrEqual( 0.004 );
 
+	// Each eye of the live stereo frame has detail and contrast, and little clipped white.
+	for ( const [ i, region ] of eyes( png ).entries() ) {
+
+		const stats = imageStats( png, region );
+		console.log( `live stereo eye ${i}`, JSON.stringify( stats ) );
+		expect( pictureProblems( stats ), `eye ${i}` ).toEqual( [] );
+
+	}
+
+} );
+
+test( 'the goldens have detail and contrast (gradient, std) and little clipped white; a washed-out copy fails', () => {
+
+	const desktop = PNG.sync.read( readFileSync( join( GOLDEN_DIR, 'example-ice-cave.png' ) ) );
+	expect( [ desktop.width, desktop.height ] ).toEqual( [ 1280, 720 ] );
+	const stereo = PNG.sync.read( readFileSync( join( GOLDEN_DIR, 'example-ice-cave-xr.png' ) ) );
+	const pictures: Array<[ string, PNG, Region | undefined ]> = [
+		[ 'desktop golden', desktop, undefined ],
+		...eyes( stereo ).map( ( region, i ): [ string, PNG, Region ] => [ `stereo golden eye ${i}`, stereo, region ] ),
+	];
+	for ( const [ name, png, region ] of pictures ) {
+
+		const stats = imageStats( png, region );
+		console.log( name, JSON.stringify( stats ) );
+		expect( pictureProblems( stats ), name ).toEqual( [] );
+
+	}
+
+	// Negative control: the same golden blurred and brightened is rejected on every count.
+	const washed = imageStats( washOut( desktop ) );
+	console.log( 'washed-out desktop golden', JSON.stringify( washed ) );
+	expect( pictureProblems( washed ).length ).toBe( 3 );
+
+} );
+
+test( 'the live desktop frame has detail and contrast; over-exposed, the same frame fails', async ( { page } ) => {
+
+	const { problems } = await openTimed( page );
+	const live = PNG.sync.read( decodeDataUrl( await page.evaluate( () => window.__exampleImage ?? '' ) ) );
+	const stats = imageStats( live );
+	console.log( 'live desktop', JSON.stringify( stats ) );
+	expect( problems.errors ).toEqual( [] );
+	expect( pictureProblems( stats ) ).toEqual( [] );
+
+	// Negative control: four times the exposure clips the sunlit floor and the sky to white.
+	const overExposed = await page.evaluate( () => {
+
+		const { renderer, scene, camera } = window.__example as { renderer: import( 'three' ).WebGLRenderer; scene: import( 'three' ).Scene; camera: import( 'three' ).Camera };
+		renderer.toneMappingExposure *= 4;
+		renderer.render( scene, camera );
+		renderer.toneMappingExposure /= 4;
+		return renderer.domElement.toDataURL( 'image/png' );
+
+	} );
+	const over = imageStats( PNG.sync.read( decodeDataUrl( overExposed ) ) );
+	console.log( 'over-exposed desktop', JSON.stringify( over ) );
+	expect( pictureProblems( over ).some( ( p ) => p.includes( 'clipped' ) ) ).toBe( true );
+
+} );
+
+test( 'the panel: the proxy box shows through the walls, and side by side splits ours from three.js plain', async ( { page } ) => {
+
+	const { problems } = await openTimed( page );
+	const frames = await page.evaluate( () => {
+
+		const example = window.__example as {
+			renderer: import( 'three' ).WebGLRenderer; settings: { sideBySide: boolean; showProbe: boolean };
+			helpers: import( 'three' ).Object3D[]; render(): void;
+		};
+		const shoot = () => {
+
+			example.render();
+			return example.renderer.domElement.toDataURL( 'image/png' );
+
+		};
+
+		const plain = shoot();
+		for ( const helper of example.helpers ) helper.visible = true;
+		const withProbe = shoot();
+		for ( const helper of example.helpers ) helper.visible = false;
+		example.settings.sideBySide = true;
+		const split = shoot();
+		example.settings.sideBySide = false;
+		const after = shoot();
+		return { plain, withProbe, split, after };
+
+	} );
+	expect( problems.errors ).toEqual( [] );
+	const [ plain, withProbe, split, after ] = [ frames.plain, frames.withProbe, frames.split, frames.after ].map( ( f ) => PNG.sync.read( decodeDataUrl( f ) ) );
+
+	// The helpers' yellow (0xffe066, not tone mapped): counted where it appears, none without them.
+	const yellow = ( png: PNG ) => {
+
+		let n = 0;
+		for ( let i = 0; i < png.data.length; i += 4 ) if ( png.data[ i ] > 240 && png.data[ i + 1 ] > 205 && png.data[ i + 1 ] < 240 && png.data[ i + 2 ] < 130 ) n ++;
+		return n;
+
+	};
+
+	const lines = yellow( withProbe ), none = yellow( plain );
+	console.log( `proxy box pixels: ${lines} with the helper, ${none} without` );
+	expect( none ).toBeLessThan( 20 );
+	expect( lines ).toBeGreaterThan( 1500 ); // the box's edges across the view, through the walls
+
+	// Side by side: the left half is our frame exactly; the right half is three's plain one, different.
+	const differing = ( a: PNG, b: PNG, x0: number, x1: number ) => {
+
+		let n = 0;
+		for ( let y = 0; y < a.height; y ++ ) for ( let x = x0; x < x1; x ++ ) {
+
+			const i = ( y * a.width + x ) * 4;
+			if ( Math.max( Math.abs( a.data[ i ] - b.data[ i ] ), Math.abs( a.data[ i + 1 ] - b.data[ i + 1 ] ), Math.abs( a.data[ i + 2 ] - b.data[ i + 2 ] ) ) > 12 ) n ++;
+
+		}
+
+		return n / ( ( x1 - x0 ) * a.height );
+
+	};
+
+	const half = plain.width / 2;
+	const left = differing( split, plain, 0, half - 2 ), right = differing( split, plain, half + 2, plain.width );
+	console.log( `side by side: left half ${( left * 100 ).toFixed( 2 )}% differs from ours, right half ${( right * 100 ).toFixed( 2 )}%` );
+	expect( left ).toBeLessThan( 0.002 );
+	expect( right ).toBeGreaterThan( 0.1 );
+	// And off again, the frame is ours everywhere: the plain materials were put back.
+	expect( differing( after, plain, 0, plain.width ) ).toBeLessThan( 0.002 );
+
 } );
 
 test( 'after a lost and restored WebGL context the probe is re-baked and the frame matches', async ( { page } ) => {
 
-	const problems = await openExample( page, 'ice-cave' );
+	const { problems } = await openTimed( page );
 	const before = decodeDataUrl( await page.evaluate( () => window.__exampleImage ?? '' ) );
 	const after = await page.evaluate( async () => {
 
@@ -108,7 +264,7 @@ test( 'disposing the demo scene returns renderer.info.memory and programs to the
 
 test( 'in the emulated headset the thumbstick walks the viewer the way the head faces', async ( { page } ) => {
 
-	const problems = await openExample( page, 'ice-cave', 'emulate&enter' );
+	const { problems } = await openTimed( page, 'emulate&enter' );
 	const walked = await page.evaluate( async () => {
 
 		type Vec = { x: number; y: number; z: number };

@@ -36,12 +36,12 @@ export async function watchPage( page: Page ): Promise<PageProblems> {
 
 }
 
-/** Opens an example in test mode and waits until it has rendered its frames. */
-export async function openExample( page: Page, name: string, query = '' ): Promise<PageProblems> {
+/** Opens an example in test mode and waits (up to `timeout` ms) until it has rendered its frames. */
+export async function openExample( page: Page, name: string, query = '', timeout = 90_000 ): Promise<PageProblems> {
 
 	const problems = await watchPage( page );
-	await page.goto( `/examples/${name}/?test${query ? '&' + query : ''}` );
-	await page.waitForFunction( () => window.__exampleReady === true || document.querySelector( '.fatal' ) !== null, null, { timeout: 90_000 } );
+	await page.goto( `/examples/${name}/?test${query ? '&' + query : ''}`, { timeout } );
+	await page.waitForFunction( () => window.__exampleReady === true || document.querySelector( '.fatal' ) !== null, null, { timeout } );
 	return problems;
 
 }
