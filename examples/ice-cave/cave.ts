@@ -155,7 +155,7 @@ export function createIceCave( options: IceCaveOptions ): IceCave {
 		keep( createCrystalsGeometry( [
 			{ at: onFloor( - 4.6, - 2.4 ), count: 9, height: 1.7 },
 			{ at: onFloor( 3.8, - 3.4 ), count: 8, height: 2.1 },
-			{ at: onFloor( 2.6, 4.2 ), count: 6, height: 1.3 },
+			{ at: onFloor( - 0.4, 4.8 ), count: 6, height: 1.3 },
 			{ at: onFloor( 5.2, 1.6 ), count: 6, height: 1.2 },
 			{ at: onFloor( - 5.4, 1.2 ), count: 5, height: 1.0 },
 		] ) ),
@@ -205,10 +205,14 @@ export function createIceCave( options: IceCaveOptions ): IceCave {
 	scene.add( lantern );
 	// The sun is not in the bake (its patch moves); the warm light its patch throws back onto the
 	// walls is, so that the pool and the walls reflect a cave lit from the floor, not a dark one.
-	const bounce = new PointLight( '#ffc98f', 14, 12, 1.5 );
+	const bounce = new PointLight( '#ffc98f', 24, 14, 1.5 );
 	bounce.position.set( 0.3, 0.6, 0 );
 	bounce.layers.set( BAKE_LAYER );
-	scene.add( bounce );
+	// And the daylight the ice scatters inside its walls: a fill the bake holds, so reflections of
+	// the walls (the pool's above all) read as ice, not as a dark hole.
+	const bakeFill = new HemisphereLight( '#bfe6ff', '#6a8fb0', 1.4 );
+	bakeFill.layers.set( BAKE_LAYER );
+	scene.add( bounce, bakeFill );
 	const bakeLayers = new Layers();
 	bakeLayers.set( STATIC_LAYER );
 	bakeLayers.enable( BAKE_LAYER );
@@ -453,6 +457,7 @@ export function createIceCave( options: IceCaveOptions ): IceCave {
 			sun.dispose();
 			lantern.dispose();
 			bounce.dispose();
+			bakeFill.dispose();
 
 		},
 	};

@@ -155,8 +155,8 @@ function shapeOpening( dir: Vector3, shape: CaveShape ): boolean {
 /**
  * The chamber: a sphere stretched to the radii, pushed in and out by smooth and ridged noise (ice
  * ridges, rock ledges), its lower part flattened into a floor with drifts, with the triangles
- * that face an opening removed. UVs in metres: planar on the floor, around and up on the walls,
- * for the generated normal map.
+ * that face an opening removed. UVs in metres, for the generated normal map: planar on the floor
+ * and on the ceiling's cap, around and up on the walls.
  */
 export function createChamberGeometry( shape: CaveShape = CAVE, widthSegments = 200, heightSegments = 120 ): BufferGeometry {
 
@@ -182,6 +182,11 @@ export function createChamberGeometry( shape: CaveShape = CAVE, widthSegments = 
 		if ( p.y <= 0 ) {
 
 			p.y = floorHeight( p.x, p.z, shape ); // the floor
+			uv.setXY( i, p.x * UV_PER_METRE, p.z * UV_PER_METRE );
+
+		} else if ( dir.y > 0.8 ) {
+
+			// The ceiling's cap: planar too, else the map would pinch into a star at the pole.
 			uv.setXY( i, p.x * UV_PER_METRE, p.z * UV_PER_METRE );
 
 		} else {

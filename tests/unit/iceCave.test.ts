@@ -19,7 +19,7 @@ const OBSTACLES = [
 	{ x: 0.6, z: - 1.7, radius: 0.9, height: 2.6, name: 'statue' },
 	{ x: - 4.6, z: - 2.4, radius: 0.8, height: 2.0, name: 'crystals' },
 	{ x: 3.8, z: - 3.4, radius: 0.8, height: 2.4, name: 'crystals' },
-	{ x: 0.4, z: 4.5, radius: 0.8, height: 1.6, name: 'crystals' },
+	{ x: - 0.4, z: 4.8, radius: 0.8, height: 1.6, name: 'crystals' },
 	{ x: 5.2, z: 1.6, radius: 0.7, height: 1.4, name: 'crystals' },
 	{ x: - 5.4, z: 1.2, radius: 0.7, height: 1.2, name: 'crystals' },
 ];

@@ -79,8 +79,11 @@ export function pictureProblems( stats: ImageStats, floors = PICTURE_FLOORS ): s
 
 }
 
-/** A washed-out copy: box-blurred and brightened (the negative control the floors must reject). */
-export function washOut( png: PNG, radius = 3, gain = 1.6 ): PNG {
+/**
+ * A washed-out copy: box-blurred, its contrast cut to `keep` and lifted towards white by `lift`
+ * (haze and over-exposure: the negative control the floors must reject).
+ */
+export function washOut( png: PNG, radius = 3, keep = 0.45, lift = 150 ): PNG {
 
 	const out = new PNG( { width: png.width, height: png.height } );
 	const { width, height } = png;
@@ -100,7 +103,7 @@ export function washOut( png: PNG, radius = 3, gain = 1.6 ): PNG {
 		}
 
 		const o = ( y * width + x ) * 4;
-		for ( let c = 0; c < 3; c ++ ) out.data[ o + c ] = Math.min( 255, Math.round( ( sum[ c ] / n ) * gain + 40 ) );
+		for ( let c = 0; c < 3; c ++ ) out.data[ o + c ] = Math.min( 255, Math.round( ( sum[ c ] / n ) * keep + lift ) );
 		out.data[ o + 3 ] = 255;
 
 	}
