@@ -41,7 +41,7 @@ export const VIEWS: Record<string, { position: Vector3; target: Vector3; time: n
 	/** The frozen pool: the walls, the statue and the moving things in it. */
 	pool: { position: new Vector3( 2.6, 0.9, 4.3 ), target: new Vector3( 0.9, 0.2, 0.6 ), time: 2 },
 	/** The ice statue in the sun, the cave behind it. */
-	statue: { position: new Vector3( - 1.4, 1.5, 0.9 ), target: new Vector3( 0.6, 1.1, - 1.7 ), time: 0 },
+	statue: { position: new Vector3( - 1.4, 1.5, 0.9 ), target: new Vector3( 0.6, 1.1, - 1.7 ), time: 5.9 }, // the shard out of the way
 	/** The sunlit floor under the shafts: sharp near the opening, soft far away. */
 	floor: { position: new Vector3( - 3.0, 2.6, 1.8 ), target: new Vector3( 0.4, 0.4, - 0.4 ), time: 0 },
 };
