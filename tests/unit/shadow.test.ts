@@ -1,11 +1,13 @@
 import { describe, expect, it } from 'vitest';
 import {
 	AmbientLight, Box3, CubeTexture, DirectionalLight, LinearFilter, MeshBasicMaterial, MeshLambertMaterial, MeshPhongMaterial,
-	MeshPhysicalMaterial, MeshStandardMaterial, PointLight, ShaderChunk, ShaderLib, SpotLight, Vector3, WebGLCubeRenderTarget,
+	MeshPhysicalMaterial, MeshStandardMaterial, PointLight, ShaderLib, SpotLight, Vector3, WebGLCubeRenderTarget,
 	type Material, type WebGLProgramParametersWithUniforms,
 } from 'three';
 import { LocalCubemap, applyLocalCubemap, removeLocalCubemap } from 'three-local-cubemap';
-import { ShadowLightUniform, maxMipLevel } from '../../src/shadow/shadowLights.js';
+import { expand } from './glsl.js';
+import { ShadowLightUniform } from '../../src/shadow/shadowLights.js';
+import { maxMipLevel } from '../../src/utils/mipmaps.js';
 
 const box = () => new Box3( new Vector3( - 2, 0, - 2 ), new Vector3( 2, 3, 2 ) );
 const probe = () => new LocalCubemap( { position: new Vector3( 0.5, 1, 0.2 ), box: box(), resolution: 64 } );
@@ -20,18 +22,6 @@ function compile( material: Material ): WebGLProgramParametersWithUniforms {
 	const shader = { vertexShader: lib.vertexShader, fragmentShader: lib.fragmentShader, uniforms: {} } as unknown as WebGLProgramParametersWithUniforms;
 	material.onBeforeCompile( shader, {} as never );
 	return shader;
-
-}
-
-function expand( source: string ): string {
-
-	return source.replace( /^[ \t]*#include +<([\w\d./]+)>/gm, ( _, name: string ) => {
-
-		const chunk = ( ShaderChunk as unknown as Record<string, string> )[ name ];
-		if ( chunk === undefined ) throw new Error( `unknown chunk ${name}` );
-		return expand( chunk );
-
-	} );
 
 }
 
@@ -122,8 +112,10 @@ describe( 'applyLocalCubemap shadows option', () => {
 		const light = new PointLight();
 		expect( () => applyLocalCubemap( new MeshLambertMaterial(), p, { shadows: [ { light, softness: 0.5 } ] } ) ).toThrow( /softness > 0 needs a mipmapped cubemap/ );
 		expect( () => applyLocalCubemap( new MeshLambertMaterial(), p, { shadows: [ { light, softness: 0 } ] } ) ).not.toThrow();
-		expect( maxMipLevel( p ) ).toBe( 0 );
-		expect( maxMipLevel( probe() ) ).toBe( 6 ); // 64² faces: levels 0…6
+		expect( maxMipLevel( p.texture ) ).toBe( 0 );
+		expect( maxMipLevel( probe().texture ) ).toBe( 6 ); // 64² faces: levels 0…6
+		expect( p.shadowUniforms.localCubemapShadowMaxLevel.value ).toBe( 0 );
+		expect( probe().shadowUniforms.localCubemapShadowMaxLevel.value ).toBe( 6 );
 
 	} );
 
