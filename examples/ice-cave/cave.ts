@@ -1,6 +1,6 @@
 // The Ice Cave scene, shared by the demo and the benchmark: one builder, techniques as options.
 import {
-	ACESFilmicToneMapping, BufferAttribute, CircleGeometry, Color, CubeCamera, DirectionalLight, DodecahedronGeometry,
+	ACESFilmicToneMapping, BufferAttribute, CircleGeometry, Color, CubeCamera, DataTexture, DirectionalLight, DodecahedronGeometry,
 	Group, HalfFloatType, HemisphereLight, Layers, LinearMipmapLinearFilter, Mesh, MeshStandardMaterial, Object3D,
 	PointLight, Scene, SphereGeometry, Vector2, Vector3, WebGLCubeRenderTarget, Box3, IcosahedronGeometry,
 	type BufferGeometry, type Material, type ToneMapping, type WebGLRenderer,
@@ -116,6 +116,27 @@ function frostColours( geometry: BufferGeometry ): void {
 
 }
 
+let generatedOnce: { chamber: BufferGeometry; normalMap: DataTexture } | null = null;
+
+/**
+ * The chamber and its normal map, made once per page (seconds of CPU noise) and copied for each
+ * cave: the benchmark and the lifecycle test build the cave many times. The copies are what a cave
+ * uploads and disposes; these originals never reach the GPU.
+ */
+function generated(): { chamber: BufferGeometry; normalMap: DataTexture } {
+
+	if ( ! generatedOnce ) {
+
+		const chamber = createChamberGeometry();
+		frostColours( chamber );
+		generatedOnce = { chamber, normalMap: createIceNormalMap( 512 ) };
+
+	}
+
+	return generatedOnce;
+
+}
+
 export function createIceCave( options: IceCaveOptions ): IceCave {
 
 	const { renderer } = options;
@@ -139,9 +160,9 @@ export function createIceCave( options: IceCaveOptions ): IceCave {
 	scene.add( sky );
 
 	// Static cave: captured into the probe, shadowed by it, casting no shadow-map shadows.
-	const chamberGeometry = keep( createChamberGeometry() );
-	frostColours( chamberGeometry );
-	const normalMap = keep( createIceNormalMap( 512 ) );
+	const chamberGeometry = keep( generated().chamber.clone() );
+	const normalMap = keep( generated().normalMap.clone() );
+	normalMap.needsUpdate = true;
 	const wallMaterial = keep( new MeshStandardMaterial( {
 		name: 'ice walls', vertexColors: true, roughness: 0.22, metalness: 0.2, normalMap, normalScale: new Vector2( 1.1, 1.1 ),
 	} ) );
