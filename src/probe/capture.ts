@@ -24,7 +24,8 @@ export interface CaptureSource {
 export class ProbeCapture {
 
 	/** The probe's own PMREM (what PBR materials sample), after the first bake. */
-	pmremTarget: WebGLCubeRenderTarget | null = null;
+	// fromCubemap's own type: @types/three 0.170 says WebGLRenderTarget, later releases WebGLCubeRenderTarget.
+	pmremTarget: ReturnType<PMREMGenerator[ 'fromCubemap' ]> | null = null;
 	/** The 8-bit copy of the captured alpha the shadow lookups sample, after the first bake. */
 	private coverage: CoverageCube | null = null;
 	private cubeCamera: CubeCamera | null = null;
