@@ -97,13 +97,13 @@ budgetPanel.className = 'info';
 Object.assign( budgetPanel.style, { top: 'auto', bottom: '8px', fontFamily: 'ui-monospace, monospace', fontSize: '12px' } );
 document.body.appendChild( budgetPanel );
 
-// The side-by-side labels and the divider (DOM, not in the rendered image).
+// The side-by-side labels (above the VR button) and the divider (DOM, not in the rendered image).
 const splitLabels = [ 'this package: local cubemap reflections + soft shadows', "three.js: plain envMap, no cubemap shadows" ].map( ( text, i ) => {
 
 	const label = document.createElement( 'div' );
 	label.className = 'info';
 	label.textContent = text;
-	Object.assign( label.style, { top: 'auto', bottom: '8px', left: i === 0 ? 'auto' : 'calc(50% + 8px)', right: i === 0 ? 'calc(50% + 8px)' : 'auto' } );
+	Object.assign( label.style, { top: 'auto', bottom: '64px', left: i === 0 ? 'auto' : 'calc(50% + 8px)', right: i === 0 ? 'calc(50% + 8px)' : 'auto' } );
 	document.body.appendChild( label );
 	return label;
 
