@@ -1,20 +1,6 @@
 #if defined( USE_LOCAL_CUBEMAP ) && defined( LOCAL_CUBEMAP_SHADOWS )
 
-	// LocalCubemapShadowLight.type, named as in TypeScript (LOCAL_CUBEMAP_POINT_LIGHT, … in shadowLights.ts).
-	#define LOCAL_CUBEMAP_POINT_LIGHT 0
-	#define LOCAL_CUBEMAP_SPOT_LIGHT 1
-	#define LOCAL_CUBEMAP_DIRECTIONAL_LIGHT 2
-
-	// A light the cubemap shadows, in world space. three's own light uniforms are in view space and
-	// sorted by three (shadow casters first), so a light is recognised by where it is, not by index.
-	struct LocalCubemapShadowLight {
-		vec3 position; // point, spot: the light's world position
-		vec3 direction; // spot, directional: unit vector from the target towards the light
-		float softness; // mip levels per world unit between the fragment and the opening
-		int type; // LOCAL_CUBEMAP_POINT_LIGHT, LOCAL_CUBEMAP_SPOT_LIGHT or LOCAL_CUBEMAP_DIRECTIONAL_LIGHT
-	};
-
-	uniform LocalCubemapShadowLight localCubemapShadowLights[ LOCAL_CUBEMAP_SHADOWS ];
+	#include <localcubemap_shadow_light_pars>
 
 	// Coverage seen from C in alpha, mipmapped: probe.shadowTexture, the capture's 8-bit copy of its
 	// alpha, or the probe's own cubemap when it was not captured here.
@@ -23,8 +9,39 @@
 	// -1 for a CubeTexture loaded from images (three mirrors those in x), 1 for a render target.
 	uniform float localCubemapShadowFlipX;
 
-	// How close (relative) three's view-space light must be to ours to be the same light.
-	#define LOCAL_CUBEMAP_SHADOW_MATCH 1e-3
+	// Where three's view-space uniforms put each shadowed light: per vertex for up to four lights
+	// (flat varyings, uniform over the draw), per fragment beyond. Position: xyz in view space, w the
+	// squared distance within which a point loop light is this one (-1 unless a point light).
+	// Direction: xyz in view space, w the same for a spot loop light's position (-1 unless a spot).
+	#if LOCAL_CUBEMAP_SHADOWS <= 4
+
+		flat varying vec4 vLocalCubemapShadowViewPosition[ LOCAL_CUBEMAP_SHADOWS ];
+		flat varying vec4 vLocalCubemapShadowViewDirection[ LOCAL_CUBEMAP_SHADOWS ];
+		#define LOCAL_CUBEMAP_SHADOW_VIEW_POSITION( i ) vLocalCubemapShadowViewPosition[ i ]
+		#define LOCAL_CUBEMAP_SHADOW_VIEW_DIRECTION( i ) vLocalCubemapShadowViewDirection[ i ]
+
+	#else
+
+		vec4 localCubemapShadowViewPosition( const in LocalCubemapShadowLight light ) {
+
+			vec3 expected = ( viewMatrix * vec4( light.position, 1.0 ) ).xyz;
+			float tolerance = LOCAL_CUBEMAP_SHADOW_MATCH * ( 1.0 + length( expected ) );
+			return vec4( expected, light.type == LOCAL_CUBEMAP_POINT_LIGHT ? tolerance * tolerance : - 1.0 );
+
+		}
+
+		vec4 localCubemapShadowViewDirection( const in LocalCubemapShadowLight light ) {
+
+			vec3 expected = ( viewMatrix * vec4( light.position, 1.0 ) ).xyz;
+			float tolerance = LOCAL_CUBEMAP_SHADOW_MATCH * ( 1.0 + length( expected ) );
+			return vec4( normalize( mat3( viewMatrix ) * light.direction ), light.type == LOCAL_CUBEMAP_SPOT_LIGHT ? tolerance * tolerance : - 1.0 );
+
+		}
+
+		#define LOCAL_CUBEMAP_SHADOW_VIEW_POSITION( i ) localCubemapShadowViewPosition( localCubemapShadowLights[ i ] )
+		#define LOCAL_CUBEMAP_SHADOW_VIEW_DIRECTION( i ) localCubemapShadowViewDirection( localCubemapShadowLights[ i ] )
+
+	#endif
 
 	// 1 - alpha where the ray from the fragment towards the light leaves the box at P, looked up
 	// along C→P at a mip level that grows with |P - fragment|: sharp near the opening, soft far away.
@@ -33,19 +50,21 @@
 	// 1 afterwards (a branch around a texture lookup is slow on software rasterizers).
 	float localCubemapShadowVisibility( const in vec3 worldPosition, const in vec3 toLight, const in bool positional, const in float softness ) {
 
-		float exitDistance = localCubemapExitDistance( worldPosition, toLight );
+		vec3 origin = localCubemapPointToBox( worldPosition );
+		float exitDistance = localCubemapBoxExitDistance( origin, localCubemapDirectionToBox( toLight ) );
 		vec3 exitPoint = worldPosition + toLight * exitDistance;
 
 		vec3 lookup = exitPoint - localCubemap.position;
 		lookup.x *= localCubemapShadowFlipX;
 
-		float level = clamp( softness * distance( exitPoint, worldPosition ), 0.0, localCubemapShadowMaxLevel );
+		// |P - fragment| = t |toLight|; the level is never negative (softness >= 0).
+		float level = min( softness * exitDistance * length( toLight ), localCubemapShadowMaxLevel );
 		float visibility = 1.0 - textureLod( localCubemapShadowMap, lookup, level ).a;
 
 		// Outside the box the cubemap says nothing about what lies between fragment and light; for a
 		// light inside the box there is no wall between them (the alpha would be the wall behind it).
-		bool throughWall = all( bvec2( localCubemapContains( worldPosition ), ! all( bvec2( positional, exitDistance >= 1.0 ) ) ) );
-		return mix( 1.0, visibility, float( throughWall ) );
+		bool throughWall = all( bvec2( localCubemapContainsBoxPoint( origin ), ! all( bvec2( positional, exitDistance >= 1.0 ) ) ) );
+		return throughWall ? visibility : 1.0;
 
 	}
 
@@ -67,34 +86,45 @@
 	// Each shadowed light's visibility at this fragment, computed once before three's light loops
 	// (localCubemapShadowsBegin(), from the patched lights_fragment_begin): one lookup per shadowed
 	// light, none per loop light.
-	float localCubemapShadowLightVisibility[ LOCAL_CUBEMAP_SHADOWS ];
+	// Up to four lights, the components of one global vec4 (indexed by the step's literal): a global
+	// array may live in memory on software rasterizers. Beyond four, the array the loop indexes.
+	#if LOCAL_CUBEMAP_SHADOWS <= 4
+
+		vec4 localCubemapShadowLightVisibilities;
+		#define LOCAL_CUBEMAP_SHADOW_VISIBILITY( i ) localCubemapShadowLightVisibilities[ i ]
+
+	#else
+
+		float localCubemapShadowLightVisibility[ LOCAL_CUBEMAP_SHADOWS ];
+		#define LOCAL_CUBEMAP_SHADOW_VISIBILITY( i ) localCubemapShadowLightVisibility[ i ]
+
+	#endif
 
 	float localCubemapShadowLightVisibilityAt( const in LocalCubemapShadowLight light ) {
 
-		bool positional = light.type != LOCAL_CUBEMAP_DIRECTIONAL_LIGHT;
-		vec3 toLight = mix( light.direction, light.position - vLocalCubemapWorldPosition, float( positional ) );
-		return localCubemapShadowVisibility( vLocalCubemapWorldPosition, toLight, positional, light.softness );
+		vec3 toLight = light.origin - vLocalCubemapWorldPosition * light.positional;
+		return localCubemapShadowVisibility( vLocalCubemapWorldPosition, toLight, light.positional > 0.5, light.softness );
 
 	}
 
 	void localCubemapShadowsBegin() {
 
-		#define LOCAL_CUBEMAP_SHADOW_STEP( i ) localCubemapShadowLightVisibility[ i ] = localCubemapShadowLightVisibilityAt( localCubemapShadowLights[ i ] );
+		#define LOCAL_CUBEMAP_SHADOW_STEP( i ) LOCAL_CUBEMAP_SHADOW_VISIBILITY( i ) = localCubemapShadowLightVisibilityAt( localCubemapShadowLights[ i ] );
 		LOCAL_CUBEMAP_SHADOW_EACH
 		#undef LOCAL_CUBEMAP_SHADOW_STEP
 
 	}
 
-	bool localCubemapShadowSamePosition( const in vec3 world, const in vec3 view ) {
+	bool localCubemapShadowSamePosition( const in vec3 expected, const in float squaredTolerance, const in vec3 view ) {
 
-		vec3 expected = ( viewMatrix * vec4( world, 1.0 ) ).xyz;
-		return distance( expected, view ) <= LOCAL_CUBEMAP_SHADOW_MATCH * ( 1.0 + length( expected ) );
+		vec3 d = expected - view;
+		return dot( d, d ) <= squaredTolerance;
 
 	}
 
-	bool localCubemapShadowSameDirection( const in vec3 world, const in vec3 view ) {
+	bool localCubemapShadowSameDirection( const in vec3 expected, const in vec3 view ) {
 
-		return dot( normalize( mat3( viewMatrix ) * world ), view ) >= 1.0 - LOCAL_CUBEMAP_SHADOW_MATCH * 0.01;
+		return dot( expected, view ) >= 1.0 - LOCAL_CUBEMAP_SHADOW_MATCH * 0.01;
 
 	}
 
@@ -105,9 +135,8 @@
 	float localCubemapPointLightVisibility( const in vec3 viewPosition ) {
 
 		float visibility = 1.0;
-		#define LOCAL_CUBEMAP_SHADOW_STEP( i ) visibility = mix( visibility, localCubemapShadowLightVisibility[ i ], float( all( bvec2( \
-			localCubemapShadowLights[ i ].type == LOCAL_CUBEMAP_POINT_LIGHT, \
-			localCubemapShadowSamePosition( localCubemapShadowLights[ i ].position, viewPosition ) ) ) ) );
+		#define LOCAL_CUBEMAP_SHADOW_STEP( i ) visibility = localCubemapShadowSamePosition( LOCAL_CUBEMAP_SHADOW_VIEW_POSITION( i ).xyz, LOCAL_CUBEMAP_SHADOW_VIEW_POSITION( i ).w, viewPosition ) \
+			? LOCAL_CUBEMAP_SHADOW_VISIBILITY( i ) : visibility;
 		LOCAL_CUBEMAP_SHADOW_EACH
 		#undef LOCAL_CUBEMAP_SHADOW_STEP
 		return visibility;
@@ -117,10 +146,9 @@
 	float localCubemapSpotLightVisibility( const in vec3 viewPosition, const in vec3 viewDirection ) {
 
 		float visibility = 1.0;
-		#define LOCAL_CUBEMAP_SHADOW_STEP( i ) visibility = mix( visibility, localCubemapShadowLightVisibility[ i ], float( all( bvec3( \
-			localCubemapShadowLights[ i ].type == LOCAL_CUBEMAP_SPOT_LIGHT, \
-			localCubemapShadowSamePosition( localCubemapShadowLights[ i ].position, viewPosition ), \
-			localCubemapShadowSameDirection( localCubemapShadowLights[ i ].direction, viewDirection ) ) ) ) );
+		#define LOCAL_CUBEMAP_SHADOW_STEP( i ) visibility = all( bvec2( \
+			localCubemapShadowSamePosition( LOCAL_CUBEMAP_SHADOW_VIEW_POSITION( i ).xyz, LOCAL_CUBEMAP_SHADOW_VIEW_DIRECTION( i ).w, viewPosition ), \
+			localCubemapShadowSameDirection( LOCAL_CUBEMAP_SHADOW_VIEW_DIRECTION( i ).xyz, viewDirection ) ) ) ? LOCAL_CUBEMAP_SHADOW_VISIBILITY( i ) : visibility;
 		LOCAL_CUBEMAP_SHADOW_EACH
 		#undef LOCAL_CUBEMAP_SHADOW_STEP
 		return visibility;
@@ -130,9 +158,9 @@
 	float localCubemapDirectionalLightVisibility( const in vec3 viewDirection ) {
 
 		float visibility = 1.0;
-		#define LOCAL_CUBEMAP_SHADOW_STEP( i ) visibility = mix( visibility, localCubemapShadowLightVisibility[ i ], float( all( bvec2( \
+		#define LOCAL_CUBEMAP_SHADOW_STEP( i ) visibility = all( bvec2( \
 			localCubemapShadowLights[ i ].type == LOCAL_CUBEMAP_DIRECTIONAL_LIGHT, \
-			localCubemapShadowSameDirection( localCubemapShadowLights[ i ].direction, viewDirection ) ) ) ) );
+			localCubemapShadowSameDirection( LOCAL_CUBEMAP_SHADOW_VIEW_DIRECTION( i ).xyz, viewDirection ) ) ) ? LOCAL_CUBEMAP_SHADOW_VISIBILITY( i ) : visibility;
 		LOCAL_CUBEMAP_SHADOW_EACH
 		#undef LOCAL_CUBEMAP_SHADOW_STEP
 		return visibility;

@@ -82,6 +82,9 @@ export class ShadowLightUniform {
 	readonly direction = new Vector3();
 	softness = 0;
 	readonly type: ShadowLightType;
+	/** toLight = origin - fragment * positional: one multiply-add per component whatever the type. */
+	readonly origin = new Vector3();
+	readonly positional: number;
 	readonly light: LocalCubemapShadowOptions[ 'light' ];
 	private readonly options: LocalCubemapShadowOptions;
 
@@ -90,6 +93,7 @@ export class ShadowLightUniform {
 		this.options = options;
 		this.light = options.light;
 		this.type = lightType( options.light ) as ShadowLightType;
+		this.positional = this.type === LOCAL_CUBEMAP_DIRECTIONAL_LIGHT ? 0 : 1;
 		this.refresh();
 
 	}
@@ -115,6 +119,8 @@ export class ShadowLightUniform {
 			this.direction.setFromMatrixPosition( target.matrixWorld ).negate().add( this.position ).normalize();
 
 		}
+
+		this.origin.copy( this.type === LOCAL_CUBEMAP_DIRECTIONAL_LIGHT ? this.direction : this.position );
 
 	}
 
