@@ -10,8 +10,10 @@ for ( const example of EXAMPLES ) {
 
 	test( `example ${example.name} matches its golden image`, async ( { page } ) => {
 
+		if ( example.loadTimeout ) test.setTimeout( example.loadTimeout + 60_000 );
+		if ( example.viewport ) await page.setViewportSize( example.viewport );
 		const warnings = watchLibraryWarnings( page );
-		const problems = await openExample( page, example.name );
+		const problems = await openExample( page, example.name, '', example.loadTimeout );
 		const image = await page.evaluate( () => window.__exampleImage ?? '' );
 		expect( problems.errors, 'console and WebGL errors' ).toEqual( [] );
 		expect( warnings, 'warnings of three.js or three-local-cubemap' ).toEqual( [] );
