@@ -1,0 +1,164 @@
+// Pins the group GLSL (shaders/localcubemap_group_pars_fragment.glsl) to its TypeScript twin
+// (src/probe/probeWeights.ts): the shader evaluates the weights and shares of four influence
+// boxes at a few thousand points, one point per texel of a float target, and the page compares
+// them with the TypeScript at the same points.
+import {
+	BufferGeometry, DataTexture, FloatType, Float32BufferAttribute, GLSL3, Matrix4, Mesh, NearestFilter, OrthographicCamera,
+	RGBAFormat, Scene, ShaderMaterial, Vector3, WebGLRenderTarget, WebGLRenderer,
+} from 'three';
+import groupParsFragment from '../../../shaders/localcubemap_group_pars_fragment.glsl?raw';
+import { influenceWeight, sharesAt, type InfluenceVolume } from '../../../src/probe/probeWeights.js';
+
+export interface WeightsResult {
+	points: number;
+	/** Largest |GPU - TypeScript| over every weight, share and fallback. */
+	maxWeightError: number;
+	maxShareError: number;
+	maxFallbackError: number;
+	/** The same comparison against the TypeScript with the blend order reversed: must be large. */
+	reversedOrderError: number;
+	/** Points where at least two probes had a share in (0, 1): the test covers real blending. */
+	blendedPoints: number;
+}
+
+declare global {
+	interface Window { runProbeWeights: () => WeightsResult }
+}
+
+const SIZE = 64; // SIZE² points
+const PROBES = 4;
+
+let seed = 1234567;
+const random = () => ( seed = ( seed * 16807 ) % 2147483647 ) / 2147483647;
+
+function makeVolumes(): InfluenceVolume[] {
+
+	// Overlapping boxes: a hard-edged one (blendDistance 0), fades, one oriented and scaled box.
+	const specs: Array<{ min: [ number, number, number ]; max: [ number, number, number ]; blend: number; matrix: Matrix4 }> = [
+		{ min: [ - 3, 0, - 2 ], max: [ 0.5, 3, 2 ], blend: 0.8, matrix: new Matrix4() },
+		{ min: [ - 0.5, 0, - 2 ], max: [ 3, 3, 2 ], blend: 1.2, matrix: new Matrix4() },
+		{ min: [ - 1, - 1, - 1 ], max: [ 1, 1, 1 ], blend: 0.3, matrix: new Matrix4().makeRotationY( 0.6 ).multiply( new Matrix4().makeScale( 1.5, 1, 1 ) ).setPosition( 0, 1.5, 0 ) },
+		{ min: [ 1, 0.5, - 0.5 ], max: [ 2, 2.5, 1.5 ], blend: 0, matrix: new Matrix4() },
+	];
+	return specs.map( ( s ) => {
+
+		const min = new Vector3( ...s.min ), max = new Vector3( ...s.max );
+		return {
+			influenceMin: min, influenceMax: max, worldToInfluence: s.matrix.clone().invert(), blendDistance: s.blend,
+			insideTolerance: 1e-4 * max.distanceTo( min ),
+		};
+
+	} );
+
+}
+
+const renderer = new WebGLRenderer();
+renderer.setSize( 1, 1 );
+
+window.runProbeWeights = (): WeightsResult => {
+
+	const volumes = makeVolumes();
+	const count = SIZE * SIZE;
+	const points: Vector3[] = [];
+	const pointData = new Float32Array( count * 4 );
+	for ( let i = 0; i < count; i ++ ) {
+
+		// Mostly inside the union of the boxes, some outside; every fifth point on a box face.
+		const p = new Vector3( random() * 8 - 4, random() * 4 - 0.5, random() * 5 - 2.5 );
+		if ( i % 5 === 0 ) p.x = [ - 3, 0.5, - 0.5, 3, 1, 2 ][ i % 6 ];
+		// The shader sees float32: compare at the rounded point.
+		pointData.set( [ p.x, p.y, p.z, 1 ], i * 4 );
+		points.push( new Vector3( pointData[ i * 4 ], pointData[ i * 4 + 1 ], pointData[ i * 4 + 2 ] ) );
+
+	}
+
+	const pointTexture = new DataTexture( pointData, SIZE, SIZE, RGBAFormat, FloatType );
+	pointTexture.minFilter = pointTexture.magFilter = NearestFilter;
+	pointTexture.needsUpdate = true;
+
+	const material = new ShaderMaterial( {
+		glslVersion: GLSL3,
+		defines: { LOCAL_CUBEMAP_GROUP: String( PROBES ) },
+		uniforms: {
+			points: { value: pointTexture },
+			mode: { value: 0 },
+			localCubemapGroupCount: { value: PROBES },
+			localCubemapInfluences: { value: volumes.map( ( v ) => ( {
+				worldToInfluence: v.worldToInfluence, influenceMin: v.influenceMin, influenceMax: v.influenceMax,
+				blendDistance: v.blendDistance, insideTolerance: v.insideTolerance,
+			} ) ) },
+		},
+		vertexShader: 'void main() { gl_Position = vec4( position.xy, 0.0, 1.0 ); }',
+		fragmentShader: `
+			precision highp float;
+			uniform highp sampler2D points;
+			uniform int mode;
+			out highp vec4 result;
+			${groupParsFragment}
+			void main() {
+				vec3 p = texelFetch( points, ivec2( gl_FragCoord.xy ), 0 ).xyz;
+				float shares[ LOCAL_CUBEMAP_GROUP ];
+				float fallback = localCubemapGroupShares( p, shares );
+				if ( mode == 0 ) result = vec4( shares[ 0 ], shares[ 1 ], shares[ 2 ], shares[ 3 ] );
+				else if ( mode == 1 ) result = vec4( localCubemapInfluenceWeight( localCubemapInfluences[ 0 ], p ), localCubemapInfluenceWeight( localCubemapInfluences[ 1 ], p ),
+					localCubemapInfluenceWeight( localCubemapInfluences[ 2 ], p ), localCubemapInfluenceWeight( localCubemapInfluences[ 3 ], p ) );
+				else result = vec4( fallback );
+			}
+		`,
+	} );
+
+	const geometry = new BufferGeometry();
+	geometry.setAttribute( 'position', new Float32BufferAttribute( [ - 1, - 1, 0, 3, - 1, 0, - 1, 3, 0 ], 3 ) );
+	const scene = new Scene();
+	const quad = new Mesh( geometry, material );
+	quad.frustumCulled = false;
+	scene.add( quad );
+	const camera = new OrthographicCamera();
+	const target = new WebGLRenderTarget( SIZE, SIZE, { type: FloatType, format: RGBAFormat, depthBuffer: false } );
+
+	const read = ( mode: number ): Float32Array => {
+
+		material.uniforms.mode.value = mode;
+		renderer.setRenderTarget( target );
+		renderer.render( scene, camera );
+		renderer.setRenderTarget( null );
+		const out = new Float32Array( count * 4 );
+		renderer.readRenderTargetPixels( target, 0, 0, SIZE, SIZE, out );
+		return out;
+
+	};
+
+	const gpuShares = read( 0 );
+	const gpuWeights = read( 1 );
+	const gpuFallback = read( 2 );
+	const reversed = [ ...volumes ].reverse();
+
+	let maxWeightError = 0, maxShareError = 0, maxFallbackError = 0, reversedOrderError = 0, blendedPoints = 0;
+	for ( let i = 0; i < count; i ++ ) {
+
+		const expected = sharesAt( volumes, points[ i ] );
+		const wrong = sharesAt( reversed, points[ i ] ).shares.reverse();
+		let blending = 0;
+		for ( let k = 0; k < PROBES; k ++ ) {
+
+			maxWeightError = Math.max( maxWeightError, Math.abs( gpuWeights[ i * 4 + k ] - influenceWeight( volumes[ k ], points[ i ] ) ) );
+			maxShareError = Math.max( maxShareError, Math.abs( gpuShares[ i * 4 + k ] - expected.shares[ k ] ) );
+			reversedOrderError = Math.max( reversedOrderError, Math.abs( gpuShares[ i * 4 + k ] - wrong[ k ] ) );
+			if ( expected.shares[ k ] > 1e-3 && expected.shares[ k ] < 1 - 1e-3 ) blending ++;
+
+		}
+
+		maxFallbackError = Math.max( maxFallbackError, Math.abs( gpuFallback[ i * 4 ] - expected.fallback ) );
+		if ( blending >= 2 ) blendedPoints ++;
+
+	}
+
+	target.dispose();
+	material.dispose();
+	geometry.dispose();
+	pointTexture.dispose();
+	return { points: count, maxWeightError, maxShareError, maxFallbackError, reversedOrderError, blendedPoints };
+
+};
+
+document.title = 'ready';

@@ -1,0 +1,22 @@
+// The group blend rule on the GPU equals its TypeScript twin, point for point.
+import { expect, test } from '@playwright/test';
+import { watchPage } from './support/page.js';
+import type { WeightsResult } from './pages/probe-weights.js';
+
+test( 'the group GLSL computes the same weights, shares and fallback as src/probe/probeWeights.ts', async ( { page } ) => {
+
+	const problems = await watchPage( page );
+	await page.goto( '/tests/browser/pages/probe-weights.html' );
+	await page.waitForFunction( () => typeof window.runProbeWeights === 'function' );
+	const result = await page.evaluate( () => window.runProbeWeights() ) as WeightsResult;
+	console.log( `probe weights: ${result.points} points, ${result.blendedPoints} blending >= 2 probes; max error weight ${result.maxWeightError.toExponential( 2 )}, share ${result.maxShareError.toExponential( 2 )}, fallback ${result.maxFallbackError.toExponential( 2 )}; reversed order ${result.reversedOrderError.toFixed( 3 )}` );
+
+	expect( problems.errors ).toEqual( [] );
+	expect( result.blendedPoints ).toBeGreaterThan( 200 );
+	expect( result.maxWeightError ).toBeLessThan( 1e-4 );
+	expect( result.maxShareError ).toBeLessThan( 1e-4 );
+	expect( result.maxFallbackError ).toBeLessThan( 1e-4 );
+	// Negative control: the same comparison rejects the shares of another blend order.
+	expect( result.reversedOrderError ).toBeGreaterThan( 0.1 );
+
+} );
