@@ -21,3 +21,5 @@ export { LOCAL_CUBEMAP_POINT_LIGHT, LOCAL_CUBEMAP_SPOT_LIGHT, LOCAL_CUBEMAP_DIRE
 export type { LocalCubemapRefractionOptions } from './refraction/refractionOptions.js';
 export { refractDirection, refractRay, refractedLookup, schlickFresnel, dispersionIors, transmittance } from './refraction/refractionModels.js';
 export type { RefractedRay } from './refraction/refractionModels.js';
+export { LocalCubemapHelper } from './helpers/LocalCubemapHelper.js';
+export type { LocalCubemapHelperOptions, LocalCubemapHelperProbe, LocalCubemapHelperGroup } from './helpers/LocalCubemapHelper.js';

@@ -74,6 +74,9 @@ const SUN_DISTANCE = 30;
 /** ACES filmic tone mapping; the exposure keeps the sunlit floor and the sky out of white. */
 export const CAVE_TONE_MAPPING: ToneMapping = ACESFilmicToneMapping;
 export const CAVE_EXPOSURE = 0.9;
+/** Ice, a little dispersive and blue-absorbing; crystals about 0.45 m across (two-interface model). */
+const STATUE_REFRACTION = { ior: 1.31, thickness: 0.45, dispersion: 0.8, absorption: new Color( 0.78, 0.93, 1 ) };
+
 /** Where the statue stands (on the floor, beside the sun's patch). */
 const STATUE_AT = new Vector3( 0.6, 0, - 1.7 );
 
@@ -187,11 +190,10 @@ export function createIceCave( options: IceCaveOptions ): IceCave {
 	scene.add( crystals );
 
 	// STATUE: the refractive ice statue (a crystal cluster). Layer 3: never in the probe's capture
-	// (refraction looks through it at the cave the probe holds). Bound with reflections until the
-	// refraction option of applyLocalCubemap lands, then with { refraction: { ior, thickness, … } }.
+	// (refraction looks through it at the cave the probe holds): see STATUE_REFRACTION.
 	const statue = new Mesh(
 		keep( createStatueGeometry( onFloor( STATUE_AT.x, STATUE_AT.z ), 2.3 ) ),
-		keep( new MeshStandardMaterial( { name: 'ice statue', color: '#bfeaff', roughness: 0.03, metalness: 0.6, emissive: '#123f63', emissiveIntensity: 0.6 } ) ),
+		keep( new MeshStandardMaterial( { name: 'ice statue', color: '#bfeaff', roughness: 0.03, metalness: 0, emissive: '#123f63', emissiveIntensity: 0.6 } ) ),
 	);
 	statue.name = 'statue';
 	statue.castShadow = true;
@@ -342,7 +344,9 @@ export function createIceCave( options: IceCaveOptions ): IceCave {
 			material.envMap = null;
 			const reflects = reflective.includes( material );
 			const local = techniques.reflections === 'local' && reflects;
-			if ( local || shadows.length > 0 ) applyLocalCubemap( material, probe, { reflections: local, shadows } );
+			// The statue refracts the cave through the probe (ice: ior 1.31), Fresnel-mixed with its reflection.
+			const refraction = local && material === statueMaterial ? { refraction: STATUE_REFRACTION } : {};
+			if ( local || shadows.length > 0 ) applyLocalCubemap( material, probe, { reflections: local, shadows, ...refraction } );
 			// plain: three's own lookup of the same prefiltered cubemap (set again after each bake).
 			if ( reflects && techniques.reflections === 'plain' ) material.envMap = probe.environmentTexture;
 			if ( reflects && techniques.reflections === 'cubeCamera' ) material.envMap = ensureCubeCamera().texture;
