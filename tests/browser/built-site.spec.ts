@@ -118,11 +118,14 @@ for ( const example of EXAMPLES ) {
 
 	test( `built example ${example.name} renders from the sub-path`, async ( { page } ) => {
 
+		// The same page size and patience as the dev-server pixel test (examples.spec.ts) of this example.
+		if ( example.loadTimeout ) test.setTimeout( example.loadTimeout + 60_000 );
+		if ( example.viewport ) await page.setViewportSize( example.viewport );
 		const failed = watchFailedRequests( page );
 		const warnings = watchLibraryWarnings( page );
 		const problems = await watchPage( page );
 		await page.goto( `${origin}${SUB_PATH}${example.name}/?test` );
-		await page.waitForFunction( () => window.__exampleReady === true || document.querySelector( '.fatal' ) !== null, null, { timeout: 90_000 } );
+		await page.waitForFunction( () => window.__exampleReady === true || document.querySelector( '.fatal' ) !== null, null, { timeout: example.loadTimeout ?? 90_000 } );
 		expect( problems.errors, 'console and WebGL errors' ).toEqual( [] );
 		expect( warnings, 'warnings of three.js or three-local-cubemap' ).toEqual( [] );
 		expect( failed, 'requests outside the built site' ).toEqual( [] );
