@@ -105,7 +105,7 @@ function patchShader( shader: WebGLProgramParametersWithUniforms, material: Mate
 }
 
 /** Set while the probe's boxMatrix is the identity: the shaders skip the box transform. The binding toggles it when the probe's update() changes that (one recompile). */
-export const AXIS_ALIGNED_DEFINE = 'LOCAL_CUBEMAP_AXIS_ALIGNED';
+const AXIS_ALIGNED_DEFINE = 'LOCAL_CUBEMAP_AXIS_ALIGNED';
 
 function definesFor( kind: Kind, options: ResolvedOptions, probe: LocalCubemap ): Record<string, string> {
 

@@ -13,7 +13,7 @@ export function patchAtAnchor( source: string, anchor: string | RegExp, replace:
 }
 
 /** The `#include <name>` line three expands. */
-export function includeLine( name: string ): string {
+function includeLine( name: string ): string {
 
 	return `#include <${name}>`;
 

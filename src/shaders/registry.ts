@@ -5,12 +5,6 @@ import { patchAtAnchor } from './patch.js';
 /** Chunk names in THREE.ShaderChunk all start with this prefix. */
 export const CHUNK_PREFIX = 'localcubemap_';
 
-/**
- * The StereoReflector's chunks; registered with the others (the reflector's own GLSL lands in
- * the published table under this prefix).
- */
-export const STEREO_REFLECTOR_CHUNK_PREFIX = 'stereoreflector_';
-
 /** three's lights_fragment_begin with the cubemap visibility multiplied into each shadowed light. */
 export const SHADOW_LIGHTS_CHUNK = `${CHUNK_PREFIX}shadow_lights_fragment_begin`;
 
@@ -23,7 +17,7 @@ export const ENVMAP_PHYSICAL_CHUNK = `${CHUNK_PREFIX}envmap_physical_pars_fragme
 export type ChunkTable = Record<string, string>;
 
 /** THREE.ShaderChunk as the table it is. */
-export function shaderChunks(): ChunkTable {
+function shaderChunks(): ChunkTable {
 
 	return ShaderChunk as unknown as ChunkTable;
 
