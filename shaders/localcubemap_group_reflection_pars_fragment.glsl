@@ -15,40 +15,53 @@
 
 	}
 
-	// Basic, Lambert, Phong: the weighted mix of the probes' cubemaps (implicit mip, so every slot
-	// is fetched: derivatives must not sit in a branch that differs between neighbouring pixels).
+	#ifdef ENVMAP_TYPE_CUBE
+
+	// Basic, Lambert, Phong: the weighted mix of the probes' mirror lookups, each exactly
+	// localCubemapSampleMirror's on that probe (a group of one is its probe, bit for bit). Every
+	// slot's direction and level in uniform control flow (derivatives); the fetch only with a share.
+	#define LOCAL_CUBEMAP_GROUP_MIRROR_STEP( i ) { \
+		vec3 direction = normalize( localCubemapGroupDirection( localCubemaps[ i ], localCubemapGroupFlipX[ i ], worldPosition, worldDir ) ); \
+		float level = localCubemapMirrorLevel( localCubemapGroupMaps[ i ], direction ); \
+		if ( shares[ i ] > 0.0 ) color += shares[ i ] * textureLod( localCubemapGroupMaps[ i ], direction, level ); \
+	}
+
 	vec4 localCubemapGroupColor( const in vec3 worldPosition, const in vec3 worldDir ) {
 
 		float shares[ LOCAL_CUBEMAP_GROUP ];
 		localCubemapGroupShares( worldPosition, shares );
 		vec4 color = vec4( 0.0 );
 
-		color += shares[ 0 ] * texture( localCubemapGroupMaps[ 0 ], localCubemapGroupDirection( localCubemaps[ 0 ], localCubemapGroupFlipX[ 0 ], worldPosition, worldDir ) );
+		LOCAL_CUBEMAP_GROUP_MIRROR_STEP( 0 )
 		#if LOCAL_CUBEMAP_GROUP > 1
-		color += shares[ 1 ] * texture( localCubemapGroupMaps[ 1 ], localCubemapGroupDirection( localCubemaps[ 1 ], localCubemapGroupFlipX[ 1 ], worldPosition, worldDir ) );
+		LOCAL_CUBEMAP_GROUP_MIRROR_STEP( 1 )
 		#endif
 		#if LOCAL_CUBEMAP_GROUP > 2
-		color += shares[ 2 ] * texture( localCubemapGroupMaps[ 2 ], localCubemapGroupDirection( localCubemaps[ 2 ], localCubemapGroupFlipX[ 2 ], worldPosition, worldDir ) );
+		LOCAL_CUBEMAP_GROUP_MIRROR_STEP( 2 )
 		#endif
 		#if LOCAL_CUBEMAP_GROUP > 3
-		color += shares[ 3 ] * texture( localCubemapGroupMaps[ 3 ], localCubemapGroupDirection( localCubemaps[ 3 ], localCubemapGroupFlipX[ 3 ], worldPosition, worldDir ) );
+		LOCAL_CUBEMAP_GROUP_MIRROR_STEP( 3 )
 		#endif
 		#if LOCAL_CUBEMAP_GROUP > 4
-		color += shares[ 4 ] * texture( localCubemapGroupMaps[ 4 ], localCubemapGroupDirection( localCubemaps[ 4 ], localCubemapGroupFlipX[ 4 ], worldPosition, worldDir ) );
+		LOCAL_CUBEMAP_GROUP_MIRROR_STEP( 4 )
 		#endif
 		#if LOCAL_CUBEMAP_GROUP > 5
-		color += shares[ 5 ] * texture( localCubemapGroupMaps[ 5 ], localCubemapGroupDirection( localCubemaps[ 5 ], localCubemapGroupFlipX[ 5 ], worldPosition, worldDir ) );
+		LOCAL_CUBEMAP_GROUP_MIRROR_STEP( 5 )
 		#endif
 		#if LOCAL_CUBEMAP_GROUP > 6
-		color += shares[ 6 ] * texture( localCubemapGroupMaps[ 6 ], localCubemapGroupDirection( localCubemaps[ 6 ], localCubemapGroupFlipX[ 6 ], worldPosition, worldDir ) );
+		LOCAL_CUBEMAP_GROUP_MIRROR_STEP( 6 )
 		#endif
 		#if LOCAL_CUBEMAP_GROUP > 7
-		color += shares[ 7 ] * texture( localCubemapGroupMaps[ 7 ], localCubemapGroupDirection( localCubemaps[ 7 ], localCubemapGroupFlipX[ 7 ], worldPosition, worldDir ) );
+		LOCAL_CUBEMAP_GROUP_MIRROR_STEP( 7 )
 		#endif
 
 		return color;
 
 	}
+
+	#undef LOCAL_CUBEMAP_GROUP_MIRROR_STEP
+
+	#endif
 
 	// Standard, Physical: the weighted mix of the probes' PMREMs at the roughness's mip (an explicit
 	// level, so a probe without a share costs no fetch).

@@ -24,3 +24,6 @@ export { mirrorCamera, obliqueNearPlane, reflectionMatrix, eyeSeesMirror } from 
 export type { MirrorCameraMatrices } from './xr/mirrorCamera.js';
 export type { LocalCubemapShadowOptions } from './shadow/shadowLights.js';
 export { LOCAL_CUBEMAP_POINT_LIGHT, LOCAL_CUBEMAP_SPOT_LIGHT, LOCAL_CUBEMAP_DIRECTIONAL_LIGHT } from './shadow/shadowLights.js';
+export type { LocalCubemapRefractionOptions } from './refraction/refractionOptions.js';
+export { refractDirection, refractRay, refractedLookup, schlickFresnel, dispersionIors, transmittance } from './refraction/refractionModels.js';
+export type { RefractedRay } from './refraction/refractionModels.js';

@@ -5,12 +5,14 @@ import { assertKnownKeys, describeValue, fail } from '../utils/validation.js';
 import { hasMipmaps } from '../utils/mipmaps.js';
 import {
 	CHUNK_PREFIX, ENVMAP_CHUNK, ENVMAP_PHYSICAL_CHUNK, GROUP_ENVMAP_CHUNK, GROUP_ENVMAP_PHYSICAL_CHUNK, SHADOW_LIGHTS_CHUNK,
-	registerLocalCubemapChunks, registerShadowChunks,
+	registerGroupChunks, registerLocalCubemapChunks, registerShadowChunks,
 } from '../shaders/registry.js';
 import { replaceInclude as replaceIncludeLine } from '../shaders/patch.js';
 import { createShadowUniforms, resolveShadows, type LocalCubemapShadowOptions } from '../shadow/shadowLights.js';
 import { MaterialUniforms } from './materialUniforms.js';
 import { bindToProbe, unbindFromProbe } from './probeBindings.js';
+import { createRefractionUniform, resolveRefraction, type LocalCubemapRefractionOptions, type RefractionUniform } from '../refraction/refractionOptions.js';
+import { takeOverTransmission } from '../refraction/physicalTransmission.js';
 import { GroupSlots } from './groupSlots.js';
 
 export interface LocalCubemapMaterialOptions {
@@ -21,6 +23,17 @@ export interface LocalCubemapMaterialOptions {
 	 * openings). Lambert, Phong, Standard and Physical materials. Default none.
 	 */
 	shadows?: LocalCubemapShadowOptions[];
+	/**
+	 * Refraction of the room through the object, corrected against the box like the reflections
+	 * (mixed with them by Fresnel when both are on). All five materials. Default none.
+	 */
+	refraction?: LocalCubemapRefractionOptions | null;
+}
+
+interface ResolvedOptions {
+	reflections: boolean;
+	shadows: ReturnType<typeof resolveShadows>;
+	refraction: Required<LocalCubemapRefractionOptions> | null;
 }
 
 /** The parts of a binding to a LocalCubemapGroup. */
@@ -38,8 +51,8 @@ interface Binding {
 	/** The probe, or for a group the front probe of the material's selection. */
 	probe: LocalCubemap;
 	group: GroupBinding | null;
-	/** Whether the binding set envMap (reflections on): only then does a capture refresh it. */
-	reflections: boolean;
+	/** Whether the binding set envMap (reflections or refraction on): only then does a capture refresh it. */
+	setsEnvMap: boolean;
 	envMap: Texture | null;
 	defines: Record<string, unknown> | undefined;
 	ownOnBeforeCompile: boolean;
@@ -49,12 +62,14 @@ interface Binding {
 	/** EventDispatcher creates `_listeners` on first use; an exact restore removes it again. */
 	ownListeners: boolean;
 	onDispose: () => void;
+	/** Puts back a MeshPhysicalMaterial's transmission the refraction took over. */
+	restoreTransmission: ( () => void ) | null;
 }
 
 type EnvMapped = Material & { envMap: Texture | null; defines?: Record<string, unknown> };
 
 const WHERE = 'applyLocalCubemap';
-const KNOWN_OPTIONS = [ 'reflections', 'shadows' ] as const;
+const KNOWN_OPTIONS = [ 'reflections', 'shadows', 'refraction' ] as const;
 const bindings = new WeakMap<Material, Binding>();
 /** Each material's uniforms, kept across bindings (see MaterialUniforms). */
 const materialUniforms = new WeakMap<Material, MaterialUniforms>();
@@ -78,18 +93,22 @@ function replaceInclude( source: string, include: string, replacement: string, s
 
 }
 
-function patchShader( shader: WebGLProgramParametersWithUniforms, material: Material, kind: Kind, shadows: boolean, group: boolean ): void {
+function patchShader( shader: WebGLProgramParametersWithUniforms, material: Material, kind: Kind, shadows: boolean, refraction: boolean, group: boolean ): void {
 
 	shader.vertexShader = replaceInclude( shader.vertexShader, 'common', `#include <common>\n#include <${CHUNK_PREFIX}pars_vertex>`, 'vertex', material );
 	shader.vertexShader = replaceInclude( shader.vertexShader, 'worldpos_vertex', `#include <worldpos_vertex>\n#include <${CHUNK_PREFIX}vertex>`, 'vertex', material );
 
-	const pars = group
-		? `#include <${CHUNK_PREFIX}pars_fragment>\n#include <${CHUNK_PREFIX}group_pars_fragment>\n#include <${CHUNK_PREFIX}group_reflection_pars_fragment>`
-		: `#include <${CHUNK_PREFIX}pars_fragment>`;
-	let fragment = replaceInclude( shader.fragmentShader, 'envmap_common_pars_fragment', `${pars}\n#include <envmap_common_pars_fragment>`, 'fragment', material );
+	const groupPars = group ? `\n#include <${CHUNK_PREFIX}group_pars_fragment>\n#include <${CHUNK_PREFIX}group_reflection_pars_fragment>` : '';
+	let fragment = replaceInclude( shader.fragmentShader, 'envmap_common_pars_fragment', `#include <${CHUNK_PREFIX}pars_fragment>\n#include <envmap_common_pars_fragment>\n#include <${CHUNK_PREFIX}mirror_pars_fragment>${groupPars}\n#include <${CHUNK_PREFIX}refraction_pars_fragment>`, 'fragment', material );
 	fragment = kind === 'physical'
 		? replaceInclude( fragment, 'envmap_physical_pars_fragment', `#include <${group ? GROUP_ENVMAP_PHYSICAL_CHUNK : ENVMAP_PHYSICAL_CHUNK}>`, 'fragment', material )
 		: replaceInclude( fragment, 'envmap_fragment', `#include <${group ? GROUP_ENVMAP_CHUNK : ENVMAP_CHUNK}>`, 'fragment', material );
+	if ( refraction && kind === 'physical' ) {
+
+		fragment = replaceInclude( fragment, 'transmission_fragment', `#include <transmission_fragment>\n#include <${CHUNK_PREFIX}refraction_physical_fragment>`, 'fragment', material );
+
+	}
+
 	if ( shadows ) {
 
 		fragment = replaceInclude( fragment, 'lights_pars_begin', `#include <lights_pars_begin>\n#include <${CHUNK_PREFIX}shadow_pars_fragment>`, 'fragment', material );
@@ -102,21 +121,19 @@ function patchShader( shader: WebGLProgramParametersWithUniforms, material: Mate
 }
 
 /** Set while the probe's boxMatrix is the identity: the shaders skip the box transform. The binding toggles it when the probe's update() changes that (one recompile). */
-export const AXIS_ALIGNED_DEFINE = 'LOCAL_CUBEMAP_AXIS_ALIGNED';
+const AXIS_ALIGNED_DEFINE = 'LOCAL_CUBEMAP_AXIS_ALIGNED';
 
-function definesFor( kind: Kind, options: Required<LocalCubemapMaterialOptions>, probe: LocalCubemap, groupSlots: number ): Record<string, string> {
+function definesFor( kind: Kind, options: ResolvedOptions, probe: LocalCubemap, groupSlots: number ): Record<string, string> {
 
 	const defines: Record<string, string> = { USE_LOCAL_CUBEMAP: '' };
 	// A group's probes are each transformed in its own lookups: the one-probe fast path is not for it.
 	if ( groupSlots === 0 && probe.uniform.value.axisAligned ) defines[ AXIS_ALIGNED_DEFINE ] = '';
 	// The compiled maximum only: the probes in it are uniforms.
 	if ( groupSlots > 0 ) defines.LOCAL_CUBEMAP_GROUP = String( groupSlots );
-	if ( options.reflections ) {
-
-		defines.LOCAL_CUBEMAP_REFLECTION = '';
-		if ( kind === 'basic' ) defines.LOCAL_CUBEMAP_WORLD_NORMAL = '';
-
-	}
+	if ( options.reflections ) defines.LOCAL_CUBEMAP_REFLECTION = '';
+	// ior, thickness, dispersion and absorption are uniforms: every refracting material of a type shares one program.
+	if ( options.refraction ) defines.LOCAL_CUBEMAP_REFRACTION = '';
+	if ( kind === 'basic' && ( options.reflections || options.refraction ) ) defines.LOCAL_CUBEMAP_WORLD_NORMAL = '';
 
 	// The count only: materials shadowing the same number of lights share a program.
 	if ( options.shadows.length > 0 ) defines.LOCAL_CUBEMAP_SHADOWS = String( options.shadows.length );
@@ -125,14 +142,15 @@ function definesFor( kind: Kind, options: Required<LocalCubemapMaterialOptions>,
 
 }
 
-function resolveOptions( options: LocalCubemapMaterialOptions ): Required<LocalCubemapMaterialOptions> {
+function resolveOptions( options: LocalCubemapMaterialOptions ): ResolvedOptions {
 
 	if ( options === null || typeof options !== 'object' ) fail( WHERE, `options must be an object, got ${describeValue( options )}` );
 	assertKnownKeys( WHERE, 'options', options, KNOWN_OPTIONS );
 
 	const reflections = options.reflections ?? true;
 	if ( typeof reflections !== 'boolean' ) fail( WHERE, `option reflections must be a boolean, got ${describeValue( reflections )}` );
-	return { reflections, shadows: resolveShadows( WHERE, options.shadows ) };
+	const refraction = options.refraction === undefined || options.refraction === null ? null : resolveRefraction( WHERE, options.refraction );
+	return { reflections, shadows: resolveShadows( WHERE, options.shadows ), refraction };
 
 }
 
@@ -158,6 +176,7 @@ export function applyLocalCubemap<T extends Material>( material: T, source: Loca
 	if ( group ) {
 
 		if ( resolved.shadows.length > 0 ) fail( WHERE, 'option shadows: shadows from a LocalCubemapGroup are not supported yet; bind each room\'s surfaces to that room\'s own probe for its shadows' );
+		if ( resolved.refraction ) fail( WHERE, 'option refraction: refraction from a LocalCubemapGroup is not supported yet; bind the refracting object to the probe of its room' );
 		if ( ! resolved.reflections ) fail( WHERE, 'option reflections: a LocalCubemapGroup gives reflections only so far, so reflections: false would bind nothing' );
 		if ( group.probes.length === 0 ) fail( WHERE, 'the LocalCubemapGroup has no probes' );
 
@@ -181,7 +200,10 @@ export function applyLocalCubemap<T extends Material>( material: T, source: Loca
 	if ( bindings.has( material ) ) removeLocalCubemap( material );
 	registerLocalCubemapChunks();
 	if ( shadowed ) registerShadowChunks();
+	if ( group ) registerGroupChunks();
 	const shadowUniforms = shadowed ? createShadowUniforms( probe, resolved.shadows ) : null;
+	const refraction: RefractionUniform | null = resolved.refraction ? createRefractionUniform( resolved.refraction ) : null;
+	const refracting = refraction !== null;
 
 	const target = material as unknown as EnvMapped;
 	const own = ( name: string ) => Object.prototype.hasOwnProperty.call( material, name );
@@ -191,7 +213,7 @@ export function applyLocalCubemap<T extends Material>( material: T, source: Loca
 	const binding: Binding = {
 		probe,
 		group: null,
-		reflections: resolved.reflections,
+		setsEnvMap: resolved.reflections || resolved.refraction !== null,
 		envMap: target.envMap,
 		defines: target.defines,
 		ownOnBeforeCompile: own( 'onBeforeCompile' ),
@@ -205,6 +227,7 @@ export function applyLocalCubemap<T extends Material>( material: T, source: Loca
 			else unbindFromProbe( probe, material );
 
 		},
+		restoreTransmission: refraction ? takeOverTransmission( material, refraction ) : null,
 	};
 
 	const defines = definesFor( kind, resolved, probe, slots ? slots.size : 0 );
@@ -212,16 +235,17 @@ export function applyLocalCubemap<T extends Material>( material: T, source: Loca
 	const programKey = `local-cubemap:${Object.entries( defines ).filter( ( [ k ] ) => k !== AXIS_ALIGNED_DEFINE ).map( ( [ k, v ] ) => v ? `${k}=${v}` : k ).join( ',' )}`;
 
 	target.defines = { ...( binding.defines ?? {} ), ...defines };
-	if ( resolved.reflections ) target.envMap = probe.envMapFor( material );
+	// Refraction samples the probe through the envMap too.
+	if ( resolved.reflections || refracting ) target.envMap = probe.envMapFor( material );
 
 	const uniforms = materialUniforms.get( material ) ?? new MaterialUniforms();
-	uniforms.bind( probe, shadowUniforms, slots );
+	uniforms.bind( probe, shadowUniforms, refraction, slots );
 	materialUniforms.set( material, uniforms );
 
 	material.onBeforeCompile = function ( this: Material, shader: WebGLProgramParametersWithUniforms, renderer: WebGLRenderer ) {
 
 		previousOnBeforeCompile.call( this, shader, renderer );
-		patchShader( shader, material, kind, shadowed, slots !== null );
+		patchShader( shader, material, kind, shadowed, refracting, slots !== null );
 		// All entries, whatever this binding uses: a later binding may reuse this compile's uniforms.
 		Object.assign( shader.uniforms, uniforms.entries );
 
@@ -302,6 +326,7 @@ export function removeLocalCubemap<T extends Material>( material: T ): T {
 
 	restore( 'onBeforeCompile', binding.ownOnBeforeCompile, binding.onBeforeCompile );
 	restore( 'customProgramCacheKey', binding.ownCustomProgramCacheKey, binding.customProgramCacheKey );
+	binding.restoreTransmission?.();
 	target.envMap = binding.envMap;
 	if ( binding.defines === undefined ) delete target.defines;
 	else target.defines = binding.defines;
@@ -351,7 +376,7 @@ const probeEvents = {
 	captured( material: Material ): void {
 
 		const binding = bindings.get( material );
-		if ( ! binding || ! binding.reflections ) return; // shadows only: the material keeps its own envMap
+		if ( ! binding || ! binding.setsEnvMap ) return; // shadows only: the material keeps its own envMap
 		const target = material as unknown as EnvMapped;
 		const envMap = binding.probe.envMapFor( material );
 		if ( target.envMap !== envMap ) target.envMap = envMap;

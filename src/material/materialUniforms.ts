@@ -1,5 +1,6 @@
 import type { LocalCubemap } from '../probe/LocalCubemap.js';
 import type { ShadowLightUniform, ShadowUniforms } from '../shadow/shadowLights.js';
+import { NO_REFRACTION, type RefractionUniform } from '../refraction/refractionOptions.js';
 import type { GroupSlots } from './groupSlots.js';
 
 const NO_LIGHTS: ShadowLightUniform[] = [];
@@ -15,6 +16,7 @@ export class MaterialUniforms {
 
 	private probe: LocalCubemap | null = null;
 	private shadows: ShadowUniforms | null = null;
+	private refraction: RefractionUniform | null = null;
 	private slots: GroupSlots | null = null;
 	readonly entries: Readonly<Record<string, { readonly value: unknown }>>;
 
@@ -24,10 +26,12 @@ export class MaterialUniforms {
 		const self = this;
 		this.entries = {
 			localCubemap: { get value() { return self.probe?.uniform.value ?? null; } },
+			localCubemapDistanceRoughness: { get value() { return self.probe?.distanceRoughness ?? 0; } },
 			localCubemapShadowLights: { get value() { return self.shadows?.localCubemapShadowLights.value ?? NO_LIGHTS; } },
 			localCubemapShadowMap: { get value() { return self.shadows?.localCubemapShadowMap.value ?? null; } },
 			localCubemapShadowMaxLevel: { get value() { return self.shadows?.localCubemapShadowMaxLevel.value ?? 0; } },
 			localCubemapShadowFlipX: { get value() { return self.shadows?.localCubemapShadowFlipX.value ?? 1; } },
+			localCubemapRefraction: { get value() { return self.refraction ?? NO_REFRACTION; } },
 			// A probe group's slots (see GroupSlots); read only by programs compiled for a group.
 			localCubemaps: { get value() { return self.slots?.projections ?? null; } },
 			localCubemapInfluences: { get value() { return self.slots?.influences ?? null; } },
@@ -39,10 +43,11 @@ export class MaterialUniforms {
 	}
 
 	/** Points every entry at this binding. */
-	bind( probe: LocalCubemap, shadows: ShadowUniforms | null, slots: GroupSlots | null = null ): void {
+	bind( probe: LocalCubemap, shadows: ShadowUniforms | null, refraction: RefractionUniform | null = null, slots: GroupSlots | null = null ): void {
 
 		this.probe = probe;
 		this.shadows = shadows;
+		this.refraction = refraction;
 		this.slots = slots;
 
 	}

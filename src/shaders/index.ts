@@ -10,6 +10,12 @@ import reflectorParsFragment from '../../shaders/stereoreflector_pars_fragment.g
 import reflectorFragment from '../../shaders/stereoreflector_fragment.glsl?raw';
 import shadowLightPars from '../../shaders/localcubemap_shadow_light_pars.glsl?raw';
 import shadowParsFragment from '../../shaders/localcubemap_shadow_pars_fragment.glsl?raw';
+import mirrorParsFragment from '../../shaders/localcubemap_mirror_pars_fragment.glsl?raw';
+import distanceRoughnessParsFragment from '../../shaders/localcubemap_distance_roughness_pars_fragment.glsl?raw';
+import distanceRoughnessFragment from '../../shaders/localcubemap_distance_roughness_fragment.glsl?raw';
+import refractionParsFragment from '../../shaders/localcubemap_refraction_pars_fragment.glsl?raw';
+import refractionFragment from '../../shaders/localcubemap_refraction_fragment.glsl?raw';
+import refractionPhysicalFragment from '../../shaders/localcubemap_refraction_physical_fragment.glsl?raw';
 import groupParsFragment from '../../shaders/localcubemap_group_pars_fragment.glsl?raw';
 import groupReflectionParsFragment from '../../shaders/localcubemap_group_reflection_pars_fragment.glsl?raw';
 
@@ -54,3 +60,22 @@ export const stereoreflector_vertex: string = reflectorVertex;
 export const stereoreflector_pars_fragment: string = reflectorParsFragment;
 /** Computes `reflectorColor`: the planar reflection (over the corrected probe lookup in combined mode), blended with `color`. */
 export const stereoreflector_fragment: string = reflectorFragment;
+/**
+ * `localCubemapSampleMirror( envMapRotation * corrected )`: the non-PBR lookup in the probe's cubemap, its level
+ * from the shorter axis of the pixel's footprint. Include after `envmap_common_pars_fragment`.
+ */
+export const localcubemap_mirror_pars_fragment: string = mirrorParsFragment;
+/**
+ * Refraction: the `localCubemapRefraction` uniform and the one- and two-interface models
+ * (`localCubemapRefractRay`, `localCubemapRefractedRadiance`, `localCubemapSchlickFresnel`). Needs
+ * `LOCAL_CUBEMAP_REFRACTION`, and after `localcubemap_mirror_pars_fragment` for non-PBR materials.
+ */
+export const localcubemap_refraction_pars_fragment: string = refractionParsFragment;
+/** Basic, Lambert, Phong: the refraction (mixed with `envColor` by Fresnel) in place of three's envmap blend. */
+export const localcubemap_refraction_fragment: string = refractionFragment;
+/** Standard, Physical: the refraction in the diffuse term, after `transmission_fragment`. */
+export const localcubemap_refraction_physical_fragment: string = refractionPhysicalFragment;
+/** The probe's distance-based roughness (`localCubemapLookupRoughness`); needs `localcubemap_pars_fragment` before it. */
+export const localcubemap_distance_roughness_pars_fragment: string = distanceRoughnessParsFragment;
+/** Declares `localCubemapRoughness` inside three's getIBLRadiance, before the correction. */
+export const localcubemap_distance_roughness_fragment: string = distanceRoughnessFragment;

@@ -5,12 +5,6 @@ import { patchAtAnchor } from './patch.js';
 /** Chunk names in THREE.ShaderChunk all start with this prefix. */
 export const CHUNK_PREFIX = 'localcubemap_';
 
-/**
- * The StereoReflector's chunks; registered with the others (the reflector's own GLSL lands in
- * the published table under this prefix).
- */
-export const STEREO_REFLECTOR_CHUNK_PREFIX = 'stereoreflector_';
-
 /** three's lights_fragment_begin with the cubemap visibility multiplied into each shadowed light. */
 export const SHADOW_LIGHTS_CHUNK = `${CHUNK_PREFIX}shadow_lights_fragment_begin`;
 
@@ -29,7 +23,7 @@ export const GROUP_ENVMAP_PHYSICAL_CHUNK = `${CHUNK_PREFIX}group_envmap_physical
 export type ChunkTable = Record<string, string>;
 
 /** THREE.ShaderChunk as the table it is. */
-export function shaderChunks(): ChunkTable {
+function shaderChunks(): ChunkTable {
 
 	return ShaderChunk as unknown as ChunkTable;
 
@@ -38,9 +32,14 @@ export function shaderChunks(): ChunkTable {
 /** Anchors in three's chunks after which the correction goes, with the chunk each lives in. */
 const PHYSICAL_ANCHOR = /(reflectVec\s*=\s*(?:transformDirectionByInverseViewMatrix|inverseTransformDirection)\(\s*reflectVec\s*,\s*viewMatrix\s*\)\s*;)/;
 const BASIC_ANCHOR = /(\n[ \t]*#ifdef ENVMAP_TYPE_CUBE\b)/;
-/** The one lookup of envmap_fragment, and getIBLRadiance's: a group replaces them with its blend. */
-const BASIC_LOOKUP = /vec4\s+envColor\s*=\s*textureCube\(\s*envMap\s*,\s*envMapRotation\s*\*\s*reflectVec\s*\)\s*;/;
-const PHYSICAL_LOOKUP = /vec4\s+envMapColor\s*=\s*textureLod\(\s*envMap\s*,\s*envMapRotation\s*\*\s*reflectVec\s*,\s*roughnessToMip\(\s*roughness\s*\)\s*\)\s*;/;
+/** The non-PBR cubemap lookup (filtered by the footprint's shorter axis) and the blend (refraction replaces it). */
+const BASIC_LOOKUP = /textureCube\(\s*envMap\s*,\s*(envMapRotation\s*\*\s*(?:reflectVec|vec3\(\s*flipEnvMap\s*\*\s*reflectVec\.x\s*,\s*reflectVec\.yz\s*\)))\s*\)/;
+const BASIC_BLEND = /(\n[ \t]*#ifdef ENVMAP_BLENDING_MULTIPLY\b[\s\S]*?#endif)/;
+/** The PBR radiance lookup's level: the distance-based roughness picks it. */
+const PHYSICAL_LOOKUP = /(textureLod\(\s*envMap\s*,\s*envMapRotation\s*\*\s*reflectVec\s*,\s*roughnessToMip\(\s*|textureCubeUV\(\s*envMap\s*,\s*envMapRotation\s*\*\s*reflectVec\s*,\s*)roughness\b/; // r187 | 0.170
+/** The lookups as applyLocalCubemap leaves them, which a group replaces with its blend. */
+const PATCHED_BASIC_LOOKUP = /localCubemapSampleMirror\(\s*envMapRotation\s*\*\s*reflectVec\s*\)/;
+const PATCHED_PHYSICAL_LOOKUP = /vec4\s+envMapColor\s*=\s*textureLod\(\s*envMap\s*,\s*envMapRotation\s*\*\s*reflectVec\s*,\s*roughnessToMip\(\s*localCubemapRoughness\s*\)\s*\)\s*;/;
 
 /**
  * Right after three fetched a light into `directLight` (and before its shadow map and RE_Direct),
@@ -56,7 +55,7 @@ const LIGHT_HOOKS: Array<{ anchor: RegExp; call: string }> = [
  * A patch of one of three's own chunks (`source`: its text so far, by default as three ships it);
  * the unsupported-version error names the chunk and the line.
  */
-function patchThreeChunk( name: string, anchor: RegExp, insert: ( match: string ) => string, what: string, source: string = shaderChunks()[ name ] ): string {
+function patchThreeChunk( name: string, anchor: RegExp, insert: ( match: string, ...groups: string[] ) => string, what: string, source: string = shaderChunks()[ name ] ): string {
 
 	const missing = ( line: string ): never => {
 
@@ -71,6 +70,7 @@ function patchThreeChunk( name: string, anchor: RegExp, insert: ( match: string 
 
 let registered = false;
 let shadowsRegistered = false;
+let groupsRegistered = false;
 
 /**
  * Registers the chunks in THREE.ShaderChunk as `localcubemap_*`, once, on first use — not at
@@ -85,14 +85,18 @@ export function registerLocalCubemapChunks(): void {
 	for ( const [ name, source ] of Object.entries( chunks ) ) table[ name ] = source;
 
 	// three's own chunks with the correction spliced in, for applyLocalCubemap().
-	table[ ENVMAP_CHUNK ] = patchThreeChunk( 'envmap_fragment', BASIC_ANCHOR,
+	let envmap = patchThreeChunk( 'envmap_fragment', BASIC_ANCHOR,
 		( m ) => `\n#include <${CHUNK_PREFIX}reflection_fragment>${m}`, 'the correction hooks' );
-	table[ ENVMAP_PHYSICAL_CHUNK ] = patchThreeChunk( 'envmap_physical_pars_fragment', PHYSICAL_ANCHOR,
-		( m ) => `${m}\n#include <${CHUNK_PREFIX}physical_reflection_fragment>`, 'the correction hooks' );
-	table[ GROUP_ENVMAP_CHUNK ] = patchThreeChunk( 'envmap_fragment', BASIC_LOOKUP,
-		() => 'vec4 envColor = localCubemapGroupColor( vLocalCubemapWorldPosition, reflectVec );', 'the group blend replaces', table[ ENVMAP_CHUNK ] );
-	table[ GROUP_ENVMAP_PHYSICAL_CHUNK ] = patchThreeChunk( 'envmap_physical_pars_fragment', PHYSICAL_LOOKUP,
-		() => 'vec4 envMapColor = localCubemapGroupRadiance( vLocalCubemapWorldPosition, reflectVec, roughnessToMip( roughness ) );', 'the group blend replaces', table[ ENVMAP_PHYSICAL_CHUNK ] );
+	envmap = patchThreeChunk( 'envmap_fragment', BASIC_LOOKUP, ( _, direction: string ) => `localCubemapSampleMirror( ${direction} )`, 'the mirror lookup replaces', envmap );
+	// 0.170 flips loaded cubes with a uniform; later releases fold the flip into envMapRotation.
+	const flip = /flipEnvMap/.test( table.envmap_fragment );
+	table[ `${CHUNK_PREFIX}mirror_pars_fragment` ] = `#define LOCAL_CUBEMAP_ENVMAP_DIRECTION( d ) ( envMapRotation * ${flip ? 'vec3( flipEnvMap * ( d ).x, ( d ).yz )' : '( d )'} )\n${table[ `${CHUNK_PREFIX}mirror_pars_fragment` ]}`;
+	table[ ENVMAP_CHUNK ] = patchThreeChunk( 'envmap_fragment', BASIC_BLEND,
+		( m ) => `\n#ifdef LOCAL_CUBEMAP_REFRACTION\n#include <${CHUNK_PREFIX}refraction_fragment>\n#else${m}\n#endif`, 'the refraction replaces', envmap );
+	const physical = patchThreeChunk( 'envmap_physical_pars_fragment', PHYSICAL_ANCHOR,
+		( m ) => `${m}\n#include <${CHUNK_PREFIX}distance_roughness_fragment>\n#include <${CHUNK_PREFIX}physical_reflection_fragment>`, 'the correction hooks' );
+	table[ ENVMAP_PHYSICAL_CHUNK ] = `#include <${CHUNK_PREFIX}distance_roughness_pars_fragment>\n` + patchThreeChunk( 'envmap_physical_pars_fragment', PHYSICAL_LOOKUP,
+		( _, before: string ) => `${before}localCubemapRoughness`, 'the distance-based roughness picks the level of', physical );
 
 	registered = true;
 
@@ -116,5 +120,24 @@ export function registerShadowChunks(): void {
 	// Each shadowed light's visibility, once per fragment, before three's light loops pick it up.
 	table[ SHADOW_LIGHTS_CHUNK ] = `#ifdef LOCAL_CUBEMAP_SHADOWS\n\tlocalCubemapShadowsBegin();\n#endif\n${source}`;
 	shadowsRegistered = true;
+
+}
+
+/**
+ * Registers the group variants of the patched envmap chunks, once; only materials bound to a
+ * LocalCubemapGroup need them. The PBR blend samples each probe's PMREM as a mipmapped cube
+ * (three r171 and later): on 0.170's cube-UV PMREM the anchor is missing and the error says so.
+ */
+export function registerGroupChunks(): void {
+
+	if ( groupsRegistered ) return;
+	registerLocalCubemapChunks();
+
+	const table = shaderChunks();
+	table[ GROUP_ENVMAP_CHUNK ] = patchThreeChunk( 'envmap_fragment', PATCHED_BASIC_LOOKUP,
+		() => 'localCubemapGroupColor( vLocalCubemapWorldPosition, reflectVec )', 'the group blend replaces', table[ ENVMAP_CHUNK ] );
+	table[ GROUP_ENVMAP_PHYSICAL_CHUNK ] = patchThreeChunk( 'envmap_physical_pars_fragment', PATCHED_PHYSICAL_LOOKUP,
+		() => 'vec4 envMapColor = localCubemapGroupRadiance( vLocalCubemapWorldPosition, reflectVec, roughnessToMip( roughness ) );', 'the group blend replaces', table[ ENVMAP_PHYSICAL_CHUNK ] );
+	groupsRegistered = true;
 
 }
