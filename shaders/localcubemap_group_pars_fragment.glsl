@@ -15,6 +15,14 @@
 	uniform LocalCubemapInfluence localCubemapInfluences[ LOCAL_CUBEMAP_GROUP ];
 	uniform int localCubemapGroupCount;
 
+	#ifdef USE_LOCAL_CUBEMAP
+
+		// The probes a material blends, in blend order (slot i of every array is one probe): its box
+		// and C, for the reflections, the refraction and the shadows alike.
+		uniform LocalCubemap localCubemaps[ LOCAL_CUBEMAP_GROUP ];
+
+	#endif
+
 	// Distance to the nearest face of the influence box, in its own units: -1 outside (beyond the
 	// tolerance), at least 0 inside and on the faces (the bounds are inclusive).
 	float localCubemapInfluenceDistance( const in LocalCubemapInfluence influence, const in vec3 worldPoint ) {

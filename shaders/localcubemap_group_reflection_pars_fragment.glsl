@@ -1,9 +1,8 @@
 #if defined( LOCAL_CUBEMAP_GROUP ) && defined( LOCAL_CUBEMAP_REFLECTION )
 
-	// The probes a material blends, in blend order (slot i of every array is one probe): its box
-	// and C, its cubemap (rgb radiance; the PMREM for Standard and Physical) and the x sign of
-	// the lookup (-1 for a CubeTexture of images, which three mirrors; 1 for a render target).
-	uniform LocalCubemap localCubemaps[ LOCAL_CUBEMAP_GROUP ];
+	// Slot i's cubemap (rgb radiance; the PMREM for Standard and Physical) and the x sign of its
+	// lookup (-1 for a CubeTexture of images, which three mirrors; 1 for a render target); its box
+	// and C are localCubemaps[ i ].
 	uniform samplerCube localCubemapGroupMaps[ LOCAL_CUBEMAP_GROUP ];
 	uniform float localCubemapGroupFlipX[ LOCAL_CUBEMAP_GROUP ];
 

@@ -29,9 +29,11 @@
 
 	#endif
 
-	// LOCAL_CUBEMAP_AXIS_ALIGNED (applyLocalCubemap sets it while the probe's boxMatrix is the
-	// identity): box space is world space, and the transforms below cost nothing.
-	vec3 localCubemapPointToBox( const in vec3 worldPoint ) {
+	// Every function takes the probe as its first argument (a group passes each of its probes); the
+	// overload without it is the same function on the material's one probe, `localCubemap`.
+	// LOCAL_CUBEMAP_AXIS_ALIGNED (applyLocalCubemap sets it while the one probe's boxMatrix is the
+	// identity; never for a group): box space is world space, and the transforms cost nothing.
+	vec3 localCubemapPointToBox( const in LocalCubemap probe, const in vec3 worldPoint ) {
 
 		#ifdef LOCAL_CUBEMAP_AXIS_ALIGNED
 
@@ -39,13 +41,13 @@
 
 		#else
 
-			return ( localCubemap.worldToBox * vec4( worldPoint, 1.0 ) ).xyz;
+			return ( probe.worldToBox * vec4( worldPoint, 1.0 ) ).xyz;
 
 		#endif
 
 	}
 
-	vec3 localCubemapDirectionToBox( const in vec3 worldDir ) {
+	vec3 localCubemapDirectionToBox( const in LocalCubemap probe, const in vec3 worldDir ) {
 
 		#ifdef LOCAL_CUBEMAP_AXIS_ALIGNED
 
@@ -53,7 +55,7 @@
 
 		#else
 
-			return mat3( localCubemap.worldToBox ) * worldDir;
+			return mat3( probe.worldToBox ) * worldDir;
 
 		#endif
 
@@ -71,69 +73,64 @@
 
 	}
 
-	bool localCubemapContainsBoxPoint( const in vec3 p ) {
+	bool localCubemapContainsBoxPoint( const in LocalCubemap probe, const in vec3 p ) {
 
-		return all( greaterThanEqual( p, localCubemap.insideMin ) ) && all( lessThanEqual( p, localCubemap.insideMax ) );
+		return all( greaterThanEqual( p, probe.insideMin ) ) && all( lessThanEqual( p, probe.insideMax ) );
 
 	}
 
-	bool localCubemapContains( const in vec3 worldPoint ) {
+	bool localCubemapContains( const in LocalCubemap probe, const in vec3 worldPoint ) {
 
-		return localCubemapContainsBoxPoint( localCubemapPointToBox( worldPoint ) );
+		return localCubemapContainsBoxPoint( probe, localCubemapPointToBox( probe, worldPoint ) );
 
 	}
 
 	// Ray parameter t at which origin + t * dir leaves the box, from the box-space origin and
 	// direction. The box transform is affine, so t is the same in box space and in world space.
-	float localCubemapBoxExitDistance( const in vec3 origin, const in vec3 boxDir ) {
+	float localCubemapBoxExitDistance( const in LocalCubemap probe, const in vec3 origin, const in vec3 boxDir ) {
 
 		vec3 dir = localCubemapSafeDirection( boxDir );
-		vec3 toMax = ( localCubemap.boxMax - origin ) / dir;
-		vec3 toMin = ( localCubemap.boxMin - origin ) / dir;
+		vec3 toMax = ( probe.boxMax - origin ) / dir;
+		vec3 toMin = ( probe.boxMin - origin ) / dir;
 		vec3 furthest = max( toMax, toMin );
 
 		return max( min( min( furthest.x, furthest.y ), furthest.z ), 0.0 );
 
 	}
 
-	float localCubemapExitDistance( const in vec3 worldOrigin, const in vec3 worldDir ) {
+	float localCubemapExitDistance( const in LocalCubemap probe, const in vec3 worldOrigin, const in vec3 worldDir ) {
 
-		return localCubemapBoxExitDistance( localCubemapPointToBox( worldOrigin ), localCubemapDirectionToBox( worldDir ) );
+		return localCubemapBoxExitDistance( probe, localCubemapPointToBox( probe, worldOrigin ), localCubemapDirectionToBox( probe, worldDir ) );
 
 	}
 
 	// The point where the ray from worldOrigin along worldDir leaves the box.
-	vec3 localCubemapExitPoint( const in vec3 worldOrigin, const in vec3 worldDir ) {
+	vec3 localCubemapExitPoint( const in LocalCubemap probe, const in vec3 worldOrigin, const in vec3 worldDir ) {
 
-		return worldOrigin + worldDir * localCubemapExitDistance( worldOrigin, worldDir );
+		return worldOrigin + worldDir * localCubemapExitDistance( probe, worldOrigin, worldDir );
 
 	}
 
 	// The direction to sample the cubemap with: from C to where the ray leaves the box.
 	// Outside the box there is no exit to find, and C on the box wall itself can coincide with
 	// the exit point: the uncorrected direction is the fallback of both, chosen by one select.
-	vec3 localCubemapCorrectDirection( const in vec3 worldOrigin, const in vec3 worldDir ) {
-
-		vec3 origin = localCubemapPointToBox( worldOrigin );
-		vec3 corrected = worldOrigin + worldDir * localCubemapBoxExitDistance( origin, localCubemapDirectionToBox( worldDir ) ) - localCubemap.position;
-
-		return all( bvec2( localCubemapContainsBoxPoint( origin ), dot( corrected, corrected ) > 1e-12 ) ) ? corrected : worldDir;
-
-	}
-
-	// The same correction for a probe given as an argument (a group blends several, oriented or
-	// not, so the box transform is always applied).
 	vec3 localCubemapCorrectDirection( const in LocalCubemap probe, const in vec3 worldOrigin, const in vec3 worldDir ) {
 
-		vec3 origin = ( probe.worldToBox * vec4( worldOrigin, 1.0 ) ).xyz;
-		vec3 dir = localCubemapSafeDirection( mat3( probe.worldToBox ) * worldDir );
-		vec3 furthest = max( ( probe.boxMax - origin ) / dir, ( probe.boxMin - origin ) / dir );
-		float exit = max( min( min( furthest.x, furthest.y ), furthest.z ), 0.0 );
-		vec3 corrected = worldOrigin + worldDir * exit - probe.position;
-		bool inside = all( greaterThanEqual( origin, probe.insideMin ) ) && all( lessThanEqual( origin, probe.insideMax ) );
+		vec3 origin = localCubemapPointToBox( probe, worldOrigin );
+		vec3 corrected = worldOrigin + worldDir * localCubemapBoxExitDistance( probe, origin, localCubemapDirectionToBox( probe, worldDir ) ) - probe.position;
 
-		return all( bvec2( inside, dot( corrected, corrected ) > 1e-12 ) ) ? corrected : worldDir;
+		return all( bvec2( localCubemapContainsBoxPoint( probe, origin ), dot( corrected, corrected ) > 1e-12 ) ) ? corrected : worldDir;
 
 	}
+
+	// The same on the material's one probe.
+	vec3 localCubemapPointToBox( const in vec3 worldPoint ) { return localCubemapPointToBox( localCubemap, worldPoint ); }
+	vec3 localCubemapDirectionToBox( const in vec3 worldDir ) { return localCubemapDirectionToBox( localCubemap, worldDir ); }
+	bool localCubemapContainsBoxPoint( const in vec3 p ) { return localCubemapContainsBoxPoint( localCubemap, p ); }
+	bool localCubemapContains( const in vec3 worldPoint ) { return localCubemapContains( localCubemap, worldPoint ); }
+	float localCubemapBoxExitDistance( const in vec3 origin, const in vec3 boxDir ) { return localCubemapBoxExitDistance( localCubemap, origin, boxDir ); }
+	float localCubemapExitDistance( const in vec3 worldOrigin, const in vec3 worldDir ) { return localCubemapExitDistance( localCubemap, worldOrigin, worldDir ); }
+	vec3 localCubemapExitPoint( const in vec3 worldOrigin, const in vec3 worldDir ) { return localCubemapExitPoint( localCubemap, worldOrigin, worldDir ); }
+	vec3 localCubemapCorrectDirection( const in vec3 worldOrigin, const in vec3 worldDir ) { return localCubemapCorrectDirection( localCubemap, worldOrigin, worldDir ); }
 
 #endif

@@ -71,6 +71,8 @@ type EnvMapped = Material & { envMap: Texture | null; defines?: Record<string, u
 const WHERE = 'applyLocalCubemap';
 const KNOWN_OPTIONS = [ 'reflections', 'shadows', 'refraction' ] as const;
 const bindings = new WeakMap<Material, Binding>();
+/** Of WebGL2's 16 fragment samplers, what a group's slots may take (the material's own maps need the rest). */
+const MAX_GROUP_SAMPLERS = 12;
 /** Each material's uniforms, kept across bindings (see MaterialUniforms). */
 const materialUniforms = new WeakMap<Material, MaterialUniforms>();
 
@@ -93,16 +95,18 @@ function replaceInclude( source: string, include: string, replacement: string, s
 
 }
 
-function patchShader( shader: WebGLProgramParametersWithUniforms, material: Material, kind: Kind, shadows: boolean, refraction: boolean, group: boolean ): void {
+function patchShader( shader: WebGLProgramParametersWithUniforms, material: Material, kind: Kind, shadows: boolean, refraction: boolean, group: boolean, reflections: boolean ): void {
 
 	shader.vertexShader = replaceInclude( shader.vertexShader, 'common', `#include <common>\n#include <${CHUNK_PREFIX}pars_vertex>`, 'vertex', material );
 	shader.vertexShader = replaceInclude( shader.vertexShader, 'worldpos_vertex', `#include <worldpos_vertex>\n#include <${CHUNK_PREFIX}vertex>`, 'vertex', material );
 
 	const groupPars = group ? `\n#include <${CHUNK_PREFIX}group_pars_fragment>\n#include <${CHUNK_PREFIX}group_reflection_pars_fragment>` : '';
 	let fragment = replaceInclude( shader.fragmentShader, 'envmap_common_pars_fragment', `#include <${CHUNK_PREFIX}pars_fragment>\n#include <envmap_common_pars_fragment>\n#include <${CHUNK_PREFIX}mirror_pars_fragment>${groupPars}\n#include <${CHUNK_PREFIX}refraction_pars_fragment>`, 'fragment', material );
+	// A group's blended lookups replace three's envMap lookup only when the group gives the reflections.
+	const groupLookups = group && reflections;
 	fragment = kind === 'physical'
-		? replaceInclude( fragment, 'envmap_physical_pars_fragment', `#include <${group ? GROUP_ENVMAP_PHYSICAL_CHUNK : ENVMAP_PHYSICAL_CHUNK}>`, 'fragment', material )
-		: replaceInclude( fragment, 'envmap_fragment', `#include <${group ? GROUP_ENVMAP_CHUNK : ENVMAP_CHUNK}>`, 'fragment', material );
+		? replaceInclude( fragment, 'envmap_physical_pars_fragment', `#include <${groupLookups ? GROUP_ENVMAP_PHYSICAL_CHUNK : ENVMAP_PHYSICAL_CHUNK}>`, 'fragment', material )
+		: replaceInclude( fragment, 'envmap_fragment', `#include <${groupLookups ? GROUP_ENVMAP_CHUNK : ENVMAP_CHUNK}>`, 'fragment', material );
 	if ( refraction && kind === 'physical' ) {
 
 		fragment = replaceInclude( fragment, 'transmission_fragment', `#include <transmission_fragment>\n#include <${CHUNK_PREFIX}refraction_physical_fragment>`, 'fragment', material );
@@ -175,10 +179,16 @@ export function applyLocalCubemap<T extends Material>( material: T, source: Loca
 	const resolved = resolveOptions( options );
 	if ( group ) {
 
-		if ( resolved.shadows.length > 0 ) fail( WHERE, 'option shadows: shadows from a LocalCubemapGroup are not supported yet; bind each room\'s surfaces to that room\'s own probe for its shadows' );
 		if ( resolved.refraction ) fail( WHERE, 'option refraction: refraction from a LocalCubemapGroup is not supported yet; bind the refracting object to the probe of its room' );
-		if ( ! resolved.reflections ) fail( WHERE, 'option reflections: a LocalCubemapGroup gives reflections only so far, so reflections: false would bind nothing' );
+		if ( ! resolved.reflections && resolved.shadows.length === 0 && ! resolved.refraction ) fail( WHERE, 'option reflections: false with no shadows and no refraction binds nothing of the LocalCubemapGroup' );
 		if ( group.probes.length === 0 ) fail( WHERE, 'the LocalCubemapGroup has no probes' );
+		// One sampler per slot for the cubemaps, one more for the coverage cubes; WebGL2 guarantees 16, and the material's own maps need some.
+		const samplers = group.maxProbesPerMaterial * ( ( resolved.reflections || resolved.refraction ? 1 : 0 ) + ( resolved.shadows.length > 0 ? 1 : 0 ) );
+		if ( samplers > MAX_GROUP_SAMPLERS ) {
+
+			fail( WHERE, `the LocalCubemapGroup's maxProbesPerMaterial ${group.maxProbesPerMaterial} needs ${samplers} texture samplers with these options (one per probe for the cubemaps, one per probe for the shadows), more than the ${MAX_GROUP_SAMPLERS} this package allows of WebGL2's 16 (the material's own maps need the rest); use a group with maxProbesPerMaterial <= ${Math.floor( MAX_GROUP_SAMPLERS / ( samplers / group.maxProbesPerMaterial ) )}` );
+
+		}
 
 	}
 
@@ -191,9 +201,10 @@ export function applyLocalCubemap<T extends Material>( material: T, source: Loca
 
 	}
 
-	if ( shadowed && ! hasMipmaps( probe.texture ) && resolved.shadows.some( ( s ) => s.softness > 0 ) ) {
+	const shadowProbes = group ? group.probes : [ probe ];
+	if ( shadowed && shadowProbes.some( ( p ) => ! hasMipmaps( p.texture ) ) && resolved.shadows.some( ( s ) => s.softness > 0 ) ) {
 
-		fail( WHERE, 'option shadows: softness > 0 needs a mipmapped cubemap, but the probe\'s texture has no mipmaps (set generateMipmaps and a mipmap minFilter), or use softness 0' );
+		fail( WHERE, `option shadows: softness > 0 needs a mipmapped cubemap, but the ${group ? 'texture of a probe of the group' : 'probe\'s texture'} has no mipmaps (set generateMipmaps and a mipmap minFilter), or use softness 0` );
 
 	}
 
@@ -245,7 +256,7 @@ export function applyLocalCubemap<T extends Material>( material: T, source: Loca
 	material.onBeforeCompile = function ( this: Material, shader: WebGLProgramParametersWithUniforms, renderer: WebGLRenderer ) {
 
 		previousOnBeforeCompile.call( this, shader, renderer );
-		patchShader( shader, material, kind, shadowed, refracting, slots !== null );
+		patchShader( shader, material, kind, shadowed, refracting, slots !== null, resolved.reflections );
 		// All entries, whatever this binding uses: a later binding may reuse this compile's uniforms.
 		Object.assign( shader.uniforms, uniforms.entries );
 
@@ -282,6 +293,7 @@ function bindGroup( material: Material, group: LocalCubemapGroup, slots: GroupSl
 		slots.refresh( null, null );
 		const front = slots.selection[ 0 ];
 		if ( front ) binding.probe = front;
+		if ( ! binding.setsEnvMap ) return; // shadows only: the material keeps its own envMap
 		const target = material as unknown as EnvMapped;
 		const envMap = binding.probe.envMapFor( material );
 		if ( target.envMap !== envMap ) target.envMap = envMap;

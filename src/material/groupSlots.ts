@@ -29,6 +29,10 @@ export class GroupSlots {
 	readonly influences: InfluenceSlot[];
 	readonly maps: Array<Texture | null>;
 	readonly flips: number[];
+	/** Each slot's coverage cube (probe.shadowTexture), its last mip level and x sign: read by shadowed programs only. */
+	readonly shadowMaps: Array<Texture | null>;
+	readonly shadowMaxLevels: number[];
+	readonly shadowFlips: number[];
 	count = 0;
 	/** The selected probes, in blend order. */
 	readonly selection: LocalCubemap[] = [];
@@ -46,6 +50,9 @@ export class GroupSlots {
 		} ) );
 		this.maps = new Array( this.size ).fill( null );
 		this.flips = new Array( this.size ).fill( 1 );
+		this.shadowMaps = new Array( this.size ).fill( null );
+		this.shadowMaxLevels = new Array( this.size ).fill( 0 );
+		this.shadowFlips = new Array( this.size ).fill( 1 );
 		this.refresh( null, null );
 
 	}
@@ -125,6 +132,7 @@ export class GroupSlots {
 			if ( ! probe ) {
 
 				this.maps[ i ] = null;
+				this.shadowMaps[ i ] = null;
 				continue;
 
 			}
@@ -140,6 +148,12 @@ export class GroupSlots {
 			const map = this.pbr ? probe.environmentTexture : probe.texture;
 			this.maps[ i ] = map && map === renderTargetTexture ? group.feedbackPlaceholder : map;
 			this.flips[ i ] = map ? cubeFlipX( map ) : 1;
+			// During the probe's own capture its shadowTexture is already a stand-in (see capture.ts).
+			const shadow = probe.shadowUniforms;
+			const coverage = shadow.localCubemapShadowMap.value;
+			this.shadowMaps[ i ] = coverage && coverage === renderTargetTexture ? group.feedbackPlaceholder : coverage;
+			this.shadowMaxLevels[ i ] = shadow.localCubemapShadowMaxLevel.value;
+			this.shadowFlips[ i ] = shadow.localCubemapShadowFlipX.value;
 
 		}
 

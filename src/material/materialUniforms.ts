@@ -38,6 +38,9 @@ export class MaterialUniforms {
 			localCubemapGroupCount: { get value() { return self.slots?.count ?? 0; } },
 			localCubemapGroupMaps: { get value() { return self.slots?.maps ?? null; } },
 			localCubemapGroupFlipX: { get value() { return self.slots?.flips ?? null; } },
+			localCubemapGroupShadowMaps: { get value() { return self.slots?.shadowMaps ?? null; } },
+			localCubemapGroupShadowMaxLevel: { get value() { return self.slots?.shadowMaxLevels ?? null; } },
+			localCubemapGroupShadowFlipX: { get value() { return self.slots?.shadowFlips ?? null; } },
 		};
 
 	}

@@ -4,8 +4,9 @@ import {
 } from 'three';
 import type { CaptureOptions, LocalCubemap } from './LocalCubemap.js';
 import {
-	influenceWorldVolume, probeOrder, sharesAt, type BlendShares, type InfluenceVolume,
+	groupShadowWeights, influenceWorldVolume, probeOrder, sharesAt, type BlendShares, type InfluenceVolume,
 } from './probeWeights.js';
+import { boxContains } from './boxIntersection.js';
 import { assertKnownKeys, describeValue, fail } from '../utils/validation.js';
 import { createSolidCubeTexture } from '../utils/solidCubeTexture.js';
 
@@ -192,6 +193,18 @@ export class LocalCubemapGroup extends EventDispatcher<LocalCubemapGroupEventMap
 	sharesAt( worldPoint: Vector3, target?: BlendShares ): BlendShares {
 
 		return sharesAt( this.blendOrder.map( ( probe ) => this.influenceOf( probe ) ), worldPoint, target );
+
+	}
+
+	/**
+	 * Every probe's weight in the shadows at a world point, in blend order (the TypeScript twin of
+	 * the shader): its share renormalized over the probes whose projection box contains the point,
+	 * 0 for the others (see groupShadowWeights).
+	 */
+	shadowWeightsAt( worldPoint: Vector3 ): number[] {
+
+		const { shares } = this.sharesAt( worldPoint );
+		return groupShadowWeights( shares, this.blendOrder.map( ( probe ) => boxContains( probe.uniform.value, worldPoint ) ) );
 
 	}
 

@@ -120,3 +120,28 @@ export function sharesAt( volumes: readonly InfluenceVolume[], worldPoint: Vecto
 	return blendShares( volumes.map( ( volume ) => influenceWeight( volume, worldPoint ) ), target );
 
 }
+
+/**
+ * A group's shadow weights, the twin of `localCubemapGroupShadowWeights` and
+ * `localCubemapGroupShadowVisibility`: a fragment is shadowed by the probes whose projection box
+ * contains it (the openings of its own room), each by its share renormalized over those probes:
+ * weight_i = share_i / sum of the containing probes' shares if probe i's box contains X, else 0.
+ * Where no containing probe has a share, every weight is 0 and the visibility is 1 (as with one
+ * probe outside its box). `shares` and `inside` in blend order.
+ */
+export function groupShadowWeights( shares: readonly number[], inside: readonly boolean[] ): number[] {
+
+	let total = 0;
+	for ( let i = 0; i < shares.length; i ++ ) if ( inside[ i ] ) total += shares[ i ];
+	return shares.map( ( share, i ) => inside[ i ] && total > 0 ? share / total : 0 );
+
+}
+
+/** The group's visibility of a light at X from each probe's own (single-probe) visibility there. */
+export function groupShadowVisibility( shares: readonly number[], inside: readonly boolean[], visibilities: readonly number[] ): number {
+
+	const weights = groupShadowWeights( shares, inside );
+	if ( weights.every( ( w ) => w === 0 ) ) return 1;
+	return weights.reduce( ( sum, w, i ) => sum + w * visibilities[ i ], 0 );
+
+}

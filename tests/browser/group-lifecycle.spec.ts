@@ -51,3 +51,13 @@ for ( const kind of [ 'basic', 'standard' ] as const ) {
 	} );
 
 }
+
+test( 'a group of one shadows (and reflects) as its probe alone, bit for bit (lambert, a light through the room\'s opening)', async ( { page } ) => {
+
+	const { shadowed, ...result } = await page.evaluate( () => window.groupLifecycle.groupOfOne( 'lambert-shadows' ) );
+	console.log( `group of one with shadows: ${result.differing} bytes differ; the shadows change ${shadowed} bytes of the image` );
+	expect( result ).toEqual( { differing: 0, maxDifference: 0 } );
+	// The images compared hold shadows: without them the probe's render differs.
+	expect( shadowed ).toBeGreaterThan( 2000 );
+
+} );

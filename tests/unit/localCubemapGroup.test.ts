@@ -1,7 +1,7 @@
 import { describe, expect, it, vi } from 'vitest';
 import { Box3, Vector3 } from 'three';
 import { LocalCubemap, LocalCubemapGroup, applyLocalCubemap, getLocalCubemap, removeLocalCubemap } from 'three-local-cubemap';
-import { MeshBasicMaterial } from 'three';
+import { MeshBasicMaterial, MeshLambertMaterial, PointLight } from 'three';
 
 function room( x0: number, x1: number, options: { priority?: number; blendDistance?: number; grow?: number } = {} ): LocalCubemap {
 
@@ -84,7 +84,11 @@ describe( 'LocalCubemapGroup', () => {
 		expect( () => new LocalCubemapGroup( [ a ], { fallbak: null } as never ) ).toThrow( /unknown key "fallbak"/ );
 		expect( () => new LocalCubemapGroup( [ a, new LocalCubemap( { position: new Vector3( 1, 1, 0 ), box: a.box, resolution: 16 } ) ] ) ).toThrow( /same cubemap size/ );
 		const group = new LocalCubemapGroup( [ a ] );
-		expect( () => applyLocalCubemap( new MeshBasicMaterial(), group, { reflections: false } ) ).toThrow( /gives reflections only so far/ );
+		expect( () => applyLocalCubemap( new MeshBasicMaterial(), group, { reflections: false } ) ).toThrow( /reflections: false with no shadows and no refraction binds nothing/ );
+		const light = new PointLight();
+		const eight = new LocalCubemapGroup( [ room( 0, 4 ) ], { maxProbesPerMaterial: 8 } );
+		expect( () => applyLocalCubemap( new MeshLambertMaterial(), eight, { shadows: [ { light, softness: 0 } ] } ) ).toThrow( /needs 16 texture samplers with these options.*maxProbesPerMaterial <= 6/ );
+		eight.dispose();
 		expect( () => new LocalCubemap( { position: new Vector3( 1, 1, 0 ), box: a.box, blendDistance: - 1 } ) ).toThrow( /blendDistance must be a finite number >= 0/ );
 		expect( () => new LocalCubemap( { position: new Vector3( 1, 1, 0 ), box: a.box, influence: new Box3() } ) ).toThrow( /LocalCubemap: influence is empty/ );
 		group.dispose();

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { Matrix4, Vector3 } from 'three';
 import {
-	blendShares, compareProbeOrder, influenceDistance, influenceWeight, influenceWorldVolume, probeOrder, sharesAt,
+	blendShares, compareProbeOrder, groupShadowVisibility, groupShadowWeights, influenceDistance, influenceWeight, influenceWorldVolume, probeOrder, sharesAt,
 	type InfluenceVolume,
 } from '../../src/probe/probeWeights.js';
 
@@ -132,6 +132,38 @@ describe( 'front-to-back shares', () => {
 		expect( sharesAt( [ front, back ], new Vector3( 3, 1, 1 ) ) ).toEqual( { shares: [ 0, 1 ], fallback: 0 } );
 		expect( sharesAt( [ front, back ], new Vector3( 4.5, 1, 1 ) ).shares[ 1 ] ).toBeCloseTo( 0.5, 12 );
 		expect( sharesAt( [ front, back ], new Vector3( 4.5, 1, 1 ) ).fallback ).toBeCloseTo( 0.5, 12 );
+
+	} );
+
+} );
+
+describe( 'group shadow weights (the twin of localCubemapGroupShadowWeights)', () => {
+
+	it( 'renormalizes the shares over the probes whose projection box contains the point', () => {
+
+		expect( groupShadowWeights( [ 0.25, 0.75 ], [ true, true ] ) ).toEqual( [ 0.25, 0.75 ] );
+		expect( groupShadowWeights( [ 0.25, 0.75 ], [ true, false ] ) ).toEqual( [ 1, 0 ] );
+		expect( groupShadowWeights( [ 0.2, 0.3, 0.1 ], [ true, false, true ] ) ).toEqual( [ expect.closeTo( 2 / 3, 12 ), 0, expect.closeTo( 1 / 3, 12 ) ] );
+		// Probes' shares that leave some to the fallback: the containing ones still sum to 1.
+		expect( groupShadowWeights( [ 0.5, 0 ], [ true, true ] ) ).toEqual( [ 1, 0 ] );
+
+	} );
+
+	it( 'gives visibility 1 where no containing probe has a share (as one probe outside its box)', () => {
+
+		expect( groupShadowWeights( [ 0, 1 ], [ true, false ] ) ).toEqual( [ 0, 0 ] );
+		expect( groupShadowVisibility( [ 0, 1 ], [ true, false ], [ 0, 0 ] ) ).toBe( 1 );
+		expect( groupShadowVisibility( [], [], [] ) ).toBe( 1 );
+
+	} );
+
+	it( 'mixes the single-probe visibilities by those weights; a probe outside its box lends no light', () => {
+
+		expect( groupShadowVisibility( [ 0.25, 0.75 ], [ true, true ], [ 0, 1 ] ) ).toBeCloseTo( 0.75, 12 );
+		// The east probe (share 0.75) does not contain the point: its visibility 1 there would be a leak.
+		expect( groupShadowVisibility( [ 0.25, 0.75 ], [ true, false ], [ 0.1, 1 ] ) ).toBeCloseTo( 0.1, 12 );
+		// A group of one is its probe.
+		expect( groupShadowVisibility( [ 1 ], [ true ], [ 0.37 ] ) ).toBe( 0.37 );
 
 	} );
 

@@ -2,7 +2,7 @@
 // after dispose; a group of one against the probe alone.
 import {
 	AmbientLight, Box3, BoxGeometry, Color, Mesh, MeshBasicMaterial, MeshLambertMaterial, MeshStandardMaterial,
-	PerspectiveCamera, Scene, SphereGeometry, Vector3, type Material,
+	PerspectiveCamera, PlaneGeometry, PointLight, Scene, SphereGeometry, Vector3, type Material,
 } from 'three';
 import { WebGLRenderer } from 'three';
 import { LocalCubemap, LocalCubemapGroup, applyLocalCubemap } from 'three-local-cubemap';
@@ -13,7 +13,11 @@ renderer.setPixelRatio( 1 );
 renderer.setSize( WIDTH, HEIGHT );
 document.body.appendChild( renderer.domElement );
 
-function makeScene(): { scene: Scene; camera: PerspectiveCamera; dispose(): void } {
+/** The light outside the room's open +x wall (makeScene( true )): it lights the floor for x > 0 through the opening. */
+const OUTSIDE_LIGHT = new Vector3( 9, 6, 0 );
+
+/** `opening`: the room's +x wall left out (drawn nowhere: alpha 0 in the probe there), so shadows have an opening to look through. */
+function makeScene( opening = false ): { scene: Scene; camera: PerspectiveCamera; dispose(): void } {
 
 	const scene = new Scene();
 	scene.background = new Color( 0x102030 );
@@ -21,7 +25,8 @@ function makeScene(): { scene: Scene; camera: PerspectiveCamera; dispose(): void
 	const add = ( geometry: BoxGeometry, colour: number, at: Vector3, backSide = false ) => {
 
 		const material = new MeshLambertMaterial( { color: colour, side: backSide ? 1 : 0 } );
-		const mesh = new Mesh( geometry, material );
+		// BoxGeometry's first group is its +x face.
+		const mesh = new Mesh( geometry, backSide && opening ? [ new MeshLambertMaterial( { visible: false } ), ...new Array( 5 ).fill( material ) ] : material );
 		mesh.position.copy( at );
 		// Uploaded by the first render, whatever the camera sees: memory counts start complete.
 		mesh.frustumCulled = false;
@@ -158,22 +163,38 @@ const api = {
 
 	},
 
-	/** A group of one (influence = box, no fade) renders the probe alone bit for bit. */
-	groupOfOne( kind: 'basic' | 'standard' ) {
+	/**
+	 * A group of one (influence = box, no fade) renders the probe alone bit for bit. 'lambert-shadows':
+	 * a Lambert floor and sphere, reflections and soft shadows of a light outside the room's opening;
+	 * `shadowed` then counts the pixels the shadows change (the comparison is not of two unshadowed images).
+	 */
+	groupOfOne( kind: 'basic' | 'standard' | 'lambert-shadows' ) {
 
-		const { scene, camera, dispose } = makeScene();
+		const shadows = kind === 'lambert-shadows';
+		const { scene, camera, dispose } = makeScene( shadows );
+		const light = new PointLight( 0xffffff, 60, 0, 2 );
+		light.position.copy( OUTSIDE_LIGHT );
+		if ( shadows ) scene.add( light );
 		const probe = new LocalCubemap( { position: new Vector3( 0.5, 1.5, 0.3 ), box: new Box3( new Vector3( - 6, 0, - 3 ), new Vector3( 6, 4, 3 ) ), resolution: 64 } ).capture( renderer, scene );
-		const render = ( source: LocalCubemap | LocalCubemapGroup ) => {
+		const render = ( source: LocalCubemap | LocalCubemapGroup, withShadows = shadows ) => {
 
-			const material = kind === 'basic' ? new MeshBasicMaterial() : new MeshStandardMaterial( { metalness: 1, roughness: 0.25 } );
-			applyLocalCubemap( material, source );
-			const mesh = new Mesh( new SphereGeometry( 0.8, 48, 24 ), material );
-			mesh.position.set( - 0.5, 1.1, - 0.4 );
-			scene.add( mesh );
+			const material = kind === 'basic' ? new MeshBasicMaterial() : kind === 'standard' ? new MeshStandardMaterial( { metalness: 1, roughness: 0.25 } ) : new MeshLambertMaterial( { color: 0xcccccc, reflectivity: 0.3 } );
+			applyLocalCubemap( material, source, withShadows ? { shadows: [ { light, softness: 0.8 } ] } : {} );
+			const meshes: Mesh[] = [ new Mesh( new SphereGeometry( 0.8, 48, 24 ), material ) ];
+			meshes[ 0 ].position.set( - 0.5, 1.1, - 0.4 );
+			if ( shadows ) {
+
+				meshes.push( new Mesh( new PlaneGeometry( 12, 6 ), material ) );
+				meshes[ 1 ].rotation.x = - Math.PI / 2;
+				meshes[ 1 ].position.y = 0.01;
+
+			}
+
+			scene.add( ...meshes );
 			renderer.render( scene, camera );
 			const out = pixels();
-			scene.remove( mesh );
-			mesh.geometry.dispose();
+			scene.remove( ...meshes );
+			for ( const mesh of meshes ) mesh.geometry.dispose();
 			material.dispose();
 			return out;
 
@@ -182,18 +203,26 @@ const api = {
 		const alone = render( probe );
 		const group = new LocalCubemapGroup( [ probe ] );
 		const grouped = render( group );
-		let differing = 0, maxDifference = 0;
-		for ( let i = 0; i < alone.length; i ++ ) {
+		const count = ( a: Uint8Array, b: Uint8Array ) => {
 
-			const d = Math.abs( alone[ i ] - grouped[ i ] );
-			if ( d > 0 ) differing ++;
-			maxDifference = Math.max( maxDifference, d );
+			let differing = 0, maxDifference = 0;
+			for ( let i = 0; i < a.length; i ++ ) {
 
-		}
+				const d = Math.abs( a[ i ] - b[ i ] );
+				if ( d > 0 ) differing ++;
+				maxDifference = Math.max( maxDifference, d );
 
+			}
+
+			return { differing, maxDifference };
+
+		};
+
+		const result: { differing: number; maxDifference: number; shadowed?: number } = count( alone, grouped );
+		if ( shadows ) result.shadowed = count( alone, render( probe, false ) ).differing;
 		group.dispose();
 		dispose();
-		return { differing, maxDifference };
+		return result;
 
 	},
 
