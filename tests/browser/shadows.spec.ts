@@ -1,7 +1,7 @@
 // Soft shadows from the local cubemap, against analytic visibility through a rectangular window.
 import { expect, test } from '@playwright/test';
 import {
-	ORACLE_ROOM, SOFTNESS_ROOM, compareLitDark, floorPixel, floorPoint, penumbraBand, uncorrectedLit, windowCrossing,
+	GROUP_SHADOW_ROOMS, ORACLE_ROOM, SOFTNESS_ROOM, compareLitDark, floorPixel, floorPoint, penumbraBand, uncorrectedLit, windowCrossing,
 	type ShadowRoom, type Vec3,
 } from '../oracle/shadowRoom.js';
 import { watchPage, type PageProblems } from './support/page.js';
@@ -301,5 +301,66 @@ test( 'the chunk in a hand-written ShaderMaterial gives the same oracle-exact sh
 	console.log( `ShaderMaterial: ${( 100 * agreement.agreement ).toFixed( 2 )}%` );
 	expect( agreement.agreement ).toBeGreaterThanOrEqual( 0.97 );
 	expect( agreement.litFraction ).toBeGreaterThan( 0.15 );
+
+} );
+
+test( 'a probe group: deep in each room the room\'s own truth (the other room\'s probe fails); elsewhere exactly the renormalized mix of the single-probe shadows', async ( { page } ) => {
+
+	test.setTimeout( 300_000 );
+	const softness = 0.25;
+	const r = await page.evaluate( ( s ) => window.shadowLab.groupShadows( s ), softness );
+	expect( r.errors ).toEqual( [] );
+	const { rooms: [ west, east ], light } = GROUP_SHADOW_ROOMS;
+	const deepWest = ( from: Vec3 ) => from[ 2 ] < 0.5; // the east probe's influence starts at z = 0.5
+
+	const agreement = ( room: ShadowRoom, image: number[], include?: ( from: Vec3 ) => boolean ) => compareLitDark( room, image, light, softness, 1, include );
+	const westGroup = agreement( west, r.rooms[ 0 ].group, deepWest );
+	const westOther = agreement( west, r.rooms[ 0 ].alone[ 1 ], deepWest );
+	const eastGroup = agreement( east, r.rooms[ 1 ].group );
+	const eastOther = agreement( east, r.rooms[ 1 ].alone[ 0 ] );
+	console.log( `group shadows: deep west ${( 100 * westGroup.agreement ).toFixed( 2 )}% of ${westGroup.compared} (lit ${( 100 * westGroup.litFraction ).toFixed( 1 )}%), east probe alone there ${( 100 * westOther.agreement ).toFixed( 2 )}%; ` +
+		`east room ${( 100 * eastGroup.agreement ).toFixed( 2 )}% of ${eastGroup.compared} (lit ${( 100 * eastGroup.litFraction ).toFixed( 1 )}%), west probe alone there ${( 100 * eastOther.agreement ).toFixed( 2 )}%` );
+	for ( const a of [ westGroup, eastGroup ] ) {
+
+		expect( a.litFraction ).toBeGreaterThan( 0.1 );
+		expect( a.agreement ).toBeGreaterThanOrEqual( 0.97 );
+
+	}
+
+	// Negative controls: the other room's probe alone (the front, unblended probe in the west).
+	expect( westOther.agreement ).toBeLessThan( 0.85 );
+	expect( eastOther.agreement ).toBeLessThan( 0.85 );
+
+	// Every pixel of both rooms: the documented mix (groupShadowWeights) of the single-probe images,
+	// against the plain share-weighted mix that lets a probe whose box misses the floor light it.
+	let maxError = 0, naiveError = 0, mixed = 0, contrast = 0, renormalized = 0;
+	for ( const room of r.rooms ) room.group.forEach( ( v, k ) => {
+
+		const w = [ room.weights[ 0 ][ k ], room.weights[ 1 ][ k ] ];
+		const s = [ room.shares[ 0 ][ k ], room.shares[ 1 ][ k ] ];
+		const alone = [ room.alone[ 0 ][ k ], room.alone[ 1 ][ k ] ];
+		const expected = w[ 0 ] + w[ 1 ] > 0 ? w[ 0 ] * alone[ 0 ] + w[ 1 ] * alone[ 1 ] : 1;
+		const naive = s[ 0 ] * alone[ 0 ] + s[ 1 ] * alone[ 1 ] + ( 1 - s[ 0 ] - s[ 1 ] );
+		maxError = Math.max( maxError, Math.abs( v - expected ) );
+		naiveError = Math.max( naiveError, Math.abs( v - naive ) );
+		if ( w.every( ( x ) => x > 0.05 && x < 0.95 ) ) {
+
+			mixed ++;
+			contrast = Math.max( contrast, Math.abs( alone[ 0 ] - alone[ 1 ] ) );
+
+		}
+
+		if ( s.every( ( x ) => x > 0.05 ) && w.some( ( x ) => x === 0 ) ) renormalized ++;
+
+	} );
+
+	console.log( `group shadows mix: max error ${( 255 * maxError ).toFixed( 3 )}/255 over ${2 * west.size * west.size} px; ${mixed} px mix both probes (their shadows differ by up to ${contrast.toFixed( 2 )}), ` +
+		`${renormalized} px where a probe with a share does not contain the floor; plain share-weighted mix off by up to ${( 255 * naiveError ).toFixed( 1 )}/255` );
+	expect( mixed ).toBeGreaterThan( 2000 );
+	expect( renormalized ).toBeGreaterThan( 2000 );
+	expect( contrast ).toBeGreaterThan( 0.5 );
+	expect( maxError ).toBeLessThanOrEqual( 2 / 255 );
+	// Negative control: the mix that ignores the boxes is rejected by the same comparison.
+	expect( naiveError ).toBeGreaterThan( 0.1 );
 
 } );

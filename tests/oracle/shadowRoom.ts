@@ -37,6 +37,19 @@ export const SOFTNESS_ROOM: ShadowRoom = {
 	window: { wallX: 2, y: [ 0.3, 2.9 ], z: [ - 0.7, 0.5 ] },
 };
 
+/**
+ * Two rooms side by side along z, each with its window in the +x wall, one point light outside
+ * both (the group shadow test): the west room is ORACLE_ROOM's box with its window near the shared
+ * wall z = 2, the east room the next 4 m. Each room's truth is windowCrossing() on its own room.
+ */
+export const GROUP_SHADOW_ROOMS: { rooms: [ ShadowRoom, ShadowRoom ]; light: Vec3 } = {
+	rooms: [
+		{ ...ORACLE_ROOM, window: { wallX: 2, y: [ 1.2, 2.4 ], z: [ 1.0, 1.9 ] }, probe: [ 0.3, 1.1, - 0.6 ] },
+		{ ...ORACLE_ROOM, min: [ - 2, 0, 2 ], max: [ 2, 3, 6 ], window: { wallX: 2, y: [ 1.2, 2.4 ], z: [ 3.0, 4.2 ] }, probe: [ 0.2, 1.2, 4.4 ] },
+	],
+	light: [ 4.5, 4.2, 3.0 ],
+};
+
 /** The floor point (y = min.y) at the centre of pixel (column i, row j from the top; top = -z). */
 export function floorPoint( room: ShadowRoom, i: number, j: number ): Vec3 {
 
@@ -143,12 +156,13 @@ export interface Agreement {
  * Lit/dark of a rendered visibility image (row-major, top row first) against the segment test,
  * leaving out the penumbra band (scaled by bandScale). Lit in the render: visibility > 0.5.
  */
-export function compareLitDark( room: ShadowRoom, visibility: ArrayLike<number>, light: Vec3, softness: number, bandScale = 1 ): Agreement {
+export function compareLitDark( room: ShadowRoom, visibility: ArrayLike<number>, light: Vec3, softness: number, bandScale = 1, include: ( from: Vec3 ) => boolean = () => true ): Agreement {
 
 	let agree = 0, compared = 0, excluded = 0, lit = 0;
 	for ( let j = 0; j < room.size; j ++ ) for ( let i = 0; i < room.size; i ++ ) {
 
 		const from = floorPoint( room, i, j );
+		if ( ! include( from ) ) continue;
 		const crossing = windowCrossing( room, from, light );
 		if ( crossing.point && crossing.edgeDistance < bandScale * penumbraBand( room, crossing, softness, light, from ) ) {
 

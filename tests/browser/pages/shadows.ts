@@ -4,10 +4,11 @@ import { windowOracleScenarios } from './shadows/windowOracle.js';
 import { lightScenarios } from './shadows/lights.js';
 import { shaderMaterialScenarios } from './shadows/shaderMaterial.js';
 import { cubemapScenarios } from './shadows/cubemaps.js';
+import { groupShadowScenarios } from './shadows/group.js';
 
 export type { FloorType } from './shadows/lab.js';
 
-const api = { ...windowOracleScenarios, ...lightScenarios, ...shaderMaterialScenarios, ...cubemapScenarios };
+const api = { ...windowOracleScenarios, ...lightScenarios, ...shaderMaterialScenarios, ...cubemapScenarios, ...groupShadowScenarios };
 
 declare global {
 	interface Window { shadowLab: typeof api }

@@ -4,7 +4,7 @@ import type { Material, WebGLProgramParametersWithUniforms, WebGLRenderer } from
 import { localcubemap_shadow_pars_fragment } from 'three-local-cubemap/shaders';
 import { patchAtAnchor, replaceInclude } from '../../../src/shaders/patch.js';
 
-const CORRECTED_LOOKUP = 'vec3 lookup = exitPoint - localCubemap.position;';
+const CORRECTED_LOOKUP = 'vec3 lookup = exitPoint - probe.position;';
 
 const fail = ( where: string ) => ( anchor: string ): never => {
 
