@@ -1,4 +1,4 @@
-#if defined( LOCAL_CUBEMAP_GROUP ) && defined( LOCAL_CUBEMAP_REFLECTION )
+#if defined( LOCAL_CUBEMAP_GROUP ) && ( defined( LOCAL_CUBEMAP_REFLECTION ) || defined( LOCAL_CUBEMAP_REFRACTION ) )
 
 	// Slot i's cubemap (rgb radiance; the PMREM for Standard and Physical) and the x sign of its
 	// lookup (-1 for a CubeTexture of images, which three mirrors; 1 for a render target); its box

@@ -25,9 +25,9 @@
 
 	}
 
-	// Thickness 0: one interface, the medium fills the box. Thickness > 0: a sphere of that diameter
-	// touching the surface at the point: refract in, travel the chord, refract out.
-	LocalCubemapRefractedRay localCubemapRefractRay( const in vec3 position, const in vec3 view, const in vec3 normal, const in float ior, const in float thickness ) {
+	// Thickness 0: one interface, the medium fills the probe's box. Thickness > 0: a sphere of that
+	// diameter touching the surface at the point: refract in, travel the chord, refract out.
+	LocalCubemapRefractedRay localCubemapRefractRay( const in LocalCubemap probe, const in vec3 position, const in vec3 view, const in vec3 normal, const in float ior, const in float thickness ) {
 
 		LocalCubemapRefractedRay ray;
 		vec3 inward = refract( view, normal, 1.0 / ior );
@@ -36,7 +36,7 @@
 
 			ray.origin = position;
 			ray.direction = inward;
-			ray.inside = localCubemapExitDistance( position, inward );
+			ray.inside = localCubemapExitDistance( probe, position, inward );
 			return ray;
 
 		}
@@ -55,11 +55,78 @@
 
 	}
 
+	LocalCubemapRefractedRay localCubemapRefractRay( const in vec3 position, const in vec3 view, const in vec3 normal, const in float ior, const in float thickness ) {
+
+		return localCubemapRefractRay( localCubemap, position, view, normal, ior, thickness );
+
+	}
+
 	vec3 localCubemapTransmittance( const in vec3 absorption, const in float distance ) {
 
 		return exp( log( max( absorption, vec3( 1e-4 ) ) ) * distance );
 
 	}
+
+	#ifdef LOCAL_CUBEMAP_GROUP
+
+		// A group: each slot's sample exactly what that probe alone gives (its ray, box, C, cubemap),
+		// blended by the shares at the fragment. Every slot's direction (and mirror level) in uniform
+		// control flow (derivatives); the fetch only with a share.
+		#if defined( ENVMAP_TYPE_PMREM )
+
+			#define LOCAL_CUBEMAP_GROUP_REFRACTION_STEP( i ) { \
+				LocalCubemapRefractedRay ray = localCubemapRefractRay( localCubemaps[ i ], position, view, normal, ior, localCubemapRefraction.thickness ); \
+				vec3 direction = localCubemapGroupDirection( localCubemaps[ i ], localCubemapGroupFlipX[ i ], ray.origin, ray.direction ); \
+				if ( shares[ i ] > 0.0 ) radiance += shares[ i ] * textureLod( localCubemapGroupMaps[ i ], direction, roughnessToMip( roughness ) ).rgb * localCubemapTransmittance( localCubemapRefraction.absorption, ray.inside ); \
+			}
+
+		#else
+
+			#define LOCAL_CUBEMAP_GROUP_REFRACTION_STEP( i ) { \
+				LocalCubemapRefractedRay ray = localCubemapRefractRay( localCubemaps[ i ], position, view, normal, ior, localCubemapRefraction.thickness ); \
+				vec3 direction = normalize( localCubemapGroupDirection( localCubemaps[ i ], localCubemapGroupFlipX[ i ], ray.origin, ray.direction ) ); \
+				float level = localCubemapMirrorLevel( localCubemapGroupMaps[ i ], direction ); \
+				if ( shares[ i ] > 0.0 ) radiance += shares[ i ] * textureLod( localCubemapGroupMaps[ i ], direction, level ).rgb * localCubemapTransmittance( localCubemapRefraction.absorption, ray.inside ); \
+			}
+
+		#endif
+
+		vec3 localCubemapRefractedSample( const in vec3 position, const in vec3 view, const in vec3 normal, const in float ior, const in float roughness ) {
+
+			float shares[ LOCAL_CUBEMAP_GROUP ];
+			localCubemapGroupShares( position, shares );
+			vec3 radiance = vec3( 0.0 );
+
+			LOCAL_CUBEMAP_GROUP_REFRACTION_STEP( 0 )
+			#if LOCAL_CUBEMAP_GROUP > 1
+			LOCAL_CUBEMAP_GROUP_REFRACTION_STEP( 1 )
+			#endif
+			#if LOCAL_CUBEMAP_GROUP > 2
+			LOCAL_CUBEMAP_GROUP_REFRACTION_STEP( 2 )
+			#endif
+			#if LOCAL_CUBEMAP_GROUP > 3
+			LOCAL_CUBEMAP_GROUP_REFRACTION_STEP( 3 )
+			#endif
+			#if LOCAL_CUBEMAP_GROUP > 4
+			LOCAL_CUBEMAP_GROUP_REFRACTION_STEP( 4 )
+			#endif
+			#if LOCAL_CUBEMAP_GROUP > 5
+			LOCAL_CUBEMAP_GROUP_REFRACTION_STEP( 5 )
+			#endif
+			#if LOCAL_CUBEMAP_GROUP > 6
+			LOCAL_CUBEMAP_GROUP_REFRACTION_STEP( 6 )
+			#endif
+			#if LOCAL_CUBEMAP_GROUP > 7
+			LOCAL_CUBEMAP_GROUP_REFRACTION_STEP( 7 )
+			#endif
+
+			return radiance;
+
+		}
+
+		#undef LOCAL_CUBEMAP_GROUP_REFRACTION_STEP
+
+	#else
 
 	// The refracted radiance of one ior, already through the absorption.
 	vec3 localCubemapRefractedSample( const in vec3 position, const in vec3 view, const in vec3 normal, const in float ior, const in float roughness ) {
@@ -84,6 +151,8 @@
 		return radiance * localCubemapTransmittance( localCubemapRefraction.absorption, ray.inside );
 
 	}
+
+	#endif
 
 	// Three lookups with the dispersion (one without): red, green and blue each refract by their own ior.
 	vec3 localCubemapRefractedRadiance( const in vec3 position, const in vec3 view, const in vec3 normal, const in float roughness ) {

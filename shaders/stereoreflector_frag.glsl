@@ -1,5 +1,7 @@
 #include <common>
 #include <localcubemap_pars_fragment>
+#include <localcubemap_group_pars_fragment>
+#include <localcubemap_group_reflection_pars_fragment>
 #include <stereoreflector_pars_fragment>
 #include <logdepthbuf_pars_fragment>
 

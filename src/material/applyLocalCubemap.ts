@@ -179,7 +179,6 @@ export function applyLocalCubemap<T extends Material>( material: T, source: Loca
 	const resolved = resolveOptions( options );
 	if ( group ) {
 
-		if ( resolved.refraction ) fail( WHERE, 'option refraction: refraction from a LocalCubemapGroup is not supported yet; bind the refracting object to the probe of its room' );
 		if ( ! resolved.reflections && resolved.shadows.length === 0 && ! resolved.refraction ) fail( WHERE, 'option reflections: false with no shadows and no refraction binds nothing of the LocalCubemapGroup' );
 		if ( group.probes.length === 0 ) fail( WHERE, 'the LocalCubemapGroup has no probes' );
 		// One sampler per slot for the cubemaps, one more for the coverage cubes; WebGL2 guarantees 16, and the material's own maps need some.

@@ -4,6 +4,7 @@ import {
 	type WebGLRenderer, type WebGLRenderTarget, type Matrix4,
 } from 'three';
 import type { LocalCubemap } from '../probe/LocalCubemap.js';
+import type { LocalCubemapGroup } from '../probe/LocalCubemapGroup.js';
 import { assertKnownKeys, describeValue, fail } from '../utils/validation.js';
 import { createRendererState, restoreRendererState, saveRendererState } from '../utils/rendererState.js';
 import { eyeSeesMirror, mirrorCamera } from './mirrorCamera.js';
@@ -43,8 +44,11 @@ export interface StereoReflectorOptions {
 	 * dynamic objects' layer here (and enable it on the lights that should light them).
 	 */
 	layers?: Layers;
-	/** Combined mode: static surroundings from this probe's parallax-corrected cubemap, the planar pass over them. */
-	probe?: LocalCubemap | null;
+	/**
+	 * Combined mode: static surroundings from this probe's parallax-corrected cubemap (or a group's
+	 * cubemaps, blended per pixel as for a material bound to the group), the planar pass over them.
+	 */
+	probe?: LocalCubemap | LocalCubemapGroup | null;
 }
 
 /** What the last render of the scene did. */
@@ -143,7 +147,7 @@ export class StereoReflector extends Mesh<BufferGeometry, StereoReflectorMateria
 	private removeHook: ( () => void ) | null = null;
 	/** The top of the mirror's tree while that is not a scene: its `added` event says when it joins one. */
 	private watchedRoot: Object3D | null = null;
-	private currentProbe: LocalCubemap | null = null;
+	private currentProbe: LocalCubemap | LocalCubemapGroup | null = null;
 	private readonly savedState = createRendererState();
 	private readonly plane = new Plane();
 	private readonly sphere = new Sphere();
@@ -198,16 +202,21 @@ export class StereoReflector extends Mesh<BufferGeometry, StereoReflectorMateria
 
 	}
 
-	/** Combined mode's probe, or null for a plain mirror. Setting it recompiles once. */
-	get probe(): LocalCubemap | null {
+	/** Combined mode's probe or group, or null for a plain mirror. Setting it recompiles once. */
+	get probe(): LocalCubemap | LocalCubemapGroup | null {
 
 		return this.currentProbe;
 
 	}
 
-	set probe( probe: LocalCubemap | null ) {
+	set probe( probe: LocalCubemap | LocalCubemapGroup | null ) {
 
-		if ( probe !== null && ( ! probe || ( probe as LocalCubemap ).isLocalCubemap !== true ) ) fail( WHERE, `probe must be a LocalCubemap or null, got ${describeValue( probe )}` );
+		if ( probe !== null && ( ! probe || ( ( probe as LocalCubemap ).isLocalCubemap !== true && ( probe as LocalCubemapGroup ).isLocalCubemapGroup !== true ) ) ) {
+
+			fail( WHERE, `probe must be a LocalCubemap, a LocalCubemapGroup or null, got ${describeValue( probe )}` );
+
+		}
+
 		this.material.setProbe( probe );
 		this.currentProbe = probe;
 
@@ -276,7 +285,7 @@ export class StereoReflector extends Mesh<BufferGeometry, StereoReflectorMateria
 
 		}
 
-		if ( this.currentProbe ) material.updateProbe( renderer, this.currentProbe, this.plane.normal );
+		if ( this.currentProbe ) material.updateProbe( renderer, this.currentProbe, this.plane.normal, scene );
 
 		// Same material in both eyes: make three upload the uniforms for each eye's draw.
 		material.uniformsNeedUpdate = true;

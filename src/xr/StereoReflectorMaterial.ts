@@ -1,8 +1,10 @@
 import {
 	Color, Matrix4, ShaderMaterial, UniformsUtils, Vector3,
-	type ColorRepresentation, type CubeTexture, type IUniform, type Texture, type WebGLRenderer,
+	type ColorRepresentation, type CubeTexture, type IUniform, type Object3D, type Texture, type WebGLRenderer,
 } from 'three';
 import type { LocalCubemap } from '../probe/LocalCubemap.js';
+import type { LocalCubemapGroup } from '../probe/LocalCubemapGroup.js';
+import { GroupSlots } from '../material/groupSlots.js';
 import { describeValue, fail } from '../utils/validation.js';
 import { createSolidCubeTexture } from '../utils/solidCubeTexture.js';
 import { cubeFlipX } from '../utils/cubeFlipX.js';
@@ -76,6 +78,8 @@ export class StereoReflectorMaterial extends ShaderMaterial {
 	builtIn: boolean;
 
 	private probePlaceholder: CubeTexture | null = null;
+	/** Combined mode with a group: the probes this mirror blends (selected from the objects drawn with this material). */
+	private slots: GroupSlots | null = null;
 
 	constructor( parameters: StereoReflectorMaterialParameters = {} ) {
 
@@ -160,15 +164,43 @@ export class StereoReflectorMaterial extends ShaderMaterial {
 
 	}
 
-	/** Combined mode with `probe`'s cubemap, or off (null). Recompiles once when the mode changes. */
-	setProbe( probe: LocalCubemap | null ): void {
+	/**
+	 * Combined mode with `probe`'s cubemap, or with a group's cubemaps blended per pixel (as a
+	 * material bound to the group blends them), or off (null). Recompiles once when the mode changes.
+	 */
+	setProbe( probe: LocalCubemap | LocalCubemapGroup | null ): void {
 
 		if ( probe !== null && ! this.builtIn ) fail( WHERE, 'combined mode (probe) needs the built-in shader: leave out `shader`, or sample the probe in your own' );
-		const wasCombined = this.combined;
+		const group = probe && ( probe as LocalCubemapGroup ).isLocalCubemapGroup === true ? probe as LocalCubemapGroup : null;
+		if ( group && group.probes.length === 0 ) fail( WHERE, 'the LocalCubemapGroup has no probes' );
+		const wasKey = this.modeKey();
 		const defines = this.defines;
+		this.slots = group ? new GroupSlots( group, this, false ) : null;
+		delete defines.LOCAL_CUBEMAP_GROUP;
+		delete defines.LOCAL_CUBEMAP_REFLECTION;
 		if ( probe ) {
 
-			this.uniforms.localCubemap = probe.uniform; // shared: probe.update() moves the box without a recompile
+			if ( this.slots ) {
+
+				const slots = this.slots;
+				defines.LOCAL_CUBEMAP_GROUP = String( slots.size );
+				defines.LOCAL_CUBEMAP_REFLECTION = '';
+				// The slot arrays are the slots' own for their whole life, refreshed in place.
+				Object.assign( this.uniforms, {
+					localCubemap: slots.group.probes[ 0 ].uniform,
+					localCubemaps: { value: slots.projections },
+					localCubemapInfluences: { value: slots.influences },
+					localCubemapGroupCount: { get value() { return slots.count; } },
+					localCubemapGroupMaps: { value: slots.maps },
+					localCubemapGroupFlipX: { value: slots.flips },
+				} );
+
+			} else {
+
+				this.uniforms.localCubemap = ( probe as LocalCubemap ).uniform; // shared: probe.update() moves the box without a recompile
+
+			}
+
 			defines.USE_LOCAL_CUBEMAP = '';
 			defines.STEREO_REFLECTOR_PROBE = '';
 
@@ -180,7 +212,14 @@ export class StereoReflectorMaterial extends ShaderMaterial {
 
 		}
 
-		if ( wasCombined !== ( probe !== null ) ) this.needsUpdate = true;
+		if ( wasKey !== this.modeKey() ) this.needsUpdate = true;
+
+	}
+
+	/** What the program depends on: off, one probe, or a group of so many slots. */
+	private modeKey(): string {
+
+		return `${this.defines.STEREO_REFLECTOR_PROBE !== undefined}:${this.defines.LOCAL_CUBEMAP_GROUP ?? ''}`;
 
 	}
 
@@ -188,9 +227,19 @@ export class StereoReflectorMaterial extends ShaderMaterial {
 	 * Per draw in combined mode: the probe's cubemap (a black stand-in while it is the target being
 	 * drawn into, a capture: sampling it would be a feedback loop), its x flip, the mirror's normal.
 	 */
-	updateProbe( renderer: WebGLRenderer, probe: LocalCubemap, normal: Vector3 ): void {
+	updateProbe( renderer: WebGLRenderer, probe: LocalCubemap | LocalCubemapGroup, normal: Vector3, scene: Object3D ): void {
 
 		const uniforms = this.uniforms;
+		if ( this.slots ) {
+
+			// A group: its slots select and fill (a stand-in for a cubemap being captured into).
+			this.slots.beforeRender( renderer, scene );
+			( uniforms.reflectorNormal.value as Vector3 ).copy( normal );
+			return;
+
+		}
+
+		probe = probe as LocalCubemap;
 		const target = renderer.getRenderTarget();
 		const capturing = target !== null && target.texture === probe.texture;
 		uniforms.reflectorProbeMap.value = capturing ? ( this.probePlaceholder ??= createSolidCubeTexture( 255 ) ) : probe.texture;

@@ -2,7 +2,7 @@
 // trace; the other room's probe alone, the negative control, fails the same oracle.
 import { expect, test } from '@playwright/test';
 import { watchPage } from './support/page.js';
-import type { BlendZoneResult, SeamResult, TwoRoomResult, TwoRoomVariant } from './pages/two-rooms.js';
+import type { BlendZoneResult, MixResult, SeamResult, TwoRoomResult, TwoRoomVariant } from './pages/two-rooms.js';
 
 for ( const room of [ 0, 1 ] ) {
 
@@ -64,6 +64,37 @@ for ( const material of [ 'basic', 'standard' ] as const ) {
 		expect( result.maxError ).toBeLessThanOrEqual( 2 );
 		// Negative control: the mix of the other blend order is rejected by the same comparison.
 		expect( result.reversedWithin ).toBeLessThan( 0.5 );
+
+	} );
+
+}
+
+for ( const material of [ 'basic', 'standard' ] as const ) {
+
+	test( `refraction from a group (${material}): the blend zone is the documented mix of the single-probe refractions; deep in each room, that room's probe alone`, async ( { page } ) => {
+
+		test.setTimeout( 300_000 );
+		const problems = await watchPage( page );
+		await page.goto( '/tests/browser/pages/two-rooms.html' );
+		await page.waitForFunction( () => typeof window.runGroupDeep === 'function' );
+		const blend = await page.evaluate( ( m ) => window.runBlendZone( m, 'refraction' ), material ) as BlendZoneResult;
+		const deep = [ 0, 1 ].map( ( room ) => page.evaluate( ( [ m, r ] ) => window.runGroupDeep( m, 'refraction', r ), [ material, room ] as const ) as Promise<MixResult> );
+		const [ west, east ] = await Promise.all( deep );
+		console.log( `refraction blend zone ${material}: ${blend.considered} px, ${blend.mixed} mixing both; max error ${blend.maxError.toFixed( 2 )}/255; probes differ by up to ${blend.probeContrast}; reversed order within 2/255 at ${( blend.reversedWithin * 100 ).toFixed( 1 )}%` );
+		console.log( `refraction deep ${material}: west room vs west probe ${west.maxErrorAlone[ 0 ]}/255, vs east probe ${west.maxErrorAlone[ 1 ]}/255; east room vs east probe ${east.maxErrorAlone[ 1 ]}/255, vs west probe ${east.maxErrorAlone[ 0 ]}/255` );
+		expect( problems.errors ).toEqual( [] );
+		expect( blend.considered ).toBeGreaterThan( 2000 );
+		expect( blend.mixed ).toBeGreaterThan( 0.8 * blend.considered );
+		expect( blend.probeContrast ).toBeGreaterThan( 100 );
+		expect( blend.maxError ).toBeLessThanOrEqual( 2 );
+		// Negative control: the other blend order's mix is rejected.
+		expect( blend.reversedWithin ).toBeLessThan( 0.5 );
+		expect( west.considered ).toBeGreaterThan( 3000 );
+		expect( west.maxErrorAlone[ 0 ] ).toBeLessThanOrEqual( 2 );
+		expect( east.maxErrorAlone[ 1 ] ).toBeLessThanOrEqual( 2 );
+		// Negative control: the other room's probe alone is far from the group there.
+		expect( west.maxErrorAlone[ 1 ] ).toBeGreaterThan( 100 );
+		expect( east.maxErrorAlone[ 0 ] ).toBeGreaterThan( 100 );
 
 	} );
 

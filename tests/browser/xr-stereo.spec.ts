@@ -215,6 +215,38 @@ test.describe( 'StereoReflector in WebXR', () => {
 			expect( r.error ).toBeGreaterThan( 3 );
 
 		}
+
+		// A group in combined mode (on the desktop camera): a group of one is its probe, pixel for
+		// pixel; a two-probe group is, on every mirror pixel, the mix of the two alone by their shares.
+		await exit( page );
+		const { images, shares } = await page.evaluate( () => window.__xrTest.groupCombined() );
+		let oneDiffers = 0, mirrorPixels = 0, mixed = 0, maxError = 0, maxFromWest = 0, maxFromEast = 0, contrast = 0;
+		shares.forEach( ( s, p ) => {
+
+			for ( let c = 0; c < 3; c ++ ) if ( images.one[ p * 4 + c ] !== images.probe[ p * 4 + c ] ) oneDiffers ++;
+			if ( ! s ) return;
+			mirrorPixels ++;
+			if ( s.every( ( x ) => x > 0.05 && x < 0.95 ) ) mixed ++;
+			for ( let c = 0; c < 3; c ++ ) {
+
+				const k = p * 4 + c;
+				maxError = Math.max( maxError, Math.abs( images.two[ k ] - ( s[ 0 ] * images.west[ k ] + s[ 1 ] * images.east[ k ] ) ) );
+				maxFromWest = Math.max( maxFromWest, Math.abs( images.two[ k ] - images.west[ k ] ) );
+				maxFromEast = Math.max( maxFromEast, Math.abs( images.two[ k ] - images.east[ k ] ) );
+				contrast = Math.max( contrast, Math.abs( images.west[ k ] - images.east[ k ] ) );
+
+			}
+
+		} );
+		console.log( `combined with a group: group of one differs from its probe in ${oneDiffers} values; two probes: ${mirrorPixels} mirror px, ${mixed} mixing both, max error ${maxError.toFixed( 2 )}/255 from the mix; ${maxFromWest}/255 from the front probe alone, ${maxFromEast}/255 from the other alone (they differ by up to ${contrast})` );
+		expect( oneDiffers ).toBe( 0 );
+		expect( mirrorPixels ).toBeGreaterThan( 5000 );
+		expect( mixed ).toBeGreaterThan( 2000 );
+		expect( contrast ).toBeGreaterThan( 50 );
+		expect( maxError ).toBeLessThanOrEqual( 2 );
+		// Negative controls: either probe alone, unblended, is rejected.
+		expect( maxFromWest ).toBeGreaterThan( 20 );
+		expect( maxFromEast ).toBeGreaterThan( 20 );
 		expect( problems.errors ).toEqual( [] );
 
 	} );

@@ -166,30 +166,59 @@ export interface BlendZoneResult {
 	probeContrast: number;
 }
 
+/** What the sphere shows: its reflections (a mirror), or refraction only (glass, one interface, no reflections). */
+export type GroupEffect = 'reflection' | 'refraction';
+
+export interface MixResult extends BlendZoneResult {
+	/** Largest |group render - probe i alone| over the considered pixels, per probe (west, east). */
+	maxErrorAlone: number[];
+}
+
 declare global {
 	interface Window {
-		runBlendZone: ( material: 'basic' | 'standard' ) => Promise<BlendZoneResult>;
+		runBlendZone: ( material: 'basic' | 'standard', effect?: GroupEffect ) => Promise<BlendZoneResult>;
+		/** A sphere deep inside a room (where the group gives that room's probe everything), compared with the mix and with each probe alone. */
+		runGroupDeep: ( material: 'basic' | 'standard', effect: GroupEffect, room: number ) => Promise<MixResult>;
 		runSeam: ( hard: boolean ) => Promise<SeamResult>;
 	}
 }
+
+const REFRACTION = { ior: 1.5, thickness: 0 };
 
 /** A mirror ball in the west room's fade: the east probe's weight runs from about 0.2 to 0.8 across it. */
 const BLEND_SPHERE = new Vector3( - 0.5, 1.1, 0.05 );
 const BLEND_RADIUS = 0.3;
 
-window.runBlendZone = async ( kind: 'basic' | 'standard' ): Promise<BlendZoneResult> => {
+window.runBlendZone = async ( kind: 'basic' | 'standard', effect: GroupEffect = 'reflection' ): Promise<BlendZoneResult> => {
 
-	const { scene, probes, group } = world();
 	const camera = new PerspectiveCamera( 40, WIDTH / HEIGHT, 0.05, 50 );
 	camera.position.set( - 1.6, 1.5, 1.6 );
 	camera.lookAt( BLEND_SPHERE );
 	camera.updateMatrixWorld();
+	return compareMix( kind, effect, camera, BLEND_SPHERE, BLEND_RADIUS );
 
+};
+
+window.runGroupDeep = async ( kind: 'basic' | 'standard', effect: GroupEffect, room: number ): Promise<MixResult> => {
+
+	const centre = TWO_ROOMS.rooms[ room ].sphere;
+	const camera = new PerspectiveCamera( 50, WIDTH / HEIGHT, 0.05, 50 );
+	camera.position.copy( centre ).add( CAMERA_OFFSET[ room ] );
+	camera.lookAt( centre );
+	camera.updateMatrixWorld();
+	return compareMix( kind, effect, camera, centre, TWO_ROOMS.sphereRadius );
+
+};
+
+/** Every sphere pixel of the group's render against the documented mix of the single-probe renders (and against each alone). */
+function compareMix( kind: 'basic' | 'standard', effect: GroupEffect, camera: PerspectiveCamera, centre: Vector3, radius: number ): MixResult {
+
+	const { scene, probes, group } = world();
 	const renderWith = ( source: LocalCubemap | LocalCubemapGroup ): Uint8Array => {
 
-		const material = applyLocalCubemap( mirrorMaterial( kind ), source );
-		const sphere = new Mesh( new SphereGeometry( BLEND_RADIUS, 128, 64 ), material );
-		sphere.position.copy( BLEND_SPHERE );
+		const material = applyLocalCubemap( mirrorMaterial( kind ), source, effect === 'refraction' ? { reflections: false, refraction: REFRACTION } : {} );
+		const sphere = new Mesh( new SphereGeometry( radius, 128, 64 ), material );
+		sphere.position.copy( centre );
 		scene.add( sphere );
 		renderer.render( scene, camera );
 		const pixels = readPixels();
@@ -206,14 +235,15 @@ window.runBlendZone = async ( kind: 'basic' | 'standard' ): Promise<BlendZoneRes
 	const slot = probes.map( ( probe ) => group.order.indexOf( probe ) );
 
 	let considered = 0, mixed = 0, maxError = 0, reversedOk = 0, probeContrast = 0;
+	const maxErrorAlone = [ 0, 0 ];
 	for ( let y = 0; y < HEIGHT; y ++ ) for ( let x = 0; x < WIDTH; x ++ ) {
 
 		const origin = camera.position.clone();
 		const direction = new Vector3( ( x + 0.5 ) / WIDTH * 2 - 1, ( y + 0.5 ) / HEIGHT * 2 - 1, 0.5 ).unproject( camera ).sub( origin ).normalize();
-		const t = intersectSphere( { origin, direction }, BLEND_SPHERE, BLEND_RADIUS );
+		const t = intersectSphere( { origin, direction }, centre, radius );
 		if ( t === null ) continue;
 		const hit = origin.clone().addScaledVector( direction, t );
-		const normal = hit.clone().sub( BLEND_SPHERE ).divideScalar( BLEND_RADIUS );
+		const normal = hit.clone().sub( centre ).divideScalar( radius );
 		if ( Math.abs( direction.dot( normal ) ) < 0.3 ) continue;
 
 		const { shares } = group.sharesAt( hit );
@@ -232,6 +262,7 @@ window.runBlendZone = async ( kind: 'basic' | 'standard' ): Promise<BlendZoneRes
 			maxError = Math.max( maxError, Math.abs( blended[ k + c ] - expected ) );
 			reversedError = Math.max( reversedError, Math.abs( blended[ k + c ] - wrong ) );
 			probeContrast = Math.max( probeContrast, Math.abs( alone[ 0 ][ k + c ] - alone[ 1 ][ k + c ] ) );
+			for ( const i of [ 0, 1 ] ) maxErrorAlone[ i ] = Math.max( maxErrorAlone[ i ], Math.abs( blended[ k + c ] - alone[ i ][ k + c ] ) );
 
 		}
 
@@ -239,9 +270,9 @@ window.runBlendZone = async ( kind: 'basic' | 'standard' ): Promise<BlendZoneRes
 
 	}
 
-	return { considered, mixed, maxError, reversedWithin: considered ? reversedOk / considered : 0, probeContrast };
+	return { considered, mixed, maxError, reversedWithin: considered ? reversedOk / considered : 0, probeContrast, maxErrorAlone };
 
-};
+}
 
 export interface SeamResult {
 	steps: number;

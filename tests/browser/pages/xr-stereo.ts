@@ -3,10 +3,10 @@
 // frames, read the canvas, the eye cameras and a log of framebuffer binds and draws.
 import {
 	BoxGeometry, Box3, Color, Layers, Mesh, MeshBasicMaterial, PerspectiveCamera, PlaneGeometry, Quaternion,
-	Euler, Scene, SphereGeometry, Vector3, Vector4, WebGLRenderTarget, BackSide, type Camera, type WebGLRenderer,
+	Euler, LinearSRGBColorSpace, Scene, SphereGeometry, Vector3, Vector4, WebGLRenderTarget, BackSide, type Camera, type WebGLRenderer,
 } from 'three';
 import { Reflector } from 'three/examples/jsm/objects/Reflector.js';
-import { LocalCubemap, StereoReflector, onEyeCameras } from 'three-local-cubemap';
+import { LocalCubemap, LocalCubemapGroup, StereoReflector, onEyeCameras } from 'three-local-cubemap';
 import { createEmulatedHeadset } from './emulatedHeadset.js';
 import { readDrawingBuffer } from '../../../examples/shared/harness.js';
 
@@ -414,6 +414,66 @@ const api = {
 	shareLeftTexture( on: boolean ): void {
 
 		shareLeft = on;
+
+	},
+
+	/**
+	 * Combined mode with a group, on the desktop camera (not presenting), linear output and the
+	 * multiply blend with white, so a pixel is the static lookup itself: the mirror with the probe,
+	 * with a group of that probe alone, with each of two probes alone (the first one's weight
+	 * fading from 1 at x = -1 to 0 at x = 1 across the floor, in front of the second, which takes the
+	 * rest), and with the group of the two. Per mirror pixel: each probe's share at its floor point.
+	 */
+	groupCombined() {
+
+		if ( ! reflector || ! probe ) throw new Error( 'build the combined scene first' );
+		const room = new Box3( new Vector3( ...ROOM.min ), new Vector3( ...ROOM.max ) );
+		const west = new LocalCubemap( { position: probe.position.clone(), box: room, texture: probe.texture, influence: new Box3( new Vector3( - 4, - 3, - 6 ), new Vector3( 1, 6, 5 ) ), blendDistance: 2, priority: 1 } );
+		const second = new LocalCubemap( { position: new Vector3( 1.8, 1.1, 1.6 ), box: room, resolution: 256 } ).capture( renderer, scene );
+		const east = new LocalCubemap( { position: second.position.clone(), box: room, texture: second.texture, influence: new Box3( new Vector3( - 10, - 10, - 10 ), new Vector3( 10, 10, 10 ) ) } );
+		const one = new LocalCubemapGroup( [ probe ] );
+		const two = new LocalCubemapGroup( [ west, east ] );
+		const saved = { colorSpace: renderer.outputColorSpace, blend: reflector.material.blend, color: reflector.color.getHex(), probe: reflector.probe };
+		renderer.outputColorSpace = LinearSRGBColorSpace;
+		reflector.material.blend = 'multiply';
+		reflector.color.set( 0xffffff );
+		const gl = renderer.getContext();
+		const width = gl.drawingBufferWidth, height = gl.drawingBufferHeight;
+		const render = ( source: LocalCubemap | LocalCubemapGroup ) => {
+
+			reflector!.probe = source;
+			renderer.render( scene, camera );
+			const out = new Uint8Array( width * height * 4 );
+			gl.readPixels( 0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, out );
+			return Array.from( out );
+
+		};
+
+		const images = { probe: render( probe ), one: render( one ), west: render( west ), east: render( east ), two: render( two ) };
+		const slot = [ west, east ].map( ( p ) => two.order.indexOf( p ) );
+		// The floor point of each pixel (bottom row first, as readPixels): [ west share, east share ], or null off the mirror.
+		const shares: Array<number[] | null> = [];
+		for ( let y = 0; y < height; y ++ ) for ( let x = 0; x < width; x ++ ) {
+
+			const origin = camera.position.clone();
+			const direction = new Vector3( ( x + 0.5 ) / width * 2 - 1, ( y + 0.5 ) / height * 2 - 1, 0.5 ).unproject( camera ).sub( origin ).normalize();
+			const t = - origin.y / direction.y;
+			const hit = origin.addScaledVector( direction, t );
+			const onMirror = t > 0 && hit.x > room.min.x + 0.05 && hit.x < room.max.x - 0.05 && hit.z > room.min.z + 0.05 && hit.z < room.max.z - 0.05;
+			const s = two.sharesAt( hit ).shares;
+			shares.push( onMirror ? slot.map( ( i ) => s[ i ] ) : null );
+
+		}
+
+		renderer.outputColorSpace = saved.colorSpace;
+		reflector.material.blend = saved.blend;
+		reflector.color.setHex( saved.color );
+		reflector.probe = saved.probe;
+		one.remove( probe ); // the combined scene's probe stays
+		one.dispose();
+		two.dispose(); // west and east (east's texture is second's)
+		second.dispose();
+		return { images, shares };
 
 	},
 
