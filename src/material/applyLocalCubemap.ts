@@ -291,7 +291,13 @@ function bindGroup( material: Material, group: LocalCubemapGroup, slots: GroupSl
 		if ( ! binding ) return;
 		slots.refresh( null, null );
 		const front = slots.selection[ 0 ];
-		if ( front ) binding.probe = front;
+		if ( front ) {
+
+			binding.probe = front;
+			materialUniforms.get( material )?.setProbe( front );
+
+		}
+
 		if ( ! binding.setsEnvMap ) return; // shadows only: the material keeps its own envMap
 		const target = material as unknown as EnvMapped;
 		const envMap = binding.probe.envMapFor( material );

@@ -45,6 +45,13 @@ export class MaterialUniforms {
 
 	}
 
+	/** A group binding's front probe changed: the one-probe entries (its box, its distance roughness) follow it. */
+	setProbe( probe: LocalCubemap ): void {
+
+		this.probe = probe;
+
+	}
+
 	/** Points every entry at this binding. */
 	bind( probe: LocalCubemap, shadows: ShadowUniforms | null, refraction: RefractionUniform | null = null, slots: GroupSlots | null = null ): void {
 

@@ -137,7 +137,8 @@ export function registerGroupChunks(): void {
 	table[ GROUP_ENVMAP_CHUNK ] = patchThreeChunk( 'envmap_fragment', PATCHED_BASIC_LOOKUP,
 		() => 'localCubemapGroupColor( vLocalCubemapWorldPosition, reflectVec )', 'the group blend replaces', table[ ENVMAP_CHUNK ] );
 	table[ GROUP_ENVMAP_PHYSICAL_CHUNK ] = patchThreeChunk( 'envmap_physical_pars_fragment', PATCHED_PHYSICAL_LOOKUP,
-		() => 'vec4 envMapColor = localCubemapGroupRadiance( vLocalCubemapWorldPosition, reflectVec, roughnessToMip( roughness ) );', 'the group blend replaces', table[ ENVMAP_PHYSICAL_CHUNK ] );
+		// The distance-based roughness is the front probe's (localCubemap is the material's front probe).
+		() => 'vec4 envMapColor = localCubemapGroupRadiance( vLocalCubemapWorldPosition, reflectVec, roughnessToMip( localCubemapRoughness ) );', 'the group blend replaces', table[ ENVMAP_PHYSICAL_CHUNK ] );
 	groupsRegistered = true;
 
 }

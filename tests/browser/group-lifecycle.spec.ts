@@ -19,7 +19,7 @@ test.afterEach( () => {
 
 } );
 
-test( 'moving C, growing an influence and adding a probe change the image, not the program count', async ( { page } ) => {
+test( 'moving C, growing an influence and adding a probe change the image, not the program count (reflections, and shadows from the group)', async ( { page } ) => {
 
 	const frames = await page.evaluate( () => window.groupLifecycle.programsWhileProbesChange() );
 	console.log( `programs per frame: ${frames.map( ( f ) => f.programs ).join( ', ' )}\n${frames.map( ( f ) => f.keys ).join( '\n' )}` );

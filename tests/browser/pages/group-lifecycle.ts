@@ -77,15 +77,19 @@ const api = {
 	/** Programs and images while the group changes within its compiled maximum. */
 	programsWhileProbesChange() {
 
-		const { scene, camera, dispose } = makeScene();
+		const { scene, camera, dispose } = makeScene( true );
+		const light = new PointLight( 0xffffff, 60, 0, 2 );
+		light.position.copy( OUTSIDE_LIGHT );
+		scene.add( light );
 		const group = new LocalCubemapGroup( [ probeAt( - 2 ), probeAt( 2 ) ], { maxProbesPerMaterial: 4 } );
-		const materials: Material[] = [ new MeshBasicMaterial(), new MeshStandardMaterial( { metalness: 1, roughness: 0.1 } ) ];
+		// Reflections (Basic, Standard), and reflections with the group's shadows (Lambert).
+		const materials: Material[] = [ new MeshBasicMaterial(), new MeshStandardMaterial( { metalness: 1, roughness: 0.1 } ), new MeshLambertMaterial( { color: 0xcccccc } ) ];
 		const geometry = new SphereGeometry( 0.5, 32, 16 );
 		materials.forEach( ( m, i ) => {
 
-			applyLocalCubemap( m, group );
+			applyLocalCubemap( m, group, i === 2 ? { shadows: [ { light, softness: 0.8 } ] } : {} );
 			const mesh = new Mesh( geometry, m );
-			mesh.position.set( i ? 0.8 : - 0.8, 1, 0 );
+			mesh.position.set( [ - 0.8, 0.8, 0 ][ i ], i === 2 ? 0.45 : 1, i === 2 ? 0.8 : 0 );
 			scene.add( mesh );
 
 		} );
