@@ -61,3 +61,14 @@ test( 'a group of one shadows (and reflects) as its probe alone, bit for bit (la
 	expect( shadowed ).toBeGreaterThan( 2000 );
 
 } );
+
+test( 'a group of one refracts as its probe alone, bit for bit (basic: one interface; standard: a sphere of glass, with the probe\'s distance roughness)', async ( { page } ) => {
+
+	for ( const kind of [ 'basic-refraction', 'standard-refraction' ] as const ) {
+
+		const result = await page.evaluate( ( k ) => window.groupLifecycle.groupOfOne( k ), kind );
+		expect( result, kind ).toEqual( { differing: 0, maxDifference: 0 } );
+
+	}
+
+} );

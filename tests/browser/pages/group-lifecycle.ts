@@ -172,18 +172,24 @@ const api = {
 	 * a Lambert floor and sphere, reflections and soft shadows of a light outside the room's opening;
 	 * `shadowed` then counts the pixels the shadows change (the comparison is not of two unshadowed images).
 	 */
-	groupOfOne( kind: 'basic' | 'standard' | 'lambert-shadows' ) {
+	groupOfOne( kind: 'basic' | 'standard' | 'lambert-shadows' | 'basic-refraction' | 'standard-refraction' ) {
 
 		const shadows = kind === 'lambert-shadows';
+		// Refraction (with dispersion and absorption) mixed with the reflections by Fresnel; the
+		// Standard one also with the probe's distance-based roughness.
+		const refraction = kind.endsWith( 'refraction' ) ? { ior: 1.45, thickness: kind === 'basic-refraction' ? 0 : 0.6, dispersion: 2, absorption: new Color( 0xaaccff ) } : null;
 		const { scene, camera, dispose } = makeScene( shadows );
 		const light = new PointLight( 0xffffff, 60, 0, 2 );
 		light.position.copy( OUTSIDE_LIGHT );
 		if ( shadows ) scene.add( light );
 		const probe = new LocalCubemap( { position: new Vector3( 0.5, 1.5, 0.3 ), box: new Box3( new Vector3( - 6, 0, - 3 ), new Vector3( 6, 4, 3 ) ), resolution: 64 } ).capture( renderer, scene );
+		if ( kind === 'standard-refraction' ) probe.distanceRoughness = 0.6;
 		const render = ( source: LocalCubemap | LocalCubemapGroup, withShadows = shadows ) => {
 
-			const material = kind === 'basic' ? new MeshBasicMaterial() : kind === 'standard' ? new MeshStandardMaterial( { metalness: 1, roughness: 0.25 } ) : new MeshLambertMaterial( { color: 0xcccccc, reflectivity: 0.3 } );
-			applyLocalCubemap( material, source, withShadows ? { shadows: [ { light, softness: 0.8 } ] } : {} );
+			const material = kind.startsWith( 'basic' ) ? new MeshBasicMaterial()
+				: kind.startsWith( 'standard' ) ? new MeshStandardMaterial( { metalness: refraction ? 0 : 1, roughness: 0.25 } )
+				: new MeshLambertMaterial( { color: 0xcccccc, reflectivity: 0.3 } );
+			applyLocalCubemap( material, source, withShadows ? { shadows: [ { light, softness: 0.8 } ] } : refraction ? { refraction } : {} );
 			const meshes: Mesh[] = [ new Mesh( new SphereGeometry( 0.8, 48, 24 ), material ) ];
 			meshes[ 0 ].position.set( - 0.5, 1.1, - 0.4 );
 			if ( shadows ) {
