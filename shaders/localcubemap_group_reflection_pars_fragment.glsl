@@ -7,6 +7,14 @@
 	uniform samplerCube localCubemapGroupMaps[ LOCAL_CUBEMAP_GROUP ];
 	uniform float localCubemapGroupFlipX[ LOCAL_CUBEMAP_GROUP ];
 
+	#ifdef LOCAL_CUBEMAP_GROUP_FALLBACK
+
+		// The group's fallback environment, resampled to the probes' face size (a render target:
+		// no flip); infinitely far away, so looked up along the uncorrected direction.
+		uniform samplerCube localCubemapGroupFallback;
+
+	#endif
+
 	// Exactly what that probe alone gives: its own box, C and correction.
 	vec3 localCubemapGroupDirection( const in LocalCubemap probe, const in float flipX, const in vec3 worldPosition, const in vec3 worldDir ) {
 
@@ -29,8 +37,16 @@
 	vec4 localCubemapGroupColor( const in vec3 worldPosition, const in vec3 worldDir ) {
 
 		float shares[ LOCAL_CUBEMAP_GROUP ];
-		localCubemapGroupShares( worldPosition, shares );
+		float rest = localCubemapGroupShares( worldPosition, shares );
 		vec4 color = vec4( 0.0 );
+
+		#ifdef LOCAL_CUBEMAP_GROUP_FALLBACK
+
+			vec3 fallbackDirection = normalize( worldDir );
+			float fallbackLevel = localCubemapMirrorLevel( localCubemapGroupFallback, fallbackDirection );
+			if ( rest > 0.0 ) color += rest * textureLod( localCubemapGroupFallback, fallbackDirection, fallbackLevel );
+
+		#endif
 
 		LOCAL_CUBEMAP_GROUP_MIRROR_STEP( 0 )
 		#if LOCAL_CUBEMAP_GROUP > 1
@@ -68,8 +84,14 @@
 	vec4 localCubemapGroupRadiance( const in vec3 worldPosition, const in vec3 worldDir, const in float mip ) {
 
 		float shares[ LOCAL_CUBEMAP_GROUP ];
-		localCubemapGroupShares( worldPosition, shares );
+		float rest = localCubemapGroupShares( worldPosition, shares );
 		vec4 color = vec4( 0.0 );
+
+		#ifdef LOCAL_CUBEMAP_GROUP_FALLBACK
+
+			if ( rest > 0.0 ) color += rest * textureLod( localCubemapGroupFallback, worldDir, mip );
+
+		#endif
 
 		if ( shares[ 0 ] > 0.0 ) color += shares[ 0 ] * textureLod( localCubemapGroupMaps[ 0 ], localCubemapGroupDirection( localCubemaps[ 0 ], localCubemapGroupFlipX[ 0 ], worldPosition, worldDir ), mip );
 		#if LOCAL_CUBEMAP_GROUP > 1

@@ -123,13 +123,14 @@ function patchShader( shader: WebGLProgramParametersWithUniforms, material: Mate
 /** Set while the probe's boxMatrix is the identity: the shaders skip the box transform. The binding toggles it when the probe's update() changes that (one recompile). */
 const AXIS_ALIGNED_DEFINE = 'LOCAL_CUBEMAP_AXIS_ALIGNED';
 
-function definesFor( kind: Kind, options: ResolvedOptions, probe: LocalCubemap, groupSlots: number ): Record<string, string> {
+function definesFor( kind: Kind, options: ResolvedOptions, probe: LocalCubemap, groupSlots: number, groupFallback: boolean ): Record<string, string> {
 
 	const defines: Record<string, string> = { USE_LOCAL_CUBEMAP: '' };
 	// A group's probes are each transformed in its own lookups: the one-probe fast path is not for it.
 	if ( groupSlots === 0 && probe.uniform.value.axisAligned ) defines[ AXIS_ALIGNED_DEFINE ] = '';
 	// The compiled maximum only: the probes in it are uniforms.
 	if ( groupSlots > 0 ) defines.LOCAL_CUBEMAP_GROUP = String( groupSlots );
+	if ( groupFallback ) defines.LOCAL_CUBEMAP_GROUP_FALLBACK = '';
 	if ( options.reflections ) defines.LOCAL_CUBEMAP_REFLECTION = '';
 	// ior, thickness, dispersion and absorption are uniforms: every refracting material of a type shares one program.
 	if ( options.refraction ) defines.LOCAL_CUBEMAP_REFRACTION = '';
@@ -230,7 +231,7 @@ export function applyLocalCubemap<T extends Material>( material: T, source: Loca
 		restoreTransmission: refraction ? takeOverTransmission( material, refraction ) : null,
 	};
 
-	const defines = definesFor( kind, resolved, probe, slots ? slots.size : 0 );
+	const defines = definesFor( kind, resolved, probe, slots ? slots.size : 0, group !== null && group.fallback !== null );
 	// three's key holds the defines too; this one keeps out the box define, which the probe toggles.
 	const programKey = `local-cubemap:${Object.entries( defines ).filter( ( [ k ] ) => k !== AXIS_ALIGNED_DEFINE ).map( ( [ k, v ] ) => v ? `${k}=${v}` : k ).join( ',' )}`;
 

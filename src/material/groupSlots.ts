@@ -29,6 +29,8 @@ export class GroupSlots {
 	readonly influences: InfluenceSlot[];
 	readonly maps: Array<Texture | null>;
 	readonly flips: number[];
+	/** The group's fallback environment (radiance cube, or PMREM for PBR), or null. */
+	fallback: Texture | null = null;
 	count = 0;
 	/** The selected probes, in blend order. */
 	readonly selection: LocalCubemap[] = [];
@@ -77,6 +79,7 @@ export class GroupSlots {
 
 		const target = renderer.getRenderTarget();
 		this.refresh( bounds, target ? target.texture : null );
+		this.fallback = this.group.fallbackMap( renderer, this.pbr ) ?? this.group.feedbackPlaceholder;
 
 	}
 

@@ -38,6 +38,7 @@ export class MaterialUniforms {
 			localCubemapGroupCount: { get value() { return self.slots?.count ?? 0; } },
 			localCubemapGroupMaps: { get value() { return self.slots?.maps ?? null; } },
 			localCubemapGroupFlipX: { get value() { return self.slots?.flips ?? null; } },
+			localCubemapGroupFallback: { get value() { return self.slots?.fallback ?? null; } },
 		};
 
 	}

@@ -1,7 +1,8 @@
 import {
 	Box3, EventDispatcher, Vector3,
-	type CubeTexture, type Layers, type Object3D, type WebGLRenderer,
+	type CubeTexture, type Layers, type Object3D, type Texture, type WebGLRenderer,
 } from 'three';
+import { assertEnvironmentTexture, FallbackEnvironment } from './fallbackEnvironment.js';
 import type { CaptureOptions, LocalCubemap } from './LocalCubemap.js';
 import {
 	influenceWorldVolume, probeOrder, sharesAt, type BlendShares, type InfluenceVolume,
@@ -12,9 +13,12 @@ import { createSolidCubeTexture } from '../utils/solidCubeTexture.js';
 export interface LocalCubemapGroupOptions {
 	/**
 	 * What gets the share the probes leave (outside every influence box, in the fade of the
-	 * outermost ones): null for none (black). Only null is supported so far.
+	 * outermost ones): an environment texture (a CubeTexture, an equirectangular texture, a PMREM:
+	 * `scene.environment`), sampled along the uncorrected direction as if infinitely far away; or
+	 * null (default) for none: that share stays black. Resampled at the group's capture() and on
+	 * first use; call `updateFallback( renderer )` after changing the texture's content.
 	 */
-	fallback?: CubeTexture | null;
+	fallback?: Texture | null;
 	/**
 	 * The most probes a material blends per pixel (the compiled maximum, 1 to 8). The group may
 	 * hold more; each material takes the first ones, in blend order, whose influence boxes reach its
@@ -70,7 +74,7 @@ export class LocalCubemapGroup extends EventDispatcher<LocalCubemapGroupEventMap
 
 	/** The probes, in group order. Change them with add() and remove(). */
 	readonly probes: readonly LocalCubemap[];
-	readonly fallback: CubeTexture | null;
+	readonly fallback: Texture | null;
 	readonly maxProbesPerMaterial: number;
 
 	private readonly list: LocalCubemap[] = [];
@@ -78,6 +82,7 @@ export class LocalCubemapGroup extends EventDispatcher<LocalCubemapGroupEventMap
 	private blendOrder: LocalCubemap[] = [];
 	private disposed = false;
 	private placeholder: CubeTexture | null = null;
+	private readonly fallbackEnvironment: FallbackEnvironment | null;
 
 	constructor( probes: readonly LocalCubemap[], options: LocalCubemapGroupOptions = {} ) {
 
@@ -88,13 +93,9 @@ export class LocalCubemapGroup extends EventDispatcher<LocalCubemapGroupEventMap
 		assertKnownKeys( WHERE, 'options', options, OPTION_KEYS );
 
 		const fallback = options.fallback ?? null;
-		if ( fallback !== null ) {
-
-			fail( WHERE, `option fallback: an environment texture as the fallback is not supported yet; pass null (the share no probe takes stays black), got ${describeValue( fallback )}` );
-
-		}
-
+		if ( fallback !== null ) assertEnvironmentTexture( fallback );
 		this.fallback = fallback;
+		this.fallbackEnvironment = fallback ? new FallbackEnvironment( fallback ) : null;
 
 		const max = options.maxProbesPerMaterial ?? 4;
 		if ( ! Number.isInteger( max ) || max < 1 || max > MAX_PROBES_PER_MATERIAL ) {
@@ -208,6 +209,8 @@ export class LocalCubemapGroup extends EventDispatcher<LocalCubemapGroupEventMap
 		if ( ! Number.isInteger( bounces ) || bounces < 1 || bounces > 8 ) fail( WHERE, `capture(): bounces must be an integer from 1 to 8, got ${describeValue( bounces )}` );
 		const layers: Layers | undefined = options.layers;
 
+		// The fallback first: the probes' bakes then see it on surfaces bound to the group.
+		this.updateFallback( renderer );
 		for ( let bounce = 0; bounce < bounces; bounce ++ ) {
 
 			for ( const probe of this.blendOrder ) probe.capture( renderer, scene, layers ? { layers } : {} );
@@ -215,6 +218,30 @@ export class LocalCubemapGroup extends EventDispatcher<LocalCubemapGroupEventMap
 		}
 
 		return this;
+
+	}
+
+	/** Resamples the fallback texture (after its content changed); nothing without a fallback. */
+	updateFallback( renderer: WebGLRenderer ): this {
+
+		this.assertUsable( 'updateFallback()' );
+		const first = this.list[ 0 ];
+		if ( this.fallbackEnvironment && first ) this.fallbackEnvironment.prepare( renderer, probeFaceSize( first ) );
+		return this;
+
+	}
+
+	/**
+	 * @internal The fallback's radiance cube (`pbr`: its PMREM) for a material's lookups,
+	 * resampled on first use; null without a fallback.
+	 */
+	fallbackMap( renderer: WebGLRenderer, pbr: boolean ): Texture | null {
+
+		const environment = this.fallbackEnvironment;
+		const first = this.list[ 0 ];
+		if ( ! environment || ! first ) return null;
+		if ( ! environment.isReady( probeFaceSize( first ) ) ) environment.prepare( renderer, probeFaceSize( first ) );
+		return pbr ? environment.environment : environment.radiance;
 
 	}
 
@@ -246,6 +273,7 @@ export class LocalCubemapGroup extends EventDispatcher<LocalCubemapGroupEventMap
 		this.blendOrder = [];
 		this.placeholder?.dispose();
 		this.placeholder = null;
+		this.fallbackEnvironment?.dispose();
 
 	}
 

@@ -2,7 +2,7 @@
 // trace; the other room's probe alone, the negative control, fails the same oracle.
 import { expect, test } from '@playwright/test';
 import { watchPage } from './support/page.js';
-import type { BlendZoneResult, SeamResult, TwoRoomResult, TwoRoomVariant } from './pages/two-rooms.js';
+import type { BlendZoneResult, FallbackResult, SeamResult, TwoRoomResult, TwoRoomVariant } from './pages/two-rooms.js';
 
 for ( const room of [ 0, 1 ] ) {
 
@@ -90,3 +90,24 @@ test.fixme( 'no seam: a mirror ball rolling through the doorway fade zone change
 	expect( hard.maxInZone ).toBeGreaterThan( 1.5 * hard.maxOutside );
 
 } );
+
+for ( const material of [ 'basic', 'standard' ] as const ) {
+
+	test( `fallback (${material}): the share no probe takes is the fallback environment's`, async ( { page } ) => {
+
+		test.setTimeout( 240_000 );
+		const problems = await watchPage( page );
+		await page.goto( '/tests/browser/pages/two-rooms.html' );
+		await page.waitForFunction( () => typeof window.runFallback === 'function' );
+		const result = await page.evaluate( ( m ) => window.runFallback( m ), material ) as FallbackResult;
+		console.log( `fallback ${material}: ${result.considered} pixels, ${result.mixed} mixing probe and fallback; max error ${result.maxError.toFixed( 2 )}/255; without the fallback within 2/255 at ${( result.withoutWithin * 100 ).toFixed( 1 )}%` );
+		expect( problems.errors ).toEqual( [] );
+		expect( result.considered ).toBeGreaterThan( 2000 );
+		expect( result.mixed ).toBeGreaterThan( 0.5 * result.considered );
+		expect( result.maxError ).toBeLessThanOrEqual( 2 );
+		// Negative control: the same group without a fallback (that share black) fails the comparison.
+		expect( result.withoutWithin ).toBeLessThan( 0.5 );
+
+	} );
+
+}

@@ -1,5 +1,5 @@
 import { describe, expect, it, vi } from 'vitest';
-import { Box3, Vector3 } from 'three';
+import { Box3, EquirectangularReflectionMapping, Texture, Vector3 } from 'three';
 import { LocalCubemap, LocalCubemapGroup, applyLocalCubemap, getLocalCubemap, removeLocalCubemap } from 'three-local-cubemap';
 import { MeshBasicMaterial } from 'three';
 
@@ -80,7 +80,11 @@ describe( 'LocalCubemapGroup', () => {
 		expect( () => new LocalCubemapGroup( a as never ) ).toThrow( /LocalCubemapGroup: probes must be an array of LocalCubemap/ );
 		expect( () => new LocalCubemapGroup( [ a, a ] ) ).toThrow( /already in the group/ );
 		expect( () => new LocalCubemapGroup( [ a ], { maxProbesPerMaterial: 9 } ) ).toThrow( /maxProbesPerMaterial must be an integer from 1 to 8/ );
-		expect( () => new LocalCubemapGroup( [ a ], { fallback: {} as never } ) ).toThrow( /fallback: an environment texture as the fallback is not supported yet/ );
+		expect( () => new LocalCubemapGroup( [ a ], { fallback: {} as never } ) ).toThrow( /option fallback must be an environment texture .* got Object/ );
+		expect( () => new LocalCubemapGroup( [ a ], { fallback: new Texture() } ) ).toThrow( /option fallback must be an environment texture/ );
+		const equirect = new Texture();
+		equirect.mapping = EquirectangularReflectionMapping;
+		expect( new LocalCubemapGroup( [ a ], { fallback: equirect } ).fallback ).toBe( equirect );
 		expect( () => new LocalCubemapGroup( [ a ], { fallbak: null } as never ) ).toThrow( /unknown key "fallbak"/ );
 		expect( () => new LocalCubemapGroup( [ a, new LocalCubemap( { position: new Vector3( 1, 1, 0 ), box: a.box, resolution: 16 } ) ] ) ).toThrow( /same cubemap size/ );
 		const group = new LocalCubemapGroup( [ a ] );

@@ -3,10 +3,10 @@
 // of both rooms (tests/oracle/twoRooms.ts); the test counts matches. Also: the blend zone (every
 // pixel the documented mix of the single-probe renders) and the doorway crossing (no seam).
 import {
-	LinearSRGBColorSpace, Mesh, MeshBasicMaterial, MeshStandardMaterial, NoToneMapping, PerspectiveCamera, Scene, SphereGeometry, Vector3,
+	CubeTexture, DataTexture, LinearSRGBColorSpace, Mesh, RGBAFormat, MeshBasicMaterial, MeshStandardMaterial, NoToneMapping, PerspectiveCamera, Scene, SphereGeometry, Vector3,
 	WebGLRenderer, Box3, type Material,
 } from 'three';
-import { LocalCubemap, LocalCubemapGroup, applyLocalCubemap } from 'three-local-cubemap';
+import { LocalCubemap, LocalCubemapGroup, applyLocalCubemap, influenceWeight } from 'three-local-cubemap';
 import { classifyColour } from '../../oracle/checkerRoom.js';
 import { intersectSphere, reflect } from '../../oracle/raytrace.js';
 import { TWO_ROOMS, traceTwoRooms as traceOracle } from '../../oracle/twoRooms.js';
@@ -170,6 +170,7 @@ declare global {
 	interface Window {
 		runBlendZone: ( material: 'basic' | 'standard' ) => Promise<BlendZoneResult>;
 		runSeam: ( hard: boolean ) => Promise<SeamResult>;
+		runFallback: ( material: 'basic' | 'standard' ) => Promise<FallbackResult>;
 	}
 }
 
@@ -177,28 +178,37 @@ declare global {
 const BLEND_SPHERE = new Vector3( - 0.5, 1.1, 0.05 );
 const BLEND_RADIUS = 0.3;
 
-window.runBlendZone = async ( kind: 'basic' | 'standard' ): Promise<BlendZoneResult> => {
+/** The mirror sphere in the blend zone drawn with `material` (disposed after). */
+function renderBlendSphere( scene: Scene, camera: PerspectiveCamera, material: Material ): Uint8Array {
 
-	const { scene, probes, group } = world();
+	const sphere = new Mesh( new SphereGeometry( BLEND_RADIUS, 128, 64 ), material );
+	sphere.position.copy( BLEND_SPHERE );
+	scene.add( sphere );
+	renderer.render( scene, camera );
+	const pixels = readPixels();
+	scene.remove( sphere );
+	sphere.geometry.dispose();
+	material.dispose();
+	return pixels;
+
+}
+
+function blendZoneCamera(): PerspectiveCamera {
+
 	const camera = new PerspectiveCamera( 40, WIDTH / HEIGHT, 0.05, 50 );
 	camera.position.set( - 1.6, 1.5, 1.6 );
 	camera.lookAt( BLEND_SPHERE );
 	camera.updateMatrixWorld();
+	return camera;
 
-	const renderWith = ( source: LocalCubemap | LocalCubemapGroup ): Uint8Array => {
+}
 
-		const material = applyLocalCubemap( mirrorMaterial( kind ), source );
-		const sphere = new Mesh( new SphereGeometry( BLEND_RADIUS, 128, 64 ), material );
-		sphere.position.copy( BLEND_SPHERE );
-		scene.add( sphere );
-		renderer.render( scene, camera );
-		const pixels = readPixels();
-		scene.remove( sphere );
-		sphere.geometry.dispose();
-		material.dispose();
-		return pixels;
+window.runBlendZone = async ( kind: 'basic' | 'standard' ): Promise<BlendZoneResult> => {
 
-	};
+	const { scene, probes, group } = world();
+	const camera = blendZoneCamera();
+
+	const renderWith = ( source: LocalCubemap | LocalCubemapGroup ) => renderBlendSphere( scene, camera, applyLocalCubemap( mirrorMaterial( kind ), source ) );
 
 	const blended = renderWith( group );
 	const alone = probes.map( ( probe ) => renderWith( probe ) );
@@ -306,6 +316,88 @@ window.runSeam = async ( hard: boolean ): Promise<SeamResult> => {
 	sphere.geometry.dispose();
 	material.dispose();
 	return { steps, maxInZone, maxOutside, changes };
+
+};
+
+export interface FallbackResult {
+	considered: number;
+	/** Pixels where both the probe and the fallback have a share above 0.05. */
+	mixed: number;
+	/** Largest difference (0–255) from share × probe alone + rest × fallback alone. */
+	maxError: number;
+	/** The same comparison for the group without a fallback (the negative control): pixels within 2/255. */
+	withoutWithin: number;
+}
+
+/**
+ * The fallback takes what the probes leave: a group of the one probe that fades at the blend
+ * sphere, with a constant-colour environment as its fallback. Every pixel must be the probe's
+ * share of that probe alone plus the rest of three's own material with the environment as envMap.
+ */
+window.runFallback = async ( kind: 'basic' | 'standard' ): Promise<FallbackResult> => {
+
+	const { scene, probes } = world();
+	const camera = blendZoneCamera();
+	const faces = Array.from( { length: 6 }, () => {
+
+		const face = new DataTexture( new Uint8Array( [ 230, 40, 170, 255 ] ), 1, 1, RGBAFormat );
+		face.needsUpdate = true;
+		return face;
+
+	} );
+	const environment = new CubeTexture( faces as unknown as HTMLImageElement[] );
+	environment.generateMipmaps = false;
+	environment.needsUpdate = true;
+
+	// The probe whose weight fades at the sphere (the other one covers it fully).
+	const { group } = world();
+	const fading = probes.find( ( probe ) => {
+
+		const weight = influenceWeight( group.influenceOf( probe ), BLEND_SPHERE );
+		return weight > 0.05 && weight < 0.95;
+
+	} ) ?? probes[ 0 ];
+	const withFallback = new LocalCubemapGroup( [ fading ], { fallback: environment } );
+	const without = new LocalCubemapGroup( [ fading ] );
+
+	const blended = renderBlendSphere( scene, camera, applyLocalCubemap( mirrorMaterial( kind ), withFallback ) );
+	const unfilled = renderBlendSphere( scene, camera, applyLocalCubemap( mirrorMaterial( kind ), without ) );
+	const alone = renderBlendSphere( scene, camera, applyLocalCubemap( mirrorMaterial( kind ), fading ) );
+	const plain = mirrorMaterial( kind ) as MeshBasicMaterial;
+	plain.envMap = environment;
+	const fallbackAlone = renderBlendSphere( scene, camera, plain );
+
+	let considered = 0, mixed = 0, maxError = 0, withoutOk = 0;
+	for ( let y = 0; y < HEIGHT; y ++ ) for ( let x = 0; x < WIDTH; x ++ ) {
+
+		const origin = camera.position.clone();
+		const direction = new Vector3( ( x + 0.5 ) / WIDTH * 2 - 1, ( y + 0.5 ) / HEIGHT * 2 - 1, 0.5 ).unproject( camera ).sub( origin ).normalize();
+		const t = intersectSphere( { origin, direction }, BLEND_SPHERE, BLEND_RADIUS );
+		if ( t === null ) continue;
+		const hit = origin.clone().addScaledVector( direction, t );
+		const normal = hit.clone().sub( BLEND_SPHERE ).divideScalar( BLEND_RADIUS );
+		if ( Math.abs( direction.dot( normal ) ) < 0.3 ) continue;
+
+		const { shares, fallback } = withFallback.sharesAt( hit );
+		if ( shares[ 0 ] > 0.05 && fallback > 0.05 ) mixed ++;
+		considered ++;
+		const k = ( y * WIDTH + x ) * 4;
+		let withoutError = 0;
+		for ( let c = 0; c < 3; c ++ ) {
+
+			const expected = shares[ 0 ] * alone[ k + c ] + fallback * fallbackAlone[ k + c ];
+			maxError = Math.max( maxError, Math.abs( blended[ k + c ] - expected ) );
+			withoutError = Math.max( withoutError, Math.abs( unfilled[ k + c ] - expected ) );
+
+		}
+
+		if ( withoutError <= 2 ) withoutOk ++;
+
+	}
+
+	// Not disposed: a group frees its probes, and the page's world keeps them for the other runs.
+	environment.dispose();
+	return { considered, mixed, maxError, withoutWithin: considered ? withoutOk / considered : 0 };
 
 };
 
