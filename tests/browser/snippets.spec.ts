@@ -217,3 +217,24 @@ test( 'onEyeCameras: the portal shows the other world, drawn into the eye\'s own
 	expect( Math.abs( centre[ 0 ] - corner[ 0 ] ) + Math.abs( centre[ 1 ] - corner[ 1 ] ), 'the cube differs from the background' ).toBeGreaterThan( 60 );
 
 } );
+
+test( 'probe group: one mirror material reflects the warm room in the warm room and the cool room in the cool one', async ( { page } ) => {
+
+	const problems = await openSnippet( page, 'probe-group' );
+	// Each ball's point 30° below its front reflects its own room's floor, straight down.
+	const [ warm, cool ] = [ await colourAt( page, [ - 3, 0.35, 1.106 ] ), await colourAt( page, [ 3, 0.35, 1.106 ] ) ];
+	console.log( `probe group: warm ball ${warm}, cool ball ${cool}` );
+	expect( problems.errors ).toEqual( [] );
+	expect( problems.warnings ).toEqual( [] );
+	expect( warm[ 0 ] - warm[ 2 ], 'the warm ball reflects the warm floor' ).toBeGreaterThan( 40 );
+	expect( cool[ 2 ] - cool[ 0 ], 'the cool ball reflects the cool floor' ).toBeGreaterThan( 40 );
+
+	// Control: without the group the metal balls reflect nothing.
+	expect( await page.evaluate( () => window.__snippet!.removeProbes() ) ).toBe( 1 );
+	await waitFrames( page );
+	const [ bareWarm, bareCool ] = [ await colourAt( page, [ - 3, 0.35, 1.106 ] ), await colourAt( page, [ 3, 0.35, 1.106 ] ) ];
+	console.log( `probe group without the group: ${bareWarm}, ${bareCool}` );
+	expect( bareWarm[ 0 ] - bareWarm[ 2 ] ).toBeLessThan( 20 );
+	expect( bareCool[ 2 ] - bareCool[ 0 ] ).toBeLessThan( 20 );
+
+} );
