@@ -29,8 +29,9 @@ function room( x: number, floor: number, walls: number ) {
 
 room( - 3, 0x994422, 0xdd6644 );
 room( 3, 0x224499, 0x4466dd );
+// The wall between them, with the doorway at z = 0.
 const divider = new MeshLambertMaterial( { color: 0xdddddd } );
-for ( const z of [ - 2, 2 ] ) // the wall between them, with the doorway at z = 0 scene.add( new Mesh( new BoxGeometry( 0.1, 3, 2 ), divider ).translateY( 1.5 ).translateZ( z ) );
+for ( const z of [ - 2, 2 ] ) scene.add( new Mesh( new BoxGeometry( 0.1, 3, 2 ), divider ).translateY( 1.5 ).translateZ( z ) );
 scene.add( new AmbientLight( 0xffffff, 1 ) );
 const lamp = new PointLight( 0xffffff, 40 );
 lamp.position.set( 0, 4, 0 );

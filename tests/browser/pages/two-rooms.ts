@@ -193,6 +193,24 @@ function renderBlendSphere( scene: Scene, camera: PerspectiveCamera, material: M
 
 }
 
+/** Each pixel on the blend sphere seen not too obliquely: the world point and the pixel's byte offset. */
+function forEachSpherePixel( camera: PerspectiveCamera, visit: ( hit: Vector3, offset: number ) => void ): void {
+
+	for ( let y = 0; y < HEIGHT; y ++ ) for ( let x = 0; x < WIDTH; x ++ ) {
+
+		const origin = camera.position.clone();
+		const direction = new Vector3( ( x + 0.5 ) / WIDTH * 2 - 1, ( y + 0.5 ) / HEIGHT * 2 - 1, 0.5 ).unproject( camera ).sub( origin ).normalize();
+		const t = intersectSphere( { origin, direction }, BLEND_SPHERE, BLEND_RADIUS );
+		if ( t === null ) continue;
+		const hit = origin.clone().addScaledVector( direction, t );
+		const normal = hit.clone().sub( BLEND_SPHERE ).divideScalar( BLEND_RADIUS );
+		if ( Math.abs( direction.dot( normal ) ) < 0.3 ) continue;
+		visit( hit, ( y * WIDTH + x ) * 4 );
+
+	}
+
+}
+
 function blendZoneCamera(): PerspectiveCamera {
 
 	const camera = new PerspectiveCamera( 40, WIDTH / HEIGHT, 0.05, 50 );
@@ -216,15 +234,7 @@ window.runBlendZone = async ( kind: 'basic' | 'standard' ): Promise<BlendZoneRes
 	const slot = probes.map( ( probe ) => group.order.indexOf( probe ) );
 
 	let considered = 0, mixed = 0, maxError = 0, reversedOk = 0, probeContrast = 0;
-	for ( let y = 0; y < HEIGHT; y ++ ) for ( let x = 0; x < WIDTH; x ++ ) {
-
-		const origin = camera.position.clone();
-		const direction = new Vector3( ( x + 0.5 ) / WIDTH * 2 - 1, ( y + 0.5 ) / HEIGHT * 2 - 1, 0.5 ).unproject( camera ).sub( origin ).normalize();
-		const t = intersectSphere( { origin, direction }, BLEND_SPHERE, BLEND_RADIUS );
-		if ( t === null ) continue;
-		const hit = origin.clone().addScaledVector( direction, t );
-		const normal = hit.clone().sub( BLEND_SPHERE ).divideScalar( BLEND_RADIUS );
-		if ( Math.abs( direction.dot( normal ) ) < 0.3 ) continue;
+	forEachSpherePixel( camera, ( hit, k ) => {
 
 		const { shares } = group.sharesAt( hit );
 		const weights = probes.map( ( _, i ) => shares[ slot[ i ] ] );
@@ -233,7 +243,6 @@ window.runBlendZone = async ( kind: 'basic' | 'standard' ): Promise<BlendZoneRes
 		if ( weights.every( ( w ) => w > 0.05 && w < 0.95 ) ) mixed ++;
 		considered ++;
 
-		const k = ( y * WIDTH + x ) * 4;
 		let reversedError = 0;
 		for ( let c = 0; c < 3; c ++ ) {
 
@@ -247,7 +256,7 @@ window.runBlendZone = async ( kind: 'basic' | 'standard' ): Promise<BlendZoneRes
 
 		if ( reversedError <= 2 ) reversedOk ++;
 
-	}
+	} );
 
 	return { considered, mixed, maxError, reversedWithin: considered ? reversedOk / considered : 0, probeContrast };
 
@@ -368,20 +377,11 @@ window.runFallback = async ( kind: 'basic' | 'standard' ): Promise<FallbackResul
 	const fallbackAlone = renderBlendSphere( scene, camera, plain );
 
 	let considered = 0, mixed = 0, maxError = 0, withoutOk = 0;
-	for ( let y = 0; y < HEIGHT; y ++ ) for ( let x = 0; x < WIDTH; x ++ ) {
-
-		const origin = camera.position.clone();
-		const direction = new Vector3( ( x + 0.5 ) / WIDTH * 2 - 1, ( y + 0.5 ) / HEIGHT * 2 - 1, 0.5 ).unproject( camera ).sub( origin ).normalize();
-		const t = intersectSphere( { origin, direction }, BLEND_SPHERE, BLEND_RADIUS );
-		if ( t === null ) continue;
-		const hit = origin.clone().addScaledVector( direction, t );
-		const normal = hit.clone().sub( BLEND_SPHERE ).divideScalar( BLEND_RADIUS );
-		if ( Math.abs( direction.dot( normal ) ) < 0.3 ) continue;
+	forEachSpherePixel( camera, ( hit, k ) => {
 
 		const { shares, fallback } = withFallback.sharesAt( hit );
 		if ( shares[ 0 ] > 0.05 && fallback > 0.05 ) mixed ++;
 		considered ++;
-		const k = ( y * WIDTH + x ) * 4;
 		let withoutError = 0;
 		for ( let c = 0; c < 3; c ++ ) {
 
@@ -393,7 +393,7 @@ window.runFallback = async ( kind: 'basic' | 'standard' ): Promise<FallbackResul
 
 		if ( withoutError <= 2 ) withoutOk ++;
 
-	}
+	} );
 
 	// Not disposed: a group frees its probes, and the page's world keeps them for the other runs.
 	environment.dispose();
