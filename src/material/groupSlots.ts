@@ -33,6 +33,8 @@ export class GroupSlots {
 	readonly shadowMaps: Array<Texture | null>;
 	readonly shadowMaxLevels: number[];
 	readonly shadowFlips: number[];
+	/** The group's fallback environment (radiance cube, or PMREM for PBR), or null. */
+	fallback: Texture | null = null;
 	count = 0;
 	/** The selected probes, in blend order. */
 	readonly selection: LocalCubemap[] = [];
@@ -84,6 +86,7 @@ export class GroupSlots {
 
 		const target = renderer.getRenderTarget();
 		this.refresh( bounds, target ? target.texture : null );
+		this.fallback = this.group.fallbackMap( renderer, this.pbr ) ?? this.group.feedbackPlaceholder;
 
 	}
 

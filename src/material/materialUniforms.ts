@@ -41,6 +41,7 @@ export class MaterialUniforms {
 			localCubemapGroupShadowMaps: { get value() { return self.slots?.shadowMaps ?? null; } },
 			localCubemapGroupShadowMaxLevel: { get value() { return self.slots?.shadowMaxLevels ?? null; } },
 			localCubemapGroupShadowFlipX: { get value() { return self.slots?.shadowFlips ?? null; } },
+			localCubemapGroupFallback: { get value() { return self.slots?.fallback ?? null; } },
 		};
 
 	}
