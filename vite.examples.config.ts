@@ -53,6 +53,7 @@ export default defineConfig( ( { command } ) => ( {
 	resolve: {
 		alias: [
 			{ find: /^three-local-cubemap\/shaders$/, replacement: resolve( ROOT, 'src/shaders/index.ts' ) },
+			{ find: /^three-local-cubemap\/webgpu$/, replacement: resolve( ROOT, 'src/webgpu/index.ts' ) },
 			{ find: /^three-local-cubemap$/, replacement: resolve( ROOT, 'src/index.ts' ) },
 			...threeAliases(),
 		],
@@ -63,7 +64,7 @@ export default defineConfig( ( { command } ) => ( {
 	server: process.env.TEST_SERVER === '1'
 		? { host: '127.0.0.1', hmr: false, watch: { ignored: [ '**/*' ] } }
 		: { host: '127.0.0.1', port: 5173 },
-	optimizeDeps: { include: [ THREE_PACKAGE, 'lil-gui', 'iwer' ] },
+	optimizeDeps: { include: [ THREE_PACKAGE, `${THREE_PACKAGE}/webgpu`, `${THREE_PACKAGE}/tsl`, 'lil-gui', 'iwer' ] },
 	build: {
 		outDir: process.env.EXAMPLES_OUT_DIR ? resolve( process.env.EXAMPLES_OUT_DIR ) : resolve( ROOT, 'dist-examples' ),
 		emptyOutDir: true,

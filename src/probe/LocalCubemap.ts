@@ -1,17 +1,15 @@
 import {
-	EventDispatcher, HalfFloatType, LinearMipmapLinearFilter, Matrix4, WebGLCubeRenderTarget,
-	type Box3, type CubeTexture, type Layers, type Material, type Object3D, type Texture, type TextureDataType,
+	EventDispatcher, HalfFloatType, LinearMipmapLinearFilter, WebGLCubeRenderTarget,
+	type Box3, type CubeTexture, type Layers, type Matrix4, type Material, type Object3D, type Texture, type TextureDataType,
 	type Vector3, type WebGLRenderer,
 } from 'three';
 import { LocalCubemapUniforms } from './LocalCubemapUniforms.js';
 import { boxContains } from './boxIntersection.js';
 import { ProbeCapture } from './capture.js';
-import { CAPTURE_MEMORY_LIMIT, CAPTURE_MEMORY_WARNING, estimateCaptureBytes, formatBytes } from './captureMemory.js';
+import { checkCaptureMemory, resolveCaptureOptions, resolveProbeShape, resolveResolution } from './probeOptions.js';
 import { cubeFlipX } from '../utils/cubeFlipX.js';
 import { maxMipLevel } from '../utils/mipmaps.js';
-import {
-	assertFiniteVector, assertInvertibleMatrix, assertKnownKeys, assertValidBox, describeValue, fail,
-} from '../utils/validation.js';
+import { assertFiniteVector, assertInvertibleMatrix, assertValidBox, describeValue, fail } from '../utils/validation.js';
 
 export interface LocalCubemapOptions {
 	/** C: where the cubemap is (or was) baked, in world space. Must lie inside the box. */
@@ -66,31 +64,11 @@ export interface LocalCubemapShadowUniforms {
 }
 
 const WHERE = 'LocalCubemap';
-const OPTION_KEYS = [ 'position', 'box', 'boxMatrix', 'resolution', 'type', 'texture', 'near', 'far' ] as const;
-const CAPTURE_KEYS = [ 'layers', 'bounces' ] as const;
 
 function isCubeRenderTarget( value: unknown ): value is WebGLCubeRenderTarget {
 
 	// Read structurally: @types/three 0.170 does not declare the flag (three sets it in every release).
 	return !! value && ( value as { isWebGLCubeRenderTarget?: boolean } ).isWebGLCubeRenderTarget === true;
-
-}
-
-/** THREE.Layers has no `isLayers` flag: a mask number and the test method tell it (a bare number has neither). */
-function isLayers( value: unknown ): value is Layers {
-
-	const layers = value as Layers | null;
-	return !! layers && typeof layers === 'object' && typeof layers.mask === 'number' && typeof layers.test === 'function';
-
-}
-
-/** Refuses (before anything is allocated) a capture too big for any GPU, warns about one too big for most. */
-function checkCaptureMemory( resolution: number, type: TextureDataType ): void {
-
-	const bytes = estimateCaptureBytes( resolution, type );
-	const what = `resolution ${resolution} needs about ${formatBytes( bytes )} of GPU memory to capture (radiance cube with mipmaps, PMREM, coverage copy)`;
-	if ( bytes > CAPTURE_MEMORY_LIMIT ) fail( WHERE, `${what}, above the limit of ${formatBytes( CAPTURE_MEMORY_LIMIT )}; use a smaller resolution (256–1024 is typical)` );
-	if ( bytes > CAPTURE_MEMORY_WARNING ) console.warn( `three-local-cubemap: ${WHERE}: ${what}, more than ${formatBytes( CAPTURE_MEMORY_WARNING )}: mobile GPUs and standalone headsets may run out` );
 
 }
 
@@ -154,24 +132,12 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 
 		super();
 
-		if ( ! options || typeof options !== 'object' ) fail( WHERE, `options must be an object with position and box, got ${describeValue( options )}` );
-		assertKnownKeys( WHERE, 'options', options, OPTION_KEYS );
-
-		assertFiniteVector( WHERE, 'position', options.position );
-		assertValidBox( WHERE, options.box );
-		if ( options.boxMatrix !== undefined ) assertInvertibleMatrix( WHERE, 'boxMatrix', options.boxMatrix );
-
-		this.position = options.position.clone();
-		this.box = options.box.clone();
-		this.boxMatrix = options.boxMatrix ? options.boxMatrix.clone() : new Matrix4();
-
-		this.near = options.near ?? 0.05;
-		this.far = options.far ?? 1000;
-		if ( ! ( this.near > 0 ) || ! ( this.far > this.near ) || ! Number.isFinite( this.far ) ) {
-
-			fail( WHERE, `near and far must satisfy 0 < near < far < Infinity, got near ${this.near}, far ${this.far}` );
-
-		}
+		const shape = resolveProbeShape( WHERE, options );
+		this.position = shape.position;
+		this.box = shape.box;
+		this.boxMatrix = shape.boxMatrix;
+		this.near = shape.near;
+		this.far = shape.far;
 
 		const texture = options.texture;
 		if ( texture !== undefined ) {
@@ -196,10 +162,9 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 
 		} else {
 
-			const resolution = options.resolution ?? 256;
-			if ( ! Number.isInteger( resolution ) || resolution < 1 ) fail( WHERE, `resolution must be a positive integer, got ${resolution}` );
+			const resolution = resolveResolution( WHERE, options.resolution );
 			const type = options.type ?? HalfFloatType;
-			checkCaptureMemory( resolution, type );
+			checkCaptureMemory( WHERE, resolution, type );
 			this.memoryChecked = true;
 			this.renderTarget = new WebGLCubeRenderTarget( resolution, {
 				type,
@@ -284,17 +249,7 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 	 */
 	capture( renderer: WebGLRenderer, scene: Object3D, options: CaptureOptions = {} ): this {
 
-		if ( ! options || typeof options !== 'object' ) fail( WHERE, `capture(): options must be an object { layers, bounces }, got ${describeValue( options )}` );
-		assertKnownKeys( WHERE, 'capture() options', options, CAPTURE_KEYS );
-		const layers = options.layers;
-		if ( layers !== undefined && ! isLayers( layers ) ) {
-
-			fail( WHERE, `capture(): layers must be a THREE.Layers (e.g. const layers = new THREE.Layers(); layers.set( 3 )), got ${describeValue( layers )}; a layer number is not a layer mask` );
-
-		}
-
-		const bounces = options.bounces ?? 1;
-		if ( ! Number.isInteger( bounces ) || bounces < 1 || bounces > 8 ) fail( WHERE, `capture(): bounces must be an integer from 1 to 8, got ${describeValue( bounces )}` );
+		const { layers, bounces } = resolveCaptureOptions( WHERE, options );
 
 		const target = this.renderTarget;
 		if ( ! target ) fail( WHERE, 'capture(): this probe wraps a CubeTexture made elsewhere and has nothing to render into; give it a resolution or a WebGLCubeRenderTarget instead' );
@@ -304,7 +259,7 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 		if ( target.width > maxSize ) fail( WHERE, `resolution ${target.width} exceeds this GPU's maxCubemapSize ${maxSize}` );
 		if ( ! this.memoryChecked ) {
 
-			checkCaptureMemory( target.width, target.texture.type );
+			checkCaptureMemory( WHERE, target.width, target.texture.type );
 			this.memoryChecked = true;
 
 		}

@@ -1,0 +1,92 @@
+import { Matrix4, type Box3, type Layers, type TextureDataType, type Vector3 } from 'three';
+import { CAPTURE_MEMORY_LIMIT, CAPTURE_MEMORY_WARNING, estimateCaptureBytes, formatBytes } from './captureMemory.js';
+import { assertFiniteVector, assertInvertibleMatrix, assertKnownKeys, assertValidBox, describeValue, fail } from '../utils/validation.js';
+
+/**
+ * The options both entries' LocalCubemap share (the WebGL one and three-local-cubemap/webgpu),
+ * validated in one place so the two give the same errors for the same mistakes.
+ */
+
+export const PROBE_OPTION_KEYS = [ 'position', 'box', 'boxMatrix', 'resolution', 'type', 'texture', 'near', 'far' ] as const;
+const CAPTURE_KEYS = [ 'layers', 'bounces' ] as const;
+
+export interface ProbeShape {
+	position: Vector3;
+	box: Box3;
+	boxMatrix: Matrix4;
+	near: number;
+	far: number;
+}
+
+/** The probe's geometry and clip planes from its options (copies, validated); the texture is the caller's. */
+export function resolveProbeShape( where: string, options: { position: Vector3; box: Box3; boxMatrix?: Matrix4; near?: number; far?: number } ): ProbeShape {
+
+	if ( ! options || typeof options !== 'object' ) fail( where, `options must be an object with position and box, got ${describeValue( options )}` );
+	assertKnownKeys( where, 'options', options, PROBE_OPTION_KEYS );
+
+	assertFiniteVector( where, 'position', options.position );
+	assertValidBox( where, options.box );
+	if ( options.boxMatrix !== undefined ) assertInvertibleMatrix( where, 'boxMatrix', options.boxMatrix );
+
+	const near = options.near ?? 0.05;
+	const far = options.far ?? 1000;
+	if ( ! ( near > 0 ) || ! ( far > near ) || ! Number.isFinite( far ) ) {
+
+		fail( where, `near and far must satisfy 0 < near < far < Infinity, got near ${near}, far ${far}` );
+
+	}
+
+	return {
+		position: options.position.clone(),
+		box: options.box.clone(),
+		boxMatrix: options.boxMatrix ? options.boxMatrix.clone() : new Matrix4(),
+		near,
+		far,
+	};
+
+}
+
+/** The face size of a probe that makes its own cubemap: a positive integer, 256 by default. */
+export function resolveResolution( where: string, resolution: number | undefined ): number {
+
+	const size = resolution ?? 256;
+	if ( ! Number.isInteger( size ) || size < 1 ) fail( where, `resolution must be a positive integer, got ${size}` );
+	return size;
+
+}
+
+/** Refuses (before anything is allocated) a capture too big for any GPU, warns about one too big for most. */
+export function checkCaptureMemory( where: string, resolution: number, type: TextureDataType ): void {
+
+	const bytes = estimateCaptureBytes( resolution, type );
+	const what = `resolution ${resolution} needs about ${formatBytes( bytes )} of GPU memory to capture (radiance cube with mipmaps, PMREM, coverage copy)`;
+	if ( bytes > CAPTURE_MEMORY_LIMIT ) fail( where, `${what}, above the limit of ${formatBytes( CAPTURE_MEMORY_LIMIT )}; use a smaller resolution (256–1024 is typical)` );
+	if ( bytes > CAPTURE_MEMORY_WARNING ) console.warn( `three-local-cubemap: ${where}: ${what}, more than ${formatBytes( CAPTURE_MEMORY_WARNING )}: mobile GPUs and standalone headsets may run out` );
+
+}
+
+/** THREE.Layers has no `isLayers` flag: a mask number and the test method tell it (a bare number has neither). */
+function isLayers( value: unknown ): value is Layers {
+
+	const layers = value as Layers | null;
+	return !! layers && typeof layers === 'object' && typeof layers.mask === 'number' && typeof layers.test === 'function';
+
+}
+
+/** capture()'s options: which layers the capture sees, and how many bounces. */
+export function resolveCaptureOptions( where: string, options: { layers?: Layers; bounces?: number } ): { layers: Layers | undefined; bounces: number } {
+
+	if ( ! options || typeof options !== 'object' ) fail( where, `capture(): options must be an object { layers, bounces }, got ${describeValue( options )}` );
+	assertKnownKeys( where, 'capture() options', options, CAPTURE_KEYS );
+	const layers = options.layers;
+	if ( layers !== undefined && ! isLayers( layers ) ) {
+
+		fail( where, `capture(): layers must be a THREE.Layers (e.g. const layers = new THREE.Layers(); layers.set( 3 )), got ${describeValue( layers )}; a layer number is not a layer mask` );
+
+	}
+
+	const bounces = options.bounces ?? 1;
+	if ( ! Number.isInteger( bounces ) || bounces < 1 || bounces > 8 ) fail( where, `capture(): bounces must be an integer from 1 to 8, got ${describeValue( bounces )}` );
+	return { layers, bounces };
+
+}

@@ -1,0 +1,12 @@
+// three-local-cubemap/webgpu: the package on WebGPURenderer and node materials (TSL). Imports
+// three/webgpu and three/tsl; the main entry (three-local-cubemap) never does.
+export {
+	localCubemapBoxExitDistance, localCubemapContainsBoxPoint, localCubemapCorrectDirection, localCubemapDirectionToBox,
+	localCubemapExitDistance, localCubemapPointToBox, localCubemapSafeDirection,
+} from './boxIntersectionNodes.js';
+export { localCubemapProbeNodes, correctDirectionNode } from './probeNodes.js';
+export type { LocalCubemapProbeNodes } from './probeNodes.js';
+export { boxContains, boxExitDistance, boxExitPoint, correctDirection } from '../probe/boxIntersection.js';
+export type { ProxyBox } from '../probe/boxIntersection.js';
+export { LocalCubemapUniforms } from '../probe/LocalCubemapUniforms.js';
+export type { LocalCubemapState } from '../probe/LocalCubemapUniforms.js';

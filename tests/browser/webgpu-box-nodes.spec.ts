@@ -1,0 +1,38 @@
+// The TSL box math (three-local-cubemap/webgpu) against its TypeScript reference, on the GPU:
+// 4096 rays per case through WebGPURenderer's WebGL2 backend; the uncorrected direction and a
+// C tied to the box centre (three's getParallaxCorrectNormal's assumption) are the negative controls.
+import { expect, test } from '@playwright/test';
+import { watchPage } from './support/page.js';
+import type { BoxNodeResult, BoxNodeVariant } from './pages/webgpu-box-nodes.js';
+
+test( 'TSL localCubemapCorrectDirection and localCubemapExitDistance match boxIntersection.ts', async ( { page } ) => {
+
+	const problems = await watchPage( page );
+	await page.goto( '/tests/browser/pages/webgpu-box-nodes.html' );
+	await page.waitForFunction( () => document.title === 'ready' || document.title === 'failed' );
+	const run = ( variant: BoxNodeVariant, oriented: boolean ) => page.evaluate( ( [ v, o ] ) => window.runBoxNodes( v, o ), [ variant, oriented ] as const ) as Promise<BoxNodeResult>;
+
+	for ( const oriented of [ false, true ] ) {
+
+		const corrected = await run( 'correctDirection', oriented );
+		const exit = await run( 'exitDistance', oriented );
+		const plain = await run( 'uncorrected', oriented );
+		const centre = await run( 'centreTied', oriented );
+		const f = ( r: BoxNodeResult ) => `${( r.fraction * 100 ).toFixed( 2 )}% (max error ${r.maxError.toExponential( 1 )})`;
+		console.log( `${oriented ? 'oriented' : 'axis-aligned'} box: correctDirection ${f( corrected )}, ${corrected.fallbacks} fallbacks; exitDistance ${f( exit )}; uncorrected ${f( plain )}; C at the box centre ${f( centre )}` );
+
+		if ( corrected.mismatches.length ) console.log( 'correctDirection mismatches [origin, direction, GPU, reference]:', JSON.stringify( corrected.mismatches ) );
+		expect( corrected.samples ).toBe( 4096 );
+		expect( corrected.fallbacks, 'the outside samples take the fallback' ).toBeGreaterThan( 200 );
+		// Every sample, the wall-grazing and axis-aligned ones included.
+		expect( corrected.matched ).toBe( corrected.samples );
+		expect( exit.matched ).toBe( exit.samples );
+		// Negative controls, judged by the same measure: only the fallback samples agree.
+		expect( plain.fraction ).toBeLessThan( 0.2 );
+		expect( centre.fraction ).toBeLessThan( 0.2 );
+
+	}
+
+	expect( problems.errors ).toEqual( [] );
+
+} );
