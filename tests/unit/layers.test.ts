@@ -15,6 +15,9 @@ const LAYER: Record<string, number> = {
 	material: 4,
 	helpers: 5, xr: 5,
 	'.': 6, // src/index.ts, the entry
+	// three-local-cubemap/webgpu (src/webgpu/, its xr/ included): the second entry, beside the first.
+	// Same layer as src/index.ts, so neither entry can import the other.
+	webgpu: 6,
 };
 
 function sources( dir: string ): string[] {
@@ -96,6 +99,8 @@ describe( 'the layers of src/', () => {
 		expect( [ from, to ] ).toEqual( [ 'probe', 'material' ] );
 		expect( LAYER[ to ] < LAYER[ from ] ).toBe( false );
 		expect( relativeImports( join( SRC, 'index.ts' ) ) ).toContain( './probe/LocalCubemap.js' );
+		// The main entry importing the WebGPU entry would be an upward import too.
+		expect( LAYER[ folderOf( join( SRC, 'webgpu/index.ts' ) ) ] < LAYER[ folderOf( join( SRC, 'index.ts' ) ) ] ).toBe( false );
 
 	} );
 

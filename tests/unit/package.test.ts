@@ -1,8 +1,8 @@
 // npm pack produces a package that a separate project installs, imports and type-checks.
 import { execFileSync, spawnSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
+import { mkdirSync, mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { join, resolve } from 'node:path';
+import { dirname, join, resolve } from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
 import { THREE_PACKAGE, THREE_REVISION } from '../../three-versions.config.js';
 
@@ -11,6 +11,34 @@ const work = mkdtempSync( join( tmpdir(), 'three-local-cubemap-pack-' ) );
 const npm = ( args: string[], cwd: string ) => execFileSync( 'npm', args, { cwd, encoding: 'utf8', stdio: [ 'ignore', 'pipe', 'pipe' ] } );
 
 afterAll( () => rmSync( work, { recursive: true, force: true } ) );
+
+/**
+ * Every bare module a built file pulls in, following its relative imports (shared chunks)
+ * transitively: what a bundler would load for `import … from '<entry>'`.
+ */
+function bareImportsOf( entry: string ): Set<string> {
+
+	const bare = new Set<string>();
+	const seen = new Set<string>();
+	const visit = ( file: string ) => {
+
+		if ( seen.has( file ) ) return;
+		seen.add( file );
+		const text = readFileSync( file, 'utf8' );
+		for ( const m of text.matchAll( /(?:\bfrom\s*|\bimport\s*\(?\s*)["']([^"']+)["']/g ) ) {
+
+			const specifier = m[ 1 ];
+			if ( specifier.startsWith( '.' ) ) visit( resolve( dirname( file ), specifier ) );
+			else bare.add( specifier );
+
+		}
+
+	};
+
+	visit( entry );
+	return bare;
+
+}
 
 describe( 'the packed package', () => {
 
@@ -30,6 +58,24 @@ describe( 'the packed package', () => {
 		}
 
 		expect( files.filter( ( f ) => /^(src|tests|examples|node_modules)\//.test( f ) ) ).toEqual( [] );
+		for ( const expected of [ 'dist/webgpu.js', 'dist/webgpu/index.d.ts' ] ) expect( files ).toContain( expected );
+
+	} );
+
+	it( 'the main entry pulls in no three/webgpu or three/tsl code (the WebGPU entry does)', () => {
+
+		const main = bareImportsOf( join( ROOT, 'dist/three-local-cubemap.js' ) );
+		expect( [ ...main ] ).toEqual( [ 'three' ] );
+		expect( [ ...bareImportsOf( join( ROOT, 'dist/shaders.js' ) ) ] ).toEqual( [] );
+		const webgpu = bareImportsOf( join( ROOT, 'dist/webgpu.js' ) );
+		expect( webgpu.has( 'three/webgpu' ) || webgpu.has( 'three/tsl' ) ).toBe( true );
+
+		// The check itself can fail: a main bundle whose shared chunk imports three/webgpu.
+		const fake = join( work, 'fake-dist' );
+		mkdirSync( fake, { recursive: true } );
+		writeFileSync( join( fake, 'main.js' ), 'import { a } from "./chunk-1.js";\nimport { Vector3 } from "three";\nexport { a, Vector3 };\n' );
+		writeFileSync( join( fake, 'chunk-1.js' ), 'import { WebGPURenderer } from "three/webgpu";\nexport const a = WebGPURenderer;\n' );
+		expect( [ ...bareImportsOf( join( fake, 'main.js' ) ) ].sort() ).toEqual( [ 'three', 'three/webgpu' ] );
 
 	} );
 
