@@ -10,3 +10,8 @@ export { boxContains, boxExitDistance, boxExitPoint, correctDirection } from '..
 export type { ProxyBox } from '../probe/boxIntersection.js';
 export { LocalCubemapUniforms } from '../probe/LocalCubemapUniforms.js';
 export type { LocalCubemapState } from '../probe/LocalCubemapUniforms.js';
+export { LocalCubemap } from './LocalCubemap.js';
+export type { LocalCubemapOptions, CaptureOptions, LocalCubemapEventMap } from './LocalCubemap.js';
+export { applyLocalCubemap, removeLocalCubemap, getLocalCubemap } from './applyLocalCubemap.js';
+export type { LocalCubemapMaterialOptions } from './applyLocalCubemap.js';
+export { WEBGPU_MIN_REVISION } from './revision.js';

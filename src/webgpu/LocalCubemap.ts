@@ -1,0 +1,231 @@
+import {
+	CubeRenderTarget, EventDispatcher, HalfFloatType, LinearMipmapLinearFilter,
+	type Box3, type CubeTexture, type Layers, type Matrix4, type Object3D, type Texture, type TextureDataType,
+	type Vector3, type WebGPURenderer,
+} from 'three/webgpu';
+import { cubeTexture } from 'three/tsl';
+import { LocalCubemapUniforms } from '../probe/LocalCubemapUniforms.js';
+import { boxContains } from '../probe/boxIntersection.js';
+import { checkCaptureMemory, resolveCaptureOptions, resolveProbeShape, resolveResolution } from '../probe/probeOptions.js';
+import { assertFiniteVector, assertInvertibleMatrix, assertValidBox, describeValue, fail } from '../utils/validation.js';
+import { NodeProbeCapture } from './capture.js';
+import { localCubemapProbeNodes, type LocalCubemapProbeNodes } from './probeNodes.js';
+import { assertWebGPURevision } from './revision.js';
+
+export interface LocalCubemapOptions {
+	/** C: where the cubemap is (or was) baked, in world space. Must lie inside the box. */
+	position: Vector3;
+	/** The proxy box: world space, or the space of `boxMatrix` when given. */
+	box: Box3;
+	/** Box space → world, for an oriented (rotated, moved) box. */
+	boxMatrix?: Matrix4;
+	/** Face size of the cubemap `capture()` renders. Default 256. */
+	resolution?: number;
+	/** Texel type of the captured cubemap. Default HalfFloatType (HDR radiance). */
+	type?: TextureDataType;
+	/** A cubemap made elsewhere: a loaded CubeTexture, or a CubeRenderTarget of three/webgpu (capture() renders into it). */
+	texture?: CubeTexture | CubeRenderTarget;
+	/** Capture camera clip planes. Defaults 0.05 and 1000. */
+	near?: number;
+	far?: number;
+}
+
+export interface CaptureOptions {
+	/** Which layers the capture sees (e.g. static geometry only), a THREE.Layers. Default: layer 0 only. */
+	layers?: Layers;
+	/** Bakes this many times in a row (a second bounce for PBR surfaces bound to the probe). Default 1. */
+	bounces?: number;
+}
+
+/** The probe's events, as the WebGL entry's: `capture` after each bake, `update` after update(), `dispose` before the GPU memory goes. */
+export interface LocalCubemapEventMap {
+	capture: object;
+	update: object;
+	dispose: object;
+}
+
+const WHERE = 'LocalCubemap (webgpu)';
+
+function isCubeRenderTarget( value: unknown ): value is CubeRenderTarget {
+
+	return !! value && ( value as { isCubeRenderTarget?: boolean } ).isCubeRenderTarget === true;
+
+}
+
+/**
+ * The WebGPURenderer twin of the main entry's LocalCubemap: a cubemap baked at C plus a proxy
+ * box, the same options, validation and events. Its state reaches node materials as TSL uniform
+ * nodes (`nodes`), its cubemap as one shared texture node (`textureNode`): mutate position, box
+ * or boxMatrix and call update(), and bound materials follow without a rebuild.
+ */
+export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
+
+	readonly isLocalCubemap = true;
+	/** Tells the probes of the two entries apart (the WebGL applyLocalCubemap refuses this one). */
+	readonly isNodeLocalCubemap = true;
+
+	readonly position: Vector3;
+	readonly box: Box3;
+	readonly boxMatrix: Matrix4;
+	readonly near: number;
+	readonly far: number;
+
+	/** The probe's uniforms (the same class the WebGL entry's shaders read). */
+	readonly uniform: { value: LocalCubemapUniforms };
+	/** The uniforms as TSL nodes, shared by every bound material. */
+	readonly nodes: LocalCubemapProbeNodes;
+	/**
+	 * The cubemap as a TSL cube-texture node; materials sample it through `textureNode.sample( dir )`
+	 * (a sample follows this node's value, so the capture can swap in a stand-in for all of them).
+	 */
+	readonly textureNode: ReturnType<typeof cubeTexture>;
+
+	private readonly renderTarget: CubeRenderTarget | null;
+	private readonly ownsRenderTarget: boolean;
+	private readonly externalTexture: CubeTexture | null;
+	private capturePipeline: NodeProbeCapture | null = null;
+	private memoryChecked = false;
+
+	constructor( options: LocalCubemapOptions ) {
+
+		super();
+
+		assertWebGPURevision( WHERE );
+		const shape = resolveProbeShape( WHERE, options );
+		this.position = shape.position;
+		this.box = shape.box;
+		this.boxMatrix = shape.boxMatrix;
+		this.near = shape.near;
+		this.far = shape.far;
+
+		const texture = options.texture;
+		if ( texture !== undefined ) {
+
+			if ( isCubeRenderTarget( texture ) ) {
+
+				this.renderTarget = texture;
+				this.externalTexture = null;
+
+			} else if ( texture && ( texture as CubeTexture ).isCubeTexture === true ) {
+
+				this.renderTarget = null;
+				this.externalTexture = texture as CubeTexture;
+
+			} else {
+
+				const webgl = !! texture && ( texture as { isWebGLCubeRenderTarget?: boolean } ).isWebGLCubeRenderTarget === true;
+				fail( WHERE, webgl
+					? 'texture is a WebGLCubeRenderTarget, which WebGPURenderer cannot render into; use a CubeRenderTarget from three/webgpu'
+					: `texture must be a CubeTexture or a CubeRenderTarget (three/webgpu), got ${describeValue( texture )} (an equirectangular or 2D texture is not a cubemap)` );
+
+			}
+
+			this.ownsRenderTarget = false;
+
+		} else {
+
+			const resolution = resolveResolution( WHERE, options.resolution );
+			const type = options.type ?? HalfFloatType;
+			checkCaptureMemory( WHERE, resolution, type );
+			this.memoryChecked = true;
+			this.renderTarget = new CubeRenderTarget( resolution, { type, generateMipmaps: true, minFilter: LinearMipmapLinearFilter } );
+			this.renderTarget.texture.name = 'LocalCubemap';
+			this.ownsRenderTarget = true;
+			this.externalTexture = null;
+
+		}
+
+		this.uniform = { value: new LocalCubemapUniforms() };
+		this.nodes = localCubemapProbeNodes( this.uniform.value );
+		this.textureNode = cubeTexture( this.texture );
+		this.update();
+
+	}
+
+	/** The cubemap: rgb = radiance. */
+	get texture(): CubeTexture {
+
+		return this.externalTexture ?? ( this.renderTarget as CubeRenderTarget ).texture;
+
+	}
+
+	/**
+	 * What PBR node materials sample: the probe's own PMREM once captured, a cubemap made
+	 * elsewhere as is (three prefilters it), or null before the first capture.
+	 */
+	get environmentTexture(): Texture | null {
+
+		const pmrem = this.capturePipeline?.pmremTarget;
+		if ( pmrem ) return pmrem.texture;
+		if ( this.externalTexture ) return this.externalTexture;
+		return this.renderTarget && ! this.ownsRenderTarget ? this.renderTarget.texture : null;
+
+	}
+
+	/** Validates the probe's state and refreshes the uniforms. Call after changing position, box or boxMatrix. */
+	update(): this {
+
+		assertFiniteVector( WHERE, 'position', this.position );
+		assertValidBox( WHERE, this.box );
+		assertInvertibleMatrix( WHERE, 'boxMatrix', this.boxMatrix );
+
+		const uniforms = this.uniform.value.updateFrom( this );
+		if ( ! boxContains( uniforms, this.position ) ) {
+
+			const p = this.position;
+			fail( WHERE, `position (${p.x}, ${p.y}, ${p.z}) lies outside the box: the cubemap must be baked inside it` );
+
+		}
+
+		this.dispatchEvent( { type: 'update' } );
+		return this;
+
+	}
+
+	/** Bakes the cubemap from C with a WebGPURenderer (after `await renderer.init()`), then its PMREM. Dispatches `capture` after each bake. */
+	capture( renderer: WebGPURenderer, scene: Object3D, options: CaptureOptions = {} ): this {
+
+		const { layers, bounces } = resolveCaptureOptions( WHERE, options );
+		const target = this.renderTarget;
+		if ( ! target ) fail( WHERE, 'capture(): this probe wraps a CubeTexture made elsewhere and has nothing to render into; give it a resolution or a CubeRenderTarget instead' );
+		if ( ! renderer || ( renderer as unknown as { isWebGPURenderer?: boolean } ).isWebGPURenderer !== true ) {
+
+			const webgl = !! renderer && ( renderer as unknown as { isWebGLRenderer?: boolean } ).isWebGLRenderer === true;
+			fail( WHERE, webgl ? 'capture() needs a WebGPURenderer (three/webgpu); for WebGLRenderer use the main entry, three-local-cubemap' : `capture() needs a WebGPURenderer, got ${describeValue( renderer )}` );
+
+		}
+
+		if ( ! renderer.hasInitialized() ) fail( WHERE, 'capture(): the WebGPURenderer is not initialised yet; await renderer.init() first' );
+		if ( ! scene || ( scene as Object3D ).isObject3D !== true ) fail( WHERE, `capture() needs a scene (Object3D), got ${describeValue( scene )}` );
+		if ( ! this.memoryChecked ) {
+
+			checkCaptureMemory( WHERE, target.width, target.texture.type );
+			this.memoryChecked = true;
+
+		}
+
+		this.update();
+
+		const pipeline = this.capturePipeline ??= new NodeProbeCapture( target, this );
+		for ( let bounce = 0; bounce < bounces; bounce ++ ) {
+
+			pipeline.bake( renderer, scene, layers );
+			this.dispatchEvent( { type: 'capture' } );
+
+		}
+
+		return this;
+
+	}
+
+	/** Frees the GPU memory the probe owns (not a cubemap made elsewhere). Dispatches `dispose` first: bound materials are unbound then. */
+	dispose(): void {
+
+		this.dispatchEvent( { type: 'dispose' } );
+		if ( this.ownsRenderTarget ) this.renderTarget?.dispose();
+		this.capturePipeline?.dispose();
+		this.capturePipeline = null;
+
+	}
+
+}

@@ -1,0 +1,192 @@
+import type { Material, Node, Texture } from 'three/webgpu';
+import { Fn, normalWorld, pmremTexture, positionWorld, reflectVector } from 'three/tsl';
+import { assertKnownKeys, describeValue, fail } from '../utils/validation.js';
+import type { LocalCubemap } from './LocalCubemap.js';
+import { correctDirectionNode } from './probeNodes.js';
+import { assertWebGPURevision } from './revision.js';
+
+/** The main entry's material options; the WebGPU entry has the reflections so far (README: feature table). */
+export interface LocalCubemapMaterialOptions {
+	/** Parallax-corrected reflections of the probe's cubemap. Default true. */
+	reflections?: boolean;
+	/** Soft shadows from the cubemap's alpha: not in the WebGPU entry yet (throws when given a light). */
+	shadows?: unknown[];
+	/** Refraction through the object: not in the WebGPU entry yet (throws when given). */
+	refraction?: object | null;
+}
+
+type Kind = 'basic' | 'lambert' | 'phong' | 'physical';
+
+/** What applyLocalCubemap changed, to put back exactly. */
+interface Binding {
+	probe: LocalCubemap;
+	kind: Kind;
+	reflections: boolean;
+	envNode: Node | null;
+	ownEnvNode: boolean;
+	onCapture: () => void;
+	onDispose: () => void;
+	onMaterialDispose: () => void;
+}
+
+type EnvNoded = Material & { envNode: Node | null; isNodeMaterial?: boolean };
+
+const WHERE = 'applyLocalCubemap (webgpu)';
+const KNOWN_OPTIONS = [ 'reflections', 'shadows', 'refraction' ] as const;
+const bindings = new WeakMap<Material, Binding>();
+
+function kindOf( material: Material ): Kind | null {
+
+	// Node materials carry the flags of the material they stand for (setDefaultValues copies them).
+	const m = material as unknown as Record<string, unknown>;
+	if ( m.isMeshStandardMaterial === true ) return 'physical'; // MeshPhysicalNodeMaterial too
+	if ( m.isMeshPhongMaterial === true ) return 'phong';
+	if ( m.isMeshLambertMaterial === true ) return 'lambert';
+	if ( m.isMeshBasicMaterial === true ) return 'basic';
+	return null;
+
+}
+
+/**
+ * The corrected radiance lookup of PBR node materials: the probe's PMREM, sampled along the
+ * direction from C to where the (roughness-bent) reflection leaves the box. EnvironmentNode asks
+ * this node for radiance and irradiance through its context's getUV; like the WebGL chunk
+ * (radiance only), the irradiance lookup along the normal stays as three makes it.
+ */
+function pbrEnvironmentNode( probe: LocalCubemap, environment: Texture ): Node {
+
+	return Fn( ( builder ) => {
+
+		const outer = builder.context as { getUV?: ( texture: unknown, builder: unknown ) => Node<'vec3'>; getTextureLevel?: ( texture: unknown ) => Node };
+		const getUV = outer.getUV;
+		return pmremTexture( environment ).context( {
+			getUV: ( texture: unknown, b: unknown ) => {
+
+				const direction = getUV ? getUV( texture, b ) : reflectVector;
+				return direction === normalWorld ? direction : correctDirectionNode( probe.nodes, positionWorld, direction );
+
+			},
+		} );
+
+	} )() as unknown as Node;
+
+}
+
+/** The corrected lookup of Basic, Lambert and Phong node materials: the probe's cubemap along C → exit point. */
+function basicEnvironmentNode( probe: LocalCubemap ): Node {
+
+	return probe.textureNode.sample( correctDirectionNode( probe.nodes, positionWorld, reflectVector ) ) as unknown as Node;
+
+}
+
+function environmentFor( binding: Binding ): Node | null {
+
+	if ( ! binding.reflections ) return null;
+	if ( binding.kind !== 'physical' ) return basicEnvironmentNode( binding.probe );
+	const environment = binding.probe.environmentTexture;
+	return environment ? pbrEnvironmentNode( binding.probe, environment ) : null;
+
+}
+
+/**
+ * Gives a node material (MeshBasicNodeMaterial, MeshLambertNodeMaterial, MeshPhongNodeMaterial,
+ * MeshStandardNodeMaterial, MeshPhysicalNodeMaterial) parallax-corrected reflections of a probe
+ * of this entry, through `material.envNode`. The probe's moves are uniforms: no rebuild. A PBR
+ * material bound before the probe's first capture gets its envNode at that capture (one build).
+ */
+export function applyLocalCubemap<T extends Material>( material: T, probe: LocalCubemap, options: LocalCubemapMaterialOptions = {} ): T {
+
+	assertWebGPURevision( WHERE );
+	if ( ! material || ( material as Material ).isMaterial !== true ) fail( WHERE, `material must be a THREE.Material, got ${describeValue( material )}` );
+	const kind = kindOf( material );
+	if ( ( material as unknown as EnvNoded ).isNodeMaterial !== true || kind === null ) {
+
+		fail( WHERE, `${material.type} cannot be extended; use MeshBasicNodeMaterial, MeshLambertNodeMaterial, MeshPhongNodeMaterial, MeshStandardNodeMaterial or MeshPhysicalNodeMaterial (from three/webgpu)${kind !== null ? `, e.g. ${material.type.replace( 'Material', 'NodeMaterial' )}` : ''}` );
+
+	}
+
+	if ( ! probe || ( probe as LocalCubemap ).isNodeLocalCubemap !== true ) {
+
+		const webgl = !! probe && ( probe as { isLocalCubemap?: boolean } ).isLocalCubemap === true;
+		fail( WHERE, webgl ? 'probe is a LocalCubemap of the main entry (WebGLRenderer); make it with LocalCubemap from three-local-cubemap/webgpu' : `probe must be a LocalCubemap, got ${describeValue( probe )}` );
+
+	}
+
+	if ( options === null || typeof options !== 'object' ) fail( WHERE, `options must be an object, got ${describeValue( options )}` );
+	assertKnownKeys( WHERE, 'options', options, KNOWN_OPTIONS );
+	const reflections = options.reflections ?? true;
+	if ( typeof reflections !== 'boolean' ) fail( WHERE, `option reflections must be a boolean, got ${describeValue( reflections )}` );
+	if ( options.shadows !== undefined && ( ! Array.isArray( options.shadows ) || options.shadows.length > 0 ) ) {
+
+		fail( WHERE, 'option shadows: soft shadows are not in the WebGPU entry yet; use the main entry (WebGLRenderer) for them' );
+
+	}
+
+	if ( options.refraction !== undefined && options.refraction !== null ) fail( WHERE, 'option refraction: refraction is not in the WebGPU entry yet; use the main entry (WebGLRenderer) for it' );
+
+	if ( bindings.has( material ) ) removeLocalCubemap( material );
+
+	const target = material as unknown as EnvNoded;
+	const binding: Binding = {
+		probe,
+		kind,
+		reflections,
+		envNode: target.envNode,
+		ownEnvNode: Object.prototype.hasOwnProperty.call( material, 'envNode' ),
+		// The first capture makes the PMREM a PBR material bound before it was waiting for.
+		onCapture: () => {
+
+			if ( ! reflections || kind !== 'physical' || target.envNode !== binding.envNode ) return;
+			const envNode = environmentFor( binding );
+			if ( envNode ) {
+
+				target.envNode = envNode;
+				material.needsUpdate = true;
+
+			}
+
+		},
+		onDispose: () => {
+
+			console.warn( `three-local-cubemap: ${WHERE}: the probe was disposed with a ${material.type} still bound; unbound it (removeLocalCubemap) so it renders as before instead of sampling freed textures` );
+			removeLocalCubemap( material );
+
+		},
+		onMaterialDispose: () => removeLocalCubemap( material ),
+	};
+
+	const envNode = environmentFor( binding );
+	if ( envNode ) target.envNode = envNode;
+	bindings.set( material, binding );
+	probe.addEventListener( 'capture', binding.onCapture );
+	probe.addEventListener( 'dispose', binding.onDispose );
+	material.addEventListener( 'dispose', binding.onMaterialDispose );
+	material.needsUpdate = true;
+	return material;
+
+}
+
+/** Undoes applyLocalCubemap(): the material's envNode is what it was before. */
+export function removeLocalCubemap<T extends Material>( material: T ): T {
+
+	const binding = bindings.get( material );
+	if ( ! binding ) return material;
+
+	const target = material as unknown as EnvNoded;
+	if ( binding.ownEnvNode ) target.envNode = binding.envNode;
+	else delete ( target as { envNode?: Node | null } ).envNode;
+	binding.probe.removeEventListener( 'capture', binding.onCapture );
+	binding.probe.removeEventListener( 'dispose', binding.onDispose );
+	material.removeEventListener( 'dispose', binding.onMaterialDispose );
+	bindings.delete( material );
+	material.needsUpdate = true;
+	return material;
+
+}
+
+/** The probe a material is bound to, or null. */
+export function getLocalCubemap( material: Material ): LocalCubemap | null {
+
+	return bindings.get( material )?.probe ?? null;
+
+}

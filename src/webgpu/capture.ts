@@ -1,0 +1,88 @@
+import {
+	CubeCamera, CubeTexture, PMREMGenerator,
+	type CubeRenderTarget, type Layers, type Object3D, type Texture, type Vector3, type WebGPURenderer,
+} from 'three/webgpu';
+
+/** What a bake reads of its probe. */
+export interface NodeCaptureSource {
+	readonly position: Vector3;
+	readonly near: number;
+	readonly far: number;
+	/** The cube-texture node every bound material samples through: swapped for a stand-in during the bake. */
+	readonly textureNode: { value: Texture };
+}
+
+/**
+ * The capture pipeline of one probe on WebGPURenderer: the cube camera, the feedback stand-in, and
+ * the probe's own PMREM for PBR node materials. (The WebGL entry's alpha pass and coverage copy for
+ * soft shadows are not here yet: see the README's feature table.) Owns what it makes.
+ */
+export class NodeProbeCapture {
+
+	/** The probe's own PMREM (what PBR node materials sample), after the first bake. */
+	pmremTarget: CubeRenderTarget | null = null;
+	private cubeCamera: CubeCamera | null = null;
+	private placeholder: CubeTexture | null = null;
+
+	constructor( private readonly target: CubeRenderTarget, private readonly source: NodeCaptureSource ) {}
+
+	/** One bake: the six faces (mipmaps rebuilt by the renderer after the last), then the PMREM. */
+	bake( renderer: WebGPURenderer, scene: Object3D, layers: Layers | undefined ): void {
+
+		const target = this.target;
+		const camera = this.cubeCamera ??= new CubeCamera( this.source.near, this.source.far, target as never );
+		camera.position.copy( this.source.position );
+		for ( const face of camera.children ) face.layers.mask = layers ? layers.mask : 1;
+		camera.updateMatrixWorld( true );
+
+		// Materials sampling the cubemap being rendered into would be a feedback loop: they sample
+		// a black stand-in meanwhile. It matches the cubemap in what the shader depends on (the
+		// render-target flag picks the x flip, type and filters are in the node's cache key), so
+		// no material is built differently for the capture.
+		const placeholder = this.placeholder ??= createPlaceholder( target.texture );
+		const textureNode = this.source.textureNode;
+		const sampled = textureNode.value;
+		textureNode.value = placeholder;
+
+		try {
+
+			camera.update( renderer as never, scene );
+
+		} finally {
+
+			textureNode.value = sampled;
+
+		}
+
+		const generator = new PMREMGenerator( renderer );
+		this.pmremTarget = generator.fromCubemap( target.texture, this.pmremTarget );
+		generator.dispose();
+
+	}
+
+	/** Frees everything the pipeline made (not the probe's render target). */
+	dispose(): void {
+
+		this.pmremTarget?.dispose();
+		this.pmremTarget = null;
+		this.placeholder?.dispose();
+		this.placeholder = null;
+		this.cubeCamera = null;
+
+	}
+
+}
+
+/** An empty cube texture like `texture` (three's PMREMNode makes its default the same way): the GPU gives it black texels. */
+function createPlaceholder( texture: CubeTexture ): CubeTexture {
+
+	const placeholder = new CubeTexture();
+	placeholder.isRenderTargetTexture = texture.isRenderTargetTexture;
+	placeholder.type = texture.type;
+	placeholder.minFilter = texture.minFilter;
+	placeholder.magFilter = texture.magFilter;
+	placeholder.generateMipmaps = false;
+	placeholder.name = 'LocalCubemap capture stand-in';
+	return placeholder;
+
+}
