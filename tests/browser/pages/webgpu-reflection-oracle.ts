@@ -1,0 +1,111 @@
+// The reflection oracle on WebGPURenderer (WebGL2 backend): the same scene, CPU trace and judge as
+// the WebGL page (reflectionOracleScene.ts), node materials bound with three-local-cubemap/webgpu.
+// Negative controls: three's plain envMap, and three's own getParallaxCorrectNormal (C tied to the
+// box centre; axis-aligned boxes only, as it knows no box orientation).
+import { LinearSRGBColorSpace, Mesh, MixOperation, NoToneMapping, Scene, SphereGeometry, UnsignedByteType, Vector3, type Material } from 'three';
+import {
+	MeshBasicNodeMaterial, MeshLambertNodeMaterial, MeshPhongNodeMaterial, MeshPhysicalNodeMaterial, MeshStandardNodeMaterial,
+	RenderTarget, WebGPURenderer, type Node,
+} from 'three/webgpu';
+import { cubeTexture, getParallaxCorrectNormal, pmremTexture, reflectVector, uniform } from 'three/tsl';
+import { LocalCubemap, applyLocalCubemap } from 'three-local-cubemap/webgpu';
+import { buildWalls } from './checkerRoomWalls.js';
+import type { OracleMaterial } from './reflection-oracle.js';
+import {
+	HEIGHT, SPHERE_RADIUS, WIDTH, oracleCamera, oracleProbeBox, oracleRoom, paintCubeTexture, scoreReflection, type OracleResult,
+} from './reflectionOracleScene.js';
+
+export interface NodeReflectionVariant {
+	material: OracleMaterial;
+	source: 'capture' | 'cubeTexture';
+	/** package: applyLocalCubemap; plain: the probe's texture as envMap; threeParallax: getParallaxCorrectNormal. */
+	correction: 'package' | 'plain' | 'threeParallax';
+	oriented: boolean;
+}
+
+declare global {
+	interface Window { runNodeReflectionOracle: ( variant: NodeReflectionVariant ) => Promise<OracleResult> }
+}
+
+const renderer = new WebGPURenderer( { forceWebGL: true, antialias: false } );
+renderer.setPixelRatio( 1 );
+renderer.setSize( WIDTH, HEIGHT );
+renderer.outputColorSpace = LinearSRGBColorSpace;
+renderer.toneMapping = NoToneMapping;
+document.body.appendChild( renderer.domElement );
+
+/** The WebGL page's mirrors, as node materials. */
+function createMirror( kind: OracleMaterial ): Material {
+
+	switch ( kind ) {
+
+		case 'basic': return new MeshBasicNodeMaterial( { color: 0xffffff } );
+		case 'lambert': return new MeshLambertNodeMaterial( { color: 0xffffff, combine: MixOperation, reflectivity: 1 } );
+		case 'phong': return new MeshPhongNodeMaterial( { color: 0xffffff, combine: MixOperation, reflectivity: 1, specular: 0x000000 } );
+		case 'standard': return new MeshStandardNodeMaterial( { color: 0xffffff, metalness: 1, roughness: 0 } );
+		case 'physical': return new MeshPhysicalNodeMaterial( { color: 0xffffff, metalness: 1, roughness: 0 } );
+
+	}
+
+}
+
+window.runNodeReflectionOracle = async ( variant ) => {
+
+	const { matrix, room, probeWorld, sphereWorld } = oracleRoom( variant.oriented );
+	const scene = new Scene();
+	const walls = buildWalls( room );
+	scene.add( ...walls );
+
+	const { box, boxMatrix } = oracleProbeBox( variant.oriented, matrix );
+	const painted = variant.source === 'cubeTexture' ? paintCubeTexture( room, probeWorld, 128 ) : undefined;
+	const probe = new LocalCubemap( { position: probeWorld, box, boxMatrix, resolution: 256, texture: painted } );
+	if ( variant.source === 'capture' ) probe.capture( renderer, scene );
+
+	const material = createMirror( variant.material );
+	const pbr = variant.material === 'standard' || variant.material === 'physical';
+	const environment = pbr ? probe.environmentTexture : probe.texture;
+	if ( ! environment ) throw new Error( 'the probe has no environment to sample' );
+	const holder = material as unknown as { envMap: unknown; envNode: Node | null };
+	if ( variant.correction === 'package' ) applyLocalCubemap( material, probe );
+	else if ( variant.correction === 'plain' ) holder.envMap = environment;
+	else {
+
+		if ( variant.oriented ) throw new Error( 'getParallaxCorrectNormal takes an axis-aligned box only' );
+		const size = uniform( box.getSize( new Vector3() ) );
+		const centre = uniform( box.getCenter( new Vector3() ) );
+		const direction = getParallaxCorrectNormal( reflectVector, size, centre );
+		holder.envNode = ( pbr ? pmremTexture( environment, direction ) : cubeTexture( environment, direction ) ) as unknown as Node;
+
+	}
+
+	const sphere = new Mesh( new SphereGeometry( SPHERE_RADIUS, 128, 64 ), material );
+	sphere.position.copy( sphereWorld );
+	scene.add( sphere );
+	const camera = oracleCamera( matrix, sphereWorld );
+
+	// Into an 8-bit target (linear, no tone mapping, as the WebGL page's canvas), read back bottom row first.
+	const target = new RenderTarget( WIDTH, HEIGHT, { type: UnsignedByteType } );
+	renderer.setRenderTarget( target );
+	renderer.render( scene, camera );
+	renderer.setRenderTarget( null );
+	const pixels = new Uint8Array( await renderer.readRenderTargetPixelsAsync( target, 0, 0, WIDTH, HEIGHT ) as Uint8Array );
+	const result = scoreReflection( pixels, camera, room );
+
+	for ( const wall of walls ) {
+
+		wall.geometry.dispose();
+		( wall.material as Material ).dispose();
+
+	}
+
+	sphere.geometry.dispose();
+	material.dispose();
+	probe.dispose();
+	painted?.dispose();
+	target.dispose();
+	return result;
+
+};
+
+await renderer.init();
+document.title = 'ready';
