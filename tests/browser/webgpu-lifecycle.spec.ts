@@ -1,0 +1,35 @@
+// three-local-cubemap/webgpu's lifecycle on WebGPURenderer: probe moves are uniforms (no build, no
+// program), removeLocalCubemap restores the image exactly, disposing returns the memory.
+import { expect, test } from '@playwright/test';
+import { watchPage } from './support/page.js';
+import type { NodeLifecycleResult } from './pages/webgpu-lifecycle.js';
+
+test( 'webgpu lifecycle: moves recompile nothing, restore is exact, dispose returns renderer.info.memory', async ( { page } ) => {
+
+	const problems = await watchPage( page );
+	await page.goto( '/tests/browser/pages/webgpu-lifecycle.html' );
+	await page.waitForFunction( () => document.title === 'ready' );
+	const r = await page.evaluate( () => window.runNodeLifecycle() ) as NodeLifecycleResult;
+	console.log( `programs bound ${r.programsBound}, after move and turn ${r.programsMoved}; builds ${r.buildsBound} → ${r.buildsMoved}; image change by the move ${r.moveChange.toFixed( 2 )}, by the turn ${r.turnChange.toFixed( 2 )}, after restore ${r.restoreChange.toFixed( 3 )}` );
+	console.log( `uniform buffers after three more bind/unbind cycles: ${r.uniformBuffersPerCycle.join( ', ' )}` );
+	console.log( `memory before ${JSON.stringify( r.memoryBefore )}` );
+	console.log( `memory after  ${JSON.stringify( r.memoryAfter )}` );
+
+	expect( problems.errors ).toEqual( [] );
+	expect( r.buildsBound, 'the five bound materials were built' ).toBeGreaterThanOrEqual( 5 );
+	expect( r.buildsMoved, 'no node build after the moves' ).toBe( r.buildsBound );
+	expect( r.programsMoved, 'no program after the moves' ).toBe( r.programsBound );
+	// The moves reach the image (the uniforms flow), and unbinding gives the image of before.
+	expect( r.moveChange ).toBeGreaterThan( 0.5 );
+	expect( r.turnChange ).toBeGreaterThan( 0.2 );
+	expect( r.restoreChange ).toBe( 0 );
+	expect( r.uniformBuffersPerCycle[ 2 ], 'nothing grows per bind/unbind cycle' ).toBe( r.uniformBuffersPerCycle[ 0 ] );
+	expect( r.disposeWarnings ).toBe( 1 );
+	expect( r.unboundOnDispose ).toBe( true );
+	for ( const key of [ 'textures', 'texturesSize', 'renderTargets', 'geometries', 'attributes', 'attributesSize' ] ) {
+
+		expect( r.memoryAfter[ key ], key ).toBe( r.memoryBefore[ key ] );
+
+	}
+
+} );
