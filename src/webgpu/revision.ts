@@ -1,4 +1,6 @@
-import { REVISION } from 'three/webgpu';
+// `three`'s REVISION: the same package as three/webgpu, and importable where three/webgpu of an old
+// release is not (r170's build needs a browser global at import).
+import { REVISION } from 'three';
 import { fail } from '../utils/validation.js';
 
 /**

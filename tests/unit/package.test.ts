@@ -106,10 +106,6 @@ describe( 'the packed package', () => {
 		`;
 		writeFileSync( join( app, 'consumer.ts' ), consumer );
 		writeFileSync( join( app, 'consumer.mjs' ), consumer.replace( / as never/g, '' ).replace( 'const ok: boolean', 'const ok' ) );
-		writeFileSync( join( app, 'tsconfig.json' ), JSON.stringify( {
-			compilerOptions: { target: 'ES2022', module: 'NodeNext', moduleResolution: 'NodeNext', strict: true, noEmit: true, skipLibCheck: false, types: [] },
-			files: [ 'consumer.ts' ],
-		} ) );
 
 		const out = execFileSync( 'node', [ 'consumer.mjs' ], { cwd: app, encoding: 'utf8' } );
 		expect( JSON.parse( out.trim() ) ).toEqual( { ok: true } );
@@ -122,6 +118,32 @@ describe( 'the packed package', () => {
 			console.log( JSON.stringify( { same: file === localcubemap_pars_fragment } ) );
 		` );
 		expect( JSON.parse( execFileSync( 'node', [ 'glsl.mjs' ], { cwd: app, encoding: 'utf8' } ).trim() ) ).toEqual( { same: true } );
+		// The WebGPU entry (three r187 and later): imports by name, makes a probe and a node material binding, type-checks.
+		const consumerFiles = [ 'consumer.ts' ];
+		if ( Number( THREE_REVISION ) >= 187 ) {
+
+			const webgpu = `
+				import { Box3, Vector3 } from 'three';
+				import { MeshStandardNodeMaterial, MeshBasicNodeMaterial } from 'three/webgpu';
+				import { LocalCubemap, applyLocalCubemap, removeLocalCubemap, localCubemapCorrectDirection, WEBGPU_MIN_REVISION } from 'three-local-cubemap/webgpu';
+				const probe = new LocalCubemap( { position: new Vector3( 0, 1, 0 ), box: new Box3( new Vector3( -2, 0, -2 ), new Vector3( 2, 3, 2 ) ), resolution: 16 } );
+				const material = applyLocalCubemap( new MeshBasicNodeMaterial(), probe );
+				const bound: boolean = material.envNode !== null;
+				removeLocalCubemap( applyLocalCubemap( new MeshStandardNodeMaterial(), probe ) );
+				const ok: boolean = bound && typeof localCubemapCorrectDirection === 'function' && WEBGPU_MIN_REVISION === 187;
+				console.log( JSON.stringify( { ok } ) );
+			`;
+			writeFileSync( join( app, 'webgpu-consumer.ts' ), webgpu );
+			writeFileSync( join( app, 'webgpu-consumer.mjs' ), webgpu.replace( /: boolean/g, '' ) );
+			expect( JSON.parse( execFileSync( 'node', [ 'webgpu-consumer.mjs' ], { cwd: app, encoding: 'utf8' } ).trim() ) ).toEqual( { ok: true } );
+			consumerFiles.push( 'webgpu-consumer.ts' );
+
+		}
+
+		writeFileSync( join( app, 'tsconfig.json' ), JSON.stringify( {
+			compilerOptions: { target: 'ES2022', module: 'NodeNext', moduleResolution: 'NodeNext', strict: true, noEmit: true, skipLibCheck: false, types: [] },
+			files: consumerFiles,
+		} ) );
 		const tsc = spawnSync( 'node', [ join( ROOT, 'node_modules/typescript/bin/tsc' ), '-p', 'tsconfig.json' ], { cwd: app, encoding: 'utf8' } );
 		expect( `${tsc.stdout}${tsc.stderr}`, 'tsc of the consumer, declarations included' ).toBe( '' );
 		expect( tsc.status ).toBe( 0 );
