@@ -64,6 +64,7 @@ export interface LocalCubemapShadowUniforms {
 }
 
 const WHERE = 'LocalCubemap';
+const OPTION_KEYS = [ 'position', 'box', 'boxMatrix', 'resolution', 'type', 'texture', 'near', 'far' ] as const;
 
 function isCubeRenderTarget( value: unknown ): value is WebGLCubeRenderTarget {
 
@@ -132,7 +133,7 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 
 		super();
 
-		const shape = resolveProbeShape( WHERE, options );
+		const shape = resolveProbeShape( WHERE, options, OPTION_KEYS );
 		this.position = shape.position;
 		this.box = shape.box;
 		this.boxMatrix = shape.boxMatrix;

@@ -7,6 +7,7 @@ import { assertFiniteVector, assertInvertibleMatrix, assertKnownKeys, assertVali
  * validated in one place so the two give the same errors for the same mistakes.
  */
 
+/** The options every probe knows. */
 export const PROBE_OPTION_KEYS = [ 'position', 'box', 'boxMatrix', 'resolution', 'type', 'texture', 'near', 'far' ] as const;
 const CAPTURE_KEYS = [ 'layers', 'bounces' ] as const;
 
@@ -18,11 +19,14 @@ export interface ProbeShape {
 	far: number;
 }
 
-/** The probe's geometry and clip planes from its options (copies, validated); the texture is the caller's. */
-export function resolveProbeShape( where: string, options: { position: Vector3; box: Box3; boxMatrix?: Matrix4; near?: number; far?: number } ): ProbeShape {
+/**
+ * The probe's geometry and clip planes from its options (copies, validated); the texture is the
+ * caller's. `keys`: the options the caller's probe knows (an entry may know more than these).
+ */
+export function resolveProbeShape( where: string, options: { position: Vector3; box: Box3; boxMatrix?: Matrix4; near?: number; far?: number }, keys: readonly string[] = PROBE_OPTION_KEYS ): ProbeShape {
 
 	if ( ! options || typeof options !== 'object' ) fail( where, `options must be an object with position and box, got ${describeValue( options )}` );
-	assertKnownKeys( where, 'options', options, PROBE_OPTION_KEYS );
+	assertKnownKeys( where, 'options', options, keys );
 
 	assertFiniteVector( where, 'position', options.position );
 	assertValidBox( where, options.box );
