@@ -61,4 +61,11 @@ export const EXAMPLES: ExampleEntry[] = [
 		testFrames: 2,
 		pixelBudget: 0.002,
 	},
+	{
+		name: 'webgpu',
+		title: 'WebGPURenderer: reflections with node materials',
+		description: 'The reflections room on WebGPURenderer (WebGPU, or its WebGL2 backend): node materials bound with three-local-cubemap/webgpu; toggle the correction, resize the box.',
+		testFrames: 3,
+		pixelBudget: 0.002,
+	},
 ];
