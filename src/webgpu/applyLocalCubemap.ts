@@ -1,5 +1,5 @@
 import type { Material, Node, Texture } from 'three/webgpu';
-import { Fn, normalWorld, pmremTexture, positionWorld, reflectVector } from 'three/tsl';
+import { Fn, dFdx, dFdy, float, int, length, log2, max, min, normalWorld, normalize, pmremTexture, positionWorld, reflectVector, textureSize } from 'three/tsl';
 import { assertKnownKeys, describeValue, fail } from '../utils/validation.js';
 import type { LocalCubemap } from './LocalCubemap.js';
 import { correctDirectionNode } from './probeNodes.js';
@@ -72,10 +72,26 @@ function pbrEnvironmentNode( probe: LocalCubemap, environment: Texture ): Node {
 
 }
 
-/** The corrected lookup of Basic, Lambert and Phong node materials: the probe's cubemap along C → exit point. */
+/**
+ * The mip level of a mirror's lookup in a cubemap of `faceSize` texels (the WebGL chunk's
+ * localCubemapSampleMirror): the GPU's own level follows the longer axis of the pixel's footprint
+ * and blurs a curved mirror far more than the truth; the shorter axis keeps it sharp and still
+ * filters where both axes minify. A face spans 2 units of tangent over its size.
+ */
+export const localCubemapMirrorLevel = /*@__PURE__*/ Fn( ( [ direction, faceSize ]: [ Node<'vec3'>, Node<'float'> ] ) => {
+
+	const d = normalize( direction ).toConst();
+	const footprint = min( length( dFdx( d ) ), length( dFdy( d ) ) ).mul( 0.5 ).mul( faceSize );
+	return max( log2( max( footprint, 1e-8 ) ), 0.0 );
+
+} );
+
+/** The corrected lookup of Basic, Lambert and Phong node materials: the probe's cubemap along C → exit point, at the mirror's level. */
 function basicEnvironmentNode( probe: LocalCubemap ): Node {
 
-	return probe.textureNode.sample( correctDirectionNode( probe.nodes, positionWorld, reflectVector ) ) as unknown as Node;
+	const direction = correctDirectionNode( probe.nodes, positionWorld, reflectVector );
+	const faceSize = float( ( textureSize( probe.textureNode, int( 0 ) ) as unknown as Node<'ivec2'> ).x );
+	return probe.textureNode.sample( direction ).level( localCubemapMirrorLevel( direction, faceSize ) ) as unknown as Node;
 
 }
 

@@ -12,6 +12,6 @@ export { LocalCubemapUniforms } from '../probe/LocalCubemapUniforms.js';
 export type { LocalCubemapState } from '../probe/LocalCubemapUniforms.js';
 export { LocalCubemap } from './LocalCubemap.js';
 export type { LocalCubemapOptions, CaptureOptions, LocalCubemapEventMap } from './LocalCubemap.js';
-export { applyLocalCubemap, removeLocalCubemap, getLocalCubemap } from './applyLocalCubemap.js';
+export { applyLocalCubemap, removeLocalCubemap, getLocalCubemap, localCubemapMirrorLevel } from './applyLocalCubemap.js';
 export type { LocalCubemapMaterialOptions } from './applyLocalCubemap.js';
 export { WEBGPU_MIN_REVISION } from './revision.js';

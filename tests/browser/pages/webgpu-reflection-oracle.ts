@@ -7,8 +7,8 @@ import {
 	MeshBasicNodeMaterial, MeshLambertNodeMaterial, MeshPhongNodeMaterial, MeshPhysicalNodeMaterial, MeshStandardNodeMaterial,
 	RenderTarget, WebGPURenderer, type Node,
 } from 'three/webgpu';
-import { cubeTexture, getParallaxCorrectNormal, pmremTexture, reflectVector, uniform } from 'three/tsl';
-import { LocalCubemap, applyLocalCubemap } from 'three-local-cubemap/webgpu';
+import { cubeTexture, getParallaxCorrectNormal, pmremTexture, positionWorld, reflectVector, uniform } from 'three/tsl';
+import { LocalCubemap, applyLocalCubemap, correctDirectionNode } from 'three-local-cubemap/webgpu';
 import { buildWalls } from './checkerRoomWalls.js';
 import type { OracleMaterial } from './reflection-oracle.js';
 import {
@@ -18,8 +18,12 @@ import {
 export interface NodeReflectionVariant {
 	material: OracleMaterial;
 	source: 'capture' | 'cubeTexture';
-	/** package: applyLocalCubemap; plain: the probe's texture as envMap; threeParallax: getParallaxCorrectNormal. */
-	correction: 'package' | 'plain' | 'threeParallax';
+	/**
+	 * package: applyLocalCubemap; plain: the probe's texture as envMap; threeParallax:
+	 * getParallaxCorrectNormal; implicitLevel (Basic, Lambert, Phong): the package's corrected
+	 * direction at the GPU's own mip level, without the mirror level.
+	 */
+	correction: 'package' | 'plain' | 'threeParallax' | 'implicitLevel';
 	oriented: boolean;
 }
 
@@ -68,6 +72,12 @@ window.runNodeReflectionOracle = async ( variant ) => {
 	const holder = material as unknown as { envMap: unknown; envNode: Node | null };
 	if ( variant.correction === 'package' ) applyLocalCubemap( material, probe );
 	else if ( variant.correction === 'plain' ) holder.envMap = environment;
+	else if ( variant.correction === 'implicitLevel' ) {
+
+		if ( pbr ) throw new Error( 'PBR materials read the PMREM, which the mirror level does not touch' );
+		holder.envNode = probe.textureNode.sample( correctDirectionNode( probe.nodes, positionWorld, reflectVector ) ) as unknown as Node;
+
+	}
 	else {
 
 		if ( variant.oriented ) throw new Error( 'getParallaxCorrectNormal takes an axis-aligned box only' );
