@@ -1,6 +1,6 @@
 import {
-	CubeCamera, CubeTexture, PMREMGenerator,
-	type CubeRenderTarget, type Layers, type Object3D, type Texture, type Vector3, type WebGPURenderer,
+	Color, CubeCamera, CubeRenderTarget, PMREMGenerator, Scene,
+	type CubeTexture, type Layers, type Object3D, type Texture, type Vector3, type WebGPURenderer,
 } from 'three/webgpu';
 
 /** What a bake reads of its probe. */
@@ -22,7 +22,7 @@ export class NodeProbeCapture {
 	/** The probe's own PMREM (what PBR node materials sample), after the first bake. */
 	pmremTarget: CubeRenderTarget | null = null;
 	private cubeCamera: CubeCamera | null = null;
-	private placeholder: CubeTexture | null = null;
+	private placeholder: CubeRenderTarget | null = null;
 
 	constructor( private readonly target: CubeRenderTarget, private readonly source: NodeCaptureSource ) {}
 
@@ -39,10 +39,10 @@ export class NodeProbeCapture {
 		// a black stand-in meanwhile. It matches the cubemap in what the shader depends on (the
 		// render-target flag picks the x flip, type and filters are in the node's cache key), so
 		// no material is built differently for the capture.
-		const placeholder = this.placeholder ??= createPlaceholder( target.texture );
+		const placeholder = this.placeholder ??= createPlaceholder( renderer, target.texture );
 		const textureNode = this.source.textureNode;
 		const sampled = textureNode.value;
-		textureNode.value = placeholder;
+		textureNode.value = placeholder.texture;
 
 		try {
 
@@ -73,16 +73,28 @@ export class NodeProbeCapture {
 
 }
 
-/** An empty cube texture like `texture` (three's PMREMNode makes its default the same way): the GPU gives it black texels. */
-function createPlaceholder( texture: CubeTexture ): CubeTexture {
+/**
+ * A 1×1 cube render target like `texture` (its render-target flag, type and filters), cleared to
+ * opaque black once: being rendered into, three frees it on dispose() (a render-target texture
+ * never rendered into is not tracked for disposal).
+ */
+function createPlaceholder( renderer: WebGPURenderer, texture: CubeTexture ): CubeRenderTarget {
 
-	const placeholder = new CubeTexture();
-	placeholder.isRenderTargetTexture = texture.isRenderTargetTexture;
-	placeholder.type = texture.type;
-	placeholder.minFilter = texture.minFilter;
-	placeholder.magFilter = texture.magFilter;
-	placeholder.generateMipmaps = false;
-	placeholder.name = 'LocalCubemap capture stand-in';
+	const placeholder = new CubeRenderTarget( 1, { type: texture.type, minFilter: texture.minFilter, magFilter: texture.magFilter, generateMipmaps: false, depthBuffer: false } );
+	placeholder.texture.name = 'LocalCubemap capture stand-in';
+	const clearColor = renderer.getClearColor( new Color() );
+	const clearAlpha = renderer.getClearAlpha();
+	renderer.setClearColor( 0x000000, 1 );
+	try {
+
+		new CubeCamera( 0.1, 1, placeholder as never ).update( renderer as never, new Scene() );
+
+	} finally {
+
+		renderer.setClearColor( clearColor, clearAlpha );
+
+	}
+
 	return placeholder;
 
 }

@@ -15,7 +15,10 @@ test( 'webgpu lifecycle: moves recompile nothing, restore is exact, dispose retu
 	console.log( `memory before ${JSON.stringify( r.memoryBefore )}` );
 	console.log( `memory after  ${JSON.stringify( r.memoryAfter )}` );
 
+	console.log( `GL errors of a capture seeing the bound materials: [${r.feedbackErrors}]; with a mesh sampling the cubemap itself (control): [${r.controlErrors}]` );
 	expect( problems.errors ).toEqual( [] );
+	expect( r.feedbackErrors, 'no feedback loop: bound materials sample a stand-in during the capture' ).toEqual( [] );
+	expect( r.controlErrors.length, 'the control (no stand-in) does form the loop' ).toBeGreaterThan( 0 );
 	expect( r.buildsBound, 'the five bound materials were built' ).toBeGreaterThanOrEqual( 5 );
 	expect( r.buildsMoved, 'no node build after the moves' ).toBe( r.buildsBound );
 	expect( r.programsMoved, 'no program after the moves' ).toBe( r.programsBound );

@@ -6,7 +6,7 @@ import {
 	MeshBasicNodeMaterial, MeshLambertNodeMaterial, MeshPhongNodeMaterial, MeshPhysicalNodeMaterial, MeshStandardNodeMaterial,
 	PerspectiveCamera, RenderTarget, WebGPURenderer,
 } from 'three/webgpu';
-import { vec3 } from 'three/tsl';
+import { cubeTexture, vec3 } from 'three/tsl';
 import { LocalCubemap, applyLocalCubemap, getLocalCubemap, removeLocalCubemap } from 'three-local-cubemap/webgpu';
 import { buildWalls } from './checkerRoomWalls.js';
 
@@ -26,6 +26,9 @@ export interface NodeLifecycleResult {
 	restoreChange: number;
 	/** renderer.info.memory.uniformBuffers after each of three more bind/unbind cycles. */
 	uniformBuffersPerCycle: number[];
+	/** GL errors of a capture seeing the bound materials (none: they sample a stand-in), and of the control (a mesh sampling the texture itself). */
+	feedbackErrors: number[];
+	controlErrors: number[];
 	/** What disposing a probe with a material still bound did. */
 	disposeWarnings: number;
 	unboundOnDispose: boolean;
@@ -120,6 +123,31 @@ window.runNodeLifecycle = async () => {
 	}
 
 	const bound = await snapshot( scene, camera, target );
+
+	// A capture that sees bound materials: they sample a stand-in meanwhile (no feedback loop),
+	// while a mesh sampling the probe's texture through a node of its own is the control.
+	const gl = ( renderer.backend as unknown as { gl: WebGL2RenderingContext } ).gl;
+	const glErrors = () => {
+
+		const errors: number[] = [];
+		for ( let e = gl.getError(); e !== gl.NO_ERROR && errors.length < 8; e = gl.getError() ) errors.push( e );
+		return errors;
+
+	};
+
+	glErrors();
+	probe.capture( renderer, scene );
+	const feedbackErrors = glErrors();
+	const control = new Mesh( geometry, new MeshBasicNodeMaterial( { envNode: cubeTexture( probe.texture ) } ) );
+	control.position.set( 0, 0.6, 0 );
+	scene.add( control );
+	probe.capture( renderer, scene );
+	const controlErrors = glErrors();
+	scene.remove( control );
+	( control.material as Material ).dispose();
+	probe.capture( renderer, scene ); // the cubemap as it should be again (without the control's garbage)
+	glErrors();
+	await snapshot( scene, camera, target );
 	const programsBound = renderer.info.memory.programs;
 	const buildsBound = builds;
 
@@ -186,7 +214,7 @@ window.runNodeLifecycle = async () => {
 	return {
 		memoryBefore, memoryAfter, programsBound, programsMoved, buildsBound, buildsMoved,
 		moveChange: meanChange( bound, moved ), turnChange: meanChange( moved, turned ), restoreChange: meanChange( plain, restored ),
-		disposeWarnings, unboundOnDispose, uniformBuffersPerCycle,
+		disposeWarnings, unboundOnDispose, uniformBuffersPerCycle, feedbackErrors, controlErrors,
 	};
 
 };
