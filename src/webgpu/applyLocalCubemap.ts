@@ -29,7 +29,7 @@ interface Binding {
 	onMaterialDispose: () => void;
 }
 
-type EnvNoded = Material & { envNode: Node | null; isNodeMaterial?: boolean };
+type EnvNoded = Material & { envNode: Node | null };
 
 const WHERE = 'applyLocalCubemap (webgpu)';
 const KNOWN_OPTIONS = [ 'reflections', 'shadows', 'refraction' ] as const;
@@ -37,7 +37,8 @@ const bindings = new WeakMap<Material, Binding>();
 
 function kindOf( material: Material ): Kind | null {
 
-	// Node materials carry the flags of the material they stand for (setDefaultValues copies them).
+	// Node materials carry the flags of the material they stand for (setDefaultValues copies them);
+	// the plain materials have them of course.
 	const m = material as unknown as Record<string, unknown>;
 	if ( m.isMeshStandardMaterial === true ) return 'physical'; // MeshPhysicalNodeMaterial too
 	if ( m.isMeshPhongMaterial === true ) return 'phong';
@@ -107,7 +108,8 @@ function environmentFor( binding: Binding ): Node | null {
 /**
  * Gives a node material (MeshBasicNodeMaterial, MeshLambertNodeMaterial, MeshPhongNodeMaterial,
  * MeshStandardNodeMaterial, MeshPhysicalNodeMaterial) parallax-corrected reflections of a probe
- * of this entry, through `material.envNode`. The probe's moves are uniforms: no rebuild. A PBR
+ * of this entry, through `material.envNode`. The plain materials of those kinds work too:
+ * WebGPURenderer converts a material at each build, copying its properties, envNode included. The probe's moves are uniforms: no rebuild. A PBR
  * material bound before the probe's first capture gets its envNode at that capture (one build).
  */
 export function applyLocalCubemap<T extends Material>( material: T, probe: LocalCubemap, options: LocalCubemapMaterialOptions = {} ): T {
@@ -115,9 +117,9 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 	assertWebGPURevision( WHERE );
 	if ( ! material || ( material as Material ).isMaterial !== true ) fail( WHERE, `material must be a THREE.Material, got ${describeValue( material )}` );
 	const kind = kindOf( material );
-	if ( ( material as unknown as EnvNoded ).isNodeMaterial !== true || kind === null ) {
+	if ( kind === null ) {
 
-		fail( WHERE, `${material.type} cannot be extended; use MeshBasicNodeMaterial, MeshLambertNodeMaterial, MeshPhongNodeMaterial, MeshStandardNodeMaterial or MeshPhysicalNodeMaterial (from three/webgpu)${kind !== null ? `, e.g. ${material.type.replace( 'Material', 'NodeMaterial' )}` : ''}` );
+		fail( WHERE, `${material.type} cannot be extended; use MeshBasicNodeMaterial, MeshLambertNodeMaterial, MeshPhongNodeMaterial, MeshStandardNodeMaterial or MeshPhysicalNodeMaterial (from three/webgpu), or the plain materials of those five kinds, which WebGPURenderer converts` );
 
 	}
 

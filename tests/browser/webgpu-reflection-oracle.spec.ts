@@ -14,6 +14,9 @@ const CASES: Array<Omit<NodeReflectionVariant, 'correction'>> = [
 	{ material: 'lambert', source: 'capture', oriented: false },
 	{ material: 'phong', source: 'capture', oriented: true },
 	{ material: 'physical', source: 'capture', oriented: false },
+	// Plain three.js materials, which WebGPURenderer converts to node materials at each build.
+	{ material: 'basic', source: 'capture', oriented: true, converted: true },
+	{ material: 'standard', source: 'capture', oriented: false, converted: true },
 ];
 
 test( 'reflection oracle on WebGPURenderer: node materials, captured and loaded cubemaps, oriented boxes', async ( { page } ) => {
@@ -26,12 +29,12 @@ test( 'reflection oracle on WebGPURenderer: node materials, captured and loaded 
 
 	for ( const c of CASES ) {
 
-		const name = `${c.material}, ${c.source === 'capture' ? 'captured render target' : 'loaded CubeTexture'}${c.oriented ? ', oriented box' : ''}`;
+		const name = `${c.converted ? 'plain ' : ''}${c.material}, ${c.source === 'capture' ? 'captured render target' : 'loaded CubeTexture'}${c.oriented ? ', oriented box' : ''}`;
 		const corrected = await run( { ...c, correction: 'package' } );
 		const plain = await run( { ...c, correction: 'plain' } );
 		// The extra controls where they say something new (Lambert and Physical share Basic's and Standard's lookups).
-		const three = c.oriented || [ 'lambert', 'physical' ].includes( c.material ) ? null : await run( { ...c, correction: 'threeParallax' } );
-		const mirror = c.source === 'capture' && [ 'basic', 'phong' ].includes( c.material );
+		const three = c.oriented || c.converted || [ 'lambert', 'physical' ].includes( c.material ) ? null : await run( { ...c, correction: 'threeParallax' } );
+		const mirror = c.source === 'capture' && ! c.converted && [ 'basic', 'phong' ].includes( c.material );
 		const implicit = mirror ? await run( { ...c, correction: 'implicitLevel' } ) : null;
 		const error = ( r: OracleResult ) => `${r.supersampledError.toFixed( 2 )}/255`;
 		console.log( `${name}: corrected ${( corrected.fraction * 100 ).toFixed( 1 )}% of ${corrected.considered} (supersampled error ${error( corrected )}), plain envMap ${( plain.fraction * 100 ).toFixed( 1 )}% (${error( plain )})` +

@@ -1,7 +1,7 @@
 // three-local-cubemap/webgpu in Node: the same options and errors as the main entry, the clear
-// refusals of what this entry does not take (plain materials, WebGL probes, shadows, refraction),
+// refusals of what this entry does not take (other materials, WebGL probes, shadows, refraction),
 // and the three.js revision check. Rendering is tested in the browser (tests/browser/webgpu-*).
-import { Box3, Matrix4, MeshStandardMaterial, REVISION, Vector3 } from 'three';
+import { Box3, Matrix4, MeshBasicMaterial, MeshToonMaterial, REVISION, Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
 import * as WebGL from 'three-local-cubemap';
 import { assertWebGPURevision } from '../../src/webgpu/revision.js';
@@ -94,10 +94,16 @@ describe.runIf( MODERN )( 'the WebGPU LocalCubemap and applyLocalCubemap (three 
 
 	it( 'applyLocalCubemap takes node materials and this entry\'s probes, and says what is not here yet', async () => {
 
-		const { MeshBasicNodeMaterial, MeshStandardNodeMaterial } = await import( 'three/webgpu' );
+		const { MeshBasicNodeMaterial, MeshStandardNodeMaterial, MeshToonNodeMaterial } = await import( 'three/webgpu' );
 		const probe = new WebGPU.LocalCubemap( ok() );
 		const glProbe = new WebGL.LocalCubemap( ok() );
-		expect( () => WebGPU.applyLocalCubemap( new MeshStandardMaterial(), probe ) ).toThrow( /MeshStandardMaterial cannot be extended; use MeshBasicNodeMaterial, .*e\.g\. MeshStandardNodeMaterial/ );
+		expect( () => WebGPU.applyLocalCubemap( new MeshToonMaterial(), probe ) ).toThrow( /MeshToonMaterial cannot be extended; use MeshBasicNodeMaterial, .*or the plain materials of those five kinds/ );
+		expect( () => WebGPU.applyLocalCubemap( new MeshToonNodeMaterial(), probe ) ).toThrow( /MeshToonNodeMaterial cannot be extended/ );
+		// A plain material of a known kind: WebGPURenderer converts it at each build, envNode included.
+		const plain = WebGPU.applyLocalCubemap( new MeshBasicMaterial(), probe );
+		expect( ( plain as unknown as { envNode: unknown } ).envNode ).toBeTruthy();
+		WebGPU.removeLocalCubemap( plain );
+		expect( Object.prototype.hasOwnProperty.call( plain, 'envNode' ) ).toBe( false );
 		expect( () => WebGPU.applyLocalCubemap( new MeshBasicNodeMaterial(), glProbe as never ) ).toThrow( /probe is a LocalCubemap of the main entry \(WebGLRenderer\); make it with LocalCubemap from three-local-cubemap\/webgpu/ );
 		expect( () => WebGPU.applyLocalCubemap( new MeshBasicNodeMaterial(), probe, { reflection: true } as never ) ).toThrow( /options has unknown key "reflection"/ );
 		expect( () => WebGPU.applyLocalCubemap( new MeshStandardNodeMaterial(), probe, { shadows: [ { light: 'sun' } ] } ) ).toThrow( /soft shadows are not in the WebGPU entry yet/ );

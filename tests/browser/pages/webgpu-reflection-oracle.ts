@@ -2,7 +2,7 @@
 // the WebGL page (reflectionOracleScene.ts), node materials bound with three-local-cubemap/webgpu.
 // Negative controls: three's plain envMap, and three's own getParallaxCorrectNormal (C tied to the
 // box centre; axis-aligned boxes only, as it knows no box orientation).
-import { LinearSRGBColorSpace, type CubeTexture, Mesh, MixOperation, NoToneMapping, Scene, SphereGeometry, UnsignedByteType, Vector3, type Material } from 'three';
+import { LinearSRGBColorSpace, type CubeTexture, Mesh, MeshBasicMaterial, MeshStandardMaterial, MixOperation, NoToneMapping, Scene, SphereGeometry, UnsignedByteType, Vector3, type Material } from 'three';
 import {
 	MeshBasicNodeMaterial, MeshLambertNodeMaterial, MeshPhongNodeMaterial, MeshPhysicalNodeMaterial, MeshStandardNodeMaterial,
 	RenderTarget, WebGPURenderer, type Node,
@@ -25,6 +25,8 @@ export interface NodeReflectionVariant {
 	 */
 	correction: 'package' | 'plain' | 'threeParallax' | 'implicitLevel';
 	oriented: boolean;
+	/** The plain three.js material of the kind (WebGPURenderer converts it) instead of the node material. */
+	converted?: boolean;
 }
 
 declare global {
@@ -38,8 +40,16 @@ renderer.outputColorSpace = LinearSRGBColorSpace;
 renderer.toneMapping = NoToneMapping;
 document.body.appendChild( renderer.domElement );
 
-/** The WebGL page's mirrors, as node materials. */
-function createMirror( kind: OracleMaterial ): Material {
+/** The WebGL page's mirrors, as node materials (or as the plain materials, which WebGPURenderer converts). */
+function createMirror( kind: OracleMaterial, converted: boolean ): Material {
+
+	if ( converted ) switch ( kind ) {
+
+		case 'basic': return new MeshBasicMaterial( { color: 0xffffff } );
+		case 'standard': return new MeshStandardMaterial( { color: 0xffffff, metalness: 1, roughness: 0 } );
+		default: throw new Error( `no converted ${kind} case` );
+
+	}
 
 	switch ( kind ) {
 
@@ -65,7 +75,7 @@ window.runNodeReflectionOracle = async ( variant ) => {
 	const probe = new LocalCubemap( { position: probeWorld, box, boxMatrix, resolution: 256, texture: painted } );
 	if ( variant.source === 'capture' ) probe.capture( renderer, scene );
 
-	const material = createMirror( variant.material );
+	const material = createMirror( variant.material, variant.converted === true );
 	const pbr = variant.material === 'standard' || variant.material === 'physical';
 	const environment = pbr ? probe.environmentTexture : probe.texture;
 	if ( ! environment ) throw new Error( 'the probe has no environment to sample' );
