@@ -1,8 +1,9 @@
 import {
 	Box3, EventDispatcher, Vector3,
-	type CubeTexture, type Layers, type Object3D, type Texture, type WebGLRenderer,
+	type CubeTexture, type Object3D, type Texture, type WebGLRenderer,
 } from 'three';
 import { assertEnvironmentTexture, FallbackEnvironment } from './fallbackEnvironment.js';
+import { resolveCaptureOptions } from './probeOptions.js';
 import type { CaptureOptions, LocalCubemap } from './LocalCubemap.js';
 import {
 	groupShadowWeights, influenceWorldVolume, probeOrder, sharesAt, type BlendShares, type InfluenceVolume,
@@ -42,7 +43,6 @@ export interface LocalCubemapGroupEventMap {
 
 const WHERE = 'LocalCubemapGroup';
 const OPTION_KEYS = [ 'fallback', 'maxProbesPerMaterial' ] as const;
-const CAPTURE_KEYS = [ 'layers', 'bounces' ] as const;
 /** The compiled maximum's ceiling: reflections need one sampler per probe, of WebGL2's 16. */
 export const MAX_PROBES_PER_MATERIAL = 8;
 
@@ -216,11 +216,7 @@ export class LocalCubemapGroup extends EventDispatcher<LocalCubemapGroupEventMap
 	capture( renderer: WebGLRenderer, scene: Object3D, options: CaptureOptions = {} ): this {
 
 		this.assertUsable( 'capture()' );
-		if ( ! options || typeof options !== 'object' ) fail( WHERE, `capture(): options must be an object { layers, bounces }, got ${describeValue( options )}` );
-		assertKnownKeys( WHERE, 'capture() options', options, CAPTURE_KEYS );
-		const bounces = options.bounces ?? 1;
-		if ( ! Number.isInteger( bounces ) || bounces < 1 || bounces > 8 ) fail( WHERE, `capture(): bounces must be an integer from 1 to 8, got ${describeValue( bounces )}` );
-		const layers: Layers | undefined = options.layers;
+		const { layers, bounces } = resolveCaptureOptions( WHERE, options );
 
 		// The fallback first: the probes' bakes then see it on surfaces bound to the group.
 		this.updateFallback( renderer );
