@@ -1,0 +1,219 @@
+// Test page for the WebGPU StereoReflector in an emulated headset (iwer, Quest 3, IPD 0.3 m,
+// fixed pose), WebGPURenderer on its WebGL2 backend: ?multiview=1 (default) draws both eyes in one
+// multiview pass, ?multiview=0 eye by eye. The spec drives it through window.__mvTest.
+import { Color, Layers, Mesh, MeshBasicNodeMaterial, PerspectiveCamera, PlaneGeometry, Scene, SphereGeometry, Vector3 } from 'three/webgpu';
+import { uint } from 'three/tsl';
+import { StereoReflector } from '../../../src/webgpu/xr/index.js';
+import { createMultiviewHeadset } from './multiviewHeadset.js';
+
+const WIDTH = 512;
+const HEIGHT = 256;
+/** The marker's layer: only the reflection sees it. */
+const MARKER_LAYER = 3;
+
+const multiview = new URLSearchParams( location.search ).get( 'multiview' ) !== '0';
+const headset = await createMultiviewHeadset( WIDTH, HEIGHT, { multiview } );
+const { device, renderer, gl } = headset;
+
+const camera = new PerspectiveCamera( 90, WIDTH / HEIGHT, 0.05, 100 );
+let scene = new Scene();
+let reflector: StereoReflector | null = null;
+let disposeScene: () => void = () => {};
+
+export type MirrorPlacement = 'front' | 'behind' | 'backfacing';
+
+device.position.set( 0, 1.6, 2 );
+device.quaternion.set( 0, 0, 0, 1 );
+camera.position.set( 0, 1.6, 2 );
+camera.updateMatrixWorld();
+
+/** A vertical mirror at z = 0 and a red marker in front of it that only the reflection sees. */
+function build( placement: MirrorPlacement ): void {
+
+	disposeScene();
+	scene = new Scene();
+	scene.background = new Color( 0x000000 );
+
+	const marker = new Mesh( new SphereGeometry( 0.08, 24, 12 ), new MeshBasicNodeMaterial( { color: 0xff0000 } ) );
+	marker.position.set( 0.27, 1.53, 1.2 );
+	marker.layers.set( MARKER_LAYER );
+	marker.name = 'marker';
+	scene.add( marker );
+
+	const wall = new Mesh( new PlaneGeometry( 8, 6 ), new MeshBasicNodeMaterial( { color: 0x202040 } ) );
+	wall.position.set( 0, 1.6, 5 );
+	wall.rotation.y = Math.PI;
+	scene.add( wall );
+
+	const layers = new Layers();
+	layers.enable( MARKER_LAYER );
+	const geometry = new PlaneGeometry( 6, 4 );
+	const mirror = reflector = new StereoReflector( geometry, { resolutionScale: 1, layers, tint: 0xffffff } );
+	mirror.position.set( 0, 1.6, placement === 'behind' ? 8 : 0 );
+	if ( placement !== 'front' ) mirror.rotation.y = Math.PI; // behind: faces the viewer's back; backfacing: the viewer is behind its plane
+	mirror.name = 'mirror';
+	scene.add( mirror );
+
+	disposeScene = () => {
+
+		marker.geometry.dispose();
+		marker.material.dispose();
+		wall.geometry.dispose();
+		wall.material.dispose();
+		geometry.dispose();
+		mirror.dispose();
+		scene.remove( mirror );
+
+	};
+
+}
+
+/** Draw calls into the reflection's own target, counted while frames() records. */
+let reflectionDraws = 0;
+let counting = false;
+{
+
+	for ( const name of [ 'drawArrays', 'drawElements', 'drawArraysInstanced', 'drawElementsInstanced' ] as const ) {
+
+		const original = ( gl[ name ] as ( ...args: unknown[] ) => void ).bind( gl );
+		( gl as unknown as Record<string, unknown> )[ name ] = ( ...args: unknown[] ) => {
+
+			if ( counting && reflector !== null && gl.getParameter( gl.DRAW_FRAMEBUFFER_BINDING ) !== null ) {
+
+				const target = ( renderer.backend as unknown as { get( o: object ): { textureGPU?: WebGLTexture } } ).get( reflector.getRenderTarget().texture ).textureGPU;
+				if ( target !== undefined && gl.getFramebufferAttachmentParameter( gl.DRAW_FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.FRAMEBUFFER_ATTACHMENT_OBJECT_NAME ) === target ) reflectionDraws ++;
+
+			}
+
+			original( ...args );
+
+		};
+
+	}
+
+}
+
+function toBase64( data: Uint8Array ): string {
+
+	let s = '';
+	for ( let i = 0; i < data.length; i += 0x8000 ) s += String.fromCharCode( ...data.subarray( i, i + 0x8000 ) );
+	return btoa( s );
+
+}
+
+function memory(): Record<string, number> {
+
+	return { ...( renderer.info.memory as unknown as Record<string, number> ) };
+
+}
+
+const api = {
+
+	multiview,
+	build,
+	enter: () => headset.enter(),
+	exit: () => headset.exit(),
+
+	/** Renders `count` frames; counts reflection draws in the last one. */
+	async frames( count: number ): Promise<{ reflectionDraws: number }> {
+
+		reflectionDraws = 0;
+		await headset.frames( count, scene, camera, ( frame ) => {
+
+			counting = frame === count;
+
+		} );
+		counting = false;
+		return { reflectionDraws };
+
+	},
+
+	/** Eye `index`'s image of the last frame: RGBA rows from the top, base64. */
+	view( index: number ): { width: number; height: number; data: string } {
+
+		const image = headset.view( index );
+		return { width: image.width, height: image.height, data: toBase64( image.data ) };
+
+	},
+
+	/** What three set up for the session, the facts the multiview path rests on. */
+	xrState(): { useMultiview: boolean; targetDepth: number; targetMultiview: boolean; multiViewCamera: boolean; hasFeature: boolean } {
+
+		const target = ( renderer.xr as unknown as { _xrRenderTarget: { depth: number; multiview: boolean } } )._xrRenderTarget;
+		const xrTarget = target as unknown as { depth: number; multiview: boolean };
+		return {
+			useMultiview: renderer.xr.useMultiview(),
+			targetDepth: xrTarget.depth,
+			targetMultiview: xrTarget.multiview,
+			multiViewCamera: ( renderer.xr.getCamera() as unknown as { isMultiViewCamera: boolean } ).isMultiViewCamera,
+			hasFeature: renderer.hasFeature( 'OVR_multiview2' ),
+		};
+
+	},
+
+	/** Each eye's camera; viewport relative to the eye's own image. */
+	eyes(): Array<{ projection: number[]; view: number[]; viewport: number[] }> {
+
+		return renderer.xr.getCamera().cameras.map( ( c ) => {
+
+			const v = ( c as unknown as { viewport: { z: number; w: number } } ).viewport;
+			return { projection: c.projectionMatrix.toArray(), view: c.matrixWorldInverse.toArray(), viewport: [ 0, 0, v.z, v.w ] };
+
+		} );
+
+	},
+
+	mirrorPlane(): number[] {
+
+		const mirror = scene.getObjectByName( 'mirror' ) as Mesh;
+		mirror.updateMatrixWorld();
+		const n = new Vector3( 0, 0, 1 ).transformDirection( mirror.matrixWorld );
+		const p = new Vector3().setFromMatrixPosition( mirror.matrixWorld );
+		return [ n.x, n.y, n.z, - n.dot( p ) ];
+
+	},
+
+	markerPosition(): number[] {
+
+		return ( scene.getObjectByName( 'marker' ) as Mesh ).position.toArray();
+
+	},
+
+	/** The negative control: every eye samples layer 0 with eye 0's texture matrix. */
+	shareLeftLayer( on: boolean ): void {
+
+		( reflector as StereoReflector ).viewIndexNode = on ? uint( 0 ) : null;
+
+	},
+
+	info() {
+
+		return reflector ? { ...reflector.info } : null;
+
+	},
+
+	memory,
+
+	/** Disposes the scene (mirror included) and returns the renderer's memory info after one more frame. */
+	async disposeAll(): Promise<Record<string, number>> {
+
+		disposeScene();
+		disposeScene = () => {};
+		reflector = null;
+		scene = new Scene();
+		await headset.frames( 1, scene, camera );
+		return memory();
+
+	},
+
+	errors: () => headset.errors,
+	outsideErrors: () => headset.outsideErrors,
+
+};
+
+declare global {
+	interface Window { __mvTest: typeof api; __mvTestReady: boolean }
+}
+
+window.__mvTest = api;
+window.__mvTestReady = true;
