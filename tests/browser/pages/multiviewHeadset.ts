@@ -18,8 +18,10 @@
 //     shares its context.
 // Read back: each eye's view straight from the layer three drew it into (layer i of the projection
 // layer's colour texture), not the canvas: the polyfill's composite resamples it.
-// Without multiview (the per-eye path), iwer runs as in the WebGL tests: one side-by-side
-// framebuffer, the canvas, read back per eye viewport.
+// Without multiview (the per-eye path) the session uses the polyfill too, with a side-by-side
+// 'texture' projection layer, read back per eye viewport: three r187's other XR path (an
+// XRWebGLLayer) throws on iwer's layer, whose framebuffer is the default one (null): WebGLState.
+// drawBuffers keys a WeakMap by the framebuffer ("Invalid value used as weak map key").
 import { XRDevice, metaQuest3 } from 'iwer';
 import { WebGPURenderer, type Camera, type Scene } from 'three/webgpu';
 
@@ -111,7 +113,7 @@ export async function createMultiviewHeadset( width: number, height: number, opt
 
 	const { multiview, ipd = 0.3 } = options;
 	const device = new XRDevice( metaQuest3, { stereoEnabled: true, ipd } );
-	installRuntime( device, multiview );
+	installRuntime( device, true );
 	device.stereoEnabled = true;
 	device.ipd = ipd;
 
@@ -142,16 +144,10 @@ export async function createMultiviewHeadset( width: number, height: number, opt
 		for ( let i = 0; i < cameras.length; i ++ ) {
 
 			const { x, y, z: w, w: h } = cameras[ i ].viewport;
-			if ( multiview ) {
-
-				gl.bindFramebuffer( gl.READ_FRAMEBUFFER, readFramebuffer );
-				gl.framebufferTextureLayer( gl.READ_FRAMEBUFFER, gl.COLOR_ATTACHMENT0, ( xr._glProjLayer as { colorTextures: WebGLTexture[] } ).colorTextures[ 0 ], 0, i );
-
-			} else {
-
-				gl.bindFramebuffer( gl.READ_FRAMEBUFFER, null );
-
-			}
+			const texture = ( xr._glProjLayer as { colorTextures: WebGLTexture[] } ).colorTextures[ 0 ];
+			gl.bindFramebuffer( gl.READ_FRAMEBUFFER, readFramebuffer );
+			if ( multiview ) gl.framebufferTextureLayer( gl.READ_FRAMEBUFFER, gl.COLOR_ATTACHMENT0, texture, 0, i );
+			else gl.framebufferTexture2D( gl.READ_FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, texture, 0 );
 
 			const rows = new Uint8Array( w * h * 4 );
 			gl.readPixels( x, y, w, h, gl.RGBA, gl.UNSIGNED_BYTE, rows );
@@ -192,7 +188,7 @@ export async function createMultiviewHeadset( width: number, height: number, opt
 
 		async enter() {
 
-			const requiredFeatures = multiview ? [ 'local-floor', 'layers' ] : [ 'local-floor' ];
+			const requiredFeatures = [ 'local-floor', 'layers' ];
 			const session = await ( navigator as Navigator & { xr: XRSystem } ).xr.requestSession( 'immersive-vr', { requiredFeatures } );
 			await renderer.xr.setSession( session as unknown as XRSession );
 

@@ -14,6 +14,7 @@ const MARKER_LAYER = 3;
 const multiview = new URLSearchParams( location.search ).get( 'multiview' ) !== '0';
 const headset = await createMultiviewHeadset( WIDTH, HEIGHT, { multiview } );
 const { device, renderer, gl } = headset;
+( window as unknown as { __headset: unknown } ).__headset = headset;
 
 const camera = new PerspectiveCamera( 90, WIDTH / HEIGHT, 0.05, 100 );
 let scene = new Scene();
