@@ -6,7 +6,7 @@ const PORT = Number( process.env.BENCH_PORT ?? 5299 );
 
 export default defineConfig( {
 	testDir: '.',
-	testMatch: 'bench.spec.ts',
+	testMatch: [ 'bench.spec.ts', 'multiview.spec.ts' ],
 	workers: 1,
 	timeout: 60 * 60_000,
 	reporter: [ [ 'list' ] ],

@@ -1,7 +1,7 @@
 // Test page for the WebGPU StereoReflector in an emulated headset (iwer, Quest 3, IPD 0.3 m,
 // fixed pose), WebGPURenderer on its WebGL2 backend: ?multiview=1 (default) draws both eyes in one
 // multiview pass, ?multiview=0 eye by eye. The spec drives it through window.__mvTest.
-import { Color, Layers, Mesh, MeshBasicNodeMaterial, PerspectiveCamera, PlaneGeometry, Scene, SphereGeometry, Vector3 } from 'three/webgpu';
+import { BoxGeometry, Color, Layers, Mesh, MeshBasicNodeMaterial, PerspectiveCamera, PlaneGeometry, Scene, SphereGeometry, Vector3 } from 'three/webgpu';
 import { uint } from 'three/tsl';
 import { StereoReflector } from '../../../src/webgpu/xr/index.js';
 import { createMultiviewHeadset } from './multiviewHeadset.js';
@@ -21,15 +21,18 @@ let scene = new Scene();
 let reflector: StereoReflector | null = null;
 let disposeScene: () => void = () => {};
 
-export type MirrorPlacement = 'front' | 'behind' | 'backfacing';
+export type MirrorPlacement = 'front' | 'behind' | 'backfacing' | 'none';
 
 device.position.set( 0, 1.6, 2 );
 device.quaternion.set( 0, 0, 0, 1 );
 camera.position.set( 0, 1.6, 2 );
 camera.updateMatrixWorld();
 
-/** A vertical mirror at z = 0 and a red marker in front of it that only the reflection sees. */
-function build( placement: MirrorPlacement ): void {
+/**
+ * A vertical mirror at z = 0 and a red marker in front of it that only the reflection sees.
+ * `clutter` small boxes between the viewer and the mirror (the benchmark's draw calls), seen directly and reflected.
+ */
+function build( placement: MirrorPlacement, clutter = 0 ): void {
 
 	disposeScene();
 	scene = new Scene();
@@ -46,6 +49,17 @@ function build( placement: MirrorPlacement ): void {
 	wall.rotation.y = Math.PI;
 	scene.add( wall );
 
+	const boxGeometry = new BoxGeometry( 0.04, 0.04, 0.04 );
+	const boxMaterial = new MeshBasicNodeMaterial( { color: 0x30a040 } );
+	for ( let i = 0; i < clutter; i ++ ) {
+
+		const box = new Mesh( boxGeometry, boxMaterial );
+		// A 20-wide grid, low in the view, clear of the marker's reflection.
+		box.position.set( - 1.2 + ( i % 20 ) * 0.12, 0.9 + Math.floor( i / 20 ) * 0.06, 0.6 );
+		scene.add( box );
+
+	}
+
 	const layers = new Layers();
 	layers.enable( MARKER_LAYER );
 	const geometry = new PlaneGeometry( 6, 4 );
@@ -53,7 +67,7 @@ function build( placement: MirrorPlacement ): void {
 	mirror.position.set( 0, 1.6, placement === 'behind' ? 8 : 0 );
 	if ( placement !== 'front' ) mirror.rotation.y = Math.PI; // behind: faces the viewer's back; backfacing: the viewer is behind its plane
 	mirror.name = 'mirror';
-	scene.add( mirror );
+	if ( placement !== 'none' ) scene.add( mirror );
 
 	disposeScene = () => {
 
@@ -61,6 +75,8 @@ function build( placement: MirrorPlacement ): void {
 		marker.material.dispose();
 		wall.geometry.dispose();
 		wall.material.dispose();
+		boxGeometry.dispose();
+		boxMaterial.dispose();
 		geometry.dispose();
 		mirror.dispose();
 		scene.remove( mirror );
@@ -114,6 +130,7 @@ const api = {
 	build,
 	enter: () => headset.enter(),
 	exit: () => headset.exit(),
+	inSession: () => renderer.xr.isPresenting,
 
 	/** Renders `count` frames; counts reflection draws in the last one. */
 	async frames( count: number ): Promise<{ reflectionDraws: number }> {
@@ -126,6 +143,17 @@ const api = {
 		} );
 		counting = false;
 		return { reflectionDraws };
+
+	},
+
+	/** The benchmark: wall-clock ms per frame over `count` frames (after one warm-up frame), and the draw calls of the last. */
+	async measure( count: number ): Promise<{ wallMs: number; drawCalls: number }> {
+
+		await headset.frames( 1, scene, camera );
+		const t0 = performance.now();
+		await headset.frames( count, scene, camera );
+		const wallMs = ( performance.now() - t0 ) / count;
+		return { wallMs, drawCalls: renderer.info.render.drawCalls };
 
 	},
 
