@@ -15,6 +15,9 @@ const LAYER: Record<string, number> = {
 	material: 4,
 	helpers: 5, xr: 5,
 	'.': 6, // src/index.ts, the entry
+	// src/webgpu/, the three-local-cubemap/webgpu entry, beside the WebGL one: neither imports the other
+	// (the WebGL entry must pull in no three/webgpu code).
+	webgpu: 6,
 };
 
 function sources( dir: string ): string[] {

@@ -1,15 +1,16 @@
 import {
 	ArrayCamera, Box3, Color, HalfFloatType, Layers, Matrix3, Matrix4, Mesh, MeshBasicNodeMaterial, PerspectiveCamera,
-	Plane, PlaneGeometry, RenderTarget, Sphere, Vector2, Vector3, Vector4, WebGPUCoordinateSystem,
+	Plane, PlaneGeometry, RenderTarget, Sphere, Vector2, Vector3, Vector4,
 	type BufferGeometry, type Camera, type ColorRepresentation, type Object3D, type Scene, type WebGPURenderer,
 } from 'three/webgpu';
 import { assertKnownKeys, describeValue, fail } from '../../utils/validation.js';
-import { eyeSeesMirror, mirrorCamera, type MirrorCameraMatrices } from '../../xr/mirrorCamera.js';
+import type { MirrorCameraMatrices } from '../../xr/mirrorCamera.js';
 import { onEyeCameras, type EyeCamerasCallback } from '../../xr/eyeCameras.js';
 import {
 	createStereoReflectionUniforms, reflectionViewIndex, stereoReflectionColor,
 	type Node, type StereoReflectionUniforms, type StereoReflectorBlend,
 } from './stereoReflectionNode.js';
+import { eyeSeesMirrorIn, mirrorCameraIn } from './mirrorCameraClip.js';
 
 /**
  * The options of the WebGL entry's StereoReflector that make sense on WebGPURenderer (same names,
@@ -57,11 +58,6 @@ const _normalMatrix = new Matrix3();
 const _normal = new Vector3();
 const _point = new Vector3();
 const _size = new Vector2();
-/** WebGPU's clip z in [0, 1] ↔ WebGL's in [−1, 1]: the mirror math is written for WebGL's. */
-const WEBGPU_TO_WEBGL_DEPTH = new Matrix4().set( 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 2, - 1, 0, 0, 0, 1 );
-const WEBGL_TO_WEBGPU_DEPTH = new Matrix4().set( 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0.5, 0.5, 0, 0, 0, 1 );
-/** WebGPU render targets are sampled with v down. */
-const FLIP_V = new Matrix4().set( 1, 0, 0, 0, 0, - 1, 0, 1, 0, 0, 1, 0, 0, 0, 0, 1 );
 
 function textureSide( name: string, value: unknown ): number {
 
@@ -89,9 +85,6 @@ function eyeCamera(): { camera: PerspectiveCamera; matrices: MirrorCameraMatrice
 	};
 
 }
-
-/** An eye in WebGL's clip convention, for the mirror math, whatever the renderer's convention. */
-interface EyeInWebGLClip { matrixWorld: Matrix4; matrixWorldInverse: Matrix4; projectionMatrix: Matrix4; isOrthographicCamera?: boolean }
 
 /**
  * A planar mirror for WebGPURenderer that reflects per eye in WebXR, in one multiview pass when the
@@ -129,7 +122,6 @@ export class StereoReflector extends Mesh<BufferGeometry, MeshBasicNodeMaterial>
 	private readonly plane = new Plane();
 	private readonly sphere = new Sphere();
 	private readonly box = new Box3();
-	private readonly glEyes: EyeInWebGLClip[] = [ 0, 1 ].map( () => ( { matrixWorld: new Matrix4(), matrixWorldInverse: new Matrix4(), projectionMatrix: new Matrix4() } ) );
 	private readonly prepare = ( ( renderer: WebGPURenderer, scene: Scene, eyes: readonly Camera[] ) => this.renderEyes( renderer, scene, eyes ) ) as unknown as EyeCamerasCallback;
 	private readonly followScene = () => this.joinSceneHook();
 
@@ -309,12 +301,11 @@ export class StereoReflector extends Mesh<BufferGeometry, MeshBasicNodeMaterial>
 		const multiview = renderer.getOutputRenderTarget()?.multiview === true;
 		if ( multiview && eyes.length !== VIEWS ) fail( WHERE, `a multiview render needs ${VIEWS} eye cameras, got ${eyes.length}` );
 
-		const webgpuClip = renderer.coordinateSystem === WebGPUCoordinateSystem;
+		const clip = renderer.coordinateSystem;
 		const seen: boolean[] = [];
 		for ( let i = 0; i < eyes.length; i ++ ) {
 
-			const eye = webgpuClip ? this.inWebGLClip( eyes[ i ], i ) : eyes[ i ];
-			seen[ i ] = this.layers.test( eyes[ i ].layers ) && eyeSeesMirror( eye as Camera, this.plane, this.sphere, this.box );
+			seen[ i ] = this.layers.test( eyes[ i ].layers ) && eyeSeesMirrorIn( clip, eyes[ i ], this.plane, this.sphere, this.box );
 			if ( ! seen[ i ] ) info.skipped ++;
 
 		}
@@ -324,7 +315,7 @@ export class StereoReflector extends Mesh<BufferGeometry, MeshBasicNodeMaterial>
 		this.textureSize( renderer, eyes[ 0 ], _size );
 		const target = this.ensureTarget( _size.x, _size.y, multiview );
 
-		for ( let i = 0; i < eyes.length; i ++ ) this.poseEye( eyes[ i ], i, webgpuClip, _size );
+		for ( let i = 0; i < eyes.length; i ++ ) this.poseEye( eyes[ i ], i, clip, _size );
 
 		const previousTarget = renderer.getRenderTarget();
 		const previousFace = renderer.getActiveCubeFace();
@@ -377,18 +368,10 @@ export class StereoReflector extends Mesh<BufferGeometry, MeshBasicNodeMaterial>
 	}
 
 	/** Poses eye `index`'s mirrored camera and writes the texture matrix its layer is sampled with. */
-	private poseEye( eye: Camera, index: number, webgpuClip: boolean, size: Vector2 ): void {
+	private poseEye( eye: Camera, index: number, clip: WebGPURenderer[ 'coordinateSystem' ], size: Vector2 ): void {
 
 		const { camera, matrices } = this.eyes[ index ];
-		const source = webgpuClip ? this.glEyes[ index ] : eye;
-		mirrorCamera( source as Camera, this.plane, this.clipBias, matrices );
-		if ( webgpuClip ) {
-
-			matrices.projectionMatrix.premultiply( WEBGL_TO_WEBGPU_DEPTH );
-			matrices.projectionMatrixInverse.copy( matrices.projectionMatrix ).invert();
-			matrices.textureMatrix.premultiply( FLIP_V );
-
-		}
+		mirrorCameraIn( clip, eye, this.plane, this.clipBias, matrices );
 
 		camera.coordinateSystem = eye.coordinateSystem;
 		const range = eye as { near?: number; far?: number };
@@ -398,18 +381,6 @@ export class StereoReflector extends Mesh<BufferGeometry, MeshBasicNodeMaterial>
 		( camera.viewport as Vector4 ).set( 0, 0, size.x, size.y );
 		// World position → texture coordinates; the node reads it at the fragment's world position.
 		this.uniforms.matrices[ index ].copy( matrices.textureMatrix );
-
-	}
-
-	/** `eye` with its projection in WebGL's clip convention (z in [−1, 1]). */
-	private inWebGLClip( eye: Camera, index: number ): EyeInWebGLClip {
-
-		const out = this.glEyes[ index ];
-		out.matrixWorld.copy( eye.matrixWorld );
-		out.matrixWorldInverse.copy( eye.matrixWorldInverse );
-		out.projectionMatrix.multiplyMatrices( WEBGPU_TO_WEBGL_DEPTH, eye.projectionMatrix );
-		out.isOrthographicCamera = ( eye as { isOrthographicCamera?: boolean } ).isOrthographicCamera;
-		return out;
 
 	}
 
