@@ -1,9 +1,21 @@
 // The WebGPU StereoReflector's options: the WebGL entry's names and meanings, bad input a clear Error.
-import { describe, expect, it } from 'vitest';
-import { Layers, PlaneGeometry } from 'three/webgpu';
-import { StereoReflector } from '../../src/webgpu/xr/StereoReflector.js';
+// Not on the three 0.170 leg: its three/webgpu reads `self` when imported, which Node lacks, and its
+// WebGPURenderer has no XR (the mirror is for r187's). Imported dynamically for that reason.
+import { beforeAll, describe, expect, it } from 'vitest';
 
-describe( 'StereoReflector (WebGPU) options', () => {
+const three170 = process.env.THREE_VERSION === '170';
+let StereoReflector: typeof import( '../../src/webgpu/xr/StereoReflector.js' ).StereoReflector;
+let Layers: typeof import( 'three/webgpu' ).Layers;
+let PlaneGeometry: typeof import( 'three/webgpu' ).PlaneGeometry;
+
+describe.skipIf( three170 )( 'StereoReflector (WebGPU) options', () => {
+
+	beforeAll( async () => {
+
+		( { StereoReflector } = await import( '../../src/webgpu/xr/StereoReflector.js' ) );
+		( { Layers, PlaneGeometry } = await import( 'three/webgpu' ) );
+
+	} );
 
 	it( 'takes the WebGL entry\'s options and reports them', () => {
 

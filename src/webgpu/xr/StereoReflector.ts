@@ -48,6 +48,9 @@ export interface StereoReflectorInfo {
 	multiview: boolean;
 }
 
+/** three r187's multiview flag on render targets (the 0.170 typings predate it). */
+type MultiviewTarget = RenderTarget & { multiview?: boolean };
+
 const WHERE = 'StereoReflector (WebGPU)';
 const KNOWN_OPTIONS = [ 'color', 'tint', 'blend', 'textureWidth', 'textureHeight', 'resolutionScale', 'clipBias', 'multisample', 'layers' ] as const;
 const DEFAULT_TEXTURE_SIZE = 512;
@@ -170,7 +173,7 @@ export class StereoReflector extends Mesh<BufferGeometry, MeshBasicNodeMaterial>
 		this.material.colorNode = stereoReflectionColor( this.uniforms, this.blend, this.viewIndex );
 
 		this.arrayCamera.cameras = this.eyes.map( ( eye ) => eye.camera );
-		( this.arrayCamera as { isMultiViewCamera: boolean } ).isMultiViewCamera = true;
+		( this.arrayCamera as unknown as { isMultiViewCamera: boolean } ).isMultiViewCamera = true;
 		this.arrayCamera.matrixAutoUpdate = false;
 		this.arrayCamera.matrixWorldAutoUpdate = false;
 
@@ -261,14 +264,14 @@ export class StereoReflector extends Mesh<BufferGeometry, MeshBasicNodeMaterial>
 	private ensureTarget( width: number, height: number, multiview: boolean ): RenderTarget {
 
 		const current = this.target;
-		if ( current !== null && current.multiview === multiview ) {
+		if ( current !== null && ( current as MultiviewTarget ).multiview === multiview ) {
 
 			if ( current.width !== width || current.height !== height ) current.setSize( width, height, VIEWS );
 			return current;
 
 		}
 
-		const target = new RenderTarget( width, height, { depth: VIEWS, multiview, type: HalfFloatType, samples: this.samples } );
+		const target = new RenderTarget( width, height, { depth: VIEWS, multiview, type: HalfFloatType, samples: this.samples } as ConstructorParameters<typeof RenderTarget>[ 2 ] );
 		target.texture.name = 'StereoReflector';
 		if ( current !== null ) {
 
@@ -298,7 +301,7 @@ export class StereoReflector extends Mesh<BufferGeometry, MeshBasicNodeMaterial>
 
 		// three builds every shader of a frame for multiview when the frame's output target is
 		// multiview (an XR session with OVR_multiview2): the passes must be multiview then too.
-		const multiview = renderer.getOutputRenderTarget()?.multiview === true;
+		const multiview = ( ( renderer as unknown as { getOutputRenderTarget?: () => MultiviewTarget | null } ).getOutputRenderTarget?.() )?.multiview === true;
 		if ( multiview && eyes.length !== VIEWS ) fail( WHERE, `a multiview render needs ${VIEWS} eye cameras, got ${eyes.length}` );
 
 		const clip = renderer.coordinateSystem;

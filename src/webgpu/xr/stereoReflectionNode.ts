@@ -36,8 +36,9 @@ export function createStereoReflectionUniforms( reflection: Texture, color: Colo
 	return {
 		textureMatrices: uniformArray( matrices, 'mat4' ),
 		matrices,
-		map: texture( reflection ),
-		color: uniform( color ),
+		// Loose: three's typings of TSL's texture() and uniform() differ between releases.
+		map: ( texture as Node )( reflection ),
+		color: ( uniform as Node )( color ),
 	};
 
 }

@@ -23,13 +23,26 @@
 // XRWebGLLayer) throws on iwer's layer, whose framebuffer is the default one (null): WebGLState.
 // drawBuffers keys a WeakMap by the framebuffer ("Invalid value used as weak map key").
 import { XRDevice, metaQuest3 } from 'iwer';
-import { WebGPURenderer, type Camera, type Scene } from 'three/webgpu';
+import { WebGPURenderer, type ArrayCamera, type Camera, type Scene } from 'three/webgpu';
+
+/** WebGPURenderer's XRManager (three r187) as these pages use it: three 0.170's typings have none. */
+export interface WebGPUXR {
+	enabled: boolean;
+	isPresenting: boolean;
+	setReferenceSpaceType( type: string ): void;
+	getCamera(): ArrayCamera & { isMultiViewCamera: boolean };
+	setSession( session: unknown ): Promise<void>;
+	getSession(): { end(): Promise<void> } | null;
+	addEventListener( type: string, listener: () => void ): void;
+	useMultiview(): boolean;
+}
 
 export interface EyeImage { width: number; height: number; data: Uint8Array }
 
 export interface MultiviewHeadset {
 	device: XRDevice;
 	renderer: WebGPURenderer;
+	xr: WebGPUXR;
 	gl: WebGL2RenderingContext;
 	multiview: boolean;
 	enter(): Promise<void>;
@@ -121,13 +134,15 @@ export async function createMultiviewHeadset( width: number, height: number, opt
 	const gl = canvas.getContext( 'webgl2', { antialias: false, preserveDrawingBuffer: true, xrCompatible: true } as WebGLContextAttributes ) as WebGL2RenderingContext;
 	shimMultiviewAttach( gl );
 
-	const renderer = new WebGPURenderer( { forceWebGL: true, multiview, antialias: false, canvas, context: gl } as ConstructorParameters<typeof WebGPURenderer>[ 0 ] );
+	const renderer = new WebGPURenderer( { forceWebGL: true, multiview, antialias: false, canvas, context: gl } as unknown as ConstructorParameters<typeof WebGPURenderer>[ 0 ] );
 	renderer.setPixelRatio( 1 );
 	renderer.setSize( width, height );
 	document.body.appendChild( canvas );
 	await renderer.init();
-	renderer.xr.enabled = true;
-	renderer.xr.setReferenceSpaceType( 'local-floor' );
+	const xr = renderer.xr as unknown as WebGPUXR;
+	const resetState = () => ( renderer as unknown as { resetState(): void } ).resetState();
+	xr.enabled = true;
+	xr.setReferenceSpaceType( 'local-floor' );
 
 	const errors: string[] = [];
 	const outsideErrors: string[] = [];
@@ -138,13 +153,13 @@ export async function createMultiviewHeadset( width: number, height: number, opt
 
 	function readLayers(): void {
 
-		const xr = renderer.xr as unknown as { _glProjLayer: { colorTextures: WebGLTexture[] } | null };
-		const cameras = renderer.xr.getCamera().cameras as Array<Camera & { viewport: { x: number; y: number; z: number; w: number } }>;
+		const layer = ( xr as unknown as { _glProjLayer: { colorTextures: WebGLTexture[] } } )._glProjLayer;
+		const cameras = xr.getCamera().cameras as Array<Camera & { viewport: { x: number; y: number; z: number; w: number } }>;
 		views.length = 0;
 		for ( let i = 0; i < cameras.length; i ++ ) {
 
 			const { x, y, z: w, w: h } = cameras[ i ].viewport;
-			const texture = ( xr._glProjLayer as { colorTextures: WebGLTexture[] } ).colorTextures[ 0 ];
+			const texture = layer.colorTextures[ 0 ];
 			gl.bindFramebuffer( gl.READ_FRAMEBUFFER, readFramebuffer );
 			if ( multiview ) gl.framebufferTextureLayer( gl.READ_FRAMEBUFFER, gl.COLOR_ATTACHMENT0, texture, 0, i );
 			else gl.framebufferTexture2D( gl.READ_FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, texture, 0 );
@@ -160,18 +175,18 @@ export async function createMultiviewHeadset( width: number, height: number, opt
 
 		gl.bindFramebuffer( gl.READ_FRAMEBUFFER, null );
 		// three's cached state no longer knows what is bound.
-		renderer.resetState();
+		resetState();
 
 	}
 
 	// WebGPURenderer: the loop must be set before the session starts (XRManager takes it over then).
 	await renderer.setAnimationLoop( () => {
 
-		if ( pending === null || ! renderer.xr.isPresenting ) return;
+		if ( pending === null || ! xr.isPresenting ) return;
 		frame ++;
 		// Errors raised since the last frame's render are the polyfill's (its composite) or iwer's, not three's.
 		for ( let e = gl.getError(), i = 0; e !== 0 && i < 8; e = gl.getError(), i ++ ) outsideErrors.push( `WebGL error 0x${e.toString( 16 )} before frame ${frame}` );
-		renderer.resetState(); // (4)
+		resetState(); // (4)
 		pending.record?.( frame );
 		renderer.render( pending.scene, pending.camera );
 		for ( let e = gl.getError(), i = 0; e !== 0 && i < 8; e = gl.getError(), i ++ ) errors.push( `WebGL error 0x${e.toString( 16 )} in frame ${frame}` );
@@ -184,21 +199,21 @@ export async function createMultiviewHeadset( width: number, height: number, opt
 	} );
 
 	return {
-		device, renderer, gl, multiview, errors, outsideErrors,
+		device, renderer, xr, gl, multiview, errors, outsideErrors,
 
 		async enter() {
 
 			const requiredFeatures = [ 'local-floor', 'layers' ];
 			const session = await ( navigator as Navigator & { xr: XRSystem } ).xr.requestSession( 'immersive-vr', { requiredFeatures } );
-			await renderer.xr.setSession( session as unknown as XRSession );
+			await xr.setSession( session );
 
 		},
 
 		async exit() {
 
-			const session = renderer.xr.getSession();
+			const session = xr.getSession();
 			if ( ! session ) return;
-			const ended = new Promise<void>( ( resolve ) => renderer.xr.addEventListener( 'sessionend', () => resolve() ) );
+			const ended = new Promise<void>( ( resolve ) => xr.addEventListener( 'sessionend', () => resolve() ) );
 			await session.end();
 			await ended;
 

@@ -13,7 +13,7 @@ const MARKER_LAYER = 3;
 
 const multiview = new URLSearchParams( location.search ).get( 'multiview' ) !== '0';
 const headset = await createMultiviewHeadset( WIDTH, HEIGHT, { multiview } );
-const { device, renderer, gl } = headset;
+const { device, renderer, xr, gl } = headset;
 ( window as unknown as { __headset: unknown } ).__headset = headset;
 
 const camera = new PerspectiveCamera( 90, WIDTH / HEIGHT, 0.05, 100 );
@@ -130,7 +130,7 @@ const api = {
 	build,
 	enter: () => headset.enter(),
 	exit: () => headset.exit(),
-	inSession: () => renderer.xr.isPresenting,
+	inSession: () => xr.isPresenting,
 
 	/** Renders `count` frames; counts reflection draws in the last one. */
 	async frames( count: number ): Promise<{ reflectionDraws: number }> {
@@ -168,14 +168,13 @@ const api = {
 	/** What three set up for the session, the facts the multiview path rests on. */
 	xrState(): { useMultiview: boolean; targetDepth: number; targetMultiview: boolean; multiViewCamera: boolean; hasFeature: boolean } {
 
-		const target = ( renderer.xr as unknown as { _xrRenderTarget: { depth: number; multiview: boolean } } )._xrRenderTarget;
-		const xrTarget = target as unknown as { depth: number; multiview: boolean };
+		const xrTarget = ( xr as unknown as { _xrRenderTarget: { depth: number; multiview: boolean } } )._xrRenderTarget;
 		return {
-			useMultiview: renderer.xr.useMultiview(),
+			useMultiview: xr.useMultiview(),
 			targetDepth: xrTarget.depth,
 			targetMultiview: xrTarget.multiview,
-			multiViewCamera: ( renderer.xr.getCamera() as unknown as { isMultiViewCamera: boolean } ).isMultiViewCamera,
-			hasFeature: renderer.hasFeature( 'OVR_multiview2' ),
+			multiViewCamera: xr.getCamera().isMultiViewCamera,
+			hasFeature: ( renderer as unknown as { hasFeature( name: string ): boolean } ).hasFeature( 'OVR_multiview2' ),
 		};
 
 	},
@@ -183,7 +182,7 @@ const api = {
 	/** Each eye's camera; viewport relative to the eye's own image. */
 	eyes(): Array<{ projection: number[]; view: number[]; viewport: number[] }> {
 
-		return renderer.xr.getCamera().cameras.map( ( c ) => {
+		return xr.getCamera().cameras.map( ( c ) => {
 
 			const v = ( c as unknown as { viewport: { z: number; w: number } } ).viewport;
 			return { projection: c.projectionMatrix.toArray(), view: c.matrixWorldInverse.toArray(), viewport: [ 0, 0, v.z, v.w ] };
