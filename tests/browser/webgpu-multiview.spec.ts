@@ -2,7 +2,9 @@
 // eyes' reflections rendered in ONE multiview pass into a two-layer texture, and each eye's view
 // (read from its layer of the XR projection layer) shows the marker's reflection where the
 // mirrored, projected marker says. How the headless multiview harness works, and what it patches:
-// tests/browser/pages/multiviewHeadset.ts. Every check has a variant it must reject.
+// tests/browser/pages/multiviewHeadset.ts. A second harness without a session (a multiview
+// ArrayCamera into a multiview output target: no layers polyfill) must agree. Every check has a
+// variant it must reject.
 import { expect, test, type Page } from '@playwright/test';
 import { PNG } from 'pngjs';
 import { centroid, isRed, mirrorAcross, projectToCanvas, type EyeCamera } from './support/xrStereo.js';
@@ -127,6 +129,46 @@ test( 'WebGPU StereoReflector under multiview: one pass for both eyes, each eye\
 		note( `memory at start ${JSON.stringify( start )}, after dispose ${JSON.stringify( end )}` );
 		expect( during.textures, 'the check sees the mirror\'s textures while it lives' ).toBeGreaterThan( start.textures );
 		expect( end ).toEqual( start );
+
+	} );
+
+	await test.step( 'second harness, no session: a multiview ArrayCamera into a multiview target gives the same per-eye reflections', async () => {
+
+		await page.evaluate( () => window.__mvTest.build( 'front' ) );
+		const offline = async () => {
+
+			const { eyes, info: passes } = await page.evaluate( () => window.__mvTest.offline() );
+			const plane = await page.evaluate( () => window.__mvTest.mirrorPlane() );
+			const image = mirrorAcross( await page.evaluate( () => window.__mvTest.markerPosition() ), plane );
+			const out = [];
+			for ( let i = 0; i < 2; i ++ ) {
+
+				const v = await page.evaluate( ( index ) => window.__mvTest.offlineView( index ), i );
+				const png = new PNG( { width: v.width, height: v.height } );
+				Buffer.from( v.data, 'base64' ).copy( png.data );
+				const blob = centroid( png, { x0: 0, x1: png.width, y0: 0, y1: png.height }, isRed );
+				out.push( { error: Math.abs( blob.x - projectToCanvas( image, eyes[ i ] as EyeCamera, png.height ).x ), count: blob.count } );
+
+			}
+
+			return { out, passes };
+
+		};
+
+		const own = await offline();
+		await page.evaluate( () => window.__mvTest.shareLeftLayer( true ) );
+		const shared = await offline();
+		note( `no session: column error L ${own.out[ 0 ].error.toFixed( 2 )} px, R ${own.out[ 1 ].error.toFixed( 2 )} px; one shared layer: R ${shared.out[ 1 ].error.toFixed( 2 )} px` );
+		expect( own.passes, 'one multiview pass' ).toEqual( { passes: 1, views: 2, skipped: 0, multiview: true } );
+		for ( const eye of own.out ) {
+
+			expect( eye.count, 'the reflection shows' ).toBeGreaterThan( 4 );
+			expect( eye.error ).toBeLessThan( 1.5 );
+
+		}
+
+		expect( shared.out[ 1 ].count ).toBeGreaterThan( 4 );
+		expect( shared.out[ 1 ].error, 'shared layer: the right eye misses' ).toBeGreaterThan( 1.5 );
 
 	} );
 

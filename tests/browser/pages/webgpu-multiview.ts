@@ -1,7 +1,7 @@
 // Test page for the WebGPU StereoReflector in an emulated headset (iwer, Quest 3, IPD 0.3 m,
 // fixed pose), WebGPURenderer on its WebGL2 backend: ?multiview=1 (default) draws both eyes in one
 // multiview pass, ?multiview=0 eye by eye. The spec drives it through window.__mvTest.
-import { BoxGeometry, Color, Layers, Mesh, MeshBasicNodeMaterial, PerspectiveCamera, PlaneGeometry, Scene, SphereGeometry, Vector3 } from 'three/webgpu';
+import { ArrayCamera, BoxGeometry, Color, Layers, Mesh, MeshBasicNodeMaterial, PerspectiveCamera, PlaneGeometry, RenderTarget, Scene, SphereGeometry, Vector3, Vector4 } from 'three/webgpu';
 import { uint } from 'three/tsl';
 import { StereoReflector } from '../../../src/webgpu/xr/index.js';
 import { createMultiviewHeadset } from './multiviewHeadset.js';
@@ -110,6 +110,65 @@ let counting = false;
 
 }
 
+/**
+ * The second harness, no session: an ArrayCamera flagged multiview (two eyes 0.3 m apart, as the
+ * headset's) rendered into a two-layer multiview target set as the renderer's output target, which
+ * is what makes three build multiview shaders. Only the attach shim of multiviewHeadset.ts is in play.
+ */
+const offlineImages: Array<{ width: number; height: number; data: Uint8Array }> = [];
+let offlineEyes: Array<{ projection: number[]; view: number[]; viewport: number[] }> = [];
+
+function renderOffline(): void {
+
+	const size = 256;
+	const target = new RenderTarget( size, size, { depth: 2, multiview: true } as ConstructorParameters<typeof RenderTarget>[ 2 ] );
+	const cameras = [ - 0.15, 0.15 ].map( ( x ) => {
+
+		const eye = new PerspectiveCamera( 90, 1, 0.05, 100 );
+		eye.position.set( x, 1.6, 2 );
+		eye.viewport = new Vector4( 0, 0, size, size );
+		eye.updateMatrixWorld();
+		return eye;
+
+	} );
+	const array = new ArrayCamera( cameras );
+	( array as unknown as { isMultiViewCamera: boolean } ).isMultiViewCamera = true;
+	array.position.copy( cameras[ 0 ].position );
+	array.projectionMatrix.copy( cameras[ 0 ].projectionMatrix );
+	array.updateMatrixWorld();
+
+	const output = renderer as unknown as { setOutputRenderTarget( t: RenderTarget | null ): void; getOutputRenderTarget(): RenderTarget | null };
+	const previous = output.getOutputRenderTarget();
+	output.setOutputRenderTarget( target );
+	renderer.setRenderTarget( target );
+	renderer.render( scene, array );
+	renderer.setRenderTarget( null );
+	output.setOutputRenderTarget( previous );
+
+	const texture = ( renderer.backend as unknown as { get( o: object ): { textureGPU: WebGLTexture } } ).get( target.texture ).textureGPU;
+	const framebuffer = gl.createFramebuffer();
+	gl.bindFramebuffer( gl.READ_FRAMEBUFFER, framebuffer );
+	offlineImages.length = 0;
+	for ( let i = 0; i < 2; i ++ ) {
+
+		gl.framebufferTextureLayer( gl.READ_FRAMEBUFFER, gl.COLOR_ATTACHMENT0, texture, 0, i );
+		const rows = new Uint8Array( size * size * 4 );
+		gl.readPixels( 0, 0, size, size, gl.RGBA, gl.UNSIGNED_BYTE, rows );
+		const data = new Uint8Array( size * size * 4 );
+		for ( let r = 0; r < size; r ++ ) data.set( rows.subarray( ( size - 1 - r ) * size * 4, ( size - r ) * size * 4 ), r * size * 4 );
+		offlineImages.push( { width: size, height: size, data } );
+
+	}
+
+	gl.bindFramebuffer( gl.READ_FRAMEBUFFER, null );
+	gl.deleteFramebuffer( framebuffer );
+	( renderer as unknown as { resetState(): void } ).resetState();
+	for ( let e = gl.getError(), i = 0; e !== 0 && i < 8; e = gl.getError(), i ++ ) headset.errors.push( `WebGL error 0x${e.toString( 16 )} in the offline multiview render` );
+	offlineEyes = cameras.map( ( c ) => ( { projection: c.projectionMatrix.toArray(), view: c.matrixWorldInverse.toArray(), viewport: [ 0, 0, size, size ] } ) );
+	target.dispose();
+
+}
+
 function toBase64( data: Uint8Array ): string {
 
 	let s = '';
@@ -154,6 +213,21 @@ const api = {
 		await headset.frames( count, scene, camera );
 		const wallMs = ( performance.now() - t0 ) / count;
 		return { wallMs, drawCalls: renderer.info.render.drawCalls };
+
+	},
+
+	/** The second harness (no session): renders the scene once with a multiview ArrayCamera into a multiview target. */
+	offline(): { eyes: typeof offlineEyes; info: StereoReflector[ 'info' ] | null } {
+
+		renderOffline();
+		return { eyes: offlineEyes, info: reflector ? { ...reflector.info } : null };
+
+	},
+
+	offlineView( index: number ): { width: number; height: number; data: string } {
+
+		const image = offlineImages[ index ];
+		return { width: image.width, height: image.height, data: toBase64( image.data ) };
 
 	},
 
