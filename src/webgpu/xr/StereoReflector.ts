@@ -5,7 +5,7 @@ import {
 } from 'three/webgpu';
 import { assertKnownKeys, describeValue, fail } from '../../utils/validation.js';
 import type { MirrorCameraMatrices } from '../../xr/mirrorCamera.js';
-import { onEyeCameras, type EyeCamerasCallback } from '../../xr/eyeCameras.js';
+import { onEyeCameras } from './eyeCameras.js';
 import {
 	createStereoReflectionUniforms, reflectionViewIndex, stereoReflectionColor,
 	type Node, type StereoReflectionUniforms, type StereoReflectorBlend,
@@ -125,7 +125,7 @@ export class StereoReflector extends Mesh<BufferGeometry, MeshBasicNodeMaterial>
 	private readonly plane = new Plane();
 	private readonly sphere = new Sphere();
 	private readonly box = new Box3();
-	private readonly prepare = ( ( renderer: WebGPURenderer, scene: Scene, eyes: readonly Camera[] ) => this.renderEyes( renderer, scene, eyes ) ) as unknown as EyeCamerasCallback;
+	private readonly prepare = ( renderer: WebGPURenderer, scene: Scene, eyes: readonly Camera[] ) => this.renderEyes( renderer, scene, eyes );
 	private readonly followScene = () => this.joinSceneHook();
 
 	constructor( geometry?: BufferGeometry, options: StereoReflectorOptions = {} ) {
@@ -292,8 +292,6 @@ export class StereoReflector extends Mesh<BufferGeometry, MeshBasicNodeMaterial>
 		info.passes = info.views = info.skipped = 0;
 		info.multiview = false;
 
-		// A pass that draws everything with one material (a shadow map) draws no mirror.
-		if ( scene.overrideMaterial !== null ) return;
 		if ( ! this.shownIn( scene ) ) return;
 		if ( eyes.length > VIEWS ) fail( WHERE, `renders at most ${VIEWS} views, the render has ${eyes.length} cameras` );
 
