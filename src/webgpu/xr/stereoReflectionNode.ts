@@ -9,7 +9,6 @@ import {
 export type StereoReflectorBlend = 'overlay' | 'multiply';
 
 /** A TSL node, as three's typings name the graph's values (kept loose: the typings lag r187). */
-// eslint-disable-next-line @typescript-eslint/no-explicit-any
 export type Node = any;
 
 /** The view being drawn, as a node: what the texture layer and texture matrix are picked by. */
