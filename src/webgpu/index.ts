@@ -15,3 +15,5 @@ export type { LocalCubemapOptions, CaptureOptions, LocalCubemapEventMap } from '
 export { applyLocalCubemap, removeLocalCubemap, getLocalCubemap, localCubemapMirrorLevel } from './applyLocalCubemap.js';
 export type { LocalCubemapMaterialOptions } from './applyLocalCubemap.js';
 export { WEBGPU_MIN_REVISION } from './revision.js';
+export { StereoReflector, onEyeCameras, reflectionViewIndex, stereoReflectionColor, createStereoReflectionUniforms } from './xr/index.js';
+export type { StereoReflectorOptions, StereoReflectorInfo, StereoReflectionUniforms, StereoReflectorBlend, WebGPUEyeCamerasCallback } from './xr/index.js';
