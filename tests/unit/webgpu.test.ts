@@ -71,8 +71,9 @@ describe.runIf( MODERN )( 'the WebGPU LocalCubemap and applyLocalCubemap (three 
 			const webgl = errorOf( () => new WebGL.LocalCubemap( { ...ok(), ...change } as never ) );
 			const webgpu = errorOf( () => new WebGPU.LocalCubemap( { ...ok(), ...change } as never ) );
 			expect( webgl, JSON.stringify( Object.keys( change ) ) ).not.toBe( '' );
+			// The WebGL probe knows the group options too (influence, blendDistance, priority): groups are not in this entry yet.
 			expect( webgpu.replace( 'LocalCubemap (webgpu):', 'LocalCubemap:' ).replace( / \(three\/webgpu\)|a CubeRenderTarget/g, '' ) )
-				.toBe( webgl.replace( /a WebGLCubeRenderTarget/g, '' ) );
+				.toBe( webgl.replace( /a WebGLCubeRenderTarget/g, '' ).replace( ', influence, blendDistance, priority)', ')' ) );
 
 		}
 
