@@ -40,8 +40,6 @@ interface ResolvedOptions {
 interface GroupBinding {
 	group: LocalCubemapGroup;
 	slots: GroupSlots;
-	ownOnBeforeRender: boolean;
-	onBeforeRender: Material[ 'onBeforeRender' ];
 	onUpdate: () => void;
 	onDispose: () => void;
 }
@@ -59,6 +57,8 @@ interface Binding {
 	onBeforeCompile: Material[ 'onBeforeCompile' ];
 	ownCustomProgramCacheKey: boolean;
 	customProgramCacheKey: Material[ 'customProgramCacheKey' ];
+	ownOnBeforeRender: boolean;
+	onBeforeRender: Material[ 'onBeforeRender' ];
 	/** EventDispatcher creates `_listeners` on first use; an exact restore removes it again. */
 	ownListeners: boolean;
 	onDispose: () => void;
@@ -231,6 +231,8 @@ export function applyLocalCubemap<T extends Material>( material: T, source: Loca
 		onBeforeCompile: previousOnBeforeCompile,
 		ownCustomProgramCacheKey: own( 'customProgramCacheKey' ),
 		customProgramCacheKey: previousCacheKey,
+		ownOnBeforeRender: own( 'onBeforeRender' ),
+		onBeforeRender: material.onBeforeRender,
 		ownListeners: own( '_listeners' ),
 		onDispose: () => {
 
@@ -268,6 +270,19 @@ export function applyLocalCubemap<T extends Material>( material: T, source: Loca
 
 	};
 
+	const previousOnBeforeRender = binding.onBeforeRender;
+	material.onBeforeRender = function ( this: Material, renderer, scene, camera, geometry, object, renderGroup ) {
+
+		previousOnBeforeRender.call( this, renderer, scene, camera, geometry, object, renderGroup );
+		// three keeps one uniform table per material, the one of its last compile, and goes back to a
+		// program it compiled earlier without calling onBeforeCompile: after an unbound draw (a
+		// rebind, a toggle) that table lacks the entries, and the program would keep the old probe.
+		const table = ( renderer.properties.get( material ) as { uniforms?: Record<string, unknown> } ).uniforms;
+		if ( table && table.localCubemap !== uniforms.entries.localCubemap ) Object.assign( table, uniforms.entries );
+		slots?.beforeRender( renderer, scene );
+
+	};
+
 	bindings.set( material, binding );
 	if ( group && slots ) binding.group = bindGroup( material, group, slots );
 	else bindToProbe( probe, material, probeEvents );
@@ -278,14 +293,13 @@ export function applyLocalCubemap<T extends Material>( material: T, source: Loca
 }
 
 /**
- * A group binding: the slots are refreshed before each draw (material.onBeforeRender, chained),
+ * A group binding: the slots are refreshed before each draw (in the binding's onBeforeRender),
  * the envMap follows the front probe of the selection (three then defines the envmap code the
  * blend sits in, and PBR irradiance comes from that probe), and the group's events keep both
  * current.
  */
 function bindGroup( material: Material, group: LocalCubemapGroup, slots: GroupSlots ): GroupBinding {
 
-	const previousOnBeforeRender = material.onBeforeRender;
 	const refreshEnvMap = () => {
 
 		const binding = bindings.get( material );
@@ -308,17 +322,8 @@ function bindGroup( material: Material, group: LocalCubemapGroup, slots: GroupSl
 
 	const bound: GroupBinding = {
 		group, slots,
-		ownOnBeforeRender: Object.prototype.hasOwnProperty.call( material, 'onBeforeRender' ),
-		onBeforeRender: previousOnBeforeRender,
 		onUpdate: refreshEnvMap,
 		onDispose: () => removeLocalCubemap( material ),
-	};
-
-	material.onBeforeRender = function ( this: Material, renderer, scene, camera, geometry, object, renderGroup ) {
-
-		previousOnBeforeRender.call( this, renderer, scene, camera, geometry, object, renderGroup );
-		slots.beforeRender( renderer, scene );
-
 	};
 
 	group.addEventListener( 'update', bound.onUpdate );
@@ -335,7 +340,7 @@ export function removeLocalCubemap<T extends Material>( material: T ): T {
 	if ( ! binding ) return material;
 
 	const target = material as unknown as EnvMapped;
-	const restore = ( name: 'onBeforeCompile' | 'customProgramCacheKey', wasOwn: boolean, value: unknown ) => {
+	const restore = ( name: 'onBeforeCompile' | 'customProgramCacheKey' | 'onBeforeRender', wasOwn: boolean, value: unknown ) => {
 
 		if ( wasOwn ) ( material as unknown as Record<string, unknown> )[ name ] = value;
 		else delete ( material as unknown as Record<string, unknown> )[ name ];
@@ -344,6 +349,7 @@ export function removeLocalCubemap<T extends Material>( material: T ): T {
 
 	restore( 'onBeforeCompile', binding.ownOnBeforeCompile, binding.onBeforeCompile );
 	restore( 'customProgramCacheKey', binding.ownCustomProgramCacheKey, binding.customProgramCacheKey );
+	restore( 'onBeforeRender', binding.ownOnBeforeRender, binding.onBeforeRender );
 	binding.restoreTransmission?.();
 	target.envMap = binding.envMap;
 	if ( binding.defines === undefined ) delete target.defines;
@@ -360,8 +366,6 @@ export function removeLocalCubemap<T extends Material>( material: T ): T {
 	const group = binding.group;
 	if ( group ) {
 
-		if ( group.ownOnBeforeRender ) material.onBeforeRender = group.onBeforeRender;
-		else delete ( material as unknown as Record<string, unknown> ).onBeforeRender;
 		group.group.removeEventListener( 'update', group.onUpdate );
 		group.group.removeEventListener( 'capture', group.onUpdate );
 		group.group.removeEventListener( 'dispose', group.onDispose );

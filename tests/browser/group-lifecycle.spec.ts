@@ -72,3 +72,12 @@ test( 'a group of one refracts as its probe alone, bit for bit (basic: one inter
 	}
 
 } );
+
+test( 'a material bound again after an unbound draw samples its new probe, not the first one', async ( { page } ) => {
+
+	const result = await page.evaluate( () => window.groupLifecycle.rebindAfterUnboundDraw() );
+	console.log( `rebind: ${result.reboundDiffering} bytes differ from a fresh binding; probe A's image differs in ${result.aDiffering}` );
+	expect( result.aDiffering ).toBeGreaterThan( 100 );
+	expect( result.reboundDiffering ).toBe( 0 );
+
+} );

@@ -5,7 +5,7 @@ import {
 	PerspectiveCamera, PlaneGeometry, PointLight, Scene, SphereGeometry, Vector3, type Material,
 } from 'three';
 import { WebGLRenderer } from 'three';
-import { LocalCubemap, LocalCubemapGroup, applyLocalCubemap } from 'three-local-cubemap';
+import { LocalCubemap, LocalCubemapGroup, applyLocalCubemap, removeLocalCubemap } from 'three-local-cubemap';
 
 const WIDTH = 128, HEIGHT = 96;
 const renderer = new WebGLRenderer( { antialias: false, preserveDrawingBuffer: true } );
@@ -231,6 +231,47 @@ const api = {
 		const result: { differing: number; maxDifference: number; shadowed?: number } = count( alone, grouped );
 		if ( shadows ) result.shadowed = count( alone, render( probe, false ) ).differing;
 		group.dispose();
+		dispose();
+		return result;
+
+	},
+
+	/**
+	 * Bound to probe A, drawn, unbound, drawn plain, bound to probe B: the image must be a fresh
+	 * binding to B's (three goes back to the program compiled for A with the plain draw's uniform
+	 * table). Also B against A, to show the two differ.
+	 */
+	rebindAfterUnboundDraw() {
+
+		const { scene, camera, dispose } = makeScene();
+		const a = probeAt( - 2 ).capture( renderer, scene );
+		const b = new LocalCubemap( { position: new Vector3( 2, 1.5, 0 ), box: new Box3( new Vector3( - 6, 0, - 3 ), new Vector3( 6, 4, 3 ) ), resolution: 32 } ).capture( renderer, scene );
+		const sphere = new Mesh( new SphereGeometry( 0.8, 48, 24 ), new MeshBasicMaterial() );
+		sphere.position.set( - 0.5, 1.1, - 0.4 );
+		scene.add( sphere );
+		const draw = () => {
+
+			renderer.render( scene, camera );
+			return pixels();
+
+		};
+
+		applyLocalCubemap( sphere.material, a );
+		const boundToA = draw();
+		removeLocalCubemap( sphere.material );
+		draw();
+		applyLocalCubemap( sphere.material, b );
+		const rebound = draw();
+		const fresh = new MeshBasicMaterial();
+		sphere.material = applyLocalCubemap( fresh, b );
+		const freshB = draw();
+		const count = ( x: Uint8Array, y: Uint8Array ) => x.reduce( ( n, v, i ) => n + ( v !== y[ i ] ? 1 : 0 ), 0 );
+		const result = { reboundDiffering: count( rebound, freshB ), aDiffering: count( boundToA, freshB ) };
+		scene.remove( sphere );
+		sphere.geometry.dispose();
+		fresh.dispose();
+		a.dispose();
+		b.dispose();
 		dispose();
 		return result;
 
