@@ -4,6 +4,9 @@ import {
 	type Vector3, type WebGLRenderer,
 } from 'three';
 import { LocalCubemapUniforms } from './LocalCubemapUniforms.js';
+import { bakeCubeFaces, type BakedFile } from './probeBake.js';
+import { fetchProbeFile, loadCubeFaces, prefilter } from './probeFetch.js';
+import { faceFileNames, parseProbeJSON, probeJSON, type LocalCubemapJSON, type ParsedProbe } from './probeFile.js';
 import { boxContains } from './boxIntersection.js';
 import { ProbeCapture } from './capture.js';
 import { CAPTURE_MEMORY_LIMIT, CAPTURE_MEMORY_WARNING, estimateCaptureBytes, formatBytes } from './captureMemory.js';
@@ -48,6 +51,15 @@ export interface CaptureOptions {
 	 * bake's reflections into the next (a second bounce). Default 1.
 	 */
 	bounces?: number;
+}
+
+export interface LocalCubemapLoadOptions {
+	/**
+	 * Makes the probe's PMREM at once, as capture() does (what Standard and Physical materials
+	 * sample, and what a group's PBR blend needs). Without it a probe bound alone hands three the
+	 * loaded CubeTexture, which three prefilters on first use.
+	 */
+	renderer?: WebGLRenderer;
 }
 
 /**
@@ -164,6 +176,10 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 	private readonly externalTexture: CubeTexture | null;
 	private capturePipeline: ProbeCapture | null = null;
 	private memoryChecked = false;
+	/** What load() made for the probe (its cube of images and PMREM): the probe's to free. */
+	private loaded: { texture: CubeTexture; pmrem: ReturnType<typeof prefilter> | null } | null = null;
+	/** The settings of the last capture(), written by toJSON(). */
+	private lastCapture: { layers: number; bounces: number } | null = null;
 
 	constructor( options: LocalCubemapOptions ) {
 
@@ -257,7 +273,7 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 	 */
 	get environmentTexture(): Texture | null {
 
-		const pmrem = this.capturePipeline?.pmremTarget;
+		const pmrem = this.capturePipeline?.pmremTarget ?? this.loaded?.pmrem;
 		if ( pmrem ) return pmrem.texture;
 		if ( this.externalTexture ) return this.externalTexture;
 		return this.renderTarget && ! this.ownsRenderTarget ? this.renderTarget.texture : null;
@@ -349,7 +365,80 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 		}
 
 		pipeline.watchContextRestore( renderer, () => this.capture( renderer, scene, options ) );
+		this.lastCapture = { layers: layers ? layers.mask : 1, bounces };
 		return this;
+
+	}
+
+	/**
+	 * The probe as a probe file's JSON (see src/probe/probeFile.ts): C, box, boxMatrix, influence,
+	 * blendDistance, priority, distanceRoughness, the capture settings, and the six face files'
+	 * names (`faces`, default px.png … nz.png beside the JSON). Versioned (`version: 1`).
+	 */
+	toJSON( faces: readonly string[] = faceFileNames() ): LocalCubemapJSON {
+
+		const image = ( this.texture.image as Array<{ width?: number }> | undefined )?.[ 0 ];
+		return probeJSON( this, image?.width ?? 0, [ ...faces ], { captured: this.lastCapture ? { ...this.lastCapture } : null } );
+
+	}
+
+	/**
+	 * Bakes the captured probe to files: `probe.json` (toJSON()) and six PNG faces (8-bit sRGB
+	 * radiance, coverage in alpha; see NOTES / README "Bake once, ship files"). Write them side by
+	 * side and LocalCubemap.load( '…/probe.json' ) restores the probe. `prefix` starts every name.
+	 */
+	async toFiles( renderer: WebGLRenderer, prefix = '' ): Promise<BakedFile[]> {
+
+		const target = this.renderTarget;
+		if ( ! target || ! this.capturePipeline ) fail( WHERE, 'toFiles(): the probe has not been captured (call capture() first; a loaded probe is its files already)' );
+		if ( ! renderer || ( renderer as unknown as { isWebGLRenderer?: boolean } ).isWebGLRenderer !== true ) fail( WHERE, `toFiles() needs the THREE.WebGLRenderer that captured the probe, got ${describeValue( renderer )}` );
+		const names = faceFileNames( prefix );
+		const { files, radiance } = await bakeCubeFaces( renderer, target, names, WHERE );
+		const json = { ...this.toJSON( names ), radiance };
+		return [ { name: `${prefix}probe.json`, data: new Blob( [ JSON.stringify( json, null, '\t' ) ], { type: 'application/json' } ) }, ...files ];
+
+	}
+
+	/**
+	 * Restores a baked probe from its file (what toFiles() wrote): its reflections, shadows and
+	 * refraction render as the captured probe's did. The probe owns the loaded cube (dispose()
+	 * frees it); it cannot capture() (it has no render target). Rejects with an Error naming the
+	 * problem (unreachable URL, not a probe file, a bad field, a face missing or of the wrong size).
+	 */
+	static async load( url: string, options: LocalCubemapLoadOptions = {} ): Promise<LocalCubemap> {
+
+		const where = `LocalCubemap.load(${url})`;
+		if ( ! options || typeof options !== 'object' ) fail( where, `options must be an object { renderer }, got ${describeValue( options )}` );
+		assertKnownKeys( where, 'options', options, [ 'renderer' ] );
+		const file = await fetchProbeFile( where, url );
+		return LocalCubemap.fromParsed( where, file.url, parseProbeJSON( where, file.json ), options );
+
+	}
+
+	/** @internal A probe from a parsed probe file, its faces resolved against `baseUrl` (LocalCubemapGroup.load uses it). */
+	static async fromParsed( where: string, baseUrl: string, parsed: ParsedProbe, options: LocalCubemapLoadOptions ): Promise<LocalCubemap> {
+
+		const renderer = options.renderer;
+		if ( renderer !== undefined && ( renderer as unknown as { isWebGLRenderer?: boolean } ).isWebGLRenderer !== true ) fail( where, `options.renderer must be a THREE.WebGLRenderer, got ${describeValue( renderer )}` );
+		const texture = await loadCubeFaces( where, baseUrl, parsed.faces, parsed.resolution );
+		let probe: LocalCubemap;
+		try {
+
+			probe = new LocalCubemap( {
+				position: parsed.position, box: parsed.box, boxMatrix: parsed.boxMatrix, influence: parsed.influence ?? undefined,
+				blendDistance: parsed.blendDistance, priority: parsed.priority, near: parsed.near, far: parsed.far, texture,
+			} );
+			probe.distanceRoughness = parsed.distanceRoughness;
+
+		} catch ( error ) {
+
+			texture.dispose();
+			fail( where, ( error as Error ).message.replace( /^three-local-cubemap: /, '' ) );
+
+		}
+
+		probe.loaded = { texture, pmrem: renderer ? prefilter( renderer, texture ) : null };
+		return probe;
 
 	}
 
@@ -364,6 +453,9 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 		if ( this.ownsRenderTarget ) this.renderTarget?.dispose();
 		this.capturePipeline?.dispose();
 		this.capturePipeline = null;
+		this.loaded?.pmrem?.dispose();
+		this.loaded?.texture.dispose();
+		this.loaded = null;
 		this.shadowTexture.value = this.texture;
 
 	}

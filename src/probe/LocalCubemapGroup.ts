@@ -2,7 +2,10 @@ import {
 	Box3, EventDispatcher, Vector3,
 	type CubeTexture, type Layers, type Object3D, type WebGLRenderer,
 } from 'three';
-import type { CaptureOptions, LocalCubemap } from './LocalCubemap.js';
+import { LocalCubemap, type CaptureOptions, type LocalCubemapLoadOptions } from './LocalCubemap.js';
+import type { BakedFile } from './probeBake.js';
+import { fetchProbeFile } from './probeFetch.js';
+import { faceFileNames, parseGroupJSON, type LocalCubemapGroupJSON } from './probeFile.js';
 import {
 	influenceWorldVolume, probeOrder, sharesAt, type BlendShares, type InfluenceVolume,
 } from './probeWeights.js';
@@ -215,6 +218,78 @@ export class LocalCubemapGroup extends EventDispatcher<LocalCubemapGroupEventMap
 		}
 
 		return this;
+
+	}
+
+	/**
+	 * The group as a group file's JSON: maxProbesPerMaterial and every probe's entry (its
+	 * toJSON()), in group order, the faces named probe<i>-px.png … beside the file. Versioned.
+	 */
+	toJSON(): LocalCubemapGroupJSON {
+
+		return {
+			format: 'three-local-cubemap/group', version: 1,
+			maxProbesPerMaterial: this.maxProbesPerMaterial,
+			probes: this.list.map( ( probe, i ) => probe.toJSON( faceFileNames( `probe${i}-` ) ) ),
+		};
+
+	}
+
+	/**
+	 * Bakes every (captured) probe to files: `group.json` and six PNG faces per probe
+	 * (probe<i>-px.png …). LocalCubemapGroup.load( '…/group.json' ) restores the group.
+	 */
+	async toFiles( renderer: WebGLRenderer ): Promise<BakedFile[]> {
+
+		this.assertUsable( 'toFiles()' );
+		const json = this.toJSON();
+		const files: BakedFile[] = [];
+		for ( let i = 0; i < this.list.length; i ++ ) {
+
+			const [ probeFile, ...faces ] = await this.list[ i ].toFiles( renderer, `probe${i}-` );
+			// The group file holds the probe entries (with what the bake learnt of the radiance).
+			json.probes[ i ] = JSON.parse( await probeFile.data.text() );
+			files.push( ...faces );
+
+		}
+
+		return [ { name: 'group.json', data: new Blob( [ JSON.stringify( json, null, '\t' ) ], { type: 'application/json' } ) }, ...files ];
+
+	}
+
+	/**
+	 * Restores a baked group (what toFiles() wrote): every probe loaded as LocalCubemap.load()
+	 * does, in group order. Pass `{ renderer }` when Standard or Physical materials are bound to
+	 * the group (their blend samples each probe's PMREM, made at load). Rejects with an Error
+	 * naming the problem and the probe.
+	 */
+	static async load( url: string, options: LocalCubemapLoadOptions = {} ): Promise<LocalCubemapGroup> {
+
+		const where = `LocalCubemapGroup.load(${url})`;
+		if ( ! options || typeof options !== 'object' ) fail( where, `options must be an object { renderer }, got ${describeValue( options )}` );
+		assertKnownKeys( where, 'options', options, [ 'renderer' ] );
+		const file = await fetchProbeFile( where, url );
+		const parsed = parseGroupJSON( where, file.json );
+		const settled = await Promise.allSettled( parsed.probes.map( ( probe, i ) => LocalCubemap.fromParsed( `${where} probes[${i}]`, file.url, probe, options ) ) );
+		const failure = settled.find( ( result ) => result.status === 'rejected' );
+		if ( failure ) {
+
+			for ( const result of settled ) if ( result.status === 'fulfilled' ) result.value.dispose();
+			throw ( failure as PromiseRejectedResult ).reason;
+
+		}
+
+		const probes = settled.map( ( result ) => ( result as PromiseFulfilledResult<LocalCubemap> ).value );
+		try {
+
+			return new LocalCubemapGroup( probes, { maxProbesPerMaterial: parsed.maxProbesPerMaterial } );
+
+		} catch ( error ) {
+
+			probes.forEach( ( probe ) => probe.dispose() );
+			fail( where, ( error as Error ).message.replace( /^three-local-cubemap: /, '' ) );
+
+		}
 
 	}
 

@@ -5,7 +5,8 @@ import { describeValue, fail } from '../utils/validation.js';
  * A baked probe on disk: this JSON plus six PNG faces beside it. PNG, 8 bits per channel, sRGB
  * encoded, with the coverage in alpha: what the examples' rooms need (radiance within 0..1, and
  * an alpha that shadows read). Radiance above 1 (bright emitters, HDR skies) would need an HDR
- * format (KTX2 or RGBE), which the bake does not write yet; it warns when it clips.
+ * format (KTX2 or RGBE), which the bake does not write yet; it warns when it clips, and
+ * `radiance` records how much did.
  */
 export interface LocalCubemapJSON {
 	format: 'three-local-cubemap/probe';
@@ -21,8 +22,14 @@ export interface LocalCubemapJSON {
 	far: number;
 	/** Face size of the capture. */
 	resolution: number;
-	/** The six faces, +x -x +y -y +z -z, as URLs relative to the JSON (or data URLs). */
+	/** The six faces, +x -x +y -y +z -z, as URLs relative to the JSON (or absolute: data:, blob:, http:). */
 	faces: string[];
+	/** probe.distanceRoughness (0 to 1). Optional in files, default 0. */
+	distanceRoughness?: number;
+	/** How the faces store radiance: 8-bit sRGB, the largest linear value captured, the fraction of texels clipped at 1. */
+	radiance?: { encoding: 'srgb8'; max: number; clipped: number };
+	/** The capture settings of the last capture() (layer mask, bounces), for re-baking; null if never captured. */
+	captured?: { layers: number; bounces: number } | null;
 }
 
 export interface LocalCubemapGroupJSON {
@@ -44,6 +51,7 @@ export interface ParsedProbe {
 	far: number;
 	resolution: number;
 	faces: string[];
+	distanceRoughness: number;
 }
 
 function triple( where: string, name: string, value: unknown ): Vector3 {
@@ -94,6 +102,14 @@ export function parseProbeJSON( where: string, json: unknown ): ParsedProbe {
 
 	const resolution = finite( where, 'resolution', j.resolution );
 	if ( ! Number.isInteger( resolution ) || resolution < 1 ) fail( where, `resolution must be a positive integer, got ${resolution}` );
+	const distanceRoughness = j.distanceRoughness === undefined ? 0 : finite( where, 'distanceRoughness', j.distanceRoughness );
+	if ( distanceRoughness < 0 || distanceRoughness > 1 ) fail( where, `distanceRoughness must be from 0 to 1, got ${distanceRoughness}` );
+	if ( j.radiance !== undefined && j.radiance.encoding !== 'srgb8' ) {
+
+		fail( where, `radiance.encoding ${JSON.stringify( j.radiance.encoding )} is not supported (this version reads "srgb8": 8-bit sRGB PNG faces)` );
+
+	}
+
 	return {
 		position: triple( where, 'position', j.position ),
 		box: boxOf( where, 'box', j.box ),
@@ -105,6 +121,7 @@ export function parseProbeJSON( where: string, json: unknown ): ParsedProbe {
 		far: finite( where, 'far', j.far ),
 		resolution,
 		faces: j.faces,
+		distanceRoughness,
 	};
 
 }
@@ -126,11 +143,18 @@ export function parseGroupJSON( where: string, json: unknown ): { maxProbesPerMa
 
 const v3 = ( v: Vector3 ): [ number, number, number ] => [ v.x, v.y, v.z ];
 
+/** The face file names a bake writes: px.png … nz.png, after a prefix (a group's probes: probe0-px.png …). */
+export function faceFileNames( prefix = '' ): string[] {
+
+	return [ 'px', 'nx', 'py', 'ny', 'pz', 'nz' ].map( ( face ) => `${prefix}${face}.png` );
+
+}
+
 /** What toJSON() writes for a probe, given where its faces are. */
 export function probeJSON( probe: {
 	position: Vector3; box: Box3; boxMatrix: Matrix4; influence: Box3 | null; blendDistance: number; priority: number;
-	near: number; far: number;
-}, resolution: number, faces: string[] ): LocalCubemapJSON {
+	near: number; far: number; distanceRoughness?: number;
+}, resolution: number, faces: string[], extra: Pick<LocalCubemapJSON, 'radiance' | 'captured'> = {} ): LocalCubemapJSON {
 
 	return {
 		format: 'three-local-cubemap/probe', version: 1,
@@ -144,6 +168,8 @@ export function probeJSON( probe: {
 		far: probe.far,
 		resolution,
 		faces: [ ...faces ],
+		distanceRoughness: probe.distanceRoughness ?? 0,
+		...extra,
 	};
 
 }

@@ -1,0 +1,120 @@
+import {
+	CubeTexture, LinearFilter, LinearMipmapLinearFilter, PMREMGenerator, SRGBColorSpace, type WebGLRenderer,
+} from 'three';
+import { fail } from '../utils/validation.js';
+
+/** A URL resolved against the page (relative file names in a probe file resolve against the file). */
+function absolute( url: string, base?: string ): string {
+
+	const page = typeof document !== 'undefined' ? document.baseURI : ( globalThis.location?.href ?? undefined );
+	try {
+
+		return new URL( url, base ?? page ).href;
+
+	} catch {
+
+		return url;
+
+	}
+
+}
+
+async function fetchOk( where: string, what: string, url: string ): Promise<Response> {
+
+	let response: Response;
+	try {
+
+		response = await fetch( url );
+
+	} catch ( error ) {
+
+		fail( where, `could not fetch ${what} ${url}: ${( error as Error ).message}` );
+
+	}
+
+	if ( ! response.ok ) fail( where, `could not fetch ${what} ${url}: HTTP ${response.status}${response.statusText ? ' ' + response.statusText : ''}` );
+	return response;
+
+}
+
+/** The probe or group file at `url`, parsed as JSON (its absolute URL beside it, to resolve the faces). */
+export async function fetchProbeFile( where: string, url: string ): Promise<{ json: unknown; url: string }> {
+
+	if ( typeof url !== 'string' || url.length === 0 ) fail( where, `url must be a non-empty string, got ${JSON.stringify( url )}` );
+	const resolved = absolute( url );
+	const text = await ( await fetchOk( where, 'the probe file', resolved ) ).text();
+	try {
+
+		return { json: JSON.parse( text ), url: resolved };
+
+	} catch ( error ) {
+
+		fail( where, `${resolved} is not JSON (${( error as Error ).message}); a probe file is the .json a bake wrote, not an image` );
+
+	}
+
+}
+
+const FACE_LABELS = [ '+x', '-x', '+y', '-y', '+z', '-z' ];
+
+/**
+ * The six faces of a baked probe as one CubeTexture of images (sRGB, mipmapped; three samples it
+ * mirrored in x, as every CubeTexture of images). Decoded without premultiplying and without
+ * colour conversion: the bytes of the file, transparent texels' colours included.
+ */
+export async function loadCubeFaces( where: string, baseUrl: string, faces: readonly string[], resolution: number ): Promise<CubeTexture> {
+
+	const images = await Promise.all( faces.map( async ( face, i ) => {
+
+		const url = absolute( face, baseUrl );
+		const blob = await ( await fetchOk( where, `face ${FACE_LABELS[ i ]}`, url ) ).blob();
+		let image: ImageBitmap;
+		try {
+
+			image = await createImageBitmap( blob, { premultiplyAlpha: 'none', colorSpaceConversion: 'none' } );
+
+		} catch ( error ) {
+
+			fail( where, `face ${FACE_LABELS[ i ]} ${url} is not an image this browser decodes (${( error as Error ).message}); expected a PNG` );
+
+		}
+
+		if ( image.width !== resolution || image.height !== resolution ) {
+
+			image.close();
+			fail( where, `face ${FACE_LABELS[ i ]} ${url} is ${image.width} × ${image.height}, the file says resolution ${resolution}` );
+
+		}
+
+		return image;
+
+	} ) );
+
+	const texture = new CubeTexture( images as unknown as HTMLImageElement[] );
+	texture.name = 'LocalCubemap (loaded)';
+	texture.colorSpace = SRGBColorSpace;
+	texture.generateMipmaps = true;
+	texture.minFilter = LinearMipmapLinearFilter;
+	texture.magFilter = LinearFilter;
+	texture.needsUpdate = true;
+	// The bitmaps are the texture's: freed with it.
+	texture.addEventListener( 'dispose', () => images.forEach( ( image ) => image.close() ) );
+	return texture;
+
+}
+
+/** The PMREM of a loaded cube, as capture() makes one of a captured cube (what PBR materials sample). */
+export function prefilter( renderer: WebGLRenderer, texture: CubeTexture ): ReturnType<PMREMGenerator[ 'fromCubemap' ]> {
+
+	const generator = new PMREMGenerator( renderer );
+	try {
+
+		return generator.fromCubemap( texture );
+
+	} finally {
+
+		generator.dispose();
+
+	}
+
+}
