@@ -374,11 +374,13 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 	 * The probe as a probe file's JSON (see src/probe/probeFile.ts): C, box, boxMatrix, influence,
 	 * blendDistance, priority, distanceRoughness, the capture settings, and the six face files'
 	 * names (`faces`, default px.png … nz.png beside the JSON). Versioned (`version: 1`).
+	 * JSON.stringify( probe ) calls it with a key name, hence the array check.
 	 */
-	toJSON( faces: readonly string[] = faceFileNames() ): LocalCubemapJSON {
+	toJSON( faces?: readonly string[] | string ): LocalCubemapJSON {
 
+		const names = Array.isArray( faces ) ? faces : faceFileNames();
 		const image = ( this.texture.image as Array<{ width?: number }> | undefined )?.[ 0 ];
-		return probeJSON( this, image?.width ?? 0, [ ...faces ], { captured: this.lastCapture ? { ...this.lastCapture } : null } );
+		return probeJSON( this, image?.width ?? 0, [ ...names ], { captured: this.lastCapture ? { ...this.lastCapture } : null } );
 
 	}
 

@@ -47,9 +47,10 @@ export async function fetchProbeFile( where: string, url: string ): Promise<{ js
 
 		return { json: JSON.parse( text ), url: resolved };
 
-	} catch ( error ) {
+	} catch {
 
-		fail( where, `${resolved} is not JSON (${( error as Error ).message}); a probe file is the .json a bake wrote, not an image` );
+		// Not the parser's message: it quotes the file, which may be binary.
+		fail( where, `${resolved} is not JSON; a probe file is the .json a bake wrote (toFiles()), not an image` );
 
 	}
 

@@ -1,0 +1,69 @@
+// Bake once, ship files: a captured probe (and a group) baked to files and loaded back renders
+// the same reflections, shadows and refraction, within the golden-image threshold; the same
+// measure rejects a moved C, swapped faces and the wrong x flip. Bad files give named errors.
+import { expect, test } from '@playwright/test';
+import { watchPage } from './support/page.js';
+
+/** The golden images' budget: at most this fraction of pixels beyond 12 / 255. */
+const BUDGET = 0.005;
+/** A control must differ on clearly more pixels than that. */
+const CONTROL = 0.03;
+
+test.setTimeout( 400_000 );
+
+test( 'bake → files → load renders as the captured probe; moved C, swapped faces and a wrong flip do not', async ( { page } ) => {
+
+	const problems = await watchPage( page );
+	await page.goto( '/tests/browser/pages/bake-roundtrip.html' );
+	await page.waitForFunction( () => window.bakeRoundTrip !== undefined, null, { timeout: 60_000 } );
+	const r = await page.evaluate( () => window.bakeRoundTrip.run() );
+	console.log( `files ${r.names.join( ', ' )}: ${r.bytes} bytes; load ${r.loadMs.toFixed( 0 )} ms\n` +
+		`differing pixels: round trip ${r.roundTrip}, unbound ${r.unbound}; controls ${JSON.stringify( r.controls )}\n` +
+		`group: ${JSON.stringify( r.group )}\nmemory ${JSON.stringify( r.memoryBefore )} → ${JSON.stringify( r.memoryAfter )}\n` +
+		`radiance ${JSON.stringify( r.json.radiance )}` );
+
+	// The JSON carries the probe's settings.
+	expect( r.json ).toMatchObject( {
+		format: 'three-local-cubemap/probe', version: 1, position: [ 0.4, 1.3, - 0.3 ], box: { min: [ - 3, 0, - 2 ], max: [ 3, 3, 2 ] },
+		influence: null, resolution: 64, near: 0.05, far: 1000, distanceRoughness: 0.5, captured: { layers: 1, bounces: 1 },
+		faces: [ 'px.png', 'nx.png', 'py.png', 'ny.png', 'pz.png', 'nz.png' ], radiance: { encoding: 'srgb8', clipped: 0 },
+	} );
+	expect( r.names ).toEqual( [ 'probe.json', 'px.png', 'nx.png', 'py.png', 'ny.png', 'pz.png', 'nz.png' ] );
+	expect( r.loadedState ).toEqual( {
+		position: [ 0.4, 1.3, - 0.3 ], box: [ [ - 3, 0, - 2 ], [ 3, 3, 2 ] ], distanceRoughness: 0.5, flipX: - 1, maxLevel: 6, environmentIsPMREM: true,
+	} );
+
+	// The probe matters in the image (the comparison is not of two unbound renders) ...
+	expect( r.unbound ).toBeGreaterThan( CONTROL );
+	// ... the loaded one renders as the captured one ...
+	expect( r.roundTrip ).toBeLessThanOrEqual( BUDGET );
+	// ... and the same measure catches what a bake or a load could get wrong.
+	expect( r.controls.moved ).toBeGreaterThan( CONTROL );
+	expect( r.controls.swapped ).toBeGreaterThan( CONTROL );
+	expect( r.controls.unflipped ).toBeGreaterThan( CONTROL );
+
+	// A group: every probe's settings and the same image (a moved C is the single probe's control above).
+	expect( r.group.state ).toEqual( [
+		{ position: [ - 1.5, 1.3, 0 ], priority: 1, blendDistance: 0.8, influence: [ 0.5, 3, 2 ] },
+		{ position: [ 1.5, 1.3, 0 ], priority: 0, blendDistance: 0, influence: null },
+	] );
+	expect( r.group.unbound ).toBeGreaterThan( CONTROL );
+	expect( r.group.roundTrip ).toBeLessThanOrEqual( BUDGET );
+
+	// dispose() frees what load() made.
+	expect( r.memoryAfter ).toEqual( r.memoryBefore );
+
+	// Bad URLs and files: named errors.
+	const e = r.errors;
+	expect( e.missing ).toMatch( /^three-local-cubemap: LocalCubemap\.load\(\/tests\/browser\/pages\/no-such-probe\.json\): could not fetch the probe file .*no-such-probe\.json: HTTP 404/ );
+	expect( e.notJson ).toMatch( /blob:.* is not JSON; a probe file is the \.json a bake wrote/ );
+	expect( e.notProbe ).toMatch( /not a probe file: format is "something"/ );
+	expect( e.faceMissing ).toMatch( /could not fetch face \+y .*no-such-face\.png: HTTP 404/ );
+	expect( e.faceNotImage ).toMatch( /face -x blob:.* is not an image this browser decodes/ );
+	expect( e.faceSize ).toMatch( /face \+x blob:.* is 16 × 16, the file says resolution 64/ );
+	expect( e.outsideBox ).toMatch( /LocalCubemap\.load\(blob:.*\): LocalCubemap: position \(0\.4, 9, -0\.3\) lies outside the box/ );
+	expect( e.groupProbe ).toMatch( /LocalCubemapGroup\.load\(blob:.*\) probes\[1\]: near must be a finite number/ );
+
+	expect( problems.errors ).toEqual( [] );
+
+} );

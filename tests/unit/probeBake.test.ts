@@ -1,0 +1,83 @@
+import { describe, expect, it } from 'vitest';
+import { Box3, Matrix4, Vector3 } from 'three';
+import { PNG } from 'pngjs';
+import { LocalCubemap, LocalCubemapGroup } from '../../src/index.js';
+import { faceFileNames, parseGroupJSON, parseProbeJSON } from '../../src/probe/probeFile.js';
+import { quantizeFaces } from '../../src/probe/probeBake.js';
+import { encodePNG } from '../../src/utils/png.js';
+
+const box = new Box3( new Vector3( - 2, 0, - 1 ), new Vector3( 2, 3, 1 ) );
+
+describe( 'probe.toJSON() and group.toJSON()', () => {
+
+	it( 'write every setting a load needs, and parse back to the same probe', () => {
+
+		const probe = new LocalCubemap( {
+			position: new Vector3( 3, 1, - 1 ), box, boxMatrix: new Matrix4().makeRotationY( 0.4 ).setPosition( 3, 0, - 1 ),
+			influence: box.clone().expandByScalar( 0.5 ), blendDistance: 0.5, priority: 2, near: 0.1, far: 40, resolution: 32,
+		} );
+		probe.distanceRoughness = 0.75;
+		const json = JSON.parse( JSON.stringify( probe ) ); // JSON.stringify calls toJSON()
+		expect( json ).toMatchObject( {
+			format: 'three-local-cubemap/probe', version: 1, position: [ 3, 1, - 1 ], box: { min: [ - 2, 0, - 1 ], max: [ 2, 3, 1 ] },
+			influence: { min: [ - 2.5, - 0.5, - 1.5 ], max: [ 2.5, 3.5, 1.5 ] }, blendDistance: 0.5, priority: 2, near: 0.1, far: 40,
+			resolution: 32, distanceRoughness: 0.75, faces: faceFileNames(), captured: null,
+		} );
+		const parsed = parseProbeJSON( 'test', json );
+		expect( parsed.boxMatrix.equals( probe.boxMatrix ) ).toBe( true );
+		expect( parsed.position.equals( probe.position ) ).toBe( true );
+		expect( parsed.influence!.equals( probe.influence! ) ).toBe( true );
+		expect( [ parsed.blendDistance, parsed.priority, parsed.near, parsed.far, parsed.resolution, parsed.distanceRoughness ] ).toEqual( [ 0.5, 2, 0.1, 40, 32, 0.75 ] );
+		// A probe whose influence is its box writes null (and reads back as such).
+		expect( new LocalCubemap( { position: new Vector3( 0, 1, 0 ), box, resolution: 8 } ).toJSON().influence ).toBeNull();
+		probe.dispose();
+
+	} );
+
+	it( 'a group writes its probes in group order, each with its own face names', () => {
+
+		const a = new LocalCubemap( { position: new Vector3( - 1, 1, 0 ), box, priority: 1, resolution: 16 } );
+		const b = new LocalCubemap( { position: new Vector3( 1, 1, 0 ), box, resolution: 16 } );
+		const group = new LocalCubemapGroup( [ b, a ], { maxProbesPerMaterial: 3 } );
+		const parsed = parseGroupJSON( 'test', JSON.parse( JSON.stringify( group ) ) );
+		expect( parsed.maxProbesPerMaterial ).toBe( 3 );
+		expect( parsed.probes.map( ( p ) => p.position.x ) ).toEqual( [ 1, - 1 ] );
+		expect( parsed.probes[ 1 ].faces ).toEqual( faceFileNames( 'probe1-' ) );
+		group.dispose();
+
+	} );
+
+	it( 'files of another version or encoding are refused by name', () => {
+
+		const json = new LocalCubemap( { position: new Vector3( 0, 1, 0 ), box, resolution: 8 } ).toJSON();
+		expect( () => parseProbeJSON( 'w', { ...json, radiance: { encoding: 'rgbe', max: 4, clipped: 0 } } ) ).toThrow( /radiance.encoding "rgbe" is not supported/ );
+		expect( () => parseProbeJSON( 'w', { ...json, distanceRoughness: 2 } ) ).toThrow( /distanceRoughness must be from 0 to 1, got 2/ );
+
+	} );
+
+} );
+
+describe( 'baked faces', () => {
+
+	it( 'PNG: exact bytes, the colour of transparent texels included (no premultiplying)', async () => {
+
+		const width = 7, height = 5;
+		const rgba = Uint8Array.from( { length: width * height * 4 }, ( _, i ) => ( i * 37 + ( i >> 3 ) * 11 ) & 0xff );
+		for ( let i = 3; i < rgba.length; i += 16 ) rgba[ i ] = 0; // some texels fully transparent
+		const png = PNG.sync.read( Buffer.from( await encodePNG( rgba, width, height ) ) );
+		expect( [ png.width, png.height ] ).toEqual( [ width, height ] );
+		expect( Array.from( png.data ) ).toEqual( Array.from( rgba ) );
+		await expect( encodePNG( rgba, width, height + 1 ) ).rejects.toThrow( /expected 168 bytes for 7 × 6 RGBA, got 140/ );
+
+	} );
+
+	it( 'quantize: sRGB-encoded radiance, linear alpha, and the clipping above 1 measured', () => {
+
+		const face = new Float32Array( [ 0, 0.5, 1, 0.25, 0.0031308, 2, 0.214, 1 ] );
+		const { faces, radiance } = quantizeFaces( [ face ] );
+		expect( Array.from( faces[ 0 ] ) ).toEqual( [ 0, 188, 255, 64, 10, 255, 127, 255 ] );
+		expect( radiance ).toEqual( { encoding: 'srgb8', max: 2, clipped: 0.5 } );
+
+	} );
+
+} );
