@@ -2,7 +2,7 @@
 // settings), to public/probes/<example>/<probe>/ (probe.json or group.json beside the PNG faces),
 // then measures in the same page: capturing again (the capture() call, GPU finished) against
 // loading the written files from the server (LocalCubemap.load / LocalCubemapGroup.load with the
-// renderer: fetch, decode, upload, mipmaps, PMREM). Times go to test-results/bake/times.json and
+// renderer: fetch, decode, upload, mipmaps, PMREM; and without the PMREM). Times go to test-results/bake/times.json and
 // the console; they are this machine's (a CPU rasterizer here), read them as ratios.
 import { mkdirSync, rmSync, writeFileSync } from 'node:fs';
 import { resolve } from 'node:path';
@@ -21,7 +21,7 @@ const EXAMPLES: Array<{ name: string; probes: string[]; group?: string; ready?: 
 
 const REPEATS = 2;
 
-interface Timing { example: string; probe: string; resolution: number; probes: number; bytes: number; captureMs: number; loadMs: number; maxRadiance: number; clipped: number }
+interface Timing { example: string; probe: string; resolution: number; probes: number; bytes: number; captureMs: number; loadMs: number; uploadMs: number; maxRadiance: number; clipped: number }
 
 const timings: Timing[] = [];
 
@@ -29,7 +29,7 @@ test.afterAll( () => {
 
 	mkdirSync( resolve( TIMES, '..' ), { recursive: true } );
 	writeFileSync( TIMES, JSON.stringify( timings, null, '\t' ) );
-	const rows = timings.map( ( t ) => `${t.example.padEnd( 12 )} ${t.probe.padEnd( 10 )} ${String( t.probes ).padStart( 2 )} × ${String( t.resolution ).padStart( 4 )}²  ${( t.bytes / 1024 ).toFixed( 0 ).padStart( 6 )} KiB  capture ${t.captureMs.toFixed( 0 ).padStart( 6 )} ms  load ${t.loadMs.toFixed( 0 ).padStart( 6 )} ms  (${( t.captureMs / t.loadMs ).toFixed( 1 )}×)  max radiance ${t.maxRadiance.toFixed( 2 )}, clipped ${( t.clipped * 100 ).toFixed( 2 )} %` );
+	const rows = timings.map( ( t ) => `${t.example.padEnd( 12 )} ${t.probe.padEnd( 10 )} ${String( t.probes ).padStart( 2 )} × ${String( t.resolution ).padStart( 4 )}²  ${( t.bytes / 1024 ).toFixed( 0 ).padStart( 6 )} KiB  capture ${t.captureMs.toFixed( 0 ).padStart( 6 )} ms  load ${t.loadMs.toFixed( 0 ).padStart( 6 )} ms  (${( t.captureMs / t.loadMs ).toFixed( 1 )}×; without the PMREM ${t.uploadMs.toFixed( 0 )} ms)  max radiance ${t.maxRadiance.toFixed( 2 )}, clipped ${( t.clipped * 100 ).toFixed( 2 )} %` );
 	console.log( `\nexample      probe      probes         files        capture            load\n${rows.join( '\n' )}` );
 
 } );
@@ -40,6 +40,8 @@ for ( const example of EXAMPLES ) {
 
 		page.on( 'pageerror', ( error ) => console.log( `${example.name}: ${error.message}` ) );
 		page.on( 'console', ( message ) => { if ( message.type() === 'warning' || message.type() === 'error' ) console.log( `${example.name}: ${message.text()}` ); } );
+		// The test server reads public/ once at start: the files written here are served from disk by the route.
+		await page.route( '**/probes/**', ( route ) => route.fulfill( { path: resolve( OUT, decodeURIComponent( new URL( route.request().url() ).pathname ).replace( /^\/probes\//, '' ) ) } ) );
 		await page.goto( `/examples/${example.name}/` );
 		await page.waitForFunction( ( ready ) => {
 
@@ -99,7 +101,7 @@ for ( const example of EXAMPLES ) {
 				const settings = ( isGroup ? json.probes[ 0 ] : json ).captured ?? { layers: 1, bounces: 1 };
 				const layers = new ( e.camera.layers.constructor )();
 				layers.mask = settings.layers;
-				let captureMs = Infinity, loadMs = Infinity;
+				let captureMs = Infinity, loadMs = Infinity, uploadMs = Infinity;
 				for ( let i = 0; i < repeats; i ++ ) {
 
 					finish();
@@ -114,12 +116,20 @@ for ( const example of EXAMPLES ) {
 					loadMs = Math.min( loadMs, performance.now() - start );
 					loaded.dispose();
 
+					// Without the PMREM: fetch, decode, upload and mipmaps only (what a GPU does fast, the PMREM aside).
+					start = performance.now();
+					const bare = await source.constructor.load( url );
+					for ( const probe of isGroup ? bare.probes : [ bare ] ) renderer.initTexture( probe.texture );
+					finish();
+					uploadMs = Math.min( uploadMs, performance.now() - start );
+					bare.dispose();
+
 				}
 
 				const file = await ( await fetch( url ) ).json();
 				const entries = isGroup ? file.probes : [ file ];
 				return {
-					captureMs, loadMs, probes: probes.length, resolution: entries[ 0 ].resolution, bounces: settings.bounces,
+					captureMs, loadMs, uploadMs, probes: probes.length, resolution: entries[ 0 ].resolution, bounces: settings.bounces,
 					maxRadiance: Math.max( ...entries.map( ( p: any ) => p.radiance.max ) ),
 					clipped: Math.max( ...entries.map( ( p: any ) => p.radiance.clipped ) ),
 				};

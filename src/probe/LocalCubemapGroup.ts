@@ -81,6 +81,8 @@ export class LocalCubemapGroup extends EventDispatcher<LocalCubemapGroupEventMap
 	private blendOrder: LocalCubemap[] = [];
 	private disposed = false;
 	private placeholder: CubeTexture | null = null;
+	/** The bounces of the group's last capture() (each probe records one bounce of its own per round). */
+	private lastBounces: number | null = null;
 
 	constructor( probes: readonly LocalCubemap[], options: LocalCubemapGroupOptions = {} ) {
 
@@ -217,6 +219,7 @@ export class LocalCubemapGroup extends EventDispatcher<LocalCubemapGroupEventMap
 
 		}
 
+		this.lastBounces = bounces;
 		return this;
 
 	}
@@ -230,7 +233,13 @@ export class LocalCubemapGroup extends EventDispatcher<LocalCubemapGroupEventMap
 		return {
 			format: 'three-local-cubemap/group', version: 1,
 			maxProbesPerMaterial: this.maxProbesPerMaterial,
-			probes: this.list.map( ( probe, i ) => probe.toJSON( faceFileNames( `probe${i}-` ) ) ),
+			probes: this.list.map( ( probe, i ) => {
+
+				const json = probe.toJSON( faceFileNames( `probe${i}-` ) );
+				if ( json.captured && this.lastBounces !== null ) json.captured.bounces = this.lastBounces;
+				return json;
+
+			} ),
 		};
 
 	}
