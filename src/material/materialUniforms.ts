@@ -38,7 +38,18 @@ export class MaterialUniforms {
 			localCubemapGroupCount: { get value() { return self.slots?.count ?? 0; } },
 			localCubemapGroupMaps: { get value() { return self.slots?.maps ?? null; } },
 			localCubemapGroupFlipX: { get value() { return self.slots?.flips ?? null; } },
+			localCubemapGroupShadowMaps: { get value() { return self.slots?.shadowMaps ?? null; } },
+			localCubemapGroupShadowMaxLevel: { get value() { return self.slots?.shadowMaxLevels ?? null; } },
+			localCubemapGroupShadowFlipX: { get value() { return self.slots?.shadowFlips ?? null; } },
+			localCubemapGroupFallback: { get value() { return self.slots?.fallback ?? null; } },
 		};
+
+	}
+
+	/** A group binding's front probe changed: the one-probe entries (its box, its distance roughness) follow it. */
+	setProbe( probe: LocalCubemap ): void {
+
+		this.probe = probe;
 
 	}
 

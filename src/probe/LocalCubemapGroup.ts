@@ -1,23 +1,28 @@
 import {
 	Box3, EventDispatcher, Vector3,
-	type CubeTexture, type Layers, type Object3D, type WebGLRenderer,
+	type CubeTexture, type Layers, type Object3D, type Texture, type WebGLRenderer,
 } from 'three';
+import { assertEnvironmentTexture, FallbackEnvironment } from './fallbackEnvironment.js';
 import { LocalCubemap, type CaptureOptions, type LocalCubemapLoadOptions } from './LocalCubemap.js';
 import type { BakedFile } from './probeBake.js';
 import { fetchProbeFile } from './probeFetch.js';
 import { faceFileNames, parseGroupJSON, type LocalCubemapGroupJSON } from './probeFile.js';
 import {
-	influenceWorldVolume, probeOrder, sharesAt, type BlendShares, type InfluenceVolume,
+	groupShadowWeights, influenceWorldVolume, probeOrder, sharesAt, type BlendShares, type InfluenceVolume,
 } from './probeWeights.js';
+import { boxContains } from './boxIntersection.js';
 import { assertKnownKeys, describeValue, fail } from '../utils/validation.js';
 import { createSolidCubeTexture } from '../utils/solidCubeTexture.js';
 
 export interface LocalCubemapGroupOptions {
 	/**
 	 * What gets the share the probes leave (outside every influence box, in the fade of the
-	 * outermost ones): null for none (black). Only null is supported so far.
+	 * outermost ones): an environment texture (a CubeTexture, an equirectangular texture, a PMREM:
+	 * `scene.environment`), sampled along the uncorrected direction as if infinitely far away; or
+	 * null (default) for none: that share stays black. Resampled at the group's capture() and on
+	 * first use; call `updateFallback( renderer )` after changing the texture's content.
 	 */
-	fallback?: CubeTexture | null;
+	fallback?: Texture | null;
 	/**
 	 * The most probes a material blends per pixel (the compiled maximum, 1 to 8). The group may
 	 * hold more; each material takes the first ones, in blend order, whose influence boxes reach its
@@ -73,7 +78,7 @@ export class LocalCubemapGroup extends EventDispatcher<LocalCubemapGroupEventMap
 
 	/** The probes, in group order. Change them with add() and remove(). */
 	readonly probes: readonly LocalCubemap[];
-	readonly fallback: CubeTexture | null;
+	readonly fallback: Texture | null;
 	readonly maxProbesPerMaterial: number;
 
 	private readonly list: LocalCubemap[] = [];
@@ -83,6 +88,7 @@ export class LocalCubemapGroup extends EventDispatcher<LocalCubemapGroupEventMap
 	private placeholder: CubeTexture | null = null;
 	/** The bounces of the group's last capture() (each probe records one bounce of its own per round). */
 	private lastBounces: number | null = null;
+	private readonly fallbackEnvironment: FallbackEnvironment | null;
 
 	constructor( probes: readonly LocalCubemap[], options: LocalCubemapGroupOptions = {} ) {
 
@@ -93,13 +99,9 @@ export class LocalCubemapGroup extends EventDispatcher<LocalCubemapGroupEventMap
 		assertKnownKeys( WHERE, 'options', options, OPTION_KEYS );
 
 		const fallback = options.fallback ?? null;
-		if ( fallback !== null ) {
-
-			fail( WHERE, `option fallback: an environment texture as the fallback is not supported yet; pass null (the share no probe takes stays black), got ${describeValue( fallback )}` );
-
-		}
-
+		if ( fallback !== null ) assertEnvironmentTexture( fallback );
 		this.fallback = fallback;
+		this.fallbackEnvironment = fallback ? new FallbackEnvironment( fallback ) : null;
 
 		const max = options.maxProbesPerMaterial ?? 4;
 		if ( ! Number.isInteger( max ) || max < 1 || max > MAX_PROBES_PER_MATERIAL ) {
@@ -201,6 +203,18 @@ export class LocalCubemapGroup extends EventDispatcher<LocalCubemapGroupEventMap
 	}
 
 	/**
+	 * Every probe's weight in the shadows at a world point, in blend order (the TypeScript twin of
+	 * the shader): its share renormalized over the probes whose projection box contains the point,
+	 * 0 for the others (see groupShadowWeights).
+	 */
+	shadowWeightsAt( worldPoint: Vector3 ): number[] {
+
+		const { shares } = this.sharesAt( worldPoint );
+		return groupShadowWeights( shares, this.blendOrder.map( ( probe ) => boxContains( probe.uniform.value, worldPoint ) ) );
+
+	}
+
+	/**
 	 * Bakes every probe, in blend order, `bounces` times round: in the second round each probe sees
 	 * the others' (and its own) first bake on the reflective surfaces bound to the group.
 	 */
@@ -213,6 +227,8 @@ export class LocalCubemapGroup extends EventDispatcher<LocalCubemapGroupEventMap
 		if ( ! Number.isInteger( bounces ) || bounces < 1 || bounces > 8 ) fail( WHERE, `capture(): bounces must be an integer from 1 to 8, got ${describeValue( bounces )}` );
 		const layers: Layers | undefined = options.layers;
 
+		// The fallback first: the probes' bakes then see it on surfaces bound to the group.
+		this.updateFallback( renderer );
 		for ( let bounce = 0; bounce < bounces; bounce ++ ) {
 
 			for ( const probe of this.blendOrder ) probe.capture( renderer, scene, layers ? { layers } : {} );
@@ -221,6 +237,30 @@ export class LocalCubemapGroup extends EventDispatcher<LocalCubemapGroupEventMap
 
 		this.lastBounces = bounces;
 		return this;
+
+	}
+
+	/** Resamples the fallback texture (after its content changed); nothing without a fallback. */
+	updateFallback( renderer: WebGLRenderer ): this {
+
+		this.assertUsable( 'updateFallback()' );
+		const first = this.list[ 0 ];
+		if ( this.fallbackEnvironment && first ) this.fallbackEnvironment.prepare( renderer, probeFaceSize( first ) );
+		return this;
+
+	}
+
+	/**
+	 * @internal The fallback's radiance cube (`pbr`: its PMREM) for a material's lookups,
+	 * resampled on first use; null without a fallback.
+	 */
+	fallbackMap( renderer: WebGLRenderer, pbr: boolean ): Texture | null {
+
+		const environment = this.fallbackEnvironment;
+		const first = this.list[ 0 ];
+		if ( ! environment || ! first ) return null;
+		if ( ! environment.isReady( probeFaceSize( first ) ) ) environment.prepare( renderer, probeFaceSize( first ) );
+		return pbr ? environment.environment : environment.radiance;
 
 	}
 
@@ -269,17 +309,19 @@ export class LocalCubemapGroup extends EventDispatcher<LocalCubemapGroupEventMap
 	/**
 	 * Restores a baked group (what toFiles() wrote): every probe loaded as LocalCubemap.load()
 	 * does, in group order. Pass `{ renderer }` when Standard or Physical materials are bound to
-	 * the group (their blend samples each probe's PMREM, made at load). Rejects with an Error
+	 * the group (their blend samples each probe's PMREM, made at load), and `{ fallback }` as for
+	 * the constructor (a texture is not in the file). Rejects with an Error
 	 * naming the problem and the probe.
 	 */
-	static async load( url: string, options: LocalCubemapLoadOptions = {} ): Promise<LocalCubemapGroup> {
+	static async load( url: string, options: LocalCubemapLoadOptions & { fallback?: Texture | null } = {} ): Promise<LocalCubemapGroup> {
 
 		const where = `LocalCubemapGroup.load(${url})`;
-		if ( ! options || typeof options !== 'object' ) fail( where, `options must be an object { renderer }, got ${describeValue( options )}` );
-		assertKnownKeys( where, 'options', options, [ 'renderer' ] );
+		if ( ! options || typeof options !== 'object' ) fail( where, `options must be an object { renderer, fallback }, got ${describeValue( options )}` );
+		assertKnownKeys( where, 'options', options, [ 'renderer', 'fallback' ] );
 		const file = await fetchProbeFile( where, url );
 		const parsed = parseGroupJSON( where, file.json );
-		const settled = await Promise.allSettled( parsed.probes.map( ( probe, i ) => LocalCubemap.fromParsed( `${where} probes[${i}]`, file.url, probe, options ) ) );
+		const probeOptions = { renderer: options.renderer };
+		const settled = await Promise.allSettled( parsed.probes.map( ( probe, i ) => LocalCubemap.fromParsed( `${where} probes[${i}]`, file.url, probe, probeOptions ) ) );
 		const failure = settled.find( ( result ) => result.status === 'rejected' );
 		if ( failure ) {
 
@@ -291,7 +333,8 @@ export class LocalCubemapGroup extends EventDispatcher<LocalCubemapGroupEventMap
 		const probes = settled.map( ( result ) => ( result as PromiseFulfilledResult<LocalCubemap> ).value );
 		try {
 
-			return new LocalCubemapGroup( probes, { maxProbesPerMaterial: parsed.maxProbesPerMaterial } );
+			// The fallback is a texture of the app's (scene.environment): not in the file, given here.
+			return new LocalCubemapGroup( probes, { maxProbesPerMaterial: parsed.maxProbesPerMaterial, fallback: options.fallback ?? null } );
 
 		} catch ( error ) {
 
@@ -330,6 +373,7 @@ export class LocalCubemapGroup extends EventDispatcher<LocalCubemapGroupEventMap
 		this.blendOrder = [];
 		this.placeholder?.dispose();
 		this.placeholder = null;
+		this.fallbackEnvironment?.dispose();
 
 	}
 
