@@ -82,8 +82,9 @@ export async function loadCubeFaces( where: string, baseUrl: string, faces: read
 
 		if ( image.width !== resolution || image.height !== resolution ) {
 
+			const size = `${image.width} × ${image.height}`;
 			image.close();
-			fail( where, `face ${FACE_LABELS[ i ]} ${url} is ${image.width} × ${image.height}, the file says resolution ${resolution}` );
+			fail( where, `face ${FACE_LABELS[ i ]} ${url} is ${size}, the file says resolution ${resolution}` );
 
 		}
 

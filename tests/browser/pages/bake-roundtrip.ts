@@ -102,7 +102,7 @@ camera.position.set( - 0.4, 1.6, 1.9 );
 camera.lookAt( 0.3, 0.8, - 0.6 );
 camera.layers.enable( DYNAMIC_LAYER );
 
-function bind( probe: LocalCubemap | null ): void {
+function bind( probe: LocalCubemap | LocalCubemapGroup | null ): void {
 
 	for ( const m of [ mirror, metal, glass, floor ] ) removeLocalCubemap( m );
 	if ( ! probe ) return;
@@ -110,14 +110,6 @@ function bind( probe: LocalCubemap | null ): void {
 	applyLocalCubemap( metal, probe );
 	applyLocalCubemap( glass, probe, { reflections: false, refraction: { ior: 1.45, thickness: 1.2 } } );
 	applyLocalCubemap( floor, probe, { reflections: false, shadows: [ { light: sun, softness: 0.4 } ] } );
-
-}
-
-function bindGroup( group: LocalCubemapGroup ): void {
-
-	for ( const m of [ mirror, metal, glass, floor ] ) removeLocalCubemap( m );
-	applyLocalCubemap( mirror, group );
-	applyLocalCubemap( metal, group );
 
 }
 
@@ -230,16 +222,16 @@ async function run() {
 	const raw = await encodeFaces( quantizeFaces( readCubeFaces( renderer, target ) ).faces, RESOLUTION, faceFileNames() );
 	const unflipped = await control( await serve( [ files[ 0 ], ...raw ] ) );
 
-	// A group of two probes (reflections: what a group binds so far), baked and loaded.
+	// A group of two probes, baked and loaded: the same reflections, shadows and refraction.
 	const left = new LocalCubemap( { position: new Vector3( - 1.5, 1.3, 0 ), box, influence: new Box3( new Vector3( - 3, 0, - 2 ), new Vector3( 0.5, 3, 2 ) ), blendDistance: 0.8, priority: 1, resolution: RESOLUTION } );
 	const right = new LocalCubemap( { position: new Vector3( 1.5, 1.3, 0 ), box, resolution: RESOLUTION } );
 	const group = new LocalCubemapGroup( [ left, right ], { maxProbesPerMaterial: 2 } );
 	group.capture( renderer, scene );
-	bindGroup( group );
+	bind( group );
 	const groupReference = pixels();
 	const groupFiles = await group.toFiles( renderer );
 	const loadedGroup = await LocalCubemapGroup.load( await serve( groupFiles ), { renderer } );
-	bindGroup( loadedGroup );
+	bind( loadedGroup );
 	const groupRoundTrip = pixels();
 	const groupState = loadedGroup.probes.map( ( p ) => ( { position: p.position.toArray(), priority: p.priority, blendDistance: p.blendDistance, influence: p.influence?.max.toArray() ?? null } ) );
 	// Last, the scene without the probe: a material rendered unbound and then bound again would keep
