@@ -64,6 +64,9 @@ test( 'bake → files → load renders as the captured probe; moved C, swapped f
 	expect( e.outsideBox ).toMatch( /LocalCubemap\.load\(blob:.*\): LocalCubemap: position \(0\.4, 9, -0\.3\) lies outside the box/ );
 	expect( e.groupProbe ).toMatch( /LocalCubemapGroup\.load\(blob:.*\) probes\[1\]: near must be a finite number/ );
 
-	expect( problems.errors ).toEqual( [] );
+	// The browser logs the two 404s the missing files above asked for; nothing else.
+	const notFound = problems.errors.filter( ( error ) => /status of 404/.test( error ) );
+	expect( notFound ).toHaveLength( 2 );
+	expect( problems.errors.filter( ( error ) => ! notFound.includes( error ) ) ).toEqual( [] );
 
 } );
