@@ -4,7 +4,10 @@ import {
 } from 'three';
 import { assertEnvironmentTexture, FallbackEnvironment } from './fallbackEnvironment.js';
 import { resolveCaptureOptions } from './probeOptions.js';
-import type { CaptureOptions, LocalCubemap } from './LocalCubemap.js';
+import { LocalCubemap, type CaptureOptions, type LocalCubemapLoadOptions } from './LocalCubemap.js';
+import type { BakedFile } from './probeBake.js';
+import { fetchProbeFile } from './probeFetch.js';
+import { faceFileNames, parseGroupJSON, type LocalCubemapGroupJSON } from './probeFile.js';
 import {
 	groupShadowWeights, influenceWorldVolume, probeOrder, sharesAt, type BlendShares, type InfluenceVolume,
 } from './probeWeights.js';
@@ -83,6 +86,8 @@ export class LocalCubemapGroup extends EventDispatcher<LocalCubemapGroupEventMap
 	private blendOrder: LocalCubemap[] = [];
 	private disposed = false;
 	private placeholder: CubeTexture | null = null;
+	/** The bounces of the group's last capture() (each probe records one bounce of its own per round). */
+	private lastBounces: number | null = null;
 	private readonly fallbackEnvironment: FallbackEnvironment | null;
 
 	constructor( probes: readonly LocalCubemap[], options: LocalCubemapGroupOptions = {} ) {
@@ -226,6 +231,7 @@ export class LocalCubemapGroup extends EventDispatcher<LocalCubemapGroupEventMap
 
 		}
 
+		this.lastBounces = bounces;
 		return this;
 
 	}
@@ -251,6 +257,87 @@ export class LocalCubemapGroup extends EventDispatcher<LocalCubemapGroupEventMap
 		if ( ! environment || ! first ) return null;
 		if ( ! environment.isReady( probeFaceSize( first ) ) ) environment.prepare( renderer, probeFaceSize( first ) );
 		return pbr ? environment.environment : environment.radiance;
+
+	}
+
+	/**
+	 * The group as a group file's JSON: maxProbesPerMaterial and every probe's entry (its
+	 * toJSON()), in group order, the faces named probe<i>-px.png … beside the file. Versioned.
+	 */
+	toJSON(): LocalCubemapGroupJSON {
+
+		return {
+			format: 'three-local-cubemap/group', version: 1,
+			maxProbesPerMaterial: this.maxProbesPerMaterial,
+			probes: this.list.map( ( probe, i ) => {
+
+				const json = probe.toJSON( faceFileNames( `probe${i}-` ) );
+				if ( json.captured && this.lastBounces !== null ) json.captured.bounces = this.lastBounces;
+				return json;
+
+			} ),
+		};
+
+	}
+
+	/**
+	 * Bakes every (captured) probe to files: `group.json` and six PNG faces per probe
+	 * (probe<i>-px.png …). LocalCubemapGroup.load( '…/group.json' ) restores the group.
+	 */
+	async toFiles( renderer: WebGLRenderer ): Promise<BakedFile[]> {
+
+		this.assertUsable( 'toFiles()' );
+		const json = this.toJSON();
+		const files: BakedFile[] = [];
+		for ( let i = 0; i < this.list.length; i ++ ) {
+
+			const [ probeFile, ...faces ] = await this.list[ i ].toFiles( renderer, `probe${i}-` );
+			// The group file holds the probe entries (with what the bake learnt of the radiance).
+			json.probes[ i ] = JSON.parse( await probeFile.data.text() );
+			files.push( ...faces );
+
+		}
+
+		return [ { name: 'group.json', data: new Blob( [ JSON.stringify( json, null, '\t' ) ], { type: 'application/json' } ) }, ...files ];
+
+	}
+
+	/**
+	 * Restores a baked group (what toFiles() wrote): every probe loaded as LocalCubemap.load()
+	 * does, in group order. Pass `{ renderer }` when Standard or Physical materials are bound to
+	 * the group (their blend samples each probe's PMREM, made at load), and `{ fallback }` as for
+	 * the constructor (a texture is not in the file). Rejects with an Error
+	 * naming the problem and the probe.
+	 */
+	static async load( url: string, options: LocalCubemapLoadOptions & { fallback?: Texture | null } = {} ): Promise<LocalCubemapGroup> {
+
+		const where = `LocalCubemapGroup.load(${url})`;
+		if ( ! options || typeof options !== 'object' ) fail( where, `options must be an object { renderer, fallback }, got ${describeValue( options )}` );
+		assertKnownKeys( where, 'options', options, [ 'renderer', 'fallback' ] );
+		const file = await fetchProbeFile( where, url );
+		const parsed = parseGroupJSON( where, file.json );
+		const probeOptions = { renderer: options.renderer };
+		const settled = await Promise.allSettled( parsed.probes.map( ( probe, i ) => LocalCubemap.fromParsed( `${where} probes[${i}]`, file.url, probe, probeOptions ) ) );
+		const failure = settled.find( ( result ) => result.status === 'rejected' );
+		if ( failure ) {
+
+			for ( const result of settled ) if ( result.status === 'fulfilled' ) result.value.dispose();
+			throw ( failure as PromiseRejectedResult ).reason;
+
+		}
+
+		const probes = settled.map( ( result ) => ( result as PromiseFulfilledResult<LocalCubemap> ).value );
+		try {
+
+			// The fallback is a texture of the app's (scene.environment): not in the file, given here.
+			return new LocalCubemapGroup( probes, { maxProbesPerMaterial: parsed.maxProbesPerMaterial, fallback: options.fallback ?? null } );
+
+		} catch ( error ) {
+
+			probes.forEach( ( probe ) => probe.dispose() );
+			fail( where, ( error as Error ).message.replace( /^three-local-cubemap: /, '' ) );
+
+		}
 
 	}
 
