@@ -183,10 +183,12 @@ export function applyLocalCubemap<T extends Material>( material: T, source: Loca
 		if ( ! resolved.reflections && resolved.shadows.length === 0 && ! resolved.refraction ) fail( WHERE, 'option reflections: false with no shadows and no refraction binds nothing of the LocalCubemapGroup' );
 		if ( group.probes.length === 0 ) fail( WHERE, 'the LocalCubemapGroup has no probes' );
 		// One sampler per slot for the cubemaps, one more for the coverage cubes; WebGL2 guarantees 16, and the material's own maps need some.
-		const samplers = group.maxProbesPerMaterial * ( ( resolved.reflections || resolved.refraction ? 1 : 0 ) + ( resolved.shadows.length > 0 ? 1 : 0 ) );
+		const perProbe = ( resolved.reflections || resolved.refraction ? 1 : 0 ) + ( resolved.shadows.length > 0 ? 1 : 0 );
+		const fallbackSampler = group.fallback && resolved.reflections ? 1 : 0;
+		const samplers = group.maxProbesPerMaterial * perProbe + fallbackSampler;
 		if ( samplers > MAX_GROUP_SAMPLERS ) {
 
-			fail( WHERE, `the LocalCubemapGroup's maxProbesPerMaterial ${group.maxProbesPerMaterial} needs ${samplers} texture samplers with these options (one per probe for the cubemaps, one per probe for the shadows), more than the ${MAX_GROUP_SAMPLERS} this package allows of WebGL2's 16 (the material's own maps need the rest); use a group with maxProbesPerMaterial <= ${Math.floor( MAX_GROUP_SAMPLERS / ( samplers / group.maxProbesPerMaterial ) )}` );
+			fail( WHERE, `the LocalCubemapGroup's maxProbesPerMaterial ${group.maxProbesPerMaterial} needs ${samplers} texture samplers with these options (one per probe for the cubemaps, one per probe for the shadows${fallbackSampler ? ', one for the fallback' : ''}), more than the ${MAX_GROUP_SAMPLERS} this package allows of WebGL2's 16 (the material's own maps need the rest); use a group with maxProbesPerMaterial <= ${Math.floor( ( MAX_GROUP_SAMPLERS - fallbackSampler ) / perProbe )}` );
 
 		}
 
