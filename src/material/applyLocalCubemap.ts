@@ -213,7 +213,7 @@ export function applyLocalCubemap<T extends Material>( material: T, source: Loca
 	if ( bindings.has( material ) ) removeLocalCubemap( material );
 	registerLocalCubemapChunks();
 	if ( shadowed ) registerShadowChunks();
-	if ( group ) registerGroupChunks();
+	if ( group && resolved.reflections ) registerGroupChunks( kind === 'physical' );
 	const shadowUniforms = shadowed ? createShadowUniforms( probe, resolved.shadows ) : null;
 	const refraction: RefractionUniform | null = resolved.refraction ? createRefractionUniform( resolved.refraction ) : null;
 	const refracting = refraction !== null;

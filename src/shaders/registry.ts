@@ -70,7 +70,8 @@ function patchThreeChunk( name: string, anchor: RegExp, insert: ( match: string,
 
 let registered = false;
 let shadowsRegistered = false;
-let groupsRegistered = false;
+/** The Basic/Lambert/Phong and the Standard/Physical group envmap chunks. */
+const groupsRegistered = [ false, false ];
 
 /**
  * Registers the chunks in THREE.ShaderChunk as `localcubemap_*`, once, on first use — not at
@@ -124,21 +125,31 @@ export function registerShadowChunks(): void {
 }
 
 /**
- * Registers the group variants of the patched envmap chunks, once; only materials bound to a
- * LocalCubemapGroup need them. The PBR blend samples each probe's PMREM as a mipmapped cube
- * (three r171 and later): on 0.170's cube-UV PMREM the anchor is missing and the error says so.
+ * Registers the group variant of the patched envmap chunk a group's reflections need, once: the
+ * Basic/Lambert/Phong blend (`physical` false) or the Standard/Physical one. Only materials taking
+ * their reflections from a LocalCubemapGroup need them (a group's shadows and refraction do not).
+ * The PBR blend samples each probe's PMREM as a mipmapped cube (three r171 and later): on 0.170
+ * the anchors are missing and the error says so.
  */
-export function registerGroupChunks(): void {
+export function registerGroupChunks( physical: boolean ): void {
 
-	if ( groupsRegistered ) return;
+	if ( groupsRegistered[ physical ? 1 : 0 ] ) return;
 	registerLocalCubemapChunks();
 
 	const table = shaderChunks();
-	table[ GROUP_ENVMAP_CHUNK ] = patchThreeChunk( 'envmap_fragment', PATCHED_BASIC_LOOKUP,
-		() => 'localCubemapGroupColor( vLocalCubemapWorldPosition, reflectVec )', 'the group blend replaces', table[ ENVMAP_CHUNK ] );
-	table[ GROUP_ENVMAP_PHYSICAL_CHUNK ] = patchThreeChunk( 'envmap_physical_pars_fragment', PATCHED_PHYSICAL_LOOKUP,
-		// The distance-based roughness is the front probe's (localCubemap is the material's front probe).
-		() => 'vec4 envMapColor = localCubemapGroupRadiance( vLocalCubemapWorldPosition, reflectVec, roughnessToMip( localCubemapRoughness ) );', 'the group blend replaces', table[ ENVMAP_PHYSICAL_CHUNK ] );
-	groupsRegistered = true;
+	if ( physical ) {
+
+		table[ GROUP_ENVMAP_PHYSICAL_CHUNK ] = patchThreeChunk( 'envmap_physical_pars_fragment', PATCHED_PHYSICAL_LOOKUP,
+			// The distance-based roughness is the front probe's (localCubemap is the material's front probe).
+			() => 'vec4 envMapColor = localCubemapGroupRadiance( vLocalCubemapWorldPosition, reflectVec, roughnessToMip( localCubemapRoughness ) );', 'the group blend replaces', table[ ENVMAP_PHYSICAL_CHUNK ] );
+
+	} else {
+
+		table[ GROUP_ENVMAP_CHUNK ] = patchThreeChunk( 'envmap_fragment', PATCHED_BASIC_LOOKUP,
+			() => 'localCubemapGroupColor( vLocalCubemapWorldPosition, reflectVec )', 'the group blend replaces', table[ ENVMAP_CHUNK ] );
+
+	}
+
+	groupsRegistered[ physical ? 1 : 0 ] = true;
 
 }
