@@ -213,7 +213,8 @@ export function applyLocalCubemap<T extends Material>( material: T, source: Loca
 	if ( bindings.has( material ) ) removeLocalCubemap( material );
 	registerLocalCubemapChunks();
 	if ( shadowed ) registerShadowChunks();
-	if ( group && resolved.reflections ) registerGroupChunks( kind === 'physical' );
+	// A group's PBR refraction samples each probe's PMREM as a cube too: on 0.170 (cube-UV) the registration refuses it by name.
+	if ( group && ( resolved.reflections || ( resolved.refraction !== null && kind === 'physical' ) ) ) registerGroupChunks( kind === 'physical' );
 	const shadowUniforms = shadowed ? createShadowUniforms( probe, resolved.shadows ) : null;
 	const refraction: RefractionUniform | null = resolved.refraction ? createRefractionUniform( resolved.refraction ) : null;
 	const refracting = refraction !== null;
