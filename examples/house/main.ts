@@ -1,14 +1,16 @@
 // The house: a probe per room in one LocalCubemapGroup, blended per pixel on the reflective floors
 // and on a mirror ball that wanders from room to room; each room's walls take soft shadows of the
-// sun through its windows from that room's own probe. Walk with WASD / arrows and drag to look;
-// in VR (?emulate for an emulated headset) with the thumbstick.
+// sun through its windows from that room's own probe; the glass table refracts its room through
+// that room's probe. Walk with WASD / arrows and drag to look; in VR (?emulate for an emulated
+// headset) with the thumbstick.
 import {
-	AmbientLight, Color, DirectionalLight, HemisphereLight, Mesh, MeshStandardMaterial, PerspectiveCamera, Scene,
-	SphereGeometry, Vector3,
+	Color, DirectionalLight, HemisphereLight, Mesh, MeshStandardMaterial, NeutralToneMapping, PCFShadowMap,
+	PerspectiveCamera, Scene, SphereGeometry, Vector3,
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import GUI from 'lil-gui';
 import { LocalCubemap, LocalCubemapGroup, LocalCubemapHelper, applyLocalCubemap } from 'three-local-cubemap';
+import type { LocalCubemapRefractionOptions } from 'three-local-cubemap';
 import { addInfo, createRenderer, isTest, params, readDrawingBuffer, startLoop } from '../shared/harness.js';
 import { setupXR } from '../shared/xr.js';
 import { EXAMPLES } from '../shared/catalogue.js';
@@ -19,29 +21,45 @@ const DYNAMIC_LAYER = 3;
 
 /** Test viewpoints (?view=): the living room, the corridor, and the fade zone at the bedroom door. */
 export const VIEWS = [
-	{ position: new Vector3( 4.8, 1.6, 6.6 ), target: new Vector3( 0.5, 0.6, 2.5 ), ball: new Vector3( 2.2, 0.5, 3.4 ) },
+	{ position: new Vector3( 4.8, 1.6, 6.6 ), target: new Vector3( 0.5, 0.6, 2.5 ), ball: new Vector3( 1.3, 0.5, 3.2 ) },
 	{ position: new Vector3( - 5.3, 1.6, 0.2 ), target: new Vector3( 2, 0.8, - 0.2 ), ball: new Vector3( - 2.5, 0.5, 0 ) },
-	{ position: new Vector3( 2.2, 1.5, 0.5 ), target: new Vector3( 0, 0.5, - 1.6 ), ball: new Vector3( 0.1, 0.5, - 1.3 ) },
+	// In the bedroom door's fade zone: the ball's centre has half of each probe (the test checks).
+	{ position: new Vector3( 2.2, 1.5, 0.6 ), target: new Vector3( 0, 0.5, - 1.4 ), ball: new Vector3( 0.1, 0.5, - 0.7 ) },
 ];
 
 const renderer = createRenderer();
+renderer.toneMapping = NeutralToneMapping;
+renderer.toneMappingExposure = 1.0;
+// The floors' and the furniture's sun patches; the walls take theirs from their room's probe.
+renderer.shadowMap.enabled = true;
+renderer.shadowMap.type = PCFShadowMap;
 const scene = new Scene();
-scene.background = new Color( '#a9d3f5' );
+scene.background = new Color( '#8ec5f0' );
 
 const house = buildHouse();
 scene.add( house.group );
 
-scene.add( new AmbientLight( 0xffffff, 0.25 ) );
-scene.add( new HemisphereLight( 0xcfe6ff, 0x6b5a48, 0.6 ) );
+scene.add( new HemisphereLight( 0xdcecff, 0xd8c8b0, 1.6 ) );
 // The sun: low in the south-east, so it shines in through the east and south windows.
-const sun = new DirectionalLight( 0xfff0d8, 3.2 );
-sun.position.set( 9, 7, - 6 );
+const sun = new DirectionalLight( 0xffe9c8, 4.2 );
+sun.position.set( 13.5, 10.5, - 9 );
+sun.castShadow = true;
+sun.shadow.mapSize.setScalar( isTest ? 1024 : 2048 );
+sun.shadow.camera.left = sun.shadow.camera.bottom = - 13;
+sun.shadow.camera.right = sun.shadow.camera.top = 13;
+sun.shadow.camera.near = 1;
+sun.shadow.camera.far = 45;
+sun.shadow.bias = - 0.0005;
+sun.shadow.normalBias = 0.02;
 scene.add( sun );
+
+/** Cube face size: small in the tests (a CPU rasterizer), ?resolution= for the README's screenshot. */
+const resolution = Number( params.get( 'resolution' ) ?? ( isTest ? 32 : 256 ) );
 
 // A probe per room: the room is its box, its influence the room grown by the blend distance.
 const probes = house.rooms.map( ( room ) => new LocalCubemap( {
 	position: room.probe, box: room.box, influence: room.influence, blendDistance: room.blendDistance,
-	priority: room.spec.priority, resolution: isTest ? 32 : 256,
+	priority: room.spec.priority, resolution,
 } ) );
 const group = new LocalCubemapGroup( probes, { maxProbesPerMaterial: 4 } );
 
@@ -49,6 +67,15 @@ const group = new LocalCubemapGroup( probes, { maxProbesPerMaterial: 4 } );
 house.rooms.forEach( ( room, i ) => applyLocalCubemap( room.walls, probes[ i ], { reflections: false, shadows: [ { light: sun, softness: 0.6 } ] } ) );
 // The floors reflect the house, blended per pixel across the doorways.
 for ( const room of house.rooms ) applyLocalCubemap( room.floor.material, group );
+
+// The glass table and the glass ball on it refract the living room through its probe (not in the
+// captures: the moving-object layer). Once a group refracts, `glassSource = group` is the switch.
+const glassSource: LocalCubemap | LocalCubemapGroup = probes[ house.table.room ];
+const refraction = ( thickness: number ): LocalCubemapRefractionOptions => ( { ior: 1.5, thickness, absorption: new Color( '#eef9ff' ) } );
+applyLocalCubemap( house.table.top.material, glassSource, { refraction: refraction( 0.1 ) } );
+applyLocalCubemap( house.table.ball.material, glassSource, { refraction: { ...refraction( 0.44 ), dispersion: 0.3 } } );
+house.table.top.layers.set( DYNAMIC_LAYER );
+house.table.ball.layers.set( DYNAMIC_LAYER );
 
 // Captured in the first frame, after the page has loaded (a second bounce shows the floors in
 // each other's reflections; tests take one, on a CPU rasterizer).
@@ -66,8 +93,9 @@ function captureOnce(): void {
 // A mirror ball that wanders from room to room (not in the cubemaps).
 const ball = new Mesh( new SphereGeometry( 0.35, 48, 24 ), applyLocalCubemap( new MeshStandardMaterial( { metalness: 1, roughness: 0.05 } ), group ) );
 ball.layers.set( DYNAMIC_LAYER );
+ball.receiveShadow = true;
 scene.add( ball );
-const path = [ new Vector3( - 3.6, 0.5, 3.6 ), new Vector3( - 3.6, 0.5, 0 ), new Vector3( 0, 0.5, 0 ), new Vector3( 0, 0.5, - 3.2 ), new Vector3( 0, 0.5, 0 ), new Vector3( 2.5, 0.5, 0 ), new Vector3( 2.5, 0.5, 4.2 ), new Vector3( - 0.2, 0.5, 3.2 ) ];
+const path = [ new Vector3( - 3.6, 0.5, 3.6 ), new Vector3( - 3.6, 0.5, 0 ), new Vector3( 0, 0.5, 0 ), new Vector3( 0, 0.5, - 3.2 ), new Vector3( 0, 0.5, 0 ), new Vector3( 2.5, 0.5, 0 ), new Vector3( 2.4, 0.5, 3.3 ), new Vector3( - 0.2, 0.5, 3.2 ) ];
 
 function placeBall( time: number ): void {
 
@@ -125,7 +153,7 @@ if ( ! isTest ) {
 const example = EXAMPLES.find( ( e ) => e.name === 'house' );
 const info = addInfo( `<b>${example?.title ?? 'The house'}</b><br>${probes.length} probes in one group, blended per pixel (up to ${group.maxProbesPerMaterial} per material).<br>Walk: WASD / arrows, drag to look.${renderer.xr.enabled ? ' VR: the button below, thumbstick to move.' : ''}` );
 
-window.__example = { renderer, scene, camera, group, probes, helper, captureMs: () => captureMs };
+window.__example = { renderer, scene, camera, group, probes, helper, ball, captureMs: () => captureMs };
 
 const entering = params.has( 'emulate' ) && params.has( 'enter' );
 let time = 0;

@@ -44,6 +44,8 @@ function checkImages( thumbnails: Map<string, number[]> ): string[] {
 		[ 'spheres-package-shadow', 'spheres-minimal-shadow', 'same' ],
 		[ 'spheres-minimal', 'spheres-plain', 'different' ],
 		[ 'spheres-minimal-shadow', 'spheres-minimal', 'different' ],
+		[ 'spheres-group-4', 'spheres-minimal-blend-4', 'same' ],
+		[ 'spheres-group-4', 'spheres-group-2', 'different' ],
 	];
 	for ( const [ a, b, expect ] of pairs ) {
 

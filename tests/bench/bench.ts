@@ -174,7 +174,7 @@ function setupCave( name: string, techniques: IceCave[ 'techniques' ], pointLigh
 function setupSpheres( technique: NonNullable<BenchVariant[ 'spheres' ]> ): Setup {
 
 	const spheres = createSpheresBench( renderer, technique, width, height );
-	const { probe } = spheres;
+	const { probes } = spheres;
 	const cube = ( texture: Texture | null ) => {
 
 		const face = ( texture?.image as Array<{ width: number }> | undefined )?.[ 0 ];
@@ -187,7 +187,7 @@ function setupSpheres( technique: NonNullable<BenchVariant[ 'spheres' ]> ): Setu
 		update: () => {},
 		check: () => spheres.check(),
 		lights: spheres.lights,
-		textureBytes: cube( probe.texture ) + cube( probe.environmentTexture ),
+		textureBytes: probes.reduce( ( sum, probe ) => sum + cube( probe.texture ) + cube( probe.environmentTexture ), 0 ),
 		cubemapsRenderedPerFrame: 0,
 		dispose: () => spheres.dispose(),
 	};

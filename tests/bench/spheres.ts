@@ -2,21 +2,25 @@
 // ceiling, a point light above it. The spheres take one technique per variant: three's plain
 // envMap, this package's reflections (and shadows), or a minimal reference written here — the
 // least a box correction (and a cubemap shadow) can cost, so the package is measured against
-// a limit instead of an assumption.
+// a limit instead of an assumption. The group rows: the same spheres in 1, 2 or 4 overlapping
+// probes of a LocalCubemapGroup (every probe with a share at every sphere pixel), against one
+// probe and against a minimal blend of 4 written here.
 import {
 	BackSide, BoxGeometry, DataTexture, Group, Mesh, MeshBasicMaterial, MeshStandardMaterial, NearestFilter,
 	PerspectiveCamera, PlaneGeometry, PointLight, RGBAFormat, Scene, ShaderChunk, SphereGeometry, SRGBColorSpace,
-	Vector3, Box3,
+	Vector3, Box3, type CubeTexture,
 	type Texture, type WebGLProgramParametersWithUniforms, type WebGLRenderer,
 } from 'three';
-import { LocalCubemap, applyLocalCubemap } from 'three-local-cubemap';
+import { LocalCubemap, LocalCubemapGroup, applyLocalCubemap } from 'three-local-cubemap';
 
-export type SpheresTechnique = 'plain' | 'minimal' | 'package' | 'minimal-shadow' | 'package-shadow';
+export type SpheresTechnique = 'plain' | 'minimal' | 'package' | 'minimal-shadow' | 'package-shadow' | 'group-1' | 'group-2' | 'group-4' | 'minimal-blend-4';
 
 export interface SpheresBench {
 	scene: Scene;
 	camera: PerspectiveCamera;
 	probe: LocalCubemap;
+	/** Every probe the variant captured (the group's, or the one probe). */
+	probes: LocalCubemap[];
 	lights: PointLight[];
 	/** Throws unless the spheres' compiled program carries exactly this variant's technique. */
 	check(): void;
@@ -28,6 +32,14 @@ const PROBE_POSITION = new Vector3( 0.4, 1.6, 0.8 );
 const LIGHT_POSITION = new Vector3( 0.5, 6.0, - 0.5 );
 const SOFTNESS = 0.6;
 const SPHERE_LAYER = 1;
+/**
+ * The group rows' probes: C spread over the room, every influence the room itself with a fade
+ * wider than the room's half height, so that each probe's weight (d / BLEND_DISTANCE ≤ 0.25 at the
+ * spheres) is below 1 everywhere and four of them still sum to at most 1: every probe is
+ * fetched at every sphere pixel, the worst case of an overlap.
+ */
+const GROUP_PROBES = [ new Vector3( 0.4, 1.6, 0.8 ), new Vector3( - 2.2, 2.2, 1.5 ), new Vector3( 2.5, 1.2, - 2.4 ), new Vector3( - 1.0, 3.0, - 2.8 ) ];
+const BLEND_DISTANCE = 8;
 
 /** What a hand-written parallax correction needs and nothing more. */
 const MINIMAL_PARS = /* glsl */`
@@ -117,6 +129,81 @@ function minimalReference( material: MeshStandardMaterial, probe: LocalCubemap, 
 
 }
 
+/**
+ * The minimal blend of four probes, written here: per probe, the influence weight of the issue's
+ * rule (distance to the nearest face of a world AABB over the blend distance), the front-to-back
+ * share, the slab exit of its box and one explicit-level fetch of its PMREM. No matrices, no
+ * containment test, no slot count: the least a per-pixel blend of four can cost.
+ */
+const MINIMAL_BLEND_PARS = /* glsl */`
+struct BenchProbe { vec3 boxMin; vec3 boxMax; vec3 position; vec3 influenceMin; vec3 influenceMax; float blendDistance; };
+uniform BenchProbe benchProbes[ 4 ];
+uniform samplerCube benchProbeMap0;
+uniform samplerCube benchProbeMap1;
+uniform samplerCube benchProbeMap2;
+uniform samplerCube benchProbeMap3;
+varying vec3 vBenchWorldPosition;
+
+float benchWeight( const in BenchProbe probe, const in vec3 p ) {
+
+	vec3 toMin = p - probe.influenceMin;
+	vec3 toMax = probe.influenceMax - p;
+	float d = min( min( min( toMin.x, toMin.y ), toMin.z ), min( min( toMax.x, toMax.y ), toMax.z ) );
+	return d < 0.0 ? 0.0 : clamp( d / probe.blendDistance, 0.0, 1.0 );
+
+}
+
+vec3 benchCorrect( const in BenchProbe probe, const in vec3 p, const in vec3 direction ) {
+
+	vec3 furthest = max( ( probe.boxMax - p ) / direction, ( probe.boxMin - p ) / direction );
+	return p + direction * min( min( furthest.x, furthest.y ), furthest.z ) - probe.position;
+
+}
+
+vec4 benchBlend( const in vec3 p, const in vec3 direction, const in float mip ) {
+
+	vec4 color = vec4( 0.0 );
+	float taken = 0.0;
+	float share = min( benchWeight( benchProbes[ 0 ], p ), 1.0 - taken ); taken += share;
+	if ( share > 0.0 ) color += share * textureLod( benchProbeMap0, benchCorrect( benchProbes[ 0 ], p, direction ), mip );
+	share = min( benchWeight( benchProbes[ 1 ], p ), 1.0 - taken ); taken += share;
+	if ( share > 0.0 ) color += share * textureLod( benchProbeMap1, benchCorrect( benchProbes[ 1 ], p, direction ), mip );
+	share = min( benchWeight( benchProbes[ 2 ], p ), 1.0 - taken ); taken += share;
+	if ( share > 0.0 ) color += share * textureLod( benchProbeMap2, benchCorrect( benchProbes[ 2 ], p, direction ), mip );
+	share = min( benchWeight( benchProbes[ 3 ], p ), 1.0 - taken );
+	if ( share > 0.0 ) color += share * textureLod( benchProbeMap3, benchCorrect( benchProbes[ 3 ], p, direction ), mip );
+	return color;
+
+}
+`;
+
+const PMREM_LOOKUP_LINE = /vec4\s+envMapColor\s*=\s*textureLod\(\s*envMap\s*,\s*envMapRotation\s*\*\s*reflectVec\s*,\s*roughnessToMip\(\s*roughness\s*\)\s*\)\s*;/;
+
+/** The minimal blend on a MeshStandardMaterial: three's radiance lookup replaced by four probes'. */
+function minimalBlend( material: MeshStandardMaterial, probes: LocalCubemap[] ): void {
+
+	const uniforms: Record<string, { value: unknown }> = {
+		benchProbes: { value: probes.map( ( probe ) => ( {
+			boxMin: probe.box.min, boxMax: probe.box.max, position: probe.position,
+			influenceMin: ( probe.influence ?? probe.box ).min, influenceMax: ( probe.influence ?? probe.box ).max, blendDistance: probe.blendDistance,
+		} ) ) },
+	};
+	probes.forEach( ( probe, i ) => ( uniforms[ `benchProbeMap${i}` ] = { value: probe.environmentTexture as CubeTexture } ) );
+	material.onBeforeCompile = ( shader: WebGLProgramParametersWithUniforms ) => {
+
+		Object.assign( shader.uniforms, uniforms );
+		shader.vertexShader = include( shader.vertexShader, 'common', '#include <common>\nvarying vec3 vBenchWorldPosition;' );
+		shader.vertexShader = include( shader.vertexShader, 'worldpos_vertex', '#include <worldpos_vertex>\nvBenchWorldPosition = worldPosition.xyz;' );
+		const source = ( ShaderChunk as unknown as Record<string, string> ).envmap_physical_pars_fragment;
+		if ( ! PMREM_LOOKUP_LINE.test( source ) ) throw new Error( `bench: THREE.ShaderChunk.envmap_physical_pars_fragment lacks ${PMREM_LOOKUP_LINE}` );
+		shader.fragmentShader = include( shader.fragmentShader, 'envmap_physical_pars_fragment',
+			`${MINIMAL_BLEND_PARS}\n${source.replace( PMREM_LOOKUP_LINE, 'vec4 envMapColor = benchBlend( vBenchWorldPosition, reflectVec, roughnessToMip( roughness ) );' )}` );
+
+	};
+	material.customProgramCacheKey = () => 'bench-minimal-blend-4';
+
+}
+
 function checkerTexture( wall: number ): DataTexture {
 
 	const size = 64, cells = 4;
@@ -182,8 +269,14 @@ export function createSpheresBench( renderer: WebGLRenderer, technique: SpheresT
 	const textures = Array.from( { length: 6 }, ( _, i ) => checkerTexture( i ) );
 	scene.add( createRoom( textures ) );
 
-	const probe = new LocalCubemap( { position: PROBE_POSITION, box: ROOM, resolution: 128 } );
-	probe.capture( renderer, scene );
+	const blended = technique.startsWith( 'group' ) || technique === 'minimal-blend-4';
+	const probeCount = technique === 'group-1' ? 1 : technique === 'group-2' ? 2 : 4;
+	const probes = blended
+		? GROUP_PROBES.slice( 0, probeCount ).map( ( position ) => new LocalCubemap( { position, box: ROOM, influence: ROOM, blendDistance: BLEND_DISTANCE, resolution: 128 } ) )
+		: [ new LocalCubemap( { position: PROBE_POSITION, box: ROOM, resolution: 128 } ) ];
+	const group = technique.startsWith( 'group' ) ? new LocalCubemapGroup( probes, { maxProbesPerMaterial: probeCount } ) : null;
+	for ( const p of probes ) p.capture( renderer, scene );
+	const probe = probes[ 0 ];
 
 	const shadowed = technique === 'minimal-shadow' || technique === 'package-shadow';
 	const lights: PointLight[] = [];
@@ -202,7 +295,13 @@ export function createSpheresBench( renderer: WebGLRenderer, technique: SpheresT
 	for ( let row = 0; row < 3; row ++ ) for ( let column = 0; column < 3; column ++ ) {
 
 		const material = new MeshStandardMaterial( { color: 0xffffff, metalness: 1, roughness: 0.05 + 0.15 * ( row * 3 + column ) / 8 } );
-		if ( technique === 'plain' ) material.envMap = probe.environmentTexture;
+		if ( group ) applyLocalCubemap( material, group );
+		else if ( technique === 'minimal-blend-4' ) {
+
+			material.envMap = probe.environmentTexture;
+			minimalBlend( material, probes );
+
+		} else if ( technique === 'plain' ) material.envMap = probe.environmentTexture;
 		else if ( technique === 'minimal' || technique === 'minimal-shadow' ) {
 
 			material.envMap = probe.environmentTexture;
@@ -232,18 +331,22 @@ export function createSpheresBench( renderer: WebGLRenderer, technique: SpheresT
 		const has = ( text: string ) => fragment.includes( text );
 		const expected = {
 			envMap: materials.every( ( m ) => m.envMap !== null && m.envMap === probe.environmentTexture ),
-			minimal: technique.startsWith( 'minimal' ),
-			package: technique.startsWith( 'package' ),
+			minimal: technique === 'minimal' || technique === 'minimal-shadow',
+			package: technique.startsWith( 'package' ) || group !== null,
 			shadow: shadowed,
+			group: group !== null,
+			minimalBlend: technique === 'minimal-blend-4',
 		};
 		const found = {
 			envMap: expected.envMap && has( 'ENVMAP_TYPE_PMREM' ),
 			minimal: has( 'reflectVec = benchBoxCorrect(' ),
 			package: has( 'localCubemapCorrectDirection(' ),
 			shadow: has( 'benchShadowVisibility()' ) || has( 'localCubemapShadowsBegin();' ),
+			group: has( `#define LOCAL_CUBEMAP_GROUP ${probeCount}` ) && has( 'localCubemapGroupRadiance( vLocalCubemapWorldPosition' ),
+			minimalBlend: has( 'envMapColor = benchBlend(' ),
 		};
 		if ( ! found.envMap ) throw new Error( `spheres ${technique}: the spheres do not sample the probe's PMREM (envMap ${expected.envMap}, CUBE_UV ${has( 'ENVMAP_TYPE_PMREM' )}, ${fragment.length} chars)` );
-		for ( const key of [ 'minimal', 'package', 'shadow' ] as const ) {
+		for ( const key of [ 'minimal', 'package', 'shadow', 'group', 'minimalBlend' ] as const ) {
 
 			if ( found[ key ] !== expected[ key ] ) throw new Error( `spheres ${technique}: ${key} technique ${expected[ key ] ? 'missing from' : 'found in'} the spheres' program` );
 
@@ -264,7 +367,9 @@ export function createSpheresBench( renderer: WebGLRenderer, technique: SpheresT
 			if ( mesh.isMesh && mesh.geometry !== geometry ) mesh.geometry.dispose();
 
 		} );
-		probe.dispose();
+		// A group frees its probes.
+		if ( group ) group.dispose();
+		else for ( const p of probes ) p.dispose();
 		scene.traverse( ( o ) => {
 
 			const material = ( o as Mesh ).material;
@@ -274,6 +379,6 @@ export function createSpheresBench( renderer: WebGLRenderer, technique: SpheresT
 
 	}
 
-	return { scene, camera, probe, lights, check, dispose };
+	return { scene, camera, probe, probes, lights, check, dispose };
 
 }

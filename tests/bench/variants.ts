@@ -46,5 +46,11 @@ export const VARIANTS: BenchVariant[] = [
 	{ name: 'spheres-minimal', label: 'spheres: minimal box correction (world AABB slab)', spheres: 'minimal', xr: false, baseline: 'spheres-plain' },
 	{ name: 'spheres-package', label: 'spheres: this package\'s reflections', spheres: 'package', xr: false, baseline: 'spheres-plain', reference: 'spheres-minimal' },
 	{ name: 'spheres-minimal-shadow', label: 'spheres: minimal correction + one minimal shadowed point light', spheres: 'minimal-shadow', xr: false, baseline: 'spheres-plain' },
+	// Many probes: 1, 2 and 4 overlapping probes of one group (every probe fetched at every sphere
+	// pixel) against one probe, and against a minimal blend of four written in spheres.ts.
+	{ name: 'spheres-group-1', label: 'spheres: a group of 1 probe', spheres: 'group-1', xr: false, baseline: 'spheres-package' },
+	{ name: 'spheres-group-2', label: 'spheres: a group of 2 overlapping probes', spheres: 'group-2', xr: false, baseline: 'spheres-package' },
+	{ name: 'spheres-minimal-blend-4', label: 'spheres: minimal blend of 4 probes (world AABBs)', spheres: 'minimal-blend-4', xr: false, baseline: 'spheres-package' },
+	{ name: 'spheres-group-4', label: 'spheres: a group of 4 overlapping probes', spheres: 'group-4', xr: false, baseline: 'spheres-package', reference: 'spheres-minimal-blend-4' },
 	{ name: 'spheres-package-shadow', label: 'spheres: this package\'s reflections + one shadowed point light', spheres: 'package-shadow', xr: false, baseline: 'spheres-plain', reference: 'spheres-minimal-shadow' },
 ];

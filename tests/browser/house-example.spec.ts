@@ -1,5 +1,6 @@
-// examples/house from several viewpoints (the living room, the corridor, the fade zone at the
-// bedroom door), and in an emulated headset: no errors, golden images.
+// examples/house from several viewpoints (the corridor; the fade zone at the bedroom door, where
+// the mirror ball takes a share of two probes), and in an emulated headset: no errors, golden
+// images. The living room's view is examples.spec.ts's.
 import { expect, test } from '@playwright/test';
 import { compareGolden, decodeDataUrl } from './support/golden.js';
 import { openExample } from './support/page.js';
@@ -12,6 +13,19 @@ for ( const view of [ 1, 2 ] ) {
 		const problems = await openExample( page, 'house', `view=${view}` );
 		const image = await page.evaluate( () => window.__exampleImage ?? '' );
 		expect( problems.errors, 'console and WebGL errors' ).toEqual( [] );
+		if ( view === 2 ) {
+
+			// The point of the view: the ball's centre is in the fade between the bedroom and the corridor.
+			const shares = await page.evaluate( () => {
+
+				const example = window.__example as { group: { sharesAt( p: unknown ): { shares: number[] } }; ball: { position: unknown } };
+				return example.group.sharesAt( example.ball.position ).shares;
+
+			} );
+			expect( shares.filter( ( s ) => s > 0.2 && s < 0.8 ), `shares ${shares.map( ( s ) => s.toFixed( 2 ) ).join( ', ' )}` ).toHaveLength( 2 );
+
+		}
+
 		const result = compareGolden( `example-house-view${view}`, decodeDataUrl( image ) );
 		expect( result.problem ).toBeUndefined();
 		expect( result.fraction, `${result.differing} of ${result.total} pixels differ` ).toBeLessThanOrEqual( 0.004 );

@@ -69,24 +69,39 @@ for ( const material of [ 'basic', 'standard' ] as const ) {
 
 }
 
-// NOT DONE (fixme): as measured here (mean frame-to-frame change of the whole image, ball seen
-// from the side), the negative control is not caught: a hard edge at the doorway sweeps across
-// the moving ball strip by strip, so its frame-to-frame change (2.40) is no larger than the fade's
-// (2.46) or the motion's (2.15). The criterion needs a measure that sees a spatial seam on a
-// moving object; until then this test is skipped, not passing.
-test.fixme( 'no seam: a mirror ball rolling through the doorway fade zone changes no faster in the fade zone than outside; hard-edged probes do', async ( { page } ) => {
+// NOT DONE (fixme): this measure finds a real seam in the group, at each probe's projection-box
+// face. With the camera moving with the ball (every ball pixel a fixed point of its surface and a
+// fixed reflected ray) and the largest mean change of any 6×6 patch of the ball per 2 cm step:
+// blended, in the fade zone 254 vs 76 outside; hard edges (the negative control) 204 vs 76. The
+// cause: in the recommended layout (influence = box grown by blendDistance) a probe is used in
+// the fade outside its own box, where localCubemapCorrectDirection falls back to the
+// uncorrected direction; the lookup jumps where the fragment crosses the box face (x = 0).
+// Dropping the containment select in the group's correction (tried, not committed: it changes
+// what "the probe alone" gives outside its box, and the single-probe rule is unit-tested) takes
+// the mean change in the zone from 45 to 16 (13 outside), but the patch measure still peaks in
+// the doorway (149 vs 76): fragments at a box face whose reflection leaves the box right there
+// sweep the captured doorway edge at the ball's own speed, blend or not. Until the correction is
+// continuous at the box faces and the measure separates that doorway parallax, skipped, not passing.
+test.fixme( 'no seam: a mirror ball moving through the doorway changes no faster in the fade zone than outside it; hard-edged probes do', async ( { page } ) => {
 
-	test.setTimeout( 300_000 );
+	test.setTimeout( 400_000 );
 	const problems = await watchPage( page );
 	await page.goto( '/tests/browser/pages/two-rooms.html' );
 	await page.waitForFunction( () => typeof window.runSeam === 'function' );
 	const blended = await page.evaluate( () => window.runSeam( false ) ) as SeamResult;
 	const hard = await page.evaluate( () => window.runSeam( true ) ) as SeamResult;
-	console.log( `seam: blended in zone ${blended.maxInZone.toFixed( 3 )} vs outside ${blended.maxOutside.toFixed( 3 )}; hard edges in zone ${hard.maxInZone.toFixed( 3 )} vs outside ${hard.maxOutside.toFixed( 3 )} (${blended.steps} steps)` );
-	console.log( `blended: ${blended.changes.map( ( c ) => c.toFixed( 2 ) ).join( ' ' )}\nhard:    ${hard.changes.map( ( c ) => c.toFixed( 2 ) ).join( ' ' )}` );
+	const largest = ( result: SeamResult, key: 'mean' | 'max' | 'patch', inZone: boolean ) => Math.max( ...result.steps.filter( ( s ) => s.inZone === inZone ).map( ( s ) => s[ key ] ) );
+	for ( const key of [ 'mean', 'max', 'patch' ] as const ) {
+
+		console.log( `seam ${key}: blended in zone ${largest( blended, key, true ).toFixed( 2 )} vs outside ${largest( blended, key, false ).toFixed( 2 )}; hard in zone ${largest( hard, key, true ).toFixed( 2 )} vs outside ${largest( hard, key, false ).toFixed( 2 )}` );
+
+	}
+
+	console.log( `${blended.pixels} ball pixels, ${blended.steps.length} steps\nblended patch: ${blended.steps.map( ( s ) => `${s.x.toFixed( 2 )}${s.inZone ? '*' : ''}:${s.patch.toFixed( 1 )}` ).join( ' ' )}\nhard patch:    ${hard.steps.map( ( s ) => s.patch.toFixed( 1 ) ).join( ' ' )}` );
 	expect( problems.errors ).toEqual( [] );
-	expect( blended.maxInZone ).toBeLessThanOrEqual( blended.maxOutside );
+	expect( blended.pixels ).toBeGreaterThan( 5000 );
+	expect( largest( blended, 'patch', true ) ).toBeLessThanOrEqual( largest( blended, 'patch', false ) );
 	// Negative control: the hard switch at the doorway is caught by the same measure.
-	expect( hard.maxInZone ).toBeGreaterThan( 1.5 * hard.maxOutside );
+	expect( largest( hard, 'patch', true ) ).toBeGreaterThan( 1.5 * largest( hard, 'patch', false ) );
 
 } );

@@ -243,69 +243,134 @@ window.runBlendZone = async ( kind: 'basic' | 'standard' ): Promise<BlendZoneRes
 
 };
 
-export interface SeamResult {
-	steps: number;
-	/** Largest mean absolute frame-to-frame change (0–255) of a step with part of the ball in the fade zone. */
-	maxInZone: number;
-	/** The same over the steps with the ball wholly outside it. */
-	maxOutside: number;
-	/** Every step's change, for the log. */
-	changes: number[];
+export interface SeamStep {
+	/** The ball's centre x after the step. */
+	x: number;
+	/** Part of the ball (before or after the step) lies in the fade zone, -blendDistance ≤ x ≤ 0. */
+	inZone: boolean;
+	/** Mean over the ball's pixels of the largest channel change (0–255). */
+	mean: number;
+	/** The largest channel change of any ball pixel. */
+	max: number;
+	/** The largest mean change over any BLOCK×BLOCK patch lying wholly on the ball. */
+	patch: number;
 }
 
+export interface SeamResult {
+	steps: SeamStep[];
+	/** Ball pixels measured (the rim left out). */
+	pixels: number;
+}
+
+/** The patch of the seam measure, in pixels: wider than a wall edge's sweep per step, narrower than the seam's. */
+const BLOCK = 6;
+
 /**
- * A mirror ball rolls along the west room towards the doorway wall and on through the fade zone
- * (the east probe's weight rises from 0 at x = -blendDistance to 1 at the doorway plane), in small
- * steps, seen from the side; each step's image is compared with the last. `hard`: the same
- * cubemaps with hard edges at the walls (the negative control: a seam at x = 0).
+ * A mirror ball moves along x from the west room through the doorway into the east room in
+ * small steps, through the fade zone (the east probe's share rises from 0 at x = -blendDistance
+ * to 1 at the doorway plane x = 0). The camera moves with the ball, so every pixel of the ball is
+ * the same point of its surface seen from the same side: its reflected ray is fixed, and only
+ * the parallax correction (the ray's origin moves by the step) and the blend change it. `hard`:
+ * the same cubemaps with hard edges at the rooms' walls (influence = box, blendDistance 0), the
+ * negative control: a seam at x = 0. Per step: how much the ball's pixels changed.
  */
 window.runSeam = async ( hard: boolean ): Promise<SeamResult> => {
 
 	const { scene, group, hardGroup } = world();
 	const camera = new PerspectiveCamera( 60, WIDTH / HEIGHT, 0.05, 50 );
-	camera.position.set( - 1.3, 1.1, 1.9 );
-	camera.lookAt( - 1.3, 1.0, 0 );
-	camera.updateMatrixWorld();
-
+	const offset = new Vector3( - 1.0, 0.25, 0.35 );
 	const radius = 0.3;
 	const material = applyLocalCubemap( new MeshBasicMaterial( { color: 0xffffff } ), hard ? hardGroup : group );
 	const sphere = new Mesh( new SphereGeometry( radius, 96, 48 ), material );
 	scene.add( sphere );
 
-	// Ball centres for which part of its surface lies in the fade (x from -blendDistance to 0), or beyond the plane for the hard edges.
-	const zone = [ - TWO_ROOMS.rooms[ 1 ].blendDistance - radius, radius ];
-	const step = 0.04;
-	let previous: Uint8Array | null = null;
-	let maxInZone = 0, maxOutside = 0, steps = 0;
-	const changes: number[] = [];
-	for ( let i = 0; i <= 60; i ++ ) {
+	// The ball's pixels, the same at every step (the camera moves with it); the rim left out.
+	const place = ( x: number ) => {
 
-		const x = - 2.45 + i * step;
 		sphere.position.set( x, 1.0, 0 );
 		sphere.updateMatrixWorld();
+		camera.position.copy( sphere.position ).add( offset );
+		camera.lookAt( sphere.position );
+		camera.updateMatrixWorld();
+
+	};
+
+	place( 0 );
+	const mask = new Uint8Array( WIDTH * HEIGHT );
+	let pixels = 0;
+	for ( let y = 0; y < HEIGHT; y ++ ) for ( let x = 0; x < WIDTH; x ++ ) {
+
+		const origin = camera.position.clone();
+		const direction = new Vector3( ( x + 0.5 ) / WIDTH * 2 - 1, ( y + 0.5 ) / HEIGHT * 2 - 1, 0.5 ).unproject( camera ).sub( origin ).normalize();
+		const t = intersectSphere( { origin, direction }, sphere.position, radius );
+		if ( t === null ) continue;
+		const normal = origin.addScaledVector( direction, t ).sub( sphere.position ).divideScalar( radius );
+		if ( Math.abs( direction.dot( normal ) ) < 0.3 ) continue;
+		mask[ y * WIDTH + x ] = 1;
+		pixels ++;
+
+	}
+
+	const blendDistance = TWO_ROOMS.rooms[ 1 ].blendDistance;
+	const touchesZone = ( x: number ) => x + radius >= - blendDistance && x - radius <= 0;
+	const step = 0.02;
+	const steps: SeamStep[] = [];
+	const change = new Float32Array( WIDTH * HEIGHT );
+	let previous: Uint8Array | null = null;
+	for ( let i = 0; i <= 150; i ++ ) {
+
+		const x = - 2.1 + i * step;
+		place( x );
 		renderer.render( scene, camera );
-		const pixels = readPixels();
+		const current = readPixels();
 		if ( previous ) {
 
-			let sum = 0;
-			for ( let k = 0; k < pixels.length; k += 4 ) sum += Math.abs( pixels[ k ] - previous[ k ] ) + Math.abs( pixels[ k + 1 ] - previous[ k + 1 ] ) + Math.abs( pixels[ k + 2 ] - previous[ k + 2 ] );
-			const change = sum / ( WIDTH * HEIGHT * 3 );
-			changes.push( change );
-			const inZone = [ x - step, x ].some( ( p ) => p > zone[ 0 ] && p < zone[ 1 ] );
-			if ( inZone ) maxInZone = Math.max( maxInZone, change );
-			else maxOutside = Math.max( maxOutside, change );
-			steps ++;
+			let sum = 0, max = 0;
+			for ( let p = 0; p < WIDTH * HEIGHT; p ++ ) {
+
+				if ( ! mask[ p ] ) continue;
+				const k = p * 4;
+				const d = Math.max( Math.abs( current[ k ] - previous[ k ] ), Math.abs( current[ k + 1 ] - previous[ k + 1 ] ), Math.abs( current[ k + 2 ] - previous[ k + 2 ] ) );
+				change[ p ] = d;
+				sum += d;
+				max = Math.max( max, d );
+
+			}
+
+			let patch = 0;
+			for ( let y = 0; y + BLOCK <= HEIGHT; y += 2 ) for ( let x0 = 0; x0 + BLOCK <= WIDTH; x0 += 2 ) {
+
+				let total = 0, whole = true;
+				for ( let dy = 0; dy < BLOCK && whole; dy ++ ) for ( let dx = 0; dx < BLOCK; dx ++ ) {
+
+					const p = ( y + dy ) * WIDTH + x0 + dx;
+					if ( ! mask[ p ] ) {
+
+						whole = false;
+						break;
+
+					}
+
+					total += change[ p ];
+
+				}
+
+				if ( whole ) patch = Math.max( patch, total / ( BLOCK * BLOCK ) );
+
+			}
+
+			steps.push( { x, inZone: touchesZone( x ) || touchesZone( x - step ), mean: sum / pixels, max, patch } );
 
 		}
 
-		previous = pixels;
+		previous = current;
 
 	}
 
 	scene.remove( sphere );
 	sphere.geometry.dispose();
 	material.dispose();
-	return { steps, maxInZone, maxOutside, changes };
+	return { steps, pixels };
 
 };
 
