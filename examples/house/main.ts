@@ -33,6 +33,10 @@ renderer.toneMappingExposure = 1.0;
 // The floors' and the furniture's sun patches; the walls take theirs from their room's probe.
 renderer.shadowMap.enabled = true;
 renderer.shadowMap.type = PCFShadowMap;
+// Nothing that casts moves (the mirror ball and the glass are on the moving-object layer, which
+// the sun's shadow camera does not see): the shadow map is rendered once, in the first capture.
+renderer.shadowMap.autoUpdate = false;
+renderer.shadowMap.needsUpdate = true;
 const scene = new Scene();
 scene.background = new Color( '#8ec5f0' );
 

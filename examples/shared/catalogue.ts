@@ -67,5 +67,7 @@ export const EXAMPLES: ExampleEntry[] = [
 		description: 'A probe per room in one LocalCubemapGroup: reflective floors and a wandering mirror ball blended per pixel across the doorways, soft window shadows per room, the LocalCubemapHelper on a toggle; desktop and WebXR (?emulate).',
 		testFrames: 2,
 		pixelBudget: 0.004,
+		// Four probes captured on a CPU rasterizer.
+		loadTimeout: 240_000,
 	},
 ];

@@ -4,13 +4,16 @@
 import { expect, test } from '@playwright/test';
 import { compareGolden, decodeDataUrl } from './support/golden.js';
 import { openExample } from './support/page.js';
+import { EXAMPLES } from '../../examples/shared/catalogue.js';
+
+const LOAD_TIMEOUT = EXAMPLES.find( ( e ) => e.name === 'house' )?.loadTimeout;
 
 for ( const view of [ 1, 2 ] ) {
 
 	test( `house example, viewpoint ${view}, matches its golden image`, async ( { page } ) => {
 
-		test.setTimeout( 240_000 );
-		const problems = await openExample( page, 'house', `view=${view}` );
+		test.setTimeout( 300_000 );
+		const problems = await openExample( page, 'house', `view=${view}`, LOAD_TIMEOUT );
 		const image = await page.evaluate( () => window.__exampleImage ?? '' );
 		expect( problems.errors, 'console and WebGL errors' ).toEqual( [] );
 		if ( view === 2 ) {
@@ -36,8 +39,8 @@ for ( const view of [ 1, 2 ] ) {
 
 test( 'house example in an emulated headset renders both eyes without errors', async ( { page } ) => {
 
-	test.setTimeout( 240_000 );
-	const problems = await openExample( page, 'house', 'emulate&enter' );
+	test.setTimeout( 300_000 );
+	const problems = await openExample( page, 'house', 'emulate&enter', LOAD_TIMEOUT );
 	expect( problems.errors, 'console and WebGL errors' ).toEqual( [] );
 	const presenting = await page.evaluate( () => ( window.__example as { renderer: { xr: { isPresenting: boolean } } } ).renderer.xr.isPresenting );
 	expect( presenting ).toBe( true );
