@@ -21,7 +21,7 @@ const DYNAMIC_LAYER = 3;
 
 /** Test viewpoints (?view=): the living room, the corridor, and the fade zone at the bedroom door. */
 export const VIEWS = [
-	{ position: new Vector3( 4.8, 1.6, 6.6 ), target: new Vector3( 0.5, 0.6, 2.5 ), ball: new Vector3( 1.3, 0.5, 3.2 ) },
+	{ position: new Vector3( 4.8, 1.6, 6.6 ), target: new Vector3( 0.5, 0.6, 2.5 ), ball: new Vector3( 3.0, 0.5, 3.1 ) },
 	{ position: new Vector3( - 5.3, 1.6, 0.2 ), target: new Vector3( 2, 0.8, - 0.2 ), ball: new Vector3( - 2.5, 0.5, 0 ) },
 	// In the bedroom door's fade zone: the ball's centre has half of each probe (the test checks).
 	{ position: new Vector3( 2.2, 1.5, 0.6 ), target: new Vector3( 0, 0.5, - 1.4 ), ball: new Vector3( 0.1, 0.5, - 0.7 ) },

@@ -101,7 +101,7 @@ export function table( results: VariantResult[], clock: 'cpu' | 'wall' ): string
 	const rows = results.map( ( v ) => {
 
 		const b = v.budget;
-		const of = v.baseline === 'baseline' ? '' : v.baseline === 'xr-baseline' ? ' (of XR baseline)' : ' (of plain envMap)';
+		const of = v.baseline === 'baseline' ? '' : v.baseline === 'xr-baseline' ? ' (of XR baseline)' : v.baseline === 'spheres-package' ? ' (of one probe)' : ' (of plain envMap)';
 		const range = ( r: [ number, number ] ) => `${r[ 0 ].toFixed( 3 )}–${r[ 1 ].toFixed( 3 )}`;
 		const reference = v.ratioToReference !== undefined ? `${v.ratioToReference.toFixed( 3 )}× (${range( v.referenceRange! )})` : '';
 		return `| ${v.label} | ${v.medianMs.toFixed( 1 )} | ${v.medianWallMs.toFixed( 1 )} | ${v.ratio.toFixed( 3 )}×${of} | ${range( v.ratioRange )} | ${reference} | ${b.drawCallsPerEye.toFixed( 1 )} | ${( b.trianglesPerEye / 1000 ).toFixed( 1 )}k | ${b.programs} | ${b.textureMegabytes.toFixed( 1 )} | ${b.shadowMaps} | ${b.cubemapsRenderedPerFrame} |`;
