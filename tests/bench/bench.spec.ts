@@ -69,7 +69,7 @@ test( 'benchmark', async ( { browser } ) => {
 		const [ w, h ] = kind === 'spheres' ? [ spheresSize, spheresSize ] : [ width, height ];
 		const page = await browser.newPage( { viewport: { width: w, height: h } } );
 		page.on( 'pageerror', ( error ) => console.error( 'page error:', error.message ) );
-		await page.goto( `/tests/bench/bench.html?width=${w}&height=${h}${kind === 'xr' ? '&xr' : ''}${kind === 'spheres' ? '&scene=spheres' : ''}` );
+		await page.goto( `/tests/bench/bench.html?width=${w}&height=${h}${kind === 'xr' ? '&xr' : ''}${kind === 'spheres' ? `&scene=spheres${tiny ? '&probeResolution=32' : ''}` : ''}` );
 		await page.waitForFunction( () => window.bench !== undefined );
 		return page;
 

@@ -38,6 +38,8 @@ const width = Number( params.get( 'width' ) ?? 1280 );
 const height = Number( params.get( 'height' ) ?? 720 );
 const xr = params.has( 'xr' );
 const spheresPage = params.get( 'scene' ) === 'spheres';
+/** The spheres scene's probe faces (128 by default; the smoke test's tiny run takes 32: its captures are most of its time). */
+const probeResolution = Number( params.get( 'probeResolution' ) ?? 128 );
 
 let device: XRDevice | null = null;
 if ( xr ) {
@@ -173,7 +175,7 @@ function setupCave( name: string, techniques: IceCave[ 'techniques' ], pointLigh
 
 function setupSpheres( technique: NonNullable<BenchVariant[ 'spheres' ]> ): Setup {
 
-	const spheres = createSpheresBench( renderer, technique, width, height );
+	const spheres = createSpheresBench( renderer, technique, width, height, probeResolution );
 	const { probes } = spheres;
 	const cube = ( texture: Texture | null ) => {
 

@@ -263,7 +263,7 @@ function createRoom( textures: Texture[] ): Group {
 
 }
 
-export function createSpheresBench( renderer: WebGLRenderer, technique: SpheresTechnique, width: number, height: number ): SpheresBench {
+export function createSpheresBench( renderer: WebGLRenderer, technique: SpheresTechnique, width: number, height: number, resolution = 128 ): SpheresBench {
 
 	const scene = new Scene();
 	const textures = Array.from( { length: 6 }, ( _, i ) => checkerTexture( i ) );
@@ -272,8 +272,8 @@ export function createSpheresBench( renderer: WebGLRenderer, technique: SpheresT
 	const blended = technique.startsWith( 'group' ) || technique === 'minimal-blend-4';
 	const probeCount = technique === 'group-1' ? 1 : technique === 'group-2' ? 2 : 4;
 	const probes = blended
-		? GROUP_PROBES.slice( 0, probeCount ).map( ( position ) => new LocalCubemap( { position, box: ROOM, influence: ROOM, blendDistance: BLEND_DISTANCE, resolution: 128 } ) )
-		: [ new LocalCubemap( { position: PROBE_POSITION, box: ROOM, resolution: 128 } ) ];
+		? GROUP_PROBES.slice( 0, probeCount ).map( ( position ) => new LocalCubemap( { position, box: ROOM, influence: ROOM, blendDistance: BLEND_DISTANCE, resolution } ) )
+		: [ new LocalCubemap( { position: PROBE_POSITION, box: ROOM, resolution } ) ];
 	const group = technique.startsWith( 'group' ) ? new LocalCubemapGroup( probes, { maxProbesPerMaterial: probeCount } ) : null;
 	for ( const p of probes ) p.capture( renderer, scene );
 	const probe = probes[ 0 ];
