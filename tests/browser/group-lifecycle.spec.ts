@@ -19,7 +19,7 @@ test.afterEach( () => {
 
 } );
 
-test( 'moving C, growing an influence and adding a probe change the image, not the program count', async ( { page } ) => {
+test( 'moving C, growing an influence and adding a probe change the image, not the program count (reflections, and shadows from the group)', async ( { page } ) => {
 
 	const frames = await page.evaluate( () => window.groupLifecycle.programsWhileProbesChange() );
 	console.log( `programs per frame: ${frames.map( ( f ) => f.programs ).join( ', ' )}\n${frames.map( ( f ) => f.keys ).join( '\n' )}` );
@@ -51,3 +51,24 @@ for ( const kind of [ 'basic', 'standard' ] as const ) {
 	} );
 
 }
+
+test( 'a group of one shadows (and reflects) as its probe alone, bit for bit (lambert, a light through the room\'s opening)', async ( { page } ) => {
+
+	const { shadowed, ...result } = await page.evaluate( () => window.groupLifecycle.groupOfOne( 'lambert-shadows' ) );
+	console.log( `group of one with shadows: ${result.differing} bytes differ; the shadows change ${shadowed} bytes of the image` );
+	expect( result ).toEqual( { differing: 0, maxDifference: 0 } );
+	// The images compared hold shadows: without them the probe's render differs.
+	expect( shadowed ).toBeGreaterThan( 2000 );
+
+} );
+
+test( 'a group of one refracts as its probe alone, bit for bit (basic: one interface; standard: a sphere of glass, with the probe\'s distance roughness)', async ( { page } ) => {
+
+	for ( const kind of [ 'basic-refraction', 'standard-refraction' ] as const ) {
+
+		const result = await page.evaluate( ( k ) => window.groupLifecycle.groupOfOne( k ), kind );
+		expect( result, kind ).toEqual( { differing: 0, maxDifference: 0 } );
+
+	}
+
+} );
