@@ -72,9 +72,9 @@ house.rooms.forEach( ( room, i ) => applyLocalCubemap( room.walls, probes[ i ], 
 // The floors reflect the house, blended per pixel across the doorways.
 for ( const room of house.rooms ) applyLocalCubemap( room.floor.material, group );
 
-// The glass table and the glass ball on it refract the living room through its probe (not in the
-// captures: the moving-object layer). Once a group refracts, `glassSource = group` is the switch.
-const glassSource: LocalCubemap | LocalCubemapGroup = probes[ house.table.room ];
+// The glass table and the glass ball on it refract the house through the group (not in the
+// captures: the moving-object layer); deep in the living room that is its probe alone, bit for bit.
+const glassSource: LocalCubemap | LocalCubemapGroup = group;
 const refraction = ( thickness: number ): LocalCubemapRefractionOptions => ( { ior: 1.5, thickness, absorption: new Color( '#eef9ff' ) } );
 applyLocalCubemap( house.table.top.material, glassSource, { refraction: refraction( 0.1 ) } );
 applyLocalCubemap( house.table.ball.material, glassSource, { refraction: { ...refraction( 0.44 ), dispersion: 0.3 } } );
