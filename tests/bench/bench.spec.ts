@@ -44,6 +44,8 @@ function checkImages( thumbnails: Map<string, number[]> ): string[] {
 		[ 'spheres-package-shadow', 'spheres-minimal-shadow', 'same' ],
 		[ 'spheres-minimal', 'spheres-plain', 'different' ],
 		[ 'spheres-minimal-shadow', 'spheres-minimal', 'different' ],
+		[ 'spheres-group-4', 'spheres-minimal-blend-4', 'same' ],
+		[ 'spheres-group-4', 'spheres-group-2', 'different' ],
 	];
 	for ( const [ a, b, expect ] of pairs ) {
 
@@ -67,7 +69,7 @@ test( 'benchmark', async ( { browser } ) => {
 		const [ w, h ] = kind === 'spheres' ? [ spheresSize, spheresSize ] : [ width, height ];
 		const page = await browser.newPage( { viewport: { width: w, height: h } } );
 		page.on( 'pageerror', ( error ) => console.error( 'page error:', error.message ) );
-		await page.goto( `/tests/bench/bench.html?width=${w}&height=${h}${kind === 'xr' ? '&xr' : ''}${kind === 'spheres' ? '&scene=spheres' : ''}` );
+		await page.goto( `/tests/bench/bench.html?width=${w}&height=${h}${kind === 'xr' ? '&xr' : ''}${kind === 'spheres' ? `&scene=spheres${tiny ? '&probeResolution=32' : ''}` : ''}` );
 		await page.waitForFunction( () => window.bench !== undefined );
 		return page;
 
