@@ -1,6 +1,6 @@
 // `npm run readme-images`: the README's screenshots of the examples, rendered by the examples' own
 // test mode (?test: fixed frames, no randomness) over the same headless Chromium as the tests.
-import { defineConfig } from '@playwright/test';
+import { defineConfig, type PlaywrightTestConfig } from '@playwright/test';
 import base from '../playwright.config.js';
 
 export default defineConfig( {
@@ -10,5 +10,5 @@ export default defineConfig( {
 	workers: 1,
 	timeout: 600_000,
 	outputDir: '../test-results/readme-images',
-	webServer: { ...base.webServer as object, cwd: '..' },
+	webServer: { ...( base.webServer as Exclude<PlaywrightTestConfig[ 'webServer' ], unknown[] | undefined> ), cwd: '..' },
 } );
