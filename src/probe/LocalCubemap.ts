@@ -7,12 +7,11 @@ import { LocalCubemapUniforms } from './LocalCubemapUniforms.js';
 import { bakeCubeFaces, type BakedFile } from './probeBake.js';
 import { fetchProbeFile, loadCubeFaces, prefilter } from './probeFetch.js';
 import { faceFileNames, parseProbeJSON, probeJSON, type LocalCubemapJSON, type ParsedProbe } from './probeFile.js';
-import { boxContains } from './boxIntersection.js';
 import { ProbeCapture } from './capture.js';
-import { checkCaptureMemory, resolveCaptureOptions, resolveProbeShape, resolveResolution } from './probeOptions.js';
+import { checkCaptureMemory, resolveCaptureOptions, resolveProbeShape, resolveResolution, updateProbeShape } from './probeOptions.js';
 import { cubeFlipX } from '../utils/cubeFlipX.js';
 import { maxMipLevel } from '../utils/mipmaps.js';
-import { assertFiniteVector, assertInvertibleMatrix, assertKnownKeys, assertValidBox, describeValue, fail } from '../utils/validation.js';
+import { assertKnownKeys, assertValidBox, describeValue, fail } from '../utils/validation.js';
 
 export interface LocalCubemapOptions {
 	/** C: where the cubemap is (or was) baked, in world space. Must lie inside the box. */
@@ -260,9 +259,6 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 	/** Validates the probe's state and refreshes the uniforms. Call after changing position, box or boxMatrix. */
 	update(): this {
 
-		assertFiniteVector( WHERE, 'position', this.position );
-		assertValidBox( WHERE, this.box );
-		assertInvertibleMatrix( WHERE, 'boxMatrix', this.boxMatrix );
 		if ( this.influence !== null ) assertValidBox( WHERE, this.influence, 'influence' );
 		if ( typeof this.blendDistance !== 'number' || ! ( this.blendDistance >= 0 ) || ! Number.isFinite( this.blendDistance ) ) {
 
@@ -272,14 +268,7 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 
 		if ( typeof this.priority !== 'number' || ! Number.isFinite( this.priority ) ) fail( WHERE, `priority must be a finite number, got ${describeValue( this.priority )}` );
 
-		const uniforms = this.uniform.value.updateFrom( this );
-		if ( ! boxContains( uniforms, this.position ) ) {
-
-			const p = this.position;
-			fail( WHERE, `position (${p.x}, ${p.y}, ${p.z}) lies outside the box: the cubemap must be baked inside it` );
-
-		}
-
+		updateProbeShape( WHERE, this );
 		// Bound materials follow through the shared uniforms; a box turned from world-aligned to
 		// oriented (or back) also switches their shader path (they listen: one recompile).
 		this.dispatchEvent( { type: 'update' } );

@@ -1,4 +1,6 @@
 import { Matrix4, type Box3, type Layers, type TextureDataType, type Vector3 } from 'three';
+import { boxContains } from './boxIntersection.js';
+import type { LocalCubemapUniforms } from './LocalCubemapUniforms.js';
 import { CAPTURE_MEMORY_LIMIT, CAPTURE_MEMORY_WARNING, estimateCaptureBytes, formatBytes } from './captureMemory.js';
 import { assertFiniteVector, assertInvertibleMatrix, assertKnownKeys, assertValidBox, describeValue, fail } from '../utils/validation.js';
 
@@ -92,5 +94,24 @@ export function resolveCaptureOptions( where: string, options: { layers?: Layers
 	const bounces = options.bounces ?? 1;
 	if ( ! Number.isInteger( bounces ) || bounces < 1 || bounces > 8 ) fail( where, `capture(): bounces must be an integer from 1 to 8, got ${describeValue( bounces )}` );
 	return { layers, bounces };
+
+}
+
+/**
+ * A probe's update() for both entries: checks its shape (C, box, boxMatrix) and refreshes its
+ * uniforms from it; C must lie inside the box.
+ */
+export function updateProbeShape( where: string, probe: { position: Vector3; box: Box3; boxMatrix: Matrix4; uniform: { value: LocalCubemapUniforms } } ): void {
+
+	assertFiniteVector( where, 'position', probe.position );
+	assertValidBox( where, probe.box );
+	assertInvertibleMatrix( where, 'boxMatrix', probe.boxMatrix );
+	const uniforms = probe.uniform.value.updateFrom( probe );
+	if ( ! boxContains( uniforms, probe.position ) ) {
+
+		const p = probe.position;
+		fail( where, `position (${p.x}, ${p.y}, ${p.z}) lies outside the box: the cubemap must be baked inside it` );
+
+	}
 
 }

@@ -5,9 +5,8 @@ import {
 } from 'three/webgpu';
 import { cubeTexture } from 'three/tsl';
 import { LocalCubemapUniforms } from '../probe/LocalCubemapUniforms.js';
-import { boxContains } from '../probe/boxIntersection.js';
-import { checkCaptureMemory, resolveCaptureOptions, resolveProbeShape, resolveResolution } from '../probe/probeOptions.js';
-import { assertFiniteVector, assertInvertibleMatrix, assertValidBox, describeValue, fail } from '../utils/validation.js';
+import { checkCaptureMemory, resolveCaptureOptions, resolveProbeShape, resolveResolution, updateProbeShape } from '../probe/probeOptions.js';
+import { describeValue, fail } from '../utils/validation.js';
 import { NodeProbeCapture } from './capture.js';
 import { localCubemapProbeNodes, type LocalCubemapProbeNodes } from './probeNodes.js';
 import { assertWebGPURevision } from './revision.js';
@@ -165,18 +164,7 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 	/** Validates the probe's state and refreshes the uniforms. Call after changing position, box or boxMatrix. */
 	update(): this {
 
-		assertFiniteVector( WHERE, 'position', this.position );
-		assertValidBox( WHERE, this.box );
-		assertInvertibleMatrix( WHERE, 'boxMatrix', this.boxMatrix );
-
-		const uniforms = this.uniform.value.updateFrom( this );
-		if ( ! boxContains( uniforms, this.position ) ) {
-
-			const p = this.position;
-			fail( WHERE, `position (${p.x}, ${p.y}, ${p.z}) lies outside the box: the cubemap must be baked inside it` );
-
-		}
-
+		updateProbeShape( WHERE, this );
 		this.dispatchEvent( { type: 'update' } );
 		return this;
 

@@ -1,4 +1,4 @@
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import {
 	AmbientLight, Box3, CubeTexture, DirectionalLight, LinearFilter, MeshBasicMaterial, MeshLambertMaterial, MeshPhongMaterial,
 	MeshPhysicalMaterial, MeshStandardMaterial, PointLight, ShaderLib, SpotLight, Vector3, WebGLCubeRenderTarget,
@@ -119,14 +119,16 @@ describe( 'applyLocalCubemap shadows option', () => {
 
 	} );
 
-	it( 'removeLocalCubemap restores a shadowed material exactly, and its onBeforeRender is never touched', () => {
+	it( 'removeLocalCubemap restores a shadowed material exactly, its own onBeforeRender chained while bound', () => {
 
 		const material = new MeshPhongMaterial();
-		const ownRender = () => undefined;
+		const ownRender = vi.fn();
 		material.onBeforeRender = ownRender;
 		const before = { own: Object.keys( material ).sort(), json: JSON.stringify( material.toJSON() ) };
 		applyLocalCubemap( material, probe(), { reflections: false, shadows: [ { light: new SpotLight(), softness: 1 } ] } );
-		expect( material.onBeforeRender ).toBe( ownRender );
+		// Bound: the binding's hook runs first the material's own (the renderer's properties are three's).
+		material.onBeforeRender( { properties: { get: () => ( {} ) } } as never, null as never, null as never, null as never, null as never, null as never );
+		expect( ownRender ).toHaveBeenCalledTimes( 1 );
 		removeLocalCubemap( material );
 		expect( material.onBeforeRender ).toBe( ownRender );
 		expect( Object.keys( material ).sort() ).toEqual( before.own );
