@@ -7,6 +7,12 @@ import { join, resolve } from 'node:path';
 import { expect, test } from '@playwright/test';
 import { VARIANTS } from '../bench/variants.js';
 
+/**
+ * One variant of each kind of scene (with the baselines and minimal references they are measured
+ * against) and the multiview comparison, to keep CI's budget; `npm run bench` runs them all.
+ */
+const SMOKE = [ 'local-reflections-shadows', 'xr-combined', 'glass-local-refraction', 'spheres-package', 'spheres-group-4' ];
+
 test( 'npm run bench completes on a tiny size and writes bench.json and bench.svg', async () => {
 
 	test.setTimeout( 10 * 60_000 );
@@ -15,11 +21,16 @@ test( 'npm run bench completes on a tiny size and writes bench.json and bench.sv
 
 		execFileSync( 'npm', [ 'run', 'bench' ], {
 			cwd: resolve( import.meta.dirname, '../..' ),
-			env: { ...process.env, BENCH_SIZE: 'tiny', BENCH_OUT: out, BENCH_PORT: String( 5300 + ( process.pid % 200 ) ) },
+			env: {
+				...process.env, BENCH_SIZE: 'tiny', BENCH_OUT: out, BENCH_PORT: String( 5300 + ( process.pid % 200 ) ),
+				BENCH_VARIANTS: SMOKE.join( ',' ), BENCH_ROUNDS: '1', BENCH_FRAMES: '2', BENCH_MULTIVIEW_CLUTTER: '20',
+			},
 			stdio: 'pipe',
 		} );
 		const report = JSON.parse( readFileSync( join( out, 'bench.json' ), 'utf8' ) );
-		expect( report.results.map( ( r: { name: string } ) => r.name ) ).toEqual( VARIANTS.map( ( v ) => v.name ) );
+		const expected = VARIANTS.filter( ( v ) => SMOKE.includes( v.name ) || VARIANTS.some( ( w ) => SMOKE.includes( w.name ) && ( w.baseline === v.name || w.reference === v.name ) ) );
+		expect( expected.length ).toBeGreaterThan( SMOKE.length );
+		expect( report.results.map( ( r: { name: string } ) => r.name ) ).toEqual( expected.map( ( v ) => v.name ) );
 		for ( const r of report.results ) {
 
 			expect( r.repetitions.length ).toBeGreaterThan( 0 );

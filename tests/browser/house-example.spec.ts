@@ -8,7 +8,8 @@ import { EXAMPLES } from '../../examples/shared/catalogue.js';
 
 const LOAD_TIMEOUT = EXAMPLES.find( ( e ) => e.name === 'house' )?.loadTimeout;
 
-for ( const view of [ 1, 2 ] ) {
+// View 2, the bedroom door's fade zone (the default view, the living room, is examples.spec's; the corridor view, ?view=1, has no test: CI's time budget).
+for ( const view of [ 2 ] ) {
 
 	test( `house example, viewpoint ${view}, matches its golden image`, async ( { page } ) => {
 

@@ -1,18 +1,33 @@
 // Two rooms, a probe in each: a mirror sphere deep inside a room matches that room's CPU ray
 // trace; the other room's probe alone, the negative control, fails the same oracle.
-import { expect, test } from '@playwright/test';
-import { watchPage } from './support/page.js';
+import { expect, test as base, type Page } from '@playwright/test';
+import { watchPage, type PageProblems } from './support/page.js';
 import type { BlendZoneResult, FallbackResult, MixResult, SeamResult, TwoRoomResult, TwoRoomVariant } from './pages/two-rooms.js';
+
+/**
+ * One page per worker for the whole file: it captures the two rooms' probes once (captures are
+ * slow on a CPU rasterizer), and every test renders its own objects in that world.
+ */
+const test = base.extend<object, { rooms: { page: Page; problems: PageProblems } }>( {
+	rooms: [ async ( { browser }, use, workerInfo ) => {
+
+		const page = await browser.newPage( { baseURL: workerInfo.project.use.baseURL, viewport: workerInfo.project.use.viewport } );
+		const problems = await watchPage( page );
+		await page.goto( '/tests/browser/pages/two-rooms.html' );
+		await page.waitForFunction( () => document.title === 'ready' );
+		await use( { page, problems } );
+		await page.close();
+
+	}, { scope: 'worker' } ],
+} );
 
 for ( const room of [ 0, 1 ] ) {
 
-	test( `two-room oracle: mirror sphere in the ${room === 0 ? 'west' : 'east'} room`, async ( { page } ) => {
+	test( `two-room oracle: mirror sphere in the ${room === 0 ? 'west' : 'east'} room`, async ( { rooms } ) => {
 
+		const { page, problems } = rooms;
 		test.setTimeout( 240_000 );
 
-		const problems = await watchPage( page );
-		await page.goto( '/tests/browser/pages/two-rooms.html' );
-		await page.waitForFunction( () => typeof window.runTwoRooms === 'function' );
 		const run = ( binding: TwoRoomVariant[ 'binding' ] ) => page.evaluate( ( v ) => window.runTwoRooms( v ), { room, binding } ) as Promise<TwoRoomResult>;
 
 		const own = await run( 'own' );
@@ -31,12 +46,10 @@ for ( const room of [ 0, 1 ] ) {
 
 for ( const room of [ 0, 1 ] ) {
 
-	test( `two-room oracle through a group: mirror sphere deep in the ${room === 0 ? 'west' : 'east'} room matches that room's trace`, async ( { page } ) => {
+	test( `two-room oracle through a group: mirror sphere deep in the ${room === 0 ? 'west' : 'east'} room matches that room's trace`, async ( { rooms } ) => {
 
+		const { page, problems } = rooms;
 		test.setTimeout( 240_000 );
-		const problems = await watchPage( page );
-		await page.goto( '/tests/browser/pages/two-rooms.html' );
-		await page.waitForFunction( () => typeof window.runTwoRooms === 'function' );
 		const grouped = await page.evaluate( ( v ) => window.runTwoRooms( v ), { room, binding: 'group' } as TwoRoomVariant ) as TwoRoomResult;
 		console.log( `room ${room}: group ${( grouped.fraction * 100 ).toFixed( 2 )}% of ${grouped.considered}` );
 		expect( problems.errors ).toEqual( [] );
@@ -49,12 +62,10 @@ for ( const room of [ 0, 1 ] ) {
 
 for ( const material of [ 'basic', 'standard' ] as const ) {
 
-	test( `blend zone (${material}): every pixel is the documented mix of the single-probe renders`, async ( { page } ) => {
+	test( `blend zone (${material}): every pixel is the documented mix of the single-probe renders`, async ( { rooms } ) => {
 
+		const { page, problems } = rooms;
 		test.setTimeout( 240_000 );
-		const problems = await watchPage( page );
-		await page.goto( '/tests/browser/pages/two-rooms.html' );
-		await page.waitForFunction( () => typeof window.runBlendZone === 'function' );
 		const result = await page.evaluate( ( m ) => window.runBlendZone( m ), material ) as BlendZoneResult;
 		console.log( `blend zone ${material}: ${result.considered} pixels, ${result.mixed} mixing both probes; max error ${result.maxError.toFixed( 2 )}/255; probes differ by up to ${result.probeContrast}; reversed order within 2/255 at ${( result.reversedWithin * 100 ).toFixed( 1 )}%` );
 		expect( problems.errors ).toEqual( [] );
@@ -71,12 +82,10 @@ for ( const material of [ 'basic', 'standard' ] as const ) {
 
 for ( const material of [ 'basic', 'standard' ] as const ) {
 
-	test( `refraction from a group (${material}): the blend zone is the documented mix of the single-probe refractions; deep in each room, that room's probe alone`, async ( { page } ) => {
+	test( `refraction from a group (${material}): the blend zone is the documented mix of the single-probe refractions; deep in each room, that room's probe alone`, async ( { rooms } ) => {
 
+		const { page, problems } = rooms;
 		test.setTimeout( 300_000 );
-		const problems = await watchPage( page );
-		await page.goto( '/tests/browser/pages/two-rooms.html' );
-		await page.waitForFunction( () => typeof window.runGroupDeep === 'function' );
 		const blend = await page.evaluate( ( m ) => window.runBlendZone( m, 'refraction' ), material ) as BlendZoneResult;
 		const deep = [ 0, 1 ].map( ( room ) => page.evaluate( ( [ m, r ] ) => window.runGroupDeep( m, 'refraction', r ), [ material, room ] as const ) as Promise<MixResult> );
 		const [ west, east ] = await Promise.all( deep );
@@ -113,12 +122,10 @@ for ( const material of [ 'basic', 'standard' ] as const ) {
 // the doorway (149 vs 76): fragments at a box face whose reflection leaves the box right there
 // sweep the captured doorway edge at the ball's own speed, blend or not. Until the correction is
 // continuous at the box faces and the measure separates that doorway parallax, skipped, not passing.
-test.fixme( 'no seam: a mirror ball moving through the doorway changes no faster in the fade zone than outside it; hard-edged probes do', async ( { page } ) => {
+test.fixme( 'no seam: a mirror ball moving through the doorway changes no faster in the fade zone than outside it; hard-edged probes do', async ( { rooms } ) => {
 
+	const { page, problems } = rooms;
 	test.setTimeout( 400_000 );
-	const problems = await watchPage( page );
-	await page.goto( '/tests/browser/pages/two-rooms.html' );
-	await page.waitForFunction( () => typeof window.runSeam === 'function' );
 	const blended = await page.evaluate( () => window.runSeam( false ) ) as SeamResult;
 	const hard = await page.evaluate( () => window.runSeam( true ) ) as SeamResult;
 	const largest = ( result: SeamResult, key: 'mean' | 'max' | 'patch', inZone: boolean ) => Math.max( ...result.steps.filter( ( s ) => s.inZone === inZone ).map( ( s ) => s[ key ] ) );
@@ -139,12 +146,10 @@ test.fixme( 'no seam: a mirror ball moving through the doorway changes no faster
 
 for ( const material of [ 'basic', 'standard' ] as const ) {
 
-	test( `fallback (${material}): the share no probe takes is the fallback environment's`, async ( { page } ) => {
+	test( `fallback (${material}): the share no probe takes is the fallback environment's`, async ( { rooms } ) => {
 
+		const { page, problems } = rooms;
 		test.setTimeout( 240_000 );
-		const problems = await watchPage( page );
-		await page.goto( '/tests/browser/pages/two-rooms.html' );
-		await page.waitForFunction( () => typeof window.runFallback === 'function' );
 		const result = await page.evaluate( ( m ) => window.runFallback( m ), material ) as FallbackResult;
 		console.log( `fallback ${material}: ${result.considered} pixels, ${result.mixed} mixing probe and fallback; max error ${result.maxError.toFixed( 2 )}/255; without the fallback within 2/255 at ${( result.withoutWithin * 100 ).toFixed( 1 )}%` );
 		expect( problems.errors ).toEqual( [] );

@@ -120,6 +120,8 @@ let offlineEyes: Array<{ projection: number[]; view: number[]; viewport: number[
 
 function renderOffline(): void {
 
+	// What the polyfill's composite left pending since the last frame is not this render's.
+	for ( let e = gl.getError(), i = 0; e !== 0 && i < 8; e = gl.getError(), i ++ ) headset.outsideErrors.push( `WebGL error 0x${e.toString( 16 )} before the offline multiview render` );
 	const size = 256;
 	const target = new RenderTarget( size, size, { depth: 2, multiview: true } as ConstructorParameters<typeof RenderTarget>[ 2 ] );
 	const cameras = [ - 0.15, 0.15 ].map( ( x ) => {
