@@ -38,7 +38,7 @@ const BASIC_BLEND = /(\n[ \t]*#ifdef ENVMAP_BLENDING_MULTIPLY\b[\s\S]*?#endif)/;
 /** The PBR radiance lookup's level: the distance-based roughness picks it. */
 const PHYSICAL_LOOKUP = /(textureLod\(\s*envMap\s*,\s*envMapRotation\s*\*\s*reflectVec\s*,\s*roughnessToMip\(\s*|textureCubeUV\(\s*envMap\s*,\s*envMapRotation\s*\*\s*reflectVec\s*,\s*)roughness\b/; // r187 | 0.170
 /** The lookups as applyLocalCubemap leaves them, which a group replaces with its blend. */
-const PATCHED_BASIC_LOOKUP = /localCubemapSampleMirror\(\s*envMapRotation\s*\*\s*reflectVec\s*\)/;
+const PATCHED_BASIC_LOOKUP = /localCubemapSampleMirror\(\s*envMapRotation\s*\*\s*(?:reflectVec|vec3\(\s*flipEnvMap\s*\*\s*reflectVec\.x\s*,\s*reflectVec\.yz\s*\))\s*\)/; // r187 | 0.170 (a group's slots carry their own flips)
 const PATCHED_PHYSICAL_LOOKUP = /vec4\s+envMapColor\s*=\s*textureLod\(\s*envMap\s*,\s*envMapRotation\s*\*\s*reflectVec\s*,\s*roughnessToMip\(\s*localCubemapRoughness\s*\)\s*\)\s*;/;
 
 /**
