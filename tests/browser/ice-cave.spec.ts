@@ -2,17 +2,40 @@
 // contrast, the panel's views, context loss, and disposal. At 1280×720, the README's size.
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { expect, test, type Page } from '@playwright/test';
+import { expect, test as base, type Page } from '@playwright/test';
 import { PNG } from 'pngjs';
 import { BUDGET } from '../../examples/ice-cave/budget.js';
 import { EXAMPLES } from '../../examples/shared/catalogue.js';
 import { compareGolden, decodeDataUrl, GOLDEN_DIR } from './support/golden.js';
 import { imageStats, pictureProblems, washOut, type Region } from './support/imageStats.js';
-import { openExample, watchPage } from './support/page.js';
+import { openExample, watchPage, type PageProblems } from './support/page.js';
 
-test.use( { viewport: { width: 1280, height: 720 } } );
-// Each test opens the demo: a probe bake and ~18 programs compiled on a CPU rasterizer.
+const VIEWPORT = { width: 1280, height: 720 };
+// Opening the demo bakes a probe and compiles ~18 programs on a CPU rasterizer: each view (desktop,
+// emulated headset) is opened once per worker and shared by the tests of this file, in file order;
+// a test that changes the page's state (exposure, panel, context) puts it back.
 const LOAD_TIMEOUT = EXAMPLES.find( ( e ) => e.name === 'ice-cave' )!.loadTimeout!;
+
+interface OpenedDemo { page: Page; problems: PageProblems; readyMs: number }
+
+const test = base.extend<object, { desktop: OpenedDemo; headset: OpenedDemo }>( {
+	desktop: [ async ( { browser }, use, workerInfo ) => {
+
+		const page = await browser.newPage( { baseURL: workerInfo.project.use.baseURL, viewport: VIEWPORT } );
+		await use( await openTimed( page ) );
+		await page.close();
+
+	}, { scope: 'worker', timeout: LOAD_TIMEOUT + 60_000 } ],
+	headset: [ async ( { browser }, use, workerInfo ) => {
+
+		const page = await browser.newPage( { baseURL: workerInfo.project.use.baseURL, viewport: VIEWPORT } );
+		await use( await openTimed( page, 'emulate&enter&ipd=0.3' ) );
+		await page.close();
+
+	}, { scope: 'worker', timeout: LOAD_TIMEOUT + 60_000 } ],
+} );
+
+test.use( { viewport: VIEWPORT } );
 test.beforeEach( () => test.setTimeout( LOAD_TIMEOUT + 120_000 ) );
 
 interface Budget { eyes: number; drawCallsPerEye: number; trianglesPerEye: number; programs: number; textureMegabytes: number; shadowMaps: number; cubemapsRenderedPerFrame: number }
@@ -20,11 +43,11 @@ interface Budget { eyes: number; drawCallsPerEye: number; trianglesPerEye: numbe
 const measure = () => ( window.__example!.budget as () => Budget )();
 
 /** Opens the demo and says how long it took to its last test frame (the page's own clock is frozen). */
-async function openTimed( page: Page, query = '' ) {
+async function openTimed( page: Page, query = '' ): Promise<OpenedDemo> {
 
 	const started = Date.now();
 	const problems = await openExample( page, 'ice-cave', query, LOAD_TIMEOUT );
-	return { problems, readyMs: Date.now() - started };
+	return { page, problems, readyMs: Date.now() - started };
 
 }
 
@@ -41,9 +64,9 @@ function expectWithinBudget( budget: Budget ): void {
 /** The two eyes of a side-by-side stereo frame. */
 const eyes = ( png: PNG ): Region[] => [ { x: 0, y: 0, width: png.width / 2, height: png.height }, { x: png.width / 2, y: 0, width: png.width / 2, height: png.height } ];
 
-test( 'the demo stays within the mobile budget on desktop', async ( { page } ) => {
+test( 'the demo stays within the mobile budget on desktop', async ( { desktop } ) => {
 
-	const { problems, readyMs } = await openTimed( page );
+	const { page, problems, readyMs } = desktop;
 	const budget = await page.evaluate( measure );
 	console.log( 'desktop budget', JSON.stringify( budget ), `ready (start-up + 4 test frames) after ${readyMs} ms` );
 	expect( problems.errors ).toEqual( [] );
@@ -52,9 +75,9 @@ test( 'the demo stays within the mobile budget on desktop', async ( { page } ) =
 
 } );
 
-test( 'the demo in an emulated headset: both eyes, within budget, matching the golden image', async ( { page } ) => {
+test( 'the demo in an emulated headset: both eyes, within budget, matching the golden image', async ( { headset } ) => {
 
-	const { problems, readyMs } = await openTimed( page, 'emulate&enter&ipd=0.3' );
+	const { page, problems, readyMs } = headset;
 	const state = await page.evaluate( () => ( { presenting: ( window.__example!.renderer as { xr: { isPresenting: boolean } } ).xr.isPresenting } ) );
 	expect( state.presenting ).toBe( true );
 	const image = decodeDataUrl( await page.evaluate( () => window.__exampleImage ?? '' ) );
@@ -117,9 +140,9 @@ test( 'the goldens have detail and contrast (gradient, std) and little clipped w
 
 } );
 
-test( 'the live desktop frame has detail and contrast; over-exposed, the same frame fails', async ( { page } ) => {
+test( 'the live desktop frame has detail and contrast; over-exposed, the same frame fails', async ( { desktop } ) => {
 
-	const { problems } = await openTimed( page );
+	const { page, problems } = desktop;
 	const live = PNG.sync.read( decodeDataUrl( await page.evaluate( () => window.__exampleImage ?? '' ) ) );
 	const stats = imageStats( live );
 	console.log( 'live desktop', JSON.stringify( stats ) );
@@ -142,9 +165,9 @@ test( 'the live desktop frame has detail and contrast; over-exposed, the same fr
 
 } );
 
-test( 'the panel: the proxy box shows through the walls, and side by side splits ours from three.js plain', async ( { page } ) => {
+test( 'the panel: the proxy box shows through the walls, and side by side splits ours from three.js plain', async ( { desktop } ) => {
 
-	const { problems } = await openTimed( page );
+	const { page, problems } = desktop;
 	const frames = await page.evaluate( () => {
 
 		const example = window.__example as {
@@ -211,9 +234,9 @@ test( 'the panel: the proxy box shows through the walls, and side by side splits
 
 } );
 
-test( 'after a lost and restored WebGL context the probe is re-baked and the frame matches', async ( { page } ) => {
+test( 'after a lost and restored WebGL context the probe is re-baked and the frame matches', async ( { desktop } ) => {
 
-	const { problems } = await openTimed( page );
+	const { page, problems } = desktop;
 	const before = decodeDataUrl( await page.evaluate( () => window.__exampleImage ?? '' ) );
 	const after = await page.evaluate( async () => {
 
@@ -264,9 +287,9 @@ test( 'disposing the demo scene returns renderer.info.memory and programs to the
 
 } );
 
-test( 'in the emulated headset the thumbstick walks the viewer the way the head faces', async ( { page } ) => {
+test( 'in the emulated headset the thumbstick walks the viewer the way the head faces', async ( { headset } ) => {
 
-	const { problems } = await openTimed( page, 'emulate&enter' );
+	const { page, problems } = headset;
 	const walked = await page.evaluate( async () => {
 
 		type Vec = { x: number; y: number; z: number };
