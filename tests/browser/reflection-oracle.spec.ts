@@ -1,8 +1,22 @@
 // Parallax-corrected reflections against a CPU ray trace, with three.js's plain envMap as the
 // negative control in the same test.
-import { expect, test } from '@playwright/test';
-import { watchPage } from './support/page.js';
+import { expect, test as base, type Page } from '@playwright/test';
+import { watchPage, type PageProblems } from './support/page.js';
 import type { OracleResult, ReflectionVariant } from './pages/reflection-oracle.js';
+
+/** One page per worker: the CPU trace of a camera and room is made once and judges every variant. */
+const test = base.extend<object, { oracle: { page: Page; problems: PageProblems } }>( {
+	oracle: [ async ( { browser }, use, workerInfo ) => {
+
+		const page = await browser.newPage( { baseURL: workerInfo.project.use.baseURL, viewport: workerInfo.project.use.viewport } );
+		const problems = await watchPage( page );
+		await page.goto( '/tests/browser/pages/reflection-oracle.html' );
+		await page.waitForFunction( () => typeof window.runReflectionOracle === 'function' );
+		await use( { page, problems } );
+		await page.close();
+
+	}, { scope: 'worker' } ],
+} );
 
 const CASES: Array<Omit<ReflectionVariant, 'correction'>> = [
 	{ material: 'basic', source: 'capture', oriented: false },
@@ -19,11 +33,9 @@ const CASES: Array<Omit<ReflectionVariant, 'correction'>> = [
 for ( const c of CASES ) {
 
 	const name = `${c.material}, ${c.source === 'capture' ? 'captured render target' : 'loaded CubeTexture'}${c.oriented ? ', oriented box' : ''}`;
-	test( `reflection oracle: ${name}`, async ( { page } ) => {
+	test( `reflection oracle: ${name}`, async ( { oracle } ) => {
 
-		const problems = await watchPage( page );
-		await page.goto( '/tests/browser/pages/reflection-oracle.html' );
-		await page.waitForFunction( () => typeof window.runReflectionOracle === 'function' );
+		const { page, problems } = oracle;
 
 		const run = ( correction: boolean ) => page.evaluate( ( v ) => window.runReflectionOracle( v ), { ...c, correction } ) as Promise<OracleResult>;
 		const corrected = await run( true );
@@ -41,11 +53,9 @@ for ( const c of CASES ) {
 
 }
 
-test( 'roughness still selects the blur of the corrected PBR lookup', async ( { page } ) => {
+test( 'roughness still selects the blur of the corrected PBR lookup', async ( { oracle } ) => {
 
-	const problems = await watchPage( page );
-	await page.goto( '/tests/browser/pages/reflection-oracle.html' );
-	await page.waitForFunction( () => typeof window.runReflectionOracle === 'function' );
+	const { page, problems } = oracle;
 	const run = ( roughness: number ) => page.evaluate( ( v ) => window.runReflectionOracle( v ), { material: 'standard', source: 'capture', oriented: false, correction: true, roughness } as ReflectionVariant ) as Promise<OracleResult>;
 	const sharp = await run( 0 );
 	const rough = await run( 0.6 );
@@ -63,13 +73,11 @@ test( 'roughness still selects the blur of the corrected PBR lookup', async ( { 
 // mipmaps (no blur, but aliasing where the mirror minifies the room), for every material.
 for ( const material of [ 'basic', 'lambert', 'phong', 'standard', 'physical' ] as const ) {
 
-	test( `mirror filtering matches a supersampled trace: ${material}`, async ( { page } ) => {
+	test( `mirror filtering matches a supersampled trace: ${material}`, async ( { oracle } ) => {
 
 		test.setTimeout( 300_000 );
 		const pbr = material === 'standard' || material === 'physical';
-		const problems = await watchPage( page );
-		await page.goto( '/tests/browser/pages/reflection-oracle.html' );
-		await page.waitForFunction( () => typeof window.runReflectionOracle === 'function' );
+		const { page, problems } = oracle;
 		const run = ( v: Partial<ReflectionVariant> ) => page.evaluate( ( variant ) => window.runReflectionOracle( variant ), { material, source: 'capture', oriented: false, correction: true, ...v } as ReflectionVariant ) as Promise<OracleResult>;
 		const mipmapped = await run( {} );
 		const flat = await run( { mipmaps: false } );

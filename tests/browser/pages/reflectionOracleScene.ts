@@ -106,14 +106,28 @@ export function oracleCamera( matrix: Matrix4, sphereWorld: Vector3 ): Perspecti
 
 }
 
-/** Judges a rendered image (RGBA8, bottom row first, as gl.readPixels gives it) against the CPU trace. */
-export function scoreReflection( pixels: Uint8Array, camera: PerspectiveCamera, room: CheckerRoomDescription ): OracleResult {
+/** What the CPU trace says of one pixel; the same for every variant rendered from one camera in one room. */
+interface TracedPixel {
+	/** The 4×4 supersampled truth, linear 0–1 per channel. */
+	expected: [ number, number, number ];
+	/** Grazing view: its error counts as silhouette, and it is left out of the cell count. */
+	silhouette: boolean;
+	/** The checker cell the centre ray's reflection lands in, or -1 on a cell edge (left out). */
+	cell: number;
+}
+
+/** The trace of every pixel (null off the sphere), cached per camera and room: the variants only differ in the render. */
+const traces = new Map<string, Array<TracedPixel | null>>();
+
+function tracePixels( camera: PerspectiveCamera, room: CheckerRoomDescription ): Array<TracedPixel | null> {
+
+	const key = [ ...camera.matrixWorld.elements, ...camera.projectionMatrix.elements, ...room.matrix.elements ].join( ',' );
+	const cached = traces.get( key );
+	if ( cached !== undefined ) return cached;
 
 	const matrix = room.matrix;
 	const inverse = matrix.clone().invert();
 	const sphereLocal = SPHERE_LOCAL;
-	let considered = 0, matched = 0, spherePixels = 0, contrast = 0, pairs = 0;
-	let error = 0, silhouetteError = 0, silhouettePixels = 0;
 	const cameraLocal = camera.position.clone().applyMatrix4( inverse );
 	const truth = ( px: number, py: number ): [ number, number, number ] => {
 
@@ -127,7 +141,7 @@ export function scoreReflection( pixels: Uint8Array, camera: PerspectiveCamera, 
 
 	};
 
-	let previousOnSphere = false;
+	const pixels: Array<TracedPixel | null> = [];
 	for ( let y = 0; y < HEIGHT; y ++ ) for ( let x = 0; x < WIDTH; x ++ ) {
 
 		const ndc = new Vector3( ( x + 0.5 ) / WIDTH * 2 - 1, ( y + 0.5 ) / HEIGHT * 2 - 1, 0.5 );
@@ -135,24 +149,18 @@ export function scoreReflection( pixels: Uint8Array, camera: PerspectiveCamera, 
 		const origin = camera.position.clone().applyMatrix4( inverse );
 		const direction = through.applyMatrix4( inverse ).sub( origin ).normalize();
 		const t = intersectSphere( { origin, direction }, sphereLocal, SPHERE_RADIUS );
-		const onSphere = t !== null;
-		if ( onSphere && previousOnSphere && x > 0 ) {
+		if ( t === null ) {
 
-			const k = ( y * WIDTH + x ) * 4;
-			contrast += Math.abs( pixels[ k ] - pixels[ k - 4 ] ) + Math.abs( pixels[ k + 1 ] - pixels[ k - 3 ] ) + Math.abs( pixels[ k + 2 ] - pixels[ k - 2 ] );
-			pairs ++;
+			pixels.push( null );
+			continue;
 
 		}
-
-		previousOnSphere = onSphere;
-		if ( t === null ) continue;
-		spherePixels ++;
 
 		const hit = origin.clone().addScaledVector( direction, t );
 		const normal = hit.clone().sub( sphereLocal ).divideScalar( SPHERE_RADIUS );
 
 		// The supersampled truth of every sphere pixel: 4×4 rays, averaged.
-		const expected = [ 0, 0, 0 ];
+		const expected: [ number, number, number ] = [ 0, 0, 0 ];
 		for ( let sy = 0; sy < 4; sy ++ ) for ( let sx = 0; sx < 4; sx ++ ) {
 
 			const c = truth( x + ( sx + 0.5 ) / 4, y + ( sy + 0.5 ) / 4 );
@@ -160,10 +168,43 @@ export function scoreReflection( pixels: Uint8Array, camera: PerspectiveCamera, 
 
 		}
 
-		const p = ( y * WIDTH + x ) * 4;
-		const pixelError = ( Math.abs( pixels[ p ] - 255 * expected[ 0 ] ) + Math.abs( pixels[ p + 1 ] - 255 * expected[ 1 ] ) + Math.abs( pixels[ p + 2 ] - 255 * expected[ 2 ] ) ) / 3;
+		const silhouette = Math.abs( direction.dot( normal ) ) < 0.3;
+		const reflected = reflect( direction, normal );
+		const exit = exitBox( { origin: hit, direction: reflected }, LOCAL_MIN, LOCAL_MAX );
+		const cell = cellAt( room, hit.clone().addScaledVector( reflected, exit ) );
+		pixels.push( { expected, silhouette, cell: cell.edge < 0.12 ? - 1 : cellIndex( cell ) } );
+
+	}
+
+	traces.set( key, pixels );
+	return pixels;
+
+}
+
+/** Judges a rendered image (RGBA8, bottom row first, as gl.readPixels gives it) against the CPU trace. */
+export function scoreReflection( pixels: Uint8Array, camera: PerspectiveCamera, room: CheckerRoomDescription ): OracleResult {
+
+	const traced = tracePixels( camera, room );
+	let considered = 0, matched = 0, spherePixels = 0, contrast = 0, pairs = 0;
+	let error = 0, silhouetteError = 0, silhouettePixels = 0;
+
+	for ( let y = 0; y < HEIGHT; y ++ ) for ( let x = 0; x < WIDTH; x ++ ) {
+
+		const pixel = traced[ y * WIDTH + x ];
+		if ( pixel === null ) continue;
+		const k = ( y * WIDTH + x ) * 4;
+		if ( x > 0 && traced[ y * WIDTH + x - 1 ] !== null ) {
+
+			contrast += Math.abs( pixels[ k ] - pixels[ k - 4 ] ) + Math.abs( pixels[ k + 1 ] - pixels[ k - 3 ] ) + Math.abs( pixels[ k + 2 ] - pixels[ k - 2 ] );
+			pairs ++;
+
+		}
+
+		spherePixels ++;
+		const { expected } = pixel;
+		const pixelError = ( Math.abs( pixels[ k ] - 255 * expected[ 0 ] ) + Math.abs( pixels[ k + 1 ] - 255 * expected[ 1 ] ) + Math.abs( pixels[ k + 2 ] - 255 * expected[ 2 ] ) ) / 3;
 		error += pixelError;
-		if ( Math.abs( direction.dot( normal ) ) < 0.3 ) {
+		if ( pixel.silhouette ) {
 
 			silhouetteError += pixelError;
 			silhouettePixels ++;
@@ -171,14 +212,10 @@ export function scoreReflection( pixels: Uint8Array, camera: PerspectiveCamera, 
 
 		}
 
-		const reflected = reflect( direction, normal );
-		const exit = exitBox( { origin: hit, direction: reflected }, LOCAL_MIN, LOCAL_MAX );
-		const cell = cellAt( room, hit.clone().addScaledVector( reflected, exit ) );
-		if ( cell.edge < 0.12 ) continue; // cell edges: leave out
+		if ( pixel.cell < 0 ) continue; // cell edges: leave out
 
-		const k = ( y * WIDTH + x ) * 4;
 		considered ++;
-		if ( classifyColour( pixels[ k ] / 255, pixels[ k + 1 ] / 255, pixels[ k + 2 ] / 255 ) === cellIndex( cell ) ) matched ++;
+		if ( classifyColour( pixels[ k ] / 255, pixels[ k + 1 ] / 255, pixels[ k + 2 ] / 255 ) === pixel.cell ) matched ++;
 
 	}
 
@@ -186,6 +223,5 @@ export function scoreReflection( pixels: Uint8Array, camera: PerspectiveCamera, 
 		considered, matched, fraction: considered ? matched / considered : 0, spherePixels, sharpness: pairs ? contrast / pairs : 0,
 		supersampledError: spherePixels ? error / spherePixels : 0, silhouetteError: silhouettePixels ? silhouetteError / silhouettePixels : 0,
 	};
-
 
 }
