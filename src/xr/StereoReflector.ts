@@ -154,6 +154,14 @@ export class StereoReflector extends Mesh<BufferGeometry, StereoReflectorMateria
 	private readonly box = new Box3();
 	private readonly prepare = ( renderer: WebGLRenderer, scene: Scene, eyes: readonly Camera[] ) => this.renderEyes( renderer, scene, eyes );
 	private readonly followScene = () => this.joinSceneHook();
+	/** Combined mode must not sample freed cubemaps: a disposed probe or group turns it off, with a warning. */
+	private readonly onProbeDispose = () => {
+
+		const probe = this.currentProbe!;
+		console.warn( `three-local-cubemap: ${WHERE}: its ${( probe as LocalCubemapGroup ).isLocalCubemapGroup === true ? 'group' : 'probe'} was disposed while the mirror used it; combined mode is off (probe = null), the mirror reflects the planar pass alone` );
+		this.probe = null;
+
+	};
 
 	constructor( geometry?: BufferGeometry, options: StereoReflectorOptions = {} ) {
 
@@ -218,7 +226,9 @@ export class StereoReflector extends Mesh<BufferGeometry, StereoReflectorMateria
 		}
 
 		this.material.setProbe( probe );
+		this.currentProbe?.removeEventListener( 'dispose', this.onProbeDispose );
 		this.currentProbe = probe;
+		probe?.addEventListener( 'dispose', this.onProbeDispose );
 
 	}
 
@@ -297,6 +307,8 @@ export class StereoReflector extends Mesh<BufferGeometry, StereoReflectorMateria
 
 		this.leaveHook();
 		this.watch( null );
+		this.currentProbe?.removeEventListener( 'dispose', this.onProbeDispose );
+		this.currentProbe = null;
 		this.reflections.dispose();
 		this.material.dispose();
 		if ( this.ownsGeometry ) this.geometry.dispose();

@@ -7,7 +7,7 @@ import {
 } from 'three';
 import { Reflector, type ReflectorOptions } from 'three/examples/jsm/objects/Reflector.js';
 import {
-	eyeSeesMirror, getEyeIndex, LocalCubemap, mirrorCamera, onEyeCameras, reflectionMatrix, StereoReflector, type MirrorCameraMatrices,
+	eyeSeesMirror, getEyeIndex, LocalCubemap, LocalCubemapGroup, mirrorCamera, onEyeCameras, reflectionMatrix, StereoReflector, type MirrorCameraMatrices,
 	type ReflectorShader as ReflectorShaderContract,
 } from 'three-local-cubemap';
 
@@ -339,6 +339,47 @@ describe( 'StereoReflector options', () => {
 		expect( () => { custom.probe = probe; } ).toThrow( /combined mode \(probe\) needs the built-in shader/ );
 		custom.dispose();
 		probe.dispose();
+
+	} );
+
+	it( 'turns combined mode off, with a warning, when its probe or group is disposed under it', () => {
+
+		const box = new Box3( new Vector3( - 1, - 1, - 1 ), new Vector3( 1, 1, 1 ) );
+		const warnings: string[] = [];
+		const warn = console.warn;
+		console.warn = ( message: string ) => warnings.push( message );
+		try {
+
+			const probe = new LocalCubemap( { position: new Vector3(), box, resolution: 16 } );
+			const mirror = new StereoReflector( undefined, { probe } );
+			expect( mirror.probe ).toBe( probe );
+			probe.dispose();
+			expect( mirror.probe ).toBeNull();
+			expect( warnings ).toHaveLength( 1 );
+			expect( warnings[ 0 ] ).toMatch( /StereoReflector: its probe was disposed while the mirror used it; combined mode is off/ );
+
+			const group = new LocalCubemapGroup( [ new LocalCubemap( { position: new Vector3(), box, resolution: 16 } ) ] );
+			mirror.probe = group;
+			group.dispose();
+			expect( mirror.probe ).toBeNull();
+			expect( warnings[ 1 ] ).toMatch( /its group was disposed/ );
+
+			// A probe the mirror no longer uses, or a disposed mirror, is not followed any more.
+			const other = new LocalCubemap( { position: new Vector3(), box, resolution: 16 } );
+			mirror.probe = other;
+			mirror.probe = null;
+			other.dispose();
+			const last = new LocalCubemap( { position: new Vector3(), box, resolution: 16 } );
+			mirror.probe = last;
+			mirror.dispose();
+			last.dispose();
+			expect( warnings ).toHaveLength( 2 );
+
+		} finally {
+
+			console.warn = warn;
+
+		}
 
 	} );
 
