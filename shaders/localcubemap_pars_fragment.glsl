@@ -31,8 +31,8 @@
 
 	// Every function takes the probe as its first argument (a group passes each of its probes); the
 	// overload without it is the same function on the material's one probe, `localCubemap`.
-	// LOCAL_CUBEMAP_AXIS_ALIGNED (applyLocalCubemap sets it while the one probe's boxMatrix is the
-	// identity; never for a group): box space is world space, and the transforms cost nothing.
+	// LOCAL_CUBEMAP_AXIS_ALIGNED (applyLocalCubemap sets it while the probe's boxMatrix, or every
+	// box of the group, is the identity): box space is world space, and the transforms cost nothing.
 	vec3 localCubemapPointToBox( const in LocalCubemap probe, const in vec3 worldPoint ) {
 
 		#ifdef LOCAL_CUBEMAP_AXIS_ALIGNED

@@ -127,11 +127,28 @@ function patchShader( shader: WebGLProgramParametersWithUniforms, material: Mate
 /** Set while the probe's boxMatrix is the identity: the shaders skip the box transform. The binding toggles it when the probe's update() changes that (one recompile). */
 const AXIS_ALIGNED_DEFINE = 'LOCAL_CUBEMAP_AXIS_ALIGNED';
 
-function definesFor( kind: Kind, options: ResolvedOptions, probe: LocalCubemap, groupSlots: number, groupFallback: boolean ): Record<string, string> {
+/** Whether the box fast path holds: the probe's box, or every box of the group (any may be selected), is world-aligned. */
+function isAxisAligned( probe: LocalCubemap, group: LocalCubemapGroup | null ): boolean {
+
+	return group ? group.probes.every( ( p ) => p.uniform.value.axisAligned ) : probe.uniform.value.axisAligned;
+
+}
+
+/** Switches the box fast path of a bound material (one recompile), when a box turned oriented or back. */
+function setAxisAligned( material: Material, axisAligned: boolean ): void {
+
+	const defines = ( material as unknown as EnvMapped ).defines;
+	if ( ! defines || axisAligned === ( AXIS_ALIGNED_DEFINE in defines ) ) return;
+	if ( axisAligned ) defines[ AXIS_ALIGNED_DEFINE ] = '';
+	else delete defines[ AXIS_ALIGNED_DEFINE ];
+	material.needsUpdate = true;
+
+}
+
+function definesFor( kind: Kind, options: ResolvedOptions, axisAligned: boolean, groupSlots: number, groupFallback: boolean ): Record<string, string> {
 
 	const defines: Record<string, string> = { USE_LOCAL_CUBEMAP: '' };
-	// A group's probes are each transformed in its own lookups: the one-probe fast path is not for it.
-	if ( groupSlots === 0 && probe.uniform.value.axisAligned ) defines[ AXIS_ALIGNED_DEFINE ] = '';
+	if ( axisAligned ) defines[ AXIS_ALIGNED_DEFINE ] = '';
 	// The compiled maximum only: the probes in it are uniforms.
 	if ( groupSlots > 0 ) defines.LOCAL_CUBEMAP_GROUP = String( groupSlots );
 	if ( groupFallback ) defines.LOCAL_CUBEMAP_GROUP_FALLBACK = '';
@@ -246,7 +263,7 @@ export function applyLocalCubemap<T extends Material>( material: T, source: Loca
 		restoreTransmission: refraction ? takeOverTransmission( material, refraction ) : null,
 	};
 
-	const defines = definesFor( kind, resolved, probe, slots ? slots.size : 0, group !== null && group.fallback !== null );
+	const defines = definesFor( kind, resolved, isAxisAligned( probe, group ), slots ? slots.size : 0, group !== null && group.fallback !== null );
 	// three's key holds the defines too; this one keeps out the box define, which the probe toggles.
 	const programKey = `local-cubemap:${Object.entries( defines ).filter( ( [ k ] ) => k !== AXIS_ALIGNED_DEFINE ).map( ( [ k, v ] ) => v ? `${k}=${v}` : k ).join( ',' )}`;
 
@@ -307,6 +324,7 @@ function bindGroup( material: Material, group: LocalCubemapGroup, slots: GroupSl
 
 		const binding = bindings.get( material );
 		if ( ! binding ) return;
+		setAxisAligned( material, isAxisAligned( binding.probe, group ) );
 		slots.refresh( null, null );
 		const front = slots.selection[ 0 ];
 		if ( front ) {
@@ -411,14 +429,8 @@ const probeEvents = {
 	/** The probe moved: uniforms carry that, but a box turned oriented (or back) switches the shader path. */
 	updated( material: Material ): void {
 
-		const defines = ( material as unknown as EnvMapped ).defines;
 		const probe = bindings.get( material )?.probe;
-		if ( ! defines || ! probe ) return;
-		const axisAligned = probe.uniform.value.axisAligned;
-		if ( axisAligned === ( AXIS_ALIGNED_DEFINE in defines ) ) return;
-		if ( axisAligned ) defines[ AXIS_ALIGNED_DEFINE ] = '';
-		else delete defines[ AXIS_ALIGNED_DEFINE ];
-		material.needsUpdate = true;
+		if ( probe ) setAxisAligned( material, isAxisAligned( probe, null ) );
 
 	},
 

@@ -1,21 +1,30 @@
 // A probe group on WebGL2: uniforms, not programs, as probes move, grow and are added within the
 // compiled maximum; dispose returns renderer.info.memory to its start; a group of one is the probe.
-import { expect, test } from '@playwright/test';
+import { expect, test as base, type Page } from '@playwright/test';
 import { watchPage, type PageProblems } from './support/page.js';
 
-let problems: PageProblems;
+/**
+ * One page per worker for the whole file (each test leaves nothing behind: the page's functions
+ * dispose what they make). A fresh page per test also opened a fresh WebGL2 context each time,
+ * and Chromium on SwiftShader now and then stalled for minutes making the next one.
+ */
+const test = base.extend<{ page: Page }, { lifecycle: { page: Page; problems: PageProblems } }>( {
+	lifecycle: [ async ( { browser }, use, workerInfo ) => {
 
-test.beforeEach( async ( { page } ) => {
+		const page = await browser.newPage( { baseURL: workerInfo.project.use.baseURL, viewport: workerInfo.project.use.viewport } );
+		const problems = await watchPage( page );
+		await page.goto( '/tests/browser/pages/group-lifecycle.html' );
+		await page.waitForFunction( () => window.groupLifecycle !== undefined );
+		await use( { page, problems } );
+		await page.close();
 
-	problems = await watchPage( page );
-	await page.goto( '/tests/browser/pages/group-lifecycle.html' );
-	await page.waitForFunction( () => window.groupLifecycle !== undefined );
-
+	}, { scope: 'worker' } ],
+	page: async ( { lifecycle }, use ) => use( lifecycle.page ),
 } );
 
-test.afterEach( () => {
+test.afterEach( ( { lifecycle } ) => {
 
-	expect( problems.errors ).toEqual( [] );
+	expect( lifecycle.problems.errors ).toEqual( [] );
 
 } );
 
@@ -31,6 +40,8 @@ test( 'moving C, growing an influence and adding a probe change the image, not t
 
 test( 'disposing of the group (and its material) returns renderer.info.memory to its start', async ( { page } ) => {
 
+	test.setTimeout( 300_000 ); // two cycles of three captures with two bounces each
+
 	const { first, second } = await page.evaluate( () => window.groupLifecycle.memoryAfterDispose() );
 	console.log( `memory, first cycle ${JSON.stringify( first )}; second ${JSON.stringify( second )}` );
 	expect( second.during.textures ).toBeGreaterThan( second.before.textures + 6 );
@@ -41,7 +52,7 @@ test( 'disposing of the group (and its material) returns renderer.info.memory to
 
 } );
 
-for ( const kind of [ 'basic', 'standard' ] as const ) {
+for ( const kind of [ 'basic', 'basic-oriented', 'standard' ] as const ) {
 
 	test( `a group of one renders as its probe alone, bit for bit (${kind})`, async ( { page } ) => {
 

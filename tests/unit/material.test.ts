@@ -3,7 +3,7 @@ import {
 	Box3, MeshBasicMaterial, MeshLambertMaterial, MeshPhongMaterial, MeshPhysicalMaterial, MeshStandardMaterial,
 	ShaderChunk, ShaderLib, Vector3, type Material, type WebGLProgramParametersWithUniforms,
 } from 'three';
-import { LocalCubemap, applyLocalCubemap, getLocalCubemap, removeLocalCubemap } from 'three-local-cubemap';
+import { LocalCubemap, LocalCubemapGroup, applyLocalCubemap, getLocalCubemap, removeLocalCubemap } from 'three-local-cubemap';
 import { expand } from './glsl.js';
 import { boundMaterialCount } from '../../src/material/probeBindings.js';
 
@@ -176,6 +176,34 @@ describe( 'applyLocalCubemap', () => {
 		p.boxMatrix.makeRotationY( 0.3 );
 		p.update(); // no longer bound: left alone
 		expect( material.defines ).toEqual( { STANDARD: '' } );
+
+	} );
+
+	it( 'bound to a group, takes the fast path while every box of the group is world-aligned; one probe turning oriented recompiles once', () => {
+
+		const a = probe(), b = probe();
+		const group = new LocalCubemapGroup( [ a, b ] );
+		const material = new MeshBasicMaterial();
+		applyLocalCubemap( material, group );
+		const aligned = () => 'LOCAL_CUBEMAP_AXIS_ALIGNED' in ( material as unknown as { defines: Record<string, string> } ).defines;
+		expect( aligned() ).toBe( true );
+
+		let version = material.version;
+		b.boxMatrix.makeRotationY( 0.3 ); // b need not be in the material's selection: any may be selected
+		b.update();
+		expect( aligned() ).toBe( false );
+		expect( material.version ).toBe( version + 1 );
+
+		version = material.version;
+		a.position.x += 0.1; // a move: uniforms only
+		a.update();
+		expect( material.version ).toBe( version );
+
+		b.boxMatrix.identity();
+		b.update();
+		expect( aligned() ).toBe( true );
+		removeLocalCubemap( material );
+		group.dispose();
 
 	} );
 

@@ -1,7 +1,7 @@
 // A probe group's lifecycle on WebGL2: programs while probes move, grow and are added; memory
 // after dispose; a group of one against the probe alone.
 import {
-	AmbientLight, Box3, BoxGeometry, Color, Mesh, MeshBasicMaterial, MeshLambertMaterial, MeshStandardMaterial,
+	AmbientLight, Box3, BoxGeometry, Color, Matrix4, Mesh, MeshBasicMaterial, MeshLambertMaterial, MeshStandardMaterial,
 	PerspectiveCamera, PlaneGeometry, PointLight, Scene, SphereGeometry, Vector3, type Material,
 } from 'three';
 import { WebGLRenderer } from 'three';
@@ -163,6 +163,10 @@ const api = {
 		const first = cycle();
 		const second = cycle();
 		dispose();
+		// WebGL runs behind the page: wait for the captures' GPU work here, or the next test's first
+		// synchronous call (a program link) would wait for it (minutes on a CPU rasterizer).
+		renderer.getContext().finish();
+		pixels();
 		return { first, second };
 
 	},
@@ -172,7 +176,7 @@ const api = {
 	 * a Lambert floor and sphere, reflections and soft shadows of a light outside the room's opening;
 	 * `shadowed` then counts the pixels the shadows change (the comparison is not of two unshadowed images).
 	 */
-	groupOfOne( kind: 'basic' | 'standard' | 'lambert-shadows' | 'basic-refraction' | 'standard-refraction' ) {
+	groupOfOne( kind: 'basic' | 'basic-oriented' | 'standard' | 'lambert-shadows' | 'basic-refraction' | 'standard-refraction' ) {
 
 		const shadows = kind === 'lambert-shadows';
 		// Refraction (with dispersion and absorption) mixed with the reflections by Fresnel; the
@@ -182,7 +186,9 @@ const api = {
 		const light = new PointLight( 0xffffff, 60, 0, 2 );
 		light.position.copy( OUTSIDE_LIGHT );
 		if ( shadows ) scene.add( light );
-		const probe = new LocalCubemap( { position: new Vector3( 0.5, 1.5, 0.3 ), box: new Box3( new Vector3( - 6, 0, - 3 ), new Vector3( 6, 4, 3 ) ), resolution: 64 } ).capture( renderer, scene );
+		// basic-oriented: the box turned (the group's probes then all take the transformed path, as the probe does).
+		const boxMatrix = kind === 'basic-oriented' ? new Matrix4().makeRotationY( 0.35 ) : undefined;
+		const probe = new LocalCubemap( { position: new Vector3( 0.5, 1.5, 0.3 ), box: new Box3( new Vector3( - 6, 0, - 3 ), new Vector3( 6, 4, 3 ) ), boxMatrix, resolution: 64 } ).capture( renderer, scene );
 		if ( kind === 'standard-refraction' ) probe.distanceRoughness = 0.6;
 		const render = ( source: LocalCubemap | LocalCubemapGroup, withShadows = shadows ) => {
 
