@@ -27,6 +27,6 @@ export { LOCAL_CUBEMAP_POINT_LIGHT, LOCAL_CUBEMAP_SPOT_LIGHT, LOCAL_CUBEMAP_DIRE
 export type { LocalCubemapRefractionOptions } from './refraction/refractionOptions.js';
 export { refractDirection, refractRay, refractedLookup, schlickFresnel, dispersionIors, transmittance } from './refraction/refractionModels.js';
 export type { RefractedRay } from './refraction/refractionModels.js';
-export type { LocalCubemapLoadOptions } from './probe/LocalCubemap.js';
-export type { BakedFile, BakedRadiance } from './probe/probeBake.js';
+export type { LocalCubemapLoadOptions, ToFilesOptions } from './probe/LocalCubemap.js';
+export type { BakedFile, BakedRadiance, BakeFormat } from './probe/probeBake.js';
 export type { LocalCubemapJSON, LocalCubemapGroupJSON } from './probe/probeFile.js';

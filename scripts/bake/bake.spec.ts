@@ -1,5 +1,7 @@
 // Bakes each example's probes, as the example captures them (full resolution, its own capture
-// settings), to public/probes/<example>/<probe>/ (probe.json or group.json beside the PNG faces),
+// settings), to public/probes/<example>/<probe>/ (probe.json or group.json beside the cube: six PNG
+// faces, or one KTX2 cube where the radiance goes above 1, toFiles()' 'auto'; BAKE_FORMAT=png|ktx2
+// forces one; BAKE_EXAMPLES=reflections,refraction bakes only those),
 // then measures in the same page: capturing again (the capture() call, GPU finished) against
 // loading the written files from the server (LocalCubemap.load / LocalCubemapGroup.load with the
 // renderer: fetch, decode, upload, mipmaps, PMREM; and without the PMREM). Times go to test-results/bake/times.json and
@@ -20,8 +22,10 @@ const EXAMPLES: Array<{ name: string; probes: string[]; group?: string; ready?: 
 ];
 
 const REPEATS = 2;
+const FORMAT = process.env.BAKE_FORMAT ?? 'auto';
+const ONLY = process.env.BAKE_EXAMPLES ? process.env.BAKE_EXAMPLES.split( ',' ) : null;
 
-interface Timing { example: string; probe: string; resolution: number; probes: number; bytes: number; captureMs: number; loadMs: number; uploadMs: number; maxRadiance: number; clipped: number }
+interface Timing { example: string; probe: string; resolution: number; probes: number; bytes: number; captureMs: number; loadMs: number; uploadMs: number; maxRadiance: number; clipped: number; formats: string }
 
 const timings: Timing[] = [];
 
@@ -29,12 +33,12 @@ test.afterAll( () => {
 
 	mkdirSync( resolve( TIMES, '..' ), { recursive: true } );
 	writeFileSync( TIMES, JSON.stringify( timings, null, '\t' ) );
-	const rows = timings.map( ( t ) => `${t.example.padEnd( 12 )} ${t.probe.padEnd( 10 )} ${String( t.probes ).padStart( 2 )} × ${String( t.resolution ).padStart( 4 )}²  ${( t.bytes / 1024 ).toFixed( 0 ).padStart( 6 )} KiB  capture ${t.captureMs.toFixed( 0 ).padStart( 6 )} ms  load ${t.loadMs.toFixed( 0 ).padStart( 6 )} ms  (${( t.captureMs / t.loadMs ).toFixed( 1 )}×; without the PMREM ${t.uploadMs.toFixed( 0 )} ms)  max radiance ${t.maxRadiance.toFixed( 2 )}, clipped ${( t.clipped * 100 ).toFixed( 2 )} %` );
+	const rows = timings.map( ( t ) => `${t.example.padEnd( 12 )} ${t.probe.padEnd( 10 )} ${String( t.probes ).padStart( 2 )} × ${String( t.resolution ).padStart( 4 )}²  ${t.formats.padEnd( 4 )} ${( t.bytes / 1024 ).toFixed( 0 ).padStart( 6 )} KiB  capture ${t.captureMs.toFixed( 0 ).padStart( 6 )} ms  load ${t.loadMs.toFixed( 0 ).padStart( 6 )} ms  (${( t.captureMs / t.loadMs ).toFixed( 1 )}×; without the PMREM ${t.uploadMs.toFixed( 0 )} ms)  max radiance ${t.maxRadiance.toFixed( 2 )}, clipped ${( t.clipped * 100 ).toFixed( 2 )} %` );
 	console.log( `\nexample      probe      probes         files        capture            load\n${rows.join( '\n' )}` );
 
 } );
 
-for ( const example of EXAMPLES ) {
+for ( const example of EXAMPLES.filter( ( e ) => ! ONLY || ONLY.includes( e.name ) ) ) {
 
 	test( `bake ${example.name}`, async ( { page } ) => {
 
@@ -58,11 +62,11 @@ for ( const example of EXAMPLES ) {
 			const isGroup = key === example.group;
 			const probeName = isGroup ? 'group' : key.replace( /Probe$/, '' ).replace( /^probe$/, 'probe' );
 			// Bake: the files, base64, back to Node.
-			const baked = await page.evaluate( async ( { key } ) => {
+			const baked = await page.evaluate( async ( { key, format } ) => {
 
 				const e = window.__example as Record<string, any>;
 				e.renderer.setAnimationLoop( null ); // nothing else drawing meanwhile
-				const files = await e[ key ].toFiles( e.renderer ) as Array<{ name: string; data: Blob }>;
+				const files = await e[ key ].toFiles( e.renderer, { format } ) as Array<{ name: string; data: Blob }>;
 				const encoded = await Promise.all( files.map( async ( f ) => {
 
 					const bytes = new Uint8Array( await f.data.arrayBuffer() );
@@ -73,7 +77,7 @@ for ( const example of EXAMPLES ) {
 				} ) );
 				return encoded;
 
-			}, { key } );
+			}, { key, format: FORMAT } );
 
 			const probeDir = resolve( dir, probeName );
 			mkdirSync( probeDir, { recursive: true } );
@@ -132,6 +136,7 @@ for ( const example of EXAMPLES ) {
 					captureMs, loadMs, uploadMs, probes: probes.length, resolution: entries[ 0 ].resolution, bounces: settings.bounces,
 					maxRadiance: Math.max( ...entries.map( ( p: any ) => p.radiance.max ) ),
 					clipped: Math.max( ...entries.map( ( p: any ) => p.radiance.clipped ) ),
+					formats: [ ...new Set( entries.map( ( p: any ) => p.imageFormat ?? 'png' ) ) ].join( '+' ),
 				};
 
 			}, { key, url, isGroup, repeats: REPEATS } );

@@ -4,8 +4,8 @@ import {
 	type Vector3, type WebGLRenderer,
 } from 'three';
 import { LocalCubemapUniforms } from './LocalCubemapUniforms.js';
-import { bakeCubeFaces, type BakedFile } from './probeBake.js';
-import { fetchProbeFile, loadCubeFaces, prefilter } from './probeFetch.js';
+import { BAKE_FORMATS, bakeCube, type BakedFile, type BakeFormat } from './probeBake.js';
+import { fetchProbeFile, loadCubeFaces, loadCubeKTX2, prefilter } from './probeFetch.js';
 import { faceFileNames, parseProbeJSON, probeJSON, type LocalCubemapJSON, type ParsedProbe } from './probeFile.js';
 import { ProbeCapture } from './capture.js';
 import { checkCaptureMemory, resolveCaptureOptions, resolveProbeShape, resolveResolution, updateProbeShape } from './probeOptions.js';
@@ -50,6 +50,19 @@ export interface CaptureOptions {
 	bounces?: number;
 }
 
+export interface ToFilesOptions {
+	/** Starts every file name (a group's probes: probe0-…). Default ''. */
+	prefix?: string;
+	/**
+	 * How the cube is stored: 'png' (six 8-bit sRGB faces; radiance above 1 clips), 'ktx2' (one
+	 * KTX2 cube of linear half floats with the mip chain), or 'auto' (default): KTX2 when any
+	 * texel's radiance is above 1, else PNG.
+	 */
+	format?: BakeFormat;
+	/** KTX2: zlib-supercompress each mip level (lossless; the loader inflates it natively). Default true. */
+	zlib?: boolean;
+}
+
 export interface LocalCubemapLoadOptions {
 	/**
 	 * Makes the probe's PMREM at once, as capture() does (what Standard and Physical materials
@@ -85,6 +98,19 @@ export interface LocalCubemapShadowUniforms {
 
 const WHERE = 'LocalCubemap';
 const OPTION_KEYS = [ 'position', 'box', 'boxMatrix', 'resolution', 'type', 'texture', 'near', 'far', 'influence', 'blendDistance', 'priority' ] as const;
+
+/** toFiles()' options checked (a string is the prefix). */
+export function resolveToFilesOptions( where: string, options: ToFilesOptions | string ): ToFilesOptions {
+
+	const resolved = typeof options === 'string' ? { prefix: options } : options;
+	if ( ! resolved || typeof resolved !== 'object' ) fail( where, `toFiles() options must be an object { prefix, format, zlib }, got ${describeValue( options )}` );
+	assertKnownKeys( where, 'toFiles() options', resolved, [ 'prefix', 'format', 'zlib' ] );
+	if ( resolved.prefix !== undefined && typeof resolved.prefix !== 'string' ) fail( where, `toFiles(): prefix must be a string, got ${describeValue( resolved.prefix )}` );
+	if ( resolved.format !== undefined && ! BAKE_FORMATS.includes( resolved.format ) ) fail( where, `toFiles(): format must be 'auto', 'png' or 'ktx2', got ${describeValue( resolved.format )}` );
+	if ( resolved.zlib !== undefined && typeof resolved.zlib !== 'boolean' ) fail( where, `toFiles(): zlib must be a boolean, got ${describeValue( resolved.zlib )}` );
+	return resolved;
+
+}
 
 function isCubeRenderTarget( value: unknown ): value is WebGLCubeRenderTarget {
 
@@ -330,19 +356,24 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 	}
 
 	/**
-	 * Bakes the captured probe to files: `probe.json` (toJSON()) and six PNG faces (8-bit sRGB
-	 * radiance, coverage in alpha; see NOTES / README "Bake once, ship files"). Write them side by
-	 * side and LocalCubemap.load( '…/probe.json' ) restores the probe. `prefix` starts every name.
+	 * Bakes the captured probe to files: `probe.json` (toJSON()) and its cube beside it, six PNG
+	 * faces (8-bit sRGB radiance, coverage in alpha) or one KTX2 cube (linear half floats, coverage
+	 * in alpha, the mip chain) as `options.format` says (default 'auto': KTX2 where radiance goes
+	 * above 1, which PNG would clip). Write them side by side and LocalCubemap.load( '…/probe.json' )
+	 * restores the probe. A string for `options` is the prefix (as before the formats).
 	 */
-	async toFiles( renderer: WebGLRenderer, prefix = '' ): Promise<BakedFile[]> {
+	async toFiles( renderer: WebGLRenderer, options: ToFilesOptions | string = {} ): Promise<BakedFile[]> {
 
 		const target = this.renderTarget;
 		if ( ! target || ! this.capturePipeline ) fail( WHERE, 'toFiles(): the probe has not been captured (call capture() first; a loaded probe is its files already)' );
 		if ( ! renderer || ( renderer as unknown as { isWebGLRenderer?: boolean } ).isWebGLRenderer !== true ) fail( WHERE, `toFiles() needs the THREE.WebGLRenderer that captured the probe, got ${describeValue( renderer )}` );
-		const names = faceFileNames( prefix );
-		const { files, radiance } = await bakeCubeFaces( renderer, target, names, WHERE );
-		const json = { ...this.toJSON( names ), radiance };
-		return [ { name: `${prefix}probe.json`, data: new Blob( [ JSON.stringify( json, null, '\t' ) ], { type: 'application/json' } ) }, ...files ];
+		const { prefix = '', format = 'auto', zlib = true } = resolveToFilesOptions( WHERE, options );
+		const baked = await bakeCube( renderer, target, { format, prefix, zlib }, WHERE );
+		const json = probeJSON( this, target.width, baked.files.map( ( f ) => f.name ), {
+			imageFormat: baked.format, levels: baked.format === 'ktx2' ? baked.levels : undefined,
+			captured: this.lastCapture ? { ...this.lastCapture } : null, radiance: baked.radiance,
+		} );
+		return [ { name: `${prefix}probe.json`, data: new Blob( [ JSON.stringify( json, null, '\t' ) ], { type: 'application/json' } ) }, ...baked.files ];
 
 	}
 
@@ -367,7 +398,9 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 
 		const renderer = options.renderer;
 		if ( renderer !== undefined && ( renderer as unknown as { isWebGLRenderer?: boolean } ).isWebGLRenderer !== true ) fail( where, `options.renderer must be a THREE.WebGLRenderer, got ${describeValue( renderer )}` );
-		const texture = await loadCubeFaces( where, baseUrl, parsed.faces, parsed.resolution );
+		const texture = parsed.imageFormat === 'ktx2'
+			? await loadCubeKTX2( where, baseUrl, parsed.faces[ 0 ], parsed.resolution, parsed.levels )
+			: await loadCubeFaces( where, baseUrl, parsed.faces, parsed.resolution );
 		let probe: LocalCubemap;
 		try {
 

@@ -4,7 +4,7 @@ import {
 } from 'three';
 import { assertEnvironmentTexture, FallbackEnvironment } from './fallbackEnvironment.js';
 import { resolveCaptureOptions } from './probeOptions.js';
-import { LocalCubemap, type CaptureOptions, type LocalCubemapLoadOptions } from './LocalCubemap.js';
+import { LocalCubemap, resolveToFilesOptions, type CaptureOptions, type LocalCubemapLoadOptions, type ToFilesOptions } from './LocalCubemap.js';
 import type { BakedFile } from './probeBake.js';
 import { fetchProbeFile } from './probeFetch.js';
 import { faceFileNames, parseGroupJSON, type LocalCubemapGroupJSON } from './probeFile.js';
@@ -281,17 +281,21 @@ export class LocalCubemapGroup extends EventDispatcher<LocalCubemapGroupEventMap
 	}
 
 	/**
-	 * Bakes every (captured) probe to files: `group.json` and six PNG faces per probe
-	 * (probe<i>-px.png …). LocalCubemapGroup.load( '…/group.json' ) restores the group.
+	 * Bakes every (captured) probe to files: `group.json` and each probe's cube, six PNG faces
+	 * (probe<i>-px.png …) or one KTX2 cube (probe<i>-cube.ktx2), chosen per probe as
+	 * probe.toFiles() does (`format`, default 'auto'). LocalCubemapGroup.load( '…/group.json' )
+	 * restores the group.
 	 */
-	async toFiles( renderer: WebGLRenderer ): Promise<BakedFile[]> {
+	async toFiles( renderer: WebGLRenderer, options: Omit<ToFilesOptions, 'prefix'> = {} ): Promise<BakedFile[]> {
 
 		this.assertUsable( 'toFiles()' );
+		if ( options && typeof options === 'object' && 'prefix' in options ) fail( WHERE, 'toFiles(): a group names its probes\' files itself (probe<i>-…); prefix is not an option here' );
+		const { format, zlib } = resolveToFilesOptions( WHERE, options );
 		const json = this.toJSON();
 		const files: BakedFile[] = [];
 		for ( let i = 0; i < this.list.length; i ++ ) {
 
-			const [ probeFile, ...faces ] = await this.list[ i ].toFiles( renderer, `probe${i}-` );
+			const [ probeFile, ...faces ] = await this.list[ i ].toFiles( renderer, { prefix: `probe${i}-`, format, zlib } );
 			// The group file holds the probe entries (with what the bake learnt of the radiance).
 			json.probes[ i ] = JSON.parse( await probeFile.data.text() );
 			files.push( ...faces );

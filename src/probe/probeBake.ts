@@ -1,5 +1,8 @@
-import { FloatType, HalfFloatType, UnsignedByteType, type WebGLCubeRenderTarget, type WebGLRenderer } from 'three';
+import { DataUtils, FloatType, HalfFloatType, UnsignedByteType, type WebGLCubeRenderTarget, type WebGLRenderer } from 'three';
 import { renderTargetToImageFaces } from './cubeFaces.js';
+import { bakedFileNames } from './probeFile.js';
+import { encodeKTX2Cube } from '../utils/ktx2.js';
+import { maxMipLevel } from '../utils/mipmaps.js';
 import { encodePNG } from '../utils/png.js';
 import { fail } from '../utils/validation.js';
 
@@ -9,13 +12,45 @@ export interface BakedFile {
 	data: Blob;
 }
 
+/**
+ * How a bake stores the cube: `png`, six 8-bit sRGB faces (radiance clipped to 0..1, coverage in
+ * alpha; small); `ktx2`, one KTX2 file of linear half floats with the mip chain (radiance as
+ * captured); `auto` (default), KTX2 when any texel's radiance is above 1 (what PNG would clip),
+ * else PNG.
+ */
+export type BakeFormat = 'auto' | 'png' | 'ktx2';
+export const BAKE_FORMATS: readonly BakeFormat[] = [ 'auto', 'png', 'ktx2' ];
+
 /** What the bake learnt of the radiance it wrote. */
 export interface BakedRadiance {
-	encoding: 'srgb8';
+	/** srgb8: 8-bit sRGB PNG faces; rgba16f: linear half floats (KTX2). */
+	encoding: 'srgb8' | 'rgba16f';
 	/** The largest linear radiance of any channel captured. */
 	max: number;
-	/** The fraction of texels with a channel above 1 (clipped by the 8-bit faces). */
+	/** The fraction of texels the file clipped at 1 (a channel above 1 in PNG faces; 0 in KTX2). */
 	clipped: number;
+	/** The fraction of texels with a channel above 1 in the capture. */
+	above?: number;
+}
+
+/** A channel above this is clipped by 8-bit faces (half a step above 1). */
+const CLIP = 1 + 0.5 / 255;
+
+/** The largest radiance of six faces of linear RGBA and the fraction of texels with a channel above 1. */
+export function measureRadiance( faces: readonly Float32Array[] ): { max: number; above: number } {
+
+	let max = 0, above = 0, texels = 0;
+	for ( const face of faces ) for ( let i = 0; i < face.length; i += 4 ) {
+
+		const m = Math.max( face[ i ], face[ i + 1 ], face[ i + 2 ] );
+		if ( m > max ) max = m;
+		if ( m > CLIP ) above ++;
+		texels ++;
+
+	}
+
+	return { max, above: texels ? above / texels : 0 };
+
 }
 
 /**
@@ -23,10 +58,10 @@ export interface BakedRadiance {
  * (alpha = coverage). Reads a float cube as FLOAT (what WebGL2 guarantees for float colour
  * buffers), an 8-bit one as UNSIGNED_BYTE.
  */
-export function readCubeFaces( renderer: WebGLRenderer, target: WebGLCubeRenderTarget ): Float32Array[] {
+export function readCubeFaces( renderer: WebGLRenderer, target: WebGLCubeRenderTarget, level = 0 ): Float32Array[] {
 
 	const gl = renderer.getContext() as WebGL2RenderingContext;
-	const size = target.width;
+	const size = Math.max( 1, target.width >> level );
 	const type = target.texture.type;
 	const float = type === HalfFloatType || type === FloatType;
 	if ( ! float && type !== UnsignedByteType ) fail( 'LocalCubemap', `toFiles(): cannot read a cube of texel type ${type}; capture with HalfFloatType, FloatType or UnsignedByteType` );
@@ -38,7 +73,7 @@ export function readCubeFaces( renderer: WebGLRenderer, target: WebGLCubeRenderT
 
 		for ( let face = 0; face < 6; face ++ ) {
 
-			renderer.setRenderTarget( target, face );
+			renderer.setRenderTarget( target, face, level );
 			const out = new Float32Array( size * size * 4 );
 			if ( float ) {
 
@@ -86,7 +121,7 @@ export function quantizeFaces( faces: readonly Float32Array[] ): { faces: Uint8A
 
 				const v = face[ i + c ];
 				if ( v > max ) max = v;
-				if ( v > 1 + 0.5 / 255 ) over = true;
+				if ( v > CLIP ) over = true;
 				bytes[ i + c ] = Math.round( linearToSRGB( Math.min( 1, Math.max( 0, v || 0 ) ) ) * 255 );
 
 			}
@@ -101,7 +136,8 @@ export function quantizeFaces( faces: readonly Float32Array[] ): { faces: Uint8A
 
 	} );
 
-	return { faces: out, radiance: { encoding: 'srgb8', max, clipped: texels ? clipped / texels : 0 } };
+	const fraction = texels ? clipped / texels : 0;
+	return { faces: out, radiance: { encoding: 'srgb8', max, clipped: fraction, above: fraction } };
 
 }
 
@@ -115,20 +151,65 @@ export async function encodeFaces( faces: readonly Uint8Array[], size: number, n
 
 }
 
+/** Linear RGBA floats → RGBA half floats (the capture's own values when it is half float). */
+function toHalfFloats( face: Float32Array ): Uint16Array {
+
+	const out = new Uint16Array( face.length );
+	for ( let i = 0; i < face.length; i ++ ) out[ i ] = DataUtils.toHalfFloat( face[ i ] );
+	return out;
+
+}
+
+export interface BakedCube {
+	format: 'png' | 'ktx2';
+	/** The image files (six faces, or one cube), named as `bakedFileNames` says. */
+	files: BakedFile[];
+	radiance: BakedRadiance;
+	/** Mip levels in the file (KTX2: the capture's chain; PNG: 1, the loader rebuilds them). */
+	levels: number;
+}
+
 /**
- * A captured cube as six PNG faces a CubeTexture of images samples like the render target (the
- * texels moved as src/probe/cubeFaces.ts says). Warns when radiance above 1 was clipped.
+ * A captured cube as files a CubeTexture samples like the render target (the texels moved as
+ * src/probe/cubeFaces.ts says): six PNG faces, or a KTX2 cube of half floats with every mip level
+ * the capture made (the shadow's soft lookup reads them; a half-float cube cannot rebuild its
+ * mips on a GPU without half-float rendering). `auto` picks KTX2 when radiance above 1 would clip.
+ * Warns when a PNG bake clips.
  */
-export async function bakeCubeFaces( renderer: WebGLRenderer, target: WebGLCubeRenderTarget, names: readonly string[], label: string ): Promise<{ files: BakedFile[]; radiance: BakedRadiance }> {
+export async function bakeCube( renderer: WebGLRenderer, target: WebGLCubeRenderTarget, options: { format: BakeFormat; prefix: string; zlib: boolean }, label: string ): Promise<BakedCube> {
 
-	const { faces, radiance } = quantizeFaces( readCubeFaces( renderer, target ) );
-	if ( radiance.clipped > 0 ) {
+	const { format, prefix, zlib } = options;
+	const faces = readCubeFaces( renderer, target );
+	const { max, above } = measureRadiance( faces );
+	const chosen = format === 'auto' ? ( max > CLIP ? 'ktx2' : 'png' ) : format;
+	if ( chosen === 'ktx2' ) {
 
-		console.warn( `three-local-cubemap: ${label}: toFiles(): ${( radiance.clipped * 100 ).toFixed( 2 )} % of the texels have radiance above 1 (up to ${radiance.max.toFixed( 2 )}), clipped by the 8-bit PNG faces; reflections of those parts load darker than captured (an HDR format is not written yet)` );
+		const count = maxMipLevel( target.texture ) + 1;
+		const levels = Array.from( { length: count }, ( _, level ) => {
+
+			const size = Math.max( 1, target.width >> level );
+			const read = level === 0 ? faces : readCubeFaces( renderer, target, level );
+			const image = renderTargetToImageFaces<Float32Array>( read, size, ( n ) => new Float32Array( n ) );
+			return { size, faces: image.map( toHalfFloats ) };
+
+		} );
+		const data = await encodeKTX2Cube( levels, { zlib } );
+		return {
+			format: 'ktx2', levels: count,
+			files: [ { name: bakedFileNames( 'ktx2', prefix )[ 0 ], data: new Blob( [ data as BlobPart ], { type: 'image/ktx2' } ) } ],
+			radiance: { encoding: 'rgba16f', max, clipped: 0, above },
+		};
 
 	}
 
-	const images = renderTargetToImageFaces<Uint8Array>( faces, target.width, ( n ) => new Uint8Array( n ) );
-	return { files: await encodeFaces( images, target.width, names ), radiance };
+	const { faces: bytes, radiance } = quantizeFaces( faces );
+	if ( radiance.clipped > 0 ) {
+
+		console.warn( `three-local-cubemap: ${label}: toFiles(): ${( radiance.clipped * 100 ).toFixed( 2 )} % of the texels have radiance above 1 (up to ${radiance.max.toFixed( 2 )}), clipped by the 8-bit PNG faces; reflections of those parts load darker than captured (toFiles( renderer, { format: 'ktx2' } ) or 'auto' keeps them)` );
+
+	}
+
+	const images = renderTargetToImageFaces<Uint8Array>( bytes, target.width, ( n ) => new Uint8Array( n ) );
+	return { format: 'png', levels: 1, files: await encodeFaces( images, target.width, bakedFileNames( 'png', prefix ) ), radiance };
 
 }

@@ -1,6 +1,8 @@
 import {
-	CubeTexture, LinearFilter, LinearMipmapLinearFilter, PMREMGenerator, SRGBColorSpace, type WebGLRenderer,
+	CompressedCubeTexture, CubeTexture, HalfFloatType, LinearFilter, LinearMipmapLinearFilter, LinearSRGBColorSpace, PMREMGenerator,
+	RGBAFormat, SRGBColorSpace, type WebGLRenderer,
 } from 'three';
+import { decodeKTX2Cube } from '../utils/ktx2.js';
 import { fail } from '../utils/validation.js';
 
 /** A URL resolved against the page (relative file names in a probe file resolve against the file). */
@@ -102,6 +104,36 @@ export async function loadCubeFaces( where: string, baseUrl: string, faces: read
 	// The bitmaps are the texture's: freed with it.
 	texture.addEventListener( 'dispose', () => images.forEach( ( image ) => image.close() ) );
 	return texture;
+
+}
+
+/**
+ * A baked KTX2 cube (RGBA16 SFLOAT, six faces, its mip chain) as one half-float cube texture that
+ * samples like the PNG faces' CubeTexture (three mirrors it in x too: the file holds image faces).
+ * Linear radiance, coverage in alpha, the mips as baked (none rebuilt: a half-float cube needs
+ * half-float rendering for that, which WebGL2 does not promise). Checked against the JSON.
+ */
+export async function loadCubeKTX2( where: string, baseUrl: string, cube: string, resolution: number, levels: number ): Promise<CubeTexture> {
+
+	const url = absolute( cube, baseUrl );
+	const bytes = new Uint8Array( await ( await fetchOk( where, 'the KTX2 cube', url ) ).arrayBuffer() );
+	const file = await decodeKTX2Cube( `${where}: cube ${url}`, bytes );
+	if ( file.size !== resolution ) fail( where, `cube ${url} is ${file.size}², the file says resolution ${resolution}` );
+	if ( file.levels.length !== levels ) fail( where, `cube ${url} holds ${file.levels.length} mip levels, the file says ${levels}` );
+	const faces = Array.from( { length: 6 }, ( _, face ) => ( {
+		width: file.size, height: file.size,
+		mipmaps: file.levels.map( ( level ) => ( { data: level.faces[ face ], width: level.size, height: level.size } ) ),
+	} ) );
+	const texture = new CompressedCubeTexture( faces as never, RGBAFormat as never, HalfFloatType );
+	// The mips are the faces' own (three reads them there for a compressed cube); none at the top.
+	texture.mipmaps = [];
+	texture.name = 'LocalCubemap (loaded, KTX2)';
+	texture.colorSpace = LinearSRGBColorSpace;
+	texture.generateMipmaps = false;
+	texture.minFilter = levels > 1 ? LinearMipmapLinearFilter : LinearFilter;
+	texture.magFilter = LinearFilter;
+	texture.needsUpdate = true;
+	return texture as unknown as CubeTexture;
 
 }
 

@@ -2,11 +2,12 @@ import { Box3, Matrix4, Vector3 } from 'three';
 import { describeValue, fail } from '../utils/validation.js';
 
 /**
- * A baked probe on disk: this JSON plus six PNG faces beside it. PNG, 8 bits per channel, sRGB
- * encoded, with the coverage in alpha: what the examples' rooms need (radiance within 0..1, and
- * an alpha that shadows read). Radiance above 1 (bright emitters, HDR skies) would need an HDR
- * format (KTX2 or RGBE), which the bake does not write yet; it warns when it clips, and
- * `radiance` records how much did.
+ * A baked probe on disk: this JSON plus its cube beside it, in one of two image formats
+ * (`imageFormat`). `png`: six PNG faces, 8 bits per channel, sRGB radiance, coverage in alpha;
+ * small, but radiance above 1 clips. `ktx2`: one KTX2 file, an uncompressed RGBA16 SFLOAT cube
+ * (linear radiance as captured, coverage in alpha) with the capture's mip chain, zlib-
+ * supercompressed by default; what a scene with lamps, sun or sky brighter than 1 needs.
+ * `radiance` records what the bake saw and what the file clipped.
  */
 export interface LocalCubemapJSON {
 	format: 'three-local-cubemap/probe';
@@ -22,12 +23,21 @@ export interface LocalCubemapJSON {
 	far: number;
 	/** Face size of the capture. */
 	resolution: number;
-	/** The six faces, +x -x +y -y +z -z, as URLs relative to the JSON (or absolute: data:, blob:, http:). */
-	faces: string[];
+	/** How the cube is stored: six PNG faces (`faces`) or one KTX2 cube (`cube`). Optional in files, default png. */
+	imageFormat?: 'png' | 'ktx2';
+	/** PNG: the six faces, +x -x +y -y +z -z, as URLs relative to the JSON (or absolute: data:, blob:, http:). */
+	faces?: string[];
+	/** KTX2: the cube file's URL, relative to the JSON (or absolute). */
+	cube?: string;
+	/** KTX2: the mip levels the cube file holds (the load checks it). */
+	levels?: number;
 	/** probe.distanceRoughness (0 to 1). Optional in files, default 0. */
 	distanceRoughness?: number;
-	/** How the faces store radiance: 8-bit sRGB, the largest linear value captured, the fraction of texels clipped at 1. */
-	radiance?: { encoding: 'srgb8'; max: number; clipped: number };
+	/**
+	 * How the file stores radiance (srgb8: PNG; rgba16f: KTX2), the largest linear value captured,
+	 * the fraction of texels the file clipped at 1, and the fraction above 1 in the capture.
+	 */
+	radiance?: { encoding: 'srgb8' | 'rgba16f'; max: number; clipped: number; above?: number };
 	/** The capture settings of the last capture() (layer mask, bounces), for re-baking; null if never captured. */
 	captured?: { layers: number; bounces: number } | null;
 }
@@ -50,7 +60,11 @@ export interface ParsedProbe {
 	near: number;
 	far: number;
 	resolution: number;
+	imageFormat: 'png' | 'ktx2';
+	/** The image files: six PNG faces, or the one KTX2 cube. */
 	faces: string[];
+	/** Mip levels in the KTX2 file (1 for PNG faces: the load builds the chain). */
+	levels: number;
 	distanceRoughness: number;
 }
 
@@ -94,19 +108,40 @@ export function parseProbeJSON( where: string, json: unknown ): ParsedProbe {
 
 	}
 
-	if ( ! Array.isArray( j.faces ) || j.faces.length !== 6 || ! j.faces.every( ( f ) => typeof f === 'string' && f.length > 0 ) ) {
+	const resolution = finite( where, 'resolution', j.resolution );
+	if ( ! Number.isInteger( resolution ) || resolution < 1 ) fail( where, `resolution must be a positive integer, got ${resolution}` );
+	const imageFormat = j.imageFormat ?? 'png';
+	let faces: string[], levels = 1;
+	if ( imageFormat === 'png' ) {
 
-		fail( where, 'faces must be six URLs (+x, -x, +y, -y, +z, -z)' );
+		if ( ! Array.isArray( j.faces ) || j.faces.length !== 6 || ! j.faces.every( ( f ) => typeof f === 'string' && f.length > 0 ) ) {
+
+			fail( where, 'faces must be six URLs (+x, -x, +y, -y, +z, -z)' );
+
+		}
+
+		faces = j.faces;
+
+	} else if ( imageFormat === 'ktx2' ) {
+
+		if ( typeof j.cube !== 'string' || j.cube.length === 0 ) fail( where, `imageFormat "ktx2" needs cube, the KTX2 file's URL, got ${describeValue( j.cube )}` );
+		faces = [ j.cube ];
+		levels = finite( where, 'levels', j.levels );
+		const chain = Math.floor( Math.log2( resolution ) ) + 1;
+		if ( ! Number.isInteger( levels ) || levels < 1 || levels > chain ) fail( where, `levels must be an integer from 1 to ${chain} (a ${resolution}² cube's mip chain), got ${levels}` );
+
+	} else {
+
+		fail( where, `imageFormat ${JSON.stringify( imageFormat )} is not supported (this version reads "png": six 8-bit sRGB faces, and "ktx2": one RGBA16 SFLOAT cube)` );
 
 	}
 
-	const resolution = finite( where, 'resolution', j.resolution );
-	if ( ! Number.isInteger( resolution ) || resolution < 1 ) fail( where, `resolution must be a positive integer, got ${resolution}` );
 	const distanceRoughness = j.distanceRoughness === undefined ? 0 : finite( where, 'distanceRoughness', j.distanceRoughness );
 	if ( distanceRoughness < 0 || distanceRoughness > 1 ) fail( where, `distanceRoughness must be from 0 to 1, got ${distanceRoughness}` );
-	if ( j.radiance !== undefined && j.radiance.encoding !== 'srgb8' ) {
+	const encoding = imageFormat === 'png' ? 'srgb8' : 'rgba16f';
+	if ( j.radiance !== undefined && j.radiance.encoding !== encoding ) {
 
-		fail( where, `radiance.encoding ${JSON.stringify( j.radiance.encoding )} is not supported (this version reads "srgb8": 8-bit sRGB PNG faces)` );
+		fail( where, `radiance.encoding ${JSON.stringify( j.radiance.encoding )} is not supported with imageFormat "${imageFormat}" (it stores "${encoding}")` );
 
 	}
 
@@ -120,7 +155,9 @@ export function parseProbeJSON( where: string, json: unknown ): ParsedProbe {
 		near: finite( where, 'near', j.near ),
 		far: finite( where, 'far', j.far ),
 		resolution,
-		faces: j.faces,
+		imageFormat,
+		faces,
+		levels,
 		distanceRoughness,
 	};
 
@@ -143,18 +180,28 @@ export function parseGroupJSON( where: string, json: unknown ): { maxProbesPerMa
 
 const v3 = ( v: Vector3 ): [ number, number, number ] => [ v.x, v.y, v.z ];
 
-/** The face file names a bake writes: px.png … nz.png, after a prefix (a group's probes: probe0-px.png …). */
+/** The PNG face file names a bake writes: px.png … nz.png, after a prefix (a group's probes: probe0-px.png …). */
 export function faceFileNames( prefix = '' ): string[] {
 
-	return [ 'px', 'nx', 'py', 'ny', 'pz', 'nz' ].map( ( face ) => `${prefix}${face}.png` );
+	return bakedFileNames( 'png', prefix );
 
 }
 
-/** What toJSON() writes for a probe, given where its faces are. */
+/** The image files of a bake: six PNG faces (px.png … nz.png) or one KTX2 cube (cube.ktx2), after a prefix. */
+export function bakedFileNames( format: 'png' | 'ktx2', prefix = '' ): string[] {
+
+	return format === 'ktx2' ? [ `${prefix}cube.ktx2` ] : [ 'px', 'nx', 'py', 'ny', 'pz', 'nz' ].map( ( face ) => `${prefix}${face}.png` );
+
+}
+
+/** What toJSON() writes for a probe, given its image files (six PNG faces, or a KTX2 cube of `levels` mip levels). */
 export function probeJSON( probe: {
 	position: Vector3; box: Box3; boxMatrix: Matrix4; influence: Box3 | null; blendDistance: number; priority: number;
 	near: number; far: number; distanceRoughness?: number;
-}, resolution: number, faces: string[], extra: Pick<LocalCubemapJSON, 'radiance' | 'captured'> = {} ): LocalCubemapJSON {
+}, resolution: number, files: string[], extra: Pick<LocalCubemapJSON, 'radiance' | 'captured'> & { imageFormat?: 'png' | 'ktx2'; levels?: number } = {} ): LocalCubemapJSON {
+
+	const { imageFormat = 'png', levels, ...rest } = extra;
+	const image = imageFormat === 'ktx2' ? { imageFormat, cube: files[ 0 ], levels } : { imageFormat, faces: [ ...files ] };
 
 	return {
 		format: 'three-local-cubemap/probe', version: 1,
@@ -167,9 +214,9 @@ export function probeJSON( probe: {
 		near: probe.near,
 		far: probe.far,
 		resolution,
-		faces: [ ...faces ],
+		...image,
 		distanceRoughness: probe.distanceRoughness ?? 0,
-		...extra,
+		...rest,
 	};
 
 }

@@ -11,7 +11,7 @@ const CONTROL = 0.03;
 
 test.setTimeout( 400_000 );
 
-test( 'bake → files → load renders as the captured probe; moved C, swapped faces and a wrong flip do not', async ( { page } ) => {
+test( 'bake → files → load renders as the captured probe (PNG; KTX2 above 1, where PNG does not); moved C, swapped faces and a wrong flip do not', async ( { page } ) => {
 
 	const problems = await watchPage( page );
 	await page.goto( '/tests/browser/pages/bake-roundtrip.html' );
@@ -20,7 +20,8 @@ test( 'bake → files → load renders as the captured probe; moved C, swapped f
 	console.log( `files ${r.names.join( ', ' )}: ${r.bytes} bytes; load ${r.loadMs.toFixed( 0 )} ms\n` +
 		`differing pixels: round trip ${r.roundTrip}, unbound ${r.unbound}; controls ${JSON.stringify( r.controls )}\n` +
 		`group: ${JSON.stringify( r.group )}\nmemory ${JSON.stringify( r.memoryBefore )} → ${JSON.stringify( r.memoryAfter )}\n` +
-		`radiance ${JSON.stringify( r.json.radiance )}` );
+		`radiance ${JSON.stringify( r.json.radiance )}\n` +
+		`hdr: ${JSON.stringify( { ...r.hdr, json: r.hdr.json.radiance } )}` );
 
 	// The JSON carries the probe's settings.
 	expect( r.json ).toMatchObject( {
@@ -53,6 +54,27 @@ test( 'bake → files → load renders as the captured probe; moved C, swapped f
 	// dispose() frees what load() made.
 	expect( r.memoryAfter ).toEqual( r.memoryBefore );
 
+	// Radiance above 1: 'auto' bakes one KTX2 cube (linear half floats, the capture's 7 mip levels) ...
+	const h = r.hdr;
+	expect( h.names ).toEqual( [ 'probe.json', 'cube.ktx2' ] );
+	expect( h.json ).toMatchObject( { imageFormat: 'ktx2', cube: 'cube.ktx2', levels: 7, resolution: 64, radiance: { encoding: 'rgba16f', clipped: 0 } } );
+	expect( h.json.faces ).toBeUndefined();
+	expect( h.json.radiance.max ).toBeGreaterThan( 4 );
+	expect( h.loadedState ).toEqual( { type: 1016, isCubeTexture: true, flipX: - 1, maxLevel: 6, environmentIsPMREM: true, resolution: 64 } ); // 1016: HalfFloatType
+	// ... that renders as the captured probe (reflections, PMREM, refraction, soft shadow) ...
+	expect( h.ktx2 ).toBeLessThanOrEqual( BUDGET );
+	// ... where the PNG bake of the same capture, clipped at 1 (and saying so), does not.
+	expect( h.pngNames ).toEqual( [ 'probe.json', 'px.png', 'nx.png', 'py.png', 'ny.png', 'pz.png', 'nz.png' ] );
+	expect( h.warnings.join( '\n' ) ).toMatch( /toFiles\(\): [\d.]+ % of the texels have radiance above 1 .* clipped by the 8-bit PNG faces/ );
+	expect( h.png ).toBeGreaterThan( CONTROL );
+	expect( h.memoryAfter ).toEqual( h.memoryBefore );
+	expect( h.errors.vkFormat ).toMatch( /^three-local-cubemap: LocalCubemap\.load\(blob:.*\): cube blob:.*: vkFormat is 37, expected 97 \(VK_FORMAT_R16G16B16A16_SFLOAT/ );
+	expect( h.errors.faceCount ).toMatch( /: cube blob:.*: faceCount is 1, a cubemap has 6/ );
+	expect( h.errors.notKTX2 ).toMatch( /: cube blob:.*: not a KTX2 file/ );
+	expect( h.errors.size ).toMatch( /cube blob:.* is 64², the file says resolution 32/ );
+	expect( h.errors.levels ).toMatch( /cube blob:.* holds 7 mip levels, the file says 5/ );
+	expect( h.errors.missing ).toMatch( /could not fetch the KTX2 cube .*no-such-cube\.ktx2: HTTP 404/ );
+
 	// Bad URLs and files: named errors.
 	const e = r.errors;
 	expect( e.missing ).toMatch( /^three-local-cubemap: LocalCubemap\.load\(\/tests\/browser\/pages\/no-such-probe\.json\): could not fetch the probe file .*no-such-probe\.json: HTTP 404/ );
@@ -64,9 +86,9 @@ test( 'bake → files → load renders as the captured probe; moved C, swapped f
 	expect( e.outsideBox ).toMatch( /LocalCubemap\.load\(blob:.*\): LocalCubemap: position \(0\.4, 9, -0\.3\) lies outside the box/ );
 	expect( e.groupProbe ).toMatch( /LocalCubemapGroup\.load\(blob:.*\) probes\[1\]: near must be a finite number/ );
 
-	// The browser logs the two 404s the missing files above asked for; nothing else.
+	// The browser logs the three 404s the missing files above asked for; nothing else.
 	const notFound = problems.errors.filter( ( error ) => /status of 404/.test( error ) );
-	expect( notFound ).toHaveLength( 2 );
+	expect( notFound ).toHaveLength( 3 );
 	expect( problems.errors.filter( ( error ) => ! notFound.includes( error ) ) ).toEqual( [] );
 
 } );

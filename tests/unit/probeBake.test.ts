@@ -2,8 +2,9 @@ import { describe, expect, it } from 'vitest';
 import { Box3, Matrix4, Vector3 } from 'three';
 import { PNG } from 'pngjs';
 import { LocalCubemap, LocalCubemapGroup } from '../../src/index.js';
-import { faceFileNames, parseGroupJSON, parseProbeJSON } from '../../src/probe/probeFile.js';
-import { quantizeFaces } from '../../src/probe/probeBake.js';
+import { resolveToFilesOptions } from '../../src/probe/LocalCubemap.js';
+import { faceFileNames, parseGroupJSON, parseProbeJSON, probeJSON } from '../../src/probe/probeFile.js';
+import { measureRadiance, quantizeFaces } from '../../src/probe/probeBake.js';
 import { encodePNG } from '../../src/utils/png.js';
 
 const box = new Box3( new Vector3( - 2, 0, - 1 ), new Vector3( 2, 3, 1 ) );
@@ -52,6 +53,25 @@ describe( 'probe.toJSON() and group.toJSON()', () => {
 		const json = new LocalCubemap( { position: new Vector3( 0, 1, 0 ), box, resolution: 8 } ).toJSON();
 		expect( () => parseProbeJSON( 'w', { ...json, radiance: { encoding: 'rgbe', max: 4, clipped: 0 } } ) ).toThrow( /radiance.encoding "rgbe" is not supported/ );
 		expect( () => parseProbeJSON( 'w', { ...json, distanceRoughness: 2 } ) ).toThrow( /distanceRoughness must be from 0 to 1, got 2/ );
+		expect( () => parseProbeJSON( 'w', { ...json, imageFormat: 'exr' } ) ).toThrow( /imageFormat "exr" is not supported \(this version reads "png".*and "ktx2"/ );
+
+	} );
+
+	it( 'a KTX2 entry names its cube and mip levels; the encoding must match the format', () => {
+
+		const probe = new LocalCubemap( { position: new Vector3( 0, 1, 0 ), box, resolution: 8 } );
+		const json = probeJSON( probe, 64, [ 'cube.ktx2' ], { imageFormat: 'ktx2', levels: 7, radiance: { encoding: 'rgba16f', max: 20, clipped: 0, above: 0.1 } } );
+		expect( json ).toMatchObject( { imageFormat: 'ktx2', cube: 'cube.ktx2', levels: 7, resolution: 64 } );
+		expect( json.faces ).toBeUndefined();
+		const parsed = parseProbeJSON( 'w', json );
+		expect( [ parsed.imageFormat, parsed.faces, parsed.levels ] ).toEqual( [ 'ktx2', [ 'cube.ktx2' ], 7 ] );
+		// Files written before the formats (no imageFormat) are PNG.
+		const png = parseProbeJSON( 'w', probe.toJSON() );
+		expect( [ png.imageFormat, png.levels ] ).toEqual( [ 'png', 1 ] );
+		expect( () => parseProbeJSON( 'w', { ...json, levels: 8 } ) ).toThrow( /levels must be an integer from 1 to 7 \(a 64² cube's mip chain\), got 8/ );
+		expect( () => parseProbeJSON( 'w', { ...json, cube: undefined } ) ).toThrow( /imageFormat "ktx2" needs cube, the KTX2 file's URL/ );
+		expect( () => parseProbeJSON( 'w', { ...json, radiance: { encoding: 'srgb8', max: 1, clipped: 0 } } ) ).toThrow( /radiance.encoding "srgb8" is not supported with imageFormat "ktx2" \(it stores "rgba16f"\)/ );
+		probe.dispose();
 
 	} );
 
@@ -76,7 +96,23 @@ describe( 'baked faces', () => {
 		const face = new Float32Array( [ 0, 0.5, 1, 0.25, 0.0031308, 2, 0.214, 1 ] );
 		const { faces, radiance } = quantizeFaces( [ face ] );
 		expect( Array.from( faces[ 0 ] ) ).toEqual( [ 0, 188, 255, 64, 10, 255, 127, 255 ] );
-		expect( radiance ).toEqual( { encoding: 'srgb8', max: 2, clipped: 0.5 } );
+		expect( radiance ).toEqual( { encoding: 'srgb8', max: 2, clipped: 0.5, above: 0.5 } );
+		// What 'auto' decides by: the largest channel, and the share of texels above 1 (+ half an 8-bit step).
+		expect( measureRadiance( [ face, new Float32Array( [ 1.001, 0, 0, 1, 0.2, 0.2, 0.2, 0 ] ) ] ) ).toEqual( { max: 2, above: 0.25 } );
+
+	} );
+
+} );
+
+describe( 'toFiles() options', () => {
+
+	it( 'a string is the prefix; unknown keys and formats are refused by name', () => {
+
+		expect( resolveToFilesOptions( 'W', 'probe0-' ) ).toEqual( { prefix: 'probe0-' } );
+		expect( resolveToFilesOptions( 'W', { format: 'ktx2', zlib: false } ) ).toEqual( { format: 'ktx2', zlib: false } );
+		expect( () => resolveToFilesOptions( 'W', { format: 'exr' as never } ) ).toThrow( /W: toFiles\(\): format must be 'auto', 'png' or 'ktx2', got string exr/ );
+		expect( () => resolveToFilesOptions( 'W', { formats: 'png' } as never ) ).toThrow( /formats/ );
+		expect( () => resolveToFilesOptions( 'W', { zlib: 1 as never } ) ).toThrow( /zlib must be a boolean/ );
 
 	} );
 

@@ -2,8 +2,10 @@
 // (in memory, as blob: URLs) and loaded back; reflections (Basic: the cube; Standard: the PMREM),
 // the soft shadow of the window and refraction rendered with each and compared. Negative controls
 // built from the same files: C moved, two faces swapped, and faces written without the texel move
-// that three's mirrored CubeTexture lookup needs (the wrong x flip). Then a group of two, errors
-// for bad files, and the memory a loaded probe frees.
+// that three's mirrored CubeTexture lookup needs (the wrong x flip). Then a group of two; then the
+// room made brighter than 1 (a lamp, a stronger sun and ambient, tinted balls that show it): its
+// KTX2 bake renders as captured, its PNG bake (clipped at 1) does not. Errors for bad files, and
+// the memory a loaded probe frees.
 import {
 	AmbientLight, Box3, BoxGeometry, Color, DataTexture, DirectionalLight, DoubleSide, Mesh, MeshBasicMaterial,
 	MeshLambertMaterial, MeshStandardMaterial, NearestFilter, PerspectiveCamera, PlaneGeometry, RGBAFormat, Scene,
@@ -79,7 +81,8 @@ const block = new Mesh( new BoxGeometry( 0.8, 1.2, 0.8 ), new MeshLambertMateria
 block.position.set( - 2, 0.6, 1.2 );
 scene.add( block );
 
-scene.add( new AmbientLight( 0xffffff, 0.6 ) );
+const ambient = new AmbientLight( 0xffffff, 0.6 );
+scene.add( ambient );
 const sun = new DirectionalLight( 0xffffff, 2.2 );
 sun.position.set( 8, 5, - 1 );
 scene.add( sun );
@@ -96,6 +99,25 @@ const glass = new MeshBasicMaterial( { color: 0xffffff } );
 	scene.add( ball );
 
 } );
+
+// A ceiling lamp far above 1, shown only in the HDR part.
+const lamp = new Mesh( new BoxGeometry( 1.2, 0.05, 0.6 ), new MeshBasicMaterial() );
+lamp.material.color.setRGB( 8, 7, 5 );
+lamp.position.set( - 0.5, max.y - 0.05, - 0.6 );
+lamp.visible = false;
+scene.add( lamp );
+
+/** The HDR room: radiance above 1 (lamp, sun through the window, walls in a strong ambient), balls dark enough to show it. */
+function brighten( on: boolean ): void {
+
+	lamp.visible = on;
+	sun.intensity = on ? 7 : 2.2;
+	ambient.intensity = on ? 5 : 0.6;
+	mirror.color.setScalar( on ? 0.3 : 1 );
+	metal.color.setScalar( on ? 0.35 : 1 );
+	glass.color.setScalar( on ? 0.35 : 1 );
+
+}
 
 const camera = new PerspectiveCamera( 70, WIDTH / HEIGHT, 0.05, 50 );
 camera.position.set( - 0.4, 1.6, 1.9 );
@@ -147,13 +169,18 @@ function blobUrl( blob: Blob ): string {
 
 }
 
-/** The baked files in memory: each face as a blob: URL, the JSON rewritten to point at them (and changed by `edit`). */
+/** The baked files in memory: each face (or KTX2 cube) as a blob: URL, the JSON rewritten to point at them (and changed by `edit`). */
 async function serve( files: BakedFile[], edit: ( json: Record<string, unknown> ) => void = () => {} ): Promise<string> {
 
 	const [ main, ...faces ] = files;
 	const byName = new Map( faces.map( ( f ) => [ f.name, blobUrl( f.data ) ] ) );
 	const json = JSON.parse( await main.data.text() );
-	const relink = ( entry: { faces: string[] } ) => { entry.faces = entry.faces.map( ( name ) => byName.get( name ) ?? name ); };
+	const relink = ( entry: { faces?: string[]; cube?: string } ) => {
+
+		if ( entry.faces ) entry.faces = entry.faces.map( ( name ) => byName.get( name ) ?? name );
+		if ( entry.cube ) entry.cube = byName.get( entry.cube ) ?? entry.cube;
+
+	};
 	if ( json.probes ) json.probes.forEach( relink ); else relink( json );
 	edit( json );
 	return blobUrl( new Blob( [ JSON.stringify( json ) ], { type: 'application/json' } ) );
@@ -172,6 +199,78 @@ async function message( promise: Promise<unknown> ): Promise<string> {
 		return ( error as Error ).message;
 
 	}
+
+}
+
+/** The room brighter than 1: captured vs its KTX2 bake (auto picks it) vs its PNG bake (clipped); bad KTX2 files. */
+async function runHDR() {
+
+	brighten( true );
+	const probe = new LocalCubemap( { position: new Vector3( 0.4, 1.3, - 0.3 ), box, resolution: RESOLUTION } );
+	bind( probe );
+	probe.capture( renderer, scene );
+	const reference = pixels();
+	const memoryBefore = { ...renderer.info.memory };
+
+	const files = await probe.toFiles( renderer ); // format 'auto'
+	const json = JSON.parse( await files[ 0 ].data.text() );
+	const warnings: string[] = [];
+	const warn = console.warn;
+	console.warn = ( ...args: unknown[] ) => { warnings.push( args.join( ' ' ) ); };
+	let pngFiles: BakedFile[];
+	try {
+
+		pngFiles = await probe.toFiles( renderer, { format: 'png' } );
+
+	} finally {
+
+		console.warn = warn;
+
+	}
+
+	const loaded = await LocalCubemap.load( await serve( files ), { renderer } );
+	bind( loaded );
+	const ktx2 = pixels();
+	const loadedState = {
+		type: loaded.texture.type, isCubeTexture: loaded.texture.isCubeTexture, flipX: loaded.shadowUniforms.localCubemapShadowFlipX.value,
+		maxLevel: loaded.shadowUniforms.localCubemapShadowMaxLevel.value, environmentIsPMREM: loaded.environmentTexture !== loaded.texture,
+		resolution: loaded.toJSON().resolution,
+	};
+	const pngProbe = await LocalCubemap.load( await serve( pngFiles ), { renderer } );
+	bind( pngProbe );
+	const png = pixels();
+	bind( probe );
+	loaded.dispose();
+	pngProbe.dispose();
+	const memoryAfter = { ...renderer.info.memory };
+
+	// Bad KTX2 files: each error names the problem.
+	const cube = new Uint8Array( await files[ 1 ].data.arrayBuffer() );
+	const patched = ( at: number, value: number ) => {
+
+		const copy = cube.slice();
+		new DataView( copy.buffer ).setUint32( at, value, true );
+		return blobUrl( new Blob( [ copy ] ) );
+
+	};
+
+	const withCube = ( url: string, edit: ( j: Record<string, unknown> ) => void = () => {} ) => serve( files, ( j ) => { j.cube = url; edit( j ); } );
+	const errors = {
+		vkFormat: await message( LocalCubemap.load( await withCube( patched( 12, 37 ) ) ) ),
+		faceCount: await message( LocalCubemap.load( await withCube( patched( 36, 1 ) ) ) ),
+		notKTX2: await message( LocalCubemap.load( await withCube( blobUrl( pngFiles[ 1 ].data ) ) ) ),
+		size: await message( LocalCubemap.load( await serve( files, ( j ) => { j.resolution = 32; j.levels = 6; } ) ) ),
+		levels: await message( LocalCubemap.load( await serve( files, ( j ) => { j.levels = 5; } ) ) ),
+		missing: await message( LocalCubemap.load( await withCube( '/tests/browser/pages/no-such-cube.ktx2' ) ) ),
+	};
+
+	probe.dispose();
+	brighten( false );
+	return {
+		json, names: files.map( ( f ) => f.name ), pngNames: pngFiles.map( ( f ) => f.name ), warnings, loadedState, errors,
+		bytes: { ktx2: files.reduce( ( n, f ) => n + f.data.size, 0 ), png: pngFiles.reduce( ( n, f ) => n + f.data.size, 0 ) },
+		ktx2: differing( reference, ktx2 ), png: differing( reference, png ), memoryBefore, memoryAfter,
+	};
 
 }
 
@@ -234,6 +333,7 @@ async function run() {
 	bind( loadedGroup );
 	const groupRoundTrip = pixels();
 	const groupState = loadedGroup.probes.map( ( p ) => ( { position: p.position.toArray(), priority: p.priority, blendDistance: p.blendDistance, influence: p.influence?.max.toArray() ?? null } ) );
+	const hdr = await runHDR();
 	// Last, the scene without the probe: a material rendered unbound and then bound again would keep
 	// the uniforms of its first binding (three reuses a cached program's uniforms only while it is
 	// the material's current one), so nothing is bound after this.
@@ -265,6 +365,7 @@ async function run() {
 		roundTrip: differing( reference, roundTrip ), unbound: differing( reference, unbound ),
 		controls: { moved, swapped, unflipped },
 		group: { roundTrip: differing( groupReference, groupRoundTrip ), unbound: differing( groupReference, unbound ), state: groupState },
+		hdr,
 		errors,
 	};
 
