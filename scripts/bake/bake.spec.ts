@@ -1,7 +1,8 @@
 // Bakes each example's probes, as the example captures them (full resolution, its own capture
 // settings), to public/probes/<example>/<probe>/ (probe.json or group.json beside the cube: six PNG
 // faces, or one KTX2 cube where the radiance goes above 1, toFiles()' 'auto'; BAKE_FORMAT=png|ktx2
-// forces one; BAKE_EXAMPLES=reflections,refraction bakes only those),
+// forces one; KTX2 radiance rounded to 7 mantissa bits, within 0.4 %, files ~2.8× smaller,
+// BAKE_MANTISSA=10 keeps every half-float bit; BAKE_EXAMPLES=reflections,refraction bakes only those),
 // then measures in the same page: capturing again (the capture() call, GPU finished) against
 // loading the written files from the server (LocalCubemap.load / LocalCubemapGroup.load with the
 // renderer: fetch, decode, upload, mipmaps, PMREM; and without the PMREM). Times go to test-results/bake/times.json and
@@ -23,6 +24,7 @@ const EXAMPLES: Array<{ name: string; probes: string[]; group?: string; ready?: 
 
 const REPEATS = 2;
 const FORMAT = process.env.BAKE_FORMAT ?? 'auto';
+const MANTISSA_BITS = Number( process.env.BAKE_MANTISSA ?? 7 );
 const ONLY = process.env.BAKE_EXAMPLES ? process.env.BAKE_EXAMPLES.split( ',' ) : null;
 
 interface Timing { example: string; probe: string; resolution: number; probes: number; bytes: number; captureMs: number; loadMs: number; uploadMs: number; maxRadiance: number; clipped: number; formats: string }
@@ -62,11 +64,11 @@ for ( const example of EXAMPLES.filter( ( e ) => ! ONLY || ONLY.includes( e.name
 			const isGroup = key === example.group;
 			const probeName = isGroup ? 'group' : key.replace( /Probe$/, '' ).replace( /^probe$/, 'probe' );
 			// Bake: the files, base64, back to Node.
-			const baked = await page.evaluate( async ( { key, format } ) => {
+			const baked = await page.evaluate( async ( { key, format, mantissaBits } ) => {
 
 				const e = window.__example as Record<string, any>;
 				e.renderer.setAnimationLoop( null ); // nothing else drawing meanwhile
-				const files = await e[ key ].toFiles( e.renderer, { format } ) as Array<{ name: string; data: Blob }>;
+				const files = await e[ key ].toFiles( e.renderer, { format, mantissaBits } ) as Array<{ name: string; data: Blob }>;
 				const encoded = await Promise.all( files.map( async ( f ) => {
 
 					const bytes = new Uint8Array( await f.data.arrayBuffer() );
@@ -77,7 +79,7 @@ for ( const example of EXAMPLES.filter( ( e ) => ! ONLY || ONLY.includes( e.name
 				} ) );
 				return encoded;
 
-			}, { key, format: FORMAT } );
+			}, { key, format: FORMAT, mantissaBits: MANTISSA_BITS } );
 
 			const probeDir = resolve( dir, probeName );
 			mkdirSync( probeDir, { recursive: true } );

@@ -61,6 +61,11 @@ export interface ToFilesOptions {
 	format?: BakeFormat;
 	/** KTX2: zlib-supercompress each mip level (lossless; the loader inflates it natively). Default true. */
 	zlib?: boolean;
+	/**
+	 * KTX2: mantissa bits kept of the radiance, 1 to 10 (default 10: every half-float bit). 7 rounds
+	 * to within 0.4 % and makes the zlib'd files about 2.8× smaller; the coverage stays exact.
+	 */
+	mantissaBits?: number;
 }
 
 export interface LocalCubemapLoadOptions {
@@ -103,11 +108,13 @@ const OPTION_KEYS = [ 'position', 'box', 'boxMatrix', 'resolution', 'type', 'tex
 export function resolveToFilesOptions( where: string, options: ToFilesOptions | string ): ToFilesOptions {
 
 	const resolved = typeof options === 'string' ? { prefix: options } : options;
-	if ( ! resolved || typeof resolved !== 'object' ) fail( where, `toFiles() options must be an object { prefix, format, zlib }, got ${describeValue( options )}` );
-	assertKnownKeys( where, 'toFiles() options', resolved, [ 'prefix', 'format', 'zlib' ] );
+	if ( ! resolved || typeof resolved !== 'object' ) fail( where, `toFiles() options must be an object { prefix, format, zlib, mantissaBits }, got ${describeValue( options )}` );
+	assertKnownKeys( where, 'toFiles() options', resolved, [ 'prefix', 'format', 'zlib', 'mantissaBits' ] );
 	if ( resolved.prefix !== undefined && typeof resolved.prefix !== 'string' ) fail( where, `toFiles(): prefix must be a string, got ${describeValue( resolved.prefix )}` );
 	if ( resolved.format !== undefined && ! BAKE_FORMATS.includes( resolved.format ) ) fail( where, `toFiles(): format must be 'auto', 'png' or 'ktx2', got ${describeValue( resolved.format )}` );
 	if ( resolved.zlib !== undefined && typeof resolved.zlib !== 'boolean' ) fail( where, `toFiles(): zlib must be a boolean, got ${describeValue( resolved.zlib )}` );
+	const bits = resolved.mantissaBits;
+	if ( bits !== undefined && ! ( Number.isInteger( bits ) && bits >= 1 && bits <= 10 ) ) fail( where, `toFiles(): mantissaBits must be an integer from 1 to 10 (a half float has 10), got ${describeValue( bits )}` );
 	return resolved;
 
 }
@@ -367,8 +374,8 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 		const target = this.renderTarget;
 		if ( ! target || ! this.capturePipeline ) fail( WHERE, 'toFiles(): the probe has not been captured (call capture() first; a loaded probe is its files already)' );
 		if ( ! renderer || ( renderer as unknown as { isWebGLRenderer?: boolean } ).isWebGLRenderer !== true ) fail( WHERE, `toFiles() needs the THREE.WebGLRenderer that captured the probe, got ${describeValue( renderer )}` );
-		const { prefix = '', format = 'auto', zlib = true } = resolveToFilesOptions( WHERE, options );
-		const baked = await bakeCube( renderer, target, { format, prefix, zlib }, WHERE );
+		const { prefix = '', format = 'auto', zlib = true, mantissaBits = 10 } = resolveToFilesOptions( WHERE, options );
+		const baked = await bakeCube( renderer, target, { format, prefix, zlib, mantissaBits }, WHERE );
 		const json = probeJSON( this, target.width, baked.files.map( ( f ) => f.name ), {
 			imageFormat: baked.format, levels: baked.format === 'ktx2' ? baked.levels : undefined,
 			captured: this.lastCapture ? { ...this.lastCapture } : null, radiance: baked.radiance,

@@ -290,12 +290,12 @@ export class LocalCubemapGroup extends EventDispatcher<LocalCubemapGroupEventMap
 
 		this.assertUsable( 'toFiles()' );
 		if ( options && typeof options === 'object' && 'prefix' in options ) fail( WHERE, 'toFiles(): a group names its probes\' files itself (probe<i>-…); prefix is not an option here' );
-		const { format, zlib } = resolveToFilesOptions( WHERE, options );
+		const { format, zlib, mantissaBits } = resolveToFilesOptions( WHERE, options );
 		const json = this.toJSON();
 		const files: BakedFile[] = [];
 		for ( let i = 0; i < this.list.length; i ++ ) {
 
-			const [ probeFile, ...faces ] = await this.list[ i ].toFiles( renderer, { prefix: `probe${i}-`, format, zlib } );
+			const [ probeFile, ...faces ] = await this.list[ i ].toFiles( renderer, { prefix: `probe${i}-`, format, zlib, mantissaBits } );
 			// The group file holds the probe entries (with what the bake learnt of the radiance).
 			json.probes[ i ] = JSON.parse( await probeFile.data.text() );
 			files.push( ...faces );

@@ -31,6 +31,8 @@ export interface BakedRadiance {
 	clipped: number;
 	/** The fraction of texels with a channel above 1 in the capture. */
 	above?: number;
+	/** KTX2 written with fewer mantissa bits of radiance than a half float's 10 (toFiles' mantissaBits). */
+	mantissaBits?: number;
 }
 
 /** A channel above this is clipped by 8-bit faces (half a step above 1). */
@@ -151,11 +153,33 @@ export async function encodeFaces( faces: readonly Uint8Array[], size: number, n
 
 }
 
-/** Linear RGBA floats → RGBA half floats (the capture's own values when it is half float). */
-function toHalfFloats( face: Float32Array ): Uint16Array {
+/**
+ * Linear RGBA floats → RGBA half floats (the capture's own values when it is half float). With
+ * `mantissaBits` below 10 the radiance (not the coverage) is rounded to that many mantissa bits:
+ * a relative error of at most 2^-(bits+1), and runs of equal low bits that zlib packs.
+ */
+export function toHalfFloats( face: Float32Array, mantissaBits = 10 ): Uint16Array {
 
 	const out = new Uint16Array( face.length );
-	for ( let i = 0; i < face.length; i ++ ) out[ i ] = DataUtils.toHalfFloat( face[ i ] );
+	const drop = 10 - mantissaBits;
+	const mask = ~( ( 1 << drop ) - 1 ) & 0xffff, half = drop > 0 ? 1 << ( drop - 1 ) : 0;
+	for ( let i = 0; i < face.length; i ++ ) {
+
+		const h = DataUtils.toHalfFloat( face[ i ] );
+		if ( drop === 0 || i % 4 === 3 || ( h & 0x7c00 ) === 0x7c00 ) {
+
+			out[ i ] = h;
+			continue;
+
+		}
+
+		// Half floats of one sign order as their bit patterns: rounding the pattern rounds the value
+		// (a carry moves into the exponent); never up into infinity.
+		const rounded = ( ( h & 0x7fff ) + half ) & mask;
+		out[ i ] = ( h & 0x8000 ) | ( ( rounded & 0x7c00 ) === 0x7c00 ? ( h & 0x7fff & mask ) : rounded );
+
+	}
+
 	return out;
 
 }
@@ -176,9 +200,9 @@ export interface BakedCube {
  * mips on a GPU without half-float rendering). `auto` picks KTX2 when radiance above 1 would clip.
  * Warns when a PNG bake clips.
  */
-export async function bakeCube( renderer: WebGLRenderer, target: WebGLCubeRenderTarget, options: { format: BakeFormat; prefix: string; zlib: boolean }, label: string ): Promise<BakedCube> {
+export async function bakeCube( renderer: WebGLRenderer, target: WebGLCubeRenderTarget, options: { format: BakeFormat; prefix: string; zlib: boolean; mantissaBits: number }, label: string ): Promise<BakedCube> {
 
-	const { format, prefix, zlib } = options;
+	const { format, prefix, zlib, mantissaBits } = options;
 	const faces = readCubeFaces( renderer, target );
 	const { max, above } = measureRadiance( faces );
 	const chosen = format === 'auto' ? ( max > CLIP ? 'ktx2' : 'png' ) : format;
@@ -190,14 +214,14 @@ export async function bakeCube( renderer: WebGLRenderer, target: WebGLCubeRender
 			const size = Math.max( 1, target.width >> level );
 			const read = level === 0 ? faces : readCubeFaces( renderer, target, level );
 			const image = renderTargetToImageFaces<Float32Array>( read, size, ( n ) => new Float32Array( n ) );
-			return { size, faces: image.map( toHalfFloats ) };
+			return { size, faces: image.map( ( face ) => toHalfFloats( face, mantissaBits ) ) };
 
 		} );
 		const data = await encodeKTX2Cube( levels, { zlib } );
 		return {
 			format: 'ktx2', levels: count,
 			files: [ { name: bakedFileNames( 'ktx2', prefix )[ 0 ], data: new Blob( [ data as BlobPart ], { type: 'image/ktx2' } ) } ],
-			radiance: { encoding: 'rgba16f', max, clipped: 0, above },
+			radiance: { encoding: 'rgba16f', max, clipped: 0, above, ...( mantissaBits < 10 ? { mantissaBits } : {} ) },
 		};
 
 	}

@@ -37,7 +37,7 @@ export interface LocalCubemapJSON {
 	 * How the file stores radiance (srgb8: PNG; rgba16f: KTX2), the largest linear value captured,
 	 * the fraction of texels the file clipped at 1, and the fraction above 1 in the capture.
 	 */
-	radiance?: { encoding: 'srgb8' | 'rgba16f'; max: number; clipped: number; above?: number };
+	radiance?: { encoding: 'srgb8' | 'rgba16f'; max: number; clipped: number; above?: number; mantissaBits?: number };
 	/** The capture settings of the last capture() (layer mask, bounces), for re-baking; null if never captured. */
 	captured?: { layers: number; bounces: number } | null;
 }

@@ -63,6 +63,10 @@ test( 'bake → files → load renders as the captured probe (PNG; KTX2 above 1,
 	expect( h.loadedState ).toEqual( { type: 1016, isCubeTexture: true, flipX: - 1, maxLevel: 6, environmentIsPMREM: true, resolution: 64 } ); // 1016: HalfFloatType
 	// ... that renders as the captured probe (reflections, PMREM, refraction, soft shadow) ...
 	expect( h.ktx2 ).toBeLessThanOrEqual( BUDGET );
+	// ... also with the radiance rounded to 7 mantissa bits (what npm run bake writes), in smaller files.
+	expect( h.ktx2Rounded ).toBeLessThanOrEqual( BUDGET );
+	expect( h.roundedRadiance ).toMatchObject( { encoding: 'rgba16f', mantissaBits: 7 } );
+	expect( h.bytes.ktx2Rounded ).toBeLessThan( h.bytes.ktx2 );
 	// ... where the PNG bake of the same capture, clipped at 1 (and saying so), does not.
 	expect( h.pngNames ).toEqual( [ 'probe.json', 'px.png', 'nx.png', 'py.png', 'ny.png', 'pz.png', 'nz.png' ] );
 	expect( h.warnings.join( '\n' ) ).toMatch( /toFiles\(\): [\d.]+ % of the texels have radiance above 1 .* clipped by the 8-bit PNG faces/ );

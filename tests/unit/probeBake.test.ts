@@ -1,10 +1,10 @@
 import { describe, expect, it } from 'vitest';
-import { Box3, Matrix4, Vector3 } from 'three';
+import { Box3, DataUtils, Matrix4, Vector3 } from 'three';
 import { PNG } from 'pngjs';
 import { LocalCubemap, LocalCubemapGroup } from '../../src/index.js';
 import { resolveToFilesOptions } from '../../src/probe/LocalCubemap.js';
 import { faceFileNames, parseGroupJSON, parseProbeJSON, probeJSON } from '../../src/probe/probeFile.js';
-import { measureRadiance, quantizeFaces } from '../../src/probe/probeBake.js';
+import { measureRadiance, quantizeFaces, toHalfFloats } from '../../src/probe/probeBake.js';
 import { encodePNG } from '../../src/utils/png.js';
 
 const box = new Box3( new Vector3( - 2, 0, - 1 ), new Vector3( 2, 3, 1 ) );
@@ -113,6 +113,35 @@ describe( 'toFiles() options', () => {
 		expect( () => resolveToFilesOptions( 'W', { format: 'exr' as never } ) ).toThrow( /W: toFiles\(\): format must be 'auto', 'png' or 'ktx2', got string exr/ );
 		expect( () => resolveToFilesOptions( 'W', { formats: 'png' } as never ) ).toThrow( /formats/ );
 		expect( () => resolveToFilesOptions( 'W', { zlib: 1 as never } ) ).toThrow( /zlib must be a boolean/ );
+		expect( () => resolveToFilesOptions( 'W', { mantissaBits: 11 } ) ).toThrow( /mantissaBits must be an integer from 1 to 10 \(a half float has 10\), got number 11/ );
+
+	} );
+
+	it( 'mantissaBits rounds the radiance to nearest, within 2^-(bits+1), never to infinity; the coverage stays exact', () => {
+
+		const values = Float32Array.from( { length: 4000 }, ( _, i ) => ( i % 4 === 3 ? ( i % 13 ) / 13 : ( i * 0.731 % 97 ) * ( i % 2 ? 1 : - 0.5 ) ) );
+		values[ 0 ] = 65504;
+		values[ 3 ] = 0.3; // an alpha
+		const exact = toHalfFloats( values );
+		const rounded = toHalfFloats( values, 7 );
+		let worst = 0;
+		for ( let i = 0; i < values.length; i ++ ) {
+
+			const a = DataUtils.fromHalfFloat( exact[ i ] ), b = DataUtils.fromHalfFloat( rounded[ i ] );
+			if ( i % 4 === 3 ) expect( rounded[ i ] ).toBe( exact[ i ] );
+			else if ( Math.abs( a ) > 1e-4 ) {
+
+				worst = Math.max( worst, Math.abs( b - a ) / Math.abs( a ) );
+				expect( rounded[ i ] & 0x7 ).toBe( 0 );
+
+			}
+
+		}
+
+		expect( worst ).toBeLessThanOrEqual( 2 ** - 8 );
+		expect( worst ).toBeGreaterThan( 2 ** - 11 ); // it does round
+		expect( DataUtils.fromHalfFloat( rounded[ 0 ] ) ).toBe( 65280 ); // rounded down, not to Infinity
+		expect( Array.from( toHalfFloats( values, 10 ) ) ).toEqual( Array.from( exact ) );
 
 	} );
 

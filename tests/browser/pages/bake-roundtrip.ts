@@ -236,11 +236,17 @@ async function runHDR() {
 		maxLevel: loaded.shadowUniforms.localCubemapShadowMaxLevel.value, environmentIsPMREM: loaded.environmentTexture !== loaded.texture,
 		resolution: loaded.toJSON().resolution,
 	};
+	// What the committed example files use: radiance rounded to 7 mantissa bits (the coverage exact).
+	const roundedFiles = await probe.toFiles( renderer, { mantissaBits: 7 } );
+	const rounded = await LocalCubemap.load( await serve( roundedFiles ), { renderer } );
+	bind( rounded );
+	const ktx2Rounded = pixels();
 	const pngProbe = await LocalCubemap.load( await serve( pngFiles ), { renderer } );
 	bind( pngProbe );
 	const png = pixels();
 	bind( probe );
 	loaded.dispose();
+	rounded.dispose();
 	pngProbe.dispose();
 	const memoryAfter = { ...renderer.info.memory };
 
@@ -268,8 +274,9 @@ async function runHDR() {
 	brighten( false );
 	return {
 		json, names: files.map( ( f ) => f.name ), pngNames: pngFiles.map( ( f ) => f.name ), warnings, loadedState, errors,
-		bytes: { ktx2: files.reduce( ( n, f ) => n + f.data.size, 0 ), png: pngFiles.reduce( ( n, f ) => n + f.data.size, 0 ) },
-		ktx2: differing( reference, ktx2 ), png: differing( reference, png ), memoryBefore, memoryAfter,
+		bytes: { ktx2: files.reduce( ( n, f ) => n + f.data.size, 0 ), ktx2Rounded: roundedFiles.reduce( ( n, f ) => n + f.data.size, 0 ), png: pngFiles.reduce( ( n, f ) => n + f.data.size, 0 ) },
+		ktx2: differing( reference, ktx2 ), ktx2Rounded: differing( reference, ktx2Rounded ), png: differing( reference, png ), memoryBefore, memoryAfter,
+		roundedRadiance: JSON.parse( await roundedFiles[ 0 ].data.text() ).radiance,
 	};
 
 }
