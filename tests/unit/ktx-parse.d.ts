@@ -15,6 +15,8 @@ declare module 'three/examples/jsm/libs/ktx-parse.module.js' {
 	}
 	export function read( data: Uint8Array ): KTX2Container;
 	export function write( container: KTX2Container, options?: { keepWriter?: boolean } ): Uint8Array;
-	export function createDefaultContainer(): KTX2Container;
+	/** r187's ktx-parse (0.7+); r170's has the class KTX2Container instead. */
+	export const createDefaultContainer: ( () => KTX2Container ) | undefined;
+	export const KTX2Container: ( new () => KTX2Container ) | undefined;
 
 }

@@ -3,7 +3,9 @@
 import { inflateSync } from 'node:zlib';
 import { describe, expect, it } from 'vitest';
 import { DataUtils } from 'three';
-import { createDefaultContainer, read, write } from 'three/examples/jsm/libs/ktx-parse.module.js';
+import * as ktxParse from 'three/examples/jsm/libs/ktx-parse.module.js';
+
+const { read, write } = ktxParse;
 import { decodeKTX2Cube, encodeKTX2Cube, VK_FORMAT_R16G16B16A16_SFLOAT, type KTX2CubeLevel } from '../../src/utils/ktx2.js';
 
 /** A cube of `levels` mip levels from size `size`, every texel a different half float (HDR values, specials). */
@@ -65,7 +67,7 @@ describe( 'KTX2 cube: RGBA16 SFLOAT, six faces, a mip chain', () => {
 		for ( const zlib of [ false, true ] ) {
 
 			const container = read( await encodeKTX2Cube( levels, { zlib } ) );
-			expect( [ container.vkFormat, container.typeSize, container.pixelWidth, container.pixelHeight, container.pixelDepth, container.layerCount, container.faceCount, container.levelCount, container.supercompressionScheme ] )
+			expect( [ container.vkFormat, container.typeSize, container.pixelWidth, container.pixelHeight, container.pixelDepth, container.layerCount, container.faceCount, container.levels.length, container.supercompressionScheme ] )
 				.toEqual( [ VK_FORMAT_R16G16B16A16_SFLOAT, 2, 8, 8, 0, 0, 6, 4, zlib ? 3 : 0 ] );
 			const dfd = container.dataFormatDescriptor[ 0 ];
 			// RGBSDA, BT.709, linear, straight alpha, one texel a block, 8 bytes a texel (0 once supercompressed).
@@ -89,7 +91,8 @@ describe( 'KTX2 cube: RGBA16 SFLOAT, six faces, a mip chain', () => {
 	it( 'reads a cube ktx-parse wrote', async () => {
 
 		const levels = cube( 4, 3, 7 );
-		const container = createDefaultContainer();
+		// r187's ktx-parse makes a container with a function, r170's with a class.
+		const container = ktxParse.createDefaultContainer?.() ?? new ktxParse.KTX2Container!();
 		Object.assign( container, { vkFormat: VK_FORMAT_R16G16B16A16_SFLOAT, typeSize: 2, pixelWidth: 4, pixelHeight: 4, faceCount: 6, levelCount: 3 } );
 		container.levels = levels.map( ( level ) => ( { levelData: bytesOf( level ), uncompressedByteLength: bytesOf( level ).length } ) );
 		const back = await decodeKTX2Cube( 'test', write( container ) );
