@@ -1,40 +1,22 @@
 import type { Material, Texture, WebGLProgramParametersWithUniforms, WebGLRenderer } from 'three';
 import type { LocalCubemap } from '../probe/LocalCubemap.js';
 import type { LocalCubemapGroup } from '../probe/LocalCubemapGroup.js';
-import { assertKnownKeys, describeValue, fail } from '../utils/validation.js';
+import { describeValue, fail } from '../utils/validation.js';
 import { hasMipmaps } from '../utils/mipmaps.js';
 import {
 	CHUNK_PREFIX, ENVMAP_CHUNK, ENVMAP_PHYSICAL_CHUNK, GROUP_ENVMAP_CHUNK, GROUP_ENVMAP_PHYSICAL_CHUNK, SHADOW_LIGHTS_CHUNK,
 	registerGroupChunks, registerLocalCubemapChunks, registerShadowChunks,
 } from '../shaders/registry.js';
 import { replaceInclude as replaceIncludeLine } from '../shaders/patch.js';
-import { createShadowUniforms, resolveShadows, type LocalCubemapShadowOptions } from '../shadow/shadowLights.js';
+import { createShadowUniforms } from '../shadow/shadowLights.js';
+import { resolveMaterialOptions, type LocalCubemapMaterialOptions, type ResolvedMaterialOptions } from './materialOptions.js';
 import { MaterialUniforms } from './materialUniforms.js';
 import { bindToProbe, unbindFromProbe } from './probeBindings.js';
-import { createRefractionUniform, resolveRefraction, type LocalCubemapRefractionOptions, type RefractionUniform } from '../refraction/refractionOptions.js';
+import { createRefractionUniform, type RefractionUniform } from '../refraction/refractionOptions.js';
 import { takeOverTransmission } from '../refraction/physicalTransmission.js';
 import { GroupSlots } from './groupSlots.js';
 
-export interface LocalCubemapMaterialOptions {
-	/** Parallax-corrected reflections of the probe's cubemap. Default true. */
-	reflections?: boolean;
-	/**
-	 * Lights whose direct light the cubemap's alpha attenuates (soft shadows through the box's
-	 * openings). Lambert, Phong, Standard and Physical materials. Default none.
-	 */
-	shadows?: LocalCubemapShadowOptions[];
-	/**
-	 * Refraction of the room through the object, corrected against the box like the reflections
-	 * (mixed with them by Fresnel when both are on). All five materials. Default none.
-	 */
-	refraction?: LocalCubemapRefractionOptions | null;
-}
-
-interface ResolvedOptions {
-	reflections: boolean;
-	shadows: ReturnType<typeof resolveShadows>;
-	refraction: Required<LocalCubemapRefractionOptions> | null;
-}
+export type { LocalCubemapMaterialOptions } from './materialOptions.js';
 
 /** The parts of a binding to a LocalCubemapGroup. */
 interface GroupBinding {
@@ -69,7 +51,6 @@ interface Binding {
 type EnvMapped = Material & { envMap: Texture | null; defines?: Record<string, unknown> };
 
 const WHERE = 'applyLocalCubemap';
-const KNOWN_OPTIONS = [ 'reflections', 'shadows', 'refraction' ] as const;
 const bindings = new WeakMap<Material, Binding>();
 /** Of WebGL2's 16 fragment samplers, what a group's slots may take (the material's own maps need the rest). */
 const MAX_GROUP_SAMPLERS = 12;
@@ -127,7 +108,7 @@ function patchShader( shader: WebGLProgramParametersWithUniforms, material: Mate
 /** Set while the probe's boxMatrix is the identity: the shaders skip the box transform. The binding toggles it when the probe's update() changes that (one recompile). */
 const AXIS_ALIGNED_DEFINE = 'LOCAL_CUBEMAP_AXIS_ALIGNED';
 
-function definesFor( kind: Kind, options: ResolvedOptions, probe: LocalCubemap, groupSlots: number, groupFallback: boolean ): Record<string, string> {
+function definesFor( kind: Kind, options: ResolvedMaterialOptions, probe: LocalCubemap, groupSlots: number, groupFallback: boolean ): Record<string, string> {
 
 	const defines: Record<string, string> = { USE_LOCAL_CUBEMAP: '' };
 	// A group's probes are each transformed in its own lookups: the one-probe fast path is not for it.
@@ -144,18 +125,6 @@ function definesFor( kind: Kind, options: ResolvedOptions, probe: LocalCubemap, 
 	if ( options.shadows.length > 0 ) defines.LOCAL_CUBEMAP_SHADOWS = String( options.shadows.length );
 
 	return defines;
-
-}
-
-function resolveOptions( options: LocalCubemapMaterialOptions ): ResolvedOptions {
-
-	if ( options === null || typeof options !== 'object' ) fail( WHERE, `options must be an object, got ${describeValue( options )}` );
-	assertKnownKeys( WHERE, 'options', options, KNOWN_OPTIONS );
-
-	const reflections = options.reflections ?? true;
-	if ( typeof reflections !== 'boolean' ) fail( WHERE, `option reflections must be a boolean, got ${describeValue( reflections )}` );
-	const refraction = options.refraction === undefined || options.refraction === null ? null : resolveRefraction( WHERE, options.refraction );
-	return { reflections, shadows: resolveShadows( WHERE, options.shadows ), refraction };
 
 }
 
@@ -177,7 +146,7 @@ export function applyLocalCubemap<T extends Material>( material: T, source: Loca
 
 	const group = source && ( source as LocalCubemapGroup ).isLocalCubemapGroup === true ? source as LocalCubemapGroup : null;
 	if ( ! group && ( ! source || ( source as LocalCubemap ).isLocalCubemap !== true ) ) fail( WHERE, `probe must be a LocalCubemap or a LocalCubemapGroup, got ${describeValue( source )}` );
-	const resolved = resolveOptions( options );
+	const resolved = resolveMaterialOptions( WHERE, options );
 	if ( group ) {
 
 		if ( ! resolved.reflections && resolved.shadows.length === 0 && ! resolved.refraction ) fail( WHERE, 'option reflections: false with no shadows and no refraction binds nothing of the LocalCubemapGroup' );

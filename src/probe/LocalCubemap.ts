@@ -9,6 +9,7 @@ import { fetchProbeFile, loadCubeFaces, prefilter } from './probeFetch.js';
 import { faceFileNames, parseProbeJSON, probeJSON, type LocalCubemapJSON, type ParsedProbe } from './probeFile.js';
 import { ProbeCapture } from './capture.js';
 import { checkCaptureMemory, resolveCaptureOptions, resolveProbeShape, resolveResolution, updateProbeShape } from './probeOptions.js';
+import { assertDistanceRoughness } from './distanceRoughness.js';
 import { cubeFlipX } from '../utils/cubeFlipX.js';
 import { maxMipLevel } from '../utils/mipmaps.js';
 import { assertKnownKeys, assertValidBox, describeValue, fail } from '../utils/validation.js';
@@ -133,7 +134,7 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 
 	set distanceRoughness( value: number ) {
 
-		if ( typeof value !== 'number' || ! ( value >= 0 && value <= 1 ) ) fail( WHERE, `distanceRoughness must be a number from 0 to 1, got ${describeValue( value )}` );
+		assertDistanceRoughness( WHERE, value );
 		this.distanceRoughnessAmount = value;
 
 	}

@@ -3,7 +3,8 @@ import {
 	type Box3, type CubeTexture, type Layers, type Matrix4, type Object3D, type Texture, type TextureDataType,
 	type Vector3, type WebGPURenderer,
 } from 'three/webgpu';
-import { cubeTexture } from 'three/tsl';
+import { cubeTexture, uniform } from 'three/tsl';
+import { assertDistanceRoughness } from '../probe/distanceRoughness.js';
 import { LocalCubemapUniforms } from '../probe/LocalCubemapUniforms.js';
 import { checkCaptureMemory, resolveCaptureOptions, resolveProbeShape, resolveResolution, updateProbeShape } from '../probe/probeOptions.js';
 import { describeValue, fail } from '../utils/validation.js';
@@ -79,6 +80,9 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 	 */
 	readonly textureNode: ReturnType<typeof cubeTexture>;
 
+	/** distanceRoughness as a uniform node, shared by the bound PBR materials. */
+	readonly distanceRoughnessNode = uniform( 0 );
+
 	private readonly renderTarget: CubeRenderTarget | null;
 	private readonly ownsRenderTarget: boolean;
 	private readonly externalTexture: CubeTexture | null;
@@ -138,6 +142,24 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 		this.nodes = localCubemapProbeNodes( this.uniform.value );
 		this.textureNode = cubeTexture( this.texture );
 		this.update();
+
+	}
+
+	/**
+	 * Distance-based roughness of PBR reflections (Unity HDRP's, after Frostbite), as the main
+	 * entry's: 0 (default) keeps the material's roughness; 1 sharpens a rough reflection where it
+	 * touches what it reflects. A uniform: changing it rebuilds nothing.
+	 */
+	get distanceRoughness(): number {
+
+		return this.distanceRoughnessNode.value as number;
+
+	}
+
+	set distanceRoughness( value: number ) {
+
+		assertDistanceRoughness( WHERE, value );
+		this.distanceRoughnessNode.value = value;
 
 	}
 

@@ -1,19 +1,15 @@
 import type { Material, Node, Texture } from 'three/webgpu';
 import { Fn, dFdx, dFdy, float, int, length, log2, max, min, normalWorld, normalize, pmremTexture, positionWorld, reflectVector, textureSize } from 'three/tsl';
-import { assertKnownKeys, describeValue, fail } from '../utils/validation.js';
+import { describeValue, fail } from '../utils/validation.js';
+import { resolveMaterialOptions, type LocalCubemapMaterialOptions } from '../material/materialOptions.js';
 import type { LocalCubemap } from './LocalCubemap.js';
 import { correctDirectionNode } from './probeNodes.js';
+import { lookupRoughnessNode } from './distanceRoughnessNodes.js';
+import { NodeRefraction, pmremAtRoughness, type RefractionLookups } from './refraction/nodeRefraction.js';
 import { assertWebGPURevision } from './revision.js';
 
-/** The main entry's material options; the WebGPU entry has the reflections so far (README: feature table). */
-export interface LocalCubemapMaterialOptions {
-	/** Parallax-corrected reflections of the probe's cubemap. Default true. */
-	reflections?: boolean;
-	/** Soft shadows from the cubemap's alpha: not in the WebGPU entry yet (throws when given a light). */
-	shadows?: unknown[];
-	/** Refraction through the object: not in the WebGPU entry yet (throws when given). */
-	refraction?: object | null;
-}
+/** The main entry's material options and validation; the README's feature table says what of them the WebGPU entry has. */
+export type { LocalCubemapMaterialOptions };
 
 type Kind = 'basic' | 'lambert' | 'phong' | 'physical';
 
@@ -24,6 +20,8 @@ interface Binding {
 	reflections: boolean;
 	envNode: Node | null;
 	ownEnvNode: boolean;
+	/** The refraction's backdrop, when the options have one. */
+	refraction: NodeRefraction | null;
 	onCapture: () => void;
 	onDispose: () => void;
 	onMaterialDispose: () => void;
@@ -32,7 +30,6 @@ interface Binding {
 type EnvNoded = Material & { envNode: Node | null };
 
 const WHERE = 'applyLocalCubemap (webgpu)';
-const KNOWN_OPTIONS = [ 'reflections', 'shadows', 'refraction' ] as const;
 const bindings = new WeakMap<Material, Binding>();
 
 function kindOf( material: Material ): Kind | null {
@@ -60,11 +57,23 @@ function pbrEnvironmentNode( probe: LocalCubemap, environment: Texture ): Node {
 
 		const outer = builder.context as { getUV?: ( texture: unknown, builder: unknown ) => Node<'vec3'>; getTextureLevel?: ( texture: unknown ) => Node };
 		const getUV = outer.getUV;
+		const getTextureLevel = outer.getTextureLevel;
+		// The uncorrected direction of each lookup, for its distance-based roughness (PMREMNode asks for the UV first).
+		const directions = new WeakMap<object, Node<'vec3'>>();
 		return pmremTexture( environment ).context( {
-			getUV: ( texture: unknown, b: unknown ) => {
+			getUV: ( texture: object, b: unknown ) => {
 
 				const direction = getUV ? getUV( texture, b ) : reflectVector;
+				directions.set( texture, direction );
 				return direction === normalWorld ? direction : correctDirectionNode( probe.nodes, positionWorld, direction );
+
+			},
+			getTextureLevel: ( texture: object ) => {
+
+				const level = ( getTextureLevel ? getTextureLevel( texture ) : float( 0 ) ) as Node<'float'>;
+				const direction = directions.get( texture );
+				// The irradiance lookup (along the normal) keeps its level; the radiance takes HDRP's distance-based roughness.
+				return ! direction || direction === normalWorld ? level : lookupRoughnessNode( probe.nodes, probe.distanceRoughnessNode, positionWorld, direction, level );
 
 			},
 		} );
@@ -87,12 +96,33 @@ export const localCubemapMirrorLevel = /*@__PURE__*/ Fn( ( [ direction, faceSize
 
 } );
 
+/** The probe's cubemap along a corrected direction, at the mirror's level. */
+function mirrorLookup( probe: LocalCubemap, direction: Node<'vec3'> ): Node {
+
+	const faceSize = float( ( textureSize( probe.textureNode, int( 0 ) ) as unknown as Node<'ivec2'> ).x );
+	return probe.textureNode.sample( direction ).level( localCubemapMirrorLevel( direction, faceSize ) ) as unknown as Node;
+
+}
+
 /** The corrected lookup of Basic, Lambert and Phong node materials: the probe's cubemap along C → exit point, at the mirror's level. */
 function basicEnvironmentNode( probe: LocalCubemap ): Node {
 
-	const direction = correctDirectionNode( probe.nodes, positionWorld, reflectVector );
-	const faceSize = float( ( textureSize( probe.textureNode, int( 0 ) ) as unknown as Node<'ivec2'> ).x );
-	return probe.textureNode.sample( direction ).level( localCubemapMirrorLevel( direction, faceSize ) ) as unknown as Node;
+	return mirrorLookup( probe, correctDirectionNode( probe.nodes, positionWorld, reflectVector ) );
+
+}
+
+/** What a binding's refraction samples: the probe's corrected lookups (the PMREM once captured). */
+function refractionLookups( binding: Binding ): RefractionLookups {
+
+	const probe = binding.probe;
+	const environment = probe.environmentTexture;
+	return {
+		nodes: probe.nodes,
+		correct: ( origin, direction ) => correctDirectionNode( probe.nodes, origin, direction ),
+		mirror: ( direction ) => ( mirrorLookup( probe, direction ) as unknown as Node<'vec4'> ).rgb as unknown as Node<'vec3'>,
+		pmrem: environment ? pmremAtRoughness( environment ) : null,
+		reflection: binding.reflections && binding.kind !== 'physical' ? ( basicEnvironmentNode( probe ) as unknown as Node<'vec4'> ).rgb as unknown as Node<'vec3'> : null,
+	};
 
 }
 
@@ -130,17 +160,9 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 
 	}
 
-	if ( options === null || typeof options !== 'object' ) fail( WHERE, `options must be an object, got ${describeValue( options )}` );
-	assertKnownKeys( WHERE, 'options', options, KNOWN_OPTIONS );
-	const reflections = options.reflections ?? true;
-	if ( typeof reflections !== 'boolean' ) fail( WHERE, `option reflections must be a boolean, got ${describeValue( reflections )}` );
-	if ( options.shadows !== undefined && ( ! Array.isArray( options.shadows ) || options.shadows.length > 0 ) ) {
-
-		fail( WHERE, 'option shadows: soft shadows are not in the WebGPU entry yet; use the main entry (WebGLRenderer) for them' );
-
-	}
-
-	if ( options.refraction !== undefined && options.refraction !== null ) fail( WHERE, 'option refraction: refraction is not in the WebGPU entry yet; use the main entry (WebGLRenderer) for it' );
+	const resolved = resolveMaterialOptions( WHERE, options );
+	const reflections = resolved.reflections;
+	if ( resolved.shadows.length > 0 ) fail( WHERE, 'option shadows: soft shadows are not in the WebGPU entry yet (see the README\'s feature table); use the main entry (WebGLRenderer) for them' );
 
 	if ( bindings.has( material ) ) removeLocalCubemap( material );
 
@@ -151,9 +173,11 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 		reflections,
 		envNode: target.envNode,
 		ownEnvNode: Object.prototype.hasOwnProperty.call( material, 'envNode' ),
+		refraction: resolved.refraction ? new NodeRefraction( material, kind === 'physical', reflections, resolved.refraction ) : null,
 		// The first capture makes the PMREM a PBR material bound before it was waiting for.
 		onCapture: () => {
 
+			if ( kind === 'physical' && binding.refraction ) binding.refraction.apply( refractionLookups( binding ) );
 			if ( ! reflections || kind !== 'physical' || target.envNode !== binding.envNode ) return;
 			const envNode = environmentFor( binding );
 			if ( envNode ) {
@@ -175,6 +199,7 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 
 	const envNode = environmentFor( binding );
 	if ( envNode ) target.envNode = envNode;
+	binding.refraction?.apply( refractionLookups( binding ) );
 	bindings.set( material, binding );
 	probe.addEventListener( 'capture', binding.onCapture );
 	probe.addEventListener( 'dispose', binding.onDispose );
@@ -193,6 +218,7 @@ export function removeLocalCubemap<T extends Material>( material: T ): T {
 	const target = material as unknown as EnvNoded;
 	if ( binding.ownEnvNode ) target.envNode = binding.envNode;
 	else delete ( target as { envNode?: Node | null } ).envNode;
+	binding.refraction?.restore();
 	binding.probe.removeEventListener( 'capture', binding.onCapture );
 	binding.probe.removeEventListener( 'dispose', binding.onDispose );
 	material.removeEventListener( 'dispose', binding.onMaterialDispose );

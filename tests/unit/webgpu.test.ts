@@ -1,7 +1,7 @@
 // three-local-cubemap/webgpu in Node: the same options and errors as the main entry, the clear
-// refusals of what this entry does not take (other materials, WebGL probes, shadows, refraction),
+// refusals of what this entry does not take (other materials, WebGL probes, shadows),
 // and the three.js revision check. Rendering is tested in the browser (tests/browser/webgpu-*).
-import { Box3, Matrix4, MeshBasicMaterial, MeshToonMaterial, REVISION, Vector3 } from 'three';
+import { Box3, Color, Matrix4, MeshBasicMaterial, MeshPhysicalMaterial, MeshToonMaterial, PointLight, REVISION, Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
 import * as WebGL from 'three-local-cubemap';
 import { assertWebGPURevision } from '../../src/webgpu/revision.js';
@@ -107,8 +107,8 @@ describe.runIf( MODERN )( 'the WebGPU LocalCubemap and applyLocalCubemap (three 
 		expect( Object.prototype.hasOwnProperty.call( plain, 'envNode' ) ).toBe( false );
 		expect( () => WebGPU.applyLocalCubemap( new MeshBasicNodeMaterial(), glProbe as never ) ).toThrow( /probe is a LocalCubemap of the main entry \(WebGLRenderer\); make it with LocalCubemap from three-local-cubemap\/webgpu/ );
 		expect( () => WebGPU.applyLocalCubemap( new MeshBasicNodeMaterial(), probe, { reflection: true } as never ) ).toThrow( /options has unknown key "reflection"/ );
-		expect( () => WebGPU.applyLocalCubemap( new MeshStandardNodeMaterial(), probe, { shadows: [ { light: 'sun' } ] } ) ).toThrow( /soft shadows are not in the WebGPU entry yet/ );
-		expect( () => WebGPU.applyLocalCubemap( new MeshStandardNodeMaterial(), probe, { refraction: { ior: 1.5 } } ) ).toThrow( /refraction is not in the WebGPU entry yet/ );
+		// Well-formed shadows: not here yet; badly formed ones get the main entry's error first (below).
+		expect( () => WebGPU.applyLocalCubemap( new MeshStandardNodeMaterial(), probe, { shadows: [ { light: new PointLight(), softness: 1 } ] } ) ).toThrow( /soft shadows are not in the WebGPU entry yet/ );
 
 		// Bound, then restored exactly: a material with an envNode of its own gets it back.
 		const basic = new MeshBasicNodeMaterial();
@@ -127,6 +127,84 @@ describe.runIf( MODERN )( 'the WebGPU LocalCubemap and applyLocalCubemap (three 
 		WebGPU.removeLocalCubemap( pbr );
 		probe.dispose();
 		glProbe.dispose();
+
+	} );
+
+	it( 'the material options are the main entry\'s: the same errors for the same bad options', async () => {
+
+		const { MeshStandardNodeMaterial } = await import( 'three/webgpu' );
+		const { MeshStandardMaterial } = await import( 'three' );
+		const probe = new WebGPU.LocalCubemap( ok() );
+		const glProbe = new WebGL.LocalCubemap( ok() );
+		const bad: unknown[] = [
+			null,
+			{ reflection: true },
+			{ reflections: 1 },
+			{ refraction: 1.5 },
+			{ refraction: { ior: 1 } },
+			{ refraction: { ior: 1.5, thickness: - 1 } },
+			{ refraction: { ior: 1.5, dispersion: Number.NaN } },
+			{ refraction: { ior: 1.5, absorption: 0.5 } },
+			{ refraction: { ior: 1.5, absorption: new Color( 2, 0, 0 ) } },
+			{ refraction: { ior: 1.5, iorr: 2 } },
+			{ shadows: {} },
+			{ shadows: [ { light: 'sun', softness: 1 } ] },
+			{ shadows: [ { light: new PointLight(), softness: - 1 } ] },
+		];
+		for ( const options of bad ) {
+
+			const webgl = errorOf( () => WebGL.applyLocalCubemap( new MeshStandardMaterial(), glProbe, options as never ) );
+			const webgpu = errorOf( () => WebGPU.applyLocalCubemap( new MeshStandardNodeMaterial(), probe, options as never ) );
+			expect( webgl, JSON.stringify( options ) ).not.toBe( '' );
+			expect( webgpu.replace( 'applyLocalCubemap (webgpu):', 'applyLocalCubemap:' ), JSON.stringify( options ) ).toBe( webgl );
+
+		}
+
+		expect( errorOf( () => { probe.distanceRoughness = 2; } ).replace( ' (webgpu)', '' ) ).toBe( errorOf( () => { glProbe.distanceRoughness = 2; } ) );
+		probe.distanceRoughness = 0.5;
+		expect( probe.distanceRoughness ).toBe( 0.5 );
+		expect( probe.distanceRoughnessNode.value ).toBe( 0.5 );
+		probe.dispose();
+		glProbe.dispose();
+
+	} );
+
+	it( 'refraction binds on all five node materials (and plain ones) and is put back exactly', async () => {
+
+		const T = await import( 'three/webgpu' );
+		const probe = new WebGPU.LocalCubemap( ok() );
+		const makers = [ () => new T.MeshBasicNodeMaterial(), () => new T.MeshLambertNodeMaterial(), () => new T.MeshPhongNodeMaterial(),
+			() => new T.MeshStandardNodeMaterial(), () => new T.MeshPhysicalNodeMaterial(), () => new MeshBasicMaterial() ];
+		for ( const make of makers ) for ( const reflections of [ true, false ] ) {
+
+			const material = make();
+			const slots = material as unknown as Record<string, unknown>;
+			const before = [ 'backdropNode', 'backdropAlphaNode', 'setupEnvironment', 'envNode' ].map( ( k ) => [ k, Object.prototype.hasOwnProperty.call( material, k ), slots[ k ] ] );
+			WebGPU.applyLocalCubemap( material, probe, { reflections, refraction: { ior: 1.33, thickness: 0.5, dispersion: 1, absorption: new Color( 0.5, 0.7, 0.9 ) } } );
+			const pbr = ( material as unknown as { isMeshStandardMaterial?: boolean } ).isMeshStandardMaterial === true;
+			// PBR refraction samples the probe's PMREM: it comes with the first capture (none here).
+			expect( slots.backdropNode ? 'set' : 'none', material.type ).toBe( pbr ? 'none' : 'set' );
+			// Basic, Lambert, Phong: three's envmap combine is off while refracting (the WebGL chunk replaces it too).
+			if ( ! pbr ) expect( ( slots.setupEnvironment as () => unknown )() ).toBe( null );
+			WebGPU.removeLocalCubemap( material );
+			const after = [ 'backdropNode', 'backdropAlphaNode', 'setupEnvironment', 'envNode' ].map( ( k ) => [ k, Object.prototype.hasOwnProperty.call( material, k ), slots[ k ] ] );
+			expect( after, material.type ).toEqual( before );
+
+		}
+
+		// A transmissive Physical material: the refraction takes over transmission as in the main entry, and gives it back.
+		for ( const glass of [ new T.MeshPhysicalNodeMaterial( { transmission: 0.6 } ), new MeshPhysicalMaterial( { transmission: 0.6 } ) ] ) {
+
+			WebGPU.applyLocalCubemap( glass, probe, { refraction: { ior: 1.5 } } );
+			expect( glass.transmission ).toBe( 0 );
+			glass.transmission = 0.8;
+			WebGPU.removeLocalCubemap( glass );
+			expect( glass.transmission ).toBe( 0.8 );
+			expect( Object.prototype.hasOwnProperty.call( glass, 'transmission' ) ).toBe( false );
+
+		}
+
+		probe.dispose();
 
 	} );
 
