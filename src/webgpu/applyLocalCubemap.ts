@@ -164,7 +164,16 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 	const reflections = resolved.reflections;
 	if ( resolved.shadows.length > 0 ) fail( WHERE, 'option shadows: soft shadows are not in the WebGPU entry yet (see the README\'s feature table); use the main entry (WebGLRenderer) for them' );
 
-	if ( bindings.has( material ) ) removeLocalCubemap( material );
+	// New optics on a refracting binding of the same probe and reflections: uniforms only, no rebuild.
+	const bound = bindings.get( material );
+	if ( bound && bound.probe === probe && bound.reflections === reflections && bound.refraction && resolved.refraction ) {
+
+		bound.refraction.setOptics( resolved.refraction );
+		return material;
+
+	}
+
+	if ( bound ) removeLocalCubemap( material );
 
 	const target = material as unknown as EnvNoded;
 	const binding: Binding = {

@@ -192,6 +192,15 @@ describe.runIf( MODERN )( 'the WebGPU LocalCubemap and applyLocalCubemap (three 
 
 		}
 
+		// New optics on the same binding: uniform values, the same nodes, no rebuild.
+		const water = new T.MeshBasicNodeMaterial();
+		WebGPU.applyLocalCubemap( water, probe, { refraction: { ior: 1.33 } } );
+		const { backdropNode, version } = water as unknown as { backdropNode: unknown; version: number };
+		WebGPU.applyLocalCubemap( water, probe, { refraction: { ior: 1.5, thickness: 1, dispersion: 2, absorption: new Color( 0.5, 0.6, 0.7 ) } } );
+		expect( ( water as unknown as { backdropNode: unknown } ).backdropNode ).toBe( backdropNode );
+		expect( water.version ).toBe( version );
+		WebGPU.removeLocalCubemap( water );
+
 		// A transmissive Physical material: the refraction takes over transmission as in the main entry, and gives it back.
 		for ( const glass of [ new T.MeshPhysicalNodeMaterial( { transmission: 0.6 } ), new MeshPhysicalMaterial( { transmission: 0.6 } ) ] ) {
 

@@ -1,5 +1,5 @@
 import { cameraWorldMatrix, diffuseColor, dot, float, materialReference, normalWorld, pmremTexture, positionViewDirection, positionWorld, roughness, uniform, vec3 } from 'three/tsl';
-import type { Material, Node, Texture } from 'three/webgpu';
+import type { Color, Material, Node, Texture } from 'three/webgpu';
 import type { LocalCubemapRefractionOptions, RefractionUniform } from '../../refraction/refractionOptions.js';
 import { takeOverTransmission } from '../../refraction/physicalTransmission.js';
 import { localCubemapFresnelMix, localCubemapRefractedRadiance, localCubemapSchlickFresnel, type RefractionNodes } from './refractionNodes.js';
@@ -66,6 +66,17 @@ export class NodeRefraction {
 		const slots = material as unknown as Record<string, unknown>;
 		this.saved = SLOTS.map( ( name ) => ( { name, own: Object.prototype.hasOwnProperty.call( material, name ), value: slots[ name ] } ) );
 		this.restoreTransmission = takeOverTransmission( material, this.values );
+
+	}
+
+	/** New ior, thickness, dispersion and absorption: uniform values, the program stays. */
+	setOptics( resolved: Required<LocalCubemapRefractionOptions> ): void {
+
+		const optics = this.optics as unknown as Record<'ior' | 'thickness' | 'dispersion' | 'absorption', { value: unknown }>;
+		optics.ior.value = resolved.ior;
+		optics.thickness.value = resolved.thickness;
+		optics.dispersion.value = resolved.dispersion;
+		( optics.absorption.value as Color ).copy( resolved.absorption );
 
 	}
 
