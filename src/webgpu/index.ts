@@ -17,3 +17,8 @@ export type { LocalCubemapMaterialOptions } from './applyLocalCubemap.js';
 export { WEBGPU_MIN_REVISION } from './revision.js';
 export { StereoReflector, onEyeCameras, reflectionViewIndex, stereoReflectionColor, createStereoReflectionUniforms } from './xr/index.js';
 export type { StereoReflectorOptions, StereoReflectorInfo, StereoReflectionUniforms, StereoReflectorBlend, WebGPUEyeCamerasCallback } from './xr/index.js';
+export {
+	localCubemapFresnelMix, localCubemapRefractRay, localCubemapRefractedRadiance, localCubemapSchlickFresnel, localCubemapTransmittance,
+} from './refraction/refractionNodes.js';
+export type { RefractedRayNodes, RefractionNodes } from './refraction/refractionNodes.js';
+export { localCubemapLookupRoughness, lookupRoughnessNode } from './distanceRoughnessNodes.js';

@@ -87,15 +87,18 @@ test( 'refraction and distance roughness on WebGPURenderer: node materials again
 	const mirror = await rough( { roughness: 0, distanceRoughness: 0, label: 'mirror' } );
 	const plainRough = await rough( { roughness: 0.2, distanceRoughness: 0, label: 'rough' } );
 	const graded = await rough( { roughness: 0.2, distanceRoughness: 1, label: 'graded' } );
+	await rough( { roughness: 0.2, distanceRoughness: 0, legacy: true, label: 'legacy' } );
 	const d = ( r: DistanceRoughnessResult ) => `near ${r.nearContrast.toFixed( 2 )}, far ${r.farContrast.toFixed( 2 )}`;
 	const gradedVsRough = await page.evaluate( () => window.diffNodeRenders( 'graded', 'rough' ) );
-	console.log( `distance roughness, neighbour contrast (near ${graded.nearPixels} px, far ${graded.farPixels} px): mirror ${d( mirror )}; roughness 0.2 ${d( plainRough )}; with distanceRoughness 1 ${d( graded )}; pixels differing 1 vs 0: ${gradedVsRough.all} (far band ${gradedVsRough.far})` );
+	const roughVsLegacy = await page.evaluate( () => window.diffNodeRenders( 'rough', 'legacy' ) );
+	console.log( `distance roughness, neighbour contrast (near ${graded.nearPixels} px, far ${graded.farPixels} px): mirror ${d( mirror )}; roughness 0.2 ${d( plainRough )}; with distanceRoughness 1 ${d( graded )}; pixels differing 1 vs 0: ${gradedVsRough.all} (far band ${gradedVsRough.far}), 0 vs the lookup without it: ${roughVsLegacy.all}` );
 	expect.soft( graded.nearPixels ).toBeGreaterThan( 500 );
 	expect.soft( graded.farPixels ).toBeGreaterThan( 500 );
 	expect.soft( plainRough.nearContrast, 'the band tells sharp from rough (negative control)' ).toBeLessThan( 0.7 * mirror.nearContrast );
 	expect.soft( graded.nearContrast, 'near the contact as sharp as the mirror' ).toBeGreaterThan( 0.85 * mirror.nearContrast );
 	expect.soft( gradedVsRough.far, 'far away exactly the plain roughness' ).toBe( 0 );
 	expect.soft( gradedVsRough.all ).toBeGreaterThan( 500 );
+	expect.soft( roughVsLegacy.all, '0: today\'s image, bit for bit' ).toBe( 0 );
 
 	expect( problems.errors ).toEqual( [] );
 

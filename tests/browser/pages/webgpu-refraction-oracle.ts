@@ -6,8 +6,8 @@ import {
 	MeshBasicNodeMaterial, MeshLambertNodeMaterial, MeshPhongNodeMaterial, MeshPhysicalNodeMaterial, MeshStandardNodeMaterial,
 	RenderTarget, WebGPURenderer, type Node,
 } from 'three/webgpu';
-import { cubeTexture, refractVector } from 'three/tsl';
-import { LocalCubemap, applyLocalCubemap, removeLocalCubemap } from 'three-local-cubemap/webgpu';
+import { Fn, cubeTexture, normalWorld, pmremTexture, positionWorld, reflectVector, refractVector } from 'three/tsl';
+import { LocalCubemap, applyLocalCubemap, correctDirectionNode, removeLocalCubemap } from 'three-local-cubemap/webgpu';
 import { buildWalls } from './checkerRoomWalls.js';
 import {
 	HEIGHT, OBJECT_LAYER, ROOM, SPHERE_RADIUS, WIDTH, scoreFresnel, scoreRefraction, stageLayout, toOptions,
@@ -21,6 +21,8 @@ import {
 export interface NodeDistanceRoughnessVariant {
 	roughness: number;
 	distanceRoughness: number;
+	/** Test-injected: the PBR lookup without distance roughness (today's image). */
+	legacy?: boolean;
 	label: string;
 }
 
@@ -161,14 +163,39 @@ window.runNodeFresnelOracle = async () => {
 
 const kept = new Map<string, Uint8Array>();
 
+/**
+ * Test-injected: the package's PBR lookup as it was before distance roughness (the corrected
+ * direction, three's own level), the "0 = today's image" control as the WebGL page's legacy chunk.
+ */
+function legacyEnvironmentNode(): Node {
+
+	const environment = probe.environmentTexture;
+	if ( ! environment ) throw new Error( 'the probe has no PMREM yet' );
+	return Fn( ( builder ) => {
+
+		const getUV = ( builder.context as { getUV?: ( texture: unknown, builder: unknown ) => Node<'vec3'> } ).getUV;
+		return pmremTexture( environment ).context( {
+			getUV: ( texture: unknown, b: unknown ) => {
+
+				const direction = getUV ? getUV( texture, b ) : reflectVector;
+				return direction === normalWorld ? direction : correctDirectionNode( probe.nodes, positionWorld, direction );
+
+			},
+		} );
+
+	} )() as unknown as Node;
+
+}
+
 window.runNodeDistanceRoughness = async ( variant ) => {
 
 	const material = new MeshStandardNodeMaterial( { color: 0xffffff, metalness: 1, roughness: variant.roughness } );
-	applyLocalCubemap( material, probe );
+	if ( variant.legacy ) material.envNode = legacyEnvironmentNode();
+	else applyLocalCubemap( material, probe );
 	probe.distanceRoughness = variant.distanceRoughness;
 	const pixels = await render( 'floor', material );
 	kept.set( variant.label, pixels );
-	removeLocalCubemap( material );
+	if ( ! variant.legacy ) removeLocalCubemap( material );
 	material.dispose();
 	return scoreDistanceRoughness( pixels, cameras.floor );
 
