@@ -1,11 +1,12 @@
 // The TSL box math (three-local-cubemap/webgpu) against its TypeScript reference, on the GPU:
 // 4096 rays per case through WebGPURenderer's WebGL2 backend; the uncorrected direction and a
 // C tied to the box centre (three's getParallaxCorrectNormal's assumption) are the negative controls.
+// The refraction (refractionModels.ts) and distance-roughness (distanceRoughness.ts) twins on the same rays.
 import { expect, test } from '@playwright/test';
 import { watchPage } from './support/page.js';
 import type { BoxNodeResult, BoxNodeVariant } from './pages/webgpu-box-nodes.js';
 
-test( 'TSL localCubemapCorrectDirection and localCubemapExitDistance match boxIntersection.ts', async ( { page } ) => {
+test( 'TSL localCubemapCorrectDirection, localCubemapExitDistance, the refraction and distance-roughness twins match the TypeScript', async ( { page } ) => {
 
 	const problems = await watchPage( page );
 	await page.goto( '/tests/browser/pages/webgpu-box-nodes.html' );
@@ -30,6 +31,22 @@ test( 'TSL localCubemapCorrectDirection and localCubemapExitDistance match boxIn
 		// Negative controls, judged by the same measure: only the fallback samples agree.
 		expect( plain.fraction ).toBeLessThan( 0.2 );
 		expect( centre.fraction ).toBeLessThan( 0.2 );
+
+		// The refraction twins (refractionModels.ts): the corrected lookup of the refracted ray and the way inside, thickness 0 and > 0
+		// on alternate samples; the control ignores the thickness (one interface everywhere) and must miss the thick half.
+		const refracted = await run( 'refractedLookup', oriented );
+		const inside = await run( 'refractedInside', oriented );
+		const oneInterface = await run( 'oneInterface', oriented );
+		// Distance roughness (distanceRoughness.ts) at amounts 0, 0.5, 1; the control is the roughness as given.
+		const graded = await run( 'lookupRoughness', oriented );
+		const ungraded = await run( 'plainRoughness', oriented );
+		console.log( `${oriented ? 'oriented' : 'axis-aligned'} box: refracted lookup ${f( refracted )}, way inside ${f( inside )}; one interface for all ${f( oneInterface )}; lookup roughness ${f( graded )}; the roughness as given ${f( ungraded )}` );
+		if ( refracted.mismatches.length ) console.log( 'refracted lookup mismatches [origin, view, GPU, reference]:', JSON.stringify( refracted.mismatches ) );
+		expect( refracted.matched ).toBe( refracted.samples );
+		expect( inside.matched ).toBe( inside.samples );
+		expect( graded.matched ).toBe( graded.samples );
+		expect( oneInterface.fraction ).toBeLessThan( 0.6 );
+		expect( ungraded.fraction ).toBeLessThan( 0.6 );
 
 	}
 

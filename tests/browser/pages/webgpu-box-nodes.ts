@@ -3,10 +3,20 @@
 // float render target, and the page compares every texel with the TypeScript reference.
 import { Box3, DataTexture, FloatType, Matrix4, NearestFilter, Quaternion, RGBAFormat, Vector3 } from 'three';
 import { MeshBasicNodeMaterial, QuadMesh, RenderTarget, WebGPURenderer } from 'three/webgpu';
-import { screenUV, texture, uniform, vec3, vec4 } from 'three/tsl';
-import { LocalCubemapUniforms, correctDirection, correctDirectionNode, localCubemapExitDistance, localCubemapProbeNodes, boxExitDistance } from 'three-local-cubemap/webgpu';
+import { float, screenUV, texture, uniform, vec3, vec4 } from 'three/tsl';
+import {
+	LocalCubemapUniforms, boxContains, boxExitDistance, boxExitPoint, correctDirection, correctDirectionNode, localCubemapExitDistance,
+	localCubemapProbeNodes, localCubemapRefractRay, lookupRoughnessNode,
+} from 'three-local-cubemap/webgpu';
+import { refractRay, refractedLookup } from '../../../src/refraction/refractionModels.js';
+import { distanceBasedRoughness } from '../../../src/probe/distanceRoughness.js';
 
-export type BoxNodeVariant = 'correctDirection' | 'exitDistance' | 'uncorrected' | 'centreTied';
+export type BoxNodeVariant = 'correctDirection' | 'exitDistance' | 'uncorrected' | 'centreTied'
+	// The refraction and distance-roughness twins (refractionModels.ts, distanceRoughness.ts), and their controls:
+	| 'refractedLookup' | 'refractedInside' | 'oneInterface' | 'lookupRoughness' | 'plainRoughness';
+
+const REFRACTION: BoxNodeVariant[] = [ 'refractedLookup', 'refractedInside', 'oneInterface' ];
+const ROUGHNESS: BoxNodeVariant[] = [ 'lookupRoughness', 'plainRoughness' ];
 
 export interface BoxNodeResult {
 	samples: number;
@@ -69,6 +79,7 @@ window.runBoxNodes = async ( variant, oriented ) => {
 	const state = probeState( oriented, random );
 	const uniforms = new LocalCubemapUniforms().updateFrom( state );
 	const origins = new Float32Array( COUNT * 4 );
+	const extras = new Float32Array( COUNT * 4 );
 	const directions = new Float32Array( COUNT * 4 );
 	const size = state.box.getSize( new Vector3() );
 	for ( let i = 0; i < COUNT; i ++ ) {
@@ -88,6 +99,22 @@ window.runBoxNodes = async ( variant, oriented ) => {
 		if ( i % 50 === 0 ) direction.set( 0, 0, 0 ).setComponent( i % 3, random() < 0.5 ? - 1 : 1 );
 		origins.set( [ origin.x, origin.y, origin.z, i ], i * 4 );
 		directions.set( [ direction.x, direction.y, direction.z, 0 ], i * 4 );
+		if ( REFRACTION.includes( variant ) ) {
+
+			// A unit view ray onto a surface whose unit normal faces it (not grazing), ior 1.1–1.9, thickness 0 on every other sample.
+			const normal = new Vector3( random() * 2 - 1, random() * 2 - 1, random() * 2 - 1 ).normalize();
+			const view = new Vector3( random() * 2 - 1, random() * 2 - 1, random() * 2 - 1 ).normalize();
+			if ( view.dot( normal ) > 0 ) view.negate();
+			if ( view.dot( normal ) > - 0.15 ) view.addScaledVector( normal, - 0.3 ).normalize();
+			directions.set( [ view.x, view.y, view.z, i % 2 === 0 ? 0 : 0.2 + 1.5 * random() ], i * 4 );
+			extras.set( [ normal.x, normal.y, normal.z, 1.1 + 0.8 * random() ], i * 4 );
+
+		} else if ( ROUGHNESS.includes( variant ) ) {
+
+			// roughness 0–1, amount 0, 0.5 or 1.
+			extras.set( [ random(), ( i % 3 ) / 2, 0, 0 ], i * 4 );
+
+		}
 
 	}
 
@@ -95,11 +122,25 @@ window.runBoxNodes = async ( variant, oriented ) => {
 	const directionTexture = floatTexture( directions );
 	const originSample = texture( originTexture, screenUV );
 	const origin = vec3( originSample.xyz );
-	const direction = vec3( texture( directionTexture, screenUV ).xyz );
+	const directionSample = texture( directionTexture, screenUV );
+	const direction = vec3( directionSample.xyz );
+	const extraTexture = floatTexture( extras );
+	const extra = texture( extraTexture, screenUV );
 	const nodes = localCubemapProbeNodes( uniforms );
 
 	let answer;
-	if ( variant === 'exitDistance' ) answer = vec3( localCubemapExitDistance( origin, direction, nodes.boxMin, nodes.boxMax, nodes.worldToBox ), 0, 0 );
+	if ( REFRACTION.includes( variant ) ) {
+
+		const thickness = variant === 'oneInterface' ? float( 0 ) : directionSample.w;
+		const ray = localCubemapRefractRay( nodes, origin, direction, vec3( extra.xyz ), extra.w, thickness );
+		answer = variant === 'refractedInside' ? vec3( ray.inside, 0, 0 ) : correctDirectionNode( nodes, ray.origin, ray.direction );
+
+	} else if ( ROUGHNESS.includes( variant ) ) {
+
+		const roughness = variant === 'plainRoughness' ? extra.x : lookupRoughnessNode( nodes, extra.y, origin, direction, extra.x );
+		answer = vec3( roughness, 0, 0 );
+
+	} else if ( variant === 'exitDistance' ) answer = vec3( localCubemapExitDistance( origin, direction, nodes.boxMin, nodes.boxMax, nodes.worldToBox ), 0, 0 );
 	else if ( variant === 'uncorrected' ) answer = direction;
 	else if ( variant === 'centreTied' ) {
 
@@ -128,9 +169,24 @@ window.runBoxNodes = async ( variant, oriented ) => {
 		seen.add( i );
 		o.fromArray( origins, i * 4 );
 		d.fromArray( directions, i * 4 );
-		if ( variant === 'exitDistance' ) expected.set( boxExitDistance( uniforms, o, d ), 0, 0 );
+		const e = new Vector3().fromArray( extras, i * 4 );
+		const w = extras[ i * 4 + 3 ], thickness = directions[ i * 4 + 3 ];
+		if ( REFRACTION.includes( variant ) ) {
+
+			// The reference is always the truth (the thickness as given): 'oneInterface' is the control.
+			if ( variant === 'refractedInside' ) expected.set( refractRay( uniforms, o, d, e, w, thickness ).inside, 0, 0 );
+			else expected.copy( refractedLookup( uniforms, uniforms.position, o, d, e, w, thickness ).direction );
+
+		} else if ( ROUGHNESS.includes( variant ) ) {
+
+			// As the GLSL: outside the box the roughness as given.
+			const graded = boxContains( uniforms, o ) ? distanceBasedRoughness( boxExitPoint( uniforms, o, d ), o, uniforms.position, e.x, e.y ) : e.x;
+			expected.set( graded, 0, 0 );
+			if ( graded === e.x ) fallbacks ++;
+
+		} else if ( variant === 'exitDistance' ) expected.set( boxExitDistance( uniforms, o, d ), 0, 0 );
 		else correctDirection( uniforms, uniforms.position, o, d, expected );
-		if ( variant !== 'exitDistance' && expected.equals( d ) ) fallbacks ++;
+		if ( ! REFRACTION.includes( variant ) && ! ROUGHNESS.includes( variant ) && variant !== 'exitDistance' && expected.equals( d ) ) fallbacks ++;
 		const got = new Vector3( pixels[ p * 4 ], pixels[ p * 4 + 1 ], pixels[ p * 4 + 2 ] );
 		const error = got.distanceTo( expected ) / Math.max( 1, expected.length() );
 		maxError = Math.max( maxError, Number.isFinite( error ) ? error : Infinity );
@@ -144,6 +200,7 @@ window.runBoxNodes = async ( variant, oriented ) => {
 	material.dispose();
 	originTexture.dispose();
 	directionTexture.dispose();
+	extraTexture.dispose();
 	return { samples: COUNT, matched, fraction: matched / COUNT, maxError, fallbacks, mismatches };
 
 };
