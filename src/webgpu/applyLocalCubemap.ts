@@ -186,7 +186,8 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 		// The first capture makes the PMREM a PBR material bound before it was waiting for.
 		onCapture: () => {
 
-			if ( kind === 'physical' && binding.refraction ) binding.refraction.apply( refractionLookups( binding ) );
+			// Later bakes reuse the PMREM target: its nodes stay valid, no rebuild.
+			if ( kind === 'physical' && binding.refraction && ! binding.refraction.applied ) binding.refraction.apply( refractionLookups( binding ) );
 			if ( ! reflections || kind !== 'physical' || target.envNode !== binding.envNode ) return;
 			const envNode = environmentFor( binding );
 			if ( envNode ) {

@@ -43,6 +43,8 @@ const SLOTS = [ 'backdropNode', 'backdropAlphaNode', 'setupEnvironment' ] as con
 export class NodeRefraction {
 
 	readonly optics: RefractionNodes;
+	/** Whether the backdrop is set (a PBR material's waits for the probe's first PMREM). */
+	applied = false;
 	private readonly values: RefractionUniform;
 	private readonly saved: Array<{ name: typeof SLOTS[ number ]; own: boolean; value: unknown }>;
 	private readonly restoreTransmission: ( () => void ) | null;
@@ -90,6 +92,7 @@ export class NodeRefraction {
 		const sample = this.pbr ? lookups.pmrem : lookups.mirror;
 		if ( ! sample ) return; // a PBR material before the probe's first capture: at the capture
 
+		this.applied = true;
 		const radiance = localCubemapRefractedRadiance( lookups.nodes, this.optics, positionWorld as unknown as V3, view, normal, lookups.correct, sample );
 		const transmitted = diffuseColor.rgb.mul( radiance ) as unknown as V3;
 		if ( this.pbr ) {
