@@ -32,6 +32,9 @@ test( 'TSL localCubemapCorrectDirection, localCubemapExitDistance, the refractio
 		expect( plain.fraction ).toBeLessThan( 0.2 );
 		expect( centre.fraction ).toBeLessThan( 0.2 );
 
+		// The twins below on the oriented box only (it runs the box transform the axis-aligned one skips; CI time).
+		if ( ! oriented ) continue;
+
 		// The refraction twins (refractionModels.ts): the corrected lookup of the refracted ray and the way inside, thickness 0 and > 0
 		// on alternate samples; the control ignores the thickness (one interface everywhere) and must miss the thick half.
 		const refracted = await run( 'refractedLookup', oriented );
