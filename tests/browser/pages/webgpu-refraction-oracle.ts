@@ -78,6 +78,7 @@ for ( const object of Object.values( objects ) ) {
 
 }
 
+// 256 as the WebGL pages: at 128 the mirror itself is too blurred for the distance-roughness band to tell sharp from rough.
 const probe = new LocalCubemap( { position: DISTANCE_ROUGHNESS_PROBE.clone(), box: new Box3( ROOM.min.clone(), ROOM.max.clone() ), resolution: 256 } );
 const cameras = { water: water.camera, sphere: sphere.camera, floor: distanceRoughnessCamera( WIDTH / HEIGHT ) };
 let captured = false;
