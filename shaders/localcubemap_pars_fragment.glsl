@@ -111,15 +111,16 @@
 
 	}
 
-	// The direction to sample the cubemap with: from C to where the ray leaves the box.
-	// Outside the box there is no exit to find, and C on the box wall itself can coincide with
-	// the exit point: the uncorrected direction is the fallback of both, chosen by one select.
+	// The direction to sample the cubemap with: from C to where the ray leaves the box. No
+	// containment test (as Unity's BoxProjectedCubemapDirection): the exit distance is continuous
+	// in the origin, and outside the box it gives the far side the ray crosses (or the origin
+	// itself, t = 0), so a probe used in a fade beyond its box shows no jump at the box face. The
+	// one fallback: C on the box wall itself can coincide with the exit point.
 	vec3 localCubemapCorrectDirection( const in LocalCubemap probe, const in vec3 worldOrigin, const in vec3 worldDir ) {
 
-		vec3 origin = localCubemapPointToBox( probe, worldOrigin );
-		vec3 corrected = worldOrigin + worldDir * localCubemapBoxExitDistance( probe, origin, localCubemapDirectionToBox( probe, worldDir ) ) - probe.position;
+		vec3 corrected = localCubemapExitPoint( probe, worldOrigin, worldDir ) - probe.position;
 
-		return all( bvec2( localCubemapContainsBoxPoint( probe, origin ), dot( corrected, corrected ) > 1e-12 ) ) ? corrected : worldDir;
+		return dot( corrected, corrected ) > 1e-12 ? corrected : worldDir;
 
 	}
 

@@ -21,7 +21,6 @@ export interface ProxyBox {
 const TINY = 1e-8;
 const _origin = new Vector3();
 const _dir = new Vector3();
-const _originInBox = new Vector3();
 const _corrected = new Vector3();
 const _linear = new Matrix3();
 
@@ -82,13 +81,16 @@ export function boxExitPoint( box: ProxyBox, worldOrigin: Vector3, worldDir: Vec
 
 }
 
-/** Mirrors `localCubemapCorrectDirection`: the cubemap lookup direction C→P (unnormalised). */
+/**
+ * Mirrors `localCubemapCorrectDirection`: the cubemap lookup direction C→P (unnormalised), P where
+ * the ray leaves the box. No containment test: outside the box P is where the ray leaves the far
+ * side (or the origin, t = 0), continuous through the box faces; C on the exit point falls back
+ * to the uncorrected direction.
+ */
 export function correctDirection( box: ProxyBox, probePosition: Vector3, worldOrigin: Vector3, worldDir: Vector3, target = new Vector3() ): Vector3 {
 
-	const origin = _originInBox.copy( worldOrigin ).applyMatrix4( box.worldToBox );
-	const t = boxExitDistanceInBox( box, origin, directionToBox( box, worldDir ) );
-	const corrected = _corrected.copy( worldDir ).multiplyScalar( t ).add( worldOrigin ).sub( probePosition );
+	const corrected = boxExitPoint( box, worldOrigin, worldDir, _corrected ).sub( probePosition );
 
-	return boxContainsBoxPoint( box, origin ) && corrected.lengthSq() > 1e-12 ? target.copy( corrected ) : target.copy( worldDir );
+	return corrected.lengthSq() > 1e-12 ? target.copy( corrected ) : target.copy( worldDir );
 
 }

@@ -65,16 +65,15 @@ export const localCubemapExitDistance = /*@__PURE__*/ Fn( ( [ worldOrigin, world
 
 /**
  * The direction to sample the cubemap with: from C (probePosition) to where the ray from
- * worldOrigin along worldDir leaves the box. Outside the box, or when C coincides with the exit
- * point, the uncorrected direction (as the GLSL and the TypeScript do).
+ * worldOrigin along worldDir leaves the box. No containment test (outside the box: the far side
+ * the ray crosses, or the origin itself; continuous through the faces); when C coincides with the
+ * exit point, the uncorrected direction (as the GLSL and the TypeScript do).
  */
-export const localCubemapCorrectDirection = /*@__PURE__*/ Fn( ( [ worldOrigin, worldDir, probePosition, boxMin, boxMax, insideMin, insideMax, worldToBox ]: [ V3, V3, V3, V3, V3, V3, V3, M4 ] ) => {
+export const localCubemapCorrectDirection = /*@__PURE__*/ Fn( ( [ worldOrigin, worldDir, probePosition, boxMin, boxMax, worldToBox ]: [ V3, V3, V3, V3, V3, M4 ] ) => {
 
-	const origin = localCubemapPointToBox( worldOrigin, worldToBox ).toConst();
-	const t = localCubemapBoxExitDistance( origin, localCubemapDirectionToBox( worldDir, worldToBox ), boxMin, boxMax );
+	const t = localCubemapExitDistance( worldOrigin, worldDir, boxMin, boxMax, worldToBox );
 	const corrected = vec3( worldOrigin ).add( vec3( worldDir ).mul( t ) ).sub( probePosition ).toConst();
-	const usable = localCubemapContainsBoxPoint( origin, insideMin, insideMax ).and( dot( corrected, corrected ).greaterThan( 1e-12 ) );
 
-	return select( usable, corrected, worldDir );
+	return select( dot( corrected, corrected ).greaterThan( 1e-12 ), corrected, worldDir );
 
 } );

@@ -44,6 +44,6 @@ export function localCubemapProbeNodes( uniforms: LocalCubemapUniforms ): LocalC
 /** localCubemapCorrectDirection with a probe's own uniform nodes: the lookup direction C→exit point. */
 export function correctDirectionNode( nodes: LocalCubemapProbeNodes, worldOrigin: Node<'vec3'>, worldDir: Node<'vec3'> ): Node<'vec3'> {
 
-	return localCubemapCorrectDirection( worldOrigin, worldDir, nodes.position, nodes.boxMin, nodes.boxMax, nodes.insideMin, nodes.insideMax, nodes.worldToBox ) as Node<'vec3'>;
+	return localCubemapCorrectDirection( worldOrigin, worldDir, nodes.position, nodes.boxMin, nodes.boxMax, nodes.worldToBox ) as Node<'vec3'>;
 
 }

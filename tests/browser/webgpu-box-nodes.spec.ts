@@ -19,15 +19,15 @@ test( 'TSL localCubemapCorrectDirection and localCubemapExitDistance match boxIn
 		const plain = await run( 'uncorrected', oriented );
 		const centre = await run( 'centreTied', oriented );
 		const f = ( r: BoxNodeResult ) => `${( r.fraction * 100 ).toFixed( 2 )}% (max error ${r.maxError.toExponential( 1 )})`;
-		console.log( `${oriented ? 'oriented' : 'axis-aligned'} box: correctDirection ${f( corrected )}, ${corrected.fallbacks} fallbacks; exitDistance ${f( exit )}; uncorrected ${f( plain )}; C at the box centre ${f( centre )}` );
+		console.log( `${oriented ? 'oriented' : 'axis-aligned'} box: correctDirection ${f( corrected )}, ${corrected.outside} outside the box; exitDistance ${f( exit )}; uncorrected ${f( plain )}; C at the box centre ${f( centre )}` );
 
 		if ( corrected.mismatches.length ) console.log( 'correctDirection mismatches [origin, direction, GPU, reference]:', JSON.stringify( corrected.mismatches ) );
 		expect( corrected.samples ).toBe( 4096 );
-		expect( corrected.fallbacks, 'the outside samples take the fallback' ).toBeGreaterThan( 200 );
+		expect( corrected.outside, 'samples outside the box, where the correction continues' ).toBeGreaterThan( 200 );
 		// Every sample, the wall-grazing and axis-aligned ones included.
 		expect( corrected.matched ).toBe( corrected.samples );
 		expect( exit.matched ).toBe( exit.samples );
-		// Negative controls, judged by the same measure: only the fallback samples agree.
+		// Negative controls, judged by the same measure.
 		expect( plain.fraction ).toBeLessThan( 0.2 );
 		expect( centre.fraction ).toBeLessThan( 0.2 );
 

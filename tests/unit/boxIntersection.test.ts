@@ -78,10 +78,48 @@ describe( 'corrected direction', () => {
 
 	} );
 
-	it( 'falls back to the uncorrected direction outside the box', () => {
+	it( 'outside the box, points to where the ray leaves the far side, or to the origin when it heads away', () => {
 
-		const dir = new Vector3( 0, 1, 0 );
-		expect( correctDirection( box, probe, new Vector3( 11, 2, 4 ), dir ).toArray() ).toEqual( [ 0, 1, 0 ] );
+		// From x = 11 back into the box along -x: it crosses the box and leaves at x = 0.
+		expect( correctDirection( box, probe, new Vector3( 11, 2, 4 ), new Vector3( - 1, 0, 0 ) ).toArray() ).toEqual( [ - 2, 1, 1 ] );
+		// Heading away from the box: t = 0, the origin itself, not the uncorrected direction.
+		expect( correctDirection( box, probe, new Vector3( 11, 2, 4 ), new Vector3( 0, 1, 0 ) ).toArray() ).toEqual( [ 9, 1, 1 ] );
+
+	} );
+
+	it( 'is continuous through every face of the box (no jump where the origin leaves it)', () => {
+
+		let seed = 11;
+		const random = () => ( seed = ( seed * 16807 ) % 2147483647 ) / 2147483647;
+		const size = max.clone().sub( min );
+		const step = 5e-3; // beyond the containment tolerance (1e-4 of the diagonal), which the old rule kept inside
+		for ( let n = 0; n < 300; n ++ ) {
+
+			// A point on a random face, a random direction, and the origin just inside and just outside that face.
+			const axis = n % 3, side = n % 2;
+			const onFace = new Vector3( random(), random(), random() ).multiply( size ).add( min );
+			onFace.setComponent( axis, side ? max.getComponent( axis ) : min.getComponent( axis ) );
+			const outward = new Vector3().setComponent( axis, side ? 1 : - 1 );
+			const dir = new Vector3();
+			do dir.set( random() - 0.5, random() - 0.5, random() - 0.5 ).normalize();
+			while ( Math.min( Math.abs( dir.x ), Math.abs( dir.y ), Math.abs( dir.z ) ) < 0.05 ); // slope below 21
+			const inside = correctDirection( box, probe, onFace.clone().addScaledVector( outward, - step ), dir );
+			const outside = correctDirection( box, probe, onFace.clone().addScaledVector( outward, step ), dir );
+			// P = X + t·dir with t = (plane − X_k) / dir_k on the exit axis k: moving X by δ moves P
+			// by at most δ·(1 + 1/|dir_k|). The old fallback (dir itself outside) jumped by ~|C→P|.
+			const slope = 1 + 1 / Math.min( Math.abs( dir.x ), Math.abs( dir.y ), Math.abs( dir.z ) );
+			expect( inside.distanceTo( outside ) ).toBeLessThanOrEqual( 2 * step * slope + 1e-9 );
+			expect( inside.distanceTo( dir ) ).toBeGreaterThan( 2 * step * slope ); // the old jump fails the bound
+
+		}
+
+	} );
+
+	it( 'falls back to the uncorrected direction only where C is the exit point', () => {
+
+		const onWall = uniformsFor( min, max, new Matrix4(), new Vector3( 10, 1, 3 ) );
+		const dir = new Vector3( 1, 0, 0 );
+		expect( correctDirection( onWall, onWall.position, new Vector3( 5, 1, 3 ), dir ).toArray() ).toEqual( [ 1, 0, 0 ] );
 
 	} );
 

@@ -4,7 +4,7 @@
 import { Box3, DataTexture, FloatType, Matrix4, NearestFilter, Quaternion, RGBAFormat, Vector3 } from 'three';
 import { MeshBasicNodeMaterial, QuadMesh, RenderTarget, WebGPURenderer } from 'three/webgpu';
 import { screenUV, texture, uniform, vec3, vec4 } from 'three/tsl';
-import { LocalCubemapUniforms, correctDirection, correctDirectionNode, localCubemapExitDistance, localCubemapProbeNodes, boxExitDistance } from 'three-local-cubemap/webgpu';
+import { LocalCubemapUniforms, boxContains, correctDirection, correctDirectionNode, localCubemapExitDistance, localCubemapProbeNodes, boxExitDistance } from 'three-local-cubemap/webgpu';
 
 export type BoxNodeVariant = 'correctDirection' | 'exitDistance' | 'uncorrected' | 'centreTied';
 
@@ -17,8 +17,8 @@ export interface BoxNodeResult {
 	maxError: number;
 	/** The first few mismatches: origin, direction, GPU answer, reference (diagnostics for the log). */
 	mismatches: number[][][];
-	/** Samples where the reference fell back to the uncorrected direction (outside the box). */
-	fallbacks: number;
+	/** Samples whose origin lies outside the box (the correction continues there: the far side, or the origin). */
+	outside: number;
 }
 
 declare global {
@@ -73,7 +73,7 @@ window.runBoxNodes = async ( variant, oriented ) => {
 	const size = state.box.getSize( new Vector3() );
 	for ( let i = 0; i < COUNT; i ++ ) {
 
-		// 85 % inside, 5 % on a wall, 10 % outside (the fallback); some directions axis-aligned.
+		// 85 % inside, 5 % on a wall, 10 % outside; some directions axis-aligned.
 		const kind = random();
 		const local = new Vector3( random(), random(), random() ).multiply( size ).add( state.box.min );
 		if ( kind > 0.85 && kind <= 0.9 ) ( [ 'x', 'y', 'z' ] as const ).forEach( ( axis, k ) => {
@@ -118,7 +118,7 @@ window.runBoxNodes = async ( variant, oriented ) => {
 	renderer.setRenderTarget( null );
 	const pixels = await renderer.readRenderTargetPixelsAsync( target, 0, 0, SIZE, SIZE ) as Float32Array;
 
-	let matched = 0, maxError = 0, fallbacks = 0;
+	let matched = 0, maxError = 0, outside = 0;
 	const mismatches: number[][][] = [];
 	const seen = new Set<number>();
 	const o = new Vector3(), d = new Vector3(), expected = new Vector3();
@@ -130,7 +130,7 @@ window.runBoxNodes = async ( variant, oriented ) => {
 		d.fromArray( directions, i * 4 );
 		if ( variant === 'exitDistance' ) expected.set( boxExitDistance( uniforms, o, d ), 0, 0 );
 		else correctDirection( uniforms, uniforms.position, o, d, expected );
-		if ( variant !== 'exitDistance' && expected.equals( d ) ) fallbacks ++;
+		if ( ! boxContains( uniforms, o ) ) outside ++;
 		const got = new Vector3( pixels[ p * 4 ], pixels[ p * 4 + 1 ], pixels[ p * 4 + 2 ] );
 		const error = got.distanceTo( expected ) / Math.max( 1, expected.length() );
 		maxError = Math.max( maxError, Number.isFinite( error ) ? error : Infinity );
@@ -144,7 +144,7 @@ window.runBoxNodes = async ( variant, oriented ) => {
 	material.dispose();
 	originTexture.dispose();
 	directionTexture.dispose();
-	return { samples: COUNT, matched, fraction: matched / COUNT, maxError, fallbacks, mismatches };
+	return { samples: COUNT, matched, fraction: matched / COUNT, maxError, outside, mismatches };
 
 };
 
