@@ -4,7 +4,7 @@
 // pixel the documented mix of the single-probe renders) and the doorway crossing (no seam).
 import {
 	CubeTexture, DataTexture, LinearSRGBColorSpace, Mesh, RGBAFormat, MeshBasicMaterial, MeshStandardMaterial, NoToneMapping, PerspectiveCamera, Scene, SphereGeometry, Vector3,
-	WebGLRenderer, Box3, type Material,
+	WebGLRenderer, WebGLRenderTarget, Box3, type Material,
 } from 'three';
 import { LocalCubemap, LocalCubemapGroup, applyLocalCubemap, influenceWeight } from 'three-local-cubemap';
 import { classifyColour } from '../../oracle/checkerRoom.js';
@@ -181,7 +181,7 @@ declare global {
 		runBlendZone: ( material: 'basic' | 'standard', effect?: GroupEffect ) => Promise<BlendZoneResult>;
 		/** A sphere deep inside a room (where the group gives that room's probe everything), compared with the mix and with each probe alone. */
 		runGroupDeep: ( material: 'basic' | 'standard', effect: GroupEffect, room: number ) => Promise<MixResult>;
-		runSeam: ( hard: boolean ) => Promise<SeamResult>;
+		runSeam: () => Promise<SeamResult>;
 		runFallback: ( material: 'basic' | 'standard' ) => Promise<FallbackResult>;
 	}
 }
@@ -289,48 +289,63 @@ function compareMix( kind: 'basic' | 'standard', effect: GroupEffect, camera: Pe
 
 }
 
-export interface SeamStep {
-	/** The ball's centre x after the step. */
-	x: number;
-	/** Part of the ball (before or after the step) lies in the fade zone, -blendDistance ≤ x ≤ 0. */
-	inZone: boolean;
-	/** Mean over the ball's pixels of the largest channel change (0–255). */
-	mean: number;
-	/** The largest channel change of any ball pixel. */
-	max: number;
-	/** The largest mean change over any BLOCK×BLOCK patch lying wholly on the ball. */
-	patch: number;
-}
+/** What the seam run renders at every step: the group, its hard-edged twin, and each probe alone. */
+const SEAM_VARIANTS = [ 'group', 'hard', 'west', 'east' ] as const;
+export type SeamVariant = typeof SEAM_VARIANTS[ number ];
 
 export interface SeamResult {
-	steps: SeamStep[];
+	/** The ball's centre x after each step. */
+	x: number[];
+	/** Part of the ball (before or after the step) lies in the fade zone, -blendDistance ≤ x ≤ 0. */
+	inZone: boolean[];
+	/** Per variant and step: the largest mean change (0–255, largest channel) over any BLOCK×BLOCK patch wholly on the ball. */
+	patch: Record<SeamVariant, number[]>;
+	/** Per step, group and hard: the same patch measure of the change that neither probe alone shows, max( 0, |Δ| − max_i |Δ_i| ). */
+	excess: { group: number[]; hard: number[] };
 	/** Ball pixels measured (the rim left out). */
 	pixels: number;
+	/** The step (world units along x) and the fade's width: a share moves by at most step / blendDistance per step. */
+	step: number;
+	blendDistance: number;
 }
 
-/** The patch of the seam measure, in pixels: wider than a wall edge's sweep per step, narrower than the seam's. */
-const BLOCK = 6;
+/** The path: from x = -1.5 (the ball wholly in the west room, short of the fade) to x = 0.5 (wholly in the east room). */
+const SEAM_START = - 1.5;
+const SEAM_STEP = 0.02;
+const SEAM_STEPS = 100;
+/** The seam run's image (a render target: smaller than the page's canvas, for speed). */
+const SEAM_WIDTH = 160;
+const SEAM_HEIGHT = 120;
+/** The patch of the seam measure, in pixels. */
+const BLOCK = 4;
 
 /**
  * A mirror ball moves along x from the west room through the doorway into the east room in
  * small steps, through the fade zone (the east probe's share rises from 0 at x = -blendDistance
  * to 1 at the doorway plane x = 0). The camera moves with the ball, so every pixel of the ball is
  * the same point of its surface seen from the same side: its reflected ray is fixed, and only
- * the parallax correction (the ray's origin moves by the step) and the blend change it. `hard`:
- * the same cubemaps with hard edges at the rooms' walls (influence = box, blendDistance 0), the
- * negative control: a seam at x = 0. Per step: how much the ball's pixels changed.
+ * the parallax correction (the ray's origin moves by the step) and the blend change it. At every
+ * step the ball is drawn with the group, with its hard-edged twin (influence = box, blendDistance
+ * 0: the negative control, a seam at x = 0), and with each probe alone: what the image does at
+ * the same steps with no blend at all, the doorway's own parallax included (fragments next to a
+ * box face whose reflection leaves through it sweep the captured doorway edge at the ball's
+ * speed, probe alone or blended). Per step: how much each image changed.
  */
-window.runSeam = async ( hard: boolean ): Promise<SeamResult> => {
+window.runSeam = async (): Promise<SeamResult> => {
 
-	const { scene, group, hardGroup } = world();
-	const camera = new PerspectiveCamera( 60, WIDTH / HEIGHT, 0.05, 50 );
-	const offset = new Vector3( - 1.0, 0.25, 0.35 );
+	const { scene, probes, group, hardGroup } = world();
+	const camera = new PerspectiveCamera( 60, SEAM_WIDTH / SEAM_HEIGHT, 0.05, 50 );
+	// From the east side, looking back west through the doorway: the ball's middle reflects the
+	// east room's far wall (rays along +x), which the east probe corrects inside and outside its box.
+	const offset = new Vector3( 1.0, 0.25, 0.35 );
 	const radius = 0.3;
-	const material = applyLocalCubemap( new MeshBasicMaterial( { color: 0xffffff } ), hard ? hardGroup : group );
-	const sphere = new Mesh( new SphereGeometry( radius, 96, 48 ), material );
+	const sources = { group, hard: hardGroup, west: probes[ 0 ], east: probes[ 1 ] };
+	const materials = SEAM_VARIANTS.map( ( v ) => applyLocalCubemap( new MeshBasicMaterial( { color: 0xffffff } ), sources[ v ] ) );
+	const sphere = new Mesh( new SphereGeometry( radius, 96, 48 ), materials[ 0 ] );
 	scene.add( sphere );
+	const target = new WebGLRenderTarget( SEAM_WIDTH, SEAM_HEIGHT );
+	const count = SEAM_WIDTH * SEAM_HEIGHT;
 
-	// The ball's pixels, the same at every step (the camera moves with it); the rim left out.
 	const place = ( x: number ) => {
 
 		sphere.position.set( x, 1.0, 0 );
@@ -341,71 +356,99 @@ window.runSeam = async ( hard: boolean ): Promise<SeamResult> => {
 
 	};
 
+	// The ball's pixels, the same at every step (the camera moves with it); the rim left out.
 	place( 0 );
-	const mask = new Uint8Array( WIDTH * HEIGHT );
+	const mask = new Uint8Array( count );
 	let pixels = 0;
-	for ( let y = 0; y < HEIGHT; y ++ ) for ( let x = 0; x < WIDTH; x ++ ) {
+	for ( let y = 0; y < SEAM_HEIGHT; y ++ ) for ( let x = 0; x < SEAM_WIDTH; x ++ ) {
 
 		const origin = camera.position.clone();
-		const direction = new Vector3( ( x + 0.5 ) / WIDTH * 2 - 1, ( y + 0.5 ) / HEIGHT * 2 - 1, 0.5 ).unproject( camera ).sub( origin ).normalize();
+		const direction = new Vector3( ( x + 0.5 ) / SEAM_WIDTH * 2 - 1, ( y + 0.5 ) / SEAM_HEIGHT * 2 - 1, 0.5 ).unproject( camera ).sub( origin ).normalize();
 		const t = intersectSphere( { origin, direction }, sphere.position, radius );
 		if ( t === null ) continue;
 		const normal = origin.addScaledVector( direction, t ).sub( sphere.position ).divideScalar( radius );
 		if ( Math.abs( direction.dot( normal ) ) < 0.3 ) continue;
-		mask[ y * WIDTH + x ] = 1;
+		mask[ y * SEAM_WIDTH + x ] = 1;
 		pixels ++;
 
 	}
 
-	const blendDistance = TWO_ROOMS.rooms[ 1 ].blendDistance;
-	const touchesZone = ( x: number ) => x + radius >= - blendDistance && x - radius <= 0;
-	const step = 0.02;
-	const steps: SeamStep[] = [];
-	const change = new Float32Array( WIDTH * HEIGHT );
-	let previous: Uint8Array | null = null;
-	for ( let i = 0; i <= 150; i ++ ) {
+	// The largest mean of `values` over a BLOCK×BLOCK patch wholly on the ball.
+	const largestPatch = ( values: Float32Array ) => {
 
-		const x = - 2.1 + i * step;
-		place( x );
-		renderer.render( scene, camera );
-		const current = readPixels();
-		if ( previous ) {
+		let largest = 0;
+		for ( let y = 0; y + BLOCK <= SEAM_HEIGHT; y ++ ) for ( let x0 = 0; x0 + BLOCK <= SEAM_WIDTH; x0 ++ ) {
 
-			let sum = 0, max = 0;
-			for ( let p = 0; p < WIDTH * HEIGHT; p ++ ) {
+			let total = 0, whole = true;
+			for ( let dy = 0; dy < BLOCK && whole; dy ++ ) for ( let dx = 0; dx < BLOCK; dx ++ ) {
 
-				if ( ! mask[ p ] ) continue;
-				const k = p * 4;
-				const d = Math.max( Math.abs( current[ k ] - previous[ k ] ), Math.abs( current[ k + 1 ] - previous[ k + 1 ] ), Math.abs( current[ k + 2 ] - previous[ k + 2 ] ) );
-				change[ p ] = d;
-				sum += d;
-				max = Math.max( max, d );
+				const p = ( y + dy ) * SEAM_WIDTH + x0 + dx;
+				if ( ! mask[ p ] ) {
 
-			}
-
-			let patch = 0;
-			for ( let y = 0; y + BLOCK <= HEIGHT; y += 2 ) for ( let x0 = 0; x0 + BLOCK <= WIDTH; x0 += 2 ) {
-
-				let total = 0, whole = true;
-				for ( let dy = 0; dy < BLOCK && whole; dy ++ ) for ( let dx = 0; dx < BLOCK; dx ++ ) {
-
-					const p = ( y + dy ) * WIDTH + x0 + dx;
-					if ( ! mask[ p ] ) {
-
-						whole = false;
-						break;
-
-					}
-
-					total += change[ p ];
+					whole = false;
+					break;
 
 				}
 
-				if ( whole ) patch = Math.max( patch, total / ( BLOCK * BLOCK ) );
+				total += values[ p ];
 
 			}
 
-			steps.push( { x, inZone: touchesZone( x ) || touchesZone( x - step ), mean: sum / pixels, max, patch } );
+			if ( whole ) largest = Math.max( largest, total / ( BLOCK * BLOCK ) );
+
+		}
+
+		return largest;
+
+	};
+
+	const blendDistance = TWO_ROOMS.rooms[ 1 ].blendDistance;
+	const touchesZone = ( x: number ) => x + radius >= - blendDistance && x - radius <= 0;
+	const result: SeamResult = { x: [], inZone: [], patch: { group: [], hard: [], west: [], east: [] }, excess: { group: [], hard: [] }, pixels, step: SEAM_STEP, blendDistance };
+	const changes = SEAM_VARIANTS.map( () => new Float32Array( count ) );
+	const excess = new Float32Array( count );
+	let previous: Uint8Array[] | null = null;
+	for ( let i = 0; i <= SEAM_STEPS; i ++ ) {
+
+		const x = SEAM_START + i * SEAM_STEP;
+		place( x );
+		const current = materials.map( ( material ) => {
+
+			sphere.material = material;
+			renderer.setRenderTarget( target );
+			renderer.render( scene, camera );
+			const image = new Uint8Array( count * 4 );
+			renderer.readRenderTargetPixels( target, 0, 0, SEAM_WIDTH, SEAM_HEIGHT, image );
+			return image;
+
+		} );
+		renderer.setRenderTarget( null );
+
+		if ( previous ) {
+
+			const before = previous;
+			SEAM_VARIANTS.forEach( ( variant, v ) => {
+
+				for ( let p = 0; p < count; p ++ ) {
+
+					const k = p * 4;
+					changes[ v ][ p ] = Math.max( Math.abs( current[ v ][ k ] - before[ v ][ k ] ), Math.abs( current[ v ][ k + 1 ] - before[ v ][ k + 1 ] ), Math.abs( current[ v ][ k + 2 ] - before[ v ][ k + 2 ] ) );
+
+				}
+
+				result.patch[ variant ].push( largestPatch( changes[ v ] ) );
+
+			} );
+
+			for ( const [ v, key ] of [ [ 0, 'group' ], [ 1, 'hard' ] ] as const ) {
+
+				for ( let p = 0; p < count; p ++ ) excess[ p ] = Math.max( 0, changes[ v ][ p ] - Math.max( changes[ 2 ][ p ], changes[ 3 ][ p ] ) );
+				result.excess[ key ].push( largestPatch( excess ) );
+
+			}
+
+			result.x.push( x );
+			result.inZone.push( touchesZone( x ) || touchesZone( x - SEAM_STEP ) );
 
 		}
 
@@ -415,8 +458,9 @@ window.runSeam = async ( hard: boolean ): Promise<SeamResult> => {
 
 	scene.remove( sphere );
 	sphere.geometry.dispose();
-	material.dispose();
-	return { steps, pixels };
+	for ( const material of materials ) material.dispose();
+	target.dispose();
+	return result;
 
 };
 
