@@ -1,7 +1,7 @@
-// The group blend rule on the GPU equals its TypeScript twin, point for point.
+// The group blend rule and the box correction on the GPU equal their TypeScript twins, point for point.
 import { expect, test } from '@playwright/test';
 import { watchPage } from './support/page.js';
-import type { WeightsResult } from './pages/probe-weights.js';
+import type { CorrectionResult, WeightsResult } from './pages/probe-weights.js';
 
 test( 'the group GLSL computes the same weights, shares and fallback as src/probe/probeWeights.ts', async ( { page } ) => {
 
@@ -18,5 +18,20 @@ test( 'the group GLSL computes the same weights, shares and fallback as src/prob
 	expect( result.maxFallbackError ).toBeLessThan( 1e-4 );
 	// Negative control: the same comparison rejects the shares of another blend order.
 	expect( result.reversedOrderError ).toBeGreaterThan( 0.1 );
+
+} );
+
+test( 'the GLSL box correction equals src/probe/boxIntersection.ts just inside and just outside the box faces (no jump there)', async ( { page } ) => {
+
+	const problems = await watchPage( page );
+	await page.goto( '/tests/browser/pages/probe-weights.html' );
+	await page.waitForFunction( () => typeof window.runBoxCorrection === 'function' );
+	const result = await page.evaluate( () => window.runBoxCorrection() ) as CorrectionResult;
+	console.log( `box correction: ${result.matched} of ${result.samples} match the TypeScript (${result.outside} outside the box); outside samples on the old rule (uncorrected outside): ${result.outsideMatchingOldRule}` );
+	expect( problems.errors ).toEqual( [] );
+	expect( result.outside ).toBeGreaterThan( 0.4 * result.samples );
+	expect( result.matched ).toBeGreaterThanOrEqual( 0.999 * result.samples );
+	// Negative control: the old rule (the uncorrected direction outside the box, a jump at every face) is not what the GPU does.
+	expect( result.outsideMatchingOldRule ).toBeLessThan( 0.01 * result.outside );
 
 } );

@@ -1,13 +1,18 @@
 // Pins the group GLSL (shaders/localcubemap_group_pars_fragment.glsl) to its TypeScript twin
 // (src/probe/probeWeights.ts): the shader evaluates the weights and shares of four influence
 // boxes at a few thousand points, one point per texel of a float target, and the page compares
-// them with the TypeScript at the same points.
+// them with the TypeScript at the same points. Also the box correction
+// (shaders/localcubemap_pars_fragment.glsl against src/probe/boxIntersection.ts) for rays whose
+// origin lies just inside or just outside a box face, where the correction must not jump.
 import {
 	BufferGeometry, DataTexture, FloatType, Float32BufferAttribute, GLSL3, Matrix4, Mesh, NearestFilter, OrthographicCamera,
-	RGBAFormat, Scene, ShaderMaterial, Vector3, WebGLRenderTarget, WebGLRenderer,
+	Quaternion, RGBAFormat, Scene, ShaderMaterial, Vector3, WebGLRenderTarget, WebGLRenderer, Box3,
 } from 'three';
 import groupParsFragment from '../../../shaders/localcubemap_group_pars_fragment.glsl?raw';
+import localCubemapParsFragment from '../../../shaders/localcubemap_pars_fragment.glsl?raw';
 import { influenceWeight, sharesAt, type InfluenceVolume } from '../../../src/probe/probeWeights.js';
+import { boxContains, correctDirection } from '../../../src/probe/boxIntersection.js';
+import { LocalCubemapUniforms } from '../../../src/probe/LocalCubemapUniforms.js';
 
 export interface WeightsResult {
 	points: number;
@@ -21,8 +26,18 @@ export interface WeightsResult {
 	blendedPoints: number;
 }
 
+export interface CorrectionResult {
+	samples: number;
+	/** Samples whose origin lies outside the box (just beyond a face). */
+	outside: number;
+	/** Samples where the GPU's direction lies within 1e-3 · max( 1, |reference| ) of boxIntersection.ts's. */
+	matched: number;
+	/** Outside samples where the GPU's answer equals the old rule's (the uncorrected direction outside the box): the negative control. */
+	outsideMatchingOldRule: number;
+}
+
 declare global {
-	interface Window { runProbeWeights: () => WeightsResult }
+	interface Window { runProbeWeights: () => WeightsResult; runBoxCorrection: () => CorrectionResult }
 }
 
 const SIZE = 64; // SIZE² points
@@ -158,6 +173,103 @@ window.runProbeWeights = (): WeightsResult => {
 	geometry.dispose();
 	pointTexture.dispose();
 	return { points: count, maxWeightError, maxShareError, maxFallbackError, reversedOrderError, blendedPoints };
+
+};
+
+/** A full-screen pass of `fragmentShader` over a SIZE² float target, read back. */
+function renderPass( material: ShaderMaterial ): Float32Array {
+
+	const geometry = new BufferGeometry();
+	geometry.setAttribute( 'position', new Float32BufferAttribute( [ - 1, - 1, 0, 3, - 1, 0, - 1, 3, 0 ], 3 ) );
+	const quad = new Mesh( geometry, material );
+	quad.frustumCulled = false;
+	const scene = new Scene().add( quad );
+	const target = new WebGLRenderTarget( SIZE, SIZE, { type: FloatType, format: RGBAFormat, depthBuffer: false } );
+	renderer.setRenderTarget( target );
+	renderer.render( scene, new OrthographicCamera() );
+	renderer.setRenderTarget( null );
+	const out = new Float32Array( SIZE * SIZE * 4 );
+	renderer.readRenderTargetPixels( target, 0, 0, SIZE, SIZE, out );
+	target.dispose();
+	geometry.dispose();
+	return out;
+
+}
+
+function floatTexture( data: Float32Array ): DataTexture {
+
+	const texture = new DataTexture( data, SIZE, SIZE, RGBAFormat, FloatType );
+	texture.minFilter = texture.magFilter = NearestFilter;
+	texture.needsUpdate = true;
+	return texture;
+
+}
+
+window.runBoxCorrection = (): CorrectionResult => {
+
+	// An oriented, unevenly scaled box with C off its centre; corners exact in float32.
+	const boxMatrix = new Matrix4().compose( new Vector3( 0.7, 1.1, - 0.4 ), new Quaternion().setFromAxisAngle( new Vector3( 0.2, 1, 0.3 ).normalize(), 0.5 ), new Vector3( 1.1, 0.9, 1.2 ) );
+	const box = new Box3( new Vector3( - 2, - 1.25, - 1.5 ), new Vector3( 2.5, 1.5, 1.75 ) );
+	const uniforms = new LocalCubemapUniforms().updateFrom( { position: new Vector3( 0.6, - 0.3, 0.4 ).applyMatrix4( boxMatrix ), box, boxMatrix } );
+	const size = box.getSize( new Vector3() );
+	const count = SIZE * SIZE;
+	const origins = new Float32Array( count * 4 ), directions = new Float32Array( count * 4 );
+	for ( let i = 0; i < count; i ++ ) {
+
+		// A point of a face, moved 1–5 % of the box's size inwards or outwards along the face's axis.
+		const local = new Vector3( random(), random(), random() ).multiply( size ).add( box.min );
+		const axis = i % 3, high = ( i >> 2 ) % 2 === 1, outwards = i % 2 === 0;
+		const offset = ( 0.01 + 0.04 * random() ) * size.getComponent( axis ) * ( high === outwards ? 1 : - 1 );
+		local.setComponent( axis, ( high ? box.max : box.min ).getComponent( axis ) + offset );
+		const origin = local.applyMatrix4( boxMatrix );
+		const direction = new Vector3( random() - 0.5, random() - 0.5, random() - 0.5 ).normalize();
+		origins.set( [ origin.x, origin.y, origin.z, 1 ], i * 4 );
+		directions.set( [ direction.x, direction.y, direction.z, 0 ], i * 4 );
+
+	}
+
+	const originTexture = floatTexture( origins ), directionTexture = floatTexture( directions );
+	const material = new ShaderMaterial( {
+		glslVersion: GLSL3,
+		defines: { USE_LOCAL_CUBEMAP: '' },
+		uniforms: { origins: { value: originTexture }, directions: { value: directionTexture }, localCubemap: { value: uniforms } },
+		vertexShader: 'out vec3 vLocalCubemapWorldPosition; void main() { vLocalCubemapWorldPosition = vec3( 0.0 ); gl_Position = vec4( position.xy, 0.0, 1.0 ); }',
+		fragmentShader: `
+			precision highp float;
+			uniform highp sampler2D origins;
+			uniform highp sampler2D directions;
+			out highp vec4 result;
+			${localCubemapParsFragment}
+			void main() {
+				ivec2 texel = ivec2( gl_FragCoord.xy );
+				result = vec4( localCubemapCorrectDirection( texelFetch( origins, texel, 0 ).xyz, texelFetch( directions, texel, 0 ).xyz ), 1.0 );
+			}
+		`,
+	} );
+	const gpu = renderPass( material );
+
+	let outside = 0, matched = 0, outsideMatchingOldRule = 0;
+	const o = new Vector3(), d = new Vector3(), expected = new Vector3(), got = new Vector3();
+	for ( let i = 0; i < count; i ++ ) {
+
+		o.fromArray( origins, i * 4 );
+		d.fromArray( directions, i * 4 );
+		got.fromArray( gpu, i * 4 );
+		correctDirection( uniforms, uniforms.position, o, d, expected );
+		if ( got.distanceTo( expected ) <= 1e-3 * Math.max( 1, expected.length() ) ) matched ++;
+		if ( ! boxContains( uniforms, o ) ) {
+
+			outside ++;
+			if ( got.distanceTo( d ) <= 1e-3 ) outsideMatchingOldRule ++;
+
+		}
+
+	}
+
+	material.dispose();
+	originTexture.dispose();
+	directionTexture.dispose();
+	return { samples: count, outside, matched, outsideMatchingOldRule };
 
 };
 
