@@ -196,7 +196,7 @@ function renderPass( material: ShaderMaterial ): Float32Array {
 
 }
 
-function floatTexture( data: Float32Array ): DataTexture {
+function floatTexture( data: Float32Array<ArrayBuffer> ): DataTexture {
 
 	const texture = new DataTexture( data, SIZE, SIZE, RGBAFormat, FloatType );
 	texture.minFilter = texture.magFilter = NearestFilter;
