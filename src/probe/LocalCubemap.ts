@@ -8,10 +8,10 @@ import { bakeCubeFaces, type BakedFile } from './probeBake.js';
 import { fetchProbeFile, loadCubeFaces, prefilter } from './probeFetch.js';
 import { faceFileNames, parseProbeJSON, probeJSON, type LocalCubemapJSON, type ParsedProbe } from './probeFile.js';
 import { ProbeCapture } from './capture.js';
-import { checkCaptureMemory, resolveCaptureOptions, resolveProbeShape, resolveResolution, updateProbeShape } from './probeOptions.js';
+import { GROUP_MEMBER_OPTION_KEYS, PROBE_OPTION_KEYS, checkCaptureMemory, checkGroupMember, resolveCaptureOptions, resolveGroupMember, resolveProbeShape, resolveResolution, updateProbeShape } from './probeOptions.js';
 import { cubeFlipX } from '../utils/cubeFlipX.js';
 import { maxMipLevel } from '../utils/mipmaps.js';
-import { assertKnownKeys, assertValidBox, describeValue, fail } from '../utils/validation.js';
+import { assertKnownKeys, describeValue, fail } from '../utils/validation.js';
 
 export interface LocalCubemapOptions {
 	/** C: where the cubemap is (or was) baked, in world space. Must lie inside the box. */
@@ -84,7 +84,7 @@ export interface LocalCubemapShadowUniforms {
 }
 
 const WHERE = 'LocalCubemap';
-const OPTION_KEYS = [ 'position', 'box', 'boxMatrix', 'resolution', 'type', 'texture', 'near', 'far', 'influence', 'blendDistance', 'priority' ] as const;
+const OPTION_KEYS = [ ...PROBE_OPTION_KEYS, ...GROUP_MEMBER_OPTION_KEYS ] as const;
 
 function isCubeRenderTarget( value: unknown ): value is WebGLCubeRenderTarget {
 
@@ -169,10 +169,10 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 		this.boxMatrix = shape.boxMatrix;
 		this.near = shape.near;
 		this.far = shape.far;
-		if ( options.influence !== undefined ) assertValidBox( WHERE, options.influence, 'influence' );
-		this.influence = options.influence ? options.influence.clone() : null;
-		this.blendDistance = options.blendDistance ?? 0;
-		this.priority = options.priority ?? 0;
+		const member = resolveGroupMember( WHERE, options );
+		this.influence = member.influence;
+		this.blendDistance = member.blendDistance;
+		this.priority = member.priority;
 
 		const texture = options.texture;
 		if ( texture !== undefined ) {
@@ -259,15 +259,7 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 	/** Validates the probe's state and refreshes the uniforms. Call after changing position, box or boxMatrix. */
 	update(): this {
 
-		if ( this.influence !== null ) assertValidBox( WHERE, this.influence, 'influence' );
-		if ( typeof this.blendDistance !== 'number' || ! ( this.blendDistance >= 0 ) || ! Number.isFinite( this.blendDistance ) ) {
-
-			fail( WHERE, `blendDistance must be a finite number >= 0, got ${describeValue( this.blendDistance )}` );
-
-		}
-
-		if ( typeof this.priority !== 'number' || ! Number.isFinite( this.priority ) ) fail( WHERE, `priority must be a finite number, got ${describeValue( this.priority )}` );
-
+		checkGroupMember( WHERE, this );
 		updateProbeShape( WHERE, this );
 		// Bound materials follow through the shared uniforms; a box turned from world-aligned to
 		// oriented (or back) also switches their shader path (they listen: one recompile).

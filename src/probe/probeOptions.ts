@@ -115,3 +115,37 @@ export function updateProbeShape( where: string, probe: { position: Vector3; box
 	}
 
 }
+
+/** The options of a probe's place in a LocalCubemapGroup (both entries). */
+export const GROUP_MEMBER_OPTION_KEYS = [ 'influence', 'blendDistance', 'priority' ] as const;
+
+/** A probe's place in a group: where it applies, its fade, its blend order. */
+export interface GroupMember {
+	influence: Box3 | null;
+	blendDistance: number;
+	priority: number;
+}
+
+/** The group options of a probe (the influence copied), validated. */
+export function resolveGroupMember( where: string, options: { influence?: Box3; blendDistance?: number; priority?: number } ): GroupMember {
+
+	if ( options.influence !== undefined ) assertValidBox( where, options.influence, 'influence' );
+	const member = { influence: options.influence ? options.influence.clone() : null, blendDistance: options.blendDistance ?? 0, priority: options.priority ?? 0 };
+	checkGroupMember( where, member );
+	return member;
+
+}
+
+/** Validates a probe's group state (at update(): the fields are the user's to change). */
+export function checkGroupMember( where: string, member: GroupMember ): void {
+
+	if ( member.influence !== null ) assertValidBox( where, member.influence, 'influence' );
+	if ( typeof member.blendDistance !== 'number' || ! ( member.blendDistance >= 0 ) || ! Number.isFinite( member.blendDistance ) ) {
+
+		fail( where, `blendDistance must be a finite number >= 0, got ${describeValue( member.blendDistance )}` );
+
+	}
+
+	if ( typeof member.priority !== 'number' || ! Number.isFinite( member.priority ) ) fail( where, `priority must be a finite number, got ${describeValue( member.priority )}` );
+
+}
