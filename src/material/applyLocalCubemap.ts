@@ -39,7 +39,7 @@ interface ResolvedOptions {
 /** The parts of a binding to a LocalCubemapGroup. */
 interface GroupBinding {
 	group: LocalCubemapGroup;
-	slots: GroupSlots;
+	slots: GroupSlots<LocalCubemap>;
 	onUpdate: () => void;
 	onDispose: () => void;
 }
@@ -194,7 +194,7 @@ export function applyLocalCubemap<T extends Material>( material: T, source: Loca
 
 	}
 
-	const slots = group ? new GroupSlots( group, material, kind === 'physical' ) : null;
+	const slots = group ? new GroupSlots<LocalCubemap>( group, material, kind === 'physical' ) : null;
 	const probe = group ? slots!.selection[ 0 ] : source as LocalCubemap;
 	const shadowed = resolved.shadows.length > 0;
 	if ( shadowed && kind === 'basic' ) {
@@ -301,7 +301,7 @@ export function applyLocalCubemap<T extends Material>( material: T, source: Loca
  * blend sits in, and PBR irradiance comes from that probe), and the group's events keep both
  * current.
  */
-function bindGroup( material: Material, group: LocalCubemapGroup, slots: GroupSlots ): GroupBinding {
+function bindGroup( material: Material, group: LocalCubemapGroup, slots: GroupSlots<LocalCubemap> ): GroupBinding {
 
 	const refreshEnvMap = () => {
 

@@ -1,6 +1,5 @@
-import { Box3, Matrix4, Vector3, type Material, type Object3D, type Texture, type WebGLRenderer } from 'three';
-import type { LocalCubemap } from '../probe/LocalCubemap.js';
-import type { LocalCubemapGroup } from '../probe/LocalCubemapGroup.js';
+import { Box3, Matrix4, Vector3, type Material, type Object3D, type Texture } from 'three';
+import type { GroupProbe, ProbeGroup } from '../probe/probeGroup.js';
 import { LocalCubemapUniforms } from '../probe/LocalCubemapUniforms.js';
 import { cubeFlipX } from '../utils/cubeFlipX.js';
 
@@ -13,6 +12,31 @@ interface InfluenceSlot {
 	insideTolerance: number;
 }
 
+/** What the slots read of a probe (either entry's LocalCubemap); the shadow slots only where the probe has shadows. */
+export interface SlotProbe extends GroupProbe {
+	readonly texture: Texture;
+	readonly environmentTexture: Texture | null;
+	readonly shadowUniforms?: {
+		localCubemapShadowMap: { value: Texture | null };
+		localCubemapShadowMaxLevel: { value: number };
+		localCubemapShadowFlipX: { value: number };
+	};
+}
+
+/** What the slots read of a group (either entry's LocalCubemapGroup). */
+export interface SlotGroup<P extends SlotProbe = SlotProbe> extends ProbeGroup<P> {
+	/** The fallback's radiance cube (pbr: its PMREM), or null without one. */
+	fallbackMap( renderer: never, pbr: boolean ): Texture | null;
+	/** What a slot samples while its probe's cubemap is the render target. */
+	readonly feedbackPlaceholder: Texture;
+}
+
+/** What the slots read of the renderer (WebGLRenderer; the WebGPU entry passes its own view). */
+export interface SlotRenderer {
+	info: { render: { frame: number } };
+	getRenderTarget(): { texture: Texture } | null;
+}
+
 const _bounds = new Box3();
 const _objectBounds = new Box3();
 
@@ -22,7 +46,7 @@ const _objectBounds = new Box3();
  * uniforms, see MaterialUniforms), refreshed in place: moving, adding or resizing probes changes
  * values, never the program, within the compiled maximum (`size`).
  */
-export class GroupSlots {
+export class GroupSlots<P extends SlotProbe = SlotProbe> {
 
 	readonly size: number;
 	readonly projections: LocalCubemapUniforms[];
@@ -37,12 +61,12 @@ export class GroupSlots {
 	fallback: Texture | null = null;
 	count = 0;
 	/** The selected probes, in blend order. */
-	readonly selection: LocalCubemap[] = [];
+	readonly selection: P[] = [];
 
 	private lastPass = - 1;
 	private warnedOverflow = false;
 
-	constructor( readonly group: LocalCubemapGroup, readonly material: Material, readonly pbr: boolean ) {
+	constructor( readonly group: SlotGroup<P>, readonly material: Material, readonly pbr: boolean ) {
 
 		this.size = group.maxProbesPerMaterial;
 		// Unused slots keep harmless values: an empty box, no share (count stops before them).
@@ -65,7 +89,7 @@ export class GroupSlots {
 	 * with this material, once per render pass) and fills the slots. While a probe's own cubemap
 	 * is the render target (its capture), its slot samples nothing instead: no feedback loop.
 	 */
-	beforeRender( renderer: WebGLRenderer, scene: Object3D ): void {
+	beforeRender( renderer: SlotRenderer, scene: Object3D ): void {
 
 		let bounds: Box3 | null = null;
 		if ( this.group.probes.length > this.size ) {
@@ -86,7 +110,7 @@ export class GroupSlots {
 
 		const target = renderer.getRenderTarget();
 		this.refresh( bounds, target ? target.texture : null );
-		this.fallback = this.group.fallbackMap( renderer, this.pbr ) ?? this.group.feedbackPlaceholder;
+		this.fallback = this.group.fallbackMap( renderer as never, this.pbr ) ?? this.group.feedbackPlaceholder;
 
 	}
 
@@ -153,6 +177,7 @@ export class GroupSlots {
 			this.flips[ i ] = map ? cubeFlipX( map ) : 1;
 			// During the probe's own capture its shadowTexture is already a stand-in (see capture.ts).
 			const shadow = probe.shadowUniforms;
+			if ( ! shadow ) continue;
 			const coverage = shadow.localCubemapShadowMap.value;
 			this.shadowMaps[ i ] = coverage && coverage === renderTargetTexture ? group.feedbackPlaceholder : coverage;
 			this.shadowMaxLevels[ i ] = shadow.localCubemapShadowMaxLevel.value;

@@ -5,7 +5,10 @@ import {
 } from 'three/webgpu';
 import { cubeTexture } from 'three/tsl';
 import { LocalCubemapUniforms } from '../probe/LocalCubemapUniforms.js';
-import { checkCaptureMemory, resolveCaptureOptions, resolveProbeShape, resolveResolution, updateProbeShape } from '../probe/probeOptions.js';
+import {
+	GROUP_MEMBER_OPTION_KEYS, PROBE_OPTION_KEYS, checkCaptureMemory, checkGroupMember, resolveCaptureOptions, resolveGroupMember, resolveProbeShape,
+	resolveResolution, updateProbeShape,
+} from '../probe/probeOptions.js';
 import { describeValue, fail } from '../utils/validation.js';
 import { NodeProbeCapture } from './capture.js';
 import { localCubemapProbeNodes, type LocalCubemapProbeNodes } from './probeNodes.js';
@@ -27,6 +30,12 @@ export interface LocalCubemapOptions {
 	/** Capture camera clip planes. Defaults 0.05 and 1000. */
 	near?: number;
 	far?: number;
+	/** Where the probe applies in a LocalCubemapGroup, in the same space as `box`. Default: the box. A probe alone ignores it. */
+	influence?: Box3;
+	/** In a group: the width of the fade inside the influence box (box-space units). Default 0: no fade. */
+	blendDistance?: number;
+	/** In a group: higher priorities blend over lower ones. Default 0. */
+	priority?: number;
 }
 
 export interface CaptureOptions {
@@ -44,6 +53,7 @@ export interface LocalCubemapEventMap {
 }
 
 const WHERE = 'LocalCubemap (webgpu)';
+const OPTION_KEYS = [ ...PROBE_OPTION_KEYS, ...GROUP_MEMBER_OPTION_KEYS ] as const;
 
 function isCubeRenderTarget( value: unknown ): value is CubeRenderTarget {
 
@@ -68,6 +78,12 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 	readonly boxMatrix: Matrix4;
 	readonly near: number;
 	readonly far: number;
+	/** In a group: where the probe applies (same space as box), or null for the box itself. Call update() after changing it. */
+	influence: Box3 | null;
+	/** In a group: the width of the fade inside the influence box. Call update() after changing it. */
+	blendDistance: number;
+	/** In a group: the blend order (higher first). Call update() after changing it. */
+	priority: number;
 
 	/** The probe's uniforms (the same class the WebGL entry's shaders read). */
 	readonly uniform: { value: LocalCubemapUniforms };
@@ -90,12 +106,16 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 		super();
 
 		assertWebGPURevision( WHERE );
-		const shape = resolveProbeShape( WHERE, options );
+		const shape = resolveProbeShape( WHERE, options, OPTION_KEYS );
 		this.position = shape.position;
 		this.box = shape.box;
 		this.boxMatrix = shape.boxMatrix;
 		this.near = shape.near;
 		this.far = shape.far;
+		const member = resolveGroupMember( WHERE, options );
+		this.influence = member.influence;
+		this.blendDistance = member.blendDistance;
+		this.priority = member.priority;
 
 		const texture = options.texture;
 		if ( texture !== undefined ) {
@@ -161,9 +181,10 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 
 	}
 
-	/** Validates the probe's state and refreshes the uniforms. Call after changing position, box or boxMatrix. */
+	/** Validates the probe's state and refreshes the uniforms. Call after changing position, box, boxMatrix or the group options. */
 	update(): this {
 
+		checkGroupMember( WHERE, this );
 		updateProbeShape( WHERE, this );
 		this.dispatchEvent( { type: 'update' } );
 		return this;

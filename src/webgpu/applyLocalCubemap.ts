@@ -1,7 +1,10 @@
 import type { Material, Node, Texture } from 'three/webgpu';
-import { Fn, dFdx, dFdy, float, int, length, log2, max, min, normalWorld, normalize, pmremTexture, positionWorld, reflectVector, textureSize } from 'three/tsl';
+import { Fn, float, int, normalWorld, pmremTexture, positionWorld, reflectVector, textureSize } from 'three/tsl';
 import { assertKnownKeys, describeValue, fail } from '../utils/validation.js';
 import type { LocalCubemap } from './LocalCubemap.js';
+import { bindGroup, boundGroup, isNodeLocalCubemapGroup, unbindGroup } from './group/bindGroup.js';
+import type { LocalCubemapGroup } from './group/LocalCubemapGroup.js';
+import { localCubemapMirrorLevel } from './mirrorLevel.js';
 import { correctDirectionNode } from './probeNodes.js';
 import { assertWebGPURevision } from './revision.js';
 
@@ -34,6 +37,8 @@ type EnvNoded = Material & { envNode: Node | null };
 const WHERE = 'applyLocalCubemap (webgpu)';
 const KNOWN_OPTIONS = [ 'reflections', 'shadows', 'refraction' ] as const;
 const bindings = new WeakMap<Material, Binding>();
+
+export { localCubemapMirrorLevel };
 
 function kindOf( material: Material ): Kind | null {
 
@@ -73,20 +78,6 @@ function pbrEnvironmentNode( probe: LocalCubemap, environment: Texture ): Node {
 
 }
 
-/**
- * The mip level of a mirror's lookup in a cubemap of `faceSize` texels (the WebGL chunk's
- * localCubemapSampleMirror): the GPU's own level follows the longer axis of the pixel's footprint
- * and blurs a curved mirror far more than the truth; the shorter axis keeps it sharp and still
- * filters where both axes minify. A face spans 2 units of tangent over its size.
- */
-export const localCubemapMirrorLevel = /*@__PURE__*/ Fn( ( [ direction, faceSize ]: [ Node<'vec3'>, Node<'float'> ] ) => {
-
-	const d = normalize( direction ).toConst();
-	const footprint = min( length( dFdx( d ) ), length( dFdy( d ) ) ).mul( 0.5 ).mul( faceSize );
-	return max( log2( max( footprint, 1e-8 ) ), 0.0 );
-
-} );
-
 /** The corrected lookup of Basic, Lambert and Phong node materials: the probe's cubemap along C → exit point, at the mirror's level. */
 function basicEnvironmentNode( probe: LocalCubemap ): Node {
 
@@ -112,7 +103,7 @@ function environmentFor( binding: Binding ): Node | null {
  * WebGPURenderer converts a material at each build, copying its properties, envNode included. The probe's moves are uniforms: no rebuild. A PBR
  * material bound before the probe's first capture gets its envNode at that capture (one build).
  */
-export function applyLocalCubemap<T extends Material>( material: T, probe: LocalCubemap, options: LocalCubemapMaterialOptions = {} ): T {
+export function applyLocalCubemap<T extends Material>( material: T, probe: LocalCubemap | LocalCubemapGroup, options: LocalCubemapMaterialOptions = {} ): T {
 
 	assertWebGPURevision( WHERE );
 	if ( ! material || ( material as Material ).isMaterial !== true ) fail( WHERE, `material must be a THREE.Material, got ${describeValue( material )}` );
@@ -123,10 +114,11 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 
 	}
 
-	if ( ! probe || ( probe as LocalCubemap ).isNodeLocalCubemap !== true ) {
+	const group = isNodeLocalCubemapGroup( probe ) ? probe : null;
+	if ( ! group && ( ! probe || ( probe as LocalCubemap ).isNodeLocalCubemap !== true ) ) {
 
-		const webgl = !! probe && ( probe as { isLocalCubemap?: boolean } ).isLocalCubemap === true;
-		fail( WHERE, webgl ? 'probe is a LocalCubemap of the main entry (WebGLRenderer); make it with LocalCubemap from three-local-cubemap/webgpu' : `probe must be a LocalCubemap, got ${describeValue( probe )}` );
+		const webgl = !! probe && ( ( probe as { isLocalCubemap?: boolean } ).isLocalCubemap === true || ( probe as { isLocalCubemapGroup?: boolean } ).isLocalCubemapGroup === true );
+		fail( WHERE, webgl ? 'probe is a LocalCubemap or LocalCubemapGroup of the main entry (WebGLRenderer); make it with the one of three-local-cubemap/webgpu' : `probe must be a LocalCubemap or a LocalCubemapGroup, got ${describeValue( probe )}` );
 
 	}
 
@@ -142,11 +134,18 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 
 	if ( options.refraction !== undefined && options.refraction !== null ) fail( WHERE, 'option refraction: refraction is not in the WebGPU entry yet; use the main entry (WebGLRenderer) for it' );
 
-	if ( bindings.has( material ) ) removeLocalCubemap( material );
+	removeLocalCubemap( material );
+	if ( group ) {
+
+		bindGroup( material, group, kind === 'physical', reflections );
+		return material;
+
+	}
+
 
 	const target = material as unknown as EnvNoded;
 	const binding: Binding = {
-		probe,
+		probe: probe as LocalCubemap,
 		kind,
 		reflections,
 		envNode: target.envNode,
@@ -184,11 +183,16 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 
 }
 
-/** Undoes applyLocalCubemap(): the material's envNode is what it was before. */
+/** Undoes applyLocalCubemap() (of a probe or a group): the material's envNode is what it was before. */
 export function removeLocalCubemap<T extends Material>( material: T ): T {
 
 	const binding = bindings.get( material );
-	if ( ! binding ) return material;
+	if ( ! binding ) {
+
+		unbindGroup( material );
+		return material;
+
+	}
 
 	const target = material as unknown as EnvNoded;
 	if ( binding.ownEnvNode ) target.envNode = binding.envNode;
@@ -202,9 +206,9 @@ export function removeLocalCubemap<T extends Material>( material: T ): T {
 
 }
 
-/** The probe a material is bound to, or null. */
-export function getLocalCubemap( material: Material ): LocalCubemap | null {
+/** The probe or group a material is bound to, or null. */
+export function getLocalCubemap( material: Material ): LocalCubemap | LocalCubemapGroup | null {
 
-	return bindings.get( material )?.probe ?? null;
+	return bindings.get( material )?.probe ?? boundGroup( material );
 
 }

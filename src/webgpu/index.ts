@@ -15,5 +15,10 @@ export type { LocalCubemapOptions, CaptureOptions, LocalCubemapEventMap } from '
 export { applyLocalCubemap, removeLocalCubemap, getLocalCubemap, localCubemapMirrorLevel } from './applyLocalCubemap.js';
 export type { LocalCubemapMaterialOptions } from './applyLocalCubemap.js';
 export { WEBGPU_MIN_REVISION } from './revision.js';
+export { LocalCubemapGroup, GroupNodes, localCubemapInfluenceWeight } from './group/index.js';
+export type { LocalCubemapGroupOptions } from './group/index.js';
+export { MAX_PROBES_PER_MATERIAL } from '../probe/probeGroup.js';
+export type { LocalCubemapGroupEventMap } from '../probe/probeGroup.js';
+export { blendShares, influenceWeight, sharesAt } from '../probe/probeWeights.js';
 export { StereoReflector, onEyeCameras, reflectionViewIndex, stereoReflectionColor, createStereoReflectionUniforms } from './xr/index.js';
 export type { StereoReflectorOptions, StereoReflectorInfo, StereoReflectionUniforms, StereoReflectorBlend, WebGPUEyeCamerasCallback } from './xr/index.js';

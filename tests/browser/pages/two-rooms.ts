@@ -7,10 +7,15 @@ import {
 	WebGLRenderer, Box3, type Material,
 } from 'three';
 import { LocalCubemap, LocalCubemapGroup, applyLocalCubemap, influenceWeight } from 'three-local-cubemap';
-import { classifyColour } from '../../oracle/checkerRoom.js';
-import { intersectSphere, reflect } from '../../oracle/raytrace.js';
-import { TWO_ROOMS, traceTwoRooms as traceOracle } from '../../oracle/twoRooms.js';
+import { intersectSphere } from '../../oracle/raytrace.js';
+import { TWO_ROOMS } from '../../oracle/twoRooms.js';
 import { buildTwoRoomWalls } from './twoRoomWalls.js';
+import {
+	BLEND_RADIUS, BLEND_SPHERE, blendZoneCamera as sharedBlendZoneCamera, forEachSpherePixel as sharedForEachSpherePixel, judgeMix, judgeTwoRooms,
+	roomCamera, type BlendZoneResult, type MixResult, type TwoRoomResult,
+} from './twoRoomsScene.js';
+
+export type { BlendZoneResult, MixResult, TwoRoomResult } from './twoRoomsScene.js';
 
 export interface TwoRoomVariant {
 	/** The room the mirror sphere (and the camera) is in. */
@@ -19,24 +24,13 @@ export interface TwoRoomVariant {
 	binding: 'own' | 'other' | 'group';
 }
 
-export interface TwoRoomResult {
-	considered: number;
-	matched: number;
-	fraction: number;
-	/** Sphere pixels left out because their reflection leaves the room through (or at the edge of) the doorway. */
-	throughDoor: number;
-}
-
 declare global {
 	interface Window { runTwoRooms: ( variant: TwoRoomVariant ) => Promise<TwoRoomResult> }
 }
 
 const WIDTH = 320;
 const HEIGHT = 240;
-/** Camera offsets from the sphere, inside each room. */
-const CAMERA_OFFSET = [ new Vector3( 1.7, 0.35, 1.9 ), new Vector3( - 1.6, 0.4, - 1.7 ) ];
-/** Doorway-outline margin (world units) within which the captured texel may be either side. */
-const DOOR_MARGIN = 0.15;
+const SIZE = { width: WIDTH, height: HEIGHT };
 
 const renderer = new WebGLRenderer( { antialias: false, preserveDrawingBuffer: true } );
 renderer.setPixelRatio( 1 );
@@ -100,79 +94,19 @@ window.runTwoRooms = async ( variant: TwoRoomVariant ): Promise<TwoRoomResult> =
 	sphere.position.copy( room.sphere );
 	scene.add( sphere );
 
-	const camera = new PerspectiveCamera( 50, WIDTH / HEIGHT, 0.05, 50 );
-	camera.position.copy( room.sphere ).add( CAMERA_OFFSET[ variant.room ] );
-	camera.lookAt( room.sphere );
-	camera.updateMatrixWorld();
-
+	const camera = roomCamera( variant.room, SIZE );
 	renderer.render( scene, camera );
-	const pixels = readPixels();
-
-	let considered = 0, matched = 0, throughDoor = 0;
-	for ( let y = 0; y < HEIGHT; y ++ ) for ( let x = 0; x < WIDTH; x ++ ) {
-
-		const through = new Vector3( ( x + 0.5 ) / WIDTH * 2 - 1, ( y + 0.5 ) / HEIGHT * 2 - 1, 0.5 ).unproject( camera );
-		const origin = camera.position.clone();
-		const direction = through.sub( origin ).normalize();
-		const t = intersectSphere( { origin, direction }, room.sphere, TWO_ROOMS.sphereRadius );
-		if ( t === null ) continue;
-
-		const hit = origin.clone().addScaledVector( direction, t );
-		const normal = hit.clone().sub( room.sphere ).divideScalar( TWO_ROOMS.sphereRadius );
-		if ( Math.abs( direction.dot( normal ) ) < 0.3 ) continue; // silhouette: leave out
-
-		const seen = traceLocal( hit, reflect( direction, normal ), variant.room );
-		if ( seen === null ) {
-
-			throughDoor ++;
-			continue;
-
-		}
-
-		if ( seen.cell.edge < 0.12 ) continue; // cell edges: leave out
-
-		const k = ( y * WIDTH + x ) * 4;
-		considered ++;
-		if ( classifyColour( pixels[ k ] / 255, pixels[ k + 1 ] / 255, pixels[ k + 2 ] / 255 ) === seen.colour ) matched ++;
-
-	}
+	const result = judgeTwoRooms( readPixels(), camera, variant.room, SIZE );
 
 	scene.remove( sphere );
 	sphere.geometry.dispose();
 	material.dispose();
-
-	return { considered, matched, fraction: considered ? matched / considered : 0, throughDoor };
+	return result;
 
 };
 
-/** The oracle's answer, or null where a local cubemap cannot be right: through the doorway or at its outline. */
-function traceLocal( origin: Vector3, direction: Vector3, room: number ) {
-
-	const seen = traceOracle( TWO_ROOMS, room, origin, direction );
-	return seen.throughDoor || Math.abs( seen.doorMargin ) < DOOR_MARGIN ? null : seen;
-
-}
-
-export interface BlendZoneResult {
-	/** Sphere pixels compared (silhouette left out). */
-	considered: number;
-	/** Sphere pixels where both probes have a share in (0.05, 0.95). */
-	mixed: number;
-	/** Largest |group render - documented mix| over every channel of every considered pixel, in 1/255. */
-	maxError: number;
-	/** The same against the mix with the blend order reversed (the negative control): fraction within 2/255. */
-	reversedWithin: number;
-	/** Largest difference between the two single-probe renders: the mix is not trivially either. */
-	probeContrast: number;
-}
-
 /** What the sphere shows: its reflections (a mirror), or refraction only (glass, one interface, no reflections). */
 export type GroupEffect = 'reflection' | 'refraction';
-
-export interface MixResult extends BlendZoneResult {
-	/** Largest |group render - probe i alone| over the considered pixels, per probe (west, east). */
-	maxErrorAlone: number[];
-}
 
 const REFRACTION = { ior: 1.5, thickness: 0 };
 
@@ -186,9 +120,6 @@ declare global {
 	}
 }
 
-/** A mirror ball in the west room's fade: the east probe's weight runs from about 0.2 to 0.8 across it. */
-const BLEND_SPHERE = new Vector3( - 0.5, 1.1, 0.05 );
-const BLEND_RADIUS = 0.3;
 
 /** The mirror sphere in the blend zone drawn with `material` (disposed after). */
 function renderBlendSphere( scene: Scene, camera: PerspectiveCamera, material: Material, centre = BLEND_SPHERE, radius = BLEND_RADIUS ): Uint8Array {
@@ -208,28 +139,13 @@ function renderBlendSphere( scene: Scene, camera: PerspectiveCamera, material: M
 /** Each pixel on the blend sphere seen not too obliquely: the world point and the pixel's byte offset. */
 function forEachSpherePixel( camera: PerspectiveCamera, visit: ( hit: Vector3, offset: number ) => void, centre = BLEND_SPHERE, radius = BLEND_RADIUS ): void {
 
-	for ( let y = 0; y < HEIGHT; y ++ ) for ( let x = 0; x < WIDTH; x ++ ) {
-
-		const origin = camera.position.clone();
-		const direction = new Vector3( ( x + 0.5 ) / WIDTH * 2 - 1, ( y + 0.5 ) / HEIGHT * 2 - 1, 0.5 ).unproject( camera ).sub( origin ).normalize();
-		const t = intersectSphere( { origin, direction }, centre, radius );
-		if ( t === null ) continue;
-		const hit = origin.clone().addScaledVector( direction, t );
-		const normal = hit.clone().sub( centre ).divideScalar( radius );
-		if ( Math.abs( direction.dot( normal ) ) < 0.3 ) continue;
-		visit( hit, ( y * WIDTH + x ) * 4 );
-
-	}
+	sharedForEachSpherePixel( camera, SIZE, visit, centre, radius );
 
 }
 
 function blendZoneCamera(): PerspectiveCamera {
 
-	const camera = new PerspectiveCamera( 40, WIDTH / HEIGHT, 0.05, 50 );
-	camera.position.set( - 1.6, 1.5, 1.6 );
-	camera.lookAt( BLEND_SPHERE );
-	camera.updateMatrixWorld();
-	return camera;
+	return sharedBlendZoneCamera( SIZE );
 
 }
 
@@ -237,12 +153,7 @@ window.runBlendZone = async ( kind: 'basic' | 'standard', effect: GroupEffect = 
 
 window.runGroupDeep = async ( kind: 'basic' | 'standard', effect: GroupEffect, room: number ): Promise<MixResult> => {
 
-	const centre = TWO_ROOMS.rooms[ room ].sphere;
-	const camera = new PerspectiveCamera( 50, WIDTH / HEIGHT, 0.05, 50 );
-	camera.position.copy( centre ).add( CAMERA_OFFSET[ room ] );
-	camera.lookAt( centre );
-	camera.updateMatrixWorld();
-	return compareMix( kind, effect, camera, centre, TWO_ROOMS.sphereRadius );
+	return compareMix( kind, effect, roomCamera( room, SIZE ), TWO_ROOMS.rooms[ room ].sphere, TWO_ROOMS.sphereRadius );
 
 };
 
@@ -255,37 +166,7 @@ function compareMix( kind: 'basic' | 'standard', effect: GroupEffect, camera: Pe
 
 	const blended = renderWith( group );
 	const alone = probes.map( ( probe ) => renderWith( probe ) );
-	// Slot of each probe in the blend order.
-	const slot = probes.map( ( probe ) => group.order.indexOf( probe ) );
-
-	let considered = 0, mixed = 0, maxError = 0, reversedOk = 0, probeContrast = 0;
-	const maxErrorAlone = [ 0, 0 ];
-	forEachSpherePixel( camera, ( hit, k ) => {
-
-		const { shares } = group.sharesAt( hit );
-		const weights = probes.map( ( _, i ) => shares[ slot[ i ] ] );
-		// The other blend order (west first): west, inside its room, takes everything.
-		const reversed = [ Math.min( weights[ 0 ] + weights[ 1 ], 1 ), 0 ];
-		if ( weights.every( ( w ) => w > 0.05 && w < 0.95 ) ) mixed ++;
-		considered ++;
-
-		let reversedError = 0;
-		for ( let c = 0; c < 3; c ++ ) {
-
-			const expected = weights[ 0 ] * alone[ 0 ][ k + c ] + weights[ 1 ] * alone[ 1 ][ k + c ];
-			const wrong = reversed[ 0 ] * alone[ 0 ][ k + c ] + reversed[ 1 ] * alone[ 1 ][ k + c ];
-			maxError = Math.max( maxError, Math.abs( blended[ k + c ] - expected ) );
-			reversedError = Math.max( reversedError, Math.abs( blended[ k + c ] - wrong ) );
-			probeContrast = Math.max( probeContrast, Math.abs( alone[ 0 ][ k + c ] - alone[ 1 ][ k + c ] ) );
-			for ( const i of [ 0, 1 ] ) maxErrorAlone[ i ] = Math.max( maxErrorAlone[ i ], Math.abs( blended[ k + c ] - alone[ i ][ k + c ] ) );
-
-		}
-
-		if ( reversedError <= 2 ) reversedOk ++;
-
-	}, centre, radius );
-
-	return { considered, mixed, maxError, reversedWithin: considered ? reversedOk / considered : 0, probeContrast, maxErrorAlone };
+	return judgeMix( group, probes, blended, alone, camera, SIZE, centre, radius );
 
 }
 
