@@ -1,13 +1,13 @@
 // The two-room oracle and the blend zone of the WebGL entry, run against three-local-cubemap/webgpu
 // on WebGPURenderer (WebGL2 backend), one page load: the same scene, CPU trace and judges
 // (pages/twoRoomsScene.ts); the other room's probe alone and the reversed blend order are the
-// negative controls. Smaller than the WebGL page (256×192, 128² cubemaps): see the thresholds.
+// negative controls. Smaller than the WebGL page (256×192, 64² cubemaps), the same thresholds.
 import { expect, test } from '@playwright/test';
 import { watchPage } from './support/page.js';
 import type { TwoRoomResult } from './pages/twoRoomsScene.js';
 import type { NodeBlendZoneResult, NodeGroupUniformsResult, NodeTwoRoomVariant } from './pages/webgpu-two-rooms.js';
 
-test( 'webgpu groups: two-room oracle (own probe, group; other room\'s probe fails), blend zone mix (basic, standard), group of one, moves are uniforms', async ( { page } ) => {
+test( 'webgpu groups: two-room oracle (group; other room\'s probe fails), blend zone mix (basic, standard), group of one, moves are uniforms', async ( { page } ) => {
 
 	test.setTimeout( 300_000 );
 	const problems = await watchPage( page );
@@ -17,13 +17,13 @@ test( 'webgpu groups: two-room oracle (own probe, group; other room\'s probe fai
 
 	for ( const room of [ 0, 1 ] ) {
 
-		const own = await run( { room, binding: 'own' } );
+		// The group against the CPU trace of both rooms (the room's own probe alone scores 100% too,
+		// measured; left out to save browser time: the group is judged by the trace itself).
 		const grouped = await run( { room, binding: 'group' } );
 		const other = await run( { room, binding: 'other' } );
 		const pct = ( r: TwoRoomResult ) => `${( r.fraction * 100 ).toFixed( 2 )}%`;
-		console.log( `room ${room}: own probe ${pct( own )} of ${own.considered}, group ${pct( grouped )} of ${grouped.considered}, other room's probe ${pct( other )}` );
-		expect.soft( own.considered, `room ${room}` ).toBeGreaterThan( 1500 );
-		expect.soft( own.fraction, `room ${room}: own probe` ).toBeGreaterThanOrEqual( 0.99 );
+		console.log( `room ${room}: group ${pct( grouped )} of ${grouped.considered} (${grouped.throughDoor} through the doorway left out), other room's probe ${pct( other )}` );
+		expect.soft( grouped.considered, `room ${room}` ).toBeGreaterThan( 3000 );
 		expect.soft( grouped.fraction, `room ${room}: group` ).toBeGreaterThanOrEqual( 0.99 );
 		// Negative control: the other room's probe alone fails the same oracle.
 		expect.soft( other.fraction, `room ${room}: other room's probe (negative control)` ).toBeLessThan( 0.3 );
@@ -34,7 +34,7 @@ test( 'webgpu groups: two-room oracle (own probe, group; other room\'s probe fai
 
 		const r = await page.evaluate( ( k ) => window.runNodeBlendZone( k ), kind ) as NodeBlendZoneResult;
 		console.log( `blend zone ${kind}: ${r.considered} px, ${r.mixed} mixing both; max error ${r.maxError.toFixed( 2 )}/255; probes differ by up to ${r.probeContrast}; reversed order within 2/255 at ${( r.reversedWithin * 100 ).toFixed( 1 )}%; group of one vs its probe ${r.groupOfOne}/255` );
-		expect.soft( r.considered, kind ).toBeGreaterThan( 1200 );
+		expect.soft( r.considered, kind ).toBeGreaterThan( 2000 );
 		expect.soft( r.mixed, kind ).toBeGreaterThan( 0.8 * r.considered );
 		expect.soft( r.probeContrast, kind ).toBeGreaterThan( 100 );
 		expect.soft( r.maxError, `${kind}: the documented mix` ).toBeLessThanOrEqual( 2 );

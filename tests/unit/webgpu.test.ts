@@ -71,9 +71,9 @@ describe.runIf( MODERN )( 'the WebGPU LocalCubemap and applyLocalCubemap (three 
 			const webgl = errorOf( () => new WebGL.LocalCubemap( { ...ok(), ...change } as never ) );
 			const webgpu = errorOf( () => new WebGPU.LocalCubemap( { ...ok(), ...change } as never ) );
 			expect( webgl, JSON.stringify( Object.keys( change ) ) ).not.toBe( '' );
-			// The WebGL probe knows the group options too (influence, blendDistance, priority): groups are not in this entry yet.
+			// Both probes know the group options too (influence, blendDistance, priority).
 			expect( webgpu.replace( 'LocalCubemap (webgpu):', 'LocalCubemap:' ).replace( / \(three\/webgpu\)|a CubeRenderTarget/g, '' ) )
-				.toBe( webgl.replace( /a WebGLCubeRenderTarget/g, '' ).replace( ', influence, blendDistance, priority)', ')' ) );
+				.toBe( webgl.replace( /a WebGLCubeRenderTarget/g, '' ) );
 
 		}
 
@@ -105,7 +105,7 @@ describe.runIf( MODERN )( 'the WebGPU LocalCubemap and applyLocalCubemap (three 
 		expect( ( plain as unknown as { envNode: unknown } ).envNode ).toBeTruthy();
 		WebGPU.removeLocalCubemap( plain );
 		expect( Object.prototype.hasOwnProperty.call( plain, 'envNode' ) ).toBe( false );
-		expect( () => WebGPU.applyLocalCubemap( new MeshBasicNodeMaterial(), glProbe as never ) ).toThrow( /probe is a LocalCubemap of the main entry \(WebGLRenderer\); make it with LocalCubemap from three-local-cubemap\/webgpu/ );
+		expect( () => WebGPU.applyLocalCubemap( new MeshBasicNodeMaterial(), glProbe as never ) ).toThrow( /probe is a LocalCubemap or LocalCubemapGroup of the main entry \(WebGLRenderer\); make it with the one of three-local-cubemap\/webgpu/ );
 		expect( () => WebGPU.applyLocalCubemap( new MeshBasicNodeMaterial(), probe, { reflection: true } as never ) ).toThrow( /options has unknown key "reflection"/ );
 		expect( () => WebGPU.applyLocalCubemap( new MeshStandardNodeMaterial(), probe, { shadows: [ { light: 'sun' } ] } ) ).toThrow( /soft shadows are not in the WebGPU entry yet/ );
 		expect( () => WebGPU.applyLocalCubemap( new MeshStandardNodeMaterial(), probe, { refraction: { ior: 1.5 } } ) ).toThrow( /refraction is not in the WebGPU entry yet/ );

@@ -1,9 +1,15 @@
 import {
 	ArrayCamera, Box3, Color, HalfFloatType, Layers, Matrix3, Matrix4, Mesh, MeshBasicNodeMaterial, PerspectiveCamera,
 	Plane, PlaneGeometry, RenderTarget, Sphere, Vector2, Vector3, Vector4,
-	type BufferGeometry, type Camera, type ColorRepresentation, type Object3D, type Scene, type WebGPURenderer,
+	type BufferGeometry, type Camera, type Object3D, type Scene, type WebGPURenderer,
 } from 'three/webgpu';
+import { cubeTexture, positionWorld, reflectVector } from 'three/tsl';
 import { assertKnownKeys, describeValue, fail } from '../../utils/validation.js';
+import type { StereoReflectorOptions as WebGLStereoReflectorOptions } from '../../xr/StereoReflector.js';
+import { GroupNodes } from '../group/groupNodes.js';
+import type { LocalCubemapGroup } from '../group/LocalCubemapGroup.js';
+import type { LocalCubemap } from '../LocalCubemap.js';
+import { correctDirectionNode } from '../probeNodes.js';
 import type { MirrorCameraMatrices } from '../../xr/mirrorCamera.js';
 import { onEyeCameras } from './eyeCameras.js';
 import {
@@ -14,27 +20,20 @@ import { eyeSeesMirrorIn, mirrorCameraIn } from './mirrorCameraClip.js';
 
 /**
  * The options of the WebGL entry's StereoReflector that make sense on WebGPURenderer (same names,
- * meanings and defaults, but `multisample`, whose default here is 0 as in three's ReflectorNode).
+ * meanings and defaults; no `shader`, and `samples` is the WebGL entry's old name), but for
+ * `multisample`, whose default here is 0 as in three's ReflectorNode, and `probe`, which takes this
+ * entry's probes and groups.
  */
-export interface StereoReflectorOptions {
-	/** Blended with the reflection by overlay, as three's Reflector does. Default 0x7F7F7F (three's). */
-	color?: ColorRepresentation;
-	/** Multiplies the reflection instead: `color` with `blend: 'multiply'`. */
-	tint?: ColorRepresentation;
-	/** How `color` combines with the reflection: `overlay` (default, three's) or `multiply`. */
-	blend?: StereoReflectorBlend;
-	/** A fixed texture size per eye, in pixels (floored). Default 512 (three's), unless `resolutionScale`. */
-	textureWidth?: number;
-	textureHeight?: number;
-	/** Texture size as a share of each eye's viewport instead of a fixed size. */
-	resolutionScale?: number;
-	/** Moves the oblique near plane off the mirror, against seams where objects touch it. Default 0. */
-	clipBias?: number;
+export type StereoReflectorOptions = Pick<WebGLStereoReflectorOptions, 'color' | 'tint' | 'blend' | 'textureWidth' | 'textureHeight' | 'resolutionScale' | 'clipBias' | 'layers'> & {
 	/** MSAA samples of the reflection texture. Default 0 (three's ReflectorNode); multiview MSAA needs the browser's multisampled multiview. */
 	multisample?: number;
-	/** The layers the reflection passes render. Default: each eye's own layers. */
-	layers?: Layers;
-}
+	/**
+	 * Combined mode: static surroundings from this probe's parallax-corrected cubemap (or a group's
+	 * cubemaps, blended per pixel as for a material bound to the group), the planar pass over them.
+	 * Give the dynamic objects' layer as `layers`.
+	 */
+	probe?: LocalCubemap | LocalCubemapGroup | null;
+};
 
 /** What the last render of the scene did. */
 export interface StereoReflectorInfo {
@@ -52,7 +51,7 @@ export interface StereoReflectorInfo {
 type MultiviewTarget = RenderTarget & { multiview?: boolean };
 
 const WHERE = 'StereoReflector (WebGPU)';
-const KNOWN_OPTIONS = [ 'color', 'tint', 'blend', 'textureWidth', 'textureHeight', 'resolutionScale', 'clipBias', 'multisample', 'layers' ] as const;
+const KNOWN_OPTIONS = [ 'color', 'tint', 'blend', 'textureWidth', 'textureHeight', 'resolutionScale', 'clipBias', 'multisample', 'layers', 'probe' ] as const;
 const DEFAULT_TEXTURE_SIZE = 512;
 /** Views of the multiview pass: two eyes. */
 const VIEWS = 2;
@@ -120,6 +119,9 @@ export class StereoReflector extends Mesh<BufferGeometry, MeshBasicNodeMaterial>
 	private readonly arrayCamera = new ArrayCamera();
 	private target: RenderTarget | null = null;
 	private viewIndex: Node = reflectionViewIndex;
+	private currentProbe: LocalCubemap | LocalCubemapGroup | null = null;
+	private staticColor: Node | null = null;
+	private readonly clearColor = new Color();
 	private hookedScene: Scene | null = null;
 	private removeHook: ( () => void ) | null = null;
 	private readonly plane = new Plane();
@@ -170,7 +172,7 @@ export class StereoReflector extends Mesh<BufferGeometry, MeshBasicNodeMaterial>
 
 		// Until the first pass, a one-pixel two-layer target stands in: the material always has its texture.
 		this.uniforms = createStereoReflectionUniforms( this.ensureTarget( 1, 1, false ).texture, new Color( tint ?? options.color ?? 0x7f7f7f ) );
-		this.material.colorNode = stereoReflectionColor( this.uniforms, this.blend, this.viewIndex );
+		this.probe = options.probe ?? null;
 
 		this.arrayCamera.cameras = this.eyes.map( ( eye ) => eye.camera );
 		( this.arrayCamera as unknown as { isMultiViewCamera: boolean } ).isMultiViewCamera = true;
@@ -202,8 +204,31 @@ export class StereoReflector extends Mesh<BufferGeometry, MeshBasicNodeMaterial>
 	set viewIndexNode( node: Node ) {
 
 		this.viewIndex = node ?? reflectionViewIndex;
-		this.material.colorNode = stereoReflectionColor( this.uniforms, this.blend, this.viewIndex );
-		this.material.needsUpdate = true;
+		this.updateColorNode();
+
+	}
+
+	/** Combined mode's probe or group (of this entry), or null for a plain mirror. Setting it rebuilds the material once. */
+	get probe(): LocalCubemap | LocalCubemapGroup | null {
+
+		return this.currentProbe;
+
+	}
+
+	set probe( probe: LocalCubemap | LocalCubemapGroup | null ) {
+
+		const node = probe as { isNodeLocalCubemap?: boolean; isNodeLocalCubemapGroup?: boolean; isLocalCubemap?: boolean; isLocalCubemapGroup?: boolean; probes?: unknown[] } | null;
+		if ( node !== null && ( ! node || ( node.isNodeLocalCubemap !== true && node.isNodeLocalCubemapGroup !== true ) ) ) {
+
+			const webgl = !! node && ( node.isLocalCubemap === true || node.isLocalCubemapGroup === true );
+			fail( WHERE, webgl ? 'probe is a LocalCubemap or LocalCubemapGroup of the main entry (WebGLRenderer); make it with the one of three-local-cubemap/webgpu' : `probe must be a LocalCubemap, a LocalCubemapGroup or null, got ${describeValue( probe )}` );
+
+		}
+
+		if ( node?.isNodeLocalCubemapGroup === true && node.probes?.length === 0 ) fail( WHERE, 'the LocalCubemapGroup has no probes' );
+		this.currentProbe = probe;
+		this.staticColor = probe === null ? null : staticLookup( probe, this.material );
+		this.updateColorNode();
 
 	}
 
@@ -229,6 +254,13 @@ export class StereoReflector extends Mesh<BufferGeometry, MeshBasicNodeMaterial>
 		this.target = null;
 		this.material.dispose();
 		if ( this.ownsGeometry ) this.geometry.dispose();
+
+	}
+
+	private updateColorNode(): void {
+
+		this.material.colorNode = stereoReflectionColor( this.uniforms, this.blend, this.viewIndex, this.staticColor );
+		this.material.needsUpdate = true;
 
 	}
 
@@ -326,8 +358,20 @@ export class StereoReflector extends Mesh<BufferGeometry, MeshBasicNodeMaterial>
 		scene.matrixWorldAutoUpdate = false; // the frame's render() has just updated every matrix
 		this.visible = false; // not in its own reflection
 		renderer.autoClear = true;
+		const combined = this.currentProbe !== null;
+		const background = scene.background;
+		const clearAlpha = renderer.getClearAlpha();
+		renderer.getClearColor( this.clearColor );
 
 		try {
+
+			if ( combined ) {
+
+				// Only the dynamic layer, over alpha 0: where it stays 0 the probe shows through.
+				scene.background = null;
+				renderer.setClearColor( 0x000000, 0 );
+
+			}
 
 			if ( multiview ) {
 
@@ -358,6 +402,13 @@ export class StereoReflector extends Mesh<BufferGeometry, MeshBasicNodeMaterial>
 			}
 
 		} finally {
+
+			if ( combined ) {
+
+				scene.background = background;
+				renderer.setClearColor( this.clearColor, clearAlpha );
+
+			}
 
 			renderer.setRenderTarget( previousTarget, previousFace, previousLevel );
 			renderer.autoClear = previousAutoClear;
@@ -423,5 +474,18 @@ export class StereoReflector extends Mesh<BufferGeometry, MeshBasicNodeMaterial>
 		this.box.copy( geometry.boundingBox as Box3 ).applyMatrix4( this.matrixWorld );
 
 	}
+
+}
+
+/**
+ * Combined mode's static surroundings: one probe's corrected lookup along the mirror's reflected
+ * ray (its textureNode, swapped for a stand-in during its capture), or a group's per-pixel blend
+ * (the slots of GroupNodes, as for a material bound to the group).
+ */
+function staticLookup( probe: LocalCubemap | LocalCubemapGroup, material: MeshBasicNodeMaterial ): Node {
+
+	if ( ( probe as LocalCubemapGroup ).isNodeLocalCubemapGroup === true ) return new GroupNodes( probe as LocalCubemapGroup, material, false ).mirrorColor( reflectVector );
+	const single = probe as LocalCubemap;
+	return ( single.textureNode as ReturnType<typeof cubeTexture> ).sample( correctDirectionNode( single.nodes, positionWorld, reflectVector ) );
 
 }

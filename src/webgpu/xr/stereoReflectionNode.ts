@@ -43,17 +43,21 @@ export function createStereoReflectionUniforms( reflection: Texture, color: Colo
 }
 
 /**
- * The reflection of view `viewIndex`: its layer, sampled at the mirrored, projected world position,
+ * The reflection of view `viewIndex`: its layer, sampled at the mirrored, projected world position
+ * (over `staticColor` in combined mode: a probe's corrected lookup where the pass drew nothing),
  * blended with `color` as three's Reflector does (overlay), or multiplied. `viewIndex` defaults to
  * the view being drawn; a test can give a fixed one (one shared layer for both eyes).
  */
-export function stereoReflectionColor( uniforms: StereoReflectionUniforms, blend: StereoReflectorBlend, viewIndex: Node = reflectionViewIndex ): Node {
+export function stereoReflectionColor( uniforms: StereoReflectionUniforms, blend: StereoReflectorBlend, viewIndex: Node = reflectionViewIndex, staticColor: Node | null = null ): Node {
 
 	return ( Fn as Node )( () => {
 
 		const coord = uniforms.textureMatrices.element( viewIndex ).mul( vec4( positionWorld, 1 ) );
 		const uv = coord.xy.div( coord.w );
-		const reflected = uniforms.map.sample( uv ).depth( viewIndex ).rgb;
+		const planar = uniforms.map.sample( uv ).depth( viewIndex ).toConst();
+		// Combined mode: the planar pass was cleared to (0, 0, 0, 0), so its rgb is already weighted
+		// by its alpha; where it drew nothing the probe's corrected lookup shows through.
+		const reflected = staticColor ? staticColor.rgb.mul( float( 1 ).sub( planar.a ) ).add( planar.rgb ).toConst() : planar.rgb;
 		const tint = uniforms.color.rgb;
 		if ( blend === 'multiply' ) return vec4( reflected.mul( tint ), 1 );
 

@@ -53,7 +53,7 @@ const target = new RenderTarget( SIZE.width, SIZE.height, { type: UnsignedByteTy
 const scene = new Scene();
 scene.add( ...buildTwoRoomWalls( TWO_ROOMS ) );
 const probes = TWO_ROOMS.rooms.map( ( room ) => new LocalCubemap( {
-	position: room.probe, box: new Box3( room.min.clone(), room.max.clone() ), resolution: 128,
+	position: room.probe, box: new Box3( room.min.clone(), room.max.clone() ), resolution: 64,
 	influence: new Box3( room.influenceMin.clone(), room.influenceMax.clone() ), blendDistance: room.blendDistance,
 } ) );
 
