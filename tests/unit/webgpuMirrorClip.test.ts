@@ -1,6 +1,7 @@
 // The WebGPU StereoReflector's mirror math in WebGPU's clip convention (z in [0, 1], v down),
 // against the shared WebGL-clip math it wraps: the same image, the oblique near plane on the mirror
-// at WebGPU's near depth (0), and v flipped. The direct call, unwrapped, must get the near plane wrong.
+// at WebGPU's near depth (0), and v flipped (on both backends: three's node materials sample render
+// targets with v down, the WebGL2 backend flipping it for GL's storage). The direct call, unwrapped, must get the near plane wrong.
 import { describe, expect, it } from 'vitest';
 import { Matrix4, PerspectiveCamera, Plane, Sphere, Vector3, Vector4, WebGLCoordinateSystem, WebGPUCoordinateSystem } from 'three';
 import { mirrorCamera, type MirrorCameraMatrices } from '../../src/xr/mirrorCamera.js';
@@ -49,11 +50,17 @@ describe( 'the WebGPU mirror math (mirrorCameraClip)', () => {
 	const gl = mirrorCameraIn( WebGLCoordinateSystem, eye( WebGLCoordinateSystem ), plane, 0, matrices() );
 	const gpu = mirrorCameraIn( WebGPUCoordinateSystem, eye( WebGPUCoordinateSystem ), plane, 0, matrices() );
 
-	it( 'in WebGL clip it is the shared math itself', () => {
+	it( 'in WebGL clip it is the shared math itself, but for v (node materials sample every render target with v down)', () => {
 
 		const direct = mirrorCamera( eye( WebGLCoordinateSystem ), plane, 0, matrices() );
 		expect( gl.projectionMatrix.equals( direct.projectionMatrix ) ).toBe( true );
-		expect( gl.textureMatrix.equals( direct.textureMatrix ) ).toBe( true );
+		for ( const p of [ ...onMirror, ...inFront ] ) {
+
+			const [ u0, v0 ] = texture( direct, p ), [ u1, v1 ] = texture( gl, p );
+			expect( u1 ).toBeCloseTo( u0, 9 );
+			expect( v1 ).toBeCloseTo( 1 - v0, 9 );
+
+		}
 
 	} );
 
@@ -78,13 +85,17 @@ describe( 'the WebGPU mirror math (mirrorCameraClip)', () => {
 
 	} );
 
-	it( 'samples with v flipped, u alike', () => {
+	it( 'samples alike in both conventions: v down, as three\'s node materials read render targets on either backend', () => {
 
+		const direct = mirrorCamera( eye( WebGLCoordinateSystem ), plane, 0, matrices() );
 		for ( const p of [ ...onMirror, ...inFront ] ) {
 
-			const [ u0, v0 ] = texture( gl, p ), [ u1, v1 ] = texture( gpu, p );
+			const [ u0, v0 ] = texture( direct, p ), [ u1, v1 ] = texture( gpu, p );
 			expect( u1 ).toBeCloseTo( u0, 9 );
 			expect( v1 ).toBeCloseTo( 1 - v0, 9 );
+			const [ u2, v2 ] = texture( gl, p );
+			expect( u2 ).toBeCloseTo( u1, 9 );
+			expect( v2 ).toBeCloseTo( v1, 9 );
 
 		}
 

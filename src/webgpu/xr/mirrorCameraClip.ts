@@ -1,6 +1,7 @@
 // The shared mirror math (src/xr/mirrorCamera.ts) is written for WebGL's clip space (z in [−1, 1],
-// render targets sampled with v up). WebGPU's clip z runs over [0, 1] and its render targets are
-// sampled with v down: these wrap the math for either convention, so nothing is written twice.
+// render targets sampled with v up). WebGPU's clip z runs over [0, 1]; and three's node materials
+// sample every render target with v down on both backends (the WebGL2 backend flips v back for GL's
+// storage, TextureNode's flipY): these wrap the math for either, so nothing is written twice.
 import { Matrix4, WebGPUCoordinateSystem, type Box3, type Camera, type CoordinateSystem, type Plane, type Sphere } from 'three';
 import { eyeSeesMirror, mirrorCamera, type MirrorCameraMatrices } from '../../xr/mirrorCamera.js';
 
@@ -27,7 +28,10 @@ function inWebGLClip( eye: Camera, coordinateSystem: CoordinateSystem ): Camera 
 
 }
 
-/** mirrorCamera() for an eye whose projection is in `coordinateSystem`'s clip space; the results are in it too. */
+/**
+ * mirrorCamera() for an eye whose projection is in `coordinateSystem`'s clip space; the results are
+ * in it too, the texture matrix with v down (node materials' convention on either backend).
+ */
 export function mirrorCameraIn( coordinateSystem: CoordinateSystem, eye: Camera, plane: Plane, clipBias: number, out: MirrorCameraMatrices ): MirrorCameraMatrices {
 
 	mirrorCamera( inWebGLClip( eye, coordinateSystem ), plane, clipBias, out );
@@ -35,10 +39,10 @@ export function mirrorCameraIn( coordinateSystem: CoordinateSystem, eye: Camera,
 
 		out.projectionMatrix.premultiply( WEBGL_TO_WEBGPU_DEPTH );
 		out.projectionMatrixInverse.copy( out.projectionMatrix ).invert();
-		out.textureMatrix.premultiply( FLIP_V );
 
 	}
 
+	out.textureMatrix.premultiply( FLIP_V );
 	return out;
 
 }
