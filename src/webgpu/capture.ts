@@ -23,11 +23,21 @@ export class NodeProbeCapture {
 	pmremTarget: CubeRenderTarget | null = null;
 	private cubeCamera: CubeCamera | null = null;
 	private placeholder: CubeRenderTarget | null = null;
+	private renderer: WebGPURenderer | null = null;
 
 	constructor( private readonly target: CubeRenderTarget, private readonly source: NodeCaptureSource ) {}
 
 	/** One bake: the six faces (mipmaps rebuilt by the renderer after the last), then the PMREM. */
 	bake( renderer: WebGPURenderer, scene: Object3D, layers: Layers | undefined ): void {
+
+		// Another renderer (a new one after a lost device): the stand-in was cleared by the old one.
+		if ( this.renderer !== renderer ) {
+
+			this.placeholder?.dispose();
+			this.placeholder = null;
+			this.renderer = renderer;
+
+		}
 
 		const target = this.target;
 		const camera = this.cubeCamera ??= new CubeCamera( this.source.near, this.source.far, target as never );
@@ -68,6 +78,7 @@ export class NodeProbeCapture {
 		this.placeholder?.dispose();
 		this.placeholder = null;
 		this.cubeCamera = null;
+		this.renderer = null;
 
 	}
 

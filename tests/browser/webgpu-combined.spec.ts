@@ -5,9 +5,9 @@
 // WebGL2 backend (66% of the ball's pixels, the image mirrored about the view's centre row).
 import { expect, test } from '@playwright/test';
 import { watchPage } from './support/page.js';
-import type { CombinedResult } from './pages/webgpu-combined.js';
+import type { CombinedResult, DeviceLossResult } from './pages/webgpu-combined.js';
 
-test( 'webgpu combined mode: planar where the mirror sees the dynamic ball, the probe (or group) elsewhere; without the probe the room is missing', async ( { page } ) => {
+test( 'webgpu combined mode: planar where the mirror sees the dynamic ball, the probe (or group) elsewhere; without the probe the room is missing; a lost device comes back by a new renderer and a re-bake', async ( { page } ) => {
 
 	test.setTimeout( 180_000 );
 	const problems = await watchPage( page );
@@ -30,6 +30,13 @@ test( 'webgpu combined mode: planar where the mirror sees the dynamic ball, the 
 
 	}
 
+	// A lost device (WebGL2 backend): three r187 never restores that renderer; a new renderer
+	// and the probe's re-bake give the image of before; without the re-bake (the control) not.
+	const loss = await page.evaluate( () => window.runDeviceLoss() ) as DeviceLossResult;
+	console.log( `device loss: onDeviceLost got ${loss.lostApi}; new renderer vs before: after the re-bake ${loss.afterRebake}/255, without it ${loss.withoutRebake}/255` );
+	expect.soft( loss.lostApi ).toBe( 'WebGL' );
+	expect.soft( loss.afterRebake, 'the re-baked probe gives the image of before' ).toBeLessThanOrEqual( 1 );
+	expect.soft( loss.withoutRebake, 'without the re-bake the room is missing (negative control)' ).toBeGreaterThan( 100 );
 	expect( problems.errors ).toEqual( [] );
 
 } );

@@ -20,8 +20,19 @@ export interface CombinedResult {
 	staticMatched: number;
 }
 
+export interface DeviceLossResult {
+	/** What three's onDeviceLost received (the package sets no handler: the app's). */
+	lostApi: string;
+	/** Largest channel difference (0–255) from the image before the loss: on a new renderer, after the probe's re-bake, and before it (the control). */
+	afterRebake: number;
+	withoutRebake: number;
+}
+
 declare global {
-	interface Window { runCombined: ( mode: 'probe' | 'group' | 'off' ) => Promise<CombinedResult> }
+	interface Window {
+		runCombined: ( mode: 'probe' | 'group' | 'off' ) => Promise<CombinedResult>;
+		runDeviceLoss: () => Promise<DeviceLossResult>;
+	}
 }
 
 const WIDTH = 192;
@@ -31,12 +42,19 @@ const BALL_COLOUR: [ number, number, number ] = [ 0.7, 0.3, 0.5 ];
 const BALL_RADIUS = 0.35;
 const DYNAMIC_LAYER = 1;
 
-const renderer = new WebGPURenderer( { forceWebGL: true, antialias: false } );
-renderer.setPixelRatio( 1 );
-renderer.setSize( WIDTH, HEIGHT );
-renderer.outputColorSpace = LinearSRGBColorSpace;
-renderer.toneMapping = NoToneMapping;
-document.body.appendChild( renderer.domElement );
+function createRenderer(): WebGPURenderer {
+
+	const made = new WebGPURenderer( { forceWebGL: true, antialias: false } );
+	made.setPixelRatio( 1 );
+	made.setSize( WIDTH, HEIGHT );
+	made.outputColorSpace = LinearSRGBColorSpace;
+	made.toneMapping = NoToneMapping;
+	document.body.appendChild( made.domElement );
+	return made;
+
+}
+
+let renderer = createRenderer();
 const target = new RenderTarget( WIDTH, HEIGHT, { type: UnsignedByteType } );
 
 const { matrix, room, probeWorld } = oracleRoom( false );
@@ -95,13 +113,19 @@ function classify( r: number, g: number, b: number ): number {
 
 }
 
-window.runCombined = async ( mode ) => {
+async function snapshot(): Promise<Uint8Array> {
 
-	mirror.probe = mode === 'probe' ? probe : mode === 'group' ? group : null;
 	renderer.setRenderTarget( target );
 	renderer.render( scene, camera );
 	renderer.setRenderTarget( null );
-	const pixels = new Uint8Array( await renderer.readRenderTargetPixelsAsync( target, 0, 0, WIDTH, HEIGHT ) as Uint8Array );
+	return new Uint8Array( await renderer.readRenderTargetPixelsAsync( target, 0, 0, WIDTH, HEIGHT ) as Uint8Array );
+
+}
+
+window.runCombined = async ( mode ) => {
+
+	mirror.probe = mode === 'probe' ? probe : mode === 'group' ? group : null;
+	const pixels = await snapshot();
 
 	let planarConsidered = 0, planarMatched = 0, staticConsidered = 0, staticMatched = 0;
 	const normal = new Vector3( 0, 0, 1 );
@@ -145,6 +169,49 @@ window.runCombined = async ( mode ) => {
 	}
 
 	return { planarConsidered, planarMatched, staticConsidered, staticMatched };
+
+};
+
+function maxDifference( a: Uint8Array, b: Uint8Array ): number {
+
+	let max = 0;
+	for ( let k = 0; k < a.length; k ++ ) if ( k % 4 !== 3 ) max = Math.max( max, Math.abs( a[ k ] - b[ k ] ) );
+	return max;
+
+}
+
+/**
+ * A lost device on the WebGL2 backend: three r187 calls renderer.onDeviceLost (whose default marks
+ * the renderer lost: it never draws again; it does not handle webglcontextrestored; the handler
+ * here replaces it, to keep the console clean), so the way back is a new renderer and a re-bake
+ * of the probe on it (probe.capture( newRenderer, scene )). Before the re-bake (the control) the
+ * new renderer has no texels of the cubemap: the room is missing from the mirror.
+ */
+window.runDeviceLoss = async () => {
+
+	mirror.probe = probe;
+	const before = await snapshot();
+	let lostApi = '';
+	renderer.onDeviceLost = ( info: { api: string } ) => {
+
+		lostApi = info.api;
+
+	};
+
+	const lost = new Promise( ( resolve ) => renderer.domElement.addEventListener( 'webglcontextlost', resolve, { once: true } ) );
+	const gl = ( renderer.backend as unknown as { gl: WebGL2RenderingContext } ).gl;
+	gl.getExtension( 'WEBGL_lose_context' )!.loseContext();
+	await lost;
+
+	renderer.domElement.remove();
+	renderer = createRenderer();
+	await renderer.init();
+	const withoutRebake = maxDifference( await snapshot(), before );
+	mirror.visible = false;
+	probe.capture( renderer, scene );
+	mirror.visible = true;
+	const afterRebake = maxDifference( await snapshot(), before );
+	return { lostApi, afterRebake, withoutRebake };
 
 };
 
