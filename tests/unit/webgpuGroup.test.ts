@@ -121,6 +121,18 @@ describe.runIf( MODERN )( 'LocalCubemapGroup of the WebGPU entry (three r187+)',
 		expect( () => new WebGPU.StereoReflector( undefined, { probe: new WebGL.LocalCubemap( rooms()[ 0 ] ) as never } ) ).toThrow( /StereoReflector \(WebGPU\): probe is a LocalCubemap or LocalCubemapGroup of the main entry/ );
 		expect( () => new WebGPU.StereoReflector( undefined, { probe: 42 as never } ) ).toThrow( /probe must be a LocalCubemap, a LocalCubemapGroup or null, got number 42/ );
 		expect( () => new WebGPU.StereoReflector( undefined, { probe: new WebGPU.LocalCubemapGroup( [] ) } ) ).toThrow( /the LocalCubemapGroup has no probes/ );
+		// A disposed probe or group turns combined mode off, with a warning (as in the WebGL entry).
+		const warn = vi.spyOn( console, 'warn' ).mockImplementation( () => {} );
+		withProbe.probe = gpu[ 1 ];
+		gpu[ 1 ].dispose();
+		expect( withProbe.probe ).toBe( null );
+		group.dispose();
+		expect( withGroup.probe ).toBe( null );
+		expect( warn.mock.calls.map( ( call ) => String( call[ 0 ] ) ) ).toEqual( [
+			expect.stringMatching( /StereoReflector \(WebGPU\): its probe was disposed while the mirror used it; combined mode is off/ ),
+			expect.stringMatching( /StereoReflector \(WebGPU\): its group was disposed while the mirror used it/ ),
+		] );
+		warn.mockRestore();
 		for ( const mirror of [ plain, withProbe, withGroup ] ) mirror.dispose();
 
 	} );

@@ -129,6 +129,14 @@ export class StereoReflector extends Mesh<BufferGeometry, MeshBasicNodeMaterial>
 	private readonly box = new Box3();
 	private readonly prepare = ( renderer: WebGPURenderer, scene: Scene, eyes: readonly Camera[] ) => this.renderEyes( renderer, scene, eyes );
 	private readonly followScene = () => this.joinSceneHook();
+	/** Combined mode must not sample freed cubemaps: a disposed probe or group turns it off, with a warning (as the WebGL entry's). */
+	private readonly onProbeDispose = () => {
+
+		const probe = this.currentProbe!;
+		console.warn( `three-local-cubemap: ${WHERE}: its ${( probe as LocalCubemapGroup ).isNodeLocalCubemapGroup === true ? 'group' : 'probe'} was disposed while the mirror used it; combined mode is off (probe = null), the mirror reflects the planar pass alone` );
+		this.probe = null;
+
+	};
 
 	constructor( geometry?: BufferGeometry, options: StereoReflectorOptions = {} ) {
 
@@ -226,7 +234,9 @@ export class StereoReflector extends Mesh<BufferGeometry, MeshBasicNodeMaterial>
 		}
 
 		if ( node?.isNodeLocalCubemapGroup === true && node.probes?.length === 0 ) fail( WHERE, 'the LocalCubemapGroup has no probes' );
+		this.currentProbe?.removeEventListener( 'dispose', this.onProbeDispose );
 		this.currentProbe = probe;
+		probe?.addEventListener( 'dispose', this.onProbeDispose );
 		this.staticColor = probe === null ? null : staticLookup( probe, this.material );
 		this.updateColorNode();
 
@@ -250,6 +260,8 @@ export class StereoReflector extends Mesh<BufferGeometry, MeshBasicNodeMaterial>
 	dispose(): void {
 
 		this.leaveHook();
+		this.currentProbe?.removeEventListener( 'dispose', this.onProbeDispose );
+		this.currentProbe = null;
 		this.target?.dispose();
 		this.target = null;
 		this.material.dispose();
