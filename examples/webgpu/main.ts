@@ -1,130 +1,105 @@
-// The reflections room on WebGPURenderer: node materials bound with three-local-cubemap/webgpu.
-// WebGPU where the browser has it, else three's WebGL2 backend (?test forces that backend, the
-// one headless browsers have, so the pixel test always sees the same one).
-import { AmbientLight, Box3Helper, BoxGeometry, Color, Mesh, MeshStandardMaterial, PerspectiveCamera, PointLight, Scene, SphereGeometry, Vector3 } from 'three';
-import { MeshBasicNodeMaterial, MeshStandardNodeMaterial, WebGPURenderer } from 'three/webgpu';
-import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+// Two scenes on WebGPURenderer, node materials bound with three-local-cubemap/webgpu: the
+// reflections room (default) and the frozen lake (?scene=lake), whose StereoReflector reflects per
+// eye in WebXR. WebGPU where the browser has it, else three's WebGL2 backend; ?test forces that
+// backend (the one headless browsers have, so the pixel tests always see the same one), and so does
+// the lake: three r187's WebXR on WebGPURenderer has multiview only on the WebGL2 backend.
+// ?emulate: iwer's emulated Quest 3 on the lake, multiview through its layers polyfill (see
+// ../shared/webgpuXR.ts); press ENTER VR.
+import { Euler, Quaternion } from 'three';
+import { WebGPURenderer } from 'three/webgpu';
+import { VRButton } from 'three/examples/jsm/webxr/VRButton.js';
+import { XRDevice, metaQuest3 } from 'iwer';
 import GUI from 'lil-gui';
-import { LocalCubemap, applyLocalCubemap, removeLocalCubemap } from 'three-local-cubemap/webgpu';
-import { addInfo, isTest } from '../shared/harness.js';
-import { createRoom } from '../shared/room.js';
+import { addInfo, isTest, params } from '../shared/harness.js';
 import { EXAMPLES } from '../shared/catalogue.js';
+import { installRuntimeWithLayers, readXREyes, shimMultiviewAttach, type EyeImage } from '../shared/webgpuXR.js';
+import { createReflectionsRoom } from './room.js';
+import { createFrozenLake, type LakeScene } from './lake.js';
+import type { ExampleScene } from './scene.js';
 
-const DYNAMIC_LAYER = 3;
+const SCENES = { room: 'the reflections room', lake: 'the frozen lake' } as const;
+type SceneName = keyof typeof SCENES;
+const emulate = params.has( 'emulate' );
+const requested = params.get( 'scene' ) ?? ( emulate ? 'lake' : 'room' );
+if ( ! ( requested in SCENES ) ) throw new Error( `three-local-cubemap example: ?scene must be one of ${Object.keys( SCENES ).join( ', ' )}, got "${requested}"` );
+const sceneName = requested as SceneName;
+const xrScene = sceneName === 'lake';
 
-const renderer = new WebGPURenderer( { antialias: ! isTest, forceWebGL: isTest } );
+// The emulated headset must be installed before anything asks navigator.xr.
+let device: XRDevice | null = null;
+if ( emulate && xrScene ) {
+
+	device = new XRDevice( metaQuest3, { stereoEnabled: true } );
+	installRuntimeWithLayers( device );
+	device.stereoEnabled = true;
+	device.ipd = Number( params.get( 'ipd' ) ?? 0.063 );
+	device.position.set( 0, 1.6, 0 );
+	const look = new Quaternion().setFromEuler( new Euler( - 0.42, 0, 0 ) );
+	device.quaternion.set( look.x, look.y, look.z, look.w );
+
+}
+
+let gl: WebGL2RenderingContext | null = null;
+let renderer: WebGPURenderer;
+if ( xrScene ) {
+
+	// Our own WebGL2 context: XR-compatible from the start, and the emulation's multiview shim on it.
+	const canvas = document.createElement( 'canvas' );
+	gl = canvas.getContext( 'webgl2', { antialias: ! isTest, xrCompatible: true } as WebGLContextAttributes ) as WebGL2RenderingContext;
+	if ( device ) shimMultiviewAttach( gl );
+	renderer = new WebGPURenderer( { canvas, context: gl, forceWebGL: true, multiview: true, antialias: ! isTest } as ConstructorParameters<typeof WebGPURenderer>[ 0 ] );
+
+} else {
+
+	renderer = new WebGPURenderer( { antialias: ! isTest, forceWebGL: isTest } );
+
+}
+
 renderer.setPixelRatio( isTest ? 1 : Math.min( window.devicePixelRatio, 2 ) );
 renderer.setSize( window.innerWidth, window.innerHeight );
 document.body.appendChild( renderer.domElement );
 await renderer.init();
+if ( xrScene ) {
 
-const scene = new Scene();
-scene.background = new Color( '#202020' );
-const camera = new PerspectiveCamera( 60, innerWidth / innerHeight, 0.05, 100 );
-camera.position.set( 3.9, 2.4, 3.6 );
-camera.layers.enable( DYNAMIC_LAYER );
-const controls = new OrbitControls( camera, renderer.domElement );
-controls.target.set( - 0.6, 0.8, - 0.6 );
-controls.update();
-
-// The shared room (its plain materials: WebGPURenderer converts them), with a node-material floor.
-const room = createRoom( new Vector3( 10, 4, 8 ), new Vector3( 0, 2, 0 ) );
-scene.add( room.group );
-const floorMaterial = new MeshStandardNodeMaterial( { map: ( room.floor.material as MeshStandardMaterial ).map, roughness: 0.04, metalness: 0.85 } );
-room.floor.material = floorMaterial;
-
-const furniture = [
-	{ size: [ 1.2, 2.4, 1.2 ], at: [ - 3.6, 1.2, - 2.6 ], colour: '#c27ba0' },
-	{ size: [ 2.2, 0.9, 0.9 ], at: [ 3.4, 0.45, - 3.0 ], colour: '#f1c232' },
-	{ size: [ 0.6, 3.99, 0.6 ], at: [ 1.6, 2.0, - 2.2 ], colour: '#45818e' },
-];
-for ( const f of furniture ) {
-
-	const mesh = new Mesh( new BoxGeometry( ...( f.size as [ number, number, number ] ) ), new MeshStandardNodeMaterial( { color: f.colour, roughness: 0.8 } ) );
-	mesh.position.set( ...( f.at as [ number, number, number ] ) );
-	scene.add( mesh );
+	renderer.xr.enabled = true;
+	renderer.xr.setReferenceSpaceType( 'local-floor' );
 
 }
 
-scene.add( new AmbientLight( 0xffffff, 1.2 ) );
-const lamp = new PointLight( 0xfff0dd, 25, 0, 2 );
-lamp.position.set( 0, 3.6, 0 );
-scene.add( lamp );
+const example: ExampleScene = xrScene ? createFrozenLake( renderer ) : createReflectionsRoom( renderer );
+const { scene, camera } = example;
+const lake = xrScene ? ( example as LakeScene ).lake : null;
+const title = EXAMPLES.find( ( e ) => e.name === 'webgpu' )?.title;
+const backend = ( renderer.backend as { isWebGPUBackend?: boolean } ).isWebGPUBackend ? 'WebGPU' : 'its WebGL2 backend';
+const xrNote = ! xrScene ? '' : emulate ? ' Emulated Quest 3: press ENTER VR to see both eyes.' : ' Add <code>?emulate</code> to the address for an emulated headset.';
+const info = addInfo( `<b>${title}</b><br>On <code>WebGPURenderer</code> (${backend}). ${example.info}${xrNote}<br><span id="passes"></span>` );
+const passesLabel = info.querySelector( '#passes' ) as HTMLElement;
 
-// Spheres on their own layer (not in the cubemap): PBR metals of several roughnesses and a Basic mirror.
-const materials = [ 0, 0.2, 0.45 ].map( ( roughness ) => new MeshStandardNodeMaterial( { color: 0xffffff, metalness: 1, roughness } ) as MeshStandardNodeMaterial | MeshBasicNodeMaterial );
-materials.push( new MeshBasicNodeMaterial( { color: 0xffffff } ) );
-const spheres = materials.map( ( material, i ) => {
+if ( ! isTest ) {
 
-	const sphere = new Mesh( new SphereGeometry( 0.55, 48, 24 ), material );
-	sphere.position.set( - 2.4 + i * 1.6, 0.8, 0.6 );
-	sphere.layers.set( DYNAMIC_LAYER );
-	scene.add( sphere );
-	return sphere;
+	const gui = new GUI( { title: 'Local cubemap (WebGPU)' } );
+	const choice = { scene: sceneName };
+	gui.add( choice, 'scene', Object.fromEntries( Object.entries( SCENES ).map( ( [ k, v ] ) => [ v, k ] ) ) ).name( 'scene' ).onChange( ( name: SceneName ) => {
 
-} );
+		const next = new URLSearchParams( location.search );
+		next.set( 'scene', name );
+		if ( name !== 'lake' ) next.delete( 'emulate' );
+		location.search = next.toString();
 
-const probe = new LocalCubemap( { position: new Vector3( 0.5, 1.4, 0.3 ), box: room.box, resolution: 256 } );
-probe.capture( renderer, scene );
+	} );
+	example.panel( gui );
+	if ( xrScene ) document.body.appendChild( VRButton.createButton( renderer as never ) );
 
-const reflective = [ floorMaterial, ...materials ];
-const settings = { correction: true, boxScale: 1, showBox: true };
+} else if ( device ) {
 
-function applyCorrection(): void {
-
-	for ( const material of reflective ) {
-
-		if ( settings.correction ) applyLocalCubemap( material, probe );
-		else {
-
-			removeLocalCubemap( material );
-			material.envMap = ( material as MeshStandardNodeMaterial ).isMeshStandardNodeMaterial ? probe.environmentTexture : probe.texture; // three's plain lookup
-			material.needsUpdate = true;
-
-		}
-
-	}
+	// A test has no one to press the button: enter at once, on the Layers API (multiview's condition).
+	( navigator as Navigator & { xr: XRSystem } ).xr.requestSession( 'immersive-vr', { requiredFeatures: [ 'local-floor', 'layers' ] } )
+		.then( ( session ) => renderer.xr.setSession( session as never ) )
+		.catch( ( error: Error ) => console.error( `could not enter the emulated session: ${error.message}` ) );
 
 }
 
-applyCorrection();
-
-const boxHelper = new Box3Helper( probe.box, 0xffff00 );
-boxHelper.layers.set( DYNAMIC_LAYER );
-scene.add( boxHelper );
-
-addInfo( `<b>${EXAMPLES.find( ( e ) => e.name === 'webgpu' )?.title}</b><br>
-	The reflections room on <code>WebGPURenderer</code> (${( renderer.backend as { isWebGPUBackend?: boolean } ).isWebGPUBackend ? 'WebGPU' : 'its WebGL2 backend'}): the floor and the spheres are node materials whose <code>envNode</code> is the corrected lookup. Turn the correction off to see three's plain envMap.` );
-
-function resizeBox(): void {
-
-	const size = room.box.getSize( new Vector3() ).multiplyScalar( settings.boxScale );
-	const previous = probe.box.clone();
-	probe.box.setFromCenterAndSize( room.box.getCenter( new Vector3() ), size );
-	try {
-
-		probe.update(); // uniforms only: no node material is rebuilt
-
-	} catch ( error ) {
-
-		probe.box.copy( previous );
-		probe.update();
-		console.warn( ( error as Error ).message );
-
-	}
-
-}
-
-const gui = new GUI( { title: 'Local cubemap (WebGPU)' } );
-gui.add( settings, 'correction' ).name( 'parallax correction' ).onChange( applyCorrection );
-gui.add( settings, 'boxScale', 0.6, 1.6, 0.01 ).name( 'proxy box scale' ).onChange( resizeBox );
-gui.add( settings, 'showBox' ).name( 'show box' ).onChange( ( v: boolean ) => {
-
-	boxHelper.visible = v;
-
-} );
-
-window.__example = { renderer, scene, camera, probe, settings, applyCorrection };
+window.__example = { renderer, scene, camera, device, sceneName, ...example.handles };
 
 window.addEventListener( 'resize', () => {
 
@@ -134,27 +109,68 @@ window.addEventListener( 'resize', () => {
 
 } );
 
-// The harness's loop, for a WebGPURenderer: fixed steps and a fixed number of frames under ?test.
+/** Both eyes side by side, as a PNG data URL. */
+function eyesImage( eyes: EyeImage[] ): string {
+
+	const canvas = document.createElement( 'canvas' );
+	canvas.width = eyes.reduce( ( w, eye ) => w + eye.width, 0 );
+	canvas.height = Math.max( ...eyes.map( ( eye ) => eye.height ) );
+	const context = canvas.getContext( '2d' ) as CanvasRenderingContext2D;
+	let x = 0;
+	for ( const eye of eyes ) {
+
+		context.putImageData( new ImageData( new Uint8ClampedArray( eye.data ), eye.width, eye.height ), x, 0 );
+		x += eye.width;
+
+	}
+
+	return canvas.toDataURL( 'image/png' );
+
+}
+
+const GL_ERRORS: Record<number, string> = { 0x0500: 'INVALID_ENUM', 0x0501: 'INVALID_VALUE', 0x0502: 'INVALID_OPERATION', 0x0505: 'OUT_OF_MEMORY', 0x0506: 'INVALID_FRAMEBUFFER_OPERATION' };
+const backendGL = ( renderer.backend as { gl?: WebGL2RenderingContext } ).gl ?? null;
+
+/** Pending WebGL errors: reported on the console (where the tests catch them) when they are three's. */
+function drainGLErrors( report: string | null ): void {
+
+	if ( backendGL === null ) return;
+	for ( let error = backendGL.getError(), n = 0; error !== backendGL.NO_ERROR && n < 16; error = backendGL.getError(), n ++ ) {
+
+		if ( report !== null ) console.error( `WebGL error ${GL_ERRORS[ error ] ?? error} ${report}` );
+
+	}
+
+}
+
+// The loop: fixed steps and a fixed number of frames under ?test (counted once an emulated session runs).
 const TEST_FRAMES = EXAMPLES.find( ( e ) => e.name === 'webgpu' )?.testFrames ?? 3;
 let time = 0, frames = 0, last = performance.now();
-renderer.setAnimationLoop( () => {
+await renderer.setAnimationLoop( () => {
 
+	const presenting = renderer.xr.isPresenting;
+	const counting = ! device || presenting;
 	const now = performance.now();
-	time += isTest ? 1 / 60 : Math.min( ( now - last ) / 1000, 0.1 );
+	if ( counting || ! isTest ) time += isTest ? 1 / 60 : Math.min( ( now - last ) / 1000, 0.1 );
 	last = now;
-	if ( ! isTest ) controls.update();
-	spheres.forEach( ( s, i ) => {
+	example.update( time );
+	if ( presenting && device ) {
 
-		s.position.y = 0.8 + 0.15 * Math.sin( time * 1.3 + i );
+		// What is pending now is the layers polyfill's composite of the last frame, not three's.
+		drainGLErrors( null );
+		renderer.resetState(); // the polyfill draws behind three's cached GL state
 
-	} );
+	}
+
 	renderer.render( scene, camera );
-	frames ++;
+	if ( isTest ) drainGLErrors( `in frame ${frames + 1}` );
+	if ( lake ) passesLabel.textContent = `reflection passes this frame: ${lake.info.passes}${lake.info.multiview ? ' (multiview: both eyes in one)' : ''}`;
+	if ( counting ) frames ++;
 	if ( isTest && frames >= TEST_FRAMES ) {
 
 		renderer.setAnimationLoop( null );
-		// Read in the same task as the draw: the drawing buffer is still the frame's.
-		window.__exampleImage = renderer.domElement.toDataURL( 'image/png' );
+		// Read in the same task as the draw: the drawing buffer (or the XR layer) is still the frame's.
+		window.__exampleImage = presenting && gl ? eyesImage( readXREyes( renderer as never, gl, renderer.xr.useMultiview() ) ) : renderer.domElement.toDataURL( 'image/png' );
 		window.__exampleReady = true;
 
 	}
