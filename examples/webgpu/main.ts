@@ -90,12 +90,13 @@ if ( ! isTest ) {
 	example.panel( gui );
 	if ( xrScene ) document.body.appendChild( VRButton.createButton( renderer as never ) );
 
-} else if ( device ) {
+}
 
-	// A test has no one to press the button: enter at once, on the Layers API (multiview's condition).
-	( navigator as Navigator & { xr: XRSystem } ).xr.requestSession( 'immersive-vr', { requiredFeatures: [ 'local-floor', 'layers' ] } )
-		.then( ( session ) => renderer.xr.setSession( session as never ) )
-		.catch( ( error: Error ) => console.error( `could not enter the emulated session: ${error.message}` ) );
+/** A test has no one to press the button: it enters at once, on the Layers API (multiview's condition). */
+async function enterEmulatedSession(): Promise<void> {
+
+	const session = await ( navigator as Navigator & { xr: XRSystem } ).xr.requestSession( 'immersive-vr', { requiredFeatures: [ 'local-floor', 'layers' ] } );
+	await renderer.xr.setSession( session as never );
 
 }
 
@@ -143,15 +144,18 @@ function drainGLErrors( report: string | null ): void {
 
 }
 
-// The loop: fixed steps and a fixed number of frames under ?test (counted once an emulated session runs).
+// The loop. Under ?test: fixed steps and a fixed number of frames, then the image; with ?emulate
+// the desktop frames first (their image kept in __example.desktop), then the same number of frames
+// in the emulated session (one page load for both pixel tests).
 const TEST_FRAMES = EXAMPLES.find( ( e ) => e.name === 'webgpu' )?.testFrames ?? 3;
+let phase: 'desktop' | 'entering' | 'xr' = 'desktop';
 let time = 0, frames = 0, last = performance.now();
 await renderer.setAnimationLoop( () => {
 
 	const presenting = renderer.xr.isPresenting;
-	const counting = ! device || presenting;
+	if ( isTest && ( phase === 'entering' || ( phase === 'xr' && ! presenting ) ) ) return;
 	const now = performance.now();
-	if ( counting || ! isTest ) time += isTest ? 1 / 60 : Math.min( ( now - last ) / 1000, 0.1 );
+	time += isTest ? 1 / 60 : Math.min( ( now - last ) / 1000, 0.1 );
 	last = now;
 	example.update( time );
 	if ( presenting && device ) {
@@ -163,16 +167,28 @@ await renderer.setAnimationLoop( () => {
 	}
 
 	renderer.render( scene, camera );
-	if ( isTest ) drainGLErrors( `in frame ${frames + 1}` );
 	if ( lake ) passesLabel.textContent = `reflection passes this frame: ${lake.info.passes}${lake.info.multiview ? ' (multiview: both eyes in one)' : ''}`;
-	if ( counting ) frames ++;
-	if ( isTest && frames >= TEST_FRAMES ) {
+	if ( ! isTest ) return;
 
-		renderer.setAnimationLoop( null );
-		// Read in the same task as the draw: the drawing buffer (or the XR layer) is still the frame's.
-		window.__exampleImage = presenting && gl ? eyesImage( readXREyes( renderer as never, gl, renderer.xr.useMultiview() ) ) : renderer.domElement.toDataURL( 'image/png' );
-		window.__exampleReady = true;
+	drainGLErrors( `in ${phase} frame ${frames + 1}` );
+	if ( ++ frames < TEST_FRAMES ) return;
+	// Read in the same task as the draw: the drawing buffer (or the XR layer) is still the frame's.
+	if ( phase === 'desktop' && device ) {
+
+		window.__example!.desktop = { image: renderer.domElement.toDataURL( 'image/png' ), info: { ...lake!.info } };
+		phase = 'entering';
+		frames = 0;
+		enterEmulatedSession().then( () => {
+
+			phase = 'xr';
+
+		} ).catch( ( error: Error ) => console.error( `could not enter the emulated session: ${error.message}` ) );
+		return;
 
 	}
+
+	renderer.setAnimationLoop( null );
+	window.__exampleImage = phase === 'xr' && gl ? eyesImage( readXREyes( renderer as never, gl, renderer.xr.useMultiview() ) ) : renderer.domElement.toDataURL( 'image/png' );
+	window.__exampleReady = true;
 
 } );

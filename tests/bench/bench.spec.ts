@@ -4,7 +4,7 @@ import { cpus } from 'node:os';
 import { join, resolve } from 'node:path';
 import { test, type Page } from '@playwright/test';
 import { VARIANTS, type BenchVariant } from './variants.js';
-import { chart, summarise, table, targets } from './report.js';
+import { chart, comparisons, summarise, table, targets } from './report.js';
 import type { BenchRun } from './bench.js';
 import { cpuNanoseconds, descendants, HAS_PROC } from './cpuTime.js';
 
@@ -20,8 +20,8 @@ const outDir = resolve( process.env.BENCH_OUT ?? join( import.meta.dirname, 'res
 const only = process.env.BENCH_VARIANTS?.split( ',' ).filter( Boolean );
 const selected = only ? VARIANTS.filter( ( v ) => only.includes( v.name ) || VARIANTS.some( ( w ) => only.includes( w.name ) && ( w.baseline === v.name || w.reference === v.name ) ) ) : VARIANTS;
 
-type PageKind = 'desktop' | 'xr' | 'spheres';
-const pageKind = ( v: BenchVariant ): PageKind => ( v.spheres ? 'spheres' : v.xr ? 'xr' : 'desktop' );
+type PageKind = 'desktop' | 'xr' | 'spheres' | 'spheres-webgpu';
+const pageKind = ( v: BenchVariant ): PageKind => ( v.renderer === 'webgpu' ? 'spheres-webgpu' : v.spheres ? 'spheres' : v.xr ? 'xr' : 'desktop' );
 
 /** Mean absolute difference (0–255) of two thumbnails. */
 function imageDifference( a: number[], b: number[] ): number {
@@ -32,6 +32,9 @@ function imageDifference( a: number[], b: number[] ): number {
 
 }
 
+/** Mean |difference| below which the two renderers draw "the same" spheres. */
+const SAME_ACROSS_RENDERERS = 2.0;
+
 /**
  * A reference that renders something else than the package would make its ratio meaningless:
  * the package must draw what its minimal reference draws, and each technique must change the image.
@@ -39,21 +42,25 @@ function imageDifference( a: number[], b: number[] ): number {
 function checkImages( thumbnails: Map<string, number[]> ): string[] {
 
 	const lines: string[] = [];
-	const pairs: Array<[ string, string, 'same' | 'different' ]> = [
+	// Across the two renderers 'same' allows more: their PMREMs and shading differ in the last bits.
+	const pairs: Array<[ string, string, 'same' | 'different', number? ]> = [
 		[ 'spheres-package', 'spheres-minimal', 'same' ],
 		[ 'spheres-package-shadow', 'spheres-minimal-shadow', 'same' ],
 		[ 'spheres-minimal', 'spheres-plain', 'different' ],
 		[ 'spheres-minimal-shadow', 'spheres-minimal', 'different' ],
 		[ 'spheres-group-4', 'spheres-minimal-blend-4', 'same' ],
 		[ 'spheres-group-4', 'spheres-group-2', 'different' ],
+		[ 'webgpu-spheres-plain', 'spheres-plain', 'same', SAME_ACROSS_RENDERERS ],
+		[ 'webgpu-spheres-package', 'spheres-package', 'same', SAME_ACROSS_RENDERERS ],
+		[ 'webgpu-spheres-package', 'webgpu-spheres-plain', 'different' ],
 	];
-	for ( const [ a, b, expect ] of pairs ) {
+	for ( const [ a, b, expect, sameBelow = 1.0 ] of pairs ) {
 
 		const ta = thumbnails.get( a ), tb = thumbnails.get( b );
 		if ( ! ta || ! tb ) continue;
 		const d = imageDifference( ta, tb );
-		const ok = expect === 'same' ? d < 1.0 : d > 4.0;
-		lines.push( `image ${a} vs ${b}: mean |difference| ${d.toFixed( 2 )} / 255 (expected ${expect === 'same' ? '< 1' : '> 4'})` );
+		const ok = expect === 'same' ? d < sameBelow : d > 4.0;
+		lines.push( `image ${a} vs ${b}: mean |difference| ${d.toFixed( 2 )} / 255 (expected ${expect === 'same' ? `< ${sameBelow}` : '> 4'})` );
 		if ( ! ok ) throw new Error( `bench self-check: ${a} and ${b} should draw ${expect === 'same' ? 'the same image' : 'different images'}, mean |difference| ${d.toFixed( 2 )} / 255` );
 
 	}
@@ -66,10 +73,13 @@ test( 'benchmark', async ( { browser } ) => {
 
 	const open = async ( kind: PageKind ): Promise<Page> => {
 
-		const [ w, h ] = kind === 'spheres' ? [ spheresSize, spheresSize ] : [ width, height ];
+		const [ w, h ] = kind.startsWith( 'spheres' ) ? [ spheresSize, spheresSize ] : [ width, height ];
 		const page = await browser.newPage( { viewport: { width: w, height: h } } );
 		page.on( 'pageerror', ( error ) => console.error( 'page error:', error.message ) );
-		await page.goto( `/tests/bench/bench.html?width=${w}&height=${h}${kind === 'xr' ? '&xr' : ''}${kind === 'spheres' ? `&scene=spheres${tiny ? '&probeResolution=32' : ''}` : ''}` );
+		const probe = tiny ? '&probeResolution=32' : '';
+		await page.goto( kind === 'spheres-webgpu'
+			? `/tests/bench/bench-webgpu.html?width=${w}&height=${h}${probe}`
+			: `/tests/bench/bench.html?width=${w}&height=${h}${kind === 'xr' ? '&xr' : ''}${kind === 'spheres' ? `&scene=spheres${probe}` : ''}` );
 		await page.waitForFunction( () => window.bench !== undefined );
 		return page;
 
@@ -114,14 +124,16 @@ test( 'benchmark', async ( { browser } ) => {
 	const imageChecks = checkImages( thumbnails );
 	const results = summarise( runs );
 	const goals = targets( results );
+	const sideBySide = comparisons( results );
 	const machine = { cpu: cpus()[ 0 ]?.model ?? 'unknown', cores: cpus().length, gpu, browser: browser.version(), node: process.version };
-	const report = { date: new Date().toISOString(), machine, clock, width, height, spheresSize, rounds, framesPerMeasurement: frames, results, targets: goals, imageChecks };
+	const report = { date: new Date().toISOString(), machine, clock, width, height, spheresSize, rounds, framesPerMeasurement: frames, results, targets: goals, comparisons: sideBySide, imageChecks };
 
 	mkdirSync( outDir, { recursive: true } );
 	writeFileSync( join( outDir, 'bench.json' ), JSON.stringify( report, null, 2 ) + '\n' );
 	writeFileSync( join( outDir, 'bench.svg' ), chart( results, `${clock === 'cpu' ? 'CPU' : 'Wall'} time per frame relative to the baseline · ${width}×${height} (spheres ${spheresSize}²) · ${machine.gpu.slice( 0, 60 )}` ) );
 	console.log( `\n${table( results, clock )}\n` );
 	for ( const line of imageChecks ) console.log( line );
+	for ( const c of sideBySide ) console.log( `${c.what}: ${c.ratio.toFixed( 3 )}` );
 	for ( const g of goals ) console.log( `${g.met ? 'met    ' : 'NOT MET'} ${g.what}: ${g.measured.toFixed( 2 )} (target ${g.limit})` );
 	console.log( `\nwritten: ${join( outDir, 'bench.json' )}, bench.svg` );
 

@@ -1,24 +1,16 @@
 // Runs one benchmark variant in this page: fixed frames of the Ice Cave (or, with ?scene=spheres,
 // of the spheres scene), each timed from the start of its render to the end of the GPU work
 // (gl.finish plus a one-pixel read, so a software rasterizer has really drawn it).
-import { Mesh, MeshPhysicalMaterial, PerspectiveCamera, SphereGeometry, WebGLRenderer, type Camera, type Light, type MeshStandardMaterial, type Scene, type Texture } from 'three';
+import { Mesh, MeshPhysicalMaterial, PerspectiveCamera, SphereGeometry, WebGLRenderer, type Camera, type Light, type MeshStandardMaterial, type Scene } from 'three';
 import { applyLocalCubemap, getLocalCubemap } from 'three-local-cubemap';
 import { XRDevice, metaQuest3 } from 'iwer';
 import { createIceCave, DYNAMIC_LAYER, POOL_LAYER, type IceCave } from '../../examples/ice-cave/cave.js';
 import { VARIANTS, type BenchVariant } from './variants.js';
-import { caveTextureBytes, measureFrame, textureBytes, type FrameBudget } from '../../examples/ice-cave/budget.js';
+import { caveTextureBytes, measureFrame, type FrameBudget } from '../../examples/ice-cave/budget.js';
 import { createSpheresBench } from './spheres.js';
+import { cubeTextureBytes, eachFrame as eachFrameOf, installBench, thumbnailOf, type Prepared } from './benchLoop.js';
 
-export interface BenchRun {
-	variant: string;
-	/** Milliseconds per frame, one entry per repetition (each the mean of `frames` frames). */
-	repetitions: number[];
-	budget: FrameBudget;
-	/** Spheres scene: the last frame in 8×8 blocks of mean RGB (0–255), row by row, to compare variants' images. */
-	thumbnail?: number[];
-	/** The scene stays prepared between rounds. */
-	keep: boolean;
-}
+export type { BenchRun } from './benchLoop.js';
 
 /** One variant's scene, whichever it is. */
 interface Setup {
@@ -74,22 +66,7 @@ function finishFrame(): void {
 /** Calls `frame` once per animation frame (the XR session's, when presenting) `count` times. */
 function eachFrame( count: number, frame: () => void ): Promise<void> {
 
-	return new Promise( ( resolve ) => {
-
-		let n = 0;
-		renderer.setAnimationLoop( () => {
-
-			frame();
-			if ( ++ n >= count ) {
-
-				renderer.setAnimationLoop( null );
-				resolve();
-
-			}
-
-		} );
-
-	} );
+	return eachFrameOf( renderer, count, frame );
 
 }
 
@@ -177,19 +154,13 @@ function setupSpheres( technique: NonNullable<BenchVariant[ 'spheres' ]> ): Setu
 
 	const spheres = createSpheresBench( renderer, technique, width, height, probeResolution );
 	const { probes } = spheres;
-	const cube = ( texture: Texture | null ) => {
-
-		const face = ( texture?.image as Array<{ width: number }> | undefined )?.[ 0 ];
-		return texture && face ? textureBytes( texture, face.width, face.width, 6 ) : 0;
-
-	};
 	return {
 		scene: spheres.scene,
 		camera: spheres.camera,
 		update: () => {},
 		check: () => spheres.check(),
 		lights: spheres.lights,
-		textureBytes: probes.reduce( ( sum, probe ) => sum + cube( probe.texture ) + cube( probe.environmentTexture ), 0 ),
+		textureBytes: probes.reduce( ( sum, probe ) => sum + cubeTextureBytes( probe.texture ) + cubeTextureBytes( probe.environmentTexture ), 0 ),
 		cubemapsRenderedPerFrame: 0,
 		dispose: () => spheres.dispose(),
 	};
@@ -201,41 +172,15 @@ function readThumbnail(): number[] {
 
 	const pixels = new Uint8Array( width * height * 4 );
 	gl.readPixels( 0, 0, width, height, gl.RGBA, gl.UNSIGNED_BYTE, pixels );
-	const block = 8, columns = Math.floor( width / block ), rows = Math.floor( height / block );
-	const out: number[] = [];
-	for ( let by = 0; by < rows; by ++ ) for ( let bx = 0; bx < columns; bx ++ ) {
-
-		const sum = [ 0, 0, 0 ];
-		for ( let y = 0; y < block; y ++ ) for ( let x = 0; x < block; x ++ ) {
-
-			const i = ( ( by * block + y ) * width + bx * block + x ) * 4;
-			for ( let c = 0; c < 3; c ++ ) sum[ c ] += pixels[ i + c ];
-
-		}
-
-		out.push( ...sum.map( ( v ) => v / ( block * block ) ) );
-
-	}
-
-	return out;
+	return thumbnailOf( pixels, width, height );
 
 }
-
-/** A variant's scene, warmed up, checked and counted, ready for timed frames. */
-interface Prepared {
-	render(): void;
-	budget: FrameBudget;
-	thumbnail?: number[];
-	dispose(): void;
-}
-
-/** Prepared variants. The spheres scenes stay between rounds: their set-up (capture, PMREM, compiles) costs far more than the frames timed. */
-const prepared = new Map<string, Prepared>();
 
 function variantFor( name: string ): BenchVariant {
 
 	const variant = VARIANTS.find( ( v ) => v.name === name );
 	if ( ! variant ) throw new Error( `unknown variant ${name}` );
+	if ( variant.renderer === 'webgpu' ) throw new Error( `variant ${name} runs on WebGPURenderer: bench-webgpu.html` );
 	if ( variant.xr !== xr ) throw new Error( `variant ${name} needs a page ${variant.xr ? 'with' : 'without'} ?xr` );
 	if ( ( variant.spheres !== undefined ) !== spheresPage ) throw new Error( `variant ${name} needs a page ${variant.spheres ? 'with' : 'without'} ?scene=spheres` );
 	return variant;
@@ -286,54 +231,11 @@ async function build( variant: BenchVariant ): Promise<Prepared> {
 
 }
 
-/** Builds, warms up, checks and counts the variant (once for a spheres variant): run() then only times frames. */
-async function prepare( name: string ): Promise<void> {
-
-	const variant = variantFor( name );
-	if ( xr ) await enterXR();
-	if ( ! prepared.has( name ) ) prepared.set( name, await build( variant ) );
-
-}
-
-/** Times `repetitions` means of `frames` frames of a prepared variant. */
-async function run( name: string, frames: number, repetitions: number ): Promise<BenchRun> {
-
-	const variant = variantFor( name );
-	const ready = prepared.get( name );
-	if ( ! ready ) throw new Error( `variant ${name}: call bench.prepare() first` );
-
-	const results: number[] = [];
-	for ( let r = 0; r < repetitions; r ++ ) {
-
-		let total = 0;
-		await eachFrame( frames, () => {
-
-			const start = performance.now();
-			ready.render();
-			finishFrame();
-			total += performance.now() - start;
-
-		} );
-		results.push( total / frames );
-
-	}
-
-	return { variant: name, repetitions: results, budget: ready.budget, thumbnail: ready.thumbnail, keep: variant.spheres !== undefined };
-
-}
-
-/** Disposes a prepared variant, unless it is kept between rounds. */
-function release( name: string ): void {
-
-	const ready = prepared.get( name );
-	if ( ! ready || variantFor( name ).spheres !== undefined ) return;
-	ready.dispose();
-	prepared.delete( name );
-
-}
-
-declare global {
-	interface Window { bench: { prepare: typeof prepare; run: typeof run; release: typeof release; xr: boolean } }
-}
-
-window.bench = { prepare, run, release, xr };
+installBench( {
+	setAnimationLoop: ( frame ) => renderer.setAnimationLoop( frame ),
+	finishFrame,
+	variantFor,
+	build,
+	beforePrepare: xr ? enterXR : undefined,
+	xr,
+} );

@@ -96,12 +96,31 @@ export function targets( results: VariantResult[] ): Target[] {
 
 }
 
+export interface Comparison {
+	what: string;
+	ratio: number;
+}
+
+/** Ratios across variants that the rows do not show by themselves: the same technique on the two renderers. No target: what they are, side by side. */
+export function comparisons( results: VariantResult[] ): Comparison[] {
+
+	const ms = ( name: string ) => results.find( ( v ) => v.name === name )?.medianMs ?? NaN;
+	return [
+		{ what: 'WebGLRenderer: package reflections / plain envMap', ratio: ms( 'spheres-package' ) / ms( 'spheres-plain' ) },
+		{ what: 'WebGPURenderer (WebGL2): package reflections / plain envMap', ratio: ms( 'webgpu-spheres-package' ) / ms( 'webgpu-spheres-plain' ) },
+		{ what: 'WebGPURenderer / WebGLRenderer, plain envMap', ratio: ms( 'webgpu-spheres-plain' ) / ms( 'spheres-plain' ) },
+		{ what: 'WebGPURenderer / WebGLRenderer, package reflections', ratio: ms( 'webgpu-spheres-package' ) / ms( 'spheres-package' ) },
+		{ what: 'WebGPURenderer package reflections / WebGLRenderer minimal box correction', ratio: ms( 'webgpu-spheres-package' ) / ms( 'spheres-minimal' ) },
+	].filter( ( c ) => Number.isFinite( c.ratio ) );
+
+}
+
 export function table( results: VariantResult[], clock: 'cpu' | 'wall' ): string {
 
 	const rows = results.map( ( v ) => {
 
 		const b = v.budget;
-		const of = v.baseline === 'baseline' ? '' : v.baseline === 'xr-baseline' ? ' (of XR baseline)' : v.baseline === 'spheres-package' ? ' (of one probe)' : ' (of plain envMap)';
+		const of = v.name.startsWith( 'webgpu-' ) ? ' (of the same on WebGLRenderer)' : v.baseline === 'baseline' ? '' : v.baseline === 'xr-baseline' ? ' (of XR baseline)' : v.baseline === 'spheres-package' ? ' (of one probe)' : ' (of plain envMap)';
 		const range = ( r: [ number, number ] ) => `${r[ 0 ].toFixed( 3 )}–${r[ 1 ].toFixed( 3 )}`;
 		const reference = v.ratioToReference !== undefined ? `${v.ratioToReference.toFixed( 3 )}× (${range( v.referenceRange! )})` : '';
 		return `| ${v.label} | ${v.medianMs.toFixed( 1 )} | ${v.medianWallMs.toFixed( 1 )} | ${v.ratio.toFixed( 3 )}×${of} | ${range( v.ratioRange )} | ${reference} | ${b.drawCallsPerEye.toFixed( 1 )} | ${( b.trianglesPerEye / 1000 ).toFixed( 1 )}k | ${b.programs} | ${b.textureMegabytes.toFixed( 1 )} | ${b.shadowMaps} | ${b.cubemapsRenderedPerFrame} |`;

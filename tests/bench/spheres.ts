@@ -27,11 +27,11 @@ export interface SpheresBench {
 	dispose(): void;
 }
 
-const ROOM = new Box3( new Vector3( - 4, 0, - 4 ), new Vector3( 4, 4, 4 ) );
-const PROBE_POSITION = new Vector3( 0.4, 1.6, 0.8 );
+export const ROOM = new Box3( new Vector3( - 4, 0, - 4 ), new Vector3( 4, 4, 4 ) );
+export const PROBE_POSITION = new Vector3( 0.4, 1.6, 0.8 );
 const LIGHT_POSITION = new Vector3( 0.5, 6.0, - 0.5 );
 const SOFTNESS = 0.6;
-const SPHERE_LAYER = 1;
+export const SPHERE_LAYER = 1;
 /**
  * The group rows' probes: C spread over the room, every influence the room itself with a fade
  * wider than the room's half height, so that each probe's weight (d / BLEND_DISTANCE ≤ 0.25 at the
@@ -204,7 +204,7 @@ function minimalBlend( material: MeshStandardMaterial, probes: LocalCubemap[] ):
 
 }
 
-function checkerTexture( wall: number ): DataTexture {
+export function checkerTexture( wall: number ): DataTexture {
 
 	const size = 64, cells = 4;
 	const data = new Uint8Array( size * size * 4 );
@@ -228,7 +228,7 @@ function checkerTexture( wall: number ): DataTexture {
 }
 
 /** The room: five checker walls of one box, a ceiling with a square window around the light's vertical. */
-function createRoom( textures: Texture[] ): Group {
+export function createRoom( textures: Texture[] ): Group {
 
 	const room = new Group();
 	const size = ROOM.getSize( new Vector3() );
@@ -263,6 +263,30 @@ function createRoom( textures: Texture[] ): Group {
 
 }
 
+/** The nine spheres, row by row: roughness from 0.05 to 0.2, a 3×3 grid in front of the probe. */
+export function sphereLayout(): Array<{ roughness: number; position: Vector3 }> {
+
+	const layout: Array<{ roughness: number; position: Vector3 }> = [];
+	for ( let row = 0; row < 3; row ++ ) for ( let column = 0; column < 3; column ++ ) {
+
+		layout.push( { roughness: 0.05 + 0.15 * ( row * 3 + column ) / 8, position: new Vector3( ( column - 1 ) * 1.3, 0.7 + row * 1.3, - 1.2 ) } );
+
+	}
+
+	return layout;
+
+}
+
+export function spheresCamera( width: number, height: number ): PerspectiveCamera {
+
+	const camera = new PerspectiveCamera( 50, width / height, 0.1, 50 );
+	camera.position.set( 0, 2.0, 3.2 );
+	camera.lookAt( 0, 2.0, - 1.2 );
+	camera.layers.enable( SPHERE_LAYER );
+	return camera;
+
+}
+
 export function createSpheresBench( renderer: WebGLRenderer, technique: SpheresTechnique, width: number, height: number, resolution = 128 ): SpheresBench {
 
 	const scene = new Scene();
@@ -292,9 +316,9 @@ export function createSpheresBench( renderer: WebGLRenderer, technique: SpheresT
 
 	const geometry = new SphereGeometry( 0.55, 48, 24 );
 	const materials: MeshStandardMaterial[] = [];
-	for ( let row = 0; row < 3; row ++ ) for ( let column = 0; column < 3; column ++ ) {
+	for ( const { roughness, position } of sphereLayout() ) {
 
-		const material = new MeshStandardMaterial( { color: 0xffffff, metalness: 1, roughness: 0.05 + 0.15 * ( row * 3 + column ) / 8 } );
+		const material = new MeshStandardMaterial( { color: 0xffffff, metalness: 1, roughness } );
 		if ( group ) applyLocalCubemap( material, group );
 		else if ( technique === 'minimal-blend-4' ) {
 
@@ -310,17 +334,14 @@ export function createSpheresBench( renderer: WebGLRenderer, technique: SpheresT
 		} else applyLocalCubemap( material, probe, shadowed ? { shadows: [ { light: lights[ 0 ], softness: SOFTNESS } ] } : {} );
 
 		const sphere = new Mesh( geometry, material );
-		sphere.position.set( ( column - 1 ) * 1.3, 0.7 + row * 1.3, - 1.2 );
+		sphere.position.copy( position );
 		sphere.layers.set( SPHERE_LAYER );
 		scene.add( sphere );
 		materials.push( material );
 
 	}
 
-	const camera = new PerspectiveCamera( 50, width / height, 0.1, 50 );
-	camera.position.set( 0, 2.0, 3.2 );
-	camera.lookAt( 0, 2.0, - 1.2 );
-	camera.layers.enable( SPHERE_LAYER );
+	const camera = spheresCamera( width, height );
 
 	function check(): void {
 

@@ -11,6 +11,8 @@ export interface BenchVariant {
 	techniques?: CaveTechniques;
 	/** The spheres scene (512², its own page) with this technique on the spheres. */
 	spheres?: SpheresTechnique;
+	/** The renderer: WebGLRenderer with the main entry (default), or WebGPURenderer on its WebGL2 backend with three-local-cubemap/webgpu (spheres scene, 'plain' or 'package'). */
+	renderer?: 'webgpu';
 	/** Emulated WebXR session, both eyes. */
 	xr: boolean;
 	/** Everything casts into the lantern's cube shadow map, re-rendered every frame. */
@@ -52,5 +54,11 @@ export const VARIANTS: BenchVariant[] = [
 	{ name: 'spheres-group-2', label: 'spheres: a group of 2 overlapping probes', spheres: 'group-2', xr: false, baseline: 'spheres-package' },
 	{ name: 'spheres-minimal-blend-4', label: 'spheres: minimal blend of 4 probes (world AABBs)', spheres: 'minimal-blend-4', xr: false, baseline: 'spheres-package' },
 	{ name: 'spheres-group-4', label: 'spheres: a group of 4 overlapping probes', spheres: 'group-4', xr: false, baseline: 'spheres-package', reference: 'spheres-minimal-blend-4' },
+	// The same spheres on WebGPURenderer (forceWebGL: the backend a headless browser and a WebXR
+	// session get) with node materials bound by three-local-cubemap/webgpu: divided by the same
+	// variant on WebGLRenderer (the renderers compared), the package row also by the minimal box
+	// correction on WebGLRenderer (the least the technique costs).
+	{ name: 'webgpu-spheres-plain', label: "spheres on WebGPURenderer (WebGL2): three's plain envMap", spheres: 'plain', renderer: 'webgpu', xr: false, baseline: 'spheres-plain' },
+	{ name: 'webgpu-spheres-package', label: 'spheres on WebGPURenderer (WebGL2): three-local-cubemap/webgpu reflections', spheres: 'package', renderer: 'webgpu', xr: false, baseline: 'spheres-package', reference: 'spheres-minimal' },
 	{ name: 'spheres-package-shadow', label: 'spheres: this package\'s reflections + one shadowed point light', spheres: 'package-shadow', xr: false, baseline: 'spheres-plain', reference: 'spheres-minimal-shadow' },
 ];

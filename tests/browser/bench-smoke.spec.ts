@@ -9,9 +9,10 @@ import { VARIANTS } from '../bench/variants.js';
 
 /**
  * One variant of each kind of scene (with the baselines and minimal references they are measured
- * against) and the multiview comparison, to keep CI's budget; `npm run bench` runs them all.
+ * against), one on WebGPURenderer, and the multiview comparison, to keep CI's budget; `npm run
+ * bench` runs them all.
  */
-const SMOKE = [ 'local-reflections-shadows', 'xr-combined', 'glass-local-refraction', 'spheres-package', 'spheres-group-4' ];
+const SMOKE = [ 'local-reflections-shadows', 'xr-combined', 'glass-local-refraction', 'spheres-package', 'spheres-group-4', 'webgpu-spheres-package' ];
 
 test( 'npm run bench completes on a tiny size and writes bench.json and bench.svg', async () => {
 
