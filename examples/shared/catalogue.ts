@@ -73,7 +73,7 @@ export const EXAMPLES: ExampleEntry[] = [
 	{
 		name: 'webgpu',
 		title: 'WebGPURenderer: reflections with node materials',
-		description: 'The reflections room on WebGPURenderer (WebGPU, or its WebGL2 backend): node materials bound with three-local-cubemap/webgpu; toggle the correction, resize the box.',
+		description: 'The reflections room and the frozen lake (?scene=lake) on WebGPURenderer: node materials bound with three-local-cubemap/webgpu, a StereoReflector reflecting per eye in WebXR, both eyes in one multiview pass where the session grants it; ?emulate for an emulated headset.',
 		testFrames: 3,
 		pixelBudget: 0.002,
 	},
