@@ -44,10 +44,13 @@ let renderer: WebGPURenderer;
 if ( xrScene ) {
 
 	// Our own WebGL2 context: XR-compatible from the start, and the emulation's multiview shim on it.
+	// Emulated, without MSAA: three asks a multisampled multiview target of an antialiased context,
+	// which desktop Chromium's OVR_multiview2 does not have.
+	const antialias = ! isTest && ! device;
 	const canvas = document.createElement( 'canvas' );
-	gl = canvas.getContext( 'webgl2', { antialias: ! isTest, xrCompatible: true } as WebGLContextAttributes ) as WebGL2RenderingContext;
+	gl = canvas.getContext( 'webgl2', { antialias, xrCompatible: true } as WebGLContextAttributes ) as WebGL2RenderingContext;
 	if ( device ) shimMultiviewAttach( gl );
-	renderer = new WebGPURenderer( { canvas, context: gl, forceWebGL: true, multiview: true, antialias: ! isTest } as ConstructorParameters<typeof WebGPURenderer>[ 0 ] );
+	renderer = new WebGPURenderer( { canvas, context: gl, forceWebGL: true, multiview: true, antialias } as ConstructorParameters<typeof WebGPURenderer>[ 0 ] );
 
 } else {
 
