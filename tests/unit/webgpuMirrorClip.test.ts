@@ -1,6 +1,9 @@
-// The WebGPU StereoReflector's mirror math in WebGPU's clip convention (z in [0, 1], v down),
-// against the shared WebGL-clip math it wraps: the same image, the oblique near plane on the mirror
-// at WebGPU's near depth (0), and v flipped. The direct call, unwrapped, must get the near plane wrong.
+// The WebGPU StereoReflector's mirror math for WebGPURenderer's two backends, against the shared
+// WebGLRenderer math it wraps: the same image, the oblique near plane on the mirror at WebGPU's near
+// depth (0) on the WebGPU backend, and on BOTH backends a texture matrix that samples v down (three
+// r187's TextureNode flips render-target v on the WebGL2 backend, WebGPU stores them top row first),
+// pinned against the projected mirror image of points. The unwrapped math must get the near plane
+// (WebGPU) and the rows (either backend) wrong.
 import { describe, expect, it } from 'vitest';
 import { Matrix4, PerspectiveCamera, Plane, Sphere, Vector3, Vector4, WebGLCoordinateSystem, WebGPUCoordinateSystem } from 'three';
 import { mirrorCamera, type MirrorCameraMatrices } from '../../src/xr/mirrorCamera.js';
@@ -49,11 +52,11 @@ describe( 'the WebGPU mirror math (mirrorCameraClip)', () => {
 	const gl = mirrorCameraIn( WebGLCoordinateSystem, eye( WebGLCoordinateSystem ), plane, 0, matrices() );
 	const gpu = mirrorCameraIn( WebGPUCoordinateSystem, eye( WebGPUCoordinateSystem ), plane, 0, matrices() );
 
-	it( 'in WebGL clip it is the shared math itself', () => {
+	it( 'in WebGL clip the camera is the shared math itself', () => {
 
 		const direct = mirrorCamera( eye( WebGLCoordinateSystem ), plane, 0, matrices() );
 		expect( gl.projectionMatrix.equals( direct.projectionMatrix ) ).toBe( true );
-		expect( gl.textureMatrix.equals( direct.textureMatrix ) ).toBe( true );
+		expect( gl.matrixWorldInverse.equals( direct.matrixWorldInverse ) ).toBe( true );
 
 	} );
 
@@ -78,15 +81,50 @@ describe( 'the WebGPU mirror math (mirrorCameraClip)', () => {
 
 	} );
 
-	it( 'samples with v flipped, u alike', () => {
+	// The texel a point's reflection is at, computed without the texture matrix: mirror the point
+	// across the plane, project it through the eye (x and y of clip agree in both conventions), negate
+	// x (the reflection camera renders x-mirrored, mirrorCamera's F), and map NDC to WebGPURenderer's
+	// texture coordinates, v down: (x, y) ↦ ((x + 1) / 2, (1 − y) / 2).
+	function expectedTexel( coordinateSystem: typeof WebGLCoordinateSystem | typeof WebGPUCoordinateSystem, p: Vector3 ): [ number, number ] {
 
-		for ( const p of [ ...onMirror, ...inFront ] ) {
+		const camera = eye( coordinateSystem );
+		const image = p.clone().sub( plane.normal.clone().multiplyScalar( 2 * plane.distanceToPoint( p ) ) );
+		const clip = new Vector4( image.x, image.y, image.z, 1 ).applyMatrix4( camera.matrixWorldInverse ).applyMatrix4( camera.projectionMatrix );
+		return [ ( 1 - clip.x / clip.w ) / 2, ( 1 - clip.y / clip.w ) / 2 ];
 
-			const [ u0, v0 ] = texture( gl, p ), [ u1, v1 ] = texture( gpu, p );
-			expect( u1 ).toBeCloseTo( u0, 9 );
-			expect( v1 ).toBeCloseTo( 1 - v0, 9 );
+	}
+
+	it( 'on both backends the texture matrix samples each point\'s reflection where its mirror image projects, v down', () => {
+
+		for ( const [ name, coordinateSystem, m ] of [ [ 'WebGL2 backend', WebGLCoordinateSystem, gl ], [ 'WebGPU backend', WebGPUCoordinateSystem, gpu ] ] as const ) {
+
+			for ( const p of [ ...onMirror, ...inFront ] ) {
+
+				const [ u, v ] = texture( m, p ), [ eu, ev ] = expectedTexel( coordinateSystem, p );
+				expect( u, `${name} u` ).toBeCloseTo( eu, 9 );
+				expect( v, `${name} v` ).toBeCloseTo( ev, 9 );
+
+			}
 
 		}
+
+	} );
+
+	it( 'the negative control: WebGLRenderer\'s texture matrix (v up) puts the rows upside down on WebGPURenderer', () => {
+
+		const direct = mirrorCamera( eye( WebGLCoordinateSystem ), plane, 0, matrices() );
+		const points = [ ...onMirror, ...inFront ];
+		for ( const p of points ) {
+
+			const [ u, v ] = texture( direct, p ), [ eu, ev ] = expectedTexel( WebGLCoordinateSystem, p );
+			expect( u ).toBeCloseTo( eu, 9 );
+			expect( v, 'the row mirrored about the centre row' ).toBeCloseTo( 1 - ev, 9 );
+
+		}
+
+		// Wrong by |2v − 1| of the image's height: 0.1 is ~26 px of a 256 px eye.
+		const rowErrors = points.map( ( p ) => Math.abs( texture( direct, p )[ 1 ] - expectedTexel( WebGLCoordinateSystem, p )[ 1 ] ) );
+		expect( Math.max( ...rowErrors ) ).toBeGreaterThan( 0.1 );
 
 	} );
 

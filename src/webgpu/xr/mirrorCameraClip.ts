@@ -1,6 +1,9 @@
-// The shared mirror math (src/xr/mirrorCamera.ts) is written for WebGL's clip space (z in [−1, 1],
-// render targets sampled with v up). WebGPU's clip z runs over [0, 1] and its render targets are
-// sampled with v down: these wrap the math for either convention, so nothing is written twice.
+// The shared mirror math (src/xr/mirrorCamera.ts) is written for WebGLRenderer: clip z in [−1, 1],
+// render targets sampled with v up. WebGPURenderer samples render targets with v down on BOTH its
+// backends (WebGPU's textures are stored top row first; on the WebGL2 backend three's TextureNode
+// flips v of every render-target texture, builder.isFlipY()), so the texture matrix always gets v
+// flipped; only the WebGPU backend's clip z runs over [0, 1] and needs the depth remap. These wrap
+// the math for either backend, so nothing is written twice.
 import { Matrix4, WebGPUCoordinateSystem, type Box3, type Camera, type CoordinateSystem, type Plane, type Sphere } from 'three';
 import { eyeSeesMirror, mirrorCamera, type MirrorCameraMatrices } from '../../xr/mirrorCamera.js';
 
@@ -27,7 +30,10 @@ function inWebGLClip( eye: Camera, coordinateSystem: CoordinateSystem ): Camera 
 
 }
 
-/** mirrorCamera() for an eye whose projection is in `coordinateSystem`'s clip space; the results are in it too. */
+/**
+ * mirrorCamera() for WebGPURenderer, an eye whose projection is in `coordinateSystem`'s clip space
+ * (the backend's); the results are in it too, and the texture matrix samples with WebGPURenderer's v down.
+ */
 export function mirrorCameraIn( coordinateSystem: CoordinateSystem, eye: Camera, plane: Plane, clipBias: number, out: MirrorCameraMatrices ): MirrorCameraMatrices {
 
 	mirrorCamera( inWebGLClip( eye, coordinateSystem ), plane, clipBias, out );
@@ -35,10 +41,11 @@ export function mirrorCameraIn( coordinateSystem: CoordinateSystem, eye: Camera,
 
 		out.projectionMatrix.premultiply( WEBGL_TO_WEBGPU_DEPTH );
 		out.projectionMatrixInverse.copy( out.projectionMatrix ).invert();
-		out.textureMatrix.premultiply( FLIP_V );
 
 	}
 
+	// Both backends: render targets are sampled v down (see the top of this file).
+	out.textureMatrix.premultiply( FLIP_V );
 	return out;
 
 }
