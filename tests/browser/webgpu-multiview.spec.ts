@@ -1,13 +1,14 @@
 // StereoReflector on WebGPURenderer (WebGL2 backend) in an emulated headset with multiview: both
 // eyes' reflections rendered in ONE multiview pass into a two-layer texture, and each eye's view
 // (read from its layer of the XR projection layer) shows the marker's reflection where the
-// mirrored, projected marker says. How the headless multiview harness works, and what it patches:
+// mirrored, projected marker says, in column AND row (a row check catches an upside-down
+// reflection, which a column check cannot see). How the headless multiview harness works, and what it patches:
 // tests/browser/pages/multiviewHeadset.ts. A second harness without a session (a multiview
 // ArrayCamera into a multiview output target: no layers polyfill) must agree. Every check has a
 // variant it must reject.
 import { expect, test, type Page } from '@playwright/test';
 import { PNG } from 'pngjs';
-import { centroid, isRed, mirrorAcross, projectToCanvas, type EyeCamera } from './support/xrStereo.js';
+import { mirrorAcross, redBlobMiss, type BlobMiss, type EyeCamera } from './support/xrStereo.js';
 import { watchPage } from './support/page.js';
 
 const VIEWPORT = { width: 512, height: 256 };
@@ -34,28 +35,20 @@ async function view( page: Page, index: number ): Promise<PNG> {
 
 }
 
-/** Per eye: the marker's reflection's column error against the mirrored, projected marker. */
-async function columnErrors( page: Page ): Promise<{ errors: number[]; counts: number[]; expected: number[] }> {
+/** Per eye: how far the marker's reflection is from the mirrored, projected marker (column and row). */
+async function markerMisses( page: Page ): Promise<BlobMiss[]> {
 
 	const cameras = await page.evaluate( () => window.__mvTest.eyes() ) as EyeCamera[];
 	expect( cameras ).toHaveLength( 2 );
 	const plane = await page.evaluate( () => window.__mvTest.mirrorPlane() );
 	const image = mirrorAcross( await page.evaluate( () => window.__mvTest.markerPosition() ), plane );
-	const errors: number[] = [], counts: number[] = [], expected: number[] = [];
-	for ( let i = 0; i < 2; i ++ ) {
-
-		const png = await view( page, i );
-		const at = projectToCanvas( image, cameras[ i ], png.height );
-		const blob = centroid( png, { x0: 0, x1: png.width, y0: 0, y1: png.height }, isRed );
-		errors.push( Math.abs( blob.x - at.x ) );
-		counts.push( blob.count );
-		expected.push( at.x );
-
-	}
-
-	return { errors, counts, expected };
+	const misses: BlobMiss[] = [];
+	for ( let i = 0; i < 2; i ++ ) misses.push( redBlobMiss( await view( page, i ), image, cameras[ i ] ) );
+	return misses;
 
 }
+
+const px = ( m: BlobMiss ) => `${m.dx.toFixed( 2 )}/${m.dy.toFixed( 2 )}`;
 
 const frames = ( page: Page, n: number ) => page.evaluate( ( count ) => window.__mvTest.frames( count ), n );
 const info = ( page: Page ) => page.evaluate( () => window.__mvTest.info() ) as Promise<ReturnType<MVTest[ 'info' ]>>;
@@ -67,7 +60,7 @@ function note( text: string ): void {
 
 }
 
-test( 'WebGPU StereoReflector under multiview: one pass for both eyes, each eye\'s reflection within 1.5 px; a shared layer misses in the right eye; no pass for a mirror no eye sees; dispose frees all', async ( { page } ) => {
+test( 'WebGPU StereoReflector under multiview: one pass for both eyes, each eye\'s reflection within 1.5 px in column and row; a shared layer misses in the right eye, the texture matrix of before the fix misses the rows; no pass for a mirror no eye sees; dispose frees all', async ( { page } ) => {
 
 	const problems = await openPage( page, '' );
 	let start: Record<string, number> = {};
@@ -92,21 +85,33 @@ test( 'WebGPU StereoReflector under multiview: one pass for both eyes, each eye\
 		expect( await info( page ), 'one multiview pass renders both eyes' ).toEqual( { passes: 1, views: 2, skipped: 0, multiview: true } );
 		expect( reflectionDraws, 'draws into the reflection target (marker and wall, each once for both views)' ).toBe( 2 );
 
-		const own = await columnErrors( page );
-		for ( const count of own.counts ) expect( count, 'the reflection shows in both eyes' ).toBeGreaterThan( 4 );
-		expect( Math.abs( own.expected[ 0 ] - own.expected[ 1 ] ), 'the two eyes\' expected columns differ' ).toBeGreaterThan( 5 );
+		const own = await markerMisses( page );
+		for ( const m of own ) expect( m.count, 'the reflection shows in both eyes' ).toBeGreaterThan( 4 );
+		expect( Math.abs( own[ 0 ].expected.x - own[ 1 ].expected.x ), 'the two eyes\' expected columns differ' ).toBeGreaterThan( 5 );
 
 		await page.evaluate( () => window.__mvTest.shareLeftLayer( true ) );
 		await frames( page, 2 );
-		const shared = await columnErrors( page );
+		const shared = await markerMisses( page );
 		await page.evaluate( () => window.__mvTest.shareLeftLayer( false ) );
 
-		note( `multiview: column error L ${own.errors[ 0 ].toFixed( 2 )} px, R ${own.errors[ 1 ].toFixed( 2 )} px; one shared layer: L ${shared.errors[ 0 ].toFixed( 2 )} px, R ${shared.errors[ 1 ].toFixed( 2 )} px; expected columns L ${own.expected[ 0 ].toFixed( 2 )}, R ${own.expected[ 1 ].toFixed( 2 )}` );
-		expect( own.errors[ 0 ], 'left eye' ).toBeLessThan( 1.5 );
-		expect( own.errors[ 1 ], 'right eye' ).toBeLessThan( 1.5 );
-		expect( shared.errors[ 0 ], 'shared layer: the left eye is still right' ).toBeLessThan( 1.5 );
-		expect( shared.counts[ 1 ], 'shared layer: the right eye shows a marker' ).toBeGreaterThan( 4 );
-		expect( shared.errors[ 1 ], 'shared layer: the right eye misses' ).toBeGreaterThan( 1.5 );
+		await page.evaluate( () => window.__mvTest.textureMatrixBeforeFix( true ) );
+		await frames( page, 2 );
+		const beforeFix = await markerMisses( page );
+		await page.evaluate( () => window.__mvTest.textureMatrixBeforeFix( false ) );
+
+		note( `multiview: miss column/row L ${px( own[ 0 ] )} px, R ${px( own[ 1 ] )} px; one shared layer: L ${px( shared[ 0 ] )}, R ${px( shared[ 1 ] )}; texture matrix before the fix: L ${px( beforeFix[ 0 ] )}, R ${px( beforeFix[ 1 ] )}; expected L (${own[ 0 ].expected.x.toFixed( 2 )}, ${own[ 0 ].expected.y.toFixed( 2 )}), R (${own[ 1 ].expected.x.toFixed( 2 )}, ${own[ 1 ].expected.y.toFixed( 2 )})` );
+		for ( const [ i, eye ] of [ 'left eye', 'right eye' ].entries() ) {
+
+			expect( own[ i ].dx, `${eye}: column` ).toBeLessThan( 1.5 );
+			expect( own[ i ].dy, `${eye}: row` ).toBeLessThan( 1.5 );
+			expect( beforeFix[ i ].count, `before the fix: the ${eye} shows a marker` ).toBeGreaterThan( 4 );
+			expect( beforeFix[ i ].dy, `before the fix: the ${eye}'s row misses` ).toBeGreaterThan( 1.5 );
+
+		}
+
+		expect( shared[ 0 ].dx, 'shared layer: the left eye is still right' ).toBeLessThan( 1.5 );
+		expect( shared[ 1 ].count, 'shared layer: the right eye shows a marker' ).toBeGreaterThan( 4 );
+		expect( shared[ 1 ].dx, 'shared layer: the right eye misses' ).toBeGreaterThan( 1.5 );
 
 	} );
 
@@ -140,14 +145,13 @@ test( 'WebGPU StereoReflector under multiview: one pass for both eyes, each eye\
 			const { eyes, info: passes } = await page.evaluate( () => window.__mvTest.offline() );
 			const plane = await page.evaluate( () => window.__mvTest.mirrorPlane() );
 			const image = mirrorAcross( await page.evaluate( () => window.__mvTest.markerPosition() ), plane );
-			const out = [];
+			const out: BlobMiss[] = [];
 			for ( let i = 0; i < 2; i ++ ) {
 
 				const v = await page.evaluate( ( index ) => window.__mvTest.offlineView( index ), i );
 				const png = new PNG( { width: v.width, height: v.height } );
 				Buffer.from( v.data, 'base64' ).copy( png.data );
-				const blob = centroid( png, { x0: 0, x1: png.width, y0: 0, y1: png.height }, isRed );
-				out.push( { error: Math.abs( blob.x - projectToCanvas( image, eyes[ i ] as EyeCamera, png.height ).x ), count: blob.count } );
+				out.push( redBlobMiss( png, image, eyes[ i ] as EyeCamera ) );
 
 			}
 
@@ -158,17 +162,18 @@ test( 'WebGPU StereoReflector under multiview: one pass for both eyes, each eye\
 		const own = await offline();
 		await page.evaluate( () => window.__mvTest.shareLeftLayer( true ) );
 		const shared = await offline();
-		note( `no session: column error L ${own.out[ 0 ].error.toFixed( 2 )} px, R ${own.out[ 1 ].error.toFixed( 2 )} px; one shared layer: R ${shared.out[ 1 ].error.toFixed( 2 )} px` );
+		note( `no session: miss column/row L ${px( own.out[ 0 ] )} px, R ${px( own.out[ 1 ] )} px; one shared layer: R ${px( shared.out[ 1 ] )}` );
 		expect( own.passes, 'one multiview pass' ).toEqual( { passes: 1, views: 2, skipped: 0, multiview: true } );
 		for ( const eye of own.out ) {
 
 			expect( eye.count, 'the reflection shows' ).toBeGreaterThan( 4 );
-			expect( eye.error ).toBeLessThan( 1.5 );
+			expect( eye.dx, 'column' ).toBeLessThan( 1.5 );
+			expect( eye.dy, 'row' ).toBeLessThan( 1.5 );
 
 		}
 
 		expect( shared.out[ 1 ].count ).toBeGreaterThan( 4 );
-		expect( shared.out[ 1 ].error, 'shared layer: the right eye misses' ).toBeGreaterThan( 1.5 );
+		expect( shared.out[ 1 ].dx, 'shared layer: the right eye misses' ).toBeGreaterThan( 1.5 );
 
 	} );
 

@@ -1,7 +1,7 @@
 // Test page for the WebGPU StereoReflector in an emulated headset (iwer, Quest 3, IPD 0.3 m,
 // fixed pose), WebGPURenderer on its WebGL2 backend: ?multiview=1 (default) draws both eyes in one
 // multiview pass, ?multiview=0 eye by eye. The spec drives it through window.__mvTest.
-import { ArrayCamera, BoxGeometry, Color, Layers, Mesh, MeshBasicNodeMaterial, PerspectiveCamera, PlaneGeometry, RenderTarget, Scene, SphereGeometry, Vector3, Vector4 } from 'three/webgpu';
+import { ArrayCamera, BoxGeometry, Color, Layers, Matrix4, Mesh, MeshBasicNodeMaterial, PerspectiveCamera, PlaneGeometry, RenderTarget, Scene, SphereGeometry, Vector3, Vector4 } from 'three/webgpu';
 import { uint } from 'three/tsl';
 import { StereoReflector } from '../../../src/webgpu/xr/index.js';
 import { createMultiviewHeadset } from './multiviewHeadset.js';
@@ -10,6 +10,11 @@ const WIDTH = 512;
 const HEIGHT = 256;
 /** The marker's layer: only the reflection sees it. */
 const MARKER_LAYER = 3;
+
+/** v ↦ 1 − v, projective: undoes the fix's flip (the row check's negative control). */
+const FLIP_V = new Matrix4().set( 1, 0, 0, 0, 0, - 1, 0, 1, 0, 0, 1, 0, 0, 0, 0, 1 );
+/** Whether the mirror samples with the texture matrices of before the fix (v up on the WebGL2 backend). */
+let textureMatrixBeforeFix = false;
 
 const multiview = new URLSearchParams( location.search ).get( 'multiview' ) !== '0';
 const headset = await createMultiviewHeadset( WIDTH, HEIGHT, { multiview } );
@@ -68,6 +73,17 @@ function build( placement: MirrorPlacement, clutter = 0 ): void {
 	if ( placement !== 'front' ) mirror.rotation.y = Math.PI; // behind: faces the viewer's back; backfacing: the viewer is behind its plane
 	mirror.name = 'mirror';
 	if ( placement !== 'none' ) scene.add( mirror );
+
+	// The row check's negative control: after the mirror writes eye i's texture matrix, flip its v
+	// back (FLIP_V is its own inverse), which is the matrix of before the fix on this backend.
+	const internals = mirror as unknown as { poseEye( eye: unknown, index: number, ...rest: unknown[] ): void; uniforms: { matrices: Matrix4[] } };
+	const poseEye = internals.poseEye.bind( mirror );
+	internals.poseEye = ( eye, index, ...rest ) => {
+
+		poseEye( eye, index, ...rest );
+		if ( textureMatrixBeforeFix ) internals.uniforms.matrices[ index ].premultiply( FLIP_V );
+
+	};
 
 	disposeScene = () => {
 
@@ -287,6 +303,13 @@ const api = {
 	shareLeftLayer( on: boolean ): void {
 
 		( reflector as StereoReflector ).viewIndexNode = on ? uint( 0 ) : null;
+
+	},
+
+	/** The row check's negative control: the texture matrices of before the fix (rows mirrored about the centre row). */
+	textureMatrixBeforeFix( on: boolean ): void {
+
+		textureMatrixBeforeFix = on;
 
 	},
 

@@ -77,6 +77,17 @@ export function centroid( png: PNG, region: { x0: number; x1: number; y0: number
 }
 
 export const isRed = ( r: number, g: number, b: number ) => r > 140 && g < 70 && b < 70;
+
+/** How far the red blob of one eye's whole image is from where the eye sees world point p: column and row, in pixels. */
+export interface BlobMiss { dx: number; dy: number; count: number; expected: { x: number; y: number } }
+
+export function redBlobMiss( png: PNG, p: readonly number[], eye: EyeCamera ): BlobMiss {
+
+	const expected = projectToCanvas( p, eye, png.height );
+	const blob = centroid( png, { x0: 0, x1: png.width, y0: 0, y1: png.height }, isRed );
+	return { dx: Math.abs( blob.x - expected.x ), dy: Math.abs( blob.y - expected.y ), count: blob.count, expected };
+
+}
 export const isGreen = ( r: number, g: number, b: number ) => g > 140 && r < 90 && b < 90;
 
 /** Opens the StereoReflector test page at the canvas size (iwer sizes the canvas to the window in XR). */
