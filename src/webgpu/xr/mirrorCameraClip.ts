@@ -1,7 +1,9 @@
-// The shared mirror math (src/xr/mirrorCamera.ts) is written for WebGL's clip space (z in [−1, 1],
-// render targets sampled with v up). WebGPU's clip z runs over [0, 1]; and three's node materials
-// sample every render target with v down on both backends (the WebGL2 backend flips v back for GL's
-// storage, TextureNode's flipY): these wrap the math for either, so nothing is written twice.
+// The shared mirror math (src/xr/mirrorCamera.ts) is written for WebGLRenderer: clip z in [−1, 1],
+// render targets sampled with v up. WebGPURenderer samples render targets with v down on BOTH its
+// backends (WebGPU's textures are stored top row first; on the WebGL2 backend three's TextureNode
+// flips v of every render-target texture, builder.isFlipY()), so the texture matrix always gets v
+// flipped; only the WebGPU backend's clip z runs over [0, 1] and needs the depth remap. These wrap
+// the math for either backend, so nothing is written twice.
 import { Matrix4, WebGPUCoordinateSystem, type Box3, type Camera, type CoordinateSystem, type Plane, type Sphere } from 'three';
 import { eyeSeesMirror, mirrorCamera, type MirrorCameraMatrices } from '../../xr/mirrorCamera.js';
 
@@ -29,8 +31,8 @@ function inWebGLClip( eye: Camera, coordinateSystem: CoordinateSystem ): Camera 
 }
 
 /**
- * mirrorCamera() for an eye whose projection is in `coordinateSystem`'s clip space; the results are
- * in it too, the texture matrix with v down (node materials' convention on either backend).
+ * mirrorCamera() for WebGPURenderer, an eye whose projection is in `coordinateSystem`'s clip space
+ * (the backend's); the results are in it too, and the texture matrix samples with WebGPURenderer's v down.
  */
 export function mirrorCameraIn( coordinateSystem: CoordinateSystem, eye: Camera, plane: Plane, clipBias: number, out: MirrorCameraMatrices ): MirrorCameraMatrices {
 
@@ -42,6 +44,7 @@ export function mirrorCameraIn( coordinateSystem: CoordinateSystem, eye: Camera,
 
 	}
 
+	// Both backends: render targets are sampled v down (see the top of this file).
 	out.textureMatrix.premultiply( FLIP_V );
 	return out;
 
