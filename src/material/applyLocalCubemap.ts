@@ -8,7 +8,7 @@ import {
 	registerGroupChunks, registerLocalCubemapChunks, registerShadowChunks,
 } from '../shaders/registry.js';
 import { replaceInclude as replaceIncludeLine } from '../shaders/patch.js';
-import { createShadowUniforms } from '../shadow/shadowLights.js';
+import { assertShadowsFit, createShadowUniforms } from '../shadow/shadowLights.js';
 import { resolveMaterialOptions, type LocalCubemapMaterialOptions, type ResolvedMaterialOptions } from './materialOptions.js';
 import { MaterialUniforms } from './materialUniforms.js';
 import { bindToProbe, unbindFromProbe } from './probeBindings.js';
@@ -183,18 +183,8 @@ export function applyLocalCubemap<T extends Material>( material: T, source: Loca
 	const slots = group ? new GroupSlots( group, material, kind === 'physical' ) : null;
 	const probe = group ? slots!.selection[ 0 ] : source as LocalCubemap;
 	const shadowed = resolved.shadows.length > 0;
-	if ( shadowed && kind === 'basic' ) {
-
-		fail( WHERE, 'option shadows: MeshBasicMaterial has no direct lighting to shadow; use MeshLambertMaterial, MeshPhongMaterial, MeshStandardMaterial or MeshPhysicalMaterial' );
-
-	}
-
 	const shadowProbes = group ? group.probes : [ probe ];
-	if ( shadowed && shadowProbes.some( ( p ) => ! hasMipmaps( p.texture ) ) && resolved.shadows.some( ( s ) => s.softness > 0 ) ) {
-
-		fail( WHERE, `option shadows: softness > 0 needs a mipmapped cubemap, but the ${group ? 'texture of a probe of the group' : 'probe\'s texture'} has no mipmaps (set generateMipmaps and a mipmap minFilter), or use softness 0` );
-
-	}
+	assertShadowsFit( WHERE, resolved.shadows, kind === 'basic', shadowProbes.every( ( p ) => hasMipmaps( p.texture ) ), group ? 'texture of a probe of the group' : undefined );
 
 	if ( bindings.has( material ) ) removeLocalCubemap( material );
 	registerLocalCubemapChunks();

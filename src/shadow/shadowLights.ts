@@ -75,6 +75,22 @@ export function resolveShadows( where: string, shadows: unknown ): LocalCubemapS
 
 }
 
+/**
+ * What both entries refuse of well-formed shadows: a material without direct lighting, and
+ * softness > 0 on a cubemap without mipmaps (`what`: the texture named in the message).
+ */
+export function assertShadowsFit( where: string, shadows: LocalCubemapShadowOptions[], basic: boolean, mipmapped: boolean, what = 'probe\'s texture' ): void {
+
+	if ( shadows.length === 0 ) return;
+	if ( basic ) fail( where, 'option shadows: MeshBasicMaterial has no direct lighting to shadow; use MeshLambertMaterial, MeshPhongMaterial, MeshStandardMaterial or MeshPhysicalMaterial' );
+	if ( ! mipmapped && shadows.some( ( s ) => s.softness > 0 ) ) {
+
+		fail( where, `option shadows: softness > 0 needs a mipmapped cubemap, but the ${what} has no mipmaps (set generateMipmaps and a mipmap minFilter), or use softness 0` );
+
+	}
+
+}
+
 /** The GLSL `LocalCubemapShadowLight` struct for one light, in world space. */
 export class ShadowLightUniform {
 

@@ -1,15 +1,16 @@
 import {
 	CubeRenderTarget, EventDispatcher, HalfFloatType, LinearMipmapLinearFilter,
-	type Box3, type CubeTexture, type Layers, type Matrix4, type Object3D, type Texture, type TextureDataType,
+	type Box3, type CubeTexture, type Layers, type Matrix4, type Node, type Object3D, type Texture, type TextureDataType,
 	type Vector3, type WebGPURenderer,
 } from 'three/webgpu';
-import { cubeTexture, uniform } from 'three/tsl';
+import { cubeTexture, float, uniform } from 'three/tsl';
 import { assertDistanceRoughness } from '../probe/distanceRoughness.js';
 import { LocalCubemapUniforms } from '../probe/LocalCubemapUniforms.js';
 import { checkCaptureMemory, resolveCaptureOptions, resolveProbeShape, resolveResolution, updateProbeShape } from '../probe/probeOptions.js';
 import { describeValue, fail } from '../utils/validation.js';
 import { NodeProbeCapture } from './capture.js';
 import { localCubemapProbeNodes, type LocalCubemapProbeNodes } from './probeNodes.js';
+import { NodeCoverageCapture } from './shadow/coverageCapture.js';
 import { assertWebGPURevision } from './revision.js';
 
 export interface LocalCubemapOptions {
@@ -83,7 +84,17 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 	/** distanceRoughness as a uniform node, shared by the bound PBR materials. */
 	readonly distanceRoughnessNode = uniform( 0 );
 
+	/**
+	 * What soft shadows sample, as a TSL cube-texture node: alpha = coverage seen from C, mipmapped.
+	 * The coverage cube capture() bakes, or the alpha of a cubemap made elsewhere when the probe has
+	 * nothing to render into.
+	 */
+	readonly shadowTextureNode: ReturnType<typeof cubeTexture>;
+	/** The last mip level of the shadow texture (the visibility's level is clamped to it). */
+	readonly shadowMaxLevelNode: Node<'float'>;
+
 	private readonly renderTarget: CubeRenderTarget | null;
+	private readonly coverage: NodeCoverageCapture | null;
 	private readonly ownsRenderTarget: boolean;
 	private readonly externalTexture: CubeTexture | null;
 	private capturePipeline: NodeProbeCapture | null = null;
@@ -141,6 +152,12 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 		this.uniform = { value: new LocalCubemapUniforms() };
 		this.nodes = localCubemapProbeNodes( this.uniform.value );
 		this.textureNode = cubeTexture( this.texture );
+		this.coverage = this.renderTarget ? new NodeCoverageCapture( this.renderTarget.width ) : null;
+		const shadowTexture = this.coverage ? this.coverage.target.texture : this.texture;
+		this.shadowTextureNode = cubeTexture( shadowTexture );
+		// A loaded cube's face size may come later: then no clamp but the GPU's own (to the last level).
+		const faceSize = this.renderTarget ? this.renderTarget.width : ( shadowTexture.image as Array<{ width?: number }> | undefined )?.[ 0 ]?.width;
+		this.shadowMaxLevelNode = float( faceSize ? Math.log2( faceSize ) : 16 ) as unknown as Node<'float'>;
 		this.update();
 
 	}
@@ -216,7 +233,7 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 
 		this.update();
 
-		const pipeline = this.capturePipeline ??= new NodeProbeCapture( target, this );
+		const pipeline = this.capturePipeline ??= new NodeProbeCapture( target, this, this.coverage );
 		for ( let bounce = 0; bounce < bounces; bounce ++ ) {
 
 			pipeline.bake( renderer, scene, layers );
@@ -235,6 +252,7 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 		if ( this.ownsRenderTarget ) this.renderTarget?.dispose();
 		this.capturePipeline?.dispose();
 		this.capturePipeline = null;
+		this.coverage?.dispose();
 
 	}
 

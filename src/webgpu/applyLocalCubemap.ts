@@ -7,6 +7,9 @@ import { correctDirectionNode } from './probeNodes.js';
 import { lookupRoughnessNode } from './distanceRoughnessNodes.js';
 import { NodeRefraction, pmremAtRoughness, type RefractionLookups } from './refraction/nodeRefraction.js';
 import { assertWebGPURevision } from './revision.js';
+import { assertShadowsFit } from '../shadow/shadowLights.js';
+import { hasMipmaps } from '../utils/mipmaps.js';
+import { installShadowHook, type NodeShadowHook } from './shadow/shadowNodes.js';
 
 /** The main entry's material options and validation; the README's feature table says what of them the WebGPU entry has. */
 export type { LocalCubemapMaterialOptions };
@@ -22,6 +25,8 @@ interface Binding {
 	ownEnvNode: boolean;
 	/** The refraction's backdrop, when the options have one. */
 	refraction: NodeRefraction | null;
+	/** The per-light shadow hook, when the options name lights. */
+	shadows: NodeShadowHook | null;
 	onCapture: () => void;
 	onDispose: () => void;
 	onMaterialDispose: () => void;
@@ -162,11 +167,11 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 
 	const resolved = resolveMaterialOptions( WHERE, options );
 	const reflections = resolved.reflections;
-	if ( resolved.shadows.length > 0 ) fail( WHERE, 'option shadows: soft shadows are not in the WebGPU entry yet (see the README\'s feature table); use the main entry (WebGLRenderer) for them' );
+	assertShadowsFit( WHERE, resolved.shadows, kind === 'basic', hasMipmaps( probe.shadowTextureNode.value ) );
 
 	// New optics on a refracting binding of the same probe and reflections: uniforms only, no rebuild.
 	const bound = bindings.get( material );
-	if ( bound && bound.probe === probe && bound.reflections === reflections && bound.refraction && resolved.refraction ) {
+	if ( bound && bound.probe === probe && bound.reflections === reflections && bound.refraction && resolved.refraction && ! bound.shadows && resolved.shadows.length === 0 ) {
 
 		bound.refraction.setOptics( resolved.refraction );
 		return material;
@@ -183,6 +188,7 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 		envNode: target.envNode,
 		ownEnvNode: Object.prototype.hasOwnProperty.call( material, 'envNode' ),
 		refraction: resolved.refraction ? new NodeRefraction( material, kind === 'physical', reflections, resolved.refraction ) : null,
+		shadows: resolved.shadows.length > 0 ? installShadowHook( material, probe, resolved.shadows ) : null,
 		// The first capture makes the PMREM a PBR material bound before it was waiting for.
 		onCapture: () => {
 
@@ -229,6 +235,7 @@ export function removeLocalCubemap<T extends Material>( material: T ): T {
 	if ( binding.ownEnvNode ) target.envNode = binding.envNode;
 	else delete ( target as { envNode?: Node | null } ).envNode;
 	binding.refraction?.restore();
+	binding.shadows?.restore();
 	binding.probe.removeEventListener( 'capture', binding.onCapture );
 	binding.probe.removeEventListener( 'dispose', binding.onDispose );
 	material.removeEventListener( 'dispose', binding.onMaterialDispose );

@@ -2,6 +2,7 @@ import {
 	Color, CubeCamera, CubeRenderTarget, PMREMGenerator, Scene,
 	type CubeTexture, type Layers, type Object3D, type Texture, type Vector3, type WebGPURenderer,
 } from 'three/webgpu';
+import type { NodeCoverageCapture } from './shadow/coverageCapture.js';
 
 /** What a bake reads of its probe. */
 export interface NodeCaptureSource {
@@ -14,8 +15,9 @@ export interface NodeCaptureSource {
 
 /**
  * The capture pipeline of one probe on WebGPURenderer: the cube camera, the feedback stand-in, and
- * the probe's own PMREM for PBR node materials. (The WebGL entry's alpha pass and coverage copy for
- * soft shadows are not here yet: see the README's feature table.) Owns what it makes.
+ * the probe's own PMREM for PBR node materials, after the soft shadows' coverage pass (`coverage`,
+ * the probe's: first, so receivers sample this bake's coverage in the colour pass). Owns what it makes
+ * but the coverage cube.
  */
 export class NodeProbeCapture {
 
@@ -24,10 +26,12 @@ export class NodeProbeCapture {
 	private cubeCamera: CubeCamera | null = null;
 	private placeholder: CubeRenderTarget | null = null;
 
-	constructor( private readonly target: CubeRenderTarget, private readonly source: NodeCaptureSource ) {}
+	constructor( private readonly target: CubeRenderTarget, private readonly source: NodeCaptureSource, private readonly coverage: NodeCoverageCapture | null = null ) {}
 
 	/** One bake: the six faces (mipmaps rebuilt by the renderer after the last), then the PMREM. */
 	bake( renderer: WebGPURenderer, scene: Object3D, layers: Layers | undefined ): void {
+
+		this.coverage?.bake( renderer, scene, this.source, layers );
 
 		const target = this.target;
 		const camera = this.cubeCamera ??= new CubeCamera( this.source.near, this.source.far, target as never );

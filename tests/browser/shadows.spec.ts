@@ -1,10 +1,11 @@
 // Soft shadows from the local cubemap, against analytic visibility through a rectangular window.
 import { expect, test } from '@playwright/test';
 import {
-	GROUP_SHADOW_ROOMS, ORACLE_ROOM, SOFTNESS_ROOM, compareLitDark, floorPixel, floorPoint, penumbraBand, uncorrectedLit, windowCrossing,
+	GROUP_SHADOW_ROOMS, ORACLE_ROOM, SOFTNESS_ROOM, compareLitDark, floorPixel, floorPoint, windowCrossing,
 	type ShadowRoom, type Vec3,
 } from '../oracle/shadowRoom.js';
 import { watchPage, type PageProblems } from './support/page.js';
+import { ORACLE_LIGHT, ORACLE_MOVED_LIGHT, ORACLE_SOFTNESS, judgeShadowOracle } from './shadowOracleJudge.js';
 
 let problems: PageProblems;
 
@@ -22,8 +23,9 @@ test.afterEach( () => {
 
 } );
 
-const LIGHT: Vec3 = [ 4.5, 4.2, - 1.0 ];
-const MOVED_LIGHT: Vec3 = [ 4.0, 3.8, 0.8 ];
+// The window oracle's lights and verdict: shared with the WebGPU entry's spec.
+const LIGHT = ORACLE_LIGHT;
+const MOVED_LIGHT = ORACLE_MOVED_LIGHT;
 
 /** Mean visibility over the 3×3 pixels around a floor point. */
 function at( room: ShadowRoom, image: number[], x: number, z: number ): number {
@@ -45,50 +47,10 @@ function floorBehind( light: Vec3, y: number, z: number, wallX = ORACLE_ROOM.win
 
 test( 'oracle: the floor is lit exactly where the segment to the light passes the window; the uncorrected lookup is not', async ( { page } ) => {
 
-	const softness = 0.25;
-	const result = await page.evaluate( ( [ a, b, s ] ) => window.shadowLab.oracle( [ a, b ], s ), [ LIGHT, MOVED_LIGHT, softness ] as [ Vec3, Vec3, number ] );
+	const result = await page.evaluate( ( [ a, b, s ] ) => window.shadowLab.oracle( [ a, b ], s ), [ LIGHT, MOVED_LIGHT, ORACLE_SOFTNESS ] as [ Vec3, Vec3, number ] );
 	expect( result.captureErrors, 'capturing a scene whose floor samples the cubemap' ).toEqual( [] );
 	expect( result.errors ).toEqual( [] );
-
-	const corrected = compareLitDark( ORACLE_ROOM, result.corrected[ 0 ], LIGHT, softness );
-	const uncorrected = compareLitDark( ORACLE_ROOM, result.uncorrected, LIGHT, softness );
-	const moved = compareLitDark( ORACLE_ROOM, result.corrected[ 1 ], MOVED_LIGHT, softness );
-	const noBand = compareLitDark( ORACLE_ROOM, result.corrected[ 0 ], LIGHT, softness, 0 );
-	const halfBand = compareLitDark( ORACLE_ROOM, result.corrected[ 0 ], LIGHT, softness, 0.5 );
-	console.log( `shadow oracle, for information: ${( 100 * noBand.agreement ).toFixed( 2 )}% with no band left out, ${( 100 * halfBand.agreement ).toFixed( 2 )}% with half the band` );
-	console.log( `shadow oracle: corrected ${( 100 * corrected.agreement ).toFixed( 2 )}% of ${corrected.compared} px (${corrected.excluded} in the penumbra band left out, lit ${( 100 * corrected.litFraction ).toFixed( 1 )}%), ` +
-		`uncorrected ${( 100 * uncorrected.agreement ).toFixed( 2 )}%, moved light ${( 100 * moved.agreement ).toFixed( 2 )}%` );
-
-	// The scene is a real test: a sizeable lit patch, a band that leaves most of the floor in.
-	expect( corrected.litFraction ).toBeGreaterThan( 0.15 );
-	expect( corrected.litFraction ).toBeLessThan( 0.6 );
-	expect( corrected.excluded / ( ORACLE_ROOM.size * ORACLE_ROOM.size ) ).toBeLessThan( 0.3 );
-
-	expect( corrected.agreement ).toBeGreaterThanOrEqual( 0.97 );
-	expect( moved.agreement, 'the shadow followed the moved light' ).toBeGreaterThanOrEqual( 0.97 );
-	expect( result.programsAfter, 'moving the light recompiles nothing' ).toBe( result.programsBefore );
-
-	// Negative control: the raw light direction from C, as if every fragment stood at the probe.
-	expect( uncorrected.agreement ).toBeLessThan( 0.85 );
-	expect( corrected.agreement - uncorrected.agreement ).toBeGreaterThan( 0.12 );
-
-	// The uncorrected render is what its own model predicts (the control is the lookup we think it is).
-	let control = 0, controlCompared = 0;
-	for ( let j = 0; j < ORACLE_ROOM.size; j ++ ) for ( let i = 0; i < ORACLE_ROOM.size; i ++ ) {
-
-		const from = floorPoint( ORACLE_ROOM, i, j );
-		const crossing = windowCrossing( ORACLE_ROOM, from, LIGHT );
-		if ( crossing.point && crossing.edgeDistance < 3 * penumbraBand( ORACLE_ROOM, crossing, softness, LIGHT, from ) ) continue;
-		controlCompared ++;
-		if ( ( result.uncorrected[ j * ORACLE_ROOM.size + i ] > 0.5 ) === uncorrectedLit( ORACLE_ROOM, from, LIGHT ) ) control ++;
-
-	}
-
-	console.log( `uncorrected render vs the uncorrected model: ${( 100 * control / controlCompared ).toFixed( 2 )}%` );
-	expect( control / controlCompared ).toBeGreaterThan( 0.9 );
-
-	// Ambient light is not attenuated: in full shadow the floor keeps exactly its light-off value.
-	expect( Math.min( ...result.corrected[ 0 ] ) ).toBeGreaterThan( - 0.02 );
+	judgeShadowOracle( result, 'WebGL' );
 
 } );
 

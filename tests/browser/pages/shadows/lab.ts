@@ -3,12 +3,12 @@
 // visibility of the light, v = (shaded - lightOff) / (unshadowed - lightOff), which does not
 // depend on the BRDF; the spec compares it with tests/oracle/shadowRoom.ts.
 import {
-	AmbientLight, Box3, Color, DoubleSide, FloatType, Mesh, MeshBasicMaterial, MeshLambertMaterial,
-	MeshPhongMaterial, MeshPhysicalMaterial, MeshStandardMaterial, OrthographicCamera, PlaneGeometry, RGBAFormat,
-	Scene, Vector3, WebGLRenderTarget, WebGLRenderer, type Light, type Material,
+	Box3, DoubleSide, FloatType, MeshBasicMaterial, MeshLambertMaterial, MeshPhongMaterial, MeshPhysicalMaterial,
+	MeshStandardMaterial, RGBAFormat, Vector3, WebGLRenderTarget, WebGLRenderer, type Light, type Material, type Mesh,
+	type OrthographicCamera, type Scene,
 } from 'three';
 import { LocalCubemap } from 'three-local-cubemap';
-import { addShadowRoomWalls } from '../shadowRoomWalls.js';
+import { buildShadowLabScene, visibilityOf } from '../shadowLabScene.js';
 import type { ShadowRoom } from '../../../oracle/shadowRoom.js';
 
 /** The layer of the dynamic objects a shadow map sees and the capture does not. */
@@ -50,35 +50,16 @@ function floorMaterial( type: FloorType ): FloorMaterial {
 
 }
 
-/** The room: walls (unlit, opaque, in the capture), a white floor, the window a hole in +x. */
+/** The room (shadowLabScene.ts, shared with the WebGPU page), its probe and its render target. */
 export function makeLab( room: ShadowRoom, floorType: FloorType = 'lambert' ): Lab {
 
-	const scene = new Scene();
-	scene.background = new Color( 0x336699 ); // opaque background: alpha must still come out 0 there
-	scene.add( new AmbientLight( 0xffffff, 0.2 ) );
-	const [ x0, y0, z0 ] = room.min;
-	const [ x1, y1, z1 ] = room.max;
 	const wallMaterial = new MeshBasicMaterial( { color: 0x808080, side: DoubleSide } );
-	const walls = addShadowRoomWalls( scene, room, wallMaterial );
-	// Only the shadow camera's layers keep the walls out of the shadow map.
-	for ( const wall of walls ) wall.castShadow = true;
-	const disposables: Array<{ dispose(): void }> = [ wallMaterial, ...walls.map( ( wall ) => wall.geometry ) ];
-
 	const shadowed = floorMaterial( floorType );
 	const plain = floorMaterial( floorType );
-	const floorGeometry = new PlaneGeometry( x1 - x0, z1 - z0 );
-	const floor = new Mesh( floorGeometry, shadowed );
-	floor.rotation.x = - Math.PI / 2;
-	floor.position.set( ( x0 + x1 ) / 2, y0, ( z0 + z1 ) / 2 );
-	floor.receiveShadow = true;
-	scene.add( floor );
-	disposables.push( floorGeometry, shadowed, plain );
-
-	const camera = new OrthographicCamera( x0 - ( x0 + x1 ) / 2, x1 - ( x0 + x1 ) / 2, ( z1 - z0 ) / 2, - ( z1 - z0 ) / 2, 0.01, y1 - y0 );
-	camera.position.set( ( x0 + x1 ) / 2, y1 - 0.05, ( z0 + z1 ) / 2 );
-	camera.up.set( 0, 0, - 1 ); // image top = -z, right = +x: row j, column i as in floorPoint()
-	camera.lookAt( camera.position.x, y0, camera.position.z );
-	// Layer 0 only: a dynamic box must not hide the floor it shadows.
+	const { scene, camera, floor, walls, geometries } = buildShadowLabScene( room, wallMaterial, shadowed );
+	// Only the shadow camera's layers keep the walls out of the shadow map.
+	for ( const wall of walls ) wall.castShadow = true;
+	const disposables: Array<{ dispose(): void }> = [ wallMaterial, ...geometries, shadowed, plain ];
 
 	const probe = new LocalCubemap( {
 		position: new Vector3( ...room.probe ), box: new Box3( new Vector3( ...room.min ), new Vector3( ...room.max ) ),
@@ -116,11 +97,7 @@ export function renderFloor( lab: Lab, material: Material ): Float32Array {
 }
 
 /** v = (shaded - dark) / (lit - dark), per pixel. */
-function visibility( shaded: Float32Array, lit: Float32Array, dark: Float32Array ): number[] {
-
-	return Array.from( shaded, ( s, k ) => ( s - dark[ k ] ) / Math.max( lit[ k ] - dark[ k ], 1e-6 ) );
-
-}
+const visibility = visibilityOf;
 
 /** Renders lit (no shadows), dark (light off) and shaded with `light`; returns the visibility. */
 export function measure( lab: Lab, light: Light, shaded: () => Float32Array ): number[] {
