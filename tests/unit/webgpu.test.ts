@@ -1,5 +1,5 @@
 // three-local-cubemap/webgpu in Node: the same options and errors as the main entry, the clear
-// refusals of what this entry does not take (other materials, WebGL probes, shadows),
+// refusals of what this entry does not take (other materials, WebGL probes), shadows bound and put back,
 // and the three.js revision check. Rendering is tested in the browser (tests/browser/webgpu-*).
 import { Box3, Color, Matrix4, MeshBasicMaterial, MeshPhysicalMaterial, MeshToonMaterial, PointLight, REVISION, Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
@@ -107,8 +107,20 @@ describe.runIf( MODERN )( 'the WebGPU LocalCubemap and applyLocalCubemap (three 
 		expect( Object.prototype.hasOwnProperty.call( plain, 'envNode' ) ).toBe( false );
 		expect( () => WebGPU.applyLocalCubemap( new MeshBasicNodeMaterial(), glProbe as never ) ).toThrow( /probe is a LocalCubemap of the main entry \(WebGLRenderer\); make it with LocalCubemap from three-local-cubemap\/webgpu/ );
 		expect( () => WebGPU.applyLocalCubemap( new MeshBasicNodeMaterial(), probe, { reflection: true } as never ) ).toThrow( /options has unknown key "reflection"/ );
-		// Well-formed shadows: not here yet; badly formed ones get the main entry's error first (below).
-		expect( () => WebGPU.applyLocalCubemap( new MeshStandardNodeMaterial(), probe, { shadows: [ { light: new PointLight(), softness: 1 } ] } ) ).toThrow( /soft shadows are not in the WebGPU entry yet/ );
+		// Well-formed shadows bind (badly formed ones get the main entry's error, below): an own
+		// setupLightingModel and cache key, both put back exactly on remove.
+		const shadowedMaterial = new MeshStandardNodeMaterial();
+		expect( () => WebGPU.applyLocalCubemap( shadowedMaterial, probe, { shadows: [ { light: new PointLight(), softness: 1 } ] } ) ).not.toThrow();
+		expect( Object.prototype.hasOwnProperty.call( shadowedMaterial, 'setupLightingModel' ) ).toBe( true );
+		expect( shadowedMaterial.customProgramCacheKey() ).toMatch( /localCubemapShadows\d+$/ );
+		WebGPU.removeLocalCubemap( shadowedMaterial );
+		expect( Object.prototype.hasOwnProperty.call( shadowedMaterial, 'setupLightingModel' ) ).toBe( false );
+		expect( Object.prototype.hasOwnProperty.call( shadowedMaterial, 'customProgramCacheKey' ) ).toBe( false );
+		// A plain material too (WebGPURenderer copies own properties when it converts).
+		const plainLambert = new ( await import( 'three' ) ).MeshLambertMaterial();
+		WebGPU.applyLocalCubemap( plainLambert, probe, { reflections: false, shadows: [ { light: new PointLight(), softness: 0 } ] } );
+		expect( Object.prototype.hasOwnProperty.call( plainLambert, 'setupLightingModel' ) ).toBe( true );
+		WebGPU.removeLocalCubemap( plainLambert );
 
 		// Bound, then restored exactly: a material with an envNode of its own gets it back.
 		const basic = new MeshBasicNodeMaterial();
@@ -150,6 +162,8 @@ describe.runIf( MODERN )( 'the WebGPU LocalCubemap and applyLocalCubemap (three 
 			{ shadows: {} },
 			{ shadows: [ { light: 'sun', softness: 1 } ] },
 			{ shadows: [ { light: new PointLight(), softness: - 1 } ] },
+			{ shadows: [ { light: new PointLight(), softness: Number.NaN } ] },
+			{ shadows: [ { light: new PointLight(), softness: 1, soft: 2 } ] },
 		];
 		for ( const options of bad ) {
 
@@ -159,6 +173,15 @@ describe.runIf( MODERN )( 'the WebGPU LocalCubemap and applyLocalCubemap (three 
 			expect( webgpu.replace( 'applyLocalCubemap (webgpu):', 'applyLocalCubemap:' ), JSON.stringify( options ) ).toBe( webgl );
 
 		}
+
+		// Shadows on a material without direct lighting: the main entry's error too.
+		const light = new PointLight();
+		const basicError = errorOf( () => WebGL.applyLocalCubemap( new MeshBasicMaterial(), glProbe, { shadows: [ { light, softness: 1 } ] } ) );
+		expect( basicError ).toMatch( /MeshBasicMaterial has no direct lighting to shadow/ );
+		expect( errorOf( () => WebGPU.applyLocalCubemap( new MeshBasicMaterial(), probe, { shadows: [ { light, softness: 1 } ] } ) ).replace( ' (webgpu)', '' ) ).toBe( basicError );
+		const duplicate = { shadows: [ { light, softness: 1 }, { light, softness: 2 } ] };
+		expect( errorOf( () => WebGPU.applyLocalCubemap( new MeshStandardNodeMaterial(), probe, duplicate ) ).replace( ' (webgpu)', '' ) )
+			.toBe( errorOf( () => WebGL.applyLocalCubemap( new MeshStandardMaterial(), glProbe, duplicate ) ) );
 
 		expect( errorOf( () => { probe.distanceRoughness = 2; } ).replace( ' (webgpu)', '' ) ).toBe( errorOf( () => { glProbe.distanceRoughness = 2; } ) );
 		probe.distanceRoughness = 0.5;
