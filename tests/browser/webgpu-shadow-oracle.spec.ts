@@ -4,7 +4,7 @@
 import { expect, test } from '@playwright/test';
 import { watchPage } from './support/page.js';
 import { ORACLE_LIGHT, ORACLE_MOVED_LIGHT, ORACLE_SOFTNESS, judgeShadowOracle } from './shadowOracleJudge.js';
-import type { Vec3 } from '../oracle/shadowRoom.js';
+import { ORACLE_ROOM, compareLitDark, type Vec3 } from '../oracle/shadowRoom.js';
 
 test( 'soft shadows on WebGPURenderer: a node material\'s floor against the analytic window visibility; the uncorrected lookup is not', async ( { page } ) => {
 
@@ -20,6 +20,10 @@ test( 'soft shadows on WebGPURenderer: a node material\'s floor against the anal
 	expect( result.coverageProbe.wall ).toBeGreaterThan( 0.99 );
 
 	judgeShadowOracle( result, 'WebGPU' );
+	// A standard floor (the WebGL spec's "oracle on a standard floor"): the same agreement.
+	const standard = compareLitDark( ORACLE_ROOM, result.standard, ORACLE_LIGHT, ORACLE_SOFTNESS );
+	console.log( `WebGPU shadow oracle, standard floor: corrected ${( 100 * standard.agreement ).toFixed( 2 )}%` );
+	expect( standard.agreement ).toBeGreaterThanOrEqual( 0.97 );
 	expect( problems.errors ).toEqual( [] );
 
 } );

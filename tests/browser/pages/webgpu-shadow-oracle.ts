@@ -2,7 +2,7 @@
 // (shadowLabScene.ts), node materials bound with three-local-cubemap/webgpu, one capture; the
 // spec judges with the WebGL spec's verdict (shadowOracleJudge.ts).
 import { Box3, FloatType, LinearSRGBColorSpace, NoToneMapping, PointLight, RGBAFormat, Vector3, type Material } from 'three';
-import { MeshBasicNodeMaterial, MeshLambertNodeMaterial, RenderTarget, WebGPURenderer, type Node } from 'three/webgpu';
+import { MeshBasicNodeMaterial, MeshLambertNodeMaterial, MeshStandardNodeMaterial, RenderTarget, WebGPURenderer, type Node } from 'three/webgpu';
 import { float, length, min, select, vec3, vec4 } from 'three/tsl';
 import { LocalCubemap, applyLocalCubemap, removeLocalCubemap } from 'three-local-cubemap/webgpu';
 import { installShadowHook, type ShadowVisibility } from '../../../src/webgpu/shadow/shadowNodes.js';
@@ -15,6 +15,8 @@ export interface NodeShadowOracleResult {
 	uncorrected: number[];
 	programsBefore: number;
 	programsAfter: number;
+	/** The corrected lookup on a MeshStandardNodeMaterial floor (three's physical lighting model), for the first light. */
+	standard: number[];
 	/** The coverage cube's alpha at C towards the window's centre and towards a solid wall (must be 0 and 1). */
 	coverageProbe: { window: number; wall: number };
 }
@@ -49,8 +51,8 @@ document.body.appendChild( renderer.domElement );
 const target = new RenderTarget( n, n, { type: FloatType, format: RGBAFormat } );
 
 const wallMaterial = new MeshBasicNodeMaterial( { color: 0x808080 } );
-const shadowed = new MeshLambertNodeMaterial( { color: 0xffffff } );
-const plain = new MeshLambertNodeMaterial( { color: 0xffffff } );
+let shadowed: Material = new MeshLambertNodeMaterial( { color: 0xffffff } );
+let plain: Material = new MeshLambertNodeMaterial( { color: 0xffffff } );
 const lab = buildShadowLabScene( room, wallMaterial, shadowed );
 
 /** The red channel of a render of the floor, top row first. */
@@ -132,8 +134,17 @@ window.runNodeShadowOracle = async ( lights, softness ) => {
 	}
 
 	const programsAfter = renderer.info.memory.programs;
+
+	// The other lighting model (Standard, Physical): the WebGL spec's floor of that kind.
+	removeLocalCubemap( shadowed );
+	shadowed = new MeshStandardNodeMaterial( { color: 0xffffff, roughness: 0.7, metalness: 0 } );
+	plain = new MeshStandardNodeMaterial( { color: 0xffffff, roughness: 0.7, metalness: 0 } );
+	light.position.set( ...lights[ 0 ] );
+	applyLocalCubemap( shadowed, probe, { reflections: false, shadows } );
+	const standard = await measure( light );
+
 	lab.scene.remove( light );
-	return { corrected, uncorrected, programsBefore, programsAfter, coverageProbe };
+	return { corrected, uncorrected, programsBefore, programsAfter, standard, coverageProbe };
 
 };
 
