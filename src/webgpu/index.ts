@@ -22,3 +22,5 @@ export {
 } from './refraction/refractionNodes.js';
 export type { RefractedRayNodes, RefractionNodes } from './refraction/refractionNodes.js';
 export { localCubemapLookupRoughness, lookupRoughnessNode } from './distanceRoughnessNodes.js';
+export { localCubemapShadowVisibility } from './shadow/shadowNodes.js';
+export type { CoverageCubeNode } from './shadow/shadowNodes.js';
