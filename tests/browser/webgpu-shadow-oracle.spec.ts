@@ -24,6 +24,10 @@ test( 'soft shadows on WebGPURenderer: a node material\'s floor against the anal
 	const standard = compareLitDark( ORACLE_ROOM, result.standard, ORACLE_LIGHT, ORACLE_SOFTNESS );
 	console.log( `WebGPU shadow oracle, standard floor: corrected ${( 100 * standard.agreement ).toFixed( 2 )}%` );
 	expect( standard.agreement ).toBeGreaterThanOrEqual( 0.97 );
+	// Only the named lights (shadows.spec.ts's thresholds): a light behind the solid wall.
+	console.log( `WebGPU light behind the solid wall: mean visibility ${result.otherWhenUnnamed.toFixed( 4 )} unnamed, ${result.otherWhenNamed.toFixed( 4 )} named` );
+	expect( result.otherWhenUnnamed ).toBeGreaterThan( 0.99 );
+	expect( result.otherWhenNamed, 'control: the same light named is blocked by the wall' ).toBeLessThan( 0.02 );
 	expect( problems.errors ).toEqual( [] );
 
 } );

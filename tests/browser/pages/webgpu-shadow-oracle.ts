@@ -17,6 +17,9 @@ export interface NodeShadowOracleResult {
 	programsAfter: number;
 	/** The corrected lookup on a MeshStandardNodeMaterial floor (three's physical lighting model), for the first light. */
 	standard: number[];
+	/** shadows.spec.ts's "only the named lights": mean visibility of a light behind the solid -x wall, unnamed and named. */
+	otherWhenUnnamed: number;
+	otherWhenNamed: number;
 	/** The coverage cube's alpha at C towards the window's centre and towards a solid wall (must be 0 and 1). */
 	coverageProbe: { window: number; wall: number };
 }
@@ -41,6 +44,8 @@ const uncorrectedVisibility: ShadowVisibility = ( nodes, coverage, maxLevel, wor
 };
 
 const room = ORACLE_ROOM;
+/** shadows.spec.ts's light behind the solid wall. */
+const OTHER_LIGHT: Vec3 = [ - 4.5, 3.5, 0.5 ];
 const n = room.size;
 const renderer = new WebGPURenderer( { forceWebGL: true, antialias: false } );
 renderer.setPixelRatio( 1 );
@@ -143,8 +148,18 @@ window.runNodeShadowOracle = async ( lights, softness ) => {
 	applyLocalCubemap( shadowed, probe, { reflections: false, shadows } );
 	const standard = await measure( light );
 
-	lab.scene.remove( light );
-	return { corrected, uncorrected, programsBefore, programsAfter, standard, coverageProbe };
+	// Only the named lights: another light behind the solid -x wall, measured alone.
+	const other = new PointLight( 0xffffff, 3, 0, 0 );
+	other.position.set( ...OTHER_LIGHT );
+	lab.scene.add( other );
+	light.intensity = 0;
+	const mean = ( v: number[] ) => v.reduce( ( sum, x ) => sum + x, 0 ) / v.length;
+	const otherWhenUnnamed = mean( await measure( other ) );
+	applyLocalCubemap( shadowed, probe, { reflections: false, shadows: [ ...shadows, { light: other, softness: 0 } ] } );
+	const otherWhenNamed = mean( await measure( other ) );
+
+	lab.scene.remove( light, other );
+	return { corrected, uncorrected, programsBefore, programsAfter, standard, otherWhenUnnamed, otherWhenNamed, coverageProbe };
 
 };
 
