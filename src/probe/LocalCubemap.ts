@@ -1,6 +1,6 @@
 import {
 	EventDispatcher, HalfFloatType, LinearMipmapLinearFilter, WebGLCubeRenderTarget,
-	type Box3, type CubeTexture, type Layers, type Matrix4, type Material, type Object3D, type Texture, type TextureDataType,
+	type Box3, type CubeTexture, type Matrix4, type Material, type Object3D, type Texture,
 	type Vector3, type WebGLRenderer,
 } from 'three';
 import { LocalCubemapUniforms } from './LocalCubemapUniforms.js';
@@ -13,43 +13,13 @@ import { assertDistanceRoughness } from './distanceRoughness.js';
 import { cubeFlipX } from '../utils/cubeFlipX.js';
 import { maxMipLevel } from '../utils/mipmaps.js';
 import { assertKnownKeys, describeValue, fail } from '../utils/validation.js';
+import type { CaptureOptions, LocalCubemapEventMap, ProbeOptions } from './probeOptions.js';
 
-export interface LocalCubemapOptions {
-	/** C: where the cubemap is (or was) baked, in world space. Must lie inside the box. */
-	position: Vector3;
-	/** The proxy box: world space, or the space of `boxMatrix` when given. */
-	box: Box3;
-	/** Box space → world, for an oriented (rotated, moved) box. */
-	boxMatrix?: Matrix4;
-	/** Face size of the cubemap `capture()` renders. Default 256. */
-	resolution?: number;
-	/** Texel type of the captured cubemap. Default HalfFloatType (HDR radiance). */
-	type?: TextureDataType;
-	/** A cubemap made elsewhere: a loaded CubeTexture, or a cube render target (capture() renders into it). */
-	texture?: CubeTexture | WebGLCubeRenderTarget;
-	/** Capture camera clip planes. Defaults 0.05 and 1000. */
-	near?: number;
-	far?: number;
-	/**
-	 * Where the probe applies in a LocalCubemapGroup, in the same space as `box`. Default: the box.
-	 * A probe alone ignores it.
-	 */
-	influence?: Box3;
-	/** In a group: the width of the fade inside the influence box (box-space units). Default 0: no fade. */
-	blendDistance?: number;
-	/** In a group: higher priorities blend over lower ones. Default 0. */
-	priority?: number;
-}
+export type { CaptureOptions, LocalCubemapEventMap };
 
-export interface CaptureOptions {
-	/** Which layers the capture sees (e.g. static geometry only), a THREE.Layers. Default: layer 0 only. */
-	layers?: Layers;
-	/**
-	 * Bakes this many times in a row, so that PBR surfaces bound to the probe carry the previous
-	 * bake's reflections into the next (a second bounce). Default 1.
-	 */
-	bounces?: number;
-}
+/** The probe's options (shared by both entries: `ProbeOptions`). */
+export type LocalCubemapOptions = ProbeOptions<CubeTexture | WebGLCubeRenderTarget>;
+
 
 export interface ToFilesOptions {
 	/** Starts every file name (a group's probes: probe0-…). Default ''. */
@@ -83,11 +53,6 @@ export interface LocalCubemapLoadOptions {
  * cubemap and its PMREM are new; `update` after update() refreshed the uniforms; `dispose` when
  * dispose() is about to free the GPU memory. Whatever samples the probe listens to these.
  */
-export interface LocalCubemapEventMap {
-	capture: object;
-	update: object;
-	dispose: object;
-}
 
 /**
  * The shadow uniforms the library binds to every shadowed material, for a ShaderMaterial that

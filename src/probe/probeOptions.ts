@@ -5,6 +5,54 @@ import { CAPTURE_MEMORY_LIMIT, CAPTURE_MEMORY_WARNING, estimateCaptureBytes, for
 import { assertFiniteVector, assertInvertibleMatrix, assertKnownKeys, assertValidBox, describeValue, fail } from '../utils/validation.js';
 
 /**
+ * A probe's options, the same in both entries; `Texture` is what each entry's probe accepts as a
+ * cubemap made elsewhere (a loaded CubeTexture, or that renderer's cube render target).
+ */
+export interface ProbeOptions<Texture> {
+	/** C: where the cubemap is (or was) baked, in world space. Must lie inside the box. */
+	position: Vector3;
+	/** The proxy box: world space, or the space of `boxMatrix` when given. */
+	box: Box3;
+	/** Box space → world, for an oriented (rotated, moved) box. */
+	boxMatrix?: Matrix4;
+	/** Face size of the cubemap `capture()` renders. Default 256. */
+	resolution?: number;
+	/** Texel type of the captured cubemap. Default HalfFloatType (HDR radiance). */
+	type?: TextureDataType;
+	/** A cubemap made elsewhere (capture() renders into a render target given here). */
+	texture?: Texture;
+	/** Capture camera clip planes. Defaults 0.05 and 1000. */
+	near?: number;
+	far?: number;
+	/**
+	 * Where the probe applies in a LocalCubemapGroup, in the same space as `box`. Default: the box.
+	 * A probe alone ignores it.
+	 */
+	influence?: Box3;
+	/** In a group: the width of the fade inside the influence box (box-space units). Default 0: no fade. */
+	blendDistance?: number;
+	/** In a group: higher priorities blend over lower ones. Default 0. */
+	priority?: number;
+}
+
+export interface CaptureOptions {
+	/** Which layers the capture sees (e.g. static geometry only), a THREE.Layers. Default: layer 0 only. */
+	layers?: Layers;
+	/**
+	 * Bakes this many times in a row, so that PBR surfaces bound to the probe carry the previous
+	 * bake's reflections into the next (a second bounce). Default 1.
+	 */
+	bounces?: number;
+}
+
+/** A probe's events: `capture` after each bake, `update` after update(), `dispose` before its GPU memory goes. */
+export interface LocalCubemapEventMap {
+	capture: object;
+	update: object;
+	dispose: object;
+}
+
+/**
  * The options both entries' LocalCubemap share (the WebGL one and three-local-cubemap/webgpu),
  * validated in one place so the two give the same errors for the same mistakes.
  */
@@ -80,7 +128,7 @@ function isLayers( value: unknown ): value is Layers {
 }
 
 /** capture()'s options: which layers the capture sees, and how many bounces. */
-export function resolveCaptureOptions( where: string, options: { layers?: Layers; bounces?: number } ): { layers: Layers | undefined; bounces: number } {
+export function resolveCaptureOptions( where: string, options: CaptureOptions ): { layers: Layers | undefined; bounces: number } {
 
 	if ( ! options || typeof options !== 'object' ) fail( where, `capture(): options must be an object { layers, bounces }, got ${describeValue( options )}` );
 	assertKnownKeys( where, 'capture() options', options, CAPTURE_KEYS );

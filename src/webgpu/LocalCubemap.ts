@@ -1,6 +1,6 @@
 import {
 	CubeRenderTarget, EventDispatcher, HalfFloatType, LinearMipmapLinearFilter,
-	type Box3, type CubeTexture, type Layers, type Matrix4, type Node, type Object3D, type Texture, type TextureDataType,
+	type Box3, type CubeTexture, type Matrix4, type Node, type Object3D, type Texture,
 	type Vector3, type WebGPURenderer,
 } from 'three/webgpu';
 import { cubeTexture, float, uniform } from 'three/tsl';
@@ -15,44 +15,14 @@ import { NodeProbeCapture } from './capture.js';
 import { localCubemapProbeNodes, type LocalCubemapProbeNodes } from './probeNodes.js';
 import { NodeCoverageCapture } from './shadow/coverageCapture.js';
 import { assertWebGPURevision } from './revision.js';
+import type { CaptureOptions, LocalCubemapEventMap, ProbeOptions } from '../probe/probeOptions.js';
 
-export interface LocalCubemapOptions {
-	/** C: where the cubemap is (or was) baked, in world space. Must lie inside the box. */
-	position: Vector3;
-	/** The proxy box: world space, or the space of `boxMatrix` when given. */
-	box: Box3;
-	/** Box space → world, for an oriented (rotated, moved) box. */
-	boxMatrix?: Matrix4;
-	/** Face size of the cubemap `capture()` renders. Default 256. */
-	resolution?: number;
-	/** Texel type of the captured cubemap. Default HalfFloatType (HDR radiance). */
-	type?: TextureDataType;
-	/** A cubemap made elsewhere: a loaded CubeTexture, or a CubeRenderTarget of three/webgpu (capture() renders into it). */
-	texture?: CubeTexture | CubeRenderTarget;
-	/** Capture camera clip planes. Defaults 0.05 and 1000. */
-	near?: number;
-	far?: number;
-	/** Where the probe applies in a LocalCubemapGroup, in the same space as `box`. Default: the box. A probe alone ignores it. */
-	influence?: Box3;
-	/** In a group: the width of the fade inside the influence box (box-space units). Default 0: no fade. */
-	blendDistance?: number;
-	/** In a group: higher priorities blend over lower ones. Default 0. */
-	priority?: number;
-}
+export type { CaptureOptions, LocalCubemapEventMap };
 
-export interface CaptureOptions {
-	/** Which layers the capture sees (e.g. static geometry only), a THREE.Layers. Default: layer 0 only. */
-	layers?: Layers;
-	/** Bakes this many times in a row (a second bounce for PBR surfaces bound to the probe). Default 1. */
-	bounces?: number;
-}
+/** The probe's options (shared by both entries: `ProbeOptions`). */
+export type LocalCubemapOptions = ProbeOptions<CubeTexture | CubeRenderTarget>;
 
-/** The probe's events, as the WebGL entry's: `capture` after each bake, `update` after update(), `dispose` before the GPU memory goes. */
-export interface LocalCubemapEventMap {
-	capture: object;
-	update: object;
-	dispose: object;
-}
+
 
 const WHERE = 'LocalCubemap (webgpu)';
 const OPTION_KEYS = [ ...PROBE_OPTION_KEYS, ...GROUP_MEMBER_OPTION_KEYS ] as const;
