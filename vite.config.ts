@@ -1,5 +1,5 @@
 // Library build: dist/three-local-cubemap.js, dist/shaders.js, dist/webgpu.js and their declarations
-// (dist/index.d.ts, dist/shaders/index.d.ts, dist/webgpu/index.d.ts). Code both entries use lands
+// (dist/index.d.ts, dist/webgl/shaders/index.d.ts, dist/webgpu/index.d.ts). Code both entries use lands
 // in shared chunks; three, three/webgpu and three/tsl stay external (peer).
 import { resolve } from 'node:path';
 import { defineConfig } from 'vite';
@@ -10,7 +10,7 @@ export default defineConfig( {
 		lib: {
 			entry: {
 				'three-local-cubemap': resolve( import.meta.dirname, 'src/index.ts' ),
-				shaders: resolve( import.meta.dirname, 'src/shaders/index.ts' ),
+				shaders: resolve( import.meta.dirname, 'src/webgl/shaders/index.ts' ),
 				webgpu: resolve( import.meta.dirname, 'src/webgpu/index.ts' ),
 			},
 			formats: [ 'es' ],

@@ -52,7 +52,7 @@ export default defineConfig( ( { command } ) => ( {
 	cacheDir: resolve( ROOT, 'node_modules/.vite', THREE_PACKAGE ),
 	resolve: {
 		alias: [
-			{ find: /^three-local-cubemap\/shaders$/, replacement: resolve( ROOT, 'src/shaders/index.ts' ) },
+			{ find: /^three-local-cubemap\/shaders$/, replacement: resolve( ROOT, 'src/webgl/shaders/index.ts' ) },
 			{ find: /^three-local-cubemap\/webgpu$/, replacement: resolve( ROOT, 'src/webgpu/index.ts' ) },
 			{ find: /^three-local-cubemap$/, replacement: resolve( ROOT, 'src/index.ts' ) },
 			...threeAliases(),

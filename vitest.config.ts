@@ -5,7 +5,7 @@ import { threeAliases } from './three-versions.config.js';
 export default defineConfig( {
 	resolve: {
 		alias: [
-			{ find: /^three-local-cubemap\/shaders$/, replacement: resolve( import.meta.dirname, 'src/shaders/index.ts' ) },
+			{ find: /^three-local-cubemap\/shaders$/, replacement: resolve( import.meta.dirname, 'src/webgl/shaders/index.ts' ) },
 			{ find: /^three-local-cubemap\/webgpu$/, replacement: resolve( import.meta.dirname, 'src/webgpu/index.ts' ) },
 			{ find: /^three-local-cubemap$/, replacement: resolve( import.meta.dirname, 'src/index.ts' ) },
 			...threeAliases(),

@@ -4,18 +4,18 @@ import {
 	type Vector3, type WebGPURenderer,
 } from 'three/webgpu';
 import { cubeTexture, float, uniform } from 'three/tsl';
-import { assertDistanceRoughness } from '../probe/distanceRoughness.js';
-import { LocalCubemapUniforms } from '../probe/LocalCubemapUniforms.js';
+import { assertDistanceRoughness } from '../core/math/distanceRoughness.js';
+import { LocalCubemapUniforms } from '../core/probe/LocalCubemapUniforms.js';
 import {
 	GROUP_MEMBER_OPTION_KEYS, PROBE_OPTION_KEYS, checkCaptureMemory, checkGroupMember, resolveCaptureOptions, resolveGroupMember, resolveProbeShape,
 	resolveResolution, updateProbeShape,
-} from '../probe/probeOptions.js';
-import { describeValue, fail } from '../utils/validation.js';
+} from '../core/probe/probeOptions.js';
+import { describeValue, fail } from '../core/utils/validation.js';
 import { NodeProbeCapture } from './capture.js';
 import { localCubemapProbeNodes, type LocalCubemapProbeNodes } from './probeNodes.js';
 import { NodeCoverageCapture } from './shadow/coverageCapture.js';
 import { assertWebGPURevision } from './revision.js';
-import type { CaptureOptions, LocalCubemapEventMap, ProbeOptions } from '../probe/probeOptions.js';
+import type { CaptureOptions, LocalCubemapEventMap, ProbeOptions } from '../core/probe/probeOptions.js';
 
 export type { CaptureOptions, LocalCubemapEventMap };
 

@@ -1,7 +1,7 @@
 import type { Material, Node, Texture } from 'three/webgpu';
 import { Fn, float, int, normalWorld, pmremTexture, positionWorld, reflectVector, textureSize } from 'three/tsl';
-import { describeValue, fail } from '../utils/validation.js';
-import { resolveMaterialOptions, type LocalCubemapMaterialOptions } from '../material/materialOptions.js';
+import { describeValue, fail } from '../core/utils/validation.js';
+import { resolveMaterialOptions, type LocalCubemapMaterialOptions } from '../core/material/materialOptions.js';
 import type { LocalCubemap } from './LocalCubemap.js';
 import { bindGroup, boundGroup, isNodeLocalCubemapGroup, unbindGroup } from './group/bindGroup.js';
 import type { LocalCubemapGroup } from './group/LocalCubemapGroup.js';
@@ -10,8 +10,8 @@ import { correctDirectionNode } from './probeNodes.js';
 import { lookupRoughnessNode } from './distanceRoughnessNodes.js';
 import { NodeRefraction, pmremAtRoughness, type RefractionLookups } from './refraction/nodeRefraction.js';
 import { assertWebGPURevision } from './revision.js';
-import { assertShadowsFit } from '../shadow/shadowLights.js';
-import { hasMipmaps } from '../utils/mipmaps.js';
+import { assertShadowsFit } from '../core/material/shadowLights.js';
+import { hasMipmaps } from '../core/utils/mipmaps.js';
 import { installShadowHook, type NodeShadowHook } from './shadow/shadowNodes.js';
 
 /** The main entry's material options and validation; the README's feature table says what of them the WebGPU entry has. */

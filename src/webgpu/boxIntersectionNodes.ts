@@ -2,7 +2,7 @@ import { Fn, abs, all, dot, float, mat3, max, min, select, vec3, vec4 } from 'th
 import type { Node } from 'three/webgpu';
 
 /**
- * The TSL twins of `src/probe/boxIntersection.ts` (and of `shaders/localcubemap_pars_fragment.glsl`),
+ * The TSL twins of `src/core/math/boxIntersection.ts` (and of `shaders/localcubemap_pars_fragment.glsl`),
  * line for line, as `Fn` nodes for node materials. The probe's state comes in as nodes too (see
  * localCubemapProbeNodes): uniforms shared by every material bound to the probe, so moving it
  * changes values, not programs. tests/browser/webgpu-box-nodes.spec.ts pins them to the TypeScript.

@@ -8,7 +8,7 @@ type F = Node<'float'>;
 type M4 = Node<'mat4'>;
 
 /**
- * The TSL twin of `distanceBasedRoughness` (src/probe/distanceRoughness.ts) and of the GLSL
+ * The TSL twin of `distanceBasedRoughness` (src/core/math/distanceRoughness.ts) and of the GLSL
  * `localCubemapLookupRoughness`: HDRP's distance-based roughness. newPR = clamp( |hit − x| /
  * |hit − C| · PR, 0, PR ), PR' = mix( newPR, PR, PR ), PR'' = mix( PR, PR', amount ). Outside
  * the box, or with amount 0, the roughness as given.

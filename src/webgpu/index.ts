@@ -6,10 +6,10 @@ export {
 } from './boxIntersectionNodes.js';
 export { localCubemapProbeNodes, correctDirectionNode } from './probeNodes.js';
 export type { LocalCubemapProbeNodes } from './probeNodes.js';
-export { boxContains, boxExitDistance, boxExitPoint, correctDirection } from '../probe/boxIntersection.js';
-export type { ProxyBox } from '../probe/boxIntersection.js';
-export { LocalCubemapUniforms } from '../probe/LocalCubemapUniforms.js';
-export type { LocalCubemapState } from '../probe/LocalCubemapUniforms.js';
+export { boxContains, boxExitDistance, boxExitPoint, correctDirection } from '../core/math/boxIntersection.js';
+export type { ProxyBox } from '../core/math/boxIntersection.js';
+export { LocalCubemapUniforms } from '../core/probe/LocalCubemapUniforms.js';
+export type { LocalCubemapState } from '../core/probe/LocalCubemapUniforms.js';
 export { LocalCubemap } from './LocalCubemap.js';
 export type { LocalCubemapOptions, CaptureOptions, LocalCubemapEventMap } from './LocalCubemap.js';
 export { applyLocalCubemap, removeLocalCubemap, getLocalCubemap, localCubemapMirrorLevel } from './applyLocalCubemap.js';
@@ -17,9 +17,9 @@ export type { LocalCubemapMaterialOptions } from './applyLocalCubemap.js';
 export { WEBGPU_MIN_REVISION } from './revision.js';
 export { LocalCubemapGroup, GroupNodes, localCubemapInfluenceWeight } from './group/index.js';
 export type { LocalCubemapGroupOptions } from './group/index.js';
-export { MAX_PROBES_PER_MATERIAL } from '../probe/probeGroup.js';
-export type { LocalCubemapGroupEventMap } from '../probe/probeGroup.js';
-export { blendShares, influenceWeight, sharesAt } from '../probe/probeWeights.js';
+export { MAX_PROBES_PER_MATERIAL } from '../core/probe/probeGroup.js';
+export type { LocalCubemapGroupEventMap } from '../core/probe/probeGroup.js';
+export { blendShares, influenceWeight, sharesAt } from '../core/math/probeWeights.js';
 export { StereoReflector, onEyeCameras, reflectionViewIndex, stereoReflectionColor, createStereoReflectionUniforms } from './xr/index.js';
 export type { StereoReflectorOptions, StereoReflectorInfo, StereoReflectionUniforms, StereoReflectorBlend, WebGPUEyeCamerasCallback } from './xr/index.js';
 export {

@@ -1,6 +1,6 @@
 import { uniform } from 'three/tsl';
 import type { Node } from 'three/webgpu';
-import type { LocalCubemapUniforms } from '../probe/LocalCubemapUniforms.js';
+import type { LocalCubemapUniforms } from '../core/probe/LocalCubemapUniforms.js';
 import { localCubemapCorrectDirection } from './boxIntersectionNodes.js';
 
 /**

@@ -1,7 +1,7 @@
 // `three`'s REVISION: the same package as three/webgpu, and importable where three/webgpu of an old
 // release is not (r170's build needs a browser global at import).
 import { REVISION } from 'three';
-import { fail } from '../utils/validation.js';
+import { fail } from '../core/utils/validation.js';
 
 /**
  * The oldest three.js release the WebGPU entry is tested with. The package's peer range

@@ -3,7 +3,7 @@ import { expect, test } from '@playwright/test';
 import { watchPage } from './support/page.js';
 import type { CorrectionResult, WeightsResult } from './pages/probe-weights.js';
 
-test( 'the group GLSL computes the same weights, shares and fallback as src/probe/probeWeights.ts', async ( { page } ) => {
+test( 'the group GLSL computes the same weights, shares and fallback as src/core/math/probeWeights.ts', async ( { page } ) => {
 
 	const problems = await watchPage( page );
 	await page.goto( '/tests/browser/pages/probe-weights.html' );
@@ -21,7 +21,7 @@ test( 'the group GLSL computes the same weights, shares and fallback as src/prob
 
 } );
 
-test( 'the GLSL box correction equals src/probe/boxIntersection.ts just inside and just outside the box faces (no jump there)', async ( { page } ) => {
+test( 'the GLSL box correction equals src/core/math/boxIntersection.ts just inside and just outside the box faces (no jump there)', async ( { page } ) => {
 
 	const problems = await watchPage( page );
 	await page.goto( '/tests/browser/pages/probe-weights.html' );

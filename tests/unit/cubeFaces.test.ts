@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { directionTexel, faceDirection, renderTargetToImageFaces } from '../../src/probe/cubeFaces.js';
+import { directionTexel, faceDirection, renderTargetToImageFaces } from '../../src/core/files/cubeFaces.js';
 
 describe( 'cube faces: render target → images', () => {
 

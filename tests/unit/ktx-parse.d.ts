@@ -1,5 +1,5 @@
 // The part of three's bundled ktx-parse (examples/jsm/libs) the KTX2 tests use: an independent
-// reader and writer to check src/utils/ktx2.ts against. three ships no types for it.
+// reader and writer to check src/core/files/ktx2.ts against. three ships no types for it.
 declare module 'three/examples/jsm/libs/ktx-parse.module.js' {
 
 	export interface KTX2Level { levelData: Uint8Array; uncompressedByteLength: number }

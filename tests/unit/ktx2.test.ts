@@ -1,4 +1,4 @@
-// The KTX2 cube writer and reader (src/utils/ktx2.ts), checked against an independent
+// The KTX2 cube writer and reader (src/core/files/ktx2.ts), checked against an independent
 // implementation: three's bundled ktx-parse reads what we write, and we read what it writes.
 import { inflateSync } from 'node:zlib';
 import { describe, expect, it } from 'vitest';
@@ -6,7 +6,7 @@ import { DataUtils } from 'three';
 import * as ktxParse from 'three/examples/jsm/libs/ktx-parse.module.js';
 
 const { read, write } = ktxParse;
-import { decodeKTX2Cube, encodeKTX2Cube, VK_FORMAT_R16G16B16A16_SFLOAT, type KTX2CubeLevel } from '../../src/utils/ktx2.js';
+import { decodeKTX2Cube, encodeKTX2Cube, VK_FORMAT_R16G16B16A16_SFLOAT, type KTX2CubeLevel } from '../../src/core/files/ktx2.js';
 
 /** A cube of `levels` mip levels from size `size`, every texel a different half float (HDR values, specials). */
 function cube( size: number, levels: number, seed = 1 ): KTX2CubeLevel[] {

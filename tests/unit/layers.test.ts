@@ -1,24 +1,34 @@
-// Imports in src/ only go downwards: every relative import of a module lands in its own folder or
-// in a layer below. The order is the design's (../shared/DESIGN.md, the README's structure).
+// The layers of src/ (docs/architecture.md): a renderer-agnostic core under two front-ends that never
+// import each other, and inside each, imports that only go downwards. The same rules are checked on
+// the built bundles (package.test.ts).
 import { readdirSync, readFileSync } from 'node:fs';
 import { dirname, join, relative, resolve } from 'node:path';
 import { describe, expect, it } from 'vitest';
 
 const SRC = resolve( import.meta.dirname, '../../src' );
 
-/** Lower numbers lie below; a folder may import its own files and anything with a lower number. */
-const LAYER: Record<string, number> = {
-	utils: 0,
-	shaders: 1,
-	probe: 2,
-	shadow: 3, refraction: 3,
-	material: 4,
-	helpers: 5, xr: 5,
-	'.': 6, // src/index.ts, the entry
-	// three-local-cubemap/webgpu (src/webgpu/, its xr/ included): the second entry, beside the first.
-	// Same layer as src/index.ts, so neither entry can import the other.
-	webgpu: 6,
+/** What each part of src/ may import: itself (by its layers) and the parts named here. */
+const MAY_IMPORT: Record<string, readonly string[]> = {
+	core: [],
+	webgl: [ 'core' ],
+	webgpu: [ 'core' ],
+	react: [ 'core', 'entry', 'webgpu-entry' ],
+	entry: [ 'core', 'webgl' ],
 };
+
+/** Inside a part, lower numbers lie below; a folder imports its own files and lower folders only. */
+const LAYER: Record<string, Record<string, number>> = {
+	core: { utils: 0, math: 1, files: 1, probe: 2, material: 3, xr: 3, helpers: 4 },
+	webgl: { utils: 0, shaders: 1, probe: 2, material: 3, xr: 4, '.': 5 },
+	// The WebGPU front-end is one layer: its folders are views of one renderer's binding.
+	webgpu: { '*': 0 },
+	react: { '*': 0 },
+	entry: { '.': 0 },
+};
+
+/** Classes of three only WebGLRenderer uses: the core imports none (not even as a type), nor does the WebGPU front-end. */
+const WEBGL_ONLY = /\b(WebGLRenderer|WebGLRenderTarget|WebGLCubeRenderTarget|WebGL3DRenderTarget|WebGLArrayRenderTarget|PMREMGenerator|ShaderChunk|ShaderLib|UniformsLib|ShaderMaterial|RawShaderMaterial)\b/;
+const WEBGPU_ONLY = /from\s+['"]three\/(webgpu|tsl)['"]/;
 
 function sources( dir: string ): string[] {
 
@@ -26,27 +36,68 @@ function sources( dir: string ): string[] {
 
 		const path = join( dir, entry.name );
 		if ( entry.isDirectory() ) return sources( path );
-		return entry.name.endsWith( '.ts' ) ? [ path ] : [];
+		return /\.tsx?$/.test( entry.name ) ? [ path ] : [];
 
 	} );
 
 }
 
-/** The folder under src/ a file lives in ('.' for src/ itself, '..' for the GLSL in shaders/). */
-function folderOf( file: string ): string {
+interface Place { part: string; folder: string }
 
-	const rel = relative( SRC, file );
-	if ( rel.startsWith( '..' ) ) return '..';
-	const parts = rel.split( /[\\/]/ );
-	return parts.length === 1 ? '.' : parts[ 0 ];
+/** Which part of src/ a file is in, and its folder there ('..' for the GLSL in shaders/). */
+export function placeOf( file: string ): Place {
+
+	const rel = relative( SRC, file ).split( /[\\/]/ );
+	if ( rel[ 0 ] === '..' ) return { part: '..', folder: '..' };
+	if ( rel.length === 1 ) return { part: 'entry', folder: '.' };
+	if ( rel[ 0 ] === 'webgpu' && rel.length === 2 && rel[ 1 ] === 'index.ts' ) return { part: 'webgpu-entry', folder: '.' };
+	return { part: rel[ 0 ], folder: rel.length === 2 ? '.' : rel[ 1 ] };
 
 }
 
 /** Every `import … from './x'` / `export … from './x'` / `import './x'` with a relative path. */
-function relativeImports( file: string ): string[] {
+function relativeImports( text: string ): string[] {
 
-	const text = readFileSync( file, 'utf8' );
 	return [ ...text.matchAll( /(?:import|export)\s[^;]*?from\s+['"](\.[^'"]+)['"]|import\s+['"](\.[^'"]+)['"]/g ) ].map( ( m ) => m[ 1 ] ?? m[ 2 ] );
+
+}
+
+function layerOf( place: Place ): number {
+
+	const layers = LAYER[ place.part === 'webgpu-entry' ? 'webgpu' : place.part ];
+	return layers[ place.folder ] ?? layers[ '*' ];
+
+}
+
+/** Why `from` may not import `to`, or null when it may. */
+export function violation( from: Place, to: Place ): string | null {
+
+	if ( to.part === '..' ) return from.part === 'webgl' && from.folder === 'shaders' ? null : 'GLSL outside src/webgl/shaders/';
+	const fromPart = from.part === 'webgpu-entry' ? 'webgpu' : from.part;
+	const toPart = to.part === 'webgpu-entry' ? ( fromPart === 'webgpu' ? 'webgpu' : 'webgpu-entry' ) : to.part;
+	if ( toPart !== fromPart ) return MAY_IMPORT[ fromPart ]?.includes( toPart ) ? null : `${fromPart} may not import ${toPart}`;
+	if ( from.folder === to.folder || LAYER[ fromPart ][ '*' ] !== undefined ) return null;
+	return layerOf( to ) < layerOf( from ) ? null : `${fromPart}/${from.folder} may not import ${toPart}/${to.folder} (upwards)`;
+
+}
+
+/** Everything wrong with one file's imports. */
+export function problems( file: string, text: string ): string[] {
+
+	const from = placeOf( file );
+	const found: string[] = [];
+	for ( const specifier of relativeImports( text ) ) {
+
+		const why = violation( from, placeOf( resolve( dirname( file ), specifier ) ) );
+		if ( why ) found.push( `${relative( SRC, file )} → ${specifier}: ${why}` );
+
+	}
+
+	const fromThree = [ ...text.matchAll( /import\s+(?:type\s+)?\{([^}]*)\}\s*from\s*['"]three['"]/g ) ].map( ( m ) => m[ 1 ] ).join( ',' );
+	const webglClass = WEBGL_ONLY.exec( fromThree )?.[ 0 ];
+	if ( ( from.part === 'core' || from.part.startsWith( 'webgpu' ) ) && webglClass ) found.push( `${relative( SRC, file )} imports a WebGL-only class (${webglClass})` );
+	if ( ( from.part === 'core' || from.part === 'webgl' || from.part === 'entry' ) && WEBGPU_ONLY.test( text ) ) found.push( `${relative( SRC, file )} imports three/webgpu or three/tsl` );
+	return found;
 
 }
 
@@ -54,53 +105,45 @@ describe( 'the layers of src/', () => {
 
 	const files = sources( SRC );
 
-	it( 'knows the layer of every folder', () => {
+	it( 'knows the part and layer of every file', () => {
 
-		expect( files.length ).toBeGreaterThan( 10 );
-		for ( const file of files ) expect( LAYER, relative( SRC, file ) ).toHaveProperty( [ folderOf( file ) ] );
-
-	} );
-
-	it( 'imports only go downwards (or stay in their folder)', () => {
-
-		const upwards: string[] = [];
-		let checked = 0;
+		expect( files.length ).toBeGreaterThan( 40 );
 		for ( const file of files ) {
 
-			const from = folderOf( file );
-			for ( const specifier of relativeImports( file ) ) {
-
-				const to = folderOf( resolve( dirname( file ), specifier ) );
-				checked ++;
-				if ( to === '..' ) {
-
-					// Only src/shaders/ reads the GLSL files of the top-level shaders/ folder.
-					if ( from !== 'shaders' ) upwards.push( `${relative( SRC, file )} → ${specifier} (GLSL outside src/shaders/)` );
-					continue;
-
-				}
-
-				if ( to !== from && ! ( LAYER[ to ] < LAYER[ from ] ) ) upwards.push( `${relative( SRC, file )} (${from}) → ${specifier} (${to})` );
-
-			}
+			const place = placeOf( file );
+			expect( MAY_IMPORT, relative( SRC, file ) ).toHaveProperty( [ place.part === 'webgpu-entry' ? 'webgpu' : place.part ] );
+			expect( layerOf( place ), relative( SRC, file ) ).toBeTypeOf( 'number' );
 
 		}
 
-		expect( checked ).toBeGreaterThan( 30 );
-		expect( upwards ).toEqual( [] );
+	} );
+
+	it( 'the core imports no front-end, the front-ends never each other, imports go downwards', () => {
+
+		const found = files.flatMap( ( file ) => problems( file, readFileSync( file, 'utf8' ) ) );
+		expect( found ).toEqual( [] );
 
 	} );
 
-	it( 'would catch an upward import (the check itself can fail)', () => {
+	it( 'would catch each kind of violation (the check itself can fail)', () => {
 
-		expect( LAYER.probe < LAYER.material ).toBe( true );
-		const from = folderOf( join( SRC, 'probe/LocalCubemap.ts' ) );
-		const to = folderOf( resolve( join( SRC, 'probe' ), '../material/applyLocalCubemap.js' ) );
-		expect( [ from, to ] ).toEqual( [ 'probe', 'material' ] );
-		expect( LAYER[ to ] < LAYER[ from ] ).toBe( false );
-		expect( relativeImports( join( SRC, 'index.ts' ) ) ).toContain( './probe/LocalCubemap.js' );
-		// The main entry importing the WebGPU entry would be an upward import too.
-		expect( LAYER[ folderOf( join( SRC, 'webgpu/index.ts' ) ) ] < LAYER[ folderOf( join( SRC, 'index.ts' ) ) ] ).toBe( false );
+		const at = ( path: string ) => join( SRC, path );
+		// The WebGPU front-end reaching into the WebGL one, and the other way round.
+		expect( problems( at( 'webgpu/LocalCubemap.ts' ), 'import { x } from \'../webgl/probe/capture.js\';' ) ).toHaveLength( 1 );
+		expect( problems( at( 'webgl/probe/LocalCubemap.ts' ), 'import { x } from \'../../webgpu/capture.js\';' ) ).toHaveLength( 1 );
+		// The core importing a front-end, a WebGL-only class, three/webgpu.
+		expect( problems( at( 'core/probe/probeGroup.ts' ), 'import type { X } from \'../../webgl/probe/LocalCubemap.js\';' ) ).toHaveLength( 1 );
+		expect( problems( at( 'core/probe/probeGroup.ts' ), 'import { PMREMGenerator } from \'three\';' ) ).toHaveLength( 1 );
+		expect( problems( at( 'core/probe/probeGroup.ts' ), 'import { uniform } from \'three/tsl\';' ) ).toHaveLength( 1 );
+		expect( problems( at( 'webgpu/capture.ts' ), 'import { WebGLCubeRenderTarget } from \'three\';' ) ).toHaveLength( 1 );
+		// Upwards inside a part; GLSL read outside the shader registry; the main entry reaching the WebGPU one.
+		expect( problems( at( 'core/math/boxIntersection.ts' ), 'import { x } from \'../probe/probeGroup.js\';' ) ).toHaveLength( 1 );
+		expect( problems( at( 'webgl/probe/capture.ts' ), 'import { x } from \'../material/applyLocalCubemap.js\';' ) ).toHaveLength( 1 );
+		expect( problems( at( 'webgl/probe/capture.ts' ), 'import x from \'../../../shaders/a.glsl?raw\';' ) ).toHaveLength( 1 );
+		expect( problems( at( 'index.ts' ), 'export * from \'./webgpu/index.js\';' ) ).toHaveLength( 1 );
+		// What is allowed stays allowed (a comment naming a class is no import).
+		expect( problems( at( 'webgpu/capture.ts' ), 'import { PMREMGenerator } from \'three/webgpu\'; // not WebGLRenderer\'s' ) ).toEqual( [] );
+		expect( problems( at( 'webgl/shaders/index.ts' ), 'import x from \'../../../shaders/a.glsl?raw\';' ) ).toEqual( [] );
 
 	} );
 

@@ -1,7 +1,7 @@
 import { describe, expect, it, vi } from 'vitest';
 import { Box3, Matrix4, Vector3 } from 'three';
 import { LocalCubemap } from 'three-local-cubemap';
-import { HELPER_SEGMENTS_PER_PROBE, LocalCubemapHelper, type LocalCubemapHelperProbe } from '../../src/helpers/LocalCubemapHelper.js';
+import { HELPER_SEGMENTS_PER_PROBE, LocalCubemapHelper, type LocalCubemapHelperProbe } from '../../src/core/helpers/LocalCubemapHelper.js';
 
 function probeLike( overrides: Partial<LocalCubemapHelperProbe> = {} ): LocalCubemapHelperProbe {
 

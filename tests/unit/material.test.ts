@@ -5,7 +5,7 @@ import {
 } from 'three';
 import { LocalCubemap, LocalCubemapGroup, applyLocalCubemap, getLocalCubemap, removeLocalCubemap } from 'three-local-cubemap';
 import { expand } from './glsl.js';
-import { boundMaterialCount } from '../../src/material/probeBindings.js';
+import { boundMaterialCount } from '../../src/webgl/material/probeBindings.js';
 
 const probe = () => new LocalCubemap( { position: new Vector3( 0.5, 1, 0.2 ), box: new Box3( new Vector3( - 2, 0, - 2 ), new Vector3( 2, 3, 2 ) ) } );
 

@@ -51,7 +51,7 @@ describe( 'the packed package', () => {
 		const report = JSON.parse( npm( [ 'pack', '--json', '--ignore-scripts', '--pack-destination', work ], ROOT ) ) as Array<{ filename: string; files: Array<{ path: string }> }>;
 		tarball = join( work, report[ 0 ].filename );
 		files = report[ 0 ].files.map( ( f ) => f.path );
-		for ( const expected of [ 'package.json', 'README.md', 'LICENSE', 'dist/three-local-cubemap.js', 'dist/index.d.ts', 'dist/shaders.js', 'dist/shaders/index.d.ts', 'shaders/localcubemap_pars_fragment.glsl' ] ) {
+		for ( const expected of [ 'package.json', 'README.md', 'LICENSE', 'dist/three-local-cubemap.js', 'dist/index.d.ts', 'dist/shaders.js', 'dist/webgl/shaders/index.d.ts', 'shaders/localcubemap_pars_fragment.glsl' ] ) {
 
 			expect( files ).toContain( expected );
 

@@ -2,10 +2,10 @@ import { describe, expect, it } from 'vitest';
 import { Box3, DataUtils, Matrix4, Vector3 } from 'three';
 import { PNG } from 'pngjs';
 import { LocalCubemap, LocalCubemapGroup } from '../../src/index.js';
-import { resolveToFilesOptions } from '../../src/probe/LocalCubemap.js';
-import { faceFileNames, parseGroupJSON, parseProbeJSON, probeJSON } from '../../src/probe/probeFile.js';
-import { measureRadiance, quantizeFaces, toHalfFloats } from '../../src/probe/probeBake.js';
-import { encodePNG } from '../../src/utils/png.js';
+import { resolveToFilesOptions } from '../../src/webgl/probe/LocalCubemap.js';
+import { faceFileNames, parseGroupJSON, parseProbeJSON, probeJSON } from '../../src/core/files/probeFile.js';
+import { measureRadiance, quantizeFaces, toHalfFloats } from '../../src/webgl/probe/probeBake.js';
+import { encodePNG } from '../../src/core/files/png.js';
 
 const box = new Box3( new Vector3( - 2, 0, - 1 ), new Vector3( 2, 3, 1 ) );
 

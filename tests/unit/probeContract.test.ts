@@ -11,7 +11,7 @@ import {
 	estimateCaptureBytes, getLocalCubemap,
 } from 'three-local-cubemap';
 import { localcubemap_shadow_light_pars } from 'three-local-cubemap/shaders';
-import { boundMaterialCount } from '../../src/material/probeBindings.js';
+import { boundMaterialCount } from '../../src/webgl/material/probeBindings.js';
 
 const box = () => new Box3( new Vector3( - 2, 0, - 2 ), new Vector3( 2, 3, 2 ) );
 const probe = ( extra: object = {} ) => new LocalCubemap( { position: new Vector3( 0.5, 1, 0.2 ), box: box(), resolution: 32, ...extra } );

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { Box3, Matrix4, Vector3 } from 'three';
-import { parseGroupJSON, parseProbeJSON, probeJSON } from '../../src/probe/probeFile.js';
+import { parseGroupJSON, parseProbeJSON, probeJSON } from '../../src/core/files/probeFile.js';
 
 const FACES = [ 'px.png', 'nx.png', 'py.png', 'ny.png', 'pz.png', 'nz.png' ];
 

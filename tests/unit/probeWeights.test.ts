@@ -3,7 +3,7 @@ import { Matrix4, Vector3 } from 'three';
 import {
 	blendShares, compareProbeOrder, groupShadowVisibility, groupShadowWeights, influenceDistance, influenceWeight, influenceWorldVolume, probeOrder, sharesAt,
 	type InfluenceVolume,
-} from '../../src/probe/probeWeights.js';
+} from '../../src/core/math/probeWeights.js';
 
 function volume( min: [ number, number, number ], max: [ number, number, number ], blendDistance: number, boxToWorld = new Matrix4() ): InfluenceVolume {
 

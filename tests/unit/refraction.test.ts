@@ -4,7 +4,7 @@ import {
 	LocalCubemap, LocalCubemapUniforms, applyLocalCubemap, dispersionIors, refractDirection, refractRay, refractedLookup,
 	removeLocalCubemap, schlickFresnel, transmittance, type LocalCubemapRefractionOptions,
 } from 'three-local-cubemap';
-import { distanceBasedRoughness } from '../../src/probe/distanceRoughness.js';
+import { distanceBasedRoughness } from '../../src/core/math/distanceRoughness.js';
 import { intersectSphere, snell } from '../oracle/raytrace.js';
 
 const BOX = new LocalCubemapUniforms().updateFrom( { position: new Vector3( 0.3, 0.2, 0.1 ), box: new Box3( new Vector3( - 2, - 1, - 3 ), new Vector3( 2, 2, 3 ) ), boxMatrix: new Matrix4() } );

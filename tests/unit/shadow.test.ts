@@ -6,8 +6,8 @@ import {
 } from 'three';
 import { LocalCubemap, applyLocalCubemap, removeLocalCubemap } from 'three-local-cubemap';
 import { expand } from './glsl.js';
-import { ShadowLightUniform } from '../../src/shadow/shadowLights.js';
-import { maxMipLevel } from '../../src/utils/mipmaps.js';
+import { ShadowLightUniform } from '../../src/core/material/shadowLights.js';
+import { maxMipLevel } from '../../src/core/utils/mipmaps.js';
 
 const box = () => new Box3( new Vector3( - 2, 0, - 2 ), new Vector3( 2, 3, 2 ) );
 const probe = () => new LocalCubemap( { position: new Vector3( 0.5, 1, 0.2 ), box: box(), resolution: 64 } );

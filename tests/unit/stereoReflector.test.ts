@@ -11,7 +11,7 @@ import {
 	type ReflectorShader as ReflectorShaderContract,
 } from 'three-local-cubemap';
 
-import { EyeReflections, type EyeReflection } from '../../src/xr/eyeReflections.js';
+import { EyeReflections, type EyeReflection } from '../../src/webgl/xr/eyeReflections.js';
 
 /** three's own shader; @types/three does not declare the static. */
 const ReflectorShader = ( Reflector as unknown as { ReflectorShader: ReflectorShaderContract } ).ReflectorShader;

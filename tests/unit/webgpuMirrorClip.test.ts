@@ -6,7 +6,7 @@
 // (WebGPU) and the rows (either backend) wrong.
 import { describe, expect, it } from 'vitest';
 import { Matrix4, PerspectiveCamera, Plane, Sphere, Vector3, Vector4, WebGLCoordinateSystem, WebGPUCoordinateSystem } from 'three';
-import { mirrorCamera, type MirrorCameraMatrices } from '../../src/xr/mirrorCamera.js';
+import { mirrorCamera, type MirrorCameraMatrices } from '../../src/core/math/mirrorCamera.js';
 import { eyeSeesMirrorIn, mirrorCameraIn } from '../../src/webgpu/xr/mirrorCameraClip.js';
 
 function matrices(): MirrorCameraMatrices {

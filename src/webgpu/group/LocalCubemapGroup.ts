@@ -1,7 +1,7 @@
 import type { Object3D, Texture, WebGPURenderer } from 'three/webgpu';
-import { assertEnvironmentTexture } from '../../probe/fallbackEnvironment.js';
-import { ProbeGroup } from '../../probe/probeGroup.js';
-import { resolveCaptureOptions } from '../../probe/probeOptions.js';
+import { assertEnvironmentTexture } from '../../core/probe/environmentTexture.js';
+import { ProbeGroup } from '../../core/probe/probeGroup.js';
+import { resolveCaptureOptions } from '../../core/probe/probeOptions.js';
 import type { CaptureOptions, LocalCubemap } from '../LocalCubemap.js';
 import { assertWebGPURevision } from '../revision.js';
 
@@ -31,8 +31,8 @@ function isNodeProbe( value: unknown ): value is LocalCubemap {
 
 /**
  * The WebGPURenderer twin of the main entry's LocalCubemapGroup: the same options, blend rule
- * (src/probe/probeWeights.ts), blend order and per-material selection (one shared implementation,
- * src/probe/probeGroup.ts), for probes of three-local-cubemap/webgpu. Bind with
+ * (src/core/math/probeWeights.ts), blend order and per-material selection (one shared implementation,
+ * src/core/probe/probeGroup.ts), for probes of three-local-cubemap/webgpu. Bind with
  * applyLocalCubemap( material, group ): node materials blend the selected probes' corrected
  * lookups per pixel in TSL (src/webgpu/group/groupNodes.ts).
  */

@@ -1,5 +1,5 @@
 import type { Material, Node } from 'three/webgpu';
-import { fail } from '../../utils/validation.js';
+import { fail } from '../../core/utils/validation.js';
 import { GroupNodes } from './groupNodes.js';
 import type { LocalCubemapGroup } from './LocalCubemapGroup.js';
 

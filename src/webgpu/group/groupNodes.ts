@@ -2,7 +2,7 @@ import { Matrix4, Vector3, type CubeTexture, type Material, type Object3D, type 
 import {
 	Fn, clamp, cubeTexture, float, int, max, min, normalWorld, pmremTexture, positionWorld, reflectVector, select, textureSize, uniform, vec3, vec4,
 } from 'three/tsl';
-import { GroupSlots } from '../../material/groupSlots.js';
+import { GroupSlots } from '../../core/probe/groupSlots.js';
 import type { LocalCubemap } from '../LocalCubemap.js';
 import { localCubemapMirrorLevel } from '../mirrorLevel.js';
 import { correctDirectionNode, type LocalCubemapProbeNodes } from '../probeNodes.js';
@@ -17,7 +17,7 @@ type F = N;
 
 /**
  * The TSL twins of `localCubemapInfluenceWeight` (shaders/localcubemap_group_pars_fragment.glsl,
- * src/probe/probeWeights.ts): 0 outside the influence box (beyond the tolerance), a linear fade
+ * src/core/math/probeWeights.ts): 0 outside the influence box (beyond the tolerance), a linear fade
  * over blendDistance inside its faces, 1 deeper in (everywhere inside for blendDistance 0).
  */
 export const localCubemapInfluenceWeight = /*@__PURE__*/ Fn( ( [ worldPoint, worldToInfluence, influenceMin, influenceMax, blendDistance, insideTolerance ]: [ V3, M4, V3, V3, F, F ] ) => {

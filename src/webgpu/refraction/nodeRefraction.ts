@@ -1,7 +1,7 @@
 import { cameraWorldMatrix, diffuseColor, dot, float, materialReference, normalWorld, pmremTexture, positionViewDirection, positionWorld, roughness, uniform, vec3 } from 'three/tsl';
 import type { Color, Material, Node, Texture } from 'three/webgpu';
-import type { LocalCubemapRefractionOptions, RefractionUniform } from '../../refraction/refractionOptions.js';
-import { takeOverTransmission } from '../../refraction/physicalTransmission.js';
+import type { LocalCubemapRefractionOptions, RefractionUniform } from '../../core/material/refractionOptions.js';
+import { takeOverTransmission } from '../../core/material/physicalTransmission.js';
 import { localCubemapFresnelMix, localCubemapRefractedRadiance, localCubemapSchlickFresnel, type RefractionNodes } from './refractionNodes.js';
 import type { LocalCubemapProbeNodes } from '../probeNodes.js';
 

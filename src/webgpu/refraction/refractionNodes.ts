@@ -4,7 +4,7 @@ import { localCubemapExitDistance } from '../boxIntersectionNodes.js';
 import type { LocalCubemapProbeNodes } from '../probeNodes.js';
 
 /**
- * The TSL twins of `src/refraction/refractionModels.ts` (and of
+ * The TSL twins of `src/core/math/refractionModels.ts` (and of
  * `shaders/localcubemap_refraction_pars_fragment.glsl`), function for function. The optics come in
  * as uniform nodes (RefractionNodes): new values change no program.
  */

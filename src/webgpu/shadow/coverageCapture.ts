@@ -21,7 +21,7 @@ function coverageKey( material: Maps ): string {
 
 /**
  * The soft shadows' coverage cube on WebGPURenderer, the twin of the WebGL entry's alpha pass and
- * coverage copy (src/probe/capture.ts, coverageCube.ts): the scene rendered from C once more, each
+ * coverage copy (src/webgl/probe/capture.ts, coverageCube.ts): the scene rendered from C once more, each
  * mesh's material swapped for a black stand-in that keeps what decides its alpha (opacity, map and
  * alphaMap alpha, alphaTest, alphaHash, transparency, side), over a background of alpha 0, into an
  * 8-bit cube with mipmaps: alpha = coverage. WebGPURenderer has no colour-mask lock over the

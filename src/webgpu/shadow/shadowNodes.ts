@@ -1,6 +1,6 @@
 import { Fn, float, length, min, positionWorld, renderGroup, select, uniform, vec3 } from 'three/tsl';
 import type { Material, Node } from 'three/webgpu';
-import { ShadowLightUniform, type LocalCubemapShadowOptions } from '../../shadow/shadowLights.js';
+import { ShadowLightUniform, type LocalCubemapShadowOptions } from '../../core/material/shadowLights.js';
 import { localCubemapBoxExitDistance, localCubemapContainsBoxPoint, localCubemapDirectionToBox, localCubemapPointToBox } from '../boxIntersectionNodes.js';
 import type { LocalCubemapProbeNodes } from '../probeNodes.js';
 

@@ -4,13 +4,13 @@ import {
 	type BufferGeometry, type Camera, type Object3D, type Scene, type WebGPURenderer,
 } from 'three/webgpu';
 import { cubeTexture, positionWorld, reflectVector } from 'three/tsl';
-import { assertKnownKeys, describeValue, fail } from '../../utils/validation.js';
-import type { StereoReflectorOptions as WebGLStereoReflectorOptions } from '../../xr/StereoReflector.js';
+import { assertKnownKeys, describeValue, fail } from '../../core/utils/validation.js';
+import type { ReflectorOptions } from '../../core/xr/reflectorOptions.js';
 import { GroupNodes } from '../group/groupNodes.js';
 import type { LocalCubemapGroup } from '../group/LocalCubemapGroup.js';
 import type { LocalCubemap } from '../LocalCubemap.js';
 import { correctDirectionNode } from '../probeNodes.js';
-import type { MirrorCameraMatrices } from '../../xr/mirrorCamera.js';
+import type { MirrorCameraMatrices } from '../../core/math/mirrorCamera.js';
 import { onEyeCameras } from './eyeCameras.js';
 import {
 	createStereoReflectionUniforms, reflectionViewIndex, stereoReflectionColor,
@@ -24,7 +24,7 @@ import { eyeSeesMirrorIn, mirrorCameraIn } from './mirrorCameraClip.js';
  * `multisample`, whose default here is 0 as in three's ReflectorNode, and `probe`, which takes this
  * entry's probes and groups.
  */
-export type StereoReflectorOptions = Pick<WebGLStereoReflectorOptions, 'color' | 'tint' | 'blend' | 'textureWidth' | 'textureHeight' | 'resolutionScale' | 'clipBias' | 'layers'> & {
+export type StereoReflectorOptions = ReflectorOptions & {
 	/** MSAA samples of the reflection texture. Default 0 (three's ReflectorNode); multiview MSAA needs the browser's multisampled multiview. */
 	multisample?: number;
 	/**

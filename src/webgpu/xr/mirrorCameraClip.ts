@@ -1,11 +1,11 @@
-// The shared mirror math (src/xr/mirrorCamera.ts) is written for WebGLRenderer: clip z in [−1, 1],
+// The shared mirror math (src/core/math/mirrorCamera.ts) is written for WebGLRenderer: clip z in [−1, 1],
 // render targets sampled with v up. WebGPURenderer samples render targets with v down on BOTH its
 // backends (WebGPU's textures are stored top row first; on the WebGL2 backend three's TextureNode
 // flips v of every render-target texture, builder.isFlipY()), so the texture matrix always gets v
 // flipped; only the WebGPU backend's clip z runs over [0, 1] and needs the depth remap. These wrap
 // the math for either backend, so nothing is written twice.
 import { Matrix4, WebGPUCoordinateSystem, type Box3, type Camera, type CoordinateSystem, type Plane, type Sphere } from 'three';
-import { eyeSeesMirror, mirrorCamera, type MirrorCameraMatrices } from '../../xr/mirrorCamera.js';
+import { eyeSeesMirror, mirrorCamera, type MirrorCameraMatrices } from '../../core/math/mirrorCamera.js';
 
 /** WebGPU clip → WebGL clip: z ↦ 2z − w. */
 const WEBGPU_TO_WEBGL_DEPTH = new Matrix4().set( 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 2, - 1, 0, 0, 0, 1 );

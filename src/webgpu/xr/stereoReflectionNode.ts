@@ -6,7 +6,8 @@ import {
 	Fn, builtin, cameraIndex, float, positionWorld, select, texture, uint, uniform, uniformArray, vec3, vec4,
 } from 'three/tsl';
 
-export type StereoReflectorBlend = 'overlay' | 'multiply';
+import type { StereoReflectorBlend } from '../../core/xr/reflectorOptions.js';
+export type { StereoReflectorBlend };
 
 /** A TSL node, as three's typings name the graph's values (kept loose: the typings lag r187). */
 export type Node = any;

@@ -13,8 +13,8 @@ import {
 	type Material,
 } from 'three';
 import { LocalCubemap, LocalCubemapGroup, applyLocalCubemap, removeLocalCubemap, type BakedFile } from 'three-local-cubemap';
-import { encodeFaces, quantizeFaces, readCubeFaces } from '../../../src/probe/probeBake.js';
-import { faceFileNames } from '../../../src/probe/probeFile.js';
+import { encodeFaces, quantizeFaces, readCubeFaces } from '../../../src/webgl/probe/probeBake.js';
+import { faceFileNames } from '../../../src/core/files/probeFile.js';
 
 const WIDTH = 160, HEIGHT = 120, RESOLUTION = 64;
 /** Objects that are not in the capture (they only sample it). */

@@ -1,8 +1,8 @@
 // Pins the group GLSL (shaders/localcubemap_group_pars_fragment.glsl) to its TypeScript twin
-// (src/probe/probeWeights.ts): the shader evaluates the weights and shares of four influence
+// (src/core/math/probeWeights.ts): the shader evaluates the weights and shares of four influence
 // boxes at a few thousand points, one point per texel of a float target, and the page compares
 // them with the TypeScript at the same points. Also the box correction
-// (shaders/localcubemap_pars_fragment.glsl against src/probe/boxIntersection.ts) for rays whose
+// (shaders/localcubemap_pars_fragment.glsl against src/core/math/boxIntersection.ts) for rays whose
 // origin lies just inside or just outside a box face, where the correction must not jump.
 import {
 	BufferGeometry, DataTexture, FloatType, Float32BufferAttribute, GLSL3, Matrix4, Mesh, NearestFilter, OrthographicCamera,
@@ -10,9 +10,9 @@ import {
 } from 'three';
 import groupParsFragment from '../../../shaders/localcubemap_group_pars_fragment.glsl?raw';
 import localCubemapParsFragment from '../../../shaders/localcubemap_pars_fragment.glsl?raw';
-import { influenceWeight, sharesAt, type InfluenceVolume } from '../../../src/probe/probeWeights.js';
-import { boxContains, correctDirection } from '../../../src/probe/boxIntersection.js';
-import { LocalCubemapUniforms } from '../../../src/probe/LocalCubemapUniforms.js';
+import { influenceWeight, sharesAt, type InfluenceVolume } from '../../../src/core/math/probeWeights.js';
+import { boxContains, correctDirection } from '../../../src/core/math/boxIntersection.js';
+import { LocalCubemapUniforms } from '../../../src/core/probe/LocalCubemapUniforms.js';
 
 export interface WeightsResult {
 	points: number;

@@ -2,7 +2,7 @@
 // the shadow lookup along the raw direction to the light, as if every fragment stood at C.
 import type { Material, WebGLProgramParametersWithUniforms, WebGLRenderer } from 'three';
 import { localcubemap_shadow_pars_fragment } from 'three-local-cubemap/shaders';
-import { patchAtAnchor, replaceInclude } from '../../../src/shaders/patch.js';
+import { patchAtAnchor, replaceInclude } from '../../../src/webgl/shaders/patch.js';
 
 const CORRECTED_LOOKUP = 'vec3 lookup = exitPoint - probe.position;';
 

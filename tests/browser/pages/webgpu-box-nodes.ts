@@ -8,8 +8,8 @@ import {
 	LocalCubemapUniforms, boxContains, boxExitDistance, boxExitPoint, correctDirection, correctDirectionNode, localCubemapExitDistance,
 	localCubemapProbeNodes, localCubemapRefractRay, lookupRoughnessNode,
 } from 'three-local-cubemap/webgpu';
-import { refractRay, refractedLookup } from '../../../src/refraction/refractionModels.js';
-import { distanceBasedRoughness } from '../../../src/probe/distanceRoughness.js';
+import { refractRay, refractedLookup } from '../../../src/core/math/refractionModels.js';
+import { distanceBasedRoughness } from '../../../src/core/math/distanceRoughness.js';
 
 export type BoxNodeVariant = 'correctDirection' | 'exitDistance' | 'uncorrected' | 'centreTied'
 	// The refraction and distance-roughness twins (refractionModels.ts, distanceRoughness.ts), and their controls:
