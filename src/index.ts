@@ -30,3 +30,4 @@ export type { RefractedRay } from './core/math/refractionModels.js';
 export type { LocalCubemapLoadOptions, ToFilesOptions } from './webgl/probe/LocalCubemap.js';
 export type { BakedFile, BakedRadiance, BakeFormat } from './webgl/probe/probeBake.js';
 export type { LocalCubemapJSON, LocalCubemapGroupJSON } from './core/files/probeFile.js';
+export { LocalCubemapError } from './core/errors.js';

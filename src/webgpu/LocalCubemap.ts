@@ -24,7 +24,7 @@ export type LocalCubemapOptions = ProbeOptions<CubeTexture | CubeRenderTarget>;
 
 
 
-const WHERE = 'LocalCubemap (webgpu)';
+const WHERE = 'LocalCubemap (WebGPU)';
 const OPTION_KEYS = [ ...PROBE_OPTION_KEYS, ...GROUP_MEMBER_OPTION_KEYS ] as const;
 
 function isCubeRenderTarget( value: unknown ): value is CubeRenderTarget {

@@ -37,7 +37,7 @@ interface Binding {
 
 type EnvNoded = Material & { envNode: Node | null };
 
-const WHERE = 'applyLocalCubemap (webgpu)';
+const WHERE = 'applyLocalCubemap (WebGPU)';
 const bindings = new WeakMap<Material, Binding>();
 
 export { localCubemapMirrorLevel };

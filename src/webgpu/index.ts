@@ -29,3 +29,4 @@ export type { RefractedRayNodes, RefractionNodes } from './refraction/refraction
 export { localCubemapLookupRoughness, lookupRoughnessNode } from './distanceRoughnessNodes.js';
 export { localCubemapShadowVisibility } from './shadow/shadowNodes.js';
 export type { CoverageCubeNode } from './shadow/shadowNodes.js';
+export { LocalCubemapError } from '../core/errors.js';

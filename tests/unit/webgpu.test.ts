@@ -42,7 +42,7 @@ describe( 'the three.js revision the WebGPU entry needs', () => {
 	// The matrix's r170 leg loads three r170 here: the entry must refuse it at once, clearly.
 	it( `on this leg (three r${REVISION}) the check ${MODERN ? 'passes and the probe is made' : 'refuses the release'}`, () => {
 
-		const message = MODERN ? errorOf( () => new WebGPU.LocalCubemap( ok() ) ) : errorOf( () => assertWebGPURevision( 'LocalCubemap (webgpu)' ) );
+		const message = MODERN ? errorOf( () => new WebGPU.LocalCubemap( ok() ) ) : errorOf( () => assertWebGPURevision( 'LocalCubemap (WebGPU)' ) );
 		if ( MODERN ) expect( message ).toBe( '' );
 		else expect( message ).toMatch( new RegExp( `needs three r187 or later, this page has r${REVISION}` ) );
 
@@ -72,7 +72,7 @@ describe.runIf( MODERN )( 'the WebGPU LocalCubemap and applyLocalCubemap (three 
 			const webgpu = errorOf( () => new WebGPU.LocalCubemap( { ...ok(), ...change } as never ) );
 			expect( webgl, JSON.stringify( Object.keys( change ) ) ).not.toBe( '' );
 			// Both probes know the group options too (influence, blendDistance, priority).
-			expect( webgpu.replace( 'LocalCubemap (webgpu):', 'LocalCubemap:' ).replace( / \(three\/webgpu\)|a CubeRenderTarget/g, '' ) )
+			expect( webgpu.replace( 'LocalCubemap (WebGPU):', 'LocalCubemap:' ).replace( / \(three\/webgpu\)|a CubeRenderTarget/g, '' ) )
 				.toBe( webgl.replace( /a WebGLCubeRenderTarget/g, '' ) );
 
 		}
@@ -170,7 +170,7 @@ describe.runIf( MODERN )( 'the WebGPU LocalCubemap and applyLocalCubemap (three 
 			const webgl = errorOf( () => WebGL.applyLocalCubemap( new MeshStandardMaterial(), glProbe, options as never ) );
 			const webgpu = errorOf( () => WebGPU.applyLocalCubemap( new MeshStandardNodeMaterial(), probe, options as never ) );
 			expect( webgl, JSON.stringify( options ) ).not.toBe( '' );
-			expect( webgpu.replace( 'applyLocalCubemap (webgpu):', 'applyLocalCubemap:' ), JSON.stringify( options ) ).toBe( webgl );
+			expect( webgpu.replace( 'applyLocalCubemap (WebGPU):', 'applyLocalCubemap:' ), JSON.stringify( options ) ).toBe( webgl );
 
 		}
 
@@ -178,12 +178,12 @@ describe.runIf( MODERN )( 'the WebGPU LocalCubemap and applyLocalCubemap (three 
 		const light = new PointLight();
 		const basicError = errorOf( () => WebGL.applyLocalCubemap( new MeshBasicMaterial(), glProbe, { shadows: [ { light, softness: 1 } ] } ) );
 		expect( basicError ).toMatch( /MeshBasicMaterial has no direct lighting to shadow/ );
-		expect( errorOf( () => WebGPU.applyLocalCubemap( new MeshBasicMaterial(), probe, { shadows: [ { light, softness: 1 } ] } ) ).replace( ' (webgpu)', '' ) ).toBe( basicError );
+		expect( errorOf( () => WebGPU.applyLocalCubemap( new MeshBasicMaterial(), probe, { shadows: [ { light, softness: 1 } ] } ) ).replace( ' (WebGPU)', '' ) ).toBe( basicError );
 		const duplicate = { shadows: [ { light, softness: 1 }, { light, softness: 2 } ] };
-		expect( errorOf( () => WebGPU.applyLocalCubemap( new MeshStandardNodeMaterial(), probe, duplicate ) ).replace( ' (webgpu)', '' ) )
+		expect( errorOf( () => WebGPU.applyLocalCubemap( new MeshStandardNodeMaterial(), probe, duplicate ) ).replace( ' (WebGPU)', '' ) )
 			.toBe( errorOf( () => WebGL.applyLocalCubemap( new MeshStandardMaterial(), glProbe, duplicate ) ) );
 
-		expect( errorOf( () => { probe.distanceRoughness = 2; } ).replace( ' (webgpu)', '' ) ).toBe( errorOf( () => { glProbe.distanceRoughness = 2; } ) );
+		expect( errorOf( () => { probe.distanceRoughness = 2; } ).replace( ' (WebGPU)', '' ) ).toBe( errorOf( () => { glProbe.distanceRoughness = 2; } ) );
 		probe.distanceRoughness = 0.5;
 		expect( probe.distanceRoughness ).toBe( 0.5 );
 		expect( probe.distanceRoughnessNode.value ).toBe( 0.5 );

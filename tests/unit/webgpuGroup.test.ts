@@ -58,16 +58,16 @@ describe.runIf( MODERN )( 'LocalCubemapGroup of the WebGPU entry (three r187+)',
 			const webgl = errorOf( () => new WebGL.LocalCubemapGroup( [], bad as never ) );
 			const webgpu = errorOf( () => new WebGPU.LocalCubemapGroup( [], bad as never ) );
 			expect( webgl, JSON.stringify( bad ) ).not.toBe( '' );
-			expect( webgpu.replace( 'LocalCubemapGroup (webgpu):', 'LocalCubemapGroup:' ) ).toBe( webgl );
+			expect( webgpu.replace( 'LocalCubemapGroup (WebGPU):', 'LocalCubemapGroup:' ) ).toBe( webgl );
 
 		}
 
 		// Each entry's group takes its own probes only.
-		expect( () => new WebGPU.LocalCubemapGroup( gl as never ) ).toThrow( /LocalCubemapGroup \(webgpu\): add\(\): probe must be a LocalCubemap/ );
+		expect( () => new WebGPU.LocalCubemapGroup( gl as never ) ).toThrow( /LocalCubemapGroup \(WebGPU\): add\(\): probe must be a LocalCubemap/ );
 		expect( () => new WebGL.LocalCubemapGroup( gpu as never ) ).toThrow( /LocalCubemapGroup: add\(\): probe must be a LocalCubemap/ );
 		// A probe's group options are validated at update(), as in the main entry.
 		gpu[ 0 ].blendDistance = - 1;
-		expect( () => gpu[ 0 ].update() ).toThrow( /LocalCubemap \(webgpu\): blendDistance must be a finite number >= 0, got number -1/ );
+		expect( () => gpu[ 0 ].update() ).toThrow( /LocalCubemap \(WebGPU\): blendDistance must be a finite number >= 0, got number -1/ );
 		gpu[ 0 ].blendDistance = 0.5;
 		gpu[ 0 ].update();
 
@@ -90,7 +90,7 @@ describe.runIf( MODERN )( 'LocalCubemapGroup of the WebGPU entry (three r187+)',
 		expect( ( standard as unknown as { envNode: unknown } ).envNode ).toBe( null );
 		expect( WebGPU.getLocalCubemap( standard ) ).toBe( group );
 
-		expect( () => WebGPU.applyLocalCubemap( new Nodes.MeshBasicNodeMaterial(), new WebGPU.LocalCubemapGroup( [] ) ) ).toThrow( /applyLocalCubemap \(webgpu\): the LocalCubemapGroup has no probes/ );
+		expect( () => WebGPU.applyLocalCubemap( new Nodes.MeshBasicNodeMaterial(), new WebGPU.LocalCubemapGroup( [] ) ) ).toThrow( /applyLocalCubemap \(WebGPU\): the LocalCubemapGroup has no probes/ );
 		const glGroup = new WebGL.LocalCubemapGroup( rooms().map( ( o ) => new WebGL.LocalCubemap( o ) ) );
 		expect( () => WebGPU.applyLocalCubemap( new Nodes.MeshBasicNodeMaterial(), glGroup as never ) ).toThrow( /probe is a LocalCubemap or LocalCubemapGroup of the main entry \(WebGLRenderer\)/ );
 

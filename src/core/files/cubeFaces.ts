@@ -1,3 +1,4 @@
+import { LocalCubemapError } from '../errors.js';
 /**
  * Texel bookkeeping between the two kinds of cubemap three.js samples. A cube render target
  * (what capture() renders) is sampled as is: the texel at GL direction d holds the world seen
@@ -62,7 +63,7 @@ export function renderTargetToImageFaces<T extends ArrayLike<number> & { length:
 	faces: readonly T[], size: number, create: ( length: number ) => T & { [ index: number ]: number }, channels = 4,
 ): T[] {
 
-	if ( faces.length !== 6 ) throw new Error( `three-local-cubemap: cubeFaces: expected 6 faces, got ${faces.length}` );
+	if ( faces.length !== 6 ) throw new LocalCubemapError( 'cubeFaces', `expected 6 faces, got ${faces.length}` );
 	const out = faces.map( () => create( size * size * channels ) );
 	for ( let face = 0; face < 6; face ++ ) for ( let row = 0; row < size; row ++ ) for ( let column = 0; column < size; column ++ ) {
 

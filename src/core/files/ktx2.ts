@@ -1,3 +1,4 @@
+import { LocalCubemapError } from '../errors.js';
 /**
  * A KTX2 writer and reader for the one kind of file a probe bake needs: an uncompressed cube of
  * VK_FORMAT_R16G16B16A16_SFLOAT texels (linear radiance, coverage in alpha), six faces, a mip chain,
@@ -35,7 +36,7 @@ export interface KTX2Cube {
 
 function fail( where: string, message: string ): never {
 
-	throw new Error( `three-local-cubemap: ${where}: ${message}` );
+	throw new LocalCubemapError( where, message );
 
 }
 

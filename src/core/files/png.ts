@@ -1,3 +1,4 @@
+import { LocalCubemapError } from '../errors.js';
 /**
  * A PNG encoder for 8-bit RGBA pixels, exact: a canvas would premultiply the alpha and lose the
  * colour of every transparent texel (a probe's sky behind a window has coverage 0 but a colour
@@ -80,7 +81,7 @@ function filterRows( rgba: Uint8Array, width: number, height: number ): Uint8Arr
 
 		}
 
-		if ( best < 0 ) throw new Error( 'three-local-cubemap: png: no filter chosen' );
+		if ( best < 0 ) throw new LocalCubemapError( 'png', 'no filter chosen' );
 
 	}
 
@@ -101,13 +102,13 @@ export async function encodePNG( rgba: Uint8Array, width: number, height: number
 
 	if ( ! Number.isInteger( width ) || ! Number.isInteger( height ) || width < 1 || height < 1 ) {
 
-		throw new Error( `three-local-cubemap: png: width and height must be positive integers, got ${width} × ${height}` );
+		throw new LocalCubemapError( 'png', `width and height must be positive integers, got ${width} × ${height}` );
 
 	}
 
 	if ( rgba.length !== width * height * 4 ) {
 
-		throw new Error( `three-local-cubemap: png: expected ${width * height * 4} bytes for ${width} × ${height} RGBA, got ${rgba.length}` );
+		throw new LocalCubemapError( 'png', `expected ${width * height * 4} bytes for ${width} × ${height} RGBA, got ${rgba.length}` );
 
 	}
 

@@ -1,9 +1,10 @@
 import type { Box3, Matrix4, Vector3 } from 'three';
+import { LocalCubemapError } from '../errors.js';
 
 /** Errors name the class and the argument so a user finds the bad value at once. */
 export function fail( where: string, message: string ): never {
 
-	throw new Error( `three-local-cubemap: ${where}: ${message}` );
+	throw new LocalCubemapError( where, message );
 
 }
 

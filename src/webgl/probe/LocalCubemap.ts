@@ -13,6 +13,7 @@ import { assertDistanceRoughness } from '../../core/math/distanceRoughness.js';
 import { cubeFlipX } from '../../core/utils/cubeFlipX.js';
 import { maxMipLevel } from '../../core/utils/mipmaps.js';
 import { assertKnownKeys, describeValue, fail } from '../../core/utils/validation.js';
+import { reasonOf } from '../../core/errors.js';
 import type { LocalCubemapShadowUniforms } from '../../core/material/shadowLights.js';
 import type { CaptureOptions, LocalCubemapEventMap, ProbeOptions } from '../../core/probe/probeOptions.js';
 
@@ -368,7 +369,7 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 		} catch ( error ) {
 
 			texture.dispose();
-			fail( where, ( error as Error ).message.replace( /^three-local-cubemap: /, '' ) );
+			fail( where, reasonOf( error ) );
 
 		}
 

@@ -1,4 +1,5 @@
 import { ShaderChunk } from 'three';
+import { LocalCubemapError } from '../../core/errors.js';
 import * as chunks from './index.js';
 import { patchAtAnchor } from './patch.js';
 
@@ -59,7 +60,7 @@ function patchThreeChunk( name: string, anchor: RegExp, insert: ( match: string,
 
 	const missing = ( line: string ): never => {
 
-		throw new Error( `three-local-cubemap: THREE.ShaderChunk.${name} lacks the line ${what} onto (${line}); this three.js version is not supported` );
+		throw new LocalCubemapError( 'registerLocalCubemapChunks', `THREE.ShaderChunk.${name} lacks the line ${what} onto (${line}); this three.js version is not supported` );
 
 	};
 

@@ -21,7 +21,7 @@ export interface LocalCubemapGroupOptions {
 	maxProbesPerMaterial?: number;
 }
 
-const WHERE = 'LocalCubemapGroup (webgpu)';
+const WHERE = 'LocalCubemapGroup (WebGPU)';
 
 function isNodeProbe( value: unknown ): value is LocalCubemap {
 

@@ -17,7 +17,7 @@ interface GroupBinding {
 
 type EnvNoded = Material & { envNode: Node | null };
 
-const WHERE = 'applyLocalCubemap (webgpu)';
+const WHERE = 'applyLocalCubemap (WebGPU)';
 const groupBindings = new WeakMap<Material, GroupBinding>();
 
 /** Whether `value` is a group of this entry. */
