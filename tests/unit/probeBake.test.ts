@@ -110,7 +110,7 @@ describe( 'toFiles() options', () => {
 
 		expect( resolveToFilesOptions( 'W', 'probe0-' ) ).toEqual( { prefix: 'probe0-' } );
 		expect( resolveToFilesOptions( 'W', { format: 'ktx2', zlib: false } ) ).toEqual( { format: 'ktx2', zlib: false } );
-		expect( () => resolveToFilesOptions( 'W', { format: 'exr' as never } ) ).toThrow( /W: toFiles\(\): format must be 'auto', 'png' or 'ktx2', got string exr/ );
+		expect( () => resolveToFilesOptions( 'W', { format: 'exr' as never } ) ).toThrow( /W: toFiles\(\): format must be 'auto', 'png' or 'ktx2', got the string 'exr'/ );
 		expect( () => resolveToFilesOptions( 'W', { formats: 'png' } as never ) ).toThrow( /formats/ );
 		expect( () => resolveToFilesOptions( 'W', { zlib: 1 as never } ) ).toThrow( /zlib must be a boolean/ );
 		expect( () => resolveToFilesOptions( 'W', { mantissaBits: 11 } ) ).toThrow( /mantissaBits must be an integer from 1 to 10 \(a half float has 10\), got number 11/ );

@@ -37,7 +37,7 @@ describe( 'probe files', () => {
 		expect( () => parseProbeJSON( 'w', { ...sample(), position: [ 1, 2 ] } ) ).toThrow( /position must be three finite numbers/ );
 		expect( () => parseProbeJSON( 'w', { ...sample(), faces: FACES.slice( 1 ) } ) ).toThrow( /faces must be six URLs/ );
 		expect( () => parseProbeJSON( 'w', { ...sample(), boxMatrix: [ 1 ] } ) ).toThrow( /boxMatrix must be 16 finite numbers/ );
-		expect( () => parseProbeJSON( 'w', { ...sample(), blendDistance: 'a' } ) ).toThrow( /blendDistance must be a finite number, got string a/ );
+		expect( () => parseProbeJSON( 'w', { ...sample(), blendDistance: 'a' } ) ).toThrow( /blendDistance must be a finite number, got the string 'a'/ );
 		expect( () => parseProbeJSON( 'w', { ...sample(), resolution: 1.5 } ) ).toThrow( /resolution must be a positive integer/ );
 
 	} );

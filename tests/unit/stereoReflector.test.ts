@@ -255,7 +255,7 @@ describe( 'StereoReflector options', () => {
 		expect( () => new StereoReflector( undefined, { multisample: 4, samples: 0 } ) ).toThrow( /multisample \(number 4\) and its alias samples \(number 0\) disagree/ );
 		expect( () => new StereoReflector( undefined, { color: 0xff0000, tint: 0x00ff00 } ) ).toThrow( /give color .* or tint .*, not both/ );
 		expect( () => new StereoReflector( undefined, { tint: 0x00ff00, blend: 'overlay' } ) ).toThrow( /tint multiplies the reflection; with blend 'overlay' give color instead/ );
-		expect( () => new StereoReflector( undefined, { blend: 'screen' as never } ) ).toThrow( /blend must be 'overlay' or 'multiply', got string screen/ );
+		expect( () => new StereoReflector( undefined, { blend: 'screen' as never } ) ).toThrow( /blend must be 'overlay' or 'multiply', got the string 'screen'/ );
 
 	} );
 

@@ -66,18 +66,43 @@ export function assertKnownKeys( where: string, what: string, options: object, k
 
 }
 
-/** A short description of a bad value for error messages: its three.js type, class, or type and value. */
+/** three.js kinds told by their `is…` flags, most specific first (class names are minified in bundles). */
+const KINDS: ReadonlyArray<readonly [ string, string ]> = [
+	[ 'isWebGPURenderer', 'WebGPURenderer (three/webgpu: use three-local-cubemap/webgpu)' ],
+	[ 'isWebGLRenderer', 'WebGLRenderer (use three-local-cubemap, the main entry)' ],
+	[ 'isCubeTexture', 'CubeTexture' ], [ 'isDataArrayTexture', 'DataArrayTexture' ], [ 'isData3DTexture', 'Data3DTexture' ],
+	[ 'isDataTexture', 'DataTexture' ], [ 'isCompressedTexture', 'CompressedTexture' ], [ 'isCanvasTexture', 'CanvasTexture' ],
+	[ 'isVideoTexture', 'VideoTexture' ], [ 'isDepthTexture', 'DepthTexture' ], [ 'isTexture', 'Texture' ],
+	[ 'isWebGLCubeRenderTarget', 'WebGLCubeRenderTarget' ], [ 'isCubeRenderTarget', 'CubeRenderTarget' ],
+	[ 'isWebGLRenderTarget', 'WebGLRenderTarget' ], [ 'isRenderTarget', 'RenderTarget' ],
+	[ 'isVector2', 'Vector2' ], [ 'isVector3', 'Vector3' ], [ 'isVector4', 'Vector4' ], [ 'isQuaternion', 'Quaternion' ],
+	[ 'isEuler', 'Euler' ], [ 'isMatrix3', 'Matrix3' ], [ 'isMatrix4', 'Matrix4' ], [ 'isBox3', 'Box3' ], [ 'isSphere', 'Sphere' ],
+	[ 'isColor', 'Color' ], [ 'isPlane', 'Plane' ],
+];
+
+/**
+ * A short description of a bad value for error messages: a three.js object by its type or kind (not
+ * its class name, which bundlers minify), a string quoted as a string, anything else by type and value.
+ */
 export function describeValue( value: unknown ): string {
 
 	if ( value === null ) return 'null';
 	if ( value === undefined ) return 'undefined';
-	if ( typeof value === 'object' ) {
-
-		const o = value as { type?: unknown; constructor?: { name?: string } };
-		return typeof o.type === 'string' ? o.type : ( o.constructor?.name ?? 'object' );
-
-	}
-
+	if ( typeof value === 'string' ) return `the string '${value.length > 40 ? value.slice( 0, 40 ) + '…' : value}'`;
+	if ( typeof value === 'function' ) return 'a function';
+	if ( Array.isArray( value ) ) return `an array of ${value.length}`;
+	if ( typeof value === 'object' ) return describeObject( value as Record<string, unknown> );
 	return `${typeof value} ${String( value )}`;
+
+}
+
+function describeObject( o: Record<string, unknown> ): string {
+
+	// Object3D, Material, BufferGeometry, Light, Camera… carry their class's name as `type`.
+	if ( typeof o.type === 'string' && o.type.length > 0 ) return o.type;
+	for ( const [ flag, name ] of KINDS ) if ( o[ flag ] === true ) return name;
+	const name = ( o.constructor as { name?: string } | undefined )?.name;
+	// A name of one or two letters is a bundler's; it would only mislead.
+	return name && name.length > 2 ? name : 'an object';
 
 }
