@@ -1,15 +1,11 @@
 import {
-	EventDispatcher, HalfFloatType, LinearMipmapLinearFilter, WebGLCubeRenderTarget,
-	type Box3, type CubeTexture, type Matrix4, type Material, type Object3D, type Texture,
-	type Vector3, type WebGLRenderer,
+	WebGLCubeRenderTarget, type CubeTexture, type Layers, type Material, type Object3D, type Texture, type WebGLRenderer,
 } from 'three';
-import { LocalCubemapUniforms } from '../../core/probe/LocalCubemapUniforms.js';
+import { LocalCubemapBase, type ProbeRenderTargets } from '../../core/probe/LocalCubemapBase.js';
 import { BAKE_FORMATS, bakeCube, type BakedFile, type BakeFormat } from './probeBake.js';
 import { fetchProbeFile, loadCubeFaces, loadCubeKTX2, prefilter } from './probeFetch.js';
 import { faceFileNames, parseProbeJSON, probeJSON, type LocalCubemapJSON, type ParsedProbe } from '../../core/files/probeFile.js';
 import { ProbeCapture } from './capture.js';
-import { GROUP_MEMBER_OPTION_KEYS, PROBE_OPTION_KEYS, checkCaptureMemory, checkGroupMember, resolveCaptureOptions, resolveGroupMember, resolveProbeShape, resolveResolution, updateProbeShape } from '../../core/probe/probeOptions.js';
-import { assertDistanceRoughness } from '../../core/math/distanceRoughness.js';
 import { cubeFlipX } from '../../core/utils/cubeFlipX.js';
 import { maxMipLevel } from '../../core/utils/mipmaps.js';
 import { assertKnownKeys, describeValue, fail } from '../../core/utils/validation.js';
@@ -59,7 +55,6 @@ export interface LocalCubemapLoadOptions {
 export type { LocalCubemapShadowUniforms } from '../../core/material/shadowLights.js';
 
 const WHERE = 'LocalCubemap';
-const OPTION_KEYS = [ ...PROBE_OPTION_KEYS, ...GROUP_MEMBER_OPTION_KEYS ] as const;
 
 /** toFiles()' options checked (a string is the prefix). */
 export function resolveToFilesOptions( where: string, options: ToFilesOptions | string ): ToFilesOptions {
@@ -76,57 +71,29 @@ export function resolveToFilesOptions( where: string, options: ToFilesOptions | 
 
 }
 
-function isCubeRenderTarget( value: unknown ): value is WebGLCubeRenderTarget {
-
+/** The main entry's cube render targets, as the probe base asks for them. */
+const RENDER_TARGETS: ProbeRenderTargets<WebGLCubeRenderTarget> = {
+	name: 'WebGLCubeRenderTarget',
+	described: 'WebGLCubeRenderTarget',
 	// Read structurally: @types/three 0.170 does not declare the flag (three sets it in every release).
-	return !! value && ( value as { isWebGLCubeRenderTarget?: boolean } ).isWebGLCubeRenderTarget === true;
+	is: ( value ): value is WebGLCubeRenderTarget => !! value && ( value as { isWebGLCubeRenderTarget?: boolean } ).isWebGLCubeRenderTarget === true,
+	foreign: () => null,
+	create: ( resolution, options ) => new WebGLCubeRenderTarget( resolution, options ),
+};
+
+function isWebGLRenderer( value: unknown ): value is WebGLRenderer {
+
+	return !! value && ( value as { isWebGLRenderer?: boolean } ).isWebGLRenderer === true;
 
 }
 
 /**
  * A cubemap baked at a known point C plus a proxy box around the scene: the data every
  * local-cubemap effect reads. Mutate `position`, `box` or `boxMatrix`, then call `update()`:
- * bound materials follow through uniforms, without recompiling.
+ * bound materials follow through uniforms, without recompiling. What it shares with the WebGPU
+ * entry's probe (options, update(), capture()'s checks, events, dispose()) is LocalCubemapBase.
  */
-export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
-
-	readonly isLocalCubemap = true;
-
-	readonly position: Vector3;
-	readonly box: Box3;
-	readonly boxMatrix: Matrix4;
-	/** In a group: where the probe applies (same space as box), or null for the box itself. Call update() after changing it. */
-	influence: Box3 | null;
-	/** In a group: the width of the fade inside the influence box. Call update() after changing it. */
-	blendDistance: number;
-	/** In a group: the blend order (higher first). Call update() after changing it. */
-	priority: number;
-
-	/** The struct the shaders read, as a three.js uniform shared by every bound material. */
-	readonly uniform: { value: LocalCubemapUniforms };
-
-	readonly near: number;
-	readonly far: number;
-
-	private distanceRoughnessAmount = 0;
-
-	/**
-	 * Distance-based roughness of PBR reflections (Unity HDRP's, after Frostbite): 0 (default) keeps
-	 * the material's roughness; 1 sharpens a rough reflection where it touches what it reflects
-	 * (contact), the full roughness far away. A uniform: changing it recompiles nothing.
-	 */
-	get distanceRoughness(): number {
-
-		return this.distanceRoughnessAmount;
-
-	}
-
-	set distanceRoughness( value: number ) {
-
-		assertDistanceRoughness( WHERE, value );
-		this.distanceRoughnessAmount = value;
-
-	}
+export class LocalCubemap extends LocalCubemapBase<WebGLCubeRenderTarget, WebGLRenderer> {
 
 	/**
 	 * The uniform shadow receivers sample (`localCubemapShadowMap`), alpha = coverage, mipmapped:
@@ -139,70 +106,15 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 	/** The shadow uniforms, ready for a ShaderMaterial (see LocalCubemapShadowUniforms). */
 	readonly shadowUniforms: LocalCubemapShadowUniforms;
 
-	private readonly renderTarget: WebGLCubeRenderTarget | null;
-	private readonly ownsRenderTarget: boolean;
-	private readonly externalTexture: CubeTexture | null;
+	protected readonly distanceRoughnessValue = { value: 0 };
 	private capturePipeline: ProbeCapture | null = null;
-	private memoryChecked = false;
 	/** What load() made for the probe (its cube of images and PMREM): the probe's to free. */
 	private loaded: { texture: CubeTexture; pmrem: ReturnType<typeof prefilter> | null } | null = null;
-	/** The settings of the last capture(), written by toJSON(). */
-	private lastCapture: { layers: number; bounces: number } | null = null;
 
 	constructor( options: LocalCubemapOptions ) {
 
-		super();
+		super( WHERE, options, RENDER_TARGETS );
 
-		const shape = resolveProbeShape( WHERE, options, OPTION_KEYS );
-		this.position = shape.position;
-		this.box = shape.box;
-		this.boxMatrix = shape.boxMatrix;
-		this.near = shape.near;
-		this.far = shape.far;
-		const member = resolveGroupMember( WHERE, options );
-		this.influence = member.influence;
-		this.blendDistance = member.blendDistance;
-		this.priority = member.priority;
-
-		const texture = options.texture;
-		if ( texture !== undefined ) {
-
-			if ( isCubeRenderTarget( texture ) ) {
-
-				this.renderTarget = texture;
-				this.ownsRenderTarget = false;
-				this.externalTexture = null;
-
-			} else if ( texture && ( texture as CubeTexture ).isCubeTexture === true ) {
-
-				this.renderTarget = null;
-				this.ownsRenderTarget = false;
-				this.externalTexture = texture as CubeTexture;
-
-			} else {
-
-				fail( WHERE, `texture must be a CubeTexture or a WebGLCubeRenderTarget, got ${describeValue( texture )} (an equirectangular or 2D texture is not a cubemap)` );
-
-			}
-
-		} else {
-
-			const resolution = resolveResolution( WHERE, options.resolution );
-			const type = options.type ?? HalfFloatType;
-			checkCaptureMemory( WHERE, resolution, type );
-			this.memoryChecked = true;
-			this.renderTarget = new WebGLCubeRenderTarget( resolution, {
-				type,
-				generateMipmaps: true,
-				minFilter: LinearMipmapLinearFilter,
-			} );
-			this.renderTarget.texture.name = 'LocalCubemap';
-			this.ownsRenderTarget = true;
-			this.externalTexture = null;
-
-		}
-
-		this.uniform = { value: new LocalCubemapUniforms() };
 		this.shadowTexture.value = this.texture;
 		// eslint-disable-next-line @typescript-eslint/no-this-alias
 		const probe = this;
@@ -211,27 +123,6 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 			localCubemapShadowMaxLevel: { get value() { return maxMipLevel( probe.texture ); } },
 			localCubemapShadowFlipX: { get value() { return cubeFlipX( probe.texture ); } },
 		};
-		this.update();
-
-	}
-
-	/** The cubemap: rgb = radiance, alpha = transparency seen from C. */
-	get texture(): CubeTexture {
-
-		return this.externalTexture ?? ( this.renderTarget as WebGLCubeRenderTarget ).texture;
-
-	}
-
-	/**
-	 * What PBR materials sample: the probe's own PMREM once captured (roughness picks its mip),
-	 * a CubeTexture made elsewhere as is (three.js prefilters it), or null before the first capture.
-	 */
-	get environmentTexture(): Texture | null {
-
-		const pmrem = this.capturePipeline?.pmremTarget ?? this.loaded?.pmrem;
-		if ( pmrem ) return pmrem.texture;
-		if ( this.externalTexture ) return this.externalTexture;
-		return this.renderTarget && ! this.ownsRenderTarget ? this.renderTarget.texture : null;
 
 	}
 
@@ -246,54 +137,37 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 
 	}
 
-	/** Validates the probe's state and refreshes the uniforms. Call after changing position, box or boxMatrix. */
-	update(): this {
+	/**
+	 * Bakes the cubemap from C (see ProbeCapture.bake): rgb = radiance, alpha = exact coverage,
+	 * then the coverage copy and the PMREM. Dispatches `capture` after each bake. A lost WebGL
+	 * context takes the texels with it: the probe bakes again, the same way, when it comes back.
+	 */
+	override capture( renderer: WebGLRenderer, scene: Object3D, options: CaptureOptions = {} ): this {
 
-		checkGroupMember( WHERE, this );
-		updateProbeShape( WHERE, this );
-		// Bound materials follow through the shared uniforms; a box turned from world-aligned to
-		// oriented (or back) also switches their shader path (they listen: one recompile).
-		this.dispatchEvent( { type: 'update' } );
+		super.capture( renderer, scene, options );
+		this.capturePipeline?.watchContextRestore( renderer, () => this.capture( renderer, scene, options ) );
 		return this;
 
 	}
 
-	/**
-	 * Bakes the cubemap from C (see ProbeCapture.bake): rgb = radiance, alpha = exact coverage,
-	 * then the coverage copy and the PMREM. Dispatches `capture` after each bake.
-	 */
-	capture( renderer: WebGLRenderer, scene: Object3D, options: CaptureOptions = {} ): this {
+	protected assertCaptureRenderer( renderer: WebGLRenderer, target: WebGLCubeRenderTarget ): void {
 
-		const { layers, bounces } = resolveCaptureOptions( WHERE, options );
-
-		const target = this.renderTarget;
-		if ( ! target ) fail( WHERE, 'capture(): this probe wraps a CubeTexture made elsewhere and has nothing to render into; give it a resolution or a WebGLCubeRenderTarget instead' );
-		if ( ! renderer || ( renderer as unknown as { isWebGLRenderer?: boolean } ).isWebGLRenderer !== true ) fail( WHERE, `capture() needs a THREE.WebGLRenderer, got ${describeValue( renderer )}` );
-		if ( ! scene || ( scene as Object3D ).isObject3D !== true ) fail( WHERE, `capture() needs a scene (Object3D), got ${describeValue( scene )}` );
+		if ( ! isWebGLRenderer( renderer ) ) fail( WHERE, `capture() needs a THREE.WebGLRenderer, got ${describeValue( renderer )}` );
 		const maxSize = renderer.capabilities.maxCubemapSize;
 		if ( target.width > maxSize ) fail( WHERE, `resolution ${target.width} exceeds this GPU's maxCubemapSize ${maxSize}` );
-		if ( ! this.memoryChecked ) {
 
-			checkCaptureMemory( WHERE, target.width, target.texture.type );
-			this.memoryChecked = true;
+	}
 
-		}
+	protected bake( renderer: WebGLRenderer, scene: Object3D, layers: Layers | undefined, target: WebGLCubeRenderTarget ): void {
 
-		this.update();
+		( this.capturePipeline ??= new ProbeCapture( target, this ) ).bake( renderer, scene, layers );
 
-		const pipeline = this.capturePipeline ??= new ProbeCapture( target, this );
-		for ( let bounce = 0; bounce < bounces; bounce ++ ) {
+	}
 
-			pipeline.bake( renderer, scene, layers );
-			// PBR materials bound before the first capture had no PMREM to sample yet; a second
-			// bounce must see the first one's reflections.
-			this.dispatchEvent( { type: 'capture' } );
+	protected prefiltered(): Texture | null {
 
-		}
-
-		pipeline.watchContextRestore( renderer, () => this.capture( renderer, scene, options ) );
-		this.lastCapture = { layers: layers ? layers.mask : 1, bounces };
-		return this;
+		const pmrem = this.capturePipeline?.pmremTarget ?? this.loaded?.pmrem;
+		return pmrem ? pmrem.texture : null;
 
 	}
 
@@ -322,7 +196,7 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 
 		const target = this.renderTarget;
 		if ( ! target || ! this.capturePipeline ) fail( WHERE, 'toFiles(): the probe has not been captured (call capture() first; a loaded probe is its files already)' );
-		if ( ! renderer || ( renderer as unknown as { isWebGLRenderer?: boolean } ).isWebGLRenderer !== true ) fail( WHERE, `toFiles() needs the THREE.WebGLRenderer that captured the probe, got ${describeValue( renderer )}` );
+		if ( ! isWebGLRenderer( renderer ) ) fail( WHERE, `toFiles() needs the THREE.WebGLRenderer that captured the probe, got ${describeValue( renderer )}` );
 		const { prefix = '', format = 'auto', zlib = true, mantissaBits = 10 } = resolveToFilesOptions( WHERE, options );
 		const baked = await bakeCube( renderer, target, { format, prefix, zlib, mantissaBits }, WHERE );
 		const json = probeJSON( this, target.width, baked.files.map( ( f ) => f.name ), {
@@ -353,7 +227,7 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 	static async fromParsed( where: string, baseUrl: string, parsed: ParsedProbe, options: LocalCubemapLoadOptions ): Promise<LocalCubemap> {
 
 		const renderer = options.renderer;
-		if ( renderer !== undefined && ( renderer as unknown as { isWebGLRenderer?: boolean } ).isWebGLRenderer !== true ) fail( where, `options.renderer must be a THREE.WebGLRenderer, got ${describeValue( renderer )}` );
+		if ( renderer !== undefined && ! isWebGLRenderer( renderer ) ) fail( where, `options.renderer must be a THREE.WebGLRenderer, got ${describeValue( renderer )}` );
 		const texture = parsed.imageFormat === 'ktx2'
 			? await loadCubeKTX2( where, baseUrl, parsed.faces[ 0 ], parsed.resolution, parsed.levels )
 			: await loadCubeFaces( where, baseUrl, parsed.faces, parsed.resolution );
@@ -378,15 +252,8 @@ export class LocalCubemap extends EventDispatcher<LocalCubemapEventMap> {
 
 	}
 
-	/**
-	 * Frees the GPU memory the probe owns (not a cubemap made elsewhere). Dispatches `dispose`
-	 * first: materials still bound are unbound then (see applyLocalCubemap).
-	 */
-	dispose(): void {
+	protected release(): void {
 
-		this.dispatchEvent( { type: 'dispose' } );
-
-		if ( this.ownsRenderTarget ) this.renderTarget?.dispose();
 		this.capturePipeline?.dispose();
 		this.capturePipeline = null;
 		this.loaded?.pmrem?.dispose();
