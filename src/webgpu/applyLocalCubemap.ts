@@ -1,6 +1,7 @@
 import type { Material, Node, Texture } from 'three/webgpu';
 import { Fn, float, int, normalWorld, pmremTexture, positionWorld, reflectVector, textureSize } from 'three/tsl';
 import { describeValue, fail } from '../core/utils/validation.js';
+import { reportUnbound } from '../core/probe/disposeWarning.js';
 import { resolveMaterialOptions, type LocalCubemapMaterialOptions } from '../core/material/materialOptions.js';
 import type { LocalCubemap } from './LocalCubemap.js';
 import { bindGroup, boundGroup, isNodeLocalCubemapGroup, unbindGroup } from './group/bindGroup.js';
@@ -206,7 +207,7 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 		},
 		onDispose: () => {
 
-			console.warn( `three-local-cubemap: ${WHERE}: the probe was disposed with a ${material.type} still bound; unbound it (removeLocalCubemap) so it renders as before instead of sampling freed textures` );
+			reportUnbound( probe as LocalCubemap, material );
 			removeLocalCubemap( material );
 
 		},

@@ -19,7 +19,15 @@ export { LocalCubemapGroup, GroupNodes, localCubemapInfluenceWeight } from './gr
 export type { LocalCubemapGroupOptions } from './group/index.js';
 export { MAX_PROBES_PER_MATERIAL } from '../core/probe/probeGroup.js';
 export type { LocalCubemapGroupEventMap } from '../core/probe/probeGroup.js';
-export { blendShares, influenceWeight, sharesAt } from '../core/math/probeWeights.js';
+export { influenceWeight, influenceDistance, blendShares, sharesAt, probeOrder, compareProbeOrder } from '../core/math/probeWeights.js';
+export type { InfluenceVolume, ProbeOrderKey, BlendShares } from '../core/math/probeWeights.js';
+export { estimateCaptureBytes } from '../core/probe/captureMemory.js';
+export { LocalCubemapHelper } from '../core/helpers/LocalCubemapHelper.js';
+export type { LocalCubemapHelperOptions, LocalCubemapHelperProbe, LocalCubemapHelperGroup } from '../core/helpers/LocalCubemapHelper.js';
+export { mirrorCamera, obliqueNearPlane, reflectionMatrix, eyeSeesMirror } from '../core/math/mirrorCamera.js';
+export type { MirrorCameraMatrices } from '../core/math/mirrorCamera.js';
+export { refractDirection, refractRay, refractedLookup, schlickFresnel, dispersionIors, transmittance } from '../core/math/refractionModels.js';
+export type { RefractedRay } from '../core/math/refractionModels.js';
 export { StereoReflector, onEyeCameras, reflectionViewIndex, stereoReflectionColor, createStereoReflectionUniforms } from './xr/index.js';
 export type { StereoReflectorOptions, StereoReflectorInfo, StereoReflectionUniforms, StereoReflectorBlend, WebGPUEyeCamerasCallback } from './xr/index.js';
 export {

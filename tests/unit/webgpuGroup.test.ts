@@ -94,11 +94,12 @@ describe.runIf( MODERN )( 'LocalCubemapGroup of the WebGPU entry (three r187+)',
 		const glGroup = new WebGL.LocalCubemapGroup( rooms().map( ( o ) => new WebGL.LocalCubemap( o ) ) );
 		expect( () => WebGPU.applyLocalCubemap( new Nodes.MeshBasicNodeMaterial(), glGroup as never ) ).toThrow( /probe is a LocalCubemap or LocalCubemapGroup of the main entry \(WebGLRenderer\)/ );
 
-		// Disposing the group unbinds what is still bound, with a warning.
+		// Disposing the group unbinds what is still bound, with one warning for the group (both entries' rule).
 		const warn = vi.spyOn( console, 'warn' ).mockImplementation( () => {} );
 		WebGPU.applyLocalCubemap( basic, group );
 		group.dispose();
-		expect( warn ).toHaveBeenCalledTimes( 2 );
+		expect( warn ).toHaveBeenCalledTimes( 1 );
+		expect( String( warn.mock.calls[ 0 ][ 0 ] ) ).toMatch( /LocalCubemapGroup\.dispose\(\) \(WebGPU\): 2 materials were still bound to the group \(MeshStandardNodeMaterial, MeshBasicNodeMaterial\)/ );
 		expect( WebGPU.getLocalCubemap( basic ) ).toBe( null );
 		expect( WebGPU.getLocalCubemap( standard ) ).toBe( null );
 		warn.mockRestore();

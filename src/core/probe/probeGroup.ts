@@ -5,6 +5,7 @@ import {
 } from '../math/probeWeights.js';
 import { boxContains } from '../math/boxIntersection.js';
 import type { GroupMember } from './probeOptions.js';
+import { dispatchDispose } from './disposeWarning.js';
 import { assertKnownKeys, describeValue, fail } from '../utils/validation.js';
 
 /**
@@ -188,11 +189,14 @@ export class ProbeGroup<P extends GroupProbe> extends EventDispatcher<LocalCubem
 
 	}
 
-	/** Frees every probe of the group (and the group's listeners); bound materials are unbound. */
+	/**
+	 * Frees every probe of the group (and the group's listeners); bound materials are unbound, with
+	 * one warning for the group (src/core/probe/disposeWarning.ts).
+	 */
 	dispose(): void {
 
 		if ( this.disposed ) return;
-		this.dispatchEvent( { type: 'dispose' } );
+		dispatchDispose( this, this.where, 'group' );
 		this.disposed = true;
 		for ( const probe of [ ...this.list ] ) {
 

@@ -12,6 +12,7 @@ import { assertShadowsFit, createShadowUniforms } from '../../core/material/shad
 import { resolveMaterialOptions, type LocalCubemapMaterialOptions, type ResolvedMaterialOptions } from '../../core/material/materialOptions.js';
 import { MaterialUniforms } from './materialUniforms.js';
 import { bindToProbe, unbindFromProbe } from './probeBindings.js';
+import { reportUnbound } from '../../core/probe/disposeWarning.js';
 import { createRefractionUniform, type RefractionUniform } from '../../core/material/refractionOptions.js';
 import { takeOverTransmission } from '../../core/material/physicalTransmission.js';
 import { GroupSlots } from '../../core/probe/groupSlots.js';
@@ -303,7 +304,12 @@ function bindGroup( material: Material, group: LocalCubemapGroup, slots: GroupSl
 	const bound: GroupBinding = {
 		group, slots,
 		onUpdate: refreshEnvMap,
-		onDispose: () => removeLocalCubemap( material ),
+		onDispose: () => {
+
+			reportUnbound( group, material );
+			removeLocalCubemap( material );
+
+		},
 	};
 
 	group.addEventListener( 'update', bound.onUpdate );

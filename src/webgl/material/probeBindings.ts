@@ -1,4 +1,5 @@
 import type { Material } from 'three';
+import { reportUnbound } from '../../core/probe/disposeWarning.js';
 import type { LocalCubemap } from '../probe/LocalCubemap.js';
 
 /** What a binding does when its probe dispatches an event. */
@@ -16,13 +17,12 @@ interface ProbeListeners {
 	onDispose: () => void;
 }
 
-const WHERE = 'LocalCubemap.dispose()';
 const listeners = new WeakMap<LocalCubemap, ProbeListeners>();
 
 /**
  * Listens to the probe for this material: after each capture the material refreshes its own envMap,
  * after each update its box define;
- * when the probe is disposed under it, it is unbound (one warning per probe, naming the count).
+ * when the probe is disposed under it, it is unbound (one warning per probe: src/core/probe/disposeWarning.ts).
  */
 export function bindToProbe( probe: LocalCubemap, material: Material, handlers: ProbeEventHandlers ): void {
 
@@ -44,10 +44,12 @@ export function bindToProbe( probe: LocalCubemap, material: Material, handlers: 
 			},
 			onDispose: () => {
 
-				const bound = [ ...materials ];
-				console.warn( `three-local-cubemap: ${WHERE}: ${bound.length} material${bound.length === 1 ? ' was' : 's were'} still bound to the probe (${bound.map( ( m ) => m.type ).join( ', ' )}); ` +
-					'unbound them (removeLocalCubemap) so they render as before applyLocalCubemap instead of sampling freed textures' );
-				for ( const m of bound ) handlers.disposed( m );
+				for ( const m of [ ...materials ] ) {
+
+					reportUnbound( probe, m );
+					handlers.disposed( m );
+
+				}
 
 			},
 		};

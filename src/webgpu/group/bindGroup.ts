@@ -1,5 +1,6 @@
 import type { Material, Node } from 'three/webgpu';
 import { fail } from '../../core/utils/validation.js';
+import { reportUnbound } from '../../core/probe/disposeWarning.js';
 import { GroupNodes } from './groupNodes.js';
 import type { LocalCubemapGroup } from './LocalCubemapGroup.js';
 
@@ -59,7 +60,7 @@ export function bindGroup( material: Material, group: LocalCubemapGroup, pbr: bo
 		},
 		onDispose: () => {
 
-			console.warn( `three-local-cubemap: ${WHERE}: the group was disposed with a ${material.type} still bound; unbound it (removeLocalCubemap) so it renders as before instead of sampling freed textures` );
+			reportUnbound( group, material );
 			unbindGroup( material );
 
 		},
