@@ -77,10 +77,8 @@ export class NodeProbeCapture {
 	/** Frees everything the pipeline made (not the probe's render target). */
 	dispose(): void {
 
-		this.pmremTarget?.dispose();
-		this.pmremTarget = null;
-		this.placeholder?.dispose();
-		this.placeholder = null;
+		for ( const target of [ this.pmremTarget, this.placeholder ] ) target?.dispose();
+		this.pmremTarget = this.placeholder = null;
 		this.cubeCamera = null;
 		this.renderer = null;
 

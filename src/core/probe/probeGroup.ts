@@ -1,10 +1,11 @@
-import { Box3, EventDispatcher, Vector3, type Matrix4 } from 'three';
+import { Box3, EventDispatcher, Vector3, type Matrix4, type Object3D, type Texture } from 'three';
 import type { LocalCubemapUniforms } from './LocalCubemapUniforms.js';
 import {
 	groupShadowWeights, influenceWorldVolume, probeOrder, sharesAt, type BlendShares, type InfluenceVolume,
 } from '../math/probeWeights.js';
 import { boxContains } from '../math/boxIntersection.js';
-import type { GroupMember } from './probeOptions.js';
+import { resolveCaptureOptions, type CaptureOptions, type GroupMember } from './probeOptions.js';
+import { assertEnvironmentTexture } from './environmentTexture.js';
 import { dispatchDispose } from './disposeWarning.js';
 import { assertKnownKeys, describeValue, fail } from '../utils/validation.js';
 
@@ -13,7 +14,7 @@ import { assertKnownKeys, describeValue, fail } from '../utils/validation.js';
  * three-local-cubemap/webgpu): the box and its uniforms, the group options, the cubemap's face
  * size (through its texture's images), and the probe events.
  */
-export interface GroupProbe extends GroupMember {
+export interface GroupProbe<Renderer = unknown> extends GroupMember {
 	readonly isLocalCubemap: true;
 	readonly box: Box3;
 	readonly boxMatrix: Matrix4;
@@ -21,7 +22,27 @@ export interface GroupProbe extends GroupMember {
 	readonly texture: { image: unknown };
 	addEventListener( type: 'update' | 'capture' | 'dispose', listener: ( event: { target: unknown } ) => void ): void;
 	removeEventListener( type: 'update' | 'capture' | 'dispose', listener: ( event: { target: unknown } ) => void ): void;
+	capture( renderer: Renderer, scene: Object3D, options: CaptureOptions ): unknown;
 	dispose(): void;
+}
+
+/** A group's options, the same in both entries. */
+export interface ProbeGroupOptions {
+	/**
+	 * What gets the share the probes leave (outside every influence box, in the fade of the
+	 * outermost ones): an environment texture (a CubeTexture, an equirectangular texture, a PMREM:
+	 * `scene.environment`), sampled along the uncorrected direction as if infinitely far away; or
+	 * null (default) for none: that share stays black. On the main entry it is resampled at the
+	 * group's capture() and on first use; call `updateFallback( renderer )` after changing the
+	 * texture's content.
+	 */
+	fallback?: Texture | null;
+	/**
+	 * The most probes a material blends per pixel (the compiled maximum, 1 to 8). The group may
+	 * hold more; each material takes the first ones, in blend order, whose influence boxes reach its
+	 * objects. Default 4.
+	 */
+	maxProbesPerMaterial?: number;
 }
 
 /**
@@ -54,12 +75,14 @@ export function probeFaceSize( probe: GroupProbe ): number {
 
 /**
  * What both entries' LocalCubemapGroup share: the probes, their influence volumes and blend order
- * (src/core/math/probeWeights.ts), the per-material selection, the events. Each entry adds its capture
- * and its fallback environment.
+ * (src/core/math/probeWeights.ts), the per-material selection, capture()'s bounce loop, the events.
+ * Each entry adds how its materials sample the fallback.
  */
-export class ProbeGroup<P extends GroupProbe> extends EventDispatcher<LocalCubemapGroupEventMap> {
+export class ProbeGroup<P extends GroupProbe<Renderer>, Renderer = unknown> extends EventDispatcher<LocalCubemapGroupEventMap> {
 
 	readonly isLocalCubemapGroup = true;
+	/** The fallback environment (see ProbeGroupOptions), or null. */
+	readonly fallback: Texture | null;
 
 	/** The probes, in group order. Change them with add() and remove(). */
 	readonly probes: readonly P[];
@@ -67,10 +90,12 @@ export class ProbeGroup<P extends GroupProbe> extends EventDispatcher<LocalCubem
 
 	protected readonly list: P[] = [];
 	protected disposed = false;
+	/** The bounces of the group's last capture() (each probe records one bounce of its own per round). */
+	protected lastBounces: number | null = null;
 	private readonly volumes = new Map<P, InfluenceVolume>();
 	private blendOrder: P[] = [];
 
-	constructor( protected readonly where: string, probes: readonly P[], options: { fallback?: unknown; maxProbesPerMaterial?: number }, private readonly isProbe: ( value: unknown ) => value is P ) {
+	constructor( protected readonly where: string, probes: readonly P[], options: ProbeGroupOptions, private readonly isProbe: ( value: unknown ) => value is P ) {
 
 		super();
 
@@ -86,6 +111,9 @@ export class ProbeGroup<P extends GroupProbe> extends EventDispatcher<LocalCubem
 		}
 
 		this.maxProbesPerMaterial = max;
+		const fallback = options.fallback ?? null;
+		if ( fallback !== null ) assertEnvironmentTexture( fallback );
+		this.fallback = fallback;
 		this.probes = this.list;
 		for ( const probe of probes ) this.add( probe, false );
 		this.refresh();
@@ -126,6 +154,29 @@ export class ProbeGroup<P extends GroupProbe> extends EventDispatcher<LocalCubem
 		return this;
 
 	}
+
+	/**
+	 * Bakes every probe, in blend order, `bounces` times round: in the second round each probe sees
+	 * the others' (and its own) first bake on the reflective surfaces bound to the group.
+	 */
+	capture( renderer: Renderer, scene: Object3D, options: CaptureOptions = {} ): this {
+
+		this.assertUsable( 'capture()' );
+		const { layers, bounces } = resolveCaptureOptions( this.where, options );
+		this.beforeCapture( renderer );
+		for ( let bounce = 0; bounce < bounces; bounce ++ ) {
+
+			for ( const probe of this.order ) probe.capture( renderer, scene, layers ? { layers } : {} );
+
+		}
+
+		this.lastBounces = bounces;
+		return this;
+
+	}
+
+	/** What an entry does before the probes' bakes (the main entry resamples its fallback, which they then see). */
+	protected beforeCapture( _renderer: Renderer ): void {}
 
 	/** The probes in blend order (front first). */
 	get order(): readonly P[] {

@@ -1,34 +1,17 @@
-import {
-	type CubeTexture, type Object3D, type Texture, type WebGLRenderer,
-} from 'three';
-import { assertEnvironmentTexture, FallbackEnvironment } from './fallbackEnvironment.js';
-import { resolveCaptureOptions } from '../../core/probe/probeOptions.js';
-import { LocalCubemap, resolveToFilesOptions, type CaptureOptions, type LocalCubemapLoadOptions, type ToFilesOptions } from './LocalCubemap.js';
+import type { CubeTexture, Texture, WebGLRenderer } from 'three';
+import { FallbackEnvironment } from './fallbackEnvironment.js';
+import { LocalCubemap, resolveToFilesOptions, type LocalCubemapLoadOptions, type ToFilesOptions } from './LocalCubemap.js';
 import type { BakedFile } from './probeBake.js';
 import { fetchProbeFile } from './probeFetch.js';
 import { faceFileNames, parseGroupJSON, type LocalCubemapGroupJSON } from '../../core/files/probeFile.js';
-import { ProbeGroup, probeFaceSize } from '../../core/probe/probeGroup.js';
+import { ProbeGroup, probeFaceSize, type ProbeGroupOptions } from '../../core/probe/probeGroup.js';
 import { assertKnownKeys, describeValue, fail } from '../../core/utils/validation.js';
 import { createSolidCubeTexture } from '../../core/utils/solidCubeTexture.js';
 
 export { MAX_PROBES_PER_MATERIAL, probeFaceSize, type LocalCubemapGroupEventMap } from '../../core/probe/probeGroup.js';
 
-export interface LocalCubemapGroupOptions {
-	/**
-	 * What gets the share the probes leave (outside every influence box, in the fade of the
-	 * outermost ones): an environment texture (a CubeTexture, an equirectangular texture, a PMREM:
-	 * `scene.environment`), sampled along the uncorrected direction as if infinitely far away; or
-	 * null (default) for none: that share stays black. Resampled at the group's capture() and on
-	 * first use; call `updateFallback( renderer )` after changing the texture's content.
-	 */
-	fallback?: Texture | null;
-	/**
-	 * The most probes a material blends per pixel (the compiled maximum, 1 to 8). The group may
-	 * hold more; each material takes the first ones, in blend order, whose influence boxes reach its
-	 * objects. Default 4.
-	 */
-	maxProbesPerMaterial?: number;
-}
+/** The group's options (shared by both entries: `ProbeGroupOptions`). */
+export type LocalCubemapGroupOptions = ProbeGroupOptions;
 
 const WHERE = 'LocalCubemapGroup';
 
@@ -42,47 +25,25 @@ function isProbe( value: unknown ): value is LocalCubemap {
  * Probes of several rooms, blended per pixel: a probe's weight fades over `blendDistance` inside
  * its influence box; probes are ordered by priority, then smaller influence volume, then group
  * order; front to back each takes min( weight, what is left ), the fallback the rest (see
- * src/core/math/probeWeights.ts). Bind with applyLocalCubemap( material, group ).
+ * src/core/math/probeWeights.ts). Bind with applyLocalCubemap( material, group ). What it shares
+ * with the WebGPU entry's group (probes, blend order, selection, capture(), events) is ProbeGroup.
  */
-export class LocalCubemapGroup extends ProbeGroup<LocalCubemap> {
-
-	readonly fallback: Texture | null;
+export class LocalCubemapGroup extends ProbeGroup<LocalCubemap, WebGLRenderer> {
 
 	private placeholder: CubeTexture | null = null;
-	/** The bounces of the group's last capture() (each probe records one bounce of its own per round). */
-	private lastBounces: number | null = null;
 	private readonly fallbackEnvironment: FallbackEnvironment | null;
 
 	constructor( probes: readonly LocalCubemap[], options: LocalCubemapGroupOptions = {} ) {
 
 		super( WHERE, probes, options, isProbe );
-
-		const fallback = options.fallback ?? null;
-		if ( fallback !== null ) assertEnvironmentTexture( fallback );
-		this.fallback = fallback;
-		this.fallbackEnvironment = fallback ? new FallbackEnvironment( fallback ) : null;
+		this.fallbackEnvironment = this.fallback ? new FallbackEnvironment( this.fallback ) : null;
 
 	}
 
-	/**
-	 * Bakes every probe, in blend order, `bounces` times round: in the second round each probe sees
-	 * the others' (and its own) first bake on the reflective surfaces bound to the group.
-	 */
-	capture( renderer: WebGLRenderer, scene: Object3D, options: CaptureOptions = {} ): this {
+	/** The fallback first: the probes' bakes then see it on surfaces bound to the group. */
+	protected override beforeCapture( renderer: WebGLRenderer ): void {
 
-		this.assertUsable( 'capture()' );
-		const { layers, bounces } = resolveCaptureOptions( WHERE, options );
-
-		// The fallback first: the probes' bakes then see it on surfaces bound to the group.
 		this.updateFallback( renderer );
-		for ( let bounce = 0; bounce < bounces; bounce ++ ) {
-
-			for ( const probe of this.order ) probe.capture( renderer, scene, layers ? { layers } : {} );
-
-		}
-
-		this.lastBounces = bounces;
-		return this;
 
 	}
 

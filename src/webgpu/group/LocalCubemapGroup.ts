@@ -1,25 +1,10 @@
-import type { Object3D, Texture, WebGPURenderer } from 'three/webgpu';
-import { assertEnvironmentTexture } from '../../core/probe/environmentTexture.js';
-import { ProbeGroup } from '../../core/probe/probeGroup.js';
-import { resolveCaptureOptions } from '../../core/probe/probeOptions.js';
-import type { CaptureOptions, LocalCubemap } from '../LocalCubemap.js';
+import type { Texture, WebGPURenderer } from 'three/webgpu';
+import { ProbeGroup, type ProbeGroupOptions } from '../../core/probe/probeGroup.js';
+import type { LocalCubemap } from '../LocalCubemap.js';
 import { assertWebGPURevision } from '../revision.js';
 
-export interface LocalCubemapGroupOptions {
-	/**
-	 * What gets the share the probes leave (outside every influence box, in the fade of the
-	 * outermost ones): an environment texture (a CubeTexture, an equirectangular texture, a PMREM:
-	 * `scene.environment`), sampled along the uncorrected direction as if infinitely far away; or
-	 * null (default) for none: that share stays black.
-	 */
-	fallback?: Texture | null;
-	/**
-	 * The most probes a material blends per pixel (the compiled maximum, 1 to 8). The group may
-	 * hold more; each material takes the first ones, in blend order, whose influence boxes reach its
-	 * objects. Default 4.
-	 */
-	maxProbesPerMaterial?: number;
-}
+/** The group's options (shared by both entries: `ProbeGroupOptions`). */
+export type LocalCubemapGroupOptions = ProbeGroupOptions;
 
 const WHERE = 'LocalCubemapGroup (WebGPU)';
 
@@ -34,39 +19,18 @@ function isNodeProbe( value: unknown ): value is LocalCubemap {
  * (src/core/math/probeWeights.ts), blend order and per-material selection (one shared implementation,
  * src/core/probe/probeGroup.ts), for probes of three-local-cubemap/webgpu. Bind with
  * applyLocalCubemap( material, group ): node materials blend the selected probes' corrected
- * lookups per pixel in TSL (src/webgpu/group/groupNodes.ts).
+ * lookups per pixel in TSL (src/webgpu/group/groupNodes.ts). capture() takes a WebGPURenderer
+ * after `await renderer.init()`.
  */
-export class LocalCubemapGroup extends ProbeGroup<LocalCubemap> {
+export class LocalCubemapGroup extends ProbeGroup<LocalCubemap, WebGPURenderer> {
 
 	/** Tells the groups of the two entries apart (each entry's applyLocalCubemap takes its own). */
 	readonly isNodeLocalCubemapGroup = true;
-	readonly fallback: Texture | null;
 
 	constructor( probes: readonly LocalCubemap[], options: LocalCubemapGroupOptions = {} ) {
 
 		assertWebGPURevision( WHERE );
 		super( WHERE, probes, options, isNodeProbe );
-		const fallback = options.fallback ?? null;
-		if ( fallback !== null ) assertEnvironmentTexture( fallback );
-		this.fallback = fallback;
-
-	}
-
-	/**
-	 * Bakes every probe, in blend order, `bounces` times round (after `await renderer.init()`): in
-	 * the second round each probe sees the others' first bake on the surfaces bound to the group.
-	 */
-	capture( renderer: WebGPURenderer, scene: Object3D, options: CaptureOptions = {} ): this {
-
-		this.assertUsable( 'capture()' );
-		const { layers, bounces } = resolveCaptureOptions( this.where, options );
-		for ( let bounce = 0; bounce < bounces; bounce ++ ) {
-
-			for ( const probe of this.order ) probe.capture( renderer, scene, layers ? { layers } : {} );
-
-		}
-
-		return this;
 
 	}
 
