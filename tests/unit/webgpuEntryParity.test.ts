@@ -1,7 +1,7 @@
-// (Named webgpu… so the three 0.170 type-check leaves it out, as every test importing three-local-cubemap/webgpu.)
 // What the two entries (three-local-cubemap and three-local-cubemap/webgpu) must agree on: one probe
 // implementation (LocalCubemapBase), one dispose-warning rule, and the same renderer-agnostic helpers,
-// exported by both as the very same objects.
+// exported by both as the very same objects. (Named webgpu…: the three 0.170 type-check leaves it out,
+// as every test importing three-local-cubemap/webgpu.)
 import { Box3, MeshBasicMaterial, MeshLambertMaterial, MeshStandardMaterial, REVISION, Vector3 } from 'three';
 import { afterEach, describe, expect, it, vi } from 'vitest';
 import * as WebGL from 'three-local-cubemap';
