@@ -38,3 +38,14 @@ export function resolveMaterialOptions( where: string, options: LocalCubemapMate
 	return { reflections, shadows: resolveShadows( where, options.shadows ), refraction };
 
 }
+
+/** A group binding with reflections off and neither shadows nor refraction would bind nothing: both entries refuse it. */
+export function assertGroupBindsSomething( where: string, options: ResolvedMaterialOptions ): void {
+
+	if ( ! options.reflections && options.shadows.length === 0 && ! options.refraction ) {
+
+		fail( where, 'option reflections: false with no shadows and no refraction binds nothing of the LocalCubemapGroup' );
+
+	}
+
+}

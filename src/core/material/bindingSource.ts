@@ -1,0 +1,41 @@
+import type { Material } from 'three';
+
+/** The built-in material families a binding extends: Standard and Physical are 'physical' (PBR). */
+export type MaterialKind = 'basic' | 'lambert' | 'phong' | 'physical';
+
+/**
+ * The family of a material both entries extend, or null. Node materials carry the flags of the
+ * material they stand for (setDefaultValues copies them); the plain materials have them of course.
+ */
+export function materialKindOf( material: Material ): MaterialKind | null {
+
+	const flags = material as unknown as Record<string, unknown>;
+	if ( flags.isMeshStandardMaterial === true ) return 'physical'; // MeshPhysicalMaterial too
+	if ( flags.isMeshPhongMaterial === true ) return 'phong';
+	if ( flags.isMeshLambertMaterial === true ) return 'lambert';
+	if ( flags.isMeshBasicMaterial === true ) return 'basic';
+	return null;
+
+}
+
+/** What a binding's probe argument is: a probe or a group, and of which entry. */
+export interface BindingSource {
+	/** 'webgpu' for three-local-cubemap/webgpu's LocalCubemap and LocalCubemapGroup, 'webgl' for the main entry's. */
+	entry: 'webgl' | 'webgpu';
+	group: boolean;
+}
+
+/**
+ * Tells the probes and groups of the two entries apart: both carry isLocalCubemap or
+ * isLocalCubemapGroup, the WebGPU ones also isNodeLocalCubemap or isNodeLocalCubemapGroup.
+ * null for anything else.
+ */
+export function bindingSourceOf( value: unknown ): BindingSource | null {
+
+	const flags = value as { isLocalCubemap?: boolean; isLocalCubemapGroup?: boolean; isNodeLocalCubemap?: boolean; isNodeLocalCubemapGroup?: boolean } | null;
+	if ( ! flags || ( typeof flags !== 'object' && typeof flags !== 'function' ) ) return null;
+	const group = flags.isLocalCubemapGroup === true || flags.isNodeLocalCubemapGroup === true;
+	if ( ! group && flags.isLocalCubemap !== true && flags.isNodeLocalCubemap !== true ) return null;
+	return { entry: flags.isNodeLocalCubemap === true || flags.isNodeLocalCubemapGroup === true ? 'webgpu' : 'webgl', group };
+
+}
