@@ -1,9 +1,10 @@
 import type { Material, Node, Texture } from 'three/webgpu';
 import { Fn, float, int, normalWorld, pmremTexture, positionWorld, reflectVector, textureSize } from 'three/tsl';
 import { describeValue, fail } from '../core/utils/validation.js';
-import { resolveMaterialOptions, type LocalCubemapMaterialOptions } from '../core/material/materialOptions.js';
+import { resolveMaterialOptions, type LocalCubemapMaterialOptions, type ResolvedMaterialOptions } from '../core/material/materialOptions.js';
+import { bindingSourceOf, materialKindOf, type MaterialKind } from '../core/material/bindingSource.js';
 import type { LocalCubemap } from './LocalCubemap.js';
-import { bindGroup, boundGroup, isNodeLocalCubemapGroup, unbindGroup } from './group/bindGroup.js';
+import { assertGroupBindable, bindGroup, boundGroup, unbindGroup } from './group/bindGroup.js';
 import type { LocalCubemapGroup } from './group/LocalCubemapGroup.js';
 import { localCubemapMirrorLevel } from './mirrorLevel.js';
 import { correctDirectionNode } from './probeNodes.js';
@@ -17,12 +18,10 @@ import { installShadowHook, type NodeShadowHook } from './shadow/shadowNodes.js'
 /** The main entry's material options and validation; the README's feature table says what of them the WebGPU entry has. */
 export type { LocalCubemapMaterialOptions };
 
-type Kind = 'basic' | 'lambert' | 'phong' | 'physical';
-
 /** What applyLocalCubemap changed, to put back exactly. */
 interface Binding {
 	probe: LocalCubemap;
-	kind: Kind;
+	kind: MaterialKind;
 	reflections: boolean;
 	envNode: Node | null;
 	ownEnvNode: boolean;
@@ -41,19 +40,6 @@ const WHERE = 'applyLocalCubemap (WebGPU)';
 const bindings = new WeakMap<Material, Binding>();
 
 export { localCubemapMirrorLevel };
-
-function kindOf( material: Material ): Kind | null {
-
-	// Node materials carry the flags of the material they stand for (setDefaultValues copies them);
-	// the plain materials have them of course.
-	const m = material as unknown as Record<string, unknown>;
-	if ( m.isMeshStandardMaterial === true ) return 'physical'; // MeshPhysicalNodeMaterial too
-	if ( m.isMeshPhongMaterial === true ) return 'phong';
-	if ( m.isMeshLambertMaterial === true ) return 'lambert';
-	if ( m.isMeshBasicMaterial === true ) return 'basic';
-	return null;
-
-}
 
 /**
  * The corrected radiance lookup of PBR node materials: the probe's PMREM, sampled along the
@@ -132,78 +118,107 @@ function environmentFor( binding: Binding ): Node | null {
 }
 
 /**
- * Gives a node material (MeshBasicNodeMaterial, MeshLambertNodeMaterial, MeshPhongNodeMaterial,
- * MeshStandardNodeMaterial, MeshPhysicalNodeMaterial) parallax-corrected reflections of a probe
- * of this entry, through `material.envNode`. The plain materials of those kinds work too:
- * WebGPURenderer converts a material at each build, copying its properties, envNode included. The probe's moves are uniforms: no rebuild. A PBR
- * material bound before the probe's first capture gets its envNode at that capture (one build).
+ * What applyLocalCubemap installs, decided before the material is touched: every check that can
+ * refuse the call runs while planning, so a refused call leaves the material as it was.
  */
-export function applyLocalCubemap<T extends Material>( material: T, probe: LocalCubemap | LocalCubemapGroup, options: LocalCubemapMaterialOptions = {} ): T {
+interface BindingPlan {
+	kind: MaterialKind;
+	options: ResolvedMaterialOptions;
+	/** The probe; null for a group. */
+	probe: LocalCubemap | null;
+	group: LocalCubemapGroup | null;
+}
 
-	assertWebGPURevision( WHERE );
+/** The material's family, or the refusal naming the five it can be. */
+function kindOf( material: Material ): MaterialKind {
+
 	if ( ! material || ( material as Material ).isMaterial !== true ) fail( WHERE, `material must be a THREE.Material, got ${describeValue( material )}` );
-	const kind = kindOf( material );
+	const kind = materialKindOf( material );
 	if ( kind === null ) {
 
 		fail( WHERE, `${material.type} cannot be extended; use MeshBasicNodeMaterial, MeshLambertNodeMaterial, MeshPhongNodeMaterial, MeshStandardNodeMaterial or MeshPhysicalNodeMaterial (from three/webgpu), or the plain materials of those five kinds, which WebGPURenderer converts` );
 
 	}
 
-	const group = isNodeLocalCubemapGroup( probe ) ? probe : null;
-	if ( ! group && ( ! probe || ( probe as LocalCubemap ).isNodeLocalCubemap !== true ) ) {
+	return kind;
 
-		const webgl = !! probe && ( ( probe as { isLocalCubemap?: boolean } ).isLocalCubemap === true || ( probe as { isLocalCubemapGroup?: boolean } ).isLocalCubemapGroup === true );
-		fail( WHERE, webgl ? 'probe is a LocalCubemap or LocalCubemapGroup of the main entry (WebGLRenderer); make it with the one of three-local-cubemap/webgpu' : `probe must be a LocalCubemap or a LocalCubemapGroup, got ${describeValue( probe )}` );
+}
+
+/** This entry's probe or group; the main entry's are refused by name. */
+function sourceOf( source: unknown ): Pick<BindingPlan, 'probe' | 'group'> {
+
+	const found = bindingSourceOf( source );
+	if ( found?.entry !== 'webgpu' ) {
+
+		fail( WHERE, found ? 'probe is a LocalCubemap or LocalCubemapGroup of the main entry (WebGLRenderer); make it with the one of three-local-cubemap/webgpu' : `probe must be a LocalCubemap or a LocalCubemapGroup, got ${describeValue( source )}` );
 
 	}
 
+	return found.group ? { probe: null, group: source as LocalCubemapGroup } : { probe: source as LocalCubemap, group: null };
+
+}
+
+/** Plans applyLocalCubemap( material, source, options ), refusing what cannot be bound; the material is not touched. */
+function planBinding( material: Material, source: unknown, options: LocalCubemapMaterialOptions ): BindingPlan {
+
+	assertWebGPURevision( WHERE );
+	const kind = kindOf( material );
+	const { probe, group } = sourceOf( source );
 	const resolved = resolveMaterialOptions( WHERE, options );
-	const reflections = resolved.reflections;
-	if ( group && resolved.shadows.length > 0 ) fail( WHERE, 'option shadows: soft shadows from a group are not in the WebGPU entry yet (see the README\'s feature table); bind one probe, or use the main entry (WebGLRenderer)' );
-	if ( ! group ) assertShadowsFit( WHERE, resolved.shadows, kind === 'basic', hasMipmaps( ( probe as LocalCubemap ).shadowTextureNode.value ) );
+	if ( group ) assertGroupBindable( group, resolved );
+	else assertShadowsFit( WHERE, resolved.shadows, kind === 'basic', hasMipmaps( probe!.shadowTextureNode.value ) );
+	return { kind, options: resolved, probe, group };
 
-	// New optics on a refracting binding of the same probe and reflections: uniforms only, no rebuild.
+}
+
+/** New optics on a refracting binding of the same probe and reflections: uniforms only, no rebuild. */
+function isOpticsChange( bound: Binding | undefined, plan: BindingPlan ): bound is Binding & { refraction: NodeRefraction } {
+
+	return !! bound && bound.probe === plan.probe && bound.reflections === plan.options.reflections && bound.refraction !== null &&
+		plan.options.refraction !== null && ! bound.shadows && plan.options.shadows.length === 0;
+
+}
+
+/**
+ * Gives a node material (MeshBasicNodeMaterial, MeshLambertNodeMaterial, MeshPhongNodeMaterial,
+ * MeshStandardNodeMaterial, MeshPhysicalNodeMaterial) parallax-corrected reflections of a probe
+ * of this entry, through `material.envNode`. The plain materials of those kinds work too:
+ * WebGPURenderer converts a material at each build, copying its properties, envNode included. The probe's moves are uniforms: no rebuild. A PBR
+ * material bound before the probe's first capture gets its envNode at that capture (one build).
+ * A refused call (a clear error) leaves the material as it was, still bound to its probe.
+ */
+export function applyLocalCubemap<T extends Material>( material: T, probe: LocalCubemap | LocalCubemapGroup, options: LocalCubemapMaterialOptions = {} ): T {
+
+	const plan = planBinding( material, probe, options );
 	const bound = bindings.get( material );
-	if ( bound && bound.probe === probe && bound.reflections === reflections && bound.refraction && resolved.refraction && ! bound.shadows && resolved.shadows.length === 0 ) {
+	if ( isOpticsChange( bound, plan ) ) {
 
-		bound.refraction.setOptics( resolved.refraction );
+		bound.refraction.setOptics( plan.options.refraction! );
 		return material;
 
 	}
 
 	removeLocalCubemap( material );
-	if ( group ) {
+	if ( plan.group ) bindGroup( material, plan.group, plan.kind === 'physical', plan.options.reflections );
+	else bindProbe( material, plan.probe!, plan );
+	return material;
 
-		if ( resolved.refraction ) fail( WHERE, 'option refraction: refraction from a group is not in the WebGPU entry yet (see the README\'s feature table); bind one probe, or use the main entry (WebGLRenderer)' );
-		bindGroup( material, group, kind === 'physical', reflections );
-		return material;
+}
 
-	}
+/** Binds to one probe: the envNode, the refraction's backdrop and the shadow hook, and the listeners that keep them current. */
+function bindProbe( material: Material, probe: LocalCubemap, plan: BindingPlan ): void {
 
 	const target = material as unknown as EnvNoded;
+	const { kind, options } = plan;
 	const binding: Binding = {
-		probe: probe as LocalCubemap,
+		probe,
 		kind,
-		reflections,
+		reflections: options.reflections,
 		envNode: target.envNode,
 		ownEnvNode: Object.prototype.hasOwnProperty.call( material, 'envNode' ),
-		refraction: resolved.refraction ? new NodeRefraction( material, kind === 'physical', reflections, resolved.refraction ) : null,
-		shadows: resolved.shadows.length > 0 ? installShadowHook( material, probe as LocalCubemap, resolved.shadows ) : null,
-		// The first capture makes the PMREM a PBR material bound before it was waiting for.
-		onCapture: () => {
-
-			// Later bakes reuse the PMREM target: its nodes stay valid, no rebuild.
-			if ( kind === 'physical' && binding.refraction && ! binding.refraction.applied ) binding.refraction.apply( refractionLookups( binding ) );
-			if ( ! reflections || kind !== 'physical' || target.envNode !== binding.envNode ) return;
-			const envNode = environmentFor( binding );
-			if ( envNode ) {
-
-				target.envNode = envNode;
-				material.needsUpdate = true;
-
-			}
-
-		},
+		refraction: options.refraction ? new NodeRefraction( material, kind === 'physical', options.reflections, options.refraction ) : null,
+		shadows: options.shadows.length > 0 ? installShadowHook( material, probe, options.shadows ) : null,
+		onCapture: () => onProbeCapture( material, binding ),
 		onDispose: () => {
 
 			console.warn( `three-local-cubemap: ${WHERE}: the probe was disposed with a ${material.type} still bound; unbound it (removeLocalCubemap) so it renders as before instead of sampling freed textures` );
@@ -221,7 +236,23 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 	probe.addEventListener( 'dispose', binding.onDispose );
 	material.addEventListener( 'dispose', binding.onMaterialDispose );
 	material.needsUpdate = true;
-	return material;
+
+}
+
+/** The first capture makes the PMREM a PBR material bound before it was waiting for; later bakes reuse its target (the nodes stay valid, no rebuild). */
+function onProbeCapture( material: Material, binding: Binding ): void {
+
+	const physical = binding.kind === 'physical';
+	if ( physical && binding.refraction && ! binding.refraction.applied ) binding.refraction.apply( refractionLookups( binding ) );
+	const target = material as unknown as EnvNoded;
+	if ( ! binding.reflections || ! physical || target.envNode !== binding.envNode ) return;
+	const envNode = environmentFor( binding );
+	if ( envNode ) {
+
+		target.envNode = envNode;
+		material.needsUpdate = true;
+
+	}
 
 }
 

@@ -1,5 +1,6 @@
 import type { Material, Node } from 'three/webgpu';
 import { fail } from '../../core/utils/validation.js';
+import { assertGroupBindsSomething, type ResolvedMaterialOptions } from '../../core/material/materialOptions.js';
 import { GroupNodes } from './groupNodes.js';
 import type { LocalCubemapGroup } from './LocalCubemapGroup.js';
 
@@ -20,21 +21,27 @@ type EnvNoded = Material & { envNode: Node | null };
 const WHERE = 'applyLocalCubemap (WebGPU)';
 const groupBindings = new WeakMap<Material, GroupBinding>();
 
-/** Whether `value` is a group of this entry. */
-export function isNodeLocalCubemapGroup( value: unknown ): value is LocalCubemapGroup {
+/**
+ * What applyLocalCubemap( material, group, options ) refuses of a group, checked while planning
+ * (before the material's binding is touched): what this entry's groups do not have yet, a binding
+ * of nothing, a group with no probes.
+ */
+export function assertGroupBindable( group: LocalCubemapGroup, options: ResolvedMaterialOptions ): void {
 
-	return !! value && ( value as LocalCubemapGroup ).isNodeLocalCubemapGroup === true;
+	if ( options.shadows.length > 0 ) fail( WHERE, 'option shadows: soft shadows from a group are not in the WebGPU entry yet (see the README\'s feature table); bind one probe, or use the main entry (WebGLRenderer)' );
+	if ( options.refraction ) fail( WHERE, 'option refraction: refraction from a group is not in the WebGPU entry yet (see the README\'s feature table); bind one probe, or use the main entry (WebGLRenderer)' );
+	assertGroupBindsSomething( WHERE, options );
+	if ( group.probes.length === 0 ) fail( WHERE, 'the LocalCubemapGroup has no probes' );
 
 }
 
 /**
- * applyLocalCubemap( material, group ) of this entry (options already validated): the material's
+ * applyLocalCubemap( material, group ) of this entry (planned: assertGroupBindable passed): the material's
  * envNode becomes the TSL blend of the group's selected probes (GroupNodes). A PBR material bound
  * before the probes' first capture gets it at that capture (one build), as with one probe.
  */
 export function bindGroup( material: Material, group: LocalCubemapGroup, pbr: boolean, reflections: boolean ): void {
 
-	if ( group.probes.length === 0 ) fail( WHERE, 'the LocalCubemapGroup has no probes' );
 	const target = material as unknown as EnvNoded;
 	const nodes = new GroupNodes( group, material, pbr );
 	const blend = () => reflections && nodes.ready ? ( pbr ? nodes.environmentNode() : nodes.mirrorColor() ) : null;
@@ -44,19 +51,7 @@ export function bindGroup( material: Material, group: LocalCubemapGroup, pbr: bo
 		envNode: target.envNode,
 		ownEnvNode: Object.prototype.hasOwnProperty.call( material, 'envNode' ),
 		onUpdate: () => nodes.refresh(),
-		onCapture: () => {
-
-			nodes.refresh();
-			if ( target.envNode !== binding.envNode ) return;
-			const envNode = blend();
-			if ( envNode ) {
-
-				target.envNode = envNode;
-				material.needsUpdate = true;
-
-			}
-
-		},
+		onCapture: () => onGroupCapture( material, binding, blend ),
 		onDispose: () => {
 
 			console.warn( `three-local-cubemap: ${WHERE}: the group was disposed with a ${material.type} still bound; unbound it (removeLocalCubemap) so it renders as before instead of sampling freed textures` );
@@ -74,6 +69,22 @@ export function bindGroup( material: Material, group: LocalCubemapGroup, pbr: bo
 	group.addEventListener( 'dispose', binding.onDispose );
 	material.addEventListener( 'dispose', binding.onMaterialDispose );
 	material.needsUpdate = true;
+
+}
+
+/** A capture refills the slots; a material still on its own envNode (PBR, waiting for the PMREMs) gets the blend. */
+function onGroupCapture( material: Material, binding: GroupBinding, blend: () => Node | null ): void {
+
+	binding.nodes.refresh();
+	const target = material as unknown as EnvNoded;
+	if ( target.envNode !== binding.envNode ) return;
+	const envNode = blend();
+	if ( envNode ) {
+
+		target.envNode = envNode;
+		material.needsUpdate = true;
+
+	}
 
 }
 
