@@ -1,15 +1,37 @@
 // What a refused applyLocalCubemap must leave as it was, on either entry: a flat list of named
 // values compared by identity, so a replaced hook, envMap, envNode, define or listener shows by name.
-import { ShaderLib, type Material, type WebGLProgramParametersWithUniforms } from 'three';
+import { Color, PointLight, ShaderLib, type Material, type WebGLProgramParametersWithUniforms } from 'three';
 import { expect } from 'vitest';
 
 export type State = Array<[ string, unknown ]>;
+
+/** applyLocalCubemap options each entry refuses by name (the same message on both). */
+export function badMaterialOptions( light: PointLight ): unknown[] {
+
+	return [
+		null, { reflection: true }, { reflections: 1 }, { refraction: 1.5 }, { refraction: { ior: 1 } },
+		{ refraction: { ior: 1.5, thickness: - 1 } }, { refraction: { ior: 1.5, dispersion: Number.NaN } },
+		{ refraction: { ior: 1.5, absorption: 0.5 } }, { refraction: { ior: 1.5, absorption: new Color( 2, 0, 0 ) } },
+		{ refraction: { ior: 1.5, iorr: 2 } },
+		{ shadows: {} }, { shadows: [ { light: 'sun', softness: 1 } ] }, { shadows: [ { light, softness: - 1 } ] },
+		{ shadows: [ { light, softness: Number.NaN } ] }, { shadows: [ { light, softness: 1, soft: 2 } ] },
+		{ shadows: [ { light, softness: 1 }, { light, softness: 2 } ] },
+	];
+
+}
+
+/** Options as a test name: a light by its type. */
+export function optionsLabel( options: unknown ): string {
+
+	return JSON.stringify( options, ( _, value ) => value instanceof PointLight ? 'PointLight' : value );
+
+}
 
 /** Every listener of an EventDispatcher (a probe, a group, a material), by event type and position. */
 export function listenerState( name: string, dispatcher: object ): State {
 
 	const listeners = ( dispatcher as { _listeners?: Record<string, unknown[]> } )._listeners;
-	if ( ! listeners ) return [ [ `${name}._listeners`, undefined ] ];
+	if ( ! listeners ) return [[ `${name}._listeners`, undefined ]];
 	return Object.keys( listeners ).sort().flatMap( ( type ): State => [
 		[ `${name}.${type}.length`, listeners[ type ].length ],
 		...listeners[ type ].map( ( listener, i ): [ string, unknown ] => [ `${name}.${type}[${i}]`, listener ] ),
@@ -41,14 +63,16 @@ export function materialState( material: object ): State {
 }
 
 const SHADER_OF: Record<string, keyof typeof ShaderLib> = {
-	MeshBasicMaterial: 'basic', MeshLambertMaterial: 'lambert', MeshPhongMaterial: 'phong', MeshStandardMaterial: 'standard', MeshPhysicalMaterial: 'physical',
+	MeshBasicMaterial: 'basic', MeshLambertMaterial: 'lambert', MeshPhongMaterial: 'phong',
+	MeshStandardMaterial: 'standard', MeshPhysicalMaterial: 'physical',
 };
 
 /** What three compiles for a material of the main entry: the patched sources and each uniform's value. */
 export function webglProgramState( material: Material ): State {
 
 	const lib = ShaderLib[ SHADER_OF[ material.type ] ];
-	const shader = { vertexShader: lib.vertexShader, fragmentShader: lib.fragmentShader, uniforms: {} } as unknown as WebGLProgramParametersWithUniforms;
+	const source = { vertexShader: lib.vertexShader, fragmentShader: lib.fragmentShader, uniforms: {} };
+	const shader = source as unknown as WebGLProgramParametersWithUniforms;
 	material.onBeforeCompile( shader, {} as never );
 	return [
 		[ 'vertexShader', shader.vertexShader ], [ 'fragmentShader', shader.fragmentShader ],

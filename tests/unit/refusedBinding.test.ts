@@ -5,11 +5,13 @@
 // groups of the WebGPU entry are refused in webgpuRefusedBinding.test.ts (that entry loads on r187+).
 import { describe, expect, it } from 'vitest';
 import {
-	Box3, Color, LinearFilter, MeshBasicMaterial, MeshPhongMaterial, MeshPhysicalMaterial, MeshStandardMaterial, MeshToonMaterial, PointLight,
+	Box3, LinearFilter, MeshBasicMaterial, MeshPhongMaterial, MeshPhysicalMaterial, MeshStandardMaterial, MeshToonMaterial, PointLight,
 	REVISION, Vector3, WebGLCubeRenderTarget, type Material,
 } from 'three';
 import { LocalCubemap, LocalCubemapGroup, applyLocalCubemap, getLocalCubemap } from 'three-local-cubemap';
-import { errorOf, expectSameState, listenerState, materialState, webglProgramState as programState } from './bindingState.js';
+import {
+	badMaterialOptions, errorOf, expectSameState, listenerState, materialState, optionsLabel, webglProgramState as programState,
+} from './bindingState.js';
 
 // 0.170 has no PMREM cube lookup for a group's PBR blend.
 const LEGACY = Number( REVISION ) < 171;
@@ -35,28 +37,42 @@ interface Refusal {
 }
 
 const light = new PointLight();
-const BAD_OPTIONS: unknown[] = [
-	null, { reflection: true }, { reflections: 1 }, { refraction: 1.5 }, { refraction: { ior: 1 } },
-	{ refraction: { ior: 1.5, thickness: - 1 } }, { refraction: { ior: 1.5, dispersion: Number.NaN } }, { refraction: { ior: 1.5, absorption: 0.5 } },
-	{ refraction: { ior: 1.5, absorption: new Color( 2, 0, 0 ) } }, { refraction: { ior: 1.5, iorr: 2 } },
-	{ shadows: {} }, { shadows: [ { light: 'sun', softness: 1 } ] }, { shadows: [ { light, softness: - 1 } ] },
-	{ shadows: [ { light, softness: Number.NaN } ] }, { shadows: [ { light, softness: 1, soft: 2 } ] }, { shadows: [ { light, softness: 1 }, { light, softness: 2 } ] },
-];
-
-/** Options as a test name: a light by its type. */
-const label = ( options: unknown ) => JSON.stringify( options, ( _, value ) => value instanceof PointLight ? 'PointLight' : value );
+const shadows = ( softness: number ) => ( { shadows: [ { light, softness } ] } );
 
 const REFUSALS: Refusal[] = [
-	{ name: 'a number for the probe', call: ( m ) => applyLocalCubemap( m, 42 as never ), error: /applyLocalCubemap: probe must be a LocalCubemap or a LocalCubemapGroup, got number 42/ },
-	...BAD_OPTIONS.map( ( options ): Refusal => ( {
-		name: `options ${label( options )}`, call: ( m, b ) => applyLocalCubemap( m, b.probe, options as never ), error: /^three-local-cubemap: applyLocalCubemap: ./,
+	{
+		name: 'a number for the probe', call: ( m ) => applyLocalCubemap( m, 42 as never ),
+		error: /applyLocalCubemap: probe must be a LocalCubemap or a LocalCubemapGroup, got number 42/,
+	},
+	...badMaterialOptions( light ).map( ( options ): Refusal => ( {
+		name: `options ${optionsLabel( options )}`, call: ( m, b ) => applyLocalCubemap( m, b.probe, options as never ),
+		error: /^three-local-cubemap: applyLocalCubemap: ./,
 	} ) ),
-	{ name: 'shadows on a MeshBasicMaterial', material: () => new MeshBasicMaterial(), call: ( m, b ) => applyLocalCubemap( m, b.probe, { shadows: [ { light, softness: 0 } ] } ), error: /MeshBasicMaterial has no direct lighting to shadow/ },
-	{ name: 'soft shadows from an unmipmapped probe', call: ( m ) => applyLocalCubemap( m, unmipmapped(), { shadows: [ { light, softness: 1 } ] } ), error: /softness > 0 needs a mipmapped cubemap, but the probe's texture has no mipmaps/ },
-	{ name: 'soft shadows from a group with an unmipmapped probe', call: ( m ) => applyLocalCubemap( m, new LocalCubemapGroup( [ unmipmapped() ] ), { shadows: [ { light, softness: 1 } ] } ), error: /but the texture of a probe of the group has no mipmaps/ },
-	{ name: 'a group with nothing to bind', call: ( m, b ) => applyLocalCubemap( m, b.group, { reflections: false } ), error: /reflections: false with no shadows and no refraction binds nothing of the LocalCubemapGroup/ },
-	{ name: 'a group with no probes', call: ( m ) => applyLocalCubemap( m, new LocalCubemapGroup( [] ) ), error: /applyLocalCubemap: the LocalCubemapGroup has no probes/ },
-	{ name: 'a group whose shadows need more samplers than there are', call: ( m ) => applyLocalCubemap( m, new LocalCubemapGroup( [ room( 8 ) ], { maxProbesPerMaterial: 8 } ), { shadows: [ { light, softness: 0 } ] } ), error: /needs 16 texture samplers with these options/ },
+	{
+		name: 'shadows on a MeshBasicMaterial', material: () => new MeshBasicMaterial(),
+		call: ( m, b ) => applyLocalCubemap( m, b.probe, shadows( 0 ) ), error: /MeshBasicMaterial has no direct lighting to shadow/,
+	},
+	{
+		name: 'soft shadows from an unmipmapped probe', call: ( m ) => applyLocalCubemap( m, unmipmapped(), shadows( 1 ) ),
+		error: /softness > 0 needs a mipmapped cubemap, but the probe's texture has no mipmaps/,
+	},
+	{
+		name: 'soft shadows from a group with an unmipmapped probe',
+		call: ( m ) => applyLocalCubemap( m, new LocalCubemapGroup( [ unmipmapped() ] ), shadows( 1 ) ), error: /but the texture of a probe of the group has no mipmaps/,
+	},
+	{
+		name: 'a group with nothing to bind', call: ( m, b ) => applyLocalCubemap( m, b.group, { reflections: false } ),
+		error: /reflections: false with no shadows and no refraction binds nothing of the LocalCubemapGroup/,
+	},
+	{
+		name: 'a group with no probes', call: ( m ) => applyLocalCubemap( m, new LocalCubemapGroup( [] ) ),
+		error: /applyLocalCubemap: the LocalCubemapGroup has no probes/,
+	},
+	{
+		name: 'a group whose shadows need more samplers than there are',
+		call: ( m ) => applyLocalCubemap( m, new LocalCubemapGroup( [ room( 8 ) ], { maxProbesPerMaterial: 8 } ), shadows( 0 ) ),
+		error: /needs 16 texture samplers with these options/,
+	},
 ];
 
 if ( LEGACY ) {
@@ -64,9 +80,15 @@ if ( LEGACY ) {
 	// The group's PBR blend samples each PMREM as a cube: 0.170's cube-UV chunk has no line for it.
 	const pbrGroup = /THREE\.ShaderChunk\.envmap_physical_pars_fragment lacks the line the group blend replaces onto .*this three\.js version is not supported/;
 	REFUSALS.push(
-		{ name: 'a PBR group on three 0.170', material: () => new MeshStandardMaterial(), probeOnly: true, call: ( m, b ) => applyLocalCubemap( m, b.group ), error: pbrGroup },
-		{ name: 'a PBR group\'s refraction on three 0.170 (transmission taken over)', material: () => new MeshPhysicalMaterial( { transmission: 0.5 } ), probeOnly: true,
-			call: ( m, b ) => applyLocalCubemap( m, b.group, { reflections: false, refraction: { ior: 1.5 } } ), error: pbrGroup },
+		{
+			name: 'a PBR group on three 0.170', material: () => new MeshStandardMaterial(), probeOnly: true,
+			call: ( m, b ) => applyLocalCubemap( m, b.group ), error: pbrGroup,
+		},
+		{
+			name: 'a PBR group\'s refraction on three 0.170 (transmission taken over)', probeOnly: true,
+			material: () => new MeshPhysicalMaterial( { transmission: 0.5 } ),
+			call: ( m, b ) => applyLocalCubemap( m, b.group, { reflections: false, refraction: { ior: 1.5 } } ), error: pbrGroup,
+		},
 	);
 
 }
@@ -82,8 +104,11 @@ describe( 'a refused applyLocalCubemap (main entry) leaves the material exactly 
 			const a = boundTo === 'probe' ? room( 0 ) : new LocalCubemapGroup( [ room( 0 ), room( 4 ) ] );
 			const b = { probe: room( 4 ), group: new LocalCubemapGroup( [ room( 4 ), room( 8 ) ] ) };
 			// A probe binding with everything it can own: shadow and refraction uniforms, a taken-over transmission.
-			applyLocalCubemap( material, a, boundTo === 'probe' ? { shadows: lit ? [ { light, softness: 1 } ] : [], refraction: { ior: 1.33 } } : {} );
-			const state = () => [ ...materialState( material ), ...programState( material ), ...listenerState( 'A', a ), ...listenerState( 'B.probe', b.probe ), ...listenerState( 'B.group', b.group ) ];
+			applyLocalCubemap( material, a, boundTo === 'probe' ? { shadows: lit ? shadows( 1 ).shadows : [], refraction: { ior: 1.33 } } : {} );
+			const state = () => [
+				...materialState( material ), ...programState( material ),
+				...listenerState( 'A', a ), ...listenerState( 'B.probe', b.probe ), ...listenerState( 'B.group', b.group ),
+			];
 			const before = state();
 
 			expect( errorOf( () => refusal.call( material, b ) ) ).toMatch( refusal.error );
@@ -111,11 +136,12 @@ describe( 'a refused applyLocalCubemap (main entry) leaves the material exactly 
 
 		const material = new MeshPhongMaterial();
 		const a = room( 0 ), b = room( 4 );
-		applyLocalCubemap( material, a, { shadows: [ { light, softness: 1 } ] } );
+		applyLocalCubemap( material, a, shadows( 1 ) );
 		const before = [ ...materialState( material ), ...programState( material ) ];
-		applyLocalCubemap( material, b, { shadows: [ { light, softness: 1 } ] } );
+		applyLocalCubemap( material, b, shadows( 1 ) );
 		expect( getLocalCubemap( material ) ).toBe( b );
-		expect( errorOf( () => expectSameState( [ ...materialState( material ), ...programState( material ) ], before, 'rebound' ) ) ).toMatch( /rebound: / );
+		const after = [ ...materialState( material ), ...programState( material ) ];
+		expect( errorOf( () => expectSameState( after, before, 'rebound' ) ) ).toMatch( /rebound: / );
 
 	} );
 

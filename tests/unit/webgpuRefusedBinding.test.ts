@@ -2,10 +2,12 @@
 // group) A with probe (or group) B: the material is exactly what it was (own properties by identity:
 // envNode, backdrop, setupLightingModel, a taken-over transmission; the cache key three builds by;
 // the version), still bound to A, and neither A nor B gained or lost a listener.
-import { Box3, Color, CubeTexture, LinearFilter, MeshPhongMaterial, MeshToonMaterial, PointLight, REVISION, Vector3 } from 'three';
+import { Box3, CubeTexture, LinearFilter, MeshPhongMaterial, MeshToonMaterial, PointLight, REVISION, Vector3 } from 'three';
 import { describe, expect, it } from 'vitest';
 import * as WebGL from 'three-local-cubemap';
-import { errorOf, expectSameState, listenerState, materialState, webglProgramState } from './bindingState.js';
+import {
+	badMaterialOptions, errorOf, expectSameState, listenerState, materialState, optionsLabel, webglProgramState,
+} from './bindingState.js';
 
 // Loaded only where it can load: r170's three/webgpu build needs browser globals at import.
 const MODERN = Number( REVISION ) >= 187;
@@ -23,7 +25,11 @@ const roomOptions = ( x0: number ) => {
 
 };
 
-const room = ( x0: number, texture?: CubeTexture ): Probe => new WebGPU.LocalCubemap( { ...roomOptions( x0 ), ...( texture ? { texture } : {} ) } );
+function room( x0: number, texture?: CubeTexture ): Probe {
+
+	return new WebGPU.LocalCubemap( texture ? { ...roomOptions( x0 ), texture } : roomOptions( x0 ) );
+
+}
 
 /** A loaded cube without mipmaps: its own texture is the coverage the shadows sample. */
 function unmipmapped(): Probe {
@@ -44,31 +50,48 @@ interface Refusal {
 }
 
 const light = new PointLight();
-const BAD_OPTIONS: unknown[] = [
-	null, { reflection: true }, { reflections: 1 }, { refraction: 1.5 }, { refraction: { ior: 1 } },
-	{ refraction: { ior: 1.5, thickness: - 1 } }, { refraction: { ior: 1.5, dispersion: Number.NaN } }, { refraction: { ior: 1.5, absorption: 0.5 } },
-	{ refraction: { ior: 1.5, absorption: new Color( 2, 0, 0 ) } }, { refraction: { ior: 1.5, iorr: 2 } },
-	{ shadows: {} }, { shadows: [ { light: 'sun', softness: 1 } ] }, { shadows: [ { light, softness: - 1 } ] },
-	{ shadows: [ { light, softness: Number.NaN } ] }, { shadows: [ { light, softness: 1, soft: 2 } ] }, { shadows: [ { light, softness: 1 }, { light, softness: 2 } ] },
-];
-
-/** Options as a test name: a light by its type. */
-const label = ( options: unknown ) => JSON.stringify( options, ( _, value ) => value instanceof PointLight ? 'PointLight' : value );
+const shadows = ( softness: number ) => ( { shadows: [ { light, softness } ] } );
 const mainEntry = /applyLocalCubemap \(WebGPU\): probe is a LocalCubemap or LocalCubemapGroup of the main entry \(WebGLRenderer\); make it with the one of three-local-cubemap\/webgpu/;
+const glRoom = () => new WebGL.LocalCubemap( roomOptions( 8 ) );
 
 const REFUSALS: Refusal[] = [
-	{ name: 'a number for the probe', call: ( m ) => WebGPU.applyLocalCubemap( m, 42 as never ), error: /applyLocalCubemap \(WebGPU\): probe must be a LocalCubemap or a LocalCubemapGroup, got number 42/ },
-	{ name: 'a probe of the main entry', call: ( m ) => WebGPU.applyLocalCubemap( m, new WebGL.LocalCubemap( roomOptions( 8 ) ) as never ), error: mainEntry },
-	{ name: 'a group of the main entry', call: ( m ) => WebGPU.applyLocalCubemap( m, new WebGL.LocalCubemapGroup( [ new WebGL.LocalCubemap( roomOptions( 8 ) ) ] ) as never ), error: mainEntry },
-	...BAD_OPTIONS.map( ( options ): Refusal => ( {
-		name: `options ${label( options )}`, call: ( m, b ) => WebGPU.applyLocalCubemap( m, b.probe, options as never ), error: /^three-local-cubemap: applyLocalCubemap \(WebGPU\): ./,
+	{
+		name: 'a number for the probe', call: ( m ) => WebGPU.applyLocalCubemap( m, 42 as never ),
+		error: /applyLocalCubemap \(WebGPU\): probe must be a LocalCubemap or a LocalCubemapGroup, got number 42/,
+	},
+	{ name: 'a probe of the main entry', call: ( m ) => WebGPU.applyLocalCubemap( m, glRoom() as never ), error: mainEntry },
+	{
+		name: 'a group of the main entry', call: ( m ) => WebGPU.applyLocalCubemap( m, new WebGL.LocalCubemapGroup( [ glRoom() ] ) as never ),
+		error: mainEntry,
+	},
+	...badMaterialOptions( light ).map( ( options ): Refusal => ( {
+		name: `options ${optionsLabel( options )}`, call: ( m, b ) => WebGPU.applyLocalCubemap( m, b.probe, options as never ),
+		error: /^three-local-cubemap: applyLocalCubemap \(WebGPU\): ./,
 	} ) ),
-	{ name: 'shadows on a MeshBasicNodeMaterial', material: () => new Nodes.MeshBasicNodeMaterial(), call: ( m, b ) => WebGPU.applyLocalCubemap( m, b.probe, { shadows: [ { light, softness: 0 } ] } ), error: /MeshBasicMaterial has no direct lighting to shadow/ },
-	{ name: 'soft shadows from an unmipmapped probe', call: ( m ) => WebGPU.applyLocalCubemap( m, unmipmapped(), { shadows: [ { light, softness: 1 } ] } ), error: /softness > 0 needs a mipmapped cubemap, but the probe's texture has no mipmaps/ },
-	{ name: 'shadows from a group', call: ( m, b ) => WebGPU.applyLocalCubemap( m, b.group, { shadows: [ { light, softness: 0 } ] } ), error: /option shadows: soft shadows from a group are not in the WebGPU entry yet/ },
-	{ name: 'refraction from a group', call: ( m, b ) => WebGPU.applyLocalCubemap( m, b.group, { refraction: { ior: 1.5 } } ), error: /option refraction: refraction from a group is not in the WebGPU entry yet/ },
-	{ name: 'a group with no probes', call: ( m ) => WebGPU.applyLocalCubemap( m, new WebGPU.LocalCubemapGroup( [] ) ), error: /applyLocalCubemap \(WebGPU\): the LocalCubemapGroup has no probes/ },
-	{ name: 'a group with nothing to bind', call: ( m, b ) => WebGPU.applyLocalCubemap( m, b.group, { reflections: false } ), error: /reflections: false with no shadows and no refraction binds nothing of the LocalCubemapGroup/ },
+	{
+		name: 'shadows on a MeshBasicNodeMaterial', material: () => new Nodes.MeshBasicNodeMaterial(),
+		call: ( m, b ) => WebGPU.applyLocalCubemap( m, b.probe, shadows( 0 ) ), error: /MeshBasicMaterial has no direct lighting to shadow/,
+	},
+	{
+		name: 'soft shadows from an unmipmapped probe', call: ( m ) => WebGPU.applyLocalCubemap( m, unmipmapped(), shadows( 1 ) ),
+		error: /softness > 0 needs a mipmapped cubemap, but the probe's texture has no mipmaps/,
+	},
+	{
+		name: 'shadows from a group', call: ( m, b ) => WebGPU.applyLocalCubemap( m, b.group, shadows( 0 ) ),
+		error: /option shadows: soft shadows from a group are not in the WebGPU entry yet/,
+	},
+	{
+		name: 'refraction from a group', call: ( m, b ) => WebGPU.applyLocalCubemap( m, b.group, { refraction: { ior: 1.5 } } ),
+		error: /option refraction: refraction from a group is not in the WebGPU entry yet/,
+	},
+	{
+		name: 'a group with no probes', call: ( m ) => WebGPU.applyLocalCubemap( m, new WebGPU.LocalCubemapGroup( [] ) ),
+		error: /applyLocalCubemap \(WebGPU\): the LocalCubemapGroup has no probes/,
+	},
+	{
+		name: 'a group with nothing to bind', call: ( m, b ) => WebGPU.applyLocalCubemap( m, b.group, { reflections: false } ),
+		error: /reflections: false with no shadows and no refraction binds nothing of the LocalCubemapGroup/,
+	},
 ];
 
 describe.runIf( MODERN )( 'a refused applyLocalCubemap (WebGPU entry, three r187+) leaves the material exactly as it was', () => {
@@ -82,8 +105,12 @@ describe.runIf( MODERN )( 'a refused applyLocalCubemap (WebGPU entry, three r187
 			const a = boundTo === 'probe' ? room( 0 ) : new WebGPU.LocalCubemapGroup( [ room( 0 ), room( 4 ) ] );
 			const b = { probe: room( 4 ), group: new WebGPU.LocalCubemapGroup( [ room( 4 ), room( 8 ) ] ) };
 			// A probe binding with everything it can own: envNode, the refraction's backdrop, the shadow hook and its key.
-			WebGPU.applyLocalCubemap( material, a, boundTo === 'probe' ? { shadows: lit ? [ { light, softness: 1 } ] : [], refraction: { ior: 1.33 } } : {} );
-			const state = () => [ ...materialState( material ), ...listenerState( 'A', a ), ...listenerState( 'B.probe', b.probe ), ...listenerState( 'B.group', b.group ) ];
+			const options = { shadows: lit ? shadows( 1 ).shadows : [], refraction: { ior: 1.33 } };
+			WebGPU.applyLocalCubemap( material, a, boundTo === 'probe' ? options : {} );
+			const state = () => [
+				...materialState( material ),
+				...listenerState( 'A', a ), ...listenerState( 'B.probe', b.probe ), ...listenerState( 'B.group', b.group ),
+			];
 			const before = state();
 
 			expect( errorOf( () => refusal.call( material, b ) ) ).toMatch( refusal.error );
@@ -113,7 +140,8 @@ describe.runIf( MODERN )( 'a refused applyLocalCubemap (WebGPU entry, three r187
 		for ( const toon of [ new MeshToonMaterial(), new Nodes.MeshToonNodeMaterial() ] ) {
 
 			const before = [ ...materialState( toon ), ...listenerState( 'B', b ) ];
-			expect( errorOf( () => WebGPU.applyLocalCubemap( toon, b ) ) ).toMatch( new RegExp( `applyLocalCubemap \\(WebGPU\\): ${toon.type} cannot be extended` ) );
+			const refused = new RegExp( `applyLocalCubemap \\(WebGPU\\): ${toon.type} cannot be extended` );
+			expect( errorOf( () => WebGPU.applyLocalCubemap( toon, b ) ) ).toMatch( refused );
 			expect( WebGPU.getLocalCubemap( toon ) ).toBeNull();
 			expectSameState( [ ...materialState( toon ), ...listenerState( 'B', b ) ], before, toon.type );
 
@@ -146,10 +174,13 @@ describe.runIf( MODERN )( 'the main entry\'s applyLocalCubemap refuses this entr
 		it( `a ${source} of the WebGPU entry, bound to a ${boundTo} of the main entry`, () => {
 
 			const material = new MeshPhongMaterial();
-			const a = boundTo === 'probe' ? new WebGL.LocalCubemap( roomOptions( 0 ) ) : new WebGL.LocalCubemapGroup( [ new WebGL.LocalCubemap( roomOptions( 0 ) ) ] );
+			const glProbe = new WebGL.LocalCubemap( roomOptions( 0 ) );
+			const a = boundTo === 'probe' ? glProbe : new WebGL.LocalCubemapGroup( [ glProbe ] );
 			const b = source === 'probe' ? room( 4 ) : new WebGPU.LocalCubemapGroup( [ room( 4 ) ] );
-			WebGL.applyLocalCubemap( material, a, boundTo === 'probe' ? { shadows: [ { light, softness: 1 } ], refraction: { ior: 1.33 } } : {} );
-			const state = () => [ ...materialState( material ), ...webglProgramState( material ), ...listenerState( 'A', a ), ...listenerState( 'B', b ) ];
+			WebGL.applyLocalCubemap( material, a, boundTo === 'probe' ? { ...shadows( 1 ), refraction: { ior: 1.33 } } : {} );
+			const state = () => [
+				...materialState( material ), ...webglProgramState( material ), ...listenerState( 'A', a ), ...listenerState( 'B', b ),
+			];
 			const before = state();
 			expect( errorOf( () => WebGL.applyLocalCubemap( material, b as never ) ) ).toMatch( other );
 			expect( WebGL.getLocalCubemap( material ) ).toBe( a );
