@@ -1,18 +1,20 @@
 import {
-	Box3, Layers, Matrix3, Mesh, Plane, PlaneGeometry, Sphere, Vector2, Vector3,
-	type BufferGeometry, type Camera, type ColorRepresentation, type Color, type Vector4, type Object3D, type Scene, type Texture,
+	Box3, Mesh, Plane, PlaneGeometry, Sphere,
+	type BufferGeometry, type Camera, type Color, type Layers, type Vector4, type Object3D, type Scene, type Texture,
 	type WebGLRenderer, type WebGLRenderTarget, type Matrix4,
 } from 'three';
 import type { LocalCubemap } from '../probe/LocalCubemap.js';
 import type { LocalCubemapGroup } from '../probe/LocalCubemapGroup.js';
-import { assertKnownKeys, describeValue, fail } from '../../core/utils/validation.js';
+import { describeValue, fail } from '../../core/utils/validation.js';
 import { createRendererState, restoreRendererState, saveRendererState } from '../utils/rendererState.js';
 import { eyeSeesMirror, mirrorCamera } from '../../core/math/mirrorCamera.js';
 import { getEyeCamerasGeneration, getEyeIndex } from '../../core/xr/eyeCameras.js';
 import { onEyeCameras } from './eyeCameras.js';
 import { EyeReflections, type EyeReflection } from './eyeReflections.js';
-import { StereoReflectorMaterial, type ReflectorShader, type StereoReflectorBlend } from './StereoReflectorMaterial.js';
-import type { ReflectorOptions } from '../../core/xr/reflectorOptions.js';
+import { StereoReflectorMaterial, type ReflectorShader } from './StereoReflectorMaterial.js';
+import { REFLECTOR_OPTION_KEYS, resolveReflectorOptions, type ReflectorEntry, type ReflectorOptions } from '../../core/xr/reflectorOptions.js';
+import { SceneHookJoin } from '../../core/xr/sceneHook.js';
+import { takeEyeRange, updateMirrorBounds, type MirrorBounds } from '../../core/xr/mirrorPose.js';
 
 /**
  * The options of three's `Reflector` (same names, meanings and defaults), and the stereo ones.
@@ -46,61 +48,7 @@ export interface StereoReflectorInfo {
 }
 
 const WHERE = 'StereoReflector';
-const KNOWN_OPTIONS = [ 'color', 'tint', 'blend', 'textureWidth', 'textureHeight', 'resolutionScale', 'clipBias', 'multisample', 'samples', 'shader', 'layers', 'probe' ] as const;
-/** three's Reflector's texture size when none is given. */
-const DEFAULT_TEXTURE_SIZE = 512;
-/** three's Reflector's MSAA samples when none are given. */
-const DEFAULT_MULTISAMPLE = 4;
-
-const _normalMatrix = new Matrix3();
-const _normal = new Vector3();
-const _point = new Vector3();
-
-/** A texture side: a positive number, floored (WebGL truncates three's fractional sizes the same way). */
-function textureSide( name: string, value: unknown ): number {
-
-	if ( typeof value !== 'number' || ! Number.isFinite( value ) || Math.floor( value ) < 1 ) fail( WHERE, `${name} must be a number of pixels, at least 1, got ${describeValue( value )}` );
-	return Math.floor( value );
-
-}
-
-function textureSize( options: StereoReflectorOptions ): { fixed: Vector2 | null; scale: number } {
-
-	const { textureWidth, textureHeight, resolutionScale } = options;
-	const fixed = textureWidth !== undefined || textureHeight !== undefined;
-	if ( resolutionScale !== undefined ) {
-
-		if ( fixed ) fail( WHERE, 'give resolutionScale or textureWidth/textureHeight, not both' );
-		if ( typeof resolutionScale !== 'number' || ! ( resolutionScale > 0 ) || ! Number.isFinite( resolutionScale ) ) fail( WHERE, `resolutionScale must be a positive number, got ${describeValue( resolutionScale )}` );
-		return { fixed: null, scale: resolutionScale };
-
-	}
-
-	// As three's Reflector: a side not given is 512.
-	return { fixed: new Vector2( textureSide( 'textureWidth', textureWidth ?? DEFAULT_TEXTURE_SIZE ), textureSide( 'textureHeight', textureHeight ?? DEFAULT_TEXTURE_SIZE ) ), scale: 1 };
-
-}
-
-function multisample( options: StereoReflectorOptions ): number {
-
-	const { multisample: value, samples } = options;
-	if ( value !== undefined && samples !== undefined && value !== samples ) fail( WHERE, `multisample (${describeValue( value )}) and its alias samples (${describeValue( samples )}) disagree: give one` );
-	const chosen = value ?? samples ?? DEFAULT_MULTISAMPLE;
-	if ( typeof chosen !== 'number' || ! Number.isInteger( chosen ) || chosen < 0 ) fail( WHERE, `${value !== undefined ? 'multisample' : 'samples'} must be a non-negative integer, got ${describeValue( chosen )}` );
-	return chosen;
-
-}
-
-/** The material's colour and blend from `color`, `tint` and `blend`. */
-function colorAndBlend( options: StereoReflectorOptions ): { color: ColorRepresentation | undefined; blend: StereoReflectorBlend | undefined } {
-
-	const { color, tint, blend } = options;
-	if ( tint === undefined ) return { color, blend };
-	if ( color !== undefined ) fail( WHERE, 'give color (blended by overlay, as three\'s Reflector) or tint (multiplied), not both' );
-	if ( blend !== undefined && blend !== 'multiply' ) fail( WHERE, `tint multiplies the reflection; with blend '${String( blend )}' give color instead` );
-	return { color: tint, blend: 'multiply' };
-
-}
+const ENTRY: ReflectorEntry = { where: WHERE, keys: [ ...REFLECTOR_OPTION_KEYS, 'samples', 'shader' ], multisample: 4 /* three's Reflector's */ };
 
 /**
  * A planar mirror (ice, water, a mirror on a wall) that reflects per eye in WebXR, and takes three's
@@ -127,17 +75,12 @@ export class StereoReflector extends Mesh<BufferGeometry, StereoReflectorMateria
 	private readonly ownsGeometry: boolean;
 	/** The scene render `info` describes. */
 	private infoGeneration = - 1;
-	private hookedScene: Scene | null = null;
-	private removeHook: ( () => void ) | null = null;
-	/** The top of the mirror's tree while that is not a scene: its `added` event says when it joins one. */
-	private watchedRoot: Object3D | null = null;
+	private readonly sceneHook: SceneHookJoin;
 	private currentProbe: LocalCubemap | LocalCubemapGroup | null = null;
 	private readonly savedState = createRendererState();
-	private readonly plane = new Plane();
-	private readonly sphere = new Sphere();
-	private readonly box = new Box3();
+	/** The mirror's plane and bounds, updated before each frame's passes. */
+	private readonly bounds: MirrorBounds = { plane: new Plane(), sphere: new Sphere(), box: new Box3() };
 	private readonly prepare = ( renderer: WebGLRenderer, scene: Scene, eyes: readonly Camera[] ) => this.renderEyes( renderer, scene, eyes );
-	private readonly followScene = () => this.joinSceneHook();
 	/** Combined mode must not sample freed cubemaps: a disposed probe or group turns it off, with a warning. */
 	private readonly onProbeDispose = () => {
 
@@ -149,13 +92,8 @@ export class StereoReflector extends Mesh<BufferGeometry, StereoReflectorMateria
 
 	constructor( geometry?: BufferGeometry, options: StereoReflectorOptions = {} ) {
 
-		if ( geometry !== undefined && ( ! geometry || ( geometry as BufferGeometry ).isBufferGeometry !== true ) ) fail( WHERE, `geometry must be a THREE.BufferGeometry, got ${describeValue( geometry )}` );
-		if ( options === null || typeof options !== 'object' ) fail( WHERE, `options must be an object, got ${describeValue( options )}` );
-		assertKnownKeys( WHERE, 'options', options, KNOWN_OPTIONS );
-
-		const size = textureSize( options );
-		const samples = multisample( options );
-		const { color, blend } = colorAndBlend( options );
+		const resolved = resolveReflectorOptions( ENTRY, geometry, options );
+		const { fixedSize, resolutionScale, samples, color, blend } = resolved;
 		const { shader } = options;
 		if ( shader !== undefined && blend !== undefined ) fail( WHERE, 'with a shader of your own, give color and blend it in the shader: tint and blend need the built-in one' );
 		if ( shader !== undefined && options.probe ) fail( WHERE, 'combined mode (probe) needs the built-in shader: leave out shader, or sample the probe in your own' );
@@ -163,20 +101,11 @@ export class StereoReflector extends Mesh<BufferGeometry, StereoReflectorMateria
 		super( geometry ?? new PlaneGeometry( 1, 1 ), new StereoReflectorMaterial( { color, blend, shader: shader as ReflectorShader | undefined } ) );
 		( this as { type: string } ).type = 'StereoReflector';
 		this.ownsGeometry = geometry === undefined;
-		this.reflections = new EyeReflections( { ...size, samples } );
-
-		this.clipBias = options.clipBias ?? 0;
-		if ( typeof this.clipBias !== 'number' || ! Number.isFinite( this.clipBias ) ) fail( WHERE, `clipBias must be a finite number, got ${describeValue( options.clipBias )}` );
-
-		if ( options.layers !== undefined && ( ! options.layers || ( options.layers as Layers ).mask === undefined ) ) fail( WHERE, `layers must be a THREE.Layers, got ${describeValue( options.layers )}` );
-		this.reflectionLayers = options.layers ?? null;
-
+		this.reflections = new EyeReflections( { fixed: fixedSize, scale: resolutionScale, samples } );
+		this.clipBias = resolved.clipBias;
+		this.reflectionLayers = resolved.layers;
 		this.probe = options.probe ?? null;
-
-		// Joining and leaving a scene's hook: when the mirror (or the top of its tree) is added or removed,
-		// not by a walk to the root every frame.
-		this.addEventListener( 'added', this.followScene );
-		this.addEventListener( 'removed', this.followScene );
+		this.sceneHook = new SceneHookJoin( this, ( scene ) => onEyeCameras( scene, this.prepare ) );
 
 	}
 
@@ -244,7 +173,7 @@ export class StereoReflector extends Mesh<BufferGeometry, StereoReflectorMateria
 	override onBeforeRender( renderer: WebGLRenderer, scene: Object3D, camera: Camera ): void {
 
 		let reflection: EyeReflection | undefined;
-		const index = scene === this.hookedScene ? getEyeIndex( scene, renderer, camera ) : - 1;
+		const index = scene === this.sceneHook.scene ? getEyeIndex( scene, renderer, camera ) : - 1;
 		if ( index >= 0 ) {
 
 			reflection = this.reflections.peek( index );
@@ -254,10 +183,10 @@ export class StereoReflector extends Mesh<BufferGeometry, StereoReflectorMateria
 			// No pass was made for this camera before the draw (another mirror's pass, a render of a
 			// non-Scene root, a scene the mirror moved into as part of a group): make one now, the way
 			// three's Reflector does, and join that scene's hook for the next frames.
-			if ( ( scene as Scene ).isScene === true && scene !== this.hookedScene ) this.hookOnto( scene as Scene );
+			if ( ( scene as Scene ).isScene === true && scene !== this.sceneHook.scene ) this.sceneHook.hookOnto( scene as Scene );
 			reflection = this.reflections.fallback( camera );
-			this.updatePlane();
-			if ( this.eyeMaySee( camera ) && eyeSeesMirror( camera, this.plane, this.sphere, this.box ) ) {
+			updateMirrorBounds( this.geometry, this.matrixWorld, this.bounds );
+			if ( this.eyeMaySee( camera ) && eyeSeesMirror( camera, this.bounds.plane, this.bounds.sphere, this.bounds.box ) ) {
 
 				this.renderPass( renderer, scene, camera, reflection );
 				this.countFor( scene ).nested ++;
@@ -279,7 +208,7 @@ export class StereoReflector extends Mesh<BufferGeometry, StereoReflectorMateria
 
 		}
 
-		if ( this.currentProbe ) material.updateProbe( renderer, this.currentProbe, this.plane.normal, scene );
+		if ( this.currentProbe ) material.updateProbe( renderer, this.currentProbe, this.bounds.plane.normal, scene );
 
 		// Same material in both eyes: make three upload the uniforms for each eye's draw.
 		material.uniformsNeedUpdate = true;
@@ -289,52 +218,12 @@ export class StereoReflector extends Mesh<BufferGeometry, StereoReflectorMateria
 	/** Frees the reflection textures, the material, the default geometry, and leaves the scene's hook. */
 	dispose(): void {
 
-		this.leaveHook();
-		this.watch( null );
+		this.sceneHook.release();
 		this.currentProbe?.removeEventListener( 'dispose', this.onProbeDispose );
 		this.currentProbe = null;
 		this.reflections.dispose();
 		this.material.dispose();
 		if ( this.ownsGeometry ) this.geometry.dispose();
-
-	}
-
-	/** Joins the hook of the scene at the top of the mirror's tree, or leaves any and waits for the tree to join one. */
-	private joinSceneHook(): void {
-
-		let root: Object3D = this;
-		while ( root.parent !== null ) root = root.parent;
-		const inScene = ( root as Scene ).isScene === true;
-		// The mirror's own `added` covers a mirror with no parent.
-		this.watch( inScene || root === this ? null : root );
-		if ( ! inScene ) this.leaveHook();
-		else if ( root !== this.hookedScene ) this.hookOnto( root as Scene );
-
-	}
-
-	private watch( root: Object3D | null ): void {
-
-		if ( root === this.watchedRoot ) return;
-		this.watchedRoot?.removeEventListener( 'added', this.followScene );
-		this.watchedRoot = root;
-		root?.addEventListener( 'added', this.followScene );
-
-	}
-
-	private hookOnto( scene: Scene ): void {
-
-		this.removeHook?.();
-		this.hookedScene = scene;
-		this.removeHook = onEyeCameras( scene, this.prepare );
-
-	}
-
-	/** The scene should not keep a mirror taken out of it alive. */
-	private leaveHook(): void {
-
-		this.removeHook?.();
-		this.removeHook = null;
-		this.hookedScene = null;
 
 	}
 
@@ -344,22 +233,13 @@ export class StereoReflector extends Mesh<BufferGeometry, StereoReflectorMateria
 		this.countFor( scene );
 		this.reflections.begin( eyes.length );
 
-		const shown = this.shownIn( scene );
-		if ( shown === undefined ) {
-
-			// A tree above the mirror left this scene: follow it to wherever it is now.
-			this.joinSceneHook();
-			return;
-
-		}
-
-		if ( ! shown ) return;
-		this.updatePlane();
+		if ( ! this.sceneHook.shownIn( scene ) ) return;
+		updateMirrorBounds( this.geometry, this.matrixWorld, this.bounds );
 
 		for ( let i = 0; i < eyes.length; i ++ ) {
 
 			const eye = eyes[ i ];
-			if ( ! this.eyeMaySee( eye ) || ! eyeSeesMirror( eye, this.plane, this.sphere, this.box ) ) {
+			if ( ! this.eyeMaySee( eye ) || ! eyeSeesMirror( eye, this.bounds.plane, this.bounds.sphere, this.bounds.box ) ) {
 
 				this.info.skipped ++;
 				continue;
@@ -388,21 +268,6 @@ export class StereoReflector extends Mesh<BufferGeometry, StereoReflectorMateria
 
 	}
 
-	/** Whether the mirror and its ancestors up to `scene` are visible; undefined when `scene` is not among them. */
-	private shownIn( scene: Scene ): boolean | undefined {
-
-		let visible = true;
-		for ( let object: Object3D | null = this; object !== null; object = object.parent ) {
-
-			visible &&= object.visible;
-			if ( object === scene ) return visible;
-
-		}
-
-		return undefined;
-
-	}
-
 	/** three draws the mirror for this eye at all. */
 	private eyeMaySee( eye: Camera ): boolean {
 
@@ -410,30 +275,13 @@ export class StereoReflector extends Mesh<BufferGeometry, StereoReflectorMateria
 
 	}
 
-	private updatePlane(): void {
-
-		_normal.set( 0, 0, 1 ).applyMatrix3( _normalMatrix.getNormalMatrix( this.matrixWorld ) ).normalize();
-		_point.setFromMatrixPosition( this.matrixWorld );
-		this.plane.setFromNormalAndCoplanarPoint( _normal, _point );
-
-		const geometry = this.geometry;
-		if ( geometry.boundingSphere === null ) geometry.computeBoundingSphere();
-		this.sphere.copy( geometry.boundingSphere as Sphere ).applyMatrix4( this.matrixWorld );
-		if ( geometry.boundingBox === null ) geometry.computeBoundingBox();
-		this.box.copy( geometry.boundingBox as Box3 ).applyMatrix4( this.matrixWorld );
-
-	}
-
 	/** Renders the mirror image for `eye` into `reflection`, and leaves the renderer as it found it. */
 	private renderPass( renderer: WebGLRenderer, scene: Object3D, eye: Camera, reflection: EyeReflection ): void {
 
 		const { camera, target } = reflection;
-		mirrorCamera( eye, this.plane, this.clipBias, reflection.matrices );
+		mirrorCamera( eye, this.bounds.plane, this.clipBias, reflection.matrices );
 		camera.matrixWorld.decompose( camera.position, camera.quaternion, camera.scale );
-		const eyeRange = eye as { near?: number; far?: number };
-		if ( eyeRange.near !== undefined ) camera.near = eyeRange.near;
-		if ( eyeRange.far !== undefined ) camera.far = eyeRange.far; // WebGLBackground reads far
-		camera.layers.mask = ( this.reflectionLayers ?? eye.layers ).mask;
+		takeEyeRange( camera, eye, this.reflectionLayers );
 
 		this.reflections.resize( renderer, eye, reflection );
 

@@ -6,6 +6,7 @@ import {
 	type Camera, type Vector4, type WebGLRenderer,
 } from 'three';
 import type { MirrorCameraMatrices } from '../../core/math/mirrorCamera.js';
+import { posedByMatrices } from '../../core/xr/mirrorPose.js';
 
 /** One eye's reflection: its camera, target and texture matrix. */
 export interface EyeReflection {
@@ -31,22 +32,10 @@ function isOrthographic( camera: Camera ): boolean {
 
 }
 
-/** A camera posed from matrices (render() must not recompute them from position/rotation), and its matrices. */
+/** A camera of `eye`'s kind (perspective when null), posed from matrices, and its matrices. */
 function poseFor( eye: Camera | null, textureMatrix: Matrix4 ): Pick<EyeReflection, 'camera' | 'matrices'> {
 
-	const camera = eye !== null && isOrthographic( eye ) ? new OrthographicCamera() : new PerspectiveCamera();
-	camera.matrixAutoUpdate = false;
-	camera.matrixWorldAutoUpdate = false;
-	return {
-		camera,
-		matrices: {
-			matrixWorld: camera.matrixWorld,
-			matrixWorldInverse: camera.matrixWorldInverse,
-			projectionMatrix: camera.projectionMatrix,
-			projectionMatrixInverse: camera.projectionMatrixInverse,
-			textureMatrix,
-		},
-	};
+	return posedByMatrices( eye !== null && isOrthographic( eye ) ? new OrthographicCamera() : new PerspectiveCamera(), textureMatrix );
 
 }
 

@@ -1,16 +1,17 @@
 import {
-	ArrayCamera, Box3, Color, HalfFloatType, Layers, Matrix3, Matrix4, Mesh, MeshBasicNodeMaterial, PerspectiveCamera,
-	Plane, PlaneGeometry, RenderTarget, Sphere, Vector2, Vector3, Vector4,
-	type BufferGeometry, type Camera, type Object3D, type Scene, type WebGPURenderer,
+	ArrayCamera, Box3, Color, HalfFloatType, Matrix4, Mesh, MeshBasicNodeMaterial, PerspectiveCamera,
+	Plane, PlaneGeometry, RenderTarget, Sphere, Vector2, Vector4,
+	type BufferGeometry, type Camera, type Layers, type Scene, type WebGPURenderer,
 } from 'three/webgpu';
 import { cubeTexture, positionWorld, reflectVector } from 'three/tsl';
-import { assertKnownKeys, describeValue, fail } from '../../core/utils/validation.js';
-import type { ReflectorOptions } from '../../core/xr/reflectorOptions.js';
+import { describeValue, fail } from '../../core/utils/validation.js';
+import { REFLECTOR_OPTION_KEYS, resolveReflectorOptions, type ReflectorEntry, type ReflectorOptions } from '../../core/xr/reflectorOptions.js';
+import { SceneHookJoin } from '../../core/xr/sceneHook.js';
+import { posedByMatrices, takeEyeRange, updateMirrorBounds, type MirrorBounds } from '../../core/xr/mirrorPose.js';
 import { GroupNodes } from '../group/groupNodes.js';
 import type { LocalCubemapGroup } from '../group/LocalCubemapGroup.js';
 import type { LocalCubemap } from '../LocalCubemap.js';
 import { correctDirectionNode } from '../probeNodes.js';
-import type { MirrorCameraMatrices } from '../../core/math/mirrorCamera.js';
 import { onEyeCameras } from './eyeCameras.js';
 import {
 	createStereoReflectionUniforms, reflectionViewIndex, stereoReflectionColor,
@@ -51,40 +52,46 @@ export interface StereoReflectorInfo {
 type MultiviewTarget = RenderTarget & { multiview?: boolean };
 
 const WHERE = 'StereoReflector (WebGPU)';
-const KNOWN_OPTIONS = [ 'color', 'tint', 'blend', 'textureWidth', 'textureHeight', 'resolutionScale', 'clipBias', 'multisample', 'layers', 'probe' ] as const;
-const DEFAULT_TEXTURE_SIZE = 512;
+const ENTRY: ReflectorEntry = { where: WHERE, keys: REFLECTOR_OPTION_KEYS, multisample: 0 /* three's ReflectorNode's */ };
 /** Views of the multiview pass: two eyes. */
 const VIEWS = 2;
 
-const _normalMatrix = new Matrix3();
-const _normal = new Vector3();
-const _point = new Vector3();
 const _size = new Vector2();
 
-function textureSide( name: string, value: unknown ): number {
+/** One eye's mirrored camera, posed from matrices (render() must not recompute them). */
+function eyeCamera() {
 
-	if ( typeof value !== 'number' || ! Number.isFinite( value ) || Math.floor( value ) < 1 ) fail( WHERE, `${name} must be a number of pixels, at least 1, got ${describeValue( value )}` );
-	return Math.floor( value );
+	const camera = new PerspectiveCamera();
+	camera.viewport = new Vector4();
+	return posedByMatrices( camera, new Matrix4() );
 
 }
 
-/** One eye's mirrored camera, posed from matrices (render() must not recompute them). */
-function eyeCamera(): { camera: PerspectiveCamera; matrices: MirrorCameraMatrices } {
+/** What the passes change on the renderer and the scene: saved before them, put back after. */
+interface PassState {
+	target: RenderTarget | null;
+	face: number;
+	level: number;
+	autoClear: boolean;
+	matrixWorldAutoUpdate: boolean;
+	/** Combined mode: the passes clear to alpha 0 without the scene's background. */
+	combined: boolean;
+	background: Scene[ 'background' ];
+	clearColor: Color;
+	clearAlpha: number;
+}
 
-	const camera = new PerspectiveCamera();
-	camera.matrixAutoUpdate = false;
-	camera.matrixWorldAutoUpdate = false;
-	camera.viewport = new Vector4();
-	return {
-		camera,
-		matrices: {
-			matrixWorld: camera.matrixWorld,
-			matrixWorldInverse: camera.matrixWorldInverse,
-			projectionMatrix: camera.projectionMatrix,
-			projectionMatrixInverse: camera.projectionMatrixInverse,
-			textureMatrix: new Matrix4(),
-		},
-	};
+/**
+ * Whether the passes must be multiview: three builds every shader of a frame for multiview when the
+ * frame's output target is multiview (an XR session with OVR_multiview2), the passes' too.
+ */
+function passesAreMultiview( renderer: WebGPURenderer, eyes: readonly Camera[] ): boolean {
+
+	if ( eyes.length > VIEWS ) fail( WHERE, `renders at most ${VIEWS} views, the render has ${eyes.length} cameras` );
+	const output = ( renderer as unknown as { getOutputRenderTarget?: () => MultiviewTarget | null } ).getOutputRenderTarget?.();
+	const multiview = output?.multiview === true;
+	if ( multiview && eyes.length !== VIEWS ) fail( WHERE, `a multiview render needs ${VIEWS} eye cameras, got ${eyes.length}` );
+	return multiview;
 
 }
 
@@ -121,14 +128,15 @@ export class StereoReflector extends Mesh<BufferGeometry, MeshBasicNodeMaterial>
 	private viewIndex: Node = reflectionViewIndex;
 	private currentProbe: LocalCubemap | LocalCubemapGroup | null = null;
 	private staticColor: Node | null = null;
-	private readonly clearColor = new Color();
-	private hookedScene: Scene | null = null;
-	private removeHook: ( () => void ) | null = null;
-	private readonly plane = new Plane();
-	private readonly sphere = new Sphere();
-	private readonly box = new Box3();
+	private readonly sceneHook: SceneHookJoin;
+	/** The mirror's plane and bounds, updated before each frame's passes. */
+	private readonly bounds: MirrorBounds = { plane: new Plane(), sphere: new Sphere(), box: new Box3() };
+	/** Per eye of the render: whether it sees the mirror's front. */
+	private readonly seen: boolean[] = [];
+	private readonly saved: PassState = {
+		target: null, face: 0, level: 0, autoClear: true, matrixWorldAutoUpdate: true, combined: false, background: null, clearColor: new Color(), clearAlpha: 1,
+	};
 	private readonly prepare = ( renderer: WebGPURenderer, scene: Scene, eyes: readonly Camera[] ) => this.renderEyes( renderer, scene, eyes );
-	private readonly followScene = () => this.joinSceneHook();
 	/** Combined mode must not sample freed cubemaps: a disposed probe or group turns it off, with a warning (as the WebGL entry's). */
 	private readonly onProbeDispose = () => {
 
@@ -140,46 +148,20 @@ export class StereoReflector extends Mesh<BufferGeometry, MeshBasicNodeMaterial>
 
 	constructor( geometry?: BufferGeometry, options: StereoReflectorOptions = {} ) {
 
-		if ( geometry !== undefined && ( ! geometry || ( geometry as BufferGeometry ).isBufferGeometry !== true ) ) fail( WHERE, `geometry must be a THREE.BufferGeometry, got ${describeValue( geometry )}` );
-		if ( options === null || typeof options !== 'object' ) fail( WHERE, `options must be an object, got ${describeValue( options )}` );
-		assertKnownKeys( WHERE, 'options', options, KNOWN_OPTIONS );
-
-		const { textureWidth, textureHeight, resolutionScale, tint, blend } = options;
-		let fixedSize: Vector2 | null = null;
-		let scale = 1;
-		if ( resolutionScale !== undefined ) {
-
-			if ( textureWidth !== undefined || textureHeight !== undefined ) fail( WHERE, 'give resolutionScale or textureWidth/textureHeight, not both' );
-			if ( typeof resolutionScale !== 'number' || ! ( resolutionScale > 0 ) || ! Number.isFinite( resolutionScale ) ) fail( WHERE, `resolutionScale must be a positive number, got ${describeValue( resolutionScale )}` );
-			scale = resolutionScale;
-
-		} else {
-
-			fixedSize = new Vector2( textureSide( 'textureWidth', textureWidth ?? DEFAULT_TEXTURE_SIZE ), textureSide( 'textureHeight', textureHeight ?? DEFAULT_TEXTURE_SIZE ) );
-
-		}
-
-		const samples = options.multisample ?? 0;
-		if ( typeof samples !== 'number' || ! Number.isInteger( samples ) || samples < 0 ) fail( WHERE, `multisample must be a non-negative integer, got ${describeValue( samples )}` );
-		if ( blend !== undefined && blend !== 'overlay' && blend !== 'multiply' ) fail( WHERE, `blend must be 'overlay' or 'multiply', got ${describeValue( blend )}` );
-		if ( tint !== undefined && options.color !== undefined ) fail( WHERE, 'give color (blended by overlay, as three\'s Reflector) or tint (multiplied), not both' );
-		if ( tint !== undefined && blend === 'overlay' ) fail( WHERE, 'tint multiplies the reflection; with blend \'overlay\' give color instead' );
-		const clipBias = options.clipBias ?? 0;
-		if ( typeof clipBias !== 'number' || ! Number.isFinite( clipBias ) ) fail( WHERE, `clipBias must be a finite number, got ${describeValue( options.clipBias )}` );
-		if ( options.layers !== undefined && ( ! options.layers || ( options.layers as Layers ).mask === undefined ) ) fail( WHERE, `layers must be a THREE.Layers, got ${describeValue( options.layers )}` );
+		const resolved = resolveReflectorOptions( ENTRY, geometry, options );
 
 		super( geometry ?? new PlaneGeometry( 1, 1 ), new MeshBasicNodeMaterial() );
 		( this as { type: string } ).type = 'StereoReflector';
 		this.ownsGeometry = geometry === undefined;
-		this.fixedSize = fixedSize;
-		this.resolutionScale = scale;
-		this.samples = samples;
-		this.clipBias = clipBias;
-		this.reflectionLayers = options.layers ?? null;
-		this.blend = tint !== undefined ? 'multiply' : blend ?? 'overlay';
+		this.fixedSize = resolved.fixedSize;
+		this.resolutionScale = resolved.resolutionScale;
+		this.samples = resolved.samples;
+		this.clipBias = resolved.clipBias;
+		this.reflectionLayers = resolved.layers;
+		this.blend = resolved.blend ?? 'overlay';
 
 		// Until the first pass, a one-pixel two-layer target stands in: the material always has its texture.
-		this.uniforms = createStereoReflectionUniforms( this.ensureTarget( 1, 1, false ).texture, new Color( tint ?? options.color ?? 0x7f7f7f ) );
+		this.uniforms = createStereoReflectionUniforms( this.ensureTarget( 1, 1, false ).texture, new Color( resolved.color ?? 0x7f7f7f ) );
 		this.probe = options.probe ?? null;
 
 		this.arrayCamera.cameras = this.eyes.map( ( eye ) => eye.camera );
@@ -187,8 +169,7 @@ export class StereoReflector extends Mesh<BufferGeometry, MeshBasicNodeMaterial>
 		this.arrayCamera.matrixAutoUpdate = false;
 		this.arrayCamera.matrixWorldAutoUpdate = false;
 
-		this.addEventListener( 'added', this.followScene );
-		this.addEventListener( 'removed', this.followScene );
+		this.sceneHook = new SceneHookJoin( this, ( scene ) => onEyeCameras( scene, this.prepare ) );
 
 	}
 
@@ -259,7 +240,7 @@ export class StereoReflector extends Mesh<BufferGeometry, MeshBasicNodeMaterial>
 	/** Frees the reflection target, the material, the default geometry, and leaves the scene's hook. */
 	dispose(): void {
 
-		this.leaveHook();
+		this.sceneHook.release();
 		this.currentProbe?.removeEventListener( 'dispose', this.onProbeDispose );
 		this.currentProbe = null;
 		this.target?.dispose();
@@ -273,34 +254,6 @@ export class StereoReflector extends Mesh<BufferGeometry, MeshBasicNodeMaterial>
 
 		this.material.colorNode = stereoReflectionColor( this.uniforms, this.blend, this.viewIndex, this.staticColor );
 		this.material.needsUpdate = true;
-
-	}
-
-	private joinSceneHook(): void {
-
-		let root: Object3D = this;
-		while ( root.parent !== null ) root = root.parent;
-		if ( ( root as Scene ).isScene !== true ) {
-
-			this.leaveHook();
-			// The tree joins a scene later: follow its top.
-			if ( root !== this ) root.addEventListener( 'added', this.followScene );
-			return;
-
-		}
-
-		if ( root === this.hookedScene ) return;
-		this.leaveHook();
-		this.hookedScene = root as Scene;
-		this.removeHook = onEyeCameras( root as Scene, this.prepare );
-
-	}
-
-	private leaveHook(): void {
-
-		this.removeHook?.();
-		this.removeHook = null;
-		this.hookedScene = null;
 
 	}
 
@@ -335,97 +288,127 @@ export class StereoReflector extends Mesh<BufferGeometry, MeshBasicNodeMaterial>
 		const info = this.info;
 		info.passes = info.views = info.skipped = 0;
 		info.multiview = false;
+		if ( ! this.sceneHook.shownIn( scene ) ) return;
 
-		if ( ! this.shownIn( scene ) ) return;
-		if ( eyes.length > VIEWS ) fail( WHERE, `renders at most ${VIEWS} views, the render has ${eyes.length} cameras` );
+		const multiview = passesAreMultiview( renderer, eyes );
+		updateMirrorBounds( this.geometry, this.matrixWorld, this.bounds );
+		if ( ! this.findSeeingEyes( renderer.coordinateSystem, eyes ) ) return;
 
-		this.updatePlane();
-
-		// three builds every shader of a frame for multiview when the frame's output target is
-		// multiview (an XR session with OVR_multiview2): the passes must be multiview then too.
-		const multiview = ( ( renderer as unknown as { getOutputRenderTarget?: () => MultiviewTarget | null } ).getOutputRenderTarget?.() )?.multiview === true;
-		if ( multiview && eyes.length !== VIEWS ) fail( WHERE, `a multiview render needs ${VIEWS} eye cameras, got ${eyes.length}` );
-
-		const clip = renderer.coordinateSystem;
-		const seen: boolean[] = [];
-		for ( let i = 0; i < eyes.length; i ++ ) {
-
-			seen[ i ] = this.layers.test( eyes[ i ].layers ) && eyeSeesMirrorIn( clip, eyes[ i ], this.plane, this.sphere, this.box );
-			if ( ! seen[ i ] ) info.skipped ++;
-
-		}
-
-		if ( info.skipped === eyes.length ) return;
-
-		this.textureSize( renderer, eyes[ 0 ], _size );
-		const target = this.ensureTarget( _size.x, _size.y, multiview );
-
-		for ( let i = 0; i < eyes.length; i ++ ) this.poseEye( eyes[ i ], i, clip, _size );
-
-		const previousTarget = renderer.getRenderTarget();
-		const previousFace = renderer.getActiveCubeFace();
-		const previousLevel = renderer.getActiveMipmapLevel();
-		const previousAutoClear = renderer.autoClear;
-		const matrixAutoUpdate = scene.matrixWorldAutoUpdate;
-		scene.matrixWorldAutoUpdate = false; // the frame's render() has just updated every matrix
-		this.visible = false; // not in its own reflection
-		renderer.autoClear = true;
-		const combined = this.currentProbe !== null;
-		const background = scene.background;
-		const clearAlpha = renderer.getClearAlpha();
-		renderer.getClearColor( this.clearColor );
-
+		const target = this.poseEyes( renderer, eyes, multiview );
+		this.beginPasses( renderer, scene );
 		try {
 
-			if ( combined ) {
-
-				// Only the dynamic layer, over alpha 0: where it stays 0 the probe shows through.
-				scene.background = null;
-				renderer.setClearColor( 0x000000, 0 );
-
-			}
-
-			if ( multiview ) {
-
-				// Both eyes in one pass: every draw writes both layers, gl_ViewID_OVR picks the eye's matrices.
-				this.arrayCamera.matrixWorld.copy( this.eyes[ 0 ].camera.matrixWorld );
-				this.arrayCamera.matrixWorldInverse.copy( this.eyes[ 0 ].camera.matrixWorldInverse );
-				this.arrayCamera.projectionMatrix.copy( this.eyes[ 0 ].camera.projectionMatrix );
-				this.arrayCamera.projectionMatrixInverse.copy( this.eyes[ 0 ].camera.projectionMatrixInverse );
-				this.arrayCamera.layers.mask = this.eyes[ 0 ].camera.layers.mask | this.eyes[ 1 ].camera.layers.mask;
-				renderer.setRenderTarget( target );
-				renderer.render( scene, this.arrayCamera );
-				info.passes = 1;
-				info.views = VIEWS;
-				info.multiview = true;
-
-			} else {
-
-				for ( let i = 0; i < eyes.length; i ++ ) {
-
-					if ( ! seen[ i ] ) continue;
-					renderer.setRenderTarget( target, i ); // layer i of the array texture
-					renderer.render( scene, this.eyes[ i ].camera );
-					info.passes ++;
-					info.views ++;
-
-				}
-
-			}
+			if ( multiview ) this.renderMultiview( renderer, scene, target );
+			else this.renderEachEye( renderer, scene, target, eyes.length );
 
 		} finally {
 
-			if ( combined ) {
+			this.endPasses( renderer, scene );
 
-				scene.background = background;
-				renderer.setClearColor( this.clearColor, clearAlpha );
+		}
 
-			}
+	}
 
-			renderer.setRenderTarget( previousTarget, previousFace, previousLevel );
-			renderer.autoClear = previousAutoClear;
-			scene.matrixWorldAutoUpdate = matrixAutoUpdate;
-			this.visible = true;
+	/** Which eyes see the mirror's front (`seen`; the others count as skipped); false when none does. */
+	private findSeeingEyes( clip: WebGPURenderer[ 'coordinateSystem' ], eyes: readonly Camera[] ): boolean {
+
+		const { plane, sphere, box } = this.bounds;
+		this.seen.length = eyes.length;
+		for ( let i = 0; i < eyes.length; i ++ ) {
+
+			this.seen[ i ] = this.layers.test( eyes[ i ].layers ) && eyeSeesMirrorIn( clip, eyes[ i ], plane, sphere, box );
+			if ( ! this.seen[ i ] ) this.info.skipped ++;
+
+		}
+
+		return this.info.skipped < eyes.length;
+
+	}
+
+	/** Sizes the target for the eyes (from the first) and poses each eye's mirrored camera. */
+	private poseEyes( renderer: WebGPURenderer, eyes: readonly Camera[], multiview: boolean ): RenderTarget {
+
+		this.textureSize( renderer, eyes[ 0 ], _size );
+		const target = this.ensureTarget( _size.x, _size.y, multiview );
+		for ( let i = 0; i < eyes.length; i ++ ) this.poseEye( eyes[ i ], i, renderer.coordinateSystem, _size );
+		return target;
+
+	}
+
+	/** Saves what the passes change, and sets it for them. */
+	private beginPasses( renderer: WebGPURenderer, scene: Scene ): void {
+
+		const saved = this.saved;
+		saved.target = renderer.getRenderTarget();
+		saved.face = renderer.getActiveCubeFace();
+		saved.level = renderer.getActiveMipmapLevel();
+		saved.autoClear = renderer.autoClear;
+		saved.matrixWorldAutoUpdate = scene.matrixWorldAutoUpdate;
+		saved.combined = this.currentProbe !== null;
+		saved.background = scene.background;
+		saved.clearAlpha = renderer.getClearAlpha();
+		renderer.getClearColor( saved.clearColor );
+
+		scene.matrixWorldAutoUpdate = false; // the frame's render() has just updated every matrix
+		this.visible = false; // not in its own reflection
+		renderer.autoClear = true;
+		if ( saved.combined ) {
+
+			// Only the dynamic layer, over alpha 0: where it stays 0 the probe shows through.
+			scene.background = null;
+			renderer.setClearColor( 0x000000, 0 );
+
+		}
+
+	}
+
+	/** Puts back what beginPasses changed. */
+	private endPasses( renderer: WebGPURenderer, scene: Scene ): void {
+
+		const saved = this.saved;
+		if ( saved.combined ) {
+
+			scene.background = saved.background;
+			renderer.setClearColor( saved.clearColor, saved.clearAlpha );
+
+		}
+
+		renderer.setRenderTarget( saved.target, saved.face, saved.level );
+		renderer.autoClear = saved.autoClear;
+		scene.matrixWorldAutoUpdate = saved.matrixWorldAutoUpdate;
+		this.visible = true;
+		saved.target = saved.background = null; // hold no target or texture of the frame past it
+
+	}
+
+	/** Both eyes in one pass: every draw writes both layers, gl_ViewID_OVR picks the eye's matrices. */
+	private renderMultiview( renderer: WebGPURenderer, scene: Scene, target: RenderTarget ): void {
+
+		const array = this.arrayCamera;
+		const left = this.eyes[ 0 ].camera;
+		array.matrixWorld.copy( left.matrixWorld );
+		array.matrixWorldInverse.copy( left.matrixWorldInverse );
+		array.projectionMatrix.copy( left.projectionMatrix );
+		array.projectionMatrixInverse.copy( left.projectionMatrixInverse );
+		array.layers.mask = left.layers.mask | this.eyes[ 1 ].camera.layers.mask;
+		renderer.setRenderTarget( target );
+		renderer.render( scene, array );
+		this.info.passes = 1;
+		this.info.views = VIEWS;
+		this.info.multiview = true;
+
+	}
+
+	/** One pass per eye that sees the mirror, each into its layer of the array texture. */
+	private renderEachEye( renderer: WebGPURenderer, scene: Scene, target: RenderTarget, count: number ): void {
+
+		for ( let i = 0; i < count; i ++ ) {
+
+			if ( ! this.seen[ i ] ) continue;
+			renderer.setRenderTarget( target, i );
+			renderer.render( scene, this.eyes[ i ].camera );
+			this.info.passes ++;
+			this.info.views ++;
 
 		}
 
@@ -435,13 +418,10 @@ export class StereoReflector extends Mesh<BufferGeometry, MeshBasicNodeMaterial>
 	private poseEye( eye: Camera, index: number, clip: WebGPURenderer[ 'coordinateSystem' ], size: Vector2 ): void {
 
 		const { camera, matrices } = this.eyes[ index ];
-		mirrorCameraIn( clip, eye, this.plane, this.clipBias, matrices );
+		mirrorCameraIn( clip, eye, this.bounds.plane, this.clipBias, matrices );
 
 		camera.coordinateSystem = eye.coordinateSystem;
-		const range = eye as { near?: number; far?: number };
-		if ( range.near !== undefined ) camera.near = range.near;
-		if ( range.far !== undefined ) camera.far = range.far;
-		camera.layers.mask = ( this.reflectionLayers ?? eye.layers ).mask;
+		takeEyeRange( camera, eye, this.reflectionLayers );
 		( camera.viewport as Vector4 ).set( 0, 0, size.x, size.y );
 		// World position → texture coordinates; the node reads it at the fragment's world position.
 		this.uniforms.matrices[ index ].copy( matrices.textureMatrix );
@@ -456,34 +436,6 @@ export class StereoReflector extends Mesh<BufferGeometry, MeshBasicNodeMaterial>
 		if ( viewport !== undefined && viewport.z > 0 && viewport.w > 0 ) out.set( viewport.z, viewport.w );
 		else renderer.getDrawingBufferSize( out );
 		return out.set( Math.max( 1, Math.round( out.x * this.resolutionScale ) ), Math.max( 1, Math.round( out.y * this.resolutionScale ) ) );
-
-	}
-
-	private shownIn( scene: Scene ): boolean {
-
-		let visible = true;
-		for ( let object: Object3D | null = this; object !== null; object = object.parent ) {
-
-			visible &&= object.visible;
-			if ( object === scene ) return visible;
-
-		}
-
-		return false;
-
-	}
-
-	private updatePlane(): void {
-
-		_normal.set( 0, 0, 1 ).applyMatrix3( _normalMatrix.getNormalMatrix( this.matrixWorld ) ).normalize();
-		_point.setFromMatrixPosition( this.matrixWorld );
-		this.plane.setFromNormalAndCoplanarPoint( _normal, _point );
-
-		const geometry = this.geometry;
-		if ( geometry.boundingSphere === null ) geometry.computeBoundingSphere();
-		this.sphere.copy( geometry.boundingSphere as Sphere ).applyMatrix4( this.matrixWorld );
-		if ( geometry.boundingBox === null ) geometry.computeBoundingBox();
-		this.box.copy( geometry.boundingBox as Box3 ).applyMatrix4( this.matrixWorld );
 
 	}
 
