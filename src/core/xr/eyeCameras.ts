@@ -117,7 +117,11 @@ function install( scene: Scene ): Hook {
  */
 export function onEyeCameras<R extends EyeRenderer>( scene: Scene, callback: EyeCamerasCallback<R> ): () => void {
 
-	if ( ! scene || ( scene as Scene ).isScene !== true ) fail( 'onEyeCameras', `needs a THREE.Scene (only a Scene's render calls onBeforeRender), got ${describeValue( scene )}` );
+	if ( ! scene || ( scene as Scene ).isScene !== true ) {
+
+		fail( 'onEyeCameras', `needs a THREE.Scene (only a Scene's render calls onBeforeRender), got ${describeValue( scene )}` );
+
+	}
 	if ( typeof callback !== 'function' ) fail( 'onEyeCameras', `callback must be a function, got ${describeValue( callback )}` );
 
 	const hook = hooks.get( scene ) ?? install( scene );

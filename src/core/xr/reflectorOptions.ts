@@ -15,7 +15,10 @@ export interface ReflectorOptions {
 	tint?: ColorRepresentation;
 	/** How `color` combines with the reflection: `overlay` (default, three's) or `multiply`. */
 	blend?: StereoReflectorBlend;
-	/** A fixed texture size per eye, in pixels (fractional sizes are floored, as WebGL does with three's). Default 512 (three's), unless `resolutionScale`. */
+	/**
+	 * A fixed texture size per eye, in pixels (fractional sizes are floored, as WebGL does with
+	 * three's). Default 512 (three's), unless `resolutionScale`.
+	 */
 	textureWidth?: number;
 	textureHeight?: number;
 	/** Texture size as a share of each eye's viewport instead of a fixed size. */
@@ -30,7 +33,9 @@ export interface ReflectorOptions {
 }
 
 /** The options every entry's StereoReflector takes; each adds its own (WebGL: `samples`, `shader`). */
-export const REFLECTOR_OPTION_KEYS = [ 'color', 'tint', 'blend', 'textureWidth', 'textureHeight', 'resolutionScale', 'clipBias', 'multisample', 'layers', 'probe' ] as const;
+export const REFLECTOR_OPTION_KEYS = [
+	'color', 'tint', 'blend', 'textureWidth', 'textureHeight', 'resolutionScale', 'clipBias', 'multisample', 'layers', 'probe',
+] as const;
 
 /** three's Reflector's texture size per side when none is given. */
 const DEFAULT_TEXTURE_SIZE = 512;
@@ -81,7 +86,12 @@ export function resolveReflectorOptions( entry: ReflectorEntry, geometry: unknow
 
 	const read = options as OptionsRead;
 	const clipBias = read.clipBias ?? 0;
-	if ( typeof clipBias !== 'number' || ! Number.isFinite( clipBias ) ) fail( where, `clipBias must be a finite number, got ${describeValue( read.clipBias )}` );
+	if ( typeof clipBias !== 'number' || ! Number.isFinite( clipBias ) ) {
+
+		fail( where, `clipBias must be a finite number, got ${describeValue( read.clipBias )}` );
+
+	}
+
 	if ( read.layers !== undefined && ( ! read.layers || ( read.layers as Layers ).mask === undefined ) ) {
 
 		fail( where, `layers must be a THREE.Layers, got ${describeValue( read.layers )}` );
@@ -116,7 +126,8 @@ function textureSize( where: string, options: OptionsRead ): Pick<ResolvedReflec
 	const { textureWidth, textureHeight, resolutionScale } = options;
 	if ( resolutionScale !== undefined ) {
 
-		if ( textureWidth !== undefined || textureHeight !== undefined ) fail( where, 'give resolutionScale or textureWidth/textureHeight, not both' );
+		const fixed = textureWidth !== undefined || textureHeight !== undefined;
+		if ( fixed ) fail( where, 'give resolutionScale or textureWidth/textureHeight, not both' );
 		if ( typeof resolutionScale !== 'number' || ! ( resolutionScale > 0 ) || ! Number.isFinite( resolutionScale ) ) {
 
 			fail( where, `resolutionScale must be a positive number, got ${describeValue( resolutionScale )}` );
@@ -129,7 +140,8 @@ function textureSize( where: string, options: OptionsRead ): Pick<ResolvedReflec
 
 	// As three's Reflector: a side not given is 512.
 	const width = textureSide( where, 'textureWidth', textureWidth ?? DEFAULT_TEXTURE_SIZE );
-	return { fixedSize: new Vector2( width, textureSide( where, 'textureHeight', textureHeight ?? DEFAULT_TEXTURE_SIZE ) ), resolutionScale: 1 };
+	const height = textureSide( where, 'textureHeight', textureHeight ?? DEFAULT_TEXTURE_SIZE );
+	return { fixedSize: new Vector2( width, height ), resolutionScale: 1 };
 
 }
 
@@ -157,7 +169,12 @@ function multisample( where: string, options: OptionsRead, fallback: number ): n
 function colorAndBlend( where: string, options: OptionsRead ): Pick<ResolvedReflectorOptions, 'color' | 'blend'> {
 
 	const { color, tint, blend } = options;
-	if ( blend !== undefined && ! BLENDS.includes( blend ) ) fail( where, `blend must be 'overlay' or 'multiply', got ${describeValue( blend )}` );
+	if ( blend !== undefined && ! BLENDS.includes( blend ) ) {
+
+		fail( where, `blend must be 'overlay' or 'multiply', got ${describeValue( blend )}` );
+
+	}
+
 	if ( tint === undefined ) return { color, blend };
 	if ( color !== undefined ) fail( where, 'give color (blended by overlay, as three\'s Reflector) or tint (multiplied), not both' );
 	if ( blend === 'overlay' ) fail( where, 'tint multiplies the reflection; with blend \'overlay\' give color instead' );

@@ -1,7 +1,8 @@
 // Which scene's per-eye hook a mirror is in: the scene at the top of its tree. Followed by events
 // (the mirror's own `added` and `removed`, and the `added` of the top of its tree while that is no
-// scene) rather than by a walk to the root every frame; a tree above the mirror that moves to
-// another scene sends the mirror no event, so the old scene's next render finds it gone and follows.
+// scene) rather than by a walk to the root every frame. A tree above the mirror that moves to
+// another scene sends the mirror no event: the new scene's first draw of the mirror, or the old
+// scene's next render (which finds it gone), moves it over.
 import type { Object3D, Scene } from 'three';
 
 /** Joins a scene's hook for the object; returns what leaves it (onEyeCameras with the object's callback). */
@@ -53,6 +54,16 @@ export class SceneHookJoin {
 		this.leaveScene?.();
 		this.hookedScene = scene;
 		this.leaveScene = this.join( scene );
+
+	}
+
+	/**
+	 * From the object's onBeforeRender: drawn in a scene whose hook it is not in (its tree moved there,
+	 * which sends the object no event), it joins that scene's hook for the next frames.
+	 */
+	drawnIn( scene: Object3D ): void {
+
+		if ( ( scene as Scene ).isScene === true && scene !== this.hookedScene ) this.hookOnto( scene as Scene );
 
 	}
 

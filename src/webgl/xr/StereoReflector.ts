@@ -12,8 +12,11 @@ import { getEyeCamerasGeneration, getEyeIndex } from '../../core/xr/eyeCameras.j
 import { onEyeCameras } from './eyeCameras.js';
 import { EyeReflections, type EyeReflection } from './eyeReflections.js';
 import { StereoReflectorMaterial, type ReflectorShader } from './StereoReflectorMaterial.js';
-import { REFLECTOR_OPTION_KEYS, resolveReflectorOptions, type ReflectorEntry, type ReflectorOptions } from '../../core/xr/reflectorOptions.js';
+import {
+	REFLECTOR_OPTION_KEYS, resolveReflectorOptions, type ReflectorEntry, type ReflectorOptions,
+} from '../../core/xr/reflectorOptions.js';
 import { SceneHookJoin } from '../../core/xr/sceneHook.js';
+import { ReflectorProbe } from '../../core/xr/reflectorProbe.js';
 import { takeEyeRange, updateMirrorBounds, type MirrorBounds } from '../../core/xr/mirrorPose.js';
 
 /**
@@ -48,7 +51,8 @@ export interface StereoReflectorInfo {
 }
 
 const WHERE = 'StereoReflector';
-const ENTRY: ReflectorEntry = { where: WHERE, keys: [ ...REFLECTOR_OPTION_KEYS, 'samples', 'shader' ], multisample: 4 /* three's Reflector's */ };
+/** MSAA samples as three's Reflector's. */
+const ENTRY: ReflectorEntry = { where: WHERE, keys: [ ...REFLECTOR_OPTION_KEYS, 'samples', 'shader' ], multisample: 4 };
 
 /**
  * A planar mirror (ice, water, a mirror on a wall) that reflects per eye in WebXR, and takes three's
@@ -76,29 +80,37 @@ export class StereoReflector extends Mesh<BufferGeometry, StereoReflectorMateria
 	/** The scene render `info` describes. */
 	private infoGeneration = - 1;
 	private readonly sceneHook: SceneHookJoin;
-	private currentProbe: LocalCubemap | LocalCubemapGroup | null = null;
+	/** Combined mode's probe or group: a disposed one turns combined mode off, with a warning. */
+	private readonly followedProbe = new ReflectorProbe<LocalCubemap | LocalCubemapGroup>(
+		WHERE, ( probe ) => ( probe as LocalCubemapGroup ).isLocalCubemapGroup === true, () => {
+
+			this.probe = null;
+
+		},
+	);
 	private readonly savedState = createRendererState();
 	/** The mirror's plane and bounds, updated before each frame's passes. */
 	private readonly bounds: MirrorBounds = { plane: new Plane(), sphere: new Sphere(), box: new Box3() };
 	private readonly prepare = ( renderer: WebGLRenderer, scene: Scene, eyes: readonly Camera[] ) => this.renderEyes( renderer, scene, eyes );
-	/** Combined mode must not sample freed cubemaps: a disposed probe or group turns it off, with a warning. */
-	private readonly onProbeDispose = () => {
-
-		const probe = this.currentProbe!;
-		console.warn( `three-local-cubemap: ${WHERE}: its ${( probe as LocalCubemapGroup ).isLocalCubemapGroup === true ? 'group' : 'probe'} was disposed while the mirror used it; combined mode is off (probe = null), the mirror reflects the planar pass alone` );
-		this.probe = null;
-
-	};
-
 	constructor( geometry?: BufferGeometry, options: StereoReflectorOptions = {} ) {
 
 		const resolved = resolveReflectorOptions( ENTRY, geometry, options );
 		const { fixedSize, resolutionScale, samples, color, blend } = resolved;
 		const { shader } = options;
-		if ( shader !== undefined && blend !== undefined ) fail( WHERE, 'with a shader of your own, give color and blend it in the shader: tint and blend need the built-in one' );
-		if ( shader !== undefined && options.probe ) fail( WHERE, 'combined mode (probe) needs the built-in shader: leave out shader, or sample the probe in your own' );
+		if ( shader !== undefined && blend !== undefined ) {
 
-		super( geometry ?? new PlaneGeometry( 1, 1 ), new StereoReflectorMaterial( { color, blend, shader: shader as ReflectorShader | undefined } ) );
+			fail( WHERE, 'with a shader of your own, give color and blend it in the shader: tint and blend need the built-in one' );
+
+		}
+
+		if ( shader !== undefined && options.probe ) {
+
+			fail( WHERE, 'combined mode (probe) needs the built-in shader: leave out shader, or sample the probe in your own' );
+
+		}
+
+		const material = new StereoReflectorMaterial( { color, blend, shader: shader as ReflectorShader | undefined } );
+		super( geometry ?? new PlaneGeometry( 1, 1 ), material );
 		( this as { type: string } ).type = 'StereoReflector';
 		this.ownsGeometry = geometry === undefined;
 		this.reflections = new EyeReflections( { fixed: fixedSize, scale: resolutionScale, samples } );
@@ -126,22 +138,22 @@ export class StereoReflector extends Mesh<BufferGeometry, StereoReflectorMateria
 	/** Combined mode's probe or group, or null for a plain mirror. Setting it recompiles once. */
 	get probe(): LocalCubemap | LocalCubemapGroup | null {
 
-		return this.currentProbe;
+		return this.followedProbe.current;
 
 	}
 
 	set probe( probe: LocalCubemap | LocalCubemapGroup | null ) {
 
-		if ( probe !== null && ( ! probe || ( ( probe as LocalCubemap ).isLocalCubemap !== true && ( probe as LocalCubemapGroup ).isLocalCubemapGroup !== true ) ) ) {
+		const kind = probe as { isLocalCubemap?: boolean; isLocalCubemapGroup?: boolean } | null;
+		const known = !! kind && ( kind.isLocalCubemap === true || kind.isLocalCubemapGroup === true );
+		if ( probe !== null && ! known ) {
 
 			fail( WHERE, `probe must be a LocalCubemap, a LocalCubemapGroup or null, got ${describeValue( probe )}` );
 
 		}
 
 		this.material.setProbe( probe );
-		this.currentProbe?.removeEventListener( 'dispose', this.onProbeDispose );
-		this.currentProbe = probe;
-		probe?.addEventListener( 'dispose', this.onProbeDispose );
+		this.followedProbe.follow( probe );
 
 	}
 
@@ -183,7 +195,7 @@ export class StereoReflector extends Mesh<BufferGeometry, StereoReflectorMateria
 			// No pass was made for this camera before the draw (another mirror's pass, a render of a
 			// non-Scene root, a scene the mirror moved into as part of a group): make one now, the way
 			// three's Reflector does, and join that scene's hook for the next frames.
-			if ( ( scene as Scene ).isScene === true && scene !== this.sceneHook.scene ) this.sceneHook.hookOnto( scene as Scene );
+			this.sceneHook.drawnIn( scene );
 			reflection = this.reflections.fallback( camera );
 			updateMirrorBounds( this.geometry, this.matrixWorld, this.bounds );
 			if ( this.eyeMaySee( camera ) && eyeSeesMirror( camera, this.bounds.plane, this.bounds.sphere, this.bounds.box ) ) {
@@ -208,7 +220,7 @@ export class StereoReflector extends Mesh<BufferGeometry, StereoReflectorMateria
 
 		}
 
-		if ( this.currentProbe ) material.updateProbe( renderer, this.currentProbe, this.bounds.plane.normal, scene );
+		if ( this.followedProbe.current ) material.updateProbe( renderer, this.followedProbe.current, this.bounds.plane.normal, scene );
 
 		// Same material in both eyes: make three upload the uniforms for each eye's draw.
 		material.uniformsNeedUpdate = true;
@@ -219,8 +231,7 @@ export class StereoReflector extends Mesh<BufferGeometry, StereoReflectorMateria
 	dispose(): void {
 
 		this.sceneHook.release();
-		this.currentProbe?.removeEventListener( 'dispose', this.onProbeDispose );
-		this.currentProbe = null;
+		this.followedProbe.follow( null );
 		this.reflections.dispose();
 		this.material.dispose();
 		if ( this.ownsGeometry ) this.geometry.dispose();
@@ -286,7 +297,7 @@ export class StereoReflector extends Mesh<BufferGeometry, StereoReflectorMateria
 		this.reflections.resize( renderer, eye, reflection );
 
 		const state = saveRendererState( renderer, this.savedState );
-		const combined = this.currentProbe !== null;
+		const combined = this.followedProbe.current !== null;
 		const sceneWithBackground = scene as Partial<Scene>;
 		const background = sceneWithBackground.background;
 

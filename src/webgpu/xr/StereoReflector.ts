@@ -1,12 +1,15 @@
 import {
 	ArrayCamera, Box3, Color, HalfFloatType, Matrix4, Mesh, MeshBasicNodeMaterial, PerspectiveCamera,
 	Plane, PlaneGeometry, RenderTarget, Sphere, Vector2, Vector4,
-	type BufferGeometry, type Camera, type Layers, type Scene, type WebGPURenderer,
+	type BufferGeometry, type Camera, type Layers, type Object3D, type Scene, type WebGPURenderer,
 } from 'three/webgpu';
 import { cubeTexture, positionWorld, reflectVector } from 'three/tsl';
 import { describeValue, fail } from '../../core/utils/validation.js';
-import { REFLECTOR_OPTION_KEYS, resolveReflectorOptions, type ReflectorEntry, type ReflectorOptions } from '../../core/xr/reflectorOptions.js';
+import {
+	REFLECTOR_OPTION_KEYS, resolveReflectorOptions, type ReflectorEntry, type ReflectorOptions,
+} from '../../core/xr/reflectorOptions.js';
 import { SceneHookJoin } from '../../core/xr/sceneHook.js';
+import { ReflectorProbe } from '../../core/xr/reflectorProbe.js';
 import { posedByMatrices, takeEyeRange, updateMirrorBounds, type MirrorBounds } from '../../core/xr/mirrorPose.js';
 import { GroupNodes } from '../group/groupNodes.js';
 import type { LocalCubemapGroup } from '../group/LocalCubemapGroup.js';
@@ -26,7 +29,10 @@ import { eyeSeesMirrorIn, mirrorCameraIn } from './mirrorCameraClip.js';
  * entry's probes and groups.
  */
 export type StereoReflectorOptions = ReflectorOptions & {
-	/** MSAA samples of the reflection texture. Default 0 (three's ReflectorNode); multiview MSAA needs the browser's multisampled multiview. */
+	/**
+	 * MSAA samples of the reflection texture. Default 0 (three's ReflectorNode); multiview MSAA needs
+	 * the browser's multisampled multiview.
+	 */
 	multisample?: number;
 	/**
 	 * Combined mode: static surroundings from this probe's parallax-corrected cubemap (or a group's
@@ -126,7 +132,14 @@ export class StereoReflector extends Mesh<BufferGeometry, MeshBasicNodeMaterial>
 	private readonly arrayCamera = new ArrayCamera();
 	private target: RenderTarget | null = null;
 	private viewIndex: Node = reflectionViewIndex;
-	private currentProbe: LocalCubemap | LocalCubemapGroup | null = null;
+	/** Combined mode's probe or group: a disposed one turns combined mode off, with a warning. */
+	private readonly followedProbe = new ReflectorProbe<LocalCubemap | LocalCubemapGroup>(
+		WHERE, ( probe ) => ( probe as LocalCubemapGroup ).isNodeLocalCubemapGroup === true, () => {
+
+			this.probe = null;
+
+		},
+	);
 	private staticColor: Node | null = null;
 	private readonly sceneHook: SceneHookJoin;
 	/** The mirror's plane and bounds, updated before each frame's passes. */
@@ -134,18 +147,10 @@ export class StereoReflector extends Mesh<BufferGeometry, MeshBasicNodeMaterial>
 	/** Per eye of the render: whether it sees the mirror's front. */
 	private readonly seen: boolean[] = [];
 	private readonly saved: PassState = {
-		target: null, face: 0, level: 0, autoClear: true, matrixWorldAutoUpdate: true, combined: false, background: null, clearColor: new Color(), clearAlpha: 1,
+		target: null, face: 0, level: 0, autoClear: true, matrixWorldAutoUpdate: true,
+		combined: false, background: null, clearColor: new Color(), clearAlpha: 1,
 	};
 	private readonly prepare = ( renderer: WebGPURenderer, scene: Scene, eyes: readonly Camera[] ) => this.renderEyes( renderer, scene, eyes );
-	/** Combined mode must not sample freed cubemaps: a disposed probe or group turns it off, with a warning (as the WebGL entry's). */
-	private readonly onProbeDispose = () => {
-
-		const probe = this.currentProbe!;
-		console.warn( `three-local-cubemap: ${WHERE}: its ${( probe as LocalCubemapGroup ).isNodeLocalCubemapGroup === true ? 'group' : 'probe'} was disposed while the mirror used it; combined mode is off (probe = null), the mirror reflects the planar pass alone` );
-		this.probe = null;
-
-	};
-
 	constructor( geometry?: BufferGeometry, options: StereoReflectorOptions = {} ) {
 
 		const resolved = resolveReflectorOptions( ENTRY, geometry, options );
@@ -200,24 +205,27 @@ export class StereoReflector extends Mesh<BufferGeometry, MeshBasicNodeMaterial>
 	/** Combined mode's probe or group (of this entry), or null for a plain mirror. Setting it rebuilds the material once. */
 	get probe(): LocalCubemap | LocalCubemapGroup | null {
 
-		return this.currentProbe;
+		return this.followedProbe.current;
 
 	}
 
 	set probe( probe: LocalCubemap | LocalCubemapGroup | null ) {
 
-		const node = probe as { isNodeLocalCubemap?: boolean; isNodeLocalCubemapGroup?: boolean; isLocalCubemap?: boolean; isLocalCubemapGroup?: boolean; probes?: unknown[] } | null;
+		const node = probe as {
+			isNodeLocalCubemap?: boolean; isNodeLocalCubemapGroup?: boolean;
+			isLocalCubemap?: boolean; isLocalCubemapGroup?: boolean; probes?: unknown[];
+		} | null;
 		if ( node !== null && ( ! node || ( node.isNodeLocalCubemap !== true && node.isNodeLocalCubemapGroup !== true ) ) ) {
 
 			const webgl = !! node && ( node.isLocalCubemap === true || node.isLocalCubemapGroup === true );
-			fail( WHERE, webgl ? 'probe is a LocalCubemap or LocalCubemapGroup of the main entry (WebGLRenderer); make it with the one of three-local-cubemap/webgpu' : `probe must be a LocalCubemap, a LocalCubemapGroup or null, got ${describeValue( probe )}` );
+			fail( WHERE, webgl
+				? 'probe is a LocalCubemap or LocalCubemapGroup of the main entry (WebGLRenderer); make it with the one of three-local-cubemap/webgpu'
+				: `probe must be a LocalCubemap, a LocalCubemapGroup or null, got ${describeValue( probe )}` );
 
 		}
 
 		if ( node?.isNodeLocalCubemapGroup === true && node.probes?.length === 0 ) fail( WHERE, 'the LocalCubemapGroup has no probes' );
-		this.currentProbe?.removeEventListener( 'dispose', this.onProbeDispose );
-		this.currentProbe = probe;
-		probe?.addEventListener( 'dispose', this.onProbeDispose );
+		this.followedProbe.follow( probe );
 		this.staticColor = probe === null ? null : staticLookup( probe, this.material );
 		this.updateColorNode();
 
@@ -237,12 +245,21 @@ export class StereoReflector extends Mesh<BufferGeometry, MeshBasicNodeMaterial>
 
 	}
 
+	/**
+	 * Drawn in a scene whose hook it is not in (its tree moved there, which sends the mirror no event):
+	 * joins that scene's hook, so the next frames have their passes (this one shows the last reflection).
+	 */
+	override onBeforeRender( _renderer: unknown, scene: Object3D ): void {
+
+		this.sceneHook.drawnIn( scene );
+
+	}
+
 	/** Frees the reflection target, the material, the default geometry, and leaves the scene's hook. */
 	dispose(): void {
 
 		this.sceneHook.release();
-		this.currentProbe?.removeEventListener( 'dispose', this.onProbeDispose );
-		this.currentProbe = null;
+		this.followedProbe.follow( null );
 		this.target?.dispose();
 		this.target = null;
 		this.material.dispose();
@@ -268,7 +285,8 @@ export class StereoReflector extends Mesh<BufferGeometry, MeshBasicNodeMaterial>
 
 		}
 
-		const target = new RenderTarget( width, height, { depth: VIEWS, multiview, type: HalfFloatType, samples: this.samples } as ConstructorParameters<typeof RenderTarget>[ 2 ] );
+		const options = { depth: VIEWS, multiview, type: HalfFloatType, samples: this.samples };
+		const target = new RenderTarget( width, height, options as ConstructorParameters<typeof RenderTarget>[ 2 ] );
 		target.texture.name = 'StereoReflector';
 		if ( current !== null ) {
 
@@ -344,7 +362,7 @@ export class StereoReflector extends Mesh<BufferGeometry, MeshBasicNodeMaterial>
 		saved.level = renderer.getActiveMipmapLevel();
 		saved.autoClear = renderer.autoClear;
 		saved.matrixWorldAutoUpdate = scene.matrixWorldAutoUpdate;
-		saved.combined = this.currentProbe !== null;
+		saved.combined = this.followedProbe.current !== null;
 		saved.background = scene.background;
 		saved.clearAlpha = renderer.getClearAlpha();
 		renderer.getClearColor( saved.clearColor );
@@ -448,8 +466,14 @@ export class StereoReflector extends Mesh<BufferGeometry, MeshBasicNodeMaterial>
  */
 function staticLookup( probe: LocalCubemap | LocalCubemapGroup, material: MeshBasicNodeMaterial ): Node {
 
-	if ( ( probe as LocalCubemapGroup ).isNodeLocalCubemapGroup === true ) return new GroupNodes( probe as LocalCubemapGroup, material, false ).mirrorColor( reflectVector );
+	if ( ( probe as LocalCubemapGroup ).isNodeLocalCubemapGroup === true ) {
+
+		return new GroupNodes( probe as LocalCubemapGroup, material, false ).mirrorColor( reflectVector );
+
+	}
+
 	const single = probe as LocalCubemap;
-	return ( single.textureNode as ReturnType<typeof cubeTexture> ).sample( correctDirectionNode( single.nodes, positionWorld, reflectVector ) );
+	const direction = correctDirectionNode( single.nodes, positionWorld, reflectVector );
+	return ( single.textureNode as ReturnType<typeof cubeTexture> ).sample( direction );
 
 }
