@@ -51,6 +51,51 @@ const BOX_EDGES = [ 0, 1, 2, 3, 4, 5, 6, 7, 0, 2, 1, 3, 4, 6, 5, 7, 0, 4, 1, 5, 
 const _corner = new Vector3();
 const _min = new Vector3();
 const _max = new Vector3();
+const _middle = new Vector3();
+
+/** Writes line vertices (position and colour) one after the other into the attributes' arrays. */
+class SegmentWriter {
+
+	private readonly positions: Float32Array;
+	private readonly colours: Float32Array;
+	private next = 0;
+
+	constructor( positions: Float32Array, colours: Float32Array ) {
+
+		this.positions = positions;
+		this.colours = colours;
+
+	}
+
+	vertex( p: Vector3, c: Color ): void {
+
+		const i = this.next * 3;
+		this.positions[ i ] = p.x; this.positions[ i + 1 ] = p.y; this.positions[ i + 2 ] = p.z;
+		this.colours[ i ] = c.r; this.colours[ i + 1 ] = c.g; this.colours[ i + 2 ] = c.b;
+		this.next ++;
+
+	}
+
+	/** The 12 edges of the box from `min` to `max`, in the space of `matrix`. */
+	box( min: Vector3, max: Vector3, matrix: Matrix4, c: Color ): void {
+
+		for ( const corner of BOX_EDGES ) {
+
+			_corner.set( corner & 1 ? max.x : min.x, corner & 2 ? max.y : min.y, corner & 4 ? max.z : min.z );
+			this.vertex( _corner.applyMatrix4( matrix ), c );
+
+		}
+
+	}
+
+	/** Segments drawn as points at `at`: nothing to see, and the vertex count stays fixed per probe. */
+	collapse( segments: number, at: Vector3, c: Color ): void {
+
+		for ( let i = 0; i < segments * 2; i ++ ) this.vertex( at, c );
+
+	}
+
+}
 
 function isProbe( value: unknown ): value is LocalCubemapHelperProbe {
 
@@ -128,88 +173,75 @@ export class LocalCubemapHelper extends Object3D {
 	update(): this {
 
 		const probes = this.probes;
-		const vertexCount = probes.length * HELPER_SEGMENTS_PER_PROBE * 2;
-		const geometry = this.lines.geometry;
-		let position = geometry.getAttribute( 'position' ) as Float32BufferAttribute | undefined;
-		let color = geometry.getAttribute( 'color' ) as Float32BufferAttribute | undefined;
-		if ( ! position || position.count !== vertexCount ) {
-
-			position = new Float32BufferAttribute( new Float32Array( vertexCount * 3 ), 3 );
-			color = new Float32BufferAttribute( new Float32Array( vertexCount * 3 ), 3 );
-			geometry.setAttribute( 'position', position );
-			geometry.setAttribute( 'color', color );
-
-		}
-
-		const positions = position.array as Float32Array;
-		const colours = color!.array as Float32Array;
-		let v = 0;
-		const vertex = ( p: Vector3, c: Color ) => {
-
-			positions[ v * 3 ] = p.x; positions[ v * 3 + 1 ] = p.y; positions[ v * 3 + 2 ] = p.z;
-			colours[ v * 3 ] = c.r; colours[ v * 3 + 1 ] = c.g; colours[ v * 3 + 2 ] = c.b;
-			v ++;
-
-		};
-
-		const box = ( min: Vector3, max: Vector3, matrix: Matrix4, c: Color ) => {
-
-			for ( const corner of BOX_EDGES ) {
-
-				_corner.set( corner & 1 ? max.x : min.x, corner & 2 ? max.y : min.y, corner & 4 ? max.z : min.z );
-				vertex( _corner.applyMatrix4( matrix ), c );
-
-			}
-
-		};
-
+		const lines = this.lineAttributes( probes.length * HELPER_SEGMENTS_PER_PROBE * 2 );
+		const writer = new SegmentWriter( lines.position.array as Float32Array, lines.color.array as Float32Array );
 		for ( const probe of probes ) {
 
 			if ( ! isProbe( probe ) ) fail( WHERE, `update(): every probe needs position, box and boxMatrix, got ${describeValue( probe )}` );
-
-			box( probe.box.min, probe.box.max, probe.boxMatrix, this.colors.box );
-
-			// No influence box of its own: it is the box (drawn once, in the box colour).
-			const influence = probe.influence ?? probe.box;
-			if ( influence === probe.box ) this.collapse( 12, probe.position, vertex );
-			else box( influence.min, influence.max, probe.boxMatrix, this.colors.influence );
-
-			// The blend zone's inner edge; an axis thinner than twice the blend distance collapses to its middle.
-			const blend = probe.blendDistance ?? 0;
-			if ( blend > 0 ) {
-
-				_min.copy( influence.min ).addScalar( blend ).min( _corner.copy( influence.min ).add( influence.max ).multiplyScalar( 0.5 ) );
-				_max.copy( influence.max ).subScalar( blend ).max( _corner.copy( influence.min ).add( influence.max ).multiplyScalar( 0.5 ) );
-				box( _min.clone(), _max.clone(), probe.boxMatrix, this.colors.blend );
-
-			} else {
-
-				this.collapse( 12, probe.position, vertex );
-
-			}
-
-			for ( let axis = 0; axis < 3; axis ++ ) {
-
-				vertex( _corner.copy( probe.position ).setComponent( axis, probe.position.getComponent( axis ) - this.centerSize ), this.colors.center );
-				vertex( _corner.copy( probe.position ).setComponent( axis, probe.position.getComponent( axis ) + this.centerSize ), this.colors.center );
-
-			}
+			this.writeProbe( writer, probe );
 
 		}
 
-		position.needsUpdate = true;
-		color!.needsUpdate = true;
-		geometry.computeBoundingSphere();
+		lines.position.needsUpdate = true;
+		lines.color.needsUpdate = true;
+		this.lines.geometry.computeBoundingSphere();
 		this.updateBalls( probes );
 		this.updateMatrixWorld( true );
 		return this;
 
 	}
 
-	/** Segments drawn as points at C: nothing to see, and the vertex count stays fixed per probe. */
-	private collapse( segments: number, at: Vector3, vertex: ( p: Vector3, c: Color ) => void ): void {
+	/** The line geometry's position and colour attributes, remade when the vertex count changes. */
+	private lineAttributes( vertexCount: number ): { position: Float32BufferAttribute; color: Float32BufferAttribute } {
 
-		for ( let i = 0; i < segments * 2; i ++ ) vertex( at, this.colors.box );
+		const geometry = this.lines.geometry;
+		const position = geometry.getAttribute( 'position' ) as Float32BufferAttribute | undefined;
+		const color = geometry.getAttribute( 'color' ) as Float32BufferAttribute | undefined;
+		if ( position && color && position.count === vertexCount ) return { position, color };
+
+		const lines = {
+			position: new Float32BufferAttribute( new Float32Array( vertexCount * 3 ), 3 ),
+			color: new Float32BufferAttribute( new Float32Array( vertexCount * 3 ), 3 ),
+		};
+		geometry.setAttribute( 'position', lines.position );
+		geometry.setAttribute( 'color', lines.color );
+		return lines;
+
+	}
+
+	/** One probe's HELPER_SEGMENTS_PER_PROBE segments: projection box, influence box, blend zone, cross at C. */
+	private writeProbe( writer: SegmentWriter, probe: LocalCubemapHelperProbe ): void {
+
+		const { colors } = this;
+		writer.box( probe.box.min, probe.box.max, probe.boxMatrix, colors.box );
+
+		// No influence box of its own: it is the box (drawn once, in the box colour).
+		const influence = probe.influence ?? probe.box;
+		if ( influence === probe.box ) writer.collapse( 12, probe.position, colors.box );
+		else writer.box( influence.min, influence.max, probe.boxMatrix, colors.influence );
+
+		// The blend zone's inner edge; an axis thinner than twice the blend distance collapses to its middle.
+		const blend = probe.blendDistance ?? 0;
+		if ( blend > 0 ) {
+
+			_middle.copy( influence.min ).add( influence.max ).multiplyScalar( 0.5 );
+			_min.copy( influence.min ).addScalar( blend ).min( _middle );
+			_max.copy( influence.max ).subScalar( blend ).max( _middle );
+			writer.box( _min, _max, probe.boxMatrix, colors.blend );
+
+		} else {
+
+			writer.collapse( 12, probe.position, colors.box );
+
+		}
+
+		for ( let axis = 0; axis < 3; axis ++ ) {
+
+			const at = probe.position.getComponent( axis );
+			writer.vertex( _corner.copy( probe.position ).setComponent( axis, at - this.centerSize ), colors.center );
+			writer.vertex( _corner.copy( probe.position ).setComponent( axis, at + this.centerSize ), colors.center );
+
+		}
 
 	}
 
