@@ -100,7 +100,8 @@ class SegmentWriter {
 function isProbe( value: unknown ): value is LocalCubemapHelperProbe {
 
 	const p = value as LocalCubemapHelperProbe;
-	return !! p && typeof p === 'object' && p.position?.isVector3 === true && p.box?.isBox3 === true && ( p.boxMatrix as { isMatrix4?: boolean } )?.isMatrix4 === true;
+	if ( ! p || typeof p !== 'object' ) return false;
+	return p.position?.isVector3 === true && p.box?.isBox3 === true && ( p.boxMatrix as { isMatrix4?: boolean } )?.isMatrix4 === true;
 
 }
 
@@ -148,9 +149,19 @@ export class LocalCubemapHelper extends Object3D {
 			center: new Color( options.centerColor ?? 0xff00ff ),
 		};
 		this.centerSize = options.centerSize ?? 0.15;
-		if ( ! ( this.centerSize > 0 ) || ! Number.isFinite( this.centerSize ) ) fail( WHERE, `centerSize must be a positive number, got ${describeValue( options.centerSize )}` );
+		if ( ! ( this.centerSize > 0 ) || ! Number.isFinite( this.centerSize ) ) {
+
+			fail( WHERE, `centerSize must be a positive number, got ${describeValue( options.centerSize )}` );
+
+		}
+
 		this.ballRadius = options.mirrorBall ?? 0;
-		if ( ! ( this.ballRadius >= 0 ) || ! Number.isFinite( this.ballRadius ) ) fail( WHERE, `mirrorBall must be a radius >= 0, got ${describeValue( options.mirrorBall )}` );
+		if ( ! ( this.ballRadius >= 0 ) || ! Number.isFinite( this.ballRadius ) ) {
+
+			fail( WHERE, `mirrorBall must be a radius >= 0, got ${describeValue( options.mirrorBall )}` );
+
+		}
+
 
 		this.lines = new LineSegments( new BufferGeometry(), new LineBasicMaterial( { vertexColors: true, toneMapped: false } ) );
 		this.lines.name = 'LocalCubemapHelper.lines';
