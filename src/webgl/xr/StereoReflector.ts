@@ -51,8 +51,10 @@ export interface StereoReflectorInfo {
 }
 
 const WHERE = 'StereoReflector';
+/** The shared options, with this entry's `samples` and `shader` after `multisample` (the order the messages list them in). */
+const KEYS = REFLECTOR_OPTION_KEYS.flatMap( ( key ) => key === 'multisample' ? [ key, 'samples', 'shader' ] : [ key ] );
 /** MSAA samples as three's Reflector's. */
-const ENTRY: ReflectorEntry = { where: WHERE, keys: [ ...REFLECTOR_OPTION_KEYS, 'samples', 'shader' ], multisample: 4 };
+const ENTRY: ReflectorEntry = { where: WHERE, keys: KEYS, multisample: 4 };
 
 /**
  * A planar mirror (ice, water, a mirror on a wall) that reflects per eye in WebXR, and takes three's
