@@ -1,3 +1,9 @@
+/**
+ * `three-local-cubemap`: local (parallax-corrected) cubemap reflections, soft shadows, refraction,
+ * probe groups and stereo reflections for three.js's `WebGLRenderer` (three 0.170 and later).
+ *
+ * @module three-local-cubemap
+ */
 export { LocalCubemap } from './webgl/probe/LocalCubemap.js';
 export type { LocalCubemapOptions, CaptureOptions, LocalCubemapEventMap, LocalCubemapShadowUniforms } from './webgl/probe/LocalCubemap.js';
 export { LocalCubemapGroup } from './webgl/probe/LocalCubemapGroup.js';

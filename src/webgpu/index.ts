@@ -1,5 +1,9 @@
-// three-local-cubemap/webgpu: the package on WebGPURenderer and node materials (TSL). Imports
-// three/webgpu and three/tsl; the main entry (three-local-cubemap) never does.
+/**
+ * `three-local-cubemap/webgpu`: the package on `WebGPURenderer` and node materials (TSL), three r187
+ * and later. Imports `three/webgpu` and `three/tsl`; the main entry (`three-local-cubemap`) never does.
+ *
+ * @module three-local-cubemap/webgpu
+ */
 export {
 	localCubemapBoxExitDistance, localCubemapContainsBoxPoint, localCubemapCorrectDirection, localCubemapDirectionToBox,
 	localCubemapExitDistance, localCubemapPointToBox, localCubemapSafeDirection,

@@ -1,7 +1,8 @@
 // The static site `npm run build:examples` writes, served from a sub-path the way a project page
 // is (/three-local-cubemap/), in the pixel tests' browser: the index links every example, every
 // example renders its test frames (a non-blank canvas, the same image as its golden), with no
-// console errors, no three.js warnings and no request outside the sub-path.
+// console errors, no three.js warnings and no request outside the sub-path; the API reference
+// (TypeDoc, built by the same script) is linked from the index and has both entries' pages.
 import { execFileSync } from 'node:child_process';
 import { readFile } from 'node:fs/promises';
 import { createServer, type Server } from 'node:http';
@@ -29,8 +30,9 @@ test.describe.configure( { mode: 'serial' } );
 
 test.beforeAll( async () => {
 
-	test.setTimeout( 120_000 );
-	execFileSync( 'npx', [ 'vite', 'build', '--config', 'vite.examples.config.ts', '--logLevel', 'warn' ], {
+	test.setTimeout( 300_000 );
+	// The script itself: the examples' bundle, then the API reference into its api/.
+	execFileSync( 'npm', [ 'run', '--silent', 'build:examples' ], {
 		cwd: ROOT, env: { ...process.env, EXAMPLES_OUT_DIR: SITE }, stdio: 'pipe',
 	} );
 
@@ -110,6 +112,29 @@ test( 'the built index links every example, the icons and the manifest, all unde
 
 	const manifest = await ( await page.request.get( `${origin}${SUB_PATH}manifest.webmanifest` ) ).json() as { icons: Array<{ src: string }> };
 	for ( const icon of manifest.icons ) expect( ( await page.request.get( `${origin}${SUB_PATH}${icon.src}` ) ).status(), icon.src ).toBe( 200 );
+	expect( failed ).toEqual( [] );
+
+} );
+
+test( 'the built index links the API reference, which has a page for LocalCubemap of each entry', async ( { page } ) => {
+
+	const failed = watchFailedRequests( page );
+	await page.goto( `${origin}${SUB_PATH}` );
+	const href = await page.locator( 'a[href="./api/"]' ).evaluate( ( a: HTMLAnchorElement ) => a.href );
+	expect( href ).toBe( `${origin}${SUB_PATH}api/` );
+	await page.goto( href );
+	await expect( page.locator( 'body' ) ).toContainText( 'three-local-cubemap/webgpu' );
+	for ( const entry of [ 'three-local-cubemap', 'three-local-cubemap_webgpu' ] ) {
+
+		const response = await page.request.get( `${href}classes/${entry}.LocalCubemap.html` );
+		expect( response.status(), entry ).toBe( 200 );
+		// The doc comments made it: capture()'s description.
+		expect( await response.text(), entry ).toContain( 'Bakes the cubemap from C' );
+
+	}
+
+	// Control: a class neither entry exports has no page.
+	expect( ( await page.request.get( `${href}classes/three-local-cubemap.CaptureMemory.html` ) ).status() ).toBe( 404 );
 	expect( failed ).toEqual( [] );
 
 } );

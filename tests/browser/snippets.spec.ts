@@ -238,3 +238,72 @@ test( 'probe group: one mirror material reflects the warm room in the warm room 
 	expect( bareCool[ 2 ] - bareCool[ 0 ] ).toBeLessThan( 20 );
 
 } );
+
+/** The wall (0 +x red, 1 −x green, 4 +z blue; −1 another or too near an edge) the ray leaves the quick start's room by. */
+function wallHit( origin: Vec3, dir: Vec3 ): number {
+
+	const min = [ - 5, 0, - 4 ], max = [ 5, 4, 4 ];
+	let best = Infinity, axis = 0;
+	for ( let k = 0; k < 3; k ++ ) {
+
+		if ( dir[ k ] === 0 ) continue;
+		const t = ( ( dir[ k ] > 0 ? max[ k ] : min[ k ] ) - origin[ k ] ) / dir[ k ];
+		if ( t < best ) [ best, axis ] = [ t, k ];
+
+	}
+
+	const hit = origin.map( ( o, k ) => o + best * dir[ k ] );
+	const nearEdge = [ 0, 1, 2 ].some( ( k ) => k !== axis && ( hit[ k ] - min[ k ] < 0.4 || max[ k ] - hit[ k ] < 0.4 ) );
+	const face = axis * 2 + ( dir[ axis ] > 0 ? 0 : 1 );
+	return nearEdge || ! [ 0, 1, 4 ].includes( face ) ? - 1 : face;
+
+}
+
+/** Where the corrected and the uncorrected lookup of a ball (radius 0.6) see different coloured walls, seen from the camera. */
+function disagreeingPoints( centre: Vec3, eye: Vec3, probe: Vec3 ): Array<{ point: Vec3; fromSurface: number; fromProbe: number }> {
+
+	const points: Array<{ point: Vec3; fromSurface: number; fromProbe: number }> = [];
+	for ( let degrees = - 60; degrees <= 60; degrees += 2 ) {
+
+		const n: Vec3 = [ Math.sin( degrees * Math.PI / 180 ), 0, Math.cos( degrees * Math.PI / 180 ) ];
+		const point = centre.map( ( c, k ) => c + 0.6 * n[ k ] ) as Vec3;
+		const view = point.map( ( p, k ) => p - eye[ k ] );
+		const length = Math.hypot( ...view );
+		const v = view.map( ( x ) => x / length );
+		const vn = v[ 0 ] * n[ 0 ] + v[ 1 ] * n[ 1 ] + v[ 2 ] * n[ 2 ];
+		const r = v.map( ( x, k ) => x - 2 * vn * n[ k ] ) as Vec3;
+		const fromSurface = wallHit( point, r ), fromProbe = wallHit( probe, r );
+		if ( fromSurface >= 0 && fromProbe >= 0 && fromSurface !== fromProbe ) points.push( { point, fromSurface, fromProbe } );
+
+	}
+
+	return points;
+
+}
+
+test( 'the uncorrected lookup for comparison: the plain envMap ball shows the wall seen from C, the bound ball the wall its own ray meets', async ( { page } ) => {
+
+	const problems = await openSnippet( page, 'uncorrected-comparison' );
+	const eye: Vec3 = [ 0, 1.4, 3.5 ], probe: Vec3 = [ 0.5, 1.4, 0.3 ];
+	const channel = ( face: number ) => ( { 0: 0, 1: 1, 4: 2 } as Record<number, number> )[ face ];
+	const dominates = ( c: RGB, k: number ) => c[ k ] - Math.max( ...c.filter( ( _, j ) => j !== k ) );
+	expect( problems.errors ).toEqual( [] );
+	expect( problems.warnings ).toEqual( [] );
+	for ( const [ name, centre, corrected ] of [ [ 'bound', [ - 1.2, 1.4, 1 ], true ], [ 'plain envMap', [ 1, 1.4, 1 ], false ] ] as const ) {
+
+		const points = disagreeingPoints( centre as unknown as Vec3, eye, probe );
+		expect( points.length, `${name}: points where the two lookups disagree` ).toBeGreaterThan( 0 );
+		for ( const { point, fromSurface, fromProbe } of points ) {
+
+			const seen = await colourAt( page, point );
+			const expected = corrected ? fromSurface : fromProbe, other = corrected ? fromProbe : fromSurface;
+			console.log( `${name} at ${point.map( ( x ) => x.toFixed( 2 ) )}: ${seen}, expects wall ${expected}, the other lookup's ${other}` );
+			expect( dominates( seen, channel( expected ) ), `${name}: the wall its lookup sees` ).toBeGreaterThan( 30 );
+			// Control: the other lookup's wall is not what shows.
+			expect( dominates( seen, channel( other ) ), `${name}: not the other lookup's wall` ).toBeLessThan( 0 );
+
+		}
+
+	}
+
+} );

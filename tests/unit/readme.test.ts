@@ -63,7 +63,7 @@ describe( 'the README and the guides', () => {
 	it( 'show every TypeScript and JavaScript block from a snippet file, verbatim', () => {
 
 		expect( codeBlocks( read( 'README.md' ) ).filter( ( block ) => block.marker ).length ).toBeGreaterThanOrEqual( 2 );
-		expect( DOCS.flatMap( snippetProblems ) ).toEqual( [] );
+		expect( DOCS.flatMap( ( file ) => snippetProblems( file ) ) ).toEqual( [] );
 
 	} );
 

@@ -1,4 +1,9 @@
-// The GLSL chunks as strings (the `three-local-cubemap/shaders` entry), one per file in shaders/.
+/**
+ * `three-local-cubemap/shaders`: the GLSL chunks as strings, one per file in `shaders/`, for
+ * hand-written `ShaderMaterial`s (`registerLocalCubemapChunks()` puts them into `THREE.ShaderChunk`).
+ *
+ * @module three-local-cubemap/shaders
+ */
 import parsVertex from '../../../shaders/localcubemap_pars_vertex.glsl?raw';
 import vertex from '../../../shaders/localcubemap_vertex.glsl?raw';
 import parsFragment from '../../../shaders/localcubemap_pars_fragment.glsl?raw';
