@@ -1,4 +1,4 @@
-// Every README snippet (tests/snippets/*.ts, the README shows them verbatim) runs as written and
+// Every snippet of the README and docs/ (tests/snippets/*.ts, shown there verbatim) runs as written and
 // renders what its text says; each check has a negative control the same test must reject.
 import { expect, test, type Page } from '@playwright/test';
 import { watchPage } from './support/page.js';
@@ -283,27 +283,26 @@ function disagreeingPoints( centre: Vec3, eye: Vec3, probe: Vec3 ): Array<{ poin
 
 test( 'the uncorrected lookup for comparison: the plain envMap ball shows the wall seen from C, the bound ball the wall its own ray meets', async ( { page } ) => {
 
+	test.setTimeout( 240_000 ); // two PBR balls at full size on SwiftShader
 	const problems = await openSnippet( page, 'uncorrected-comparison' );
 	const eye: Vec3 = [ 0, 1.4, 3.5 ], probe: Vec3 = [ 0.5, 1.4, 0.3 ];
 	const channel = ( face: number ) => ( { 0: 0, 1: 1, 4: 2 } as Record<number, number> )[ face ];
 	const dominates = ( c: RGB, k: number ) => c[ k ] - Math.max( ...c.filter( ( _, j ) => j !== k ) );
 	expect( problems.errors ).toEqual( [] );
 	expect( problems.warnings ).toEqual( [] );
-	for ( const [ name, centre, corrected ] of [ [ 'bound', [ - 1.2, 1.4, 1 ], true ], [ 'plain envMap', [ 1, 1.4, 1 ], false ] ] as const ) {
+	const balls = [ { name: 'bound', centre: [ - 1.2, 1.4, 1 ] as Vec3, corrected: true }, { name: 'plain envMap', centre: [ 1, 1.4, 1 ] as Vec3, corrected: false } ];
+	const cases = balls.flatMap( ( ball ) => disagreeingPoints( ball.centre, eye, probe ).map( ( point ) => ( { ...ball, ...point } ) ) );
+	for ( const ball of balls ) expect( cases.filter( ( c ) => c.name === ball.name ).length, `${ball.name}: points where the two lookups disagree` ).toBeGreaterThan( 0 );
+	// All points from one frame, in one call (each read copies the canvas).
+	const seen = await page.evaluate( ( points ) => points.map( ( p ) => window.__snippet!.colourAt( p ) ), cases.map( ( c ) => c.point ) );
+	cases.forEach( ( { name, point, corrected, fromSurface, fromProbe }, i ) => {
 
-		const points = disagreeingPoints( centre as unknown as Vec3, eye, probe );
-		expect( points.length, `${name}: points where the two lookups disagree` ).toBeGreaterThan( 0 );
-		for ( const { point, fromSurface, fromProbe } of points ) {
+		const expected = corrected ? fromSurface : fromProbe, other = corrected ? fromProbe : fromSurface;
+		console.log( `${name} at ${point.map( ( x ) => x.toFixed( 2 ) )}: ${seen[ i ]}, expects wall ${expected}, the other lookup's ${other}` );
+		expect( dominates( seen[ i ], channel( expected ) ), `${name}: the wall its lookup sees` ).toBeGreaterThan( 30 );
+		// Control: the other lookup's wall is not what shows.
+		expect( dominates( seen[ i ], channel( other ) ), `${name}: not the other lookup's wall` ).toBeLessThan( 0 );
 
-			const seen = await colourAt( page, point );
-			const expected = corrected ? fromSurface : fromProbe, other = corrected ? fromProbe : fromSurface;
-			console.log( `${name} at ${point.map( ( x ) => x.toFixed( 2 ) )}: ${seen}, expects wall ${expected}, the other lookup's ${other}` );
-			expect( dominates( seen, channel( expected ) ), `${name}: the wall its lookup sees` ).toBeGreaterThan( 30 );
-			// Control: the other lookup's wall is not what shows.
-			expect( dominates( seen, channel( other ) ), `${name}: not the other lookup's wall` ).toBeLessThan( 0 );
-
-		}
-
-	}
+	} );
 
 } );

@@ -14,7 +14,8 @@ camera.lookAt( 0, 1.4, 0 );
 
 // The quick start's room: walls (+x, −x, ceiling, floor, +z, −z) of six colours, one probe.
 const roomBox = new Box3( new Vector3( - 5, 0, - 4 ), new Vector3( 5, 4, 4 ) );
-const walls = [ 0xcc3333, 0x33cc33, 0xeeeeee, 0x777777, 0x3366ee, 0xeecc33 ].map( ( color ) => new MeshLambertMaterial( { color, side: BackSide } ) );
+const colours = [ 0xcc3333, 0x33cc33, 0xeeeeee, 0x777777, 0x3366ee, 0xeecc33 ];
+const walls = colours.map( ( color ) => new MeshLambertMaterial( { color, side: BackSide } ) );
 const room = new Mesh( new BoxGeometry( 10, 4, 8 ), walls );
 room.position.set( 0, 2, 0 );
 const lamp = new PointLight( 0xffffff, 30 );

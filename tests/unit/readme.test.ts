@@ -50,7 +50,11 @@ function snippetProblems( file: string, markdown = read( file ) ): string[] {
 
 		const snippet = resolve( ROOT, block.marker );
 		if ( ! existsSync( snippet ) ) problems.push( `${file} line ${block.line}: ${block.marker} does not exist` );
-		else if ( block.body !== readFileSync( snippet, 'utf8' ).replace( /\n$/, '' ) ) problems.push( `${file} line ${block.line} differs from ${block.marker}` );
+		else if ( block.body !== readFileSync( snippet, 'utf8' ).replace( /\n$/, '' ) ) {
+
+			problems.push( `${file} line ${block.line} differs from ${block.marker}` );
+
+		}
 
 	}
 

@@ -11,7 +11,7 @@ const ROOT = resolve( import.meta.dirname, '../..' );
 const WORK_NOTES: Array<[ string, RegExp ]> = [
 	[ 'time as a reason', /\b(?:for lack of time|lack of time|no time|out of time|not enough time)\b|\(time\)|: time\)/i ],
 	[ 'a session of work', /(?<!(?:XR|VR|emulated|immersive|iwer)\b[^.]{0,30})\bsessions?\b/i ],
-	[ 'helpers (who did the work)', /\bhelpers\b(?!\/)|\b(?:another|other|by a|each|every|the \w+) helper\b(?! (?:on|with|draws|shows|lines))/i ],
+	[ 'helpers (who did the work)', /\bhelpers\b(?!\/)|\b(?:another|other|by a|each|every|the \w+) helper\b(?! (?:on|with|draws|shows))/i ],
 	[ 'a branch', /\bbranch(?:es)?\b(?!-free|less)|\bwgpufx\b|\bcore-move\b|\bmain's\b/i ],
 	[ 'a merge', /\bmerg(?:e|ed|ing)\b/i ],
 	[ 'a commit hash', /(?<![\w#])(?=[0-9a-f]*[a-f])(?=[0-9a-f]*\d)[0-9a-f]{7,40}(?![\w])/ ],

@@ -1,4 +1,4 @@
-// Runs one README snippet (tests/snippets/<name>.ts, ?name=<name>) exactly as written, and gives
+// Runs one snippet of the README or docs/ (tests/snippets/<name>.ts, ?name=<name>) exactly as written, and gives
 // the test what it needs to look at its pixels: the frame kept in the drawing buffer, the scene
 // and camera of its last render to the canvas, world points projected to colours.
 import { Scene, Vector3, type Camera, type Material, type Mesh, type Object3D, type WebGLRenderer } from 'three';
