@@ -62,6 +62,14 @@ function snippetProblems( file: string, markdown = read( file ) ): string[] {
 
 }
 
+/** The anchors GitHub gives a document's headings: lower case, punctuation dropped, spaces as hyphens. */
+function anchors( markdown: string ): Set<string> {
+
+	const withoutCode = markdown.replace( /^```[\s\S]*?^```/gm, '' );
+	return new Set( [ ...withoutCode.matchAll( /^#{1,6} (.+)$/gm ) ].map( ( match ) => match[ 1 ].toLowerCase().replace( /[^\p{L}\p{N}\s_-]/gu, '' ).replace( /\s/g, '-' ) ) );
+
+}
+
 describe( 'the README and the guides', () => {
 
 	it( 'show every TypeScript and JavaScript block from a snippet file, verbatim', () => {
@@ -104,16 +112,25 @@ describe( 'the README and the guides', () => {
 
 	} );
 
-	it( 'link files of the repository that exist', () => {
+	it( 'find the anchors of headings as GitHub names them (control: a missing one is not found)', () => {
+
+		const found = anchors( '# The three.js range\n## `new LocalCubemap( options )`\n```sh\n# not a heading\n```\n' );
+		expect( [ ...found ] ).toEqual( [ 'the-threejs-range', 'new-localcubemap-options-' ] );
+
+	} );
+
+	it( 'link files of the repository that exist, and headings in them that exist', () => {
 
 		const broken: string[] = [];
 		for ( const file of [ ...DOCS, 'CHANGELOG.md' ] ) {
 
 			for ( const match of read( file ).matchAll( /\]\(([^)\s]+)\)/g ) ) {
 
-				const target = match[ 1 ].split( '#' )[ 0 ];
-				if ( target === '' || /^[a-z]+:/.test( target ) ) continue;
-				if ( ! existsSync( resolve( ROOT, dirname( file ), target ) ) ) broken.push( `${file}: ${match[ 1 ]}` );
+				const [ target, anchor ] = match[ 1 ].split( '#' );
+				if ( /^[a-z]+:/.test( target ) ) continue;
+				const path = target === '' ? resolve( ROOT, file ) : resolve( ROOT, dirname( file ), target );
+				if ( ! existsSync( path ) ) broken.push( `${file}: ${match[ 1 ]}` );
+				else if ( anchor && path.endsWith( '.md' ) && ! anchors( readFileSync( path, 'utf8' ) ).has( anchor ) ) broken.push( `${file}: ${match[ 1 ]} (no such heading)` );
 
 			}
 
