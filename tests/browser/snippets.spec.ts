@@ -306,3 +306,23 @@ test( 'the uncorrected lookup for comparison: the plain envMap ball shows the wa
 	} );
 
 } );
+
+test( 'refraction: through the middle of the glass ball the yellow wall behind it shows, not the blue one behind the camera', async ( { page } ) => {
+
+	test.setTimeout( 180_000 );
+	const problems = await openSnippet( page, 'refraction' );
+	const middle: Vec3 = [ 0, 1.4, 0.8 ]; // the ball's point facing the camera: the ray goes straight through to −z
+	const seen = await colourAt( page, middle );
+	console.log( `refraction: the ball's middle ${seen}` );
+	expect( problems.errors ).toEqual( [] );
+	expect( problems.warnings ).toEqual( [] );
+	expect( Math.min( seen[ 0 ], seen[ 1 ] ) - seen[ 2 ], 'the yellow −z wall (red and green, little blue)' ).toBeGreaterThan( 50 );
+
+	// Control: unbound, the white ball shows no wall through it.
+	expect( await page.evaluate( () => window.__snippet!.removeProbes() ) ).toBe( 1 );
+	await waitFrames( page );
+	const bare = await colourAt( page, middle );
+	console.log( `refraction without the probe: ${bare}` );
+	expect( Math.min( bare[ 0 ], bare[ 1 ] ) - bare[ 2 ] ).toBeLessThan( 20 );
+
+} );
