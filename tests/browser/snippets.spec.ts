@@ -1,4 +1,4 @@
-// Every README snippet (tests/snippets/*.ts, the README shows them verbatim) runs as written and
+// Every snippet of the README and docs/ (tests/snippets/*.ts, shown there verbatim) runs as written and
 // renders what its text says; each check has a negative control the same test must reject.
 import { expect, test, type Page } from '@playwright/test';
 import { watchPage } from './support/page.js';
@@ -236,5 +236,93 @@ test( 'probe group: one mirror material reflects the warm room in the warm room 
 	console.log( `probe group without the group: ${bareWarm}, ${bareCool}` );
 	expect( bareWarm[ 0 ] - bareWarm[ 2 ] ).toBeLessThan( 20 );
 	expect( bareCool[ 2 ] - bareCool[ 0 ] ).toBeLessThan( 20 );
+
+} );
+
+/** The wall (0 +x red, 1 −x green, 4 +z blue; −1 another or too near an edge) the ray leaves the quick start's room by. */
+function wallHit( origin: Vec3, dir: Vec3 ): number {
+
+	const min = [ - 5, 0, - 4 ], max = [ 5, 4, 4 ];
+	let best = Infinity, axis = 0;
+	for ( let k = 0; k < 3; k ++ ) {
+
+		if ( dir[ k ] === 0 ) continue;
+		const t = ( ( dir[ k ] > 0 ? max[ k ] : min[ k ] ) - origin[ k ] ) / dir[ k ];
+		if ( t < best ) [ best, axis ] = [ t, k ];
+
+	}
+
+	const hit = origin.map( ( o, k ) => o + best * dir[ k ] );
+	const nearEdge = [ 0, 1, 2 ].some( ( k ) => k !== axis && ( hit[ k ] - min[ k ] < 0.4 || max[ k ] - hit[ k ] < 0.4 ) );
+	const face = axis * 2 + ( dir[ axis ] > 0 ? 0 : 1 );
+	return nearEdge || ! [ 0, 1, 4 ].includes( face ) ? - 1 : face;
+
+}
+
+/** Where the corrected and the uncorrected lookup of a ball (radius 0.6) see different coloured walls, seen from the camera. */
+function disagreeingPoints( centre: Vec3, eye: Vec3, probe: Vec3 ): Array<{ point: Vec3; fromSurface: number; fromProbe: number }> {
+
+	const points: Array<{ point: Vec3; fromSurface: number; fromProbe: number }> = [];
+	for ( let degrees = - 60; degrees <= 60; degrees += 2 ) {
+
+		const n: Vec3 = [ Math.sin( degrees * Math.PI / 180 ), 0, Math.cos( degrees * Math.PI / 180 ) ];
+		const point = centre.map( ( c, k ) => c + 0.6 * n[ k ] ) as Vec3;
+		const view = point.map( ( p, k ) => p - eye[ k ] );
+		const length = Math.hypot( ...view );
+		const v = view.map( ( x ) => x / length );
+		const vn = v[ 0 ] * n[ 0 ] + v[ 1 ] * n[ 1 ] + v[ 2 ] * n[ 2 ];
+		const r = v.map( ( x, k ) => x - 2 * vn * n[ k ] ) as Vec3;
+		const fromSurface = wallHit( point, r ), fromProbe = wallHit( probe, r );
+		if ( fromSurface >= 0 && fromProbe >= 0 && fromSurface !== fromProbe ) points.push( { point, fromSurface, fromProbe } );
+
+	}
+
+	return points;
+
+}
+
+test( 'the uncorrected lookup for comparison: the plain envMap ball shows the wall seen from C, the bound ball the wall its own ray meets', async ( { page } ) => {
+
+	test.setTimeout( 240_000 ); // two PBR balls at full size on SwiftShader
+	const problems = await openSnippet( page, 'uncorrected-comparison' );
+	const eye: Vec3 = [ 0, 1.4, 3.5 ], probe: Vec3 = [ 0.5, 1.4, 0.3 ];
+	const channel = ( face: number ) => ( { 0: 0, 1: 1, 4: 2 } as Record<number, number> )[ face ];
+	const dominates = ( c: RGB, k: number ) => c[ k ] - Math.max( ...c.filter( ( _, j ) => j !== k ) );
+	expect( problems.errors ).toEqual( [] );
+	expect( problems.warnings ).toEqual( [] );
+	const balls = [ { name: 'bound', centre: [ - 1.2, 1.4, 1 ] as Vec3, corrected: true }, { name: 'plain envMap', centre: [ 1, 1.4, 1 ] as Vec3, corrected: false } ];
+	const cases = balls.flatMap( ( ball ) => disagreeingPoints( ball.centre, eye, probe ).map( ( point ) => ( { ...ball, ...point } ) ) );
+	for ( const ball of balls ) expect( cases.filter( ( c ) => c.name === ball.name ).length, `${ball.name}: points where the two lookups disagree` ).toBeGreaterThan( 0 );
+	// All points from one frame, in one call (each read copies the canvas).
+	const seen = await page.evaluate( ( points ) => points.map( ( p ) => window.__snippet!.colourAt( p ) ), cases.map( ( c ) => c.point ) );
+	cases.forEach( ( { name, point, corrected, fromSurface, fromProbe }, i ) => {
+
+		const expected = corrected ? fromSurface : fromProbe, other = corrected ? fromProbe : fromSurface;
+		console.log( `${name} at ${point.map( ( x ) => x.toFixed( 2 ) )}: ${seen[ i ]}, expects wall ${expected}, the other lookup's ${other}` );
+		expect( dominates( seen[ i ], channel( expected ) ), `${name}: the wall its lookup sees` ).toBeGreaterThan( 30 );
+		// Control: the other lookup's wall is not what shows.
+		expect( dominates( seen[ i ], channel( other ) ), `${name}: not the other lookup's wall` ).toBeLessThan( 0 );
+
+	} );
+
+} );
+
+test( 'refraction: through the middle of the glass ball the yellow wall behind it shows, not the blue one behind the camera', async ( { page } ) => {
+
+	test.setTimeout( 180_000 );
+	const problems = await openSnippet( page, 'refraction' );
+	const middle: Vec3 = [ 0, 1.4, 0.8 ]; // the ball's point facing the camera: the ray goes straight through to −z
+	const seen = await colourAt( page, middle );
+	console.log( `refraction: the ball's middle ${seen}` );
+	expect( problems.errors ).toEqual( [] );
+	expect( problems.warnings ).toEqual( [] );
+	expect( Math.min( seen[ 0 ], seen[ 1 ] ) - seen[ 2 ], 'the yellow −z wall (red and green, little blue)' ).toBeGreaterThan( 50 );
+
+	// Control: unbound, the white ball shows no wall through it.
+	expect( await page.evaluate( () => window.__snippet!.removeProbes() ) ).toBe( 1 );
+	await waitFrames( page );
+	const bare = await colourAt( page, middle );
+	console.log( `refraction without the probe: ${bare}` );
+	expect( Math.min( bare[ 0 ], bare[ 1 ] ) - bare[ 2 ] ).toBeLessThan( 20 );
 
 } );
