@@ -1,11 +1,37 @@
 // Library build: dist/three-local-cubemap.js, dist/shaders.js, dist/webgpu.js and their declarations
 // (dist/index.d.ts, dist/webgl/shaders/index.d.ts, dist/webgpu/index.d.ts). Code both entries use lands
 // in shared chunks; three, three/webgpu and three/tsl stay external (peer).
+//
+// - No publicDir: public/ is the examples' (probes, icons, manifest), not the library's.
+// - No source maps: the output is not minified and keeps the doc comments, so it reads as the
+//   source does; maps would double the package to point at sources it does not ship.
+// - The GLSL chunks go in without comments or indentation (scripts/compactGLSL.mjs); the
+//   commented files ship in shaders/.
+import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
-import { defineConfig } from 'vite';
+import { defineConfig, type Plugin } from 'vite';
 import dts from 'vite-plugin-dts';
+import { compactGLSL } from './scripts/compactGLSL.mjs';
+
+/** `import text from './x.glsl?raw'` as the compacted text. */
+function compactGLSLImports(): Plugin {
+
+	return {
+		name: 'compact-glsl',
+		enforce: 'pre',
+		load( id ) {
+
+			const [ file, query ] = id.split( '?' );
+			if ( query !== 'raw' || ! file.endsWith( '.glsl' ) ) return null;
+			return `export default ${JSON.stringify( compactGLSL( readFileSync( file, 'utf8' ) ) )};`;
+
+		},
+	};
+
+}
 
 export default defineConfig( {
+	publicDir: false,
 	build: {
 		lib: {
 			entry: {
@@ -17,11 +43,11 @@ export default defineConfig( {
 		},
 		outDir: 'dist',
 		emptyOutDir: true,
-		sourcemap: true,
+		sourcemap: false,
 		minify: false,
 		rollupOptions: {
 			external: ( id ) => id === 'three' || id.startsWith( 'three/' ),
 		},
 	},
-	plugins: [ dts( { tsconfigPath: './tsconfig.build.json', entryRoot: 'src' } ) ],
+	plugins: [ compactGLSLImports(), dts( { tsconfigPath: './tsconfig.build.json', entryRoot: 'src' } ) ],
 } );

@@ -1,10 +1,11 @@
 import { DataUtils, FloatType, HalfFloatType, UnsignedByteType, type WebGLCubeRenderTarget, type WebGLRenderer } from 'three';
 import { renderTargetToImageFaces } from '../../core/files/cubeFaces.js';
 import { bakedFileNames } from '../../core/files/probeFile.js';
-import { encodeKTX2Cube } from '../../core/files/ktx2.js';
 import { maxMipLevel } from '../../core/utils/mipmaps.js';
-import { encodePNG } from '../../core/files/png.js';
 import { fail } from '../../core/utils/validation.js';
+
+// The KTX2 and PNG writers are imported when a bake writes files (toFiles()), not with the module:
+// an app that never bakes does not carry them.
 
 /** One file of a bake: its name (relative to the probe or group file) and its bytes. */
 export interface BakedFile {
@@ -146,6 +147,7 @@ export function quantizeFaces( faces: readonly Float32Array[] ): { faces: Uint8A
 /** Six 8-bit faces (row 0 = the top row) as PNG files with the given names. */
 export async function encodeFaces( faces: readonly Uint8Array[], size: number, names: readonly string[] ): Promise<BakedFile[]> {
 
+	const { encodePNG } = await import( '../../core/files/png.js' );
 	return Promise.all( faces.map( async ( face, i ) => ( {
 		name: names[ i ],
 		data: new Blob( [ await encodePNG( face, size, size ) as BlobPart ], { type: 'image/png' } ),
@@ -217,6 +219,7 @@ export async function bakeCube( renderer: WebGLRenderer, target: WebGLCubeRender
 			return { size, faces: image.map( ( face ) => toHalfFloats( face, mantissaBits ) ) };
 
 		} );
+		const { encodeKTX2Cube } = await import( '../../core/files/ktx2.js' );
 		const data = await encodeKTX2Cube( levels, { zlib } );
 		return {
 			format: 'ktx2', levels: count,

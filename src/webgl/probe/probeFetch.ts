@@ -2,7 +2,6 @@ import {
 	CompressedCubeTexture, CubeTexture, HalfFloatType, LinearFilter, LinearMipmapLinearFilter, LinearSRGBColorSpace, PMREMGenerator,
 	RGBAFormat, SRGBColorSpace, type WebGLRenderer,
 } from 'three';
-import { decodeKTX2Cube } from '../../core/files/ktx2.js';
 import { fail } from '../../core/utils/validation.js';
 
 /** A URL resolved against the page (relative file names in a probe file resolve against the file). */
@@ -117,6 +116,8 @@ export async function loadCubeKTX2( where: string, baseUrl: string, cube: string
 
 	const url = absolute( cube, baseUrl );
 	const bytes = new Uint8Array( await ( await fetchOk( where, 'the KTX2 cube', url ) ).arrayBuffer() );
+	// The KTX2 reader comes with the first KTX2 load, not with the module (most apps never load one).
+	const { decodeKTX2Cube } = await import( '../../core/files/ktx2.js' );
 	const file = await decodeKTX2Cube( `${where}: cube ${url}`, bytes );
 	if ( file.size !== resolution ) fail( where, `cube ${url} is ${file.size}², the file says resolution ${resolution}` );
 	if ( file.levels.length !== levels ) fail( where, `cube ${url} holds ${file.levels.length} mip levels, the file says ${levels}` );

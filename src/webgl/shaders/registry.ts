@@ -1,6 +1,10 @@
 import { ShaderChunk } from 'three';
 import { LocalCubemapError } from '../../core/errors.js';
-import * as chunks from './index.js';
+import * as reflectionChunks from './reflectionChunks.js';
+import * as shadowChunks from './shadowChunks.js';
+import * as groupChunks from './groupChunks.js';
+import * as refractionChunks from './refractionChunks.js';
+import * as stereoReflectorChunks from './stereoReflectorChunks.js';
 import { patchAtAnchor } from './patch.js';
 
 /** Chunk names in THREE.ShaderChunk all start with this prefix. */
@@ -69,22 +73,59 @@ function patchThreeChunk( name: string, anchor: RegExp, insert: ( match: string,
 
 }
 
-let registered = false;
+/** Copies chunk strings into THREE.ShaderChunk under their own names. */
+function registerTable( chunks: ChunkTable ): void {
+
+	Object.assign( shaderChunks(), chunks );
+
+}
+
+/**
+ * Chunks that the reflections' text includes inside branches a binding without shadows or
+ * refraction leaves off (three resolves every `#include`, taken or not): empty until the capability
+ * registers its text, so that a bundle without that capability need not carry it.
+ */
+const INCLUDED_BY_REFLECTIONS = [ 'shadow_light_pars', 'refraction_pars_fragment', 'refraction_fragment', 'refraction_physical_fragment' ];
+
+let reflectionsRegistered = false;
 let shadowsRegistered = false;
+let refractionRegistered = false;
+let groupBlendRegistered = false;
+let stereoReflectorRegistered = false;
+let allRegistered = false;
 /** The Basic/Lambert/Phong and the Standard/Physical group envmap chunks. */
 const groupsRegistered = [ false, false ];
 
 /**
- * Registers the chunks in THREE.ShaderChunk as `localcubemap_*`, once, on first use — not at
- * import, so the package stays free of side effects. Call it yourself before compiling a
- * ShaderMaterial that `#include`s them.
+ * Registers every chunk in THREE.ShaderChunk as `localcubemap_*` (and `stereoreflector_*`), once,
+ * on first use — not at import, so the package stays free of side effects. Call it yourself before
+ * compiling a ShaderMaterial that `#include`s them. (The package's own bindings register only what
+ * they use: registerReflectionChunks and the capability's register function.)
  */
 export function registerLocalCubemapChunks(): void {
 
-	if ( registered ) return;
+	if ( allRegistered ) return;
+	registerReflectionChunks();
+	registerTable( shadowChunks );
+	registerTable( groupChunks );
+	registerTable( refractionChunks );
+	registerTable( stereoReflectorChunks );
+	allRegistered = true;
+
+}
+
+/**
+ * Registers the reflections' chunks and three's envmap chunks with the correction spliced in, once:
+ * what every applyLocalCubemap binding needs (the capabilities' chunks are registered by their own
+ * functions).
+ */
+export function registerReflectionChunks(): void {
+
+	if ( reflectionsRegistered ) return;
 
 	const table = shaderChunks();
-	for ( const [ name, source ] of Object.entries( chunks ) ) table[ name ] = source;
+	registerTable( reflectionChunks );
+	for ( const name of INCLUDED_BY_REFLECTIONS ) table[ `${CHUNK_PREFIX}${name}` ] ??= '';
 
 	// three's own chunks with the correction spliced in, for applyLocalCubemap().
 	let envmap = patchThreeChunk( 'envmap_fragment', BASIC_ANCHOR,
@@ -92,7 +133,7 @@ export function registerLocalCubemapChunks(): void {
 	envmap = patchThreeChunk( 'envmap_fragment', BASIC_LOOKUP, ( _, direction: string ) => `localCubemapSampleMirror( ${direction} )`, 'the mirror lookup replaces', envmap );
 	// 0.170 flips loaded cubes with a uniform; later releases fold the flip into envMapRotation.
 	const flip = /flipEnvMap/.test( table.envmap_fragment );
-	table[ `${CHUNK_PREFIX}mirror_pars_fragment` ] = `#define LOCAL_CUBEMAP_ENVMAP_DIRECTION( d ) ( envMapRotation * ${flip ? 'vec3( flipEnvMap * ( d ).x, ( d ).yz )' : '( d )'} )\n${table[ `${CHUNK_PREFIX}mirror_pars_fragment` ]}`;
+	table[ `${CHUNK_PREFIX}mirror_pars_fragment` ] = `#define LOCAL_CUBEMAP_ENVMAP_DIRECTION( d ) ( envMapRotation * ${flip ? 'vec3( flipEnvMap * ( d ).x, ( d ).yz )' : '( d )'} )\n${reflectionChunks.localcubemap_mirror_pars_fragment}`;
 	table[ ENVMAP_CHUNK ] = patchThreeChunk( 'envmap_fragment', BASIC_BLEND,
 		( m ) => `\n#ifdef LOCAL_CUBEMAP_REFRACTION\n#include <${CHUNK_PREFIX}refraction_fragment>\n#else${m}\n#endif`, 'the refraction replaces', envmap );
 	const physical = patchThreeChunk( 'envmap_physical_pars_fragment', PHYSICAL_ANCHOR,
@@ -100,15 +141,49 @@ export function registerLocalCubemapChunks(): void {
 	table[ ENVMAP_PHYSICAL_CHUNK ] = `#include <${CHUNK_PREFIX}distance_roughness_pars_fragment>\n` + patchThreeChunk( 'envmap_physical_pars_fragment', PHYSICAL_LOOKUP,
 		( _, before: string ) => `${before}localCubemapRoughness`, 'the distance-based roughness picks the level of', physical );
 
-	registered = true;
+	reflectionsRegistered = true;
 
 }
 
-/** Registers the patched light loop (and the other chunks), once; only shadowed materials need it. */
+/** Registers the refraction chunks (and the reflections'), once; only refracting materials need them. */
+export function registerRefractionChunks(): void {
+
+	if ( refractionRegistered ) return;
+	registerReflectionChunks();
+	registerTable( refractionChunks );
+	refractionRegistered = true;
+
+}
+
+/**
+ * Registers a group's blend chunks (and the reflections'), once: what every material bound to a
+ * LocalCubemapGroup includes, whatever it takes from the group.
+ */
+export function registerGroupBlendChunks(): void {
+
+	if ( groupBlendRegistered ) return;
+	registerReflectionChunks();
+	registerTable( groupChunks );
+	groupBlendRegistered = true;
+
+}
+
+/** Registers StereoReflector's chunks and the ones its shaders include (reflections, group blend), once. */
+export function registerStereoReflectorChunks(): void {
+
+	if ( stereoReflectorRegistered ) return;
+	registerGroupBlendChunks();
+	registerTable( stereoReflectorChunks );
+	stereoReflectorRegistered = true;
+
+}
+
+/** Registers the shadow chunks and the patched light loop (and the reflections'), once; only shadowed materials need them. */
 export function registerShadowChunks(): void {
 
 	if ( shadowsRegistered ) return;
-	registerLocalCubemapChunks();
+	registerReflectionChunks();
+	registerTable( shadowChunks );
 
 	const table = shaderChunks();
 	let source = table.lights_fragment_begin;
@@ -135,7 +210,7 @@ export function registerShadowChunks(): void {
 export function registerGroupChunks( physical: boolean ): void {
 
 	if ( groupsRegistered[ physical ? 1 : 0 ] ) return;
-	registerLocalCubemapChunks();
+	registerGroupBlendChunks();
 
 	const table = shaderChunks();
 	if ( physical ) {
