@@ -47,6 +47,8 @@ export default defineConfig( {
 		minify: false,
 		rollupOptions: {
 			external: ( id ) => id === 'three' || id.startsWith( 'three/' ),
+			// Shared and lazily imported code apart from the entries (the package test lists dist/ by it).
+			output: { chunkFileNames: 'chunks/[name]-[hash].js' },
 		},
 	},
 	plugins: [ compactGLSLImports(), dts( { tsconfigPath: './tsconfig.build.json', entryRoot: 'src' } ) ],

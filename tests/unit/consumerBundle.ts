@@ -66,6 +66,9 @@ export interface BundleSize {
 	/** Chunks split off at dynamic imports (loaded when a call needs them), minified. */
 	lazyMinified: number;
 	lazyGzip: number;
+	/** The up-front and the lazy code, to look for a capability's markers. */
+	text: string;
+	lazyText: string;
 }
 
 /** Bundles `app` in `project` (whose node_modules has the package installed) and measures it. */
@@ -91,12 +94,13 @@ export async function bundleApp( project: string, app: ConsumerApp ): Promise<Bu
 	};
 
 	visit( entry );
-	const size: BundleSize = { minified: 0, gzip: 0, lazyMinified: 0, lazyGzip: 0 };
+	const size: BundleSize = { minified: 0, gzip: 0, lazyMinified: 0, lazyGzip: 0, text: '', lazyText: '' };
 	for ( const file of result.outputFiles ) {
 
 		const upFront = eager.has( relative( project, file.path ) );
 		size[ upFront ? 'minified' : 'lazyMinified' ] += file.contents.length;
 		size[ upFront ? 'gzip' : 'lazyGzip' ] += gzipSync( file.contents, { level: 9 } ).length;
+		size[ upFront ? 'text' : 'lazyText' ] += file.text;
 
 	}
 

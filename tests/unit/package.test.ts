@@ -1,16 +1,65 @@
 // npm pack produces a package that a separate project installs, imports and type-checks.
 import { execFileSync, spawnSync } from 'node:child_process';
-import { mkdirSync, mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
+import { copyFileSync, mkdirSync, mkdtempSync, readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { dirname, join, resolve } from 'node:path';
+import { dirname, join, relative, resolve } from 'node:path';
+import { build as viteBuild } from 'vite';
 import { afterAll, describe, expect, it } from 'vitest';
 import { THREE_PACKAGE, THREE_REVISION } from '../../three-versions.config.js';
+import { compactGLSL } from '../../scripts/compactGLSL.mjs';
+import { CONSUMER_APPS, bundleApp, type BundleSize } from './consumerBundle.js';
 
 const ROOT = resolve( import.meta.dirname, '../..' );
+/** Builds and installs run minutes on a loaded machine. */
+const SLOW = 600_000;
 const work = mkdtempSync( join( tmpdir(), 'three-local-cubemap-pack-' ) );
 const npm = ( args: string[], cwd: string ) => execFileSync( 'npm', args, { cwd, encoding: 'utf8', stdio: [ 'ignore', 'pipe', 'pipe' ] } );
 
 afterAll( () => rmSync( work, { recursive: true, force: true } ) );
+
+const README = readFileSync( join( ROOT, 'README.md' ), 'utf8' );
+const PACKAGE = JSON.parse( readFileSync( join( ROOT, 'package.json' ), 'utf8' ) ) as { name: string; version: string };
+
+/** The text of a README section: from its `## heading` line to the next `## ` heading. */
+function readmeSection( heading: string ): string {
+
+	const start = README.indexOf( `\n## ${heading}\n` );
+	if ( start < 0 ) throw new Error( `README.md has no "## ${heading}" section` );
+	const end = README.indexOf( '\n## ', start + 1 );
+	return README.slice( start, end < 0 ? undefined : end );
+
+}
+
+/** The first fenced block of a language in a piece of Markdown. */
+function fencedBlock( markdown: string, lang: string ): string {
+
+	const match = new RegExp( `\n\`\`\`${lang}\n([\\s\\S]*?)\n\`\`\`` ).exec( markdown );
+	if ( ! match ) throw new Error( `no \`\`\`${lang} block` );
+	return match[ 1 ];
+
+}
+
+/** Every file under `dir` (relative paths, / separated). */
+function filesUnder( dir: string, base = dir ): string[] {
+
+	return readdirSync( dir, { withFileTypes: true } ).flatMap( ( entry ) => entry.isDirectory()
+		? filesUnder( join( dir, entry.name ), base )
+		: [ relative( base, join( dir, entry.name ) ).split( '\\' ).join( '/' ) ] );
+
+}
+
+/**
+ * The files the tarball must hold, from the sources: the three entries, one declaration per source
+ * module, the GLSL files, the README, the LICENSE and package.json. Shared chunks (named by the
+ * bundler) are checked apart: ES modules under dist/chunks/.
+ */
+function expectedPackedFiles(): string[] {
+
+	const declarations = filesUnder( join( ROOT, 'src' ) ).filter( ( f ) => f.endsWith( '.ts' ) && ! f.endsWith( '.d.ts' ) ).map( ( f ) => `dist/${f.replace( /\.ts$/, '.d.ts' )}` );
+	const glsl = readdirSync( join( ROOT, 'shaders' ) ).filter( ( f ) => f.endsWith( '.glsl' ) ).map( ( f ) => `shaders/${f}` );
+	return [ 'LICENSE', 'README.md', 'package.json', 'dist/three-local-cubemap.js', 'dist/shaders.js', 'dist/webgpu.js', ...declarations, ...glsl ].sort();
+
+}
 
 /**
  * Every bare module a built file pulls in, following its relative imports (shared chunks)
@@ -48,7 +97,7 @@ describe( 'the packed package', () => {
 	it( 'packs dist, shaders, the README and the LICENSE, and nothing of the sources or tests', () => {
 
 		npm( [ 'run', 'build' ], ROOT );
-		const report = JSON.parse( npm( [ 'pack', '--json', '--ignore-scripts', '--pack-destination', work ], ROOT ) ) as Array<{ filename: string; files: Array<{ path: string }> }>;
+		const report = JSON.parse( npm( [ 'pack', '--json', '--ignore-scripts', '--pack-destination', work ], ROOT ) ) as Array<{ filename: string; size: number; files: Array<{ path: string }> }>;
 		tarball = join( work, report[ 0 ].filename );
 		files = report[ 0 ].files.map( ( f ) => f.path );
 		for ( const expected of [ 'package.json', 'README.md', 'LICENSE', 'dist/three-local-cubemap.js', 'dist/index.d.ts', 'dist/shaders.js', 'dist/webgl/shaders/index.d.ts', 'shaders/localcubemap_pars_fragment.glsl' ] ) {
@@ -60,7 +109,21 @@ describe( 'the packed package', () => {
 		expect( files.filter( ( f ) => /^(src|tests|examples|node_modules)\//.test( f ) ) ).toEqual( [] );
 		for ( const expected of [ 'dist/webgpu.js', 'dist/webgpu/index.d.ts' ] ) expect( files ).toContain( expected );
 
-	} );
+		// Exactly the library: nothing of public/ (probes, icons, manifest), no source maps.
+		const chunks = files.filter( ( f ) => f.startsWith( 'dist/chunks/' ) );
+		expect( chunks.length ).toBeGreaterThan( 0 );
+		for ( const chunk of chunks ) expect( chunk ).toMatch( /^dist\/chunks\/[\w-]+\.js$/ );
+		expect( files.filter( ( f ) => ! f.startsWith( 'dist/chunks/' ) ).sort() ).toEqual( expectedPackedFiles() );
+		// The check can fail: the list of a build that copied public/ and wrote maps.
+		const publicFiles = filesUnder( join( ROOT, 'public' ) ).map( ( f ) => `dist/${f}` );
+		expect( publicFiles.length ).toBeGreaterThan( 0 );
+		expect( [ ...expectedPackedFiles(), ...publicFiles, 'dist/webgpu.js.map' ].sort() ).not.toEqual( expectedPackedFiles() );
+		// The size the README gives.
+		const bound = /The tarball is under (\d+) kB/.exec( readmeSection( 'Install' ) );
+		expect( bound, 'README: "The tarball is under N kB"' ).not.toBeNull();
+		expect( report[ 0 ].size ).toBeLessThan( Number( bound![ 1 ] ) * 1000 );
+
+	}, SLOW );
 
 	it( 'the main entry pulls in no three/webgpu or three/tsl code (the WebGPU entry does)', () => {
 
@@ -110,14 +173,17 @@ describe( 'the packed package', () => {
 		const out = execFileSync( 'node', [ 'consumer.mjs' ], { cwd: app, encoding: 'utf8' } );
 		expect( JSON.parse( out.trim() ) ).toEqual( { ok: true } );
 
-		// The GLSL files are exported as they are: the same text as the shaders module's strings.
+		// The GLSL files are exported as written; the shaders module has the same programs, compacted.
 		writeFileSync( join( app, 'glsl.mjs' ), `
 			import { readFileSync } from 'node:fs';
 			import { localcubemap_pars_fragment } from 'three-local-cubemap/shaders';
 			const file = readFileSync( new URL( import.meta.resolve( 'three-local-cubemap/shaders/localcubemap_pars_fragment.glsl' ) ), 'utf8' );
-			console.log( JSON.stringify( { same: file === localcubemap_pars_fragment } ) );
+			console.log( JSON.stringify( { file, module: localcubemap_pars_fragment } ) );
 		` );
-		expect( JSON.parse( execFileSync( 'node', [ 'glsl.mjs' ], { cwd: app, encoding: 'utf8' } ).trim() ) ).toEqual( { same: true } );
+		const glsl = JSON.parse( execFileSync( 'node', [ 'glsl.mjs' ], { cwd: app, encoding: 'utf8' } ).trim() ) as { file: string; module: string };
+		expect( glsl.file ).toBe( readFileSync( join( ROOT, 'shaders/localcubemap_pars_fragment.glsl' ), 'utf8' ) );
+		expect( glsl.module ).toBe( compactGLSL( glsl.file ) );
+		expect( glsl.module.length ).toBeLessThan( glsl.file.length );
 		// The WebGPU entry (three r187 and later): imports by name, makes a probe and a node material binding, type-checks.
 		const consumerFiles = [ 'consumer.ts' ];
 		if ( Number( THREE_REVISION ) >= 187 ) {
@@ -147,6 +213,125 @@ describe( 'the packed package', () => {
 		const tsc = spawnSync( 'node', [ join( ROOT, 'node_modules/typescript/bin/tsc' ), '-p', 'tsconfig.json' ], { cwd: app, encoding: 'utf8' } );
 		expect( `${tsc.stdout}${tsc.stderr}`, 'tsc of the consumer, declarations included' ).toBe( '' );
 		expect( tsc.status ).toBe( 0 );
+
+	}, SLOW );
+
+	it( 'installs as the README\'s Install section says, and the quick start\'s import type-checks (skipLibCheck false)', () => {
+
+		const block = fencedBlock( readmeSection( 'Install' ), 'sh' );
+		const lines = block.split( '\n' ).map( ( line ) => line.trim() ).filter( ( line ) => line.length > 0 );
+		const file = `${PACKAGE.name}-${PACKAGE.version}.tgz`;
+		// The tarball is the one npm pack writes in the checkout (this test packed it the same way).
+		expect( lines ).toContain( 'npm pack' );
+		expect( lines.some( ( line ) => line.startsWith( 'cp ' ) && line.includes( file ) ) ).toBe( true );
+		const installs = lines.filter( ( line ) => line.startsWith( 'npm install' ) );
+		expect( installs[ 0 ] ).toBe( `npm install ./${file} three` );
+		expect( tarball.endsWith( file ) ).toBe( true );
+
+		const app = join( work, 'readme-app' );
+		mkdirSync( app, { recursive: true } );
+		writeFileSync( join( app, 'package.json' ), JSON.stringify( { name: 'your-app', private: true, type: 'module' } ) );
+		copyFileSync( tarball, join( app, file ) );
+		// The lines as written, through a shell (three and @types/three from the registry, as on a fresh machine).
+		for ( const line of installs ) execFileSync( 'sh', [ '-c', line ], { cwd: app, encoding: 'utf8', stdio: [ 'ignore', 'pipe', 'pipe' ], env: { ...process.env, npm_config_prefer_offline: 'true', npm_config_audit: 'false', npm_config_fund: 'false' } } );
+		const manifest = JSON.parse( readFileSync( join( app, 'package.json' ), 'utf8' ) ) as { dependencies: Record<string, string>; devDependencies: Record<string, string> };
+		expect( Object.keys( manifest.dependencies ).sort() ).toEqual( [ 'three', 'three-local-cubemap' ] );
+		expect( Object.keys( manifest.devDependencies ) ).toEqual( [ '@types/three' ] );
+
+		writeFileSync( join( app, 'main.ts' ), `
+			import { Box3, MeshStandardMaterial, Vector3 } from 'three';
+			import { LocalCubemap, applyLocalCubemap } from 'three-local-cubemap';
+			const probe = new LocalCubemap( { position: new Vector3( 0, 1, 0 ), box: new Box3( new Vector3( -2, 0, -2 ), new Vector3( 2, 3, 2 ) ), resolution: 16 } );
+			export const material: MeshStandardMaterial = applyLocalCubemap( new MeshStandardMaterial(), probe );
+		` );
+		writeFileSync( join( app, 'tsconfig.json' ), JSON.stringify( {
+			compilerOptions: { target: 'ES2022', module: 'ESNext', moduleResolution: 'Bundler', strict: true, noEmit: true, skipLibCheck: false, types: [] },
+			files: [ 'main.ts' ],
+		} ) );
+		const tsc = spawnSync( 'node', [ join( ROOT, 'node_modules/typescript/bin/tsc' ), '-p', 'tsconfig.json' ], { cwd: app, encoding: 'utf8' } );
+		expect( `${tsc.stdout}${tsc.stderr}`, 'tsc of the README install' ).toBe( '' );
+		// The check can fail: a name the package does not export.
+		writeFileSync( join( app, 'main.ts' ), 'import { LocalCubemapp } from \'three-local-cubemap\';\nexport { LocalCubemapp };\n' );
+		const wrong = spawnSync( 'node', [ join( ROOT, 'node_modules/typescript/bin/tsc' ), '-p', 'tsconfig.json' ], { cwd: app, encoding: 'utf8' } );
+		expect( wrong.stdout ).toContain( 'LocalCubemapp' );
+
+	}, SLOW );
+
+	it( 'the WebGPU entry on three 0.170: vite build fails with the errors the README quotes', async () => {
+
+		const app = join( work, 'webgpu-r170' );
+		mkdirSync( app, { recursive: true } );
+		writeFileSync( join( app, 'package.json' ), JSON.stringify( { name: 'consumer', private: true, type: 'module' } ) );
+		npm( [ 'install', '--offline', '--no-audit', '--no-fund', tarball, join( ROOT, 'node_modules/three-r170' ) ], app );
+		writeFileSync( join( app, 'index.html' ), '<script type="module" src="./main.js"></script>\n' );
+		writeFileSync( join( app, 'main.js' ), 'import { LocalCubemap } from \'three-local-cubemap/webgpu\';\nconsole.log( LocalCubemap );\n' );
+		let message = '';
+		try {
+
+			await viteBuild( { root: app, configFile: false, logLevel: 'silent', build: { write: false } } );
+
+		} catch ( error ) {
+
+			message = ( error as Error ).message;
+
+		}
+
+		// three's file as a consumer's node_modules has it (this install links the checkout's copy).
+		const errors = [ ...message.matchAll( /\[MISSING_EXPORT\] "\w+" is not exported by "[^"]*three\.webgpu\.js"\./g ) ]
+			.map( ( m ) => m[ 0 ].replace( /by "[^"]*three\.webgpu\.js"/, 'by "node_modules/three/build/three.webgpu.js"' ) );
+		expect( errors.length, message ).toBeGreaterThan( 0 );
+		const quoted = fencedBlock( readmeSection( 'Install' ), 'text' ).split( '\n' );
+		expect( [ ...new Set( errors ) ].sort() ).toEqual( [ ...quoted ].sort() );
+
+	}, SLOW );
+
+	it( 'a consumer bundle carries what its imports use: the quick start and each capability within budget', async () => {
+
+		const app = join( work, 'app' );
+		// Today's sizes + 5 % (bytes; minified / gzip, the up-front chunks, three external). Goal: the
+		// quick start at most 12 kB gzip; shadows, refraction and groups only when bound.
+		const BUDGET: Record<string, { minified: number; gzip: number }> = {
+			'quick start': { minified: 84_400, gzip: 23_500 },
+			'group': { minified: 93_600, gzip: 26_300 },
+			'shadows': { minified: 84_600, gzip: 23_700 },
+			'refraction': { minified: 84_600, gzip: 23_700 },
+			'StereoReflector': { minified: 101_200, gzip: 28_700 },
+			'toFiles/load': { minified: 84_600, gzip: 23_700 },
+			'WebGPU entry': { minified: 36_200, gzip: 12_400 },
+		};
+		const sizes: Record<string, BundleSize> = {};
+		for ( const consumer of CONSUMER_APPS ) {
+
+			// The WebGPU entry needs r187 (the test above shows what 0.170 gives).
+			if ( consumer.name === 'WebGPU entry' && Number( THREE_REVISION ) < 187 ) continue;
+			sizes[ consumer.name ] = await bundleApp( app, consumer );
+
+		}
+
+		const rows = Object.entries( sizes ).map( ( [ name, size ] ) => {
+
+			const base = name === 'quick start' ? sizes[ 'three only' ] : name === 'WebGPU entry' || name === 'three only' ? null : sizes[ 'quick start' ];
+			const adds = base ? `+${size.minified - base.minified} B min, +${size.gzip - base.gzip} B gzip` : '';
+			return `${name.padEnd( 16 )} ${size.minified} B min, ${size.gzip} B gzip up front (${adds || 'alone'}); lazy ${size.lazyMinified} B min, ${size.lazyGzip} B gzip`;
+
+		} );
+		console.log( `consumer bundles (esbuild, three external):\n${rows.join( '\n' )}` );
+		for ( const [ name, budget ] of Object.entries( BUDGET ) ) {
+
+			if ( ! sizes[ name ] ) continue;
+			expect( sizes[ name ].minified, `${name}: minified` ).toBeLessThanOrEqual( budget.minified );
+			expect( sizes[ name ].gzip, `${name}: gzip` ).toBeLessThanOrEqual( budget.gzip );
+
+		}
+
+		// The KTX2 and PNG code comes with a bake or a KTX2 load only: not up front, and in the lazy
+		// chunks of an app that bakes (the check can fail: the markers are in the package).
+		expect( sizes[ 'quick start' ].lazyMinified ).toBeGreaterThan( 0 );
+		const upFront = await bundleApp( app, CONSUMER_APPS.find( ( c ) => c.name === 'toFiles/load' )! );
+		expect( upFront.text ).not.toContain( 'IHDR' );
+		expect( upFront.text ).not.toContain( 'KTX 20' );
+		expect( upFront.lazyText ).toContain( 'IHDR' );
+		expect( upFront.lazyText ).toContain( 'KTX 20' );
 
 	} );
 
