@@ -20,7 +20,8 @@ const work = mkdtempSync( join( tmpdir(), 'three-local-cubemap-check-' ) );
 try {
 
 	if ( ! process.argv.includes( '--no-build' ) ) run( 'npm', [ 'run', 'build' ] );
-	const packed = JSON.parse( execFileSync( 'npm', [ 'pack', '--json', '--ignore-scripts', '--pack-destination', work ], { cwd: root, encoding: 'utf8' } ) );
+	const pack = [ 'pack', '--json', '--ignore-scripts', '--pack-destination', work ];
+	const packed = JSON.parse( execFileSync( 'npm', pack, { cwd: root, encoding: 'utf8' } ) );
 	const tarball = join( work, packed[ 0 ].filename );
 	run( bin( 'publint' ), [ '--strict' ] );
 	run( bin( 'attw' ), [ tarball, '--profile', 'esm-only' ] );

@@ -18,7 +18,9 @@ function tokens( source: string ): string[] {
 /** The preprocessor directives, whitespace collapsed. */
 function directives( source: string ): string[] {
 
-	return source.replace( /\/\*[\s\S]*?\*\//g, ' ' ).split( '\n' ).map( ( line ) => line.replace( /\/\/.*$/, '' ).replace( /\s+/g, ' ' ).trim() ).filter( ( line ) => line.startsWith( '#' ) );
+	return source.replace( /\/\*[\s\S]*?\*\//g, ' ' ).split( '\n' )
+		.map( ( line ) => line.replace( /\/\/.*$/, '' ).replace( /\s+/g, ' ' ).trim() )
+		.filter( ( line ) => line.startsWith( '#' ) );
 
 }
 
@@ -51,7 +53,7 @@ describe( 'compactGLSL', () => {
 		const source = '#define A( x ) ( x * 2.0 )\nfloat f() {\n\treturn A( 1.0 ); // one\n}\n';
 		expect( tokens( compactGLSL( source ) ) ).toEqual( tokens( source ) );
 		expect( tokens( 'float f() { return A( 1.0 ) }' ) ).not.toEqual( tokens( source ) );
-		expect( '#define A( x ) ( x * 2.0 ) float f() {'.split( '\n' ).filter( ( line ) => line.startsWith( '#' ) ) ).not.toEqual( directives( source ) );
+		expect( directives( '#define A( x ) ( x * 2.0 ) float f() {\n' ) ).not.toEqual( directives( source ) );
 
 	} );
 

@@ -6,7 +6,8 @@ import { gzipSync } from 'node:zlib';
 import { build } from 'esbuild';
 
 const PROBE = `
-	const probe = new LocalCubemap( { position: new Vector3( 0, 1, 0 ), box: new Box3( new Vector3( - 2, 0, - 2 ), new Vector3( 2, 3, 2 ) ), resolution: 128 } );
+	const box = new Box3( new Vector3( - 2, 0, - 2 ), new Vector3( 2, 3, 2 ) );
+	const probe = new LocalCubemap( { position: new Vector3( 0, 1, 0 ), box, resolution: 128 } );
 	probe.capture( renderer, scene );`;
 
 /** The README's quick start: a probe, captured, bound to a material (the line every other app adds to). */
@@ -89,7 +90,11 @@ export async function bundleApp( project: string, app: ConsumerApp ): Promise<Bu
 
 		if ( eager.has( path ) ) return;
 		eager.add( path );
-		for ( const imported of outputs[ path ].imports ) if ( imported.kind === 'import-statement' && ! imported.external ) visit( imported.path );
+		for ( const imported of outputs[ path ].imports ) {
+
+			if ( imported.kind === 'import-statement' && ! imported.external ) visit( imported.path );
+
+		}
 
 	};
 

@@ -55,9 +55,12 @@ function filesUnder( dir: string, base = dir ): string[] {
  */
 function expectedPackedFiles(): string[] {
 
-	const declarations = filesUnder( join( ROOT, 'src' ) ).filter( ( f ) => f.endsWith( '.ts' ) && ! f.endsWith( '.d.ts' ) ).map( ( f ) => `dist/${f.replace( /\.ts$/, '.d.ts' )}` );
+	const declarations = filesUnder( join( ROOT, 'src' ) )
+		.filter( ( f ) => f.endsWith( '.ts' ) && ! f.endsWith( '.d.ts' ) )
+		.map( ( f ) => `dist/${f.replace( /\.ts$/, '.d.ts' )}` );
 	const glsl = readdirSync( join( ROOT, 'shaders' ) ).filter( ( f ) => f.endsWith( '.glsl' ) ).map( ( f ) => `shaders/${f}` );
-	return [ 'LICENSE', 'README.md', 'package.json', 'dist/three-local-cubemap.js', 'dist/shaders.js', 'dist/webgpu.js', ...declarations, ...glsl ].sort();
+	const entries = [ 'dist/three-local-cubemap.js', 'dist/shaders.js', 'dist/webgpu.js' ];
+	return [ 'LICENSE', 'README.md', 'package.json', ...entries, ...declarations, ...glsl ].sort();
 
 }
 
@@ -216,7 +219,8 @@ describe( 'the packed package', () => {
 
 	}, SLOW );
 
-	it( 'installs as the README\'s Install section says, and the quick start\'s import type-checks (skipLibCheck false)', () => {
+	// The same install in both legs of the matrix (it installs the registry's three): run once, in the default one.
+	it.runIf( THREE_PACKAGE === 'three' )( 'installs as the README\'s Install section says, and the quick start\'s import type-checks (skipLibCheck false)', () => {
 
 		const block = fencedBlock( readmeSection( 'Install' ), 'sh' );
 		const lines = block.split( '\n' ).map( ( line ) => line.trim() ).filter( ( line ) => line.length > 0 );
@@ -233,26 +237,32 @@ describe( 'the packed package', () => {
 		writeFileSync( join( app, 'package.json' ), JSON.stringify( { name: 'your-app', private: true, type: 'module' } ) );
 		copyFileSync( tarball, join( app, file ) );
 		// The lines as written, through a shell (three and @types/three from the registry, as on a fresh machine).
-		for ( const line of installs ) execFileSync( 'sh', [ '-c', line ], { cwd: app, encoding: 'utf8', stdio: [ 'ignore', 'pipe', 'pipe' ], env: { ...process.env, npm_config_prefer_offline: 'true', npm_config_audit: 'false', npm_config_fund: 'false' } } );
-		const manifest = JSON.parse( readFileSync( join( app, 'package.json' ), 'utf8' ) ) as { dependencies: Record<string, string>; devDependencies: Record<string, string> };
+		const env = { ...process.env, npm_config_prefer_offline: 'true', npm_config_audit: 'false', npm_config_fund: 'false' };
+		for ( const line of installs ) execFileSync( 'sh', [ '-c', line ], { cwd: app, encoding: 'utf8', stdio: [ 'ignore', 'pipe', 'pipe' ], env } );
+		type Manifest = { dependencies: Record<string, string>; devDependencies: Record<string, string> };
+		const manifest = JSON.parse( readFileSync( join( app, 'package.json' ), 'utf8' ) ) as Manifest;
 		expect( Object.keys( manifest.dependencies ).sort() ).toEqual( [ 'three', 'three-local-cubemap' ] );
 		expect( Object.keys( manifest.devDependencies ) ).toEqual( [ '@types/three' ] );
 
 		writeFileSync( join( app, 'main.ts' ), `
 			import { Box3, MeshStandardMaterial, Vector3 } from 'three';
 			import { LocalCubemap, applyLocalCubemap } from 'three-local-cubemap';
-			const probe = new LocalCubemap( { position: new Vector3( 0, 1, 0 ), box: new Box3( new Vector3( -2, 0, -2 ), new Vector3( 2, 3, 2 ) ), resolution: 16 } );
+			const box = new Box3( new Vector3( -2, 0, -2 ), new Vector3( 2, 3, 2 ) );
+			const probe = new LocalCubemap( { position: new Vector3( 0, 1, 0 ), box, resolution: 16 } );
 			export const material: MeshStandardMaterial = applyLocalCubemap( new MeshStandardMaterial(), probe );
 		` );
 		writeFileSync( join( app, 'tsconfig.json' ), JSON.stringify( {
-			compilerOptions: { target: 'ES2022', module: 'ESNext', moduleResolution: 'Bundler', strict: true, noEmit: true, skipLibCheck: false, types: [] },
+			compilerOptions: {
+				target: 'ES2022', module: 'ESNext', moduleResolution: 'Bundler', strict: true, noEmit: true, skipLibCheck: false, types: [],
+			},
 			files: [ 'main.ts' ],
 		} ) );
-		const tsc = spawnSync( 'node', [ join( ROOT, 'node_modules/typescript/bin/tsc' ), '-p', 'tsconfig.json' ], { cwd: app, encoding: 'utf8' } );
+		const typecheck = () => spawnSync( 'node', [ join( ROOT, 'node_modules/typescript/bin/tsc' ), '-p', 'tsconfig.json' ], { cwd: app, encoding: 'utf8' } );
+		const tsc = typecheck();
 		expect( `${tsc.stdout}${tsc.stderr}`, 'tsc of the README install' ).toBe( '' );
 		// The check can fail: a name the package does not export.
 		writeFileSync( join( app, 'main.ts' ), 'import { LocalCubemapp } from \'three-local-cubemap\';\nexport { LocalCubemapp };\n' );
-		const wrong = spawnSync( 'node', [ join( ROOT, 'node_modules/typescript/bin/tsc' ), '-p', 'tsconfig.json' ], { cwd: app, encoding: 'utf8' } );
+		const wrong = typecheck();
 		expect( wrong.stdout ).toContain( 'LocalCubemapp' );
 
 	}, SLOW );
@@ -310,9 +320,11 @@ describe( 'the packed package', () => {
 
 		const rows = Object.entries( sizes ).map( ( [ name, size ] ) => {
 
-			const base = name === 'quick start' ? sizes[ 'three only' ] : name === 'WebGPU entry' || name === 'three only' ? null : sizes[ 'quick start' ];
+			const alone = name === 'WebGPU entry' || name === 'three only';
+			const base = name === 'quick start' ? sizes[ 'three only' ] : alone ? null : sizes[ 'quick start' ];
 			const adds = base ? `+${size.minified - base.minified} B min, +${size.gzip - base.gzip} B gzip` : '';
-			return `${name.padEnd( 16 )} ${size.minified} B min, ${size.gzip} B gzip up front (${adds || 'alone'}); lazy ${size.lazyMinified} B min, ${size.lazyGzip} B gzip`;
+			const lazy = `lazy ${size.lazyMinified} B min, ${size.lazyGzip} B gzip`;
+			return `${name.padEnd( 16 )} ${size.minified} B min, ${size.gzip} B gzip up front (${adds || 'alone'}); ${lazy}`;
 
 		} );
 		console.log( `consumer bundles (esbuild, three external):\n${rows.join( '\n' )}` );
