@@ -11,7 +11,7 @@ import { CONSUMER_APPS, bundleApp, type BundleSize } from './consumerBundle.js';
 
 const ROOT = resolve( import.meta.dirname, '../..' );
 /** Builds and installs run minutes on a loaded machine. */
-const SLOW = 600_000;
+const SLOW = 900_000;
 const work = mkdtempSync( join( tmpdir(), 'three-local-cubemap-pack-' ) );
 const npm = ( args: string[], cwd: string ) => execFileSync( 'npm', args, { cwd, encoding: 'utf8', stdio: [ 'ignore', 'pipe', 'pipe' ] } );
 
