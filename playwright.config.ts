@@ -11,7 +11,7 @@ export default defineConfig( {
 	retries: 0,
 	timeout: 120_000,
 	expect: { timeout: 30_000 },
-	reporter: [ [ 'list' ] ],
+	reporter: [[ 'list' ]],
 	outputDir: 'test-results',
 	use: {
 		baseURL: `http://127.0.0.1:${PORT}`,

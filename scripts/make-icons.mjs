@@ -7,7 +7,7 @@ import { PNG } from 'pngjs';
 
 const OUT = resolve( import.meta.dirname, '../public' );
 const BACKGROUND = [ 17, 17, 17 ];
-const FACES = [ [ 200, 236, 255 ], [ 110, 170, 220 ], [ 50, 95, 150 ] ]; // top, left, right
+const FACES = [[ 200, 236, 255 ], [ 110, 170, 220 ], [ 50, 95, 150 ]]; // top, left, right
 
 function inside( x, y, polygon ) {
 
@@ -28,9 +28,9 @@ function drawIcon( size ) {
 	const png = new PNG( { width: size, height: size } );
 	// The cube's hexagon in unit coordinates (0..1), centred, with a margin for maskable icons.
 	const c = [ 0.5, 0.5 ], r = 0.34, h = r * Math.sqrt( 3 ) / 2;
-	const top = [ [ c[ 0 ], c[ 1 ] - r ], [ c[ 0 ] + h, c[ 1 ] - r / 2 ], c, [ c[ 0 ] - h, c[ 1 ] - r / 2 ] ];
-	const left = [ [ c[ 0 ] - h, c[ 1 ] - r / 2 ], c, [ c[ 0 ], c[ 1 ] + r ], [ c[ 0 ] - h, c[ 1 ] + r / 2 ] ];
-	const right = [ c, [ c[ 0 ] + h, c[ 1 ] - r / 2 ], [ c[ 0 ] + h, c[ 1 ] + r / 2 ], [ c[ 0 ], c[ 1 ] + r ] ];
+	const top = [[ c[ 0 ], c[ 1 ] - r ], [ c[ 0 ] + h, c[ 1 ] - r / 2 ], c, [ c[ 0 ] - h, c[ 1 ] - r / 2 ]];
+	const left = [[ c[ 0 ] - h, c[ 1 ] - r / 2 ], c, [ c[ 0 ], c[ 1 ] + r ], [ c[ 0 ] - h, c[ 1 ] + r / 2 ]];
+	const right = [ c, [ c[ 0 ] + h, c[ 1 ] - r / 2 ], [ c[ 0 ] + h, c[ 1 ] + r / 2 ], [ c[ 0 ], c[ 1 ] + r ]];
 	const SAMPLES = 4; // supersampling per axis, for smooth edges
 
 	for ( let y = 0; y < size; y ++ ) {

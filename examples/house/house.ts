@@ -210,7 +210,7 @@ function addWall( positions: number[], normals: number[], uvs: number[], axis: '
 		const um = ( u0 + u1 ) / 2, vm = ( v0 + v1 ) / 2;
 		if ( holes.some( ( h ) => um > h.a[ 0 ] && um < h.a[ 1 ] && vm > h.b[ 0 ] && vm < h.b[ 1 ] ) ) continue;
 
-		let quad = [ [ u0, v0 ], [ u1, v0 ], [ u1, v1 ], [ u0, v0 ], [ u1, v1 ], [ u0, v1 ] ];
+		let quad = [[ u0, v0 ], [ u1, v0 ], [ u1, v1 ], [ u0, v0 ], [ u1, v1 ], [ u0, v1 ]];
 		// (a × b) points along +axis for x and z walls' (z, y) / (x, y) pairs as chosen, and -y for the floor plane:
 		// flip the winding when that is not the inward side.
 		const sign = axis === 'x' ? - 1 : axis === 'y' ? - 1 : 1;
@@ -370,13 +370,13 @@ export function buildHouse( floorRoughness = 0.12 ): House {
 
 	};
 
-	furniture( 2, '#c0504d', 0.8, [ [ 4.6, 0.25, 2.1, 2.6, 0.5, 0.9 ], [ 4.6, 0.62, 1.7, 2.6, 0.45, 0.22 ], [ 3.35, 0.45, 2.1, 0.2, 0.4, 0.9 ], [ 5.85, 0.45, 2.1, 0.2, 0.4, 0.9 ] ] );
-	furniture( 2, '#2f6f73', 0.9, [ [ 2.6, 0.006, 4.6, 3.2, 0.012, 2.2 ] ] );
-	furniture( 1, '#f7f4ee', 0.35, [ [ - 5.65, 0.45, 4.8, 0.7, 0.9, 2.2 ], [ - 4.2, 0.45, 5.65, 2.2, 0.9, 0.7 ] ] );
-	furniture( 1, '#3c6e71', 0.6, [ [ - 2.6, 0.45, 4.6, 1.0, 0.9, 0.7 ] ] );
-	furniture( 3, '#f0ece4', 0.85, [ [ - 1.3, 0.25, - 4.4, 1.6, 0.5, 2.2 ] ] );
-	furniture( 3, '#7b5cae', 0.7, [ [ - 1.3, 0.52, - 4.0, 1.64, 0.06, 1.5 ], [ - 1.3, 0.55, - 5.45, 1.6, 1.1, 0.1 ] ] );
-	furniture( 0, '#7a5a3c', 0.6, [ [ - 1.8, 0.22, - 0.75, 1.6, 0.44, 0.4 ] ] );
+	furniture( 2, '#c0504d', 0.8, [[ 4.6, 0.25, 2.1, 2.6, 0.5, 0.9 ], [ 4.6, 0.62, 1.7, 2.6, 0.45, 0.22 ], [ 3.35, 0.45, 2.1, 0.2, 0.4, 0.9 ], [ 5.85, 0.45, 2.1, 0.2, 0.4, 0.9 ]] );
+	furniture( 2, '#2f6f73', 0.9, [[ 2.6, 0.006, 4.6, 3.2, 0.012, 2.2 ]] );
+	furniture( 1, '#f7f4ee', 0.35, [[ - 5.65, 0.45, 4.8, 0.7, 0.9, 2.2 ], [ - 4.2, 0.45, 5.65, 2.2, 0.9, 0.7 ]] );
+	furniture( 1, '#3c6e71', 0.6, [[ - 2.6, 0.45, 4.6, 1.0, 0.9, 0.7 ]] );
+	furniture( 3, '#f0ece4', 0.85, [[ - 1.3, 0.25, - 4.4, 1.6, 0.5, 2.2 ]] );
+	furniture( 3, '#7b5cae', 0.7, [[ - 1.3, 0.52, - 4.0, 1.64, 0.06, 1.5 ], [ - 1.3, 0.55, - 5.45, 1.6, 1.1, 0.1 ]] );
+	furniture( 0, '#7a5a3c', 0.6, [[ - 1.8, 0.22, - 0.75, 1.6, 0.44, 0.4 ]] );
 
 	// The glass table in the living room: a thick glass top on four wooden legs, a glass ball on it.
 	// Moving-object layer in main.ts: the refracting glass is not in its own probe's capture.
@@ -395,7 +395,7 @@ export function buildHouse( floorRoughness = 0.12 ): House {
 	ball.name = 'glass ball';
 	group.add( ball );
 	const legs: Mesh[] = [];
-	for ( const [ dx, dz ] of [ [ - 0.7, - 0.38 ], [ 0.7, - 0.38 ], [ - 0.7, 0.38 ], [ 0.7, 0.38 ] ] ) {
+	for ( const [ dx, dz ] of [[ - 0.7, - 0.38 ], [ 0.7, - 0.38 ], [ - 0.7, 0.38 ], [ 0.7, 0.38 ]] ) {
 
 		const leg = new Mesh( new BoxGeometry( 0.06, 0.7, 0.06 ), wood );
 		leg.position.set( top.position.x + dx, 0.35, top.position.z + dz );
@@ -417,7 +417,7 @@ export function buildHouse( floorRoughness = 0.12 ): House {
 	const bark = new MeshLambertMaterial( { color: '#6a4a30' } );
 	const leaves = new MeshLambertMaterial( { color: '#3f7a3a' } );
 	materials.push( lawn.material, bark, leaves );
-	for ( const [ x, z, h ] of [ [ 11, 4, 4 ], [ 9.5, - 3, 3.2 ], [ - 10, 3.5, 3.6 ], [ 2, 12, 4.4 ], [ - 3, - 11, 3.8 ], [ 4, - 10, 3 ] ] ) {
+	for ( const [ x, z, h ] of [[ 11, 4, 4 ], [ 9.5, - 3, 3.2 ], [ - 10, 3.5, 3.6 ], [ 2, 12, 4.4 ], [ - 3, - 11, 3.8 ], [ 4, - 10, 3 ]] ) {
 
 		const trunk = new Mesh( new CylinderGeometry( 0.15, 0.2, h * 0.4, 8 ), bark );
 		trunk.position.set( x, h * 0.2, z );

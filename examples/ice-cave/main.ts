@@ -98,7 +98,7 @@ Object.assign( budgetPanel.style, { top: 'auto', bottom: '8px', fontFamily: 'ui-
 document.body.appendChild( budgetPanel );
 
 // The side-by-side labels (above the VR button) and the divider (DOM, not in the rendered image).
-const splitLabels = [ 'this package: local cubemap reflections + soft shadows', "three.js: plain envMap, no cubemap shadows" ].map( ( text, i ) => {
+const splitLabels = [ 'this package: local cubemap reflections + soft shadows', 'three.js: plain envMap, no cubemap shadows' ].map( ( text, i ) => {
 
 	const label = document.createElement( 'div' );
 	label.className = 'info';

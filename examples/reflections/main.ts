@@ -30,8 +30,8 @@ Object.assign( room.floor.material as MeshStandardMaterial, { roughness: 0.04, m
 
 // Static furniture: gives the reflections parallax to get right or wrong.
 const furniture = [
-	{ size: [ 1.2, 2.4, 1.2 ], at: [ -3.6, 1.2, -2.6 ], colour: '#c27ba0' },
-	{ size: [ 2.2, 0.9, 0.9 ], at: [ 3.4, 0.45, -3.0 ], colour: '#f1c232' },
+	{ size: [ 1.2, 2.4, 1.2 ], at: [ - 3.6, 1.2, - 2.6 ], colour: '#c27ba0' },
+	{ size: [ 2.2, 0.9, 0.9 ], at: [ 3.4, 0.45, - 3.0 ], colour: '#f1c232' },
 	{ size: [ 0.6, 3.99, 0.6 ], at: [ 1.6, 2.0, - 2.2 ], colour: '#45818e' },
 ];
 for ( const f of furniture ) {
@@ -52,7 +52,7 @@ const roughnesses = [ 0, 0.2, 0.45, 0.7 ];
 const spheres = roughnesses.map( ( roughness, i ) => {
 
 	const sphere = new Mesh( new SphereGeometry( 0.55, 48, 24 ), new MeshStandardMaterial( { color: 0xffffff, metalness: 1, roughness } ) );
-	sphere.position.set( -2.4 + i * 1.6, 0.8, 0.6 );
+	sphere.position.set( - 2.4 + i * 1.6, 0.8, 0.6 );
 	sphere.layers.set( DYNAMIC_LAYER );
 	scene.add( sphere );
 	return sphere;

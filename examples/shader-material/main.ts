@@ -59,7 +59,7 @@ const material = new ShaderMaterial( {
 } );
 
 const knot = new Mesh( new TorusKnotGeometry( 0.6, 0.22, 160, 24 ), material );
-knot.position.set( -0.9, 1.3, 0 );
+knot.position.set( - 0.9, 1.3, 0 );
 scene.add( knot );
 const ball = new Mesh( new SphereGeometry( 0.55, 48, 24 ), material );
 ball.position.set( 1.0, 0.9, 0.6 );

@@ -52,9 +52,24 @@ function rect( material: Material, axis: 'x' | 'y' | 'z', at: number, a0: number
 	if ( a1 - a0 <= 1e-6 || b1 - b0 <= 1e-6 ) return;
 	const mesh = new Mesh( new PlaneGeometry( a1 - a0, b1 - b0 ), material );
 	const ca = ( a0 + a1 ) / 2, cb = ( b0 + b1 ) / 2;
-	if ( axis === 'x' ) { mesh.rotation.y = - Math.PI / 2; mesh.position.set( at, cb, ca ); } // a = z, b = y
-	if ( axis === 'y' ) { mesh.rotation.x = Math.PI / 2; mesh.position.set( ca, at, cb ); } // a = x, b = z
-	if ( axis === 'z' ) { mesh.position.set( ca, cb, at ); } // a = x, b = y
+	if ( axis === 'x' ) {
+
+		mesh.rotation.y = - Math.PI / 2; mesh.position.set( at, cb, ca );
+
+	} // a = z, b = y
+
+	if ( axis === 'y' ) {
+
+		mesh.rotation.x = Math.PI / 2; mesh.position.set( ca, at, cb );
+
+	} // a = x, b = z
+
+	if ( axis === 'z' ) {
+
+		mesh.position.set( ca, cb, at );
+
+	} // a = x, b = y
+
 	mesh.receiveShadow = true;
 	scene.add( mesh );
 	statics.push( mesh );

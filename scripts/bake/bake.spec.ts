@@ -45,7 +45,11 @@ for ( const example of EXAMPLES.filter( ( e ) => ! ONLY || ONLY.includes( e.name
 	test( `bake ${example.name}`, async ( { page } ) => {
 
 		page.on( 'pageerror', ( error ) => console.log( `${example.name}: ${error.message}` ) );
-		page.on( 'console', ( message ) => { if ( message.type() === 'warning' || message.type() === 'error' ) console.log( `${example.name}: ${message.text()}` ); } );
+		page.on( 'console', ( message ) => {
+
+			if ( message.type() === 'warning' || message.type() === 'error' ) console.log( `${example.name}: ${message.text()}` );
+
+		} );
 		// The test server reads public/ once at start: the files written here are served from disk by the route.
 		await page.route( '**/probes/**', ( route ) => route.fulfill( { path: resolve( OUT, decodeURIComponent( new URL( route.request().url() ).pathname ).replace( /^\/probes\//, '' ) ) } ) );
 		await page.goto( `/examples/${example.name}/` );
@@ -66,6 +70,7 @@ for ( const example of EXAMPLES.filter( ( e ) => ! ONLY || ONLY.includes( e.name
 			// Bake: the files, base64, back to Node.
 			const baked = await page.evaluate( async ( { key, format, mantissaBits } ) => {
 
+				// eslint-disable-next-line @typescript-eslint/no-explicit-any -- any example's probes and renderer, typed in the example itself
 				const e = window.__example as Record<string, any>;
 				e.renderer.setAnimationLoop( null ); // nothing else drawing meanwhile
 				const files = await e[ key ].toFiles( e.renderer, { format, mantissaBits } ) as Array<{ name: string; data: Blob }>;
@@ -95,12 +100,18 @@ for ( const example of EXAMPLES.filter( ( e ) => ! ONLY || ONLY.includes( e.name
 			const url = `/probes/${example.name}/${probeName}/${isGroup ? 'group' : 'probe'}.json`;
 			const measured = await page.evaluate( async ( { key, url, isGroup, repeats } ) => {
 
+				// eslint-disable-next-line @typescript-eslint/no-explicit-any -- any example's probes and renderer, typed in the example itself
 				const e = window.__example as Record<string, any>;
 				const renderer = e.renderer;
 				const gl = renderer.getContext() as WebGL2RenderingContext;
 				const pixel = new Uint8Array( 4 );
 				// readPixels waits for the GPU: the times include the work, not just its queuing.
-				const finish = () => { renderer.setRenderTarget( null ); gl.readPixels( 0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel ); };
+				const finish = () => {
+
+					renderer.setRenderTarget( null ); gl.readPixels( 0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel );
+
+				};
+
 				const source = e[ key ];
 				const probes = isGroup ? source.probes : [ source ];
 				const json = isGroup ? source.toJSON() : source.toJSON();
@@ -133,12 +144,12 @@ for ( const example of EXAMPLES.filter( ( e ) => ! ONLY || ONLY.includes( e.name
 				}
 
 				const file = await ( await fetch( url ) ).json();
-				const entries = isGroup ? file.probes : [ file ];
+				const entries: Array<{ radiance: { max: number; clipped: number }; imageFormat?: string }> = isGroup ? file.probes : [ file ];
 				return {
 					captureMs, loadMs, uploadMs, probes: probes.length, resolution: entries[ 0 ].resolution, bounces: settings.bounces,
-					maxRadiance: Math.max( ...entries.map( ( p: any ) => p.radiance.max ) ),
-					clipped: Math.max( ...entries.map( ( p: any ) => p.radiance.clipped ) ),
-					formats: [ ...new Set( entries.map( ( p: any ) => p.imageFormat ?? 'png' ) ) ].join( '+' ),
+					maxRadiance: Math.max( ...entries.map( ( p ) => p.radiance.max ) ),
+					clipped: Math.max( ...entries.map( ( p ) => p.radiance.clipped ) ),
+					formats: [ ...new Set( entries.map( ( p ) => p.imageFormat ?? 'png' ) ) ].join( '+' ),
 				};
 
 			}, { key, url, isGroup, repeats: REPEATS } );

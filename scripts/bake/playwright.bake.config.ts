@@ -10,7 +10,7 @@ export default defineConfig( {
 	testMatch: 'bake.spec.ts',
 	workers: 1,
 	timeout: 30 * 60_000,
-	reporter: [ [ 'list' ] ],
+	reporter: [[ 'list' ]],
 	outputDir: '../../test-results/bake',
 	use: {
 		baseURL: `http://127.0.0.1:${PORT}`,

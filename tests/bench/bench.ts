@@ -33,10 +33,9 @@ const spheresPage = params.get( 'scene' ) === 'spheres';
 /** The spheres scene's probe faces (128 by default; the smoke test's tiny run takes 32: its captures are most of its time). */
 const probeResolution = Number( params.get( 'probeResolution' ) ?? 128 );
 
-let device: XRDevice | null = null;
 if ( xr ) {
 
-	device = new XRDevice( metaQuest3, { stereoEnabled: true } );
+	const device = new XRDevice( metaQuest3, { stereoEnabled: true } );
 	device.installRuntime( { forceInstall: true } );
 	device.position.set( - 3.8, 1.6, 3.4 );
 	// Face the pool: yaw so that -z points from the start towards (1, 0, -0.6).
@@ -106,6 +105,7 @@ function setupCave( name: string, techniques: IceCave[ 'techniques' ], pointLigh
 
 	const cave: IceCave = createIceCave( { renderer, techniques } );
 	const removeGlass = glass ? addGlass( name, cave, glass ) : () => {};
+
 	// A variant that silently lost its technique would make every ratio a lie.
 	const walls = ( cave.scene.getObjectByName( 'chamber' ) as Mesh ).material as MeshStandardMaterial;
 	if ( techniques.reflections !== 'none' && ! walls.envMap ) throw new Error( `variant ${name}: the cave walls have no envMap` );

@@ -9,7 +9,7 @@ export default defineConfig( {
 	testMatch: [ 'bench.spec.ts', 'multiview.spec.ts' ],
 	workers: 1,
 	timeout: 60 * 60_000,
-	reporter: [ [ 'list' ] ],
+	reporter: [[ 'list' ]],
 	outputDir: '../../test-results/bench',
 	use: {
 		baseURL: `http://127.0.0.1:${PORT}`,

@@ -125,6 +125,7 @@ function minimalReference( material: MeshStandardMaterial, probe: LocalCubemap, 
 		shader.fragmentShader = fragment;
 
 	};
+
 	material.customProgramCacheKey = () => `bench-minimal${light ? '-shadow' : ''}`;
 
 }
@@ -200,6 +201,7 @@ function minimalBlend( material: MeshStandardMaterial, probes: LocalCubemap[] ):
 			`${MINIMAL_BLEND_PARS}\n${source.replace( PMREM_LOOKUP_LINE, 'vec4 envMapColor = benchBlend( vBenchWorldPosition, reflectVec, roughnessToMip( roughness ) );' )}` );
 
 	};
+
 	material.customProgramCacheKey = () => 'bench-minimal-blend-4';
 
 }

@@ -32,19 +32,19 @@ export const VARIANTS: BenchVariant[] = [
 	{ name: 'local-reflections', label: 'local cubemap reflections', techniques: { ...none, reflections: 'local' }, xr: false, baseline: 'baseline' },
 	{ name: 'local-reflections-shadows', label: 'local reflections + cubemap soft shadows', techniques: { ...none, reflections: 'local', cubemapShadows: true }, xr: false, baseline: 'baseline' },
 	{ name: 'cube-camera', label: 'instead: CubeCamera re-captured every frame', techniques: { ...none, reflections: 'cubeCamera' }, xr: false, baseline: 'baseline' },
-	{ name: 'three-reflector', label: "instead: three.js's Reflector for the pool", techniques: { ...none, pool: 'threeReflector' }, xr: false, baseline: 'baseline' },
+	{ name: 'three-reflector', label: 'instead: three.js\'s Reflector for the pool', techniques: { ...none, pool: 'threeReflector' }, xr: false, baseline: 'baseline' },
 	{ name: 'point-shadow-map', label: 'instead: point light shadow map every frame', techniques: { ...none, shadowMaps: 'sunAndPointLight' }, xr: false, pointLightShadowMap: true, baseline: 'baseline' },
 	{ name: 'stereo-reflector-mono', label: 'StereoReflector (full mirror), mono', techniques: { ...none, pool: 'mirror' }, xr: false, baseline: 'baseline' },
 	{ name: 'xr-baseline', label: 'XR baseline: both eyes, no pool', techniques: none, xr: true, baseline: 'xr-baseline' },
 	{ name: 'xr-stereo-reflector', label: 'XR: StereoReflector (full mirror), both eyes', techniques: { ...none, pool: 'mirror' }, xr: true, baseline: 'xr-baseline' },
-	{ name: 'xr-three-reflector', label: "XR: three.js's Reflector", techniques: { ...none, pool: 'threeReflector' }, xr: true, baseline: 'xr-baseline' },
+	{ name: 'xr-three-reflector', label: 'XR: three.js\'s Reflector', techniques: { ...none, pool: 'threeReflector' }, xr: true, baseline: 'xr-baseline' },
 	// Same scene as the full mirror but for the pool's mode: the static cave from the probe.
 	{ name: 'xr-combined', label: 'XR: StereoReflector combined (probe + dynamic layer)', techniques: { ...none, pool: 'combined' }, xr: true, baseline: 'xr-baseline' },
 	// The same glass sphere in view: three's screen-space transmission pass vs the local cubemap's refraction.
-	{ name: 'glass-three-transmission', label: "glass sphere: three.js's MeshPhysicalMaterial transmission", techniques: none, glass: 'transmission', xr: false, baseline: 'baseline' },
+	{ name: 'glass-three-transmission', label: 'glass sphere: three.js\'s MeshPhysicalMaterial transmission', techniques: none, glass: 'transmission', xr: false, baseline: 'baseline' },
 	{ name: 'glass-local-refraction', label: 'glass sphere: local cubemap refraction (two interfaces)', techniques: none, glass: 'local-refraction', xr: false, baseline: 'baseline' },
 	// The held-out scene: the package against minimal references written in spheres.ts.
-	{ name: 'spheres-plain', label: "spheres: three's plain envMap", spheres: 'plain', xr: false, baseline: 'spheres-plain' },
+	{ name: 'spheres-plain', label: 'spheres: three\'s plain envMap', spheres: 'plain', xr: false, baseline: 'spheres-plain' },
 	{ name: 'spheres-minimal', label: 'spheres: minimal box correction (world AABB slab)', spheres: 'minimal', xr: false, baseline: 'spheres-plain' },
 	{ name: 'spheres-package', label: 'spheres: this package\'s reflections', spheres: 'package', xr: false, baseline: 'spheres-plain', reference: 'spheres-minimal' },
 	{ name: 'spheres-minimal-shadow', label: 'spheres: minimal correction + one minimal shadowed point light', spheres: 'minimal-shadow', xr: false, baseline: 'spheres-plain' },
@@ -58,7 +58,7 @@ export const VARIANTS: BenchVariant[] = [
 	// session get) with node materials bound by three-local-cubemap/webgpu: divided by the same
 	// variant on WebGLRenderer (the renderers compared), the package row also by the minimal box
 	// correction on WebGLRenderer (the least the technique costs).
-	{ name: 'webgpu-spheres-plain', label: "spheres on WebGPURenderer (WebGL2): three's plain envMap", spheres: 'plain', renderer: 'webgpu', xr: false, baseline: 'spheres-plain' },
+	{ name: 'webgpu-spheres-plain', label: 'spheres on WebGPURenderer (WebGL2): three\'s plain envMap', spheres: 'plain', renderer: 'webgpu', xr: false, baseline: 'spheres-plain' },
 	{ name: 'webgpu-spheres-package', label: 'spheres on WebGPURenderer (WebGL2): three-local-cubemap/webgpu reflections', spheres: 'package', renderer: 'webgpu', xr: false, baseline: 'spheres-package', reference: 'spheres-minimal' },
 	{ name: 'spheres-package-shadow', label: 'spheres: this package\'s reflections + one shadowed point light', spheres: 'package-shadow', xr: false, baseline: 'spheres-plain', reference: 'spheres-minimal-shadow' },
 ];

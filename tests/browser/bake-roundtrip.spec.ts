@@ -31,7 +31,7 @@ test( 'bake → files → load renders as the captured probe (PNG; KTX2 above 1,
 	} );
 	expect( r.names ).toEqual( [ 'probe.json', 'px.png', 'nx.png', 'py.png', 'ny.png', 'pz.png', 'nz.png' ] );
 	expect( r.loadedState ).toEqual( {
-		position: [ 0.4, 1.3, - 0.3 ], box: [ [ - 3, 0, - 2 ], [ 3, 3, 2 ] ], distanceRoughness: 0.5, flipX: - 1, maxLevel: 6, environmentIsPMREM: true,
+		position: [ 0.4, 1.3, - 0.3 ], box: [[ - 3, 0, - 2 ], [ 3, 3, 2 ]], distanceRoughness: 0.5, flipX: - 1, maxLevel: 6, environmentIsPMREM: true,
 	} );
 
 	// The probe matters in the image (the comparison is not of two unbound renders) ...

@@ -1,6 +1,7 @@
 // The soft-shadows example beyond its golden image: its shadows are where geometry puts them,
 // each panel toggle removes its own technique's shadow, moving the light recompiles nothing.
 import { expect, test } from '@playwright/test';
+import type { Box3, Camera, Light, Object3D, Scene, Vector3, WebGLRenderer } from 'three';
 import { openExample } from './support/page.js';
 
 test( 'soft-shadows example: window patch, wall shadow and object shadow at computed points; toggles; no recompile', async ( { page } ) => {
@@ -8,20 +9,24 @@ test( 'soft-shadows example: window patch, wall shadow and object shadow at comp
 	const problems = await openExample( page, 'soft-shadows' );
 	const r = await page.evaluate( () => {
 
-		const e = window.__example as any;
+		const e = window.__example as {
+			renderer: WebGLRenderer; scene: Scene; camera: Camera; sun: Light; box: Box3; knot: Object3D;
+			windowRect: { y: number[]; z: number[] }; settings: { cubemapShadows: boolean }; applyShadows(): void;
+		};
 		const { renderer, scene, camera, sun, windowRect, box, knot, settings } = e;
 		const gl = renderer.getContext() as WebGL2RenderingContext;
-		const V = camera.position.constructor as new ( x?: number, y?: number, z?: number ) => any;
+		const V = camera.position.constructor as new ( x?: number, y?: number, z?: number ) => Vector3;
 		const render = () => renderer.render( scene, camera );
 
 		// The floor point where the ray from the light through `through` lands.
-		const onFloor = ( through: any ) => {
+		const onFloor = ( through: Vector3 ) => {
 
 			const s = sun.position;
 			const t = s.y / ( s.y - through.y );
 			return new V( s.x + ( through.x - s.x ) * t, 0, s.z + ( through.z - s.z ) * t );
 
 		};
+
 		const midZ = ( windowRect.z[ 0 ] + windowRect.z[ 1 ] ) / 2, midY = ( windowRect.y[ 0 ] + windowRect.y[ 1 ] ) / 2;
 		const paneCentre = new V( box.max.x, ( midY + windowRect.y[ 1 ] ) / 2, ( midZ + windowRect.z[ 1 ] ) / 2 ); // upper clear pane
 		const beside = new V( box.max.x, paneCentre.y, windowRect.z[ 1 ] + 0.6 ); // solid wall at the same height
@@ -29,7 +34,7 @@ test( 'soft-shadows example: window patch, wall shadow and object shadow at comp
 
 		// Mean brightness of the 5×5 pixels around a point's projection.
 		const w = renderer.domElement.width, h = renderer.domElement.height;
-		const brightness = ( p: any ) => {
+		const brightness = ( p: Vector3 ) => {
 
 			const ndc = p.clone().project( camera );
 			const x = Math.round( ( ndc.x + 1 ) / 2 * w ), y = Math.round( ( ndc.y + 1 ) / 2 * h );
@@ -40,6 +45,7 @@ test( 'soft-shadows example: window patch, wall shadow and object shadow at comp
 			return { value: sum / 75, inView: Math.abs( ndc.x ) < 0.95 && Math.abs( ndc.y ) < 0.95 };
 
 		};
+
 		const sample = () => {
 
 			render();
@@ -57,7 +63,7 @@ test( 'soft-shadows example: window patch, wall shadow and object shadow at comp
 
 		// Moving the light: uniforms only.
 		render();
-		const programsBefore = renderer.info.programs.length;
+		const programsBefore = renderer.info.programs?.length;
 		const start = sun.position.clone();
 		for ( let k = 1; k <= 4; k ++ ) {
 
@@ -65,7 +71,8 @@ test( 'soft-shadows example: window patch, wall shadow and object shadow at comp
 			render();
 
 		}
-		const programsAfter = renderer.info.programs.length;
+
+		const programsAfter = renderer.info.programs?.length;
 		sun.position.copy( start );
 
 		return { both, noCubemap, noShadowMap, programsBefore, programsAfter };
@@ -85,6 +92,7 @@ test( 'soft-shadows example: window patch, wall shadow and object shadow at comp
 	// the shadow map's shadow, gone when it is toggled off.
 	expect( r.noShadowMap.object.value ).toBeGreaterThan( 0.7 * r.both.lit.value );
 	expect( r.both.object.value ).toBeLessThan( 0.6 * r.noShadowMap.object.value );
+	expect( r.programsBefore ).toBeGreaterThan( 0 );
 	expect( r.programsAfter ).toBe( r.programsBefore );
 
 } );

@@ -98,7 +98,7 @@ function penumbraWidth( room: ShadowRoom, image: number[], x: number ): number {
 test( 'softness: the penumbra widens with the distance from the opening, and is ~0 at softness 0', async ( { page } ) => {
 
 	const toLight: Vec3 = [ 1 / Math.hypot( 1, 0.7 ), 0.7 / Math.hypot( 1, 0.7 ), 0 ];
-	const result = await page.evaluate( ( [ d, s ] ) => window.shadowLab.softness( d, s ), [ toLight, [ 1, 0 ] ] as [ Vec3, number[] ] );
+	const result = await page.evaluate( ( [ d, s ] ) => window.shadowLab.softness( d, s ), [ toLight, [ 1, 0 ]] as [ Vec3, number[] ] );
 	expect( result.errors ).toEqual( [] );
 
 	const columns = [ 1.0, 0.0, - 1.0 ]; // distances to the opening 1.22, 2.44, 3.66
@@ -174,7 +174,7 @@ test( 'combined with a shadow map: a dynamic object\'s shadow inside the lit pat
 
 test( 'only the named lights are shadowed', async ( { page } ) => {
 
-	const r = await page.evaluate( ( [ a, b ] ) => window.shadowLab.onlyNamed( a, b ), [ LIGHT, [ - 4.5, 3.5, 0.5 ] ] as [ Vec3, Vec3 ] );
+	const r = await page.evaluate( ( [ a, b ] ) => window.shadowLab.onlyNamed( a, b ), [ LIGHT, [ - 4.5, 3.5, 0.5 ]] as [ Vec3, Vec3 ] );
 	expect( r.errors ).toEqual( [] );
 	console.log( `light behind the solid wall: mean visibility ${r.otherWhenUnnamed.toFixed( 4 )} unnamed, ${r.otherWhenNamed.toFixed( 4 )} named` );
 	expect( r.otherWhenUnnamed ).toBeGreaterThan( 0.99 );

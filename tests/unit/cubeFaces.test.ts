@@ -45,7 +45,7 @@ describe( 'cube faces: render target → images', () => {
 
 	it( 'wants six faces', () => {
 
-		expect( () => renderTargetToImageFaces<number[]>( [ [] ], 1, ( n ) => new Array<number>( n ) ) ).toThrow( /expected 6 faces, got 1/ );
+		expect( () => renderTargetToImageFaces<number[]>( [[]], 1, ( n ) => new Array<number>( n ) ) ).toThrow( /expected 6 faces, got 1/ );
 
 	} );
 

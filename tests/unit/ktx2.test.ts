@@ -74,7 +74,7 @@ describe( 'KTX2 cube: RGBA16 SFLOAT, six faces, a mip chain', () => {
 			expect( [ dfd.colorModel, dfd.colorPrimaries, dfd.transferFunction, dfd.flags, dfd.versionNumber ] ).toEqual( [ 1, 1, 1, 0, 2 ] );
 			expect( dfd.texelBlockDimension ).toEqual( [ 0, 0, 0, 0 ] );
 			expect( dfd.bytesPlane[ 0 ] ).toBe( zlib ? 0 : 8 );
-			expect( dfd.samples.map( ( s ) => [ s.bitOffset, s.bitLength, s.channelType ] ) ).toEqual( [ [ 0, 15, 0xc0 ], [ 16, 15, 0xc1 ], [ 32, 15, 0xc2 ], [ 48, 15, 0xcf ] ] );
+			expect( dfd.samples.map( ( s ) => [ s.bitOffset, s.bitLength, s.channelType ] ) ).toEqual( [[ 0, 15, 0xc0 ], [ 16, 15, 0xc1 ], [ 32, 15, 0xc2 ], [ 48, 15, 0xcf ]] );
 			expect( container.keyValue.KTXwriter ).toBe( 'three-local-cubemap' );
 			container.levels.forEach( ( level, i ) => {
 

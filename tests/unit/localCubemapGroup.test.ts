@@ -1,7 +1,6 @@
 import { describe, expect, it, vi } from 'vitest';
-import { Box3, EquirectangularReflectionMapping, Texture, Vector3 } from 'three';
+import { Box3, EquirectangularReflectionMapping, MeshBasicMaterial, MeshLambertMaterial, PointLight, Texture, Vector3 } from 'three';
 import { LocalCubemap, LocalCubemapGroup, applyLocalCubemap, getLocalCubemap, removeLocalCubemap } from 'three-local-cubemap';
-import { MeshBasicMaterial, MeshLambertMaterial, PointLight } from 'three';
 
 function room( x0: number, x1: number, options: { priority?: number; blendDistance?: number; grow?: number } = {} ): LocalCubemap {
 

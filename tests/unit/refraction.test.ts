@@ -69,7 +69,7 @@ describe( 'refraction models (the TypeScript twin of the GLSL)', () => {
 
 		const centre = new Vector3( 0.2, 0.3, - 0.5 );
 		const radius = 0.7;
-		for ( const [ x, y ] of [ [ 0, 0 ], [ 0.3, 0.1 ], [ - 0.5, 0.4 ], [ 0.1, - 0.62 ] ] ) {
+		for ( const [ x, y ] of [[ 0, 0 ], [ 0.3, 0.1 ], [ - 0.5, 0.4 ], [ 0.1, - 0.62 ]] ) {
 
 			const origin = new Vector3( x + centre.x, y + centre.y, 3 );
 			const view = new Vector3( 0, 0, - 1 );

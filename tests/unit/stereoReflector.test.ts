@@ -326,7 +326,11 @@ describe( 'StereoReflector options', () => {
 		expect( r.material.uniforms.color.value.getHex() ).toBe( 0x336699 );
 		expect( r.material.uniforms.textureMatrix.value ).not.toBe( ReflectorShader.uniforms.textureMatrix.value );
 		expect( ReflectorShader.uniforms.color.value ).toBeNull(); // the shared shader object is untouched
-		expect( () => { r.material.blend = 'multiply'; } ).toThrow( /blend is the business of your own shader/ );
+		expect( () => {
+
+			r.material.blend = 'multiply';
+
+		} ).toThrow( /blend is the business of your own shader/ );
 		r.dispose();
 
 		const noTexture = { ...ReflectorShader, uniforms: { color: { value: null }, textureMatrix: { value: null } } };
@@ -336,7 +340,11 @@ describe( 'StereoReflector options', () => {
 		const probe = new LocalCubemap( { position: new Vector3(), box: new Box3( new Vector3( - 1, - 1, - 1 ), new Vector3( 1, 1, 1 ) ), resolution: 16 } );
 		expect( () => new StereoReflector( undefined, { shader: ReflectorShader, probe } ) ).toThrow( /combined mode \(probe\) needs the built-in shader/ );
 		const custom = new StereoReflector( undefined, { shader: ReflectorShader } );
-		expect( () => { custom.probe = probe; } ).toThrow( /combined mode \(probe\) needs the built-in shader/ );
+		expect( () => {
+
+			custom.probe = probe;
+
+		} ).toThrow( /combined mode \(probe\) needs the built-in shader/ );
 		custom.dispose();
 		probe.dispose();
 
@@ -451,7 +459,11 @@ describe( 'EyeReflections (the per-eye targets)', () => {
 	const disposed = ( reflection: EyeReflection ) => {
 
 		const state = { disposed: false };
-		reflection.target.addEventListener( 'dispose', () => { state.disposed = true; } );
+		reflection.target.addEventListener( 'dispose', () => {
+
+			state.disposed = true;
+
+		} );
 		return state;
 
 	};

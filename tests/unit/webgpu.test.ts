@@ -183,7 +183,15 @@ describe.runIf( MODERN )( 'the WebGPU LocalCubemap and applyLocalCubemap (three 
 		expect( errorOf( () => WebGPU.applyLocalCubemap( new MeshStandardNodeMaterial(), probe, duplicate ) ).replace( ' (WebGPU)', '' ) )
 			.toBe( errorOf( () => WebGL.applyLocalCubemap( new MeshStandardMaterial(), glProbe, duplicate ) ) );
 
-		expect( errorOf( () => { probe.distanceRoughness = 2; } ).replace( ' (WebGPU)', '' ) ).toBe( errorOf( () => { glProbe.distanceRoughness = 2; } ) );
+		expect( errorOf( () => {
+
+			probe.distanceRoughness = 2;
+
+		} ).replace( ' (WebGPU)', '' ) ).toBe( errorOf( () => {
+
+			glProbe.distanceRoughness = 2;
+
+		} ) );
 		probe.distanceRoughness = 0.5;
 		expect( probe.distanceRoughness ).toBe( 0.5 );
 		expect( probe.distanceRoughnessNode.value ).toBe( 0.5 );

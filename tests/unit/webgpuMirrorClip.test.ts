@@ -96,7 +96,7 @@ describe( 'the WebGPU mirror math (mirrorCameraClip)', () => {
 
 	it( 'on both backends the texture matrix samples each point\'s reflection where its mirror image projects, v down', () => {
 
-		for ( const [ name, coordinateSystem, m ] of [ [ 'WebGL2 backend', WebGLCoordinateSystem, gl ], [ 'WebGPU backend', WebGPUCoordinateSystem, gpu ] ] as const ) {
+		for ( const [ name, coordinateSystem, m ] of [[ 'WebGL2 backend', WebGLCoordinateSystem, gl ], [ 'WebGPU backend', WebGPUCoordinateSystem, gpu ]] as const ) {
 
 			for ( const p of [ ...onMirror, ...inFront ] ) {
 

@@ -162,7 +162,7 @@ export function toHalfFloats( face: Float32Array, mantissaBits = 10 ): Uint16Arr
 
 	const out = new Uint16Array( face.length );
 	const drop = 10 - mantissaBits;
-	const mask = ~( ( 1 << drop ) - 1 ) & 0xffff, half = drop > 0 ? 1 << ( drop - 1 ) : 0;
+	const mask = ~ ( ( 1 << drop ) - 1 ) & 0xffff, half = drop > 0 ? 1 << ( drop - 1 ) : 0;
 	for ( let i = 0; i < face.length; i ++ ) {
 
 		const h = DataUtils.toHalfFloat( face[ i ] );

@@ -61,8 +61,16 @@ export class NodeRefraction {
 		};
 		this.values = {
 			ior: resolved.ior, thickness: resolved.thickness, dispersion: resolved.dispersion, absorption: resolved.absorption.clone(),
-			get weight() { return weight.value as number; },
-			set weight( value: number ) { weight.value = value; },
+			get weight() {
+
+				return weight.value as number;
+
+			},
+			set weight( value: number ) {
+
+				weight.value = value;
+
+			},
 		};
 
 		const slots = material as unknown as Record<string, unknown>;

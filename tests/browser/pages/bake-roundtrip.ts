@@ -56,8 +56,18 @@ function rect( material: Material, axis: 'x' | 'y' | 'z', at: number, a0: number
 	if ( a1 - a0 <= 0 || b1 - b0 <= 0 ) return;
 	const mesh = new Mesh( new PlaneGeometry( a1 - a0, b1 - b0 ), material );
 	const ca = ( a0 + a1 ) / 2, cb = ( b0 + b1 ) / 2;
-	if ( axis === 'x' ) { mesh.rotation.y = - Math.PI / 2; mesh.position.set( at, cb, ca ); } // a = z, b = y
-	if ( axis === 'y' ) { mesh.rotation.x = Math.PI / 2; mesh.position.set( ca, at, cb ); } // a = x, b = z
+	if ( axis === 'x' ) {
+
+		mesh.rotation.y = - Math.PI / 2; mesh.position.set( at, cb, ca );
+
+	} // a = z, b = y
+
+	if ( axis === 'y' ) {
+
+		mesh.rotation.x = Math.PI / 2; mesh.position.set( ca, at, cb );
+
+	} // a = x, b = z
+
 	if ( axis === 'z' ) mesh.position.set( ca, cb, at ); // a = x, b = y
 	scene.add( mesh );
 
@@ -91,7 +101,7 @@ scene.add( sun );
 const mirror = new MeshBasicMaterial( { color: 0xffffff } );
 const metal = new MeshStandardMaterial( { color: 0xffffff, metalness: 1, roughness: 0.25 } );
 const glass = new MeshBasicMaterial( { color: 0xffffff } );
-[ [ mirror, - 1.3 ], [ metal, 0 ], [ glass, 1.3 ] ].forEach( ( [ material, x ] ) => {
+[[ mirror, - 1.3 ], [ metal, 0 ], [ glass, 1.3 ]].forEach( ( [ material, x ] ) => {
 
 	const ball = new Mesh( new SphereGeometry( 0.6, 32, 16 ), material as Material );
 	ball.position.set( x as number, 1.1, 0 );
@@ -181,6 +191,7 @@ async function serve( files: BakedFile[], edit: ( json: Record<string, unknown> 
 		if ( entry.cube ) entry.cube = byName.get( entry.cube ) ?? entry.cube;
 
 	};
+
 	if ( json.probes ) json.probes.forEach( relink ); else relink( json );
 	edit( json );
 	return blobUrl( new Blob( [ JSON.stringify( json ) ], { type: 'application/json' } ) );
@@ -216,7 +227,12 @@ async function runHDR() {
 	const json = JSON.parse( await files[ 0 ].data.text() );
 	const warnings: string[] = [];
 	const warn = console.warn;
-	console.warn = ( ...args: unknown[] ) => { warnings.push( args.join( ' ' ) ); };
+	console.warn = ( ...args: unknown[] ) => {
+
+		warnings.push( args.join( ' ' ) );
+
+	};
+
 	let pngFiles: BakedFile[];
 	try {
 
@@ -260,13 +276,25 @@ async function runHDR() {
 
 	};
 
-	const withCube = ( url: string, edit: ( j: Record<string, unknown> ) => void = () => {} ) => serve( files, ( j ) => { j.cube = url; edit( j ); } );
+	const withCube = ( url: string, edit: ( j: Record<string, unknown> ) => void = () => {} ) => serve( files, ( j ) => {
+
+		j.cube = url; edit( j );
+
+	} );
 	const errors = {
 		vkFormat: await message( LocalCubemap.load( await withCube( patched( 12, 37 ) ) ) ),
 		faceCount: await message( LocalCubemap.load( await withCube( patched( 36, 1 ) ) ) ),
 		notKTX2: await message( LocalCubemap.load( await withCube( blobUrl( pngFiles[ 1 ].data ) ) ) ),
-		size: await message( LocalCubemap.load( await serve( files, ( j ) => { j.resolution = 32; j.levels = 6; } ) ) ),
-		levels: await message( LocalCubemap.load( await serve( files, ( j ) => { j.levels = 5; } ) ) ),
+		size: await message( LocalCubemap.load( await serve( files, ( j ) => {
+
+			j.resolution = 32; j.levels = 6;
+
+		} ) ) ),
+		levels: await message( LocalCubemap.load( await serve( files, ( j ) => {
+
+			j.levels = 5;
+
+		} ) ) ),
 		missing: await message( LocalCubemap.load( await withCube( '/tests/browser/pages/no-such-cube.ktx2' ) ) ),
 	};
 
@@ -322,8 +350,16 @@ async function run() {
 
 	}
 
-	const moved = await control( await serve( files, ( j ) => { ( j.position as number[] )[ 0 ] += 0.8; } ) );
-	const swapped = await control( await serve( files, ( j ) => { const f = j.faces as string[]; [ f[ 4 ], f[ 5 ] ] = [ f[ 5 ], f[ 4 ] ]; } ) );
+	const moved = await control( await serve( files, ( j ) => {
+
+		( j.position as number[] )[ 0 ] += 0.8;
+
+	} ) );
+	const swapped = await control( await serve( files, ( j ) => {
+
+		const f = j.faces as string[]; [ f[ 4 ], f[ 5 ] ] = [ f[ 5 ], f[ 4 ] ];
+
+	} ) );
 	// The faces as the render target stores them, without the texel move for three's mirrored lookup.
 	const raw = await encodeFaces( quantizeFaces( readCubeFaces( renderer, target ) ).faces, RESOLUTION, faceFileNames() );
 	const unflipped = await control( await serve( [ files[ 0 ], ...raw ] ) );
@@ -356,11 +392,27 @@ async function run() {
 		missing: await message( LocalCubemap.load( '/tests/browser/pages/no-such-probe.json' ) ),
 		notJson: await message( LocalCubemap.load( blobUrl( png ) ) ),
 		notProbe: await message( LocalCubemap.load( blobUrl( new Blob( [ '{ "format": "something" }' ] ) ) ) ),
-		faceMissing: await message( LocalCubemap.load( await serve( files, ( j ) => { ( j.faces as string[] )[ 2 ] = '/tests/browser/pages/no-such-face.png'; } ) ) ),
-		faceNotImage: await message( LocalCubemap.load( await serve( files, ( j ) => { ( j.faces as string[] )[ 1 ] = blobUrl( new Blob( [ 'text' ] ) ); } ) ) ),
+		faceMissing: await message( LocalCubemap.load( await serve( files, ( j ) => {
+
+			( j.faces as string[] )[ 2 ] = '/tests/browser/pages/no-such-face.png';
+
+		} ) ) ),
+		faceNotImage: await message( LocalCubemap.load( await serve( files, ( j ) => {
+
+			( j.faces as string[] )[ 1 ] = blobUrl( new Blob( [ 'text' ] ) );
+
+		} ) ) ),
 		faceSize: await message( LocalCubemap.load( await serve( [ files[ 0 ], ...small ] ) ) ),
-		outsideBox: await message( LocalCubemap.load( await serve( files, ( j ) => { ( j.position as number[] )[ 1 ] = 9; } ) ) ),
-		groupProbe: await message( LocalCubemapGroup.load( await serve( groupFiles, ( j ) => { ( j.probes as Array<{ near: unknown }> )[ 1 ].near = 'x'; } ) ) ),
+		outsideBox: await message( LocalCubemap.load( await serve( files, ( j ) => {
+
+			( j.position as number[] )[ 1 ] = 9;
+
+		} ) ) ),
+		groupProbe: await message( LocalCubemapGroup.load( await serve( groupFiles, ( j ) => {
+
+			( j.probes as Array<{ near: unknown }> )[ 1 ].near = 'x';
+
+		} ) ) ),
 	};
 
 	captured.dispose();

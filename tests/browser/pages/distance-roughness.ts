@@ -61,6 +61,7 @@ function injectLegacy( material: Material ): void {
 		} );
 
 	};
+
 	material.customProgramCacheKey = () => 'legacy-physical-chunk';
 
 }

@@ -2,9 +2,8 @@
 // after dispose; a group of one against the probe alone.
 import {
 	AmbientLight, Box3, BoxGeometry, Color, Matrix4, Mesh, MeshBasicMaterial, MeshLambertMaterial, MeshStandardMaterial,
-	PerspectiveCamera, PlaneGeometry, PointLight, Scene, SphereGeometry, Vector3, type Material,
+	PerspectiveCamera, PlaneGeometry, PointLight, Scene, SphereGeometry, Vector3, WebGLRenderer, type Material,
 } from 'three';
-import { WebGLRenderer } from 'three';
 import { LocalCubemap, LocalCubemapGroup, applyLocalCubemap, removeLocalCubemap } from 'three-local-cubemap';
 
 const WIDTH = 128, HEIGHT = 96;
@@ -192,9 +191,9 @@ const api = {
 		if ( kind === 'standard-refraction' ) probe.distanceRoughness = 0.6;
 		const render = ( source: LocalCubemap | LocalCubemapGroup, withShadows = shadows ) => {
 
-			const material = kind.startsWith( 'basic' ) ? new MeshBasicMaterial()
-				: kind.startsWith( 'standard' ) ? new MeshStandardMaterial( { metalness: refraction ? 0 : 1, roughness: 0.25 } )
-				: new MeshLambertMaterial( { color: 0xcccccc, reflectivity: 0.3 } );
+			const standard = () => new MeshStandardMaterial( { metalness: refraction ? 0 : 1, roughness: 0.25 } );
+			const lambert = () => new MeshLambertMaterial( { color: 0xcccccc, reflectivity: 0.3 } );
+			const material = kind.startsWith( 'basic' ) ? new MeshBasicMaterial() : kind.startsWith( 'standard' ) ? standard() : lambert();
 			applyLocalCubemap( material, source, withShadows ? { shadows: [ { light, softness: 0.8 } ] } : refraction ? { refraction } : {} );
 			const meshes: Mesh[] = [ new Mesh( new SphereGeometry( 0.8, 48, 24 ), material ) ];
 			meshes[ 0 ].position.set( - 0.5, 1.1, - 0.4 );

@@ -3,10 +3,10 @@
 // a CPU ray trace), the package's materials, and three.js's plain envMap as the negative control.
 import {
 	HalfFloatType, LinearFilter, Mesh, MeshBasicMaterial,
-	MeshLambertMaterial, MeshPhongMaterial, MeshPhysicalMaterial, MeshStandardMaterial, MixOperation, Scene, SphereGeometry, WebGLCubeRenderTarget, type Material,
+	MeshLambertMaterial, MeshPhongMaterial, MeshPhysicalMaterial, MeshStandardMaterial, MixOperation, Scene, ShaderChunk, SphereGeometry,
+	WebGLCubeRenderTarget, type Material,
 } from 'three';
 import { LocalCubemap, applyLocalCubemap, registerLocalCubemapChunks } from 'three-local-cubemap';
-import { ShaderChunk } from 'three';
 import { buildWalls, createOracleRenderer } from './checkerRoomWalls.js';
 import {
 	HEIGHT, SPHERE_RADIUS, WIDTH, oracleCamera, oracleProbeBox, oracleRoom, paintCubeTexture, scoreReflection, type OracleResult,
@@ -70,6 +70,7 @@ function injectMirrorLookup( material: Material, body: string ): void {
 		} );
 
 	};
+
 	material.customProgramCacheKey = () => `mirror-injected:${body}`;
 
 }

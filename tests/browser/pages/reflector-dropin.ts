@@ -70,7 +70,7 @@ base.position.set( 0, - 0.2, - 2 );
 base.castShadow = base.receiveShadow = true;
 scene.add( base );
 
-for ( const [ color, x, z ] of [ [ 0x8800ff, - 1, - 1.5 ], [ 0xff0000, 1, - 2.5 ] ] ) {
+for ( const [ color, x, z ] of [[ 0x8800ff, - 1, - 1.5 ], [ 0xff0000, 1, - 2.5 ]] ) {
 
 	const light = new DirectionalLight( color, 3 );
 	light.position.set( x, 1.5, z );

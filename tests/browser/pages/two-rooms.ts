@@ -321,7 +321,7 @@ window.runSeam = async (): Promise<SeamResult> => {
 
 			} );
 
-			for ( const [ v, key ] of [ [ 0, 'group' ], [ 1, 'hard' ] ] as const ) {
+			for ( const [ v, key ] of [[ 0, 'group' ], [ 1, 'hard' ]] as const ) {
 
 				for ( let p = 0; p < count; p ++ ) excess[ p ] = Math.max( 0, changes[ v ][ p ] - Math.max( changes[ 2 ][ p ], changes[ 3 ][ p ] ) );
 				result.excess[ key ].push( largestPatch( excess ) );

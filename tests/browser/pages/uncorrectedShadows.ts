@@ -40,6 +40,7 @@ export function setUncorrectedShadows( material: Material, on: boolean ): void {
 			shader.fragmentShader = replaceInclude( shader.fragmentShader, 'localcubemap_shadow_pars_fragment', UNCORRECTED_CHUNK, fail( `the fragment shader of ${material.type}` ) );
 
 		};
+
 		material.customProgramCacheKey = function ( this: Material ) {
 
 			return `${own.customProgramCacheKey.call( this )}|uncorrected-shadow-control`;

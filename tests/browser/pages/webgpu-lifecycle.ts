@@ -192,6 +192,7 @@ window.runNodeLifecycle = async () => {
 		warn.apply( console, args );
 
 	};
+
 	applyLocalCubemap( materials[ 0 ], probe );
 	probe.dispose();
 	console.warn = warn;

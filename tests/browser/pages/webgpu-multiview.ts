@@ -326,6 +326,7 @@ const api = {
 
 		disposeScene();
 		disposeScene = () => {};
+
 		reflector = null;
 		scene = new Scene();
 		await headset.frames( 1, scene, camera );

@@ -87,8 +87,7 @@ window.runNodeReflectionOracle = async ( variant ) => {
 		if ( pbr ) throw new Error( 'PBR materials read the PMREM, which the mirror level does not touch' );
 		holder.envNode = probe.textureNode.sample( correctDirectionNode( probe.nodes, positionWorld, reflectVector ) ) as unknown as Node;
 
-	}
-	else {
+	} else {
 
 		if ( variant.oriented ) throw new Error( 'getParallaxCorrectNormal takes an axis-aligned box only' );
 		const size = uniform( box.getSize( new Vector3() ) );

@@ -88,6 +88,7 @@ export function redBlobMiss( png: PNG, p: readonly number[], eye: EyeCamera ): B
 	return { dx: Math.abs( blob.x - expected.x ), dy: Math.abs( blob.y - expected.y ), count: blob.count, expected };
 
 }
+
 export const isGreen = ( r: number, g: number, b: number ) => g > 140 && r < 90 && b < 90;
 
 /** Opens the StereoReflector test page at the canvas size (iwer sizes the canvas to the window in XR). */

@@ -19,7 +19,7 @@ export const cubemapScenarios = {
 	 */
 	loadedCubeTexture() {
 
-		const colours = [ [ 255, 0, 0 ], [ 0, 255, 0 ], [ 0, 0, 255 ], [ 255, 255, 0 ], [ 0, 255, 255 ], [ 255, 0, 255 ] ];
+		const colours = [[ 255, 0, 0 ], [ 0, 255, 0 ], [ 0, 0, 255 ], [ 255, 255, 0 ], [ 0, 255, 255 ], [ 255, 0, 255 ]];
 		const alphas = [ 0, 255, 0, 255, 255, 255 ];
 		const faces = colours.map( ( c, k ) => {
 
@@ -34,7 +34,7 @@ export const cubemapScenarios = {
 		cube.format = RGBAFormat;
 		cube.needsUpdate = true;
 
-		const directions: Vec3[] = [ [ 1, 0, 0 ], [ - 1, 0, 0 ], [ 0, 1, 0 ], [ 0, - 1, 0 ], [ 0, 0, 1 ], [ 0, 0, - 1 ] ];
+		const directions: Vec3[] = [[ 1, 0, 0 ], [ - 1, 0, 0 ], [ 0, 1, 0 ], [ 0, - 1, 0 ], [ 0, 0, 1 ], [ 0, 0, - 1 ]];
 
 		// What three shows for this texture in each direction.
 		const backgroundScene = new Scene();
@@ -78,6 +78,7 @@ export const cubemapScenarios = {
 			return rgba[ 0 ];
 
 		};
+
 		const visibility = directions.map( ( d ) => {
 
 			light.position.set( ...d );
@@ -163,7 +164,7 @@ export const cubemapScenarios = {
 		renderer.setClearColor( 0x000000, 0 );
 
 		// Read the cube back along the six axes at level 0, and -x at the last mip level.
-		const directions: Vec3[] = [ [ 1, 0, 0 ], [ 0, 0, 1 ], [ 0, 0, - 1 ], [ 0, 1, 0 ], [ 0, - 1, 0 ], [ - 1, 0, 0 ], [ - 1, 0, 0 ] ];
+		const directions: Vec3[] = [[ 1, 0, 0 ], [ 0, 0, 1 ], [ 0, 0, - 1 ], [ 0, 1, 0 ], [ 0, - 1, 0 ], [ - 1, 0, 0 ], [ - 1, 0, 0 ]];
 		const levels = [ 0, 0, 0, 0, 0, 0, Math.log2( 64 ) ];
 		const readout = new ShaderMaterial( {
 			uniforms: {

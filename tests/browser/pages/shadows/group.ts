@@ -73,8 +73,8 @@ export const groupShadowScenarios = {
 			targets.push( target );
 			const lab = { room, scene, camera: roomCamera( room ), floor, target, plain } as unknown as Lab;
 			const image = ( material: MeshLambertMaterial ) => measure( lab, light, () => renderFloor( lab, material ) );
-			const weights: [ number[], number[] ] = [ [], [] ];
-			const shares: [ number[], number[] ] = [ [], [] ];
+			const weights: [ number[], number[] ] = [[], []];
+			const shares: [ number[], number[] ] = [[], []];
 			const slot = [ westProbe, eastProbe ].map( ( probe ) => group.order.indexOf( probe ) );
 			for ( let j = 0; j < room.size; j ++ ) for ( let i = 0; i < room.size; i ++ ) {
 

@@ -1,0 +1,67 @@
+// ESLint (flat config): three.js's own code style (eslint-config-mdcs, the rules three.js's
+// eslint.config.js spreads), typescript-eslint's recommended rules for the TypeScript, and a
+// 140-character line limit. `npm test` runs it first (`npm run lint`).
+import js from '@eslint/js';
+import mdcs from 'eslint-config-mdcs';
+import { defineConfig } from 'eslint/config';
+import globals from 'globals';
+import tseslint from 'typescript-eslint';
+
+// TEMPORARY (issue 18): files being rewritten on other branches at the same time as this config
+// landed; they are linted once those branches are merged. Remove this list then.
+const beingRewritten = [
+	'src/webgl/probe/LocalCubemap.ts',
+	'src/webgl/probe/LocalCubemapGroup.ts',
+	'src/webgpu/LocalCubemap.ts',
+	'src/webgpu/capture.ts',
+	'src/webgpu/group/LocalCubemapGroup.ts',
+	'src/core/probe/**',
+	'src/index.ts',
+	'src/webgpu/index.ts',
+	'src/webgl/xr/**',
+	'src/webgpu/xr/**',
+	'src/core/xr/**',
+	'src/core/helpers/**',
+	'src/webgl/material/**',
+	'src/webgpu/applyLocalCubemap.ts',
+	'src/webgpu/group/bindGroup.ts',
+	'src/core/material/**',
+];
+
+export default defineConfig( [
+
+	{ name: 'being rewritten (temporary)', ignores: beingRewritten },
+
+	{
+		name: 'not ours or generated',
+		ignores: [ 'dist/**', 'dist-examples/**', 'node_modules/**', 'test-results/**', 'playwright-report/**', 'public/**' ],
+	},
+
+	js.configs.recommended,
+	tseslint.configs.recommended,
+
+	{
+		name: 'three.js style',
+		files: [ '**/*.ts', '**/*.js', '**/*.mjs' ],
+		languageOptions: {
+			ecmaVersion: 2022,
+			sourceType: 'module',
+			globals: { ...globals.browser, ...globals.node },
+		},
+		rules: {
+			...mdcs.rules,
+			// As three.js's eslint.config.js sets them on top of mdcs.
+			'quotes': [ 'error', 'single' ],
+			'prefer-const': [ 'error', { destructuring: 'any', ignoreReadBeforeAssign: false } ],
+			'no-throw-literal': 'error',
+			'no-duplicate-imports': [ 'error', { allowSeparateTypeImports: true } ],
+			'prefer-spread': 'error',
+			'max-len': [ 'error', { code: 140, tabWidth: 1, ignoreUrls: true } ],
+			// TypeScript checks names and unused locals itself (tsconfig: strict, noUnusedLocals).
+			'no-undef': 'off',
+			'no-unused-vars': 'off',
+			'@typescript-eslint/no-unused-vars': [ 'error', { caughtErrors: 'none', argsIgnorePattern: '^_' } ],
+		},
+	},
+
+] );
