@@ -56,7 +56,13 @@ export default defineConfig( [
 			'no-throw-literal': 'error',
 			'no-duplicate-imports': [ 'error', { allowSeparateTypeImports: true } ],
 			'prefer-spread': 'error',
-			'max-len': [ 'error', { code: 140, tabWidth: 1, ignoreUrls: true } ],
+			// A tab counts as one character. Test titles and regular expressions are exempt: the runner
+			// prints a title whole, and a test's expected message or a GLSL anchor split with + can no
+			// longer be found by searching for the text it matches.
+			'max-len': [ 'error', {
+				code: 140, tabWidth: 1, ignoreUrls: true, ignoreRegExpLiterals: true,
+				ignorePattern: '^\\s*(await )?(it|test|describe)(\\.\\w+)*\\( [\'`]',
+			} ],
 			// TypeScript checks names and unused locals itself (tsconfig: strict, noUnusedLocals).
 			'no-undef': 'off',
 			'no-unused-vars': 'off',

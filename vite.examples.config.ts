@@ -64,7 +64,8 @@ export default defineConfig( ( { command } ) => ( {
 	server: process.env.TEST_SERVER === '1'
 		? { host: '127.0.0.1', hmr: false, watch: { ignored: [ '**/*' ] } }
 		: { host: '127.0.0.1', port: 5173 },
-	// three/webgpu and three/tsl too: found late, a fresh server would answer their first import 504 "Outdated Optimize Dep" (no HMR to reload the page in tests).
+	// three/webgpu and three/tsl too: found late, a fresh server would answer their first import 504 "Outdated Optimize Dep" (no HMR to reload
+	// the page in tests).
 	optimizeDeps: { include: [ THREE_PACKAGE, `${THREE_PACKAGE}/webgpu`, `${THREE_PACKAGE}/tsl`, 'lil-gui', 'iwer' ] },
 	build: {
 		outDir: process.env.EXAMPLES_OUT_DIR ? resolve( process.env.EXAMPLES_OUT_DIR ) : resolve( ROOT, 'dist-examples' ),

@@ -70,10 +70,14 @@ export const BLEND_DISTANCE = 0.6;
 const DOOR_HEIGHT = 2.15;
 
 export const ROOMS: RoomSpec[] = [
-	{ name: 'corridor', min: [ - 6, 0, - 1 ], max: [ 6, 2.6, 1 ], colour: '#efe6d2', floorColour: '#a87a4c', floorKind: 'planks', probe: [ 0.3, 1.3, 0.1 ], priority: 0 },
-	{ name: 'kitchen', min: [ - 6, 0, 1 ], max: [ - 1, 3.0, 6 ], colour: '#f3d27a', floorColour: '#e8e4dc', floorKind: 'tiles', probe: [ - 3.2, 1.4, 3.9 ], priority: 1 },
-	{ name: 'living room', min: [ - 1, 0, 1 ], max: [ 6, 3.4, 7.5 ], colour: '#8fb4e3', floorColour: '#c89a66', floorKind: 'planks', probe: [ 2.4, 1.5, 4.0 ], priority: 1 },
-	{ name: 'bedroom', min: [ - 3, 0, - 6 ], max: [ 3.5, 2.8, - 1 ], colour: '#a8d49a', floorColour: '#d2ad84', floorKind: 'planks', probe: [ 0.6, 1.3, - 3.4 ], priority: 1 },
+	{ name: 'corridor', min: [ - 6, 0, - 1 ], max: [ 6, 2.6, 1 ], colour: '#efe6d2', floorColour: '#a87a4c', floorKind: 'planks',
+		probe: [ 0.3, 1.3, 0.1 ], priority: 0 },
+	{ name: 'kitchen', min: [ - 6, 0, 1 ], max: [ - 1, 3.0, 6 ], colour: '#f3d27a', floorColour: '#e8e4dc', floorKind: 'tiles',
+		probe: [ - 3.2, 1.4, 3.9 ], priority: 1 },
+	{ name: 'living room', min: [ - 1, 0, 1 ], max: [ 6, 3.4, 7.5 ], colour: '#8fb4e3', floorColour: '#c89a66', floorKind: 'planks',
+		probe: [ 2.4, 1.5, 4.0 ], priority: 1 },
+	{ name: 'bedroom', min: [ - 3, 0, - 6 ], max: [ 3.5, 2.8, - 1 ], colour: '#a8d49a', floorColour: '#d2ad84', floorKind: 'planks',
+		probe: [ 0.6, 1.3, - 3.4 ], priority: 1 },
 ];
 
 export const OPENINGS: Opening[] = [
@@ -106,7 +110,8 @@ function noiseField( size: number, seed: number, cells: number[] ): Float32Array
 			const u = x / size * n, v = y / size * n;
 			const i = Math.floor( u ), j = Math.floor( v );
 			const fu = ( u - i ) * ( u - i ) * ( 3 - 2 * ( u - i ) ), fv = ( v - j ) * ( v - j ) * ( 3 - 2 * ( v - j ) );
-			const value = at( i, j ) * ( 1 - fu ) * ( 1 - fv ) + at( i + 1, j ) * fu * ( 1 - fv ) + at( i, j + 1 ) * ( 1 - fu ) * fv + at( i + 1, j + 1 ) * fu * fv;
+			const value = at( i, j ) * ( 1 - fu ) * ( 1 - fv ) + at( i + 1, j ) * fu * ( 1 - fv ) + at( i, j + 1 ) * ( 1 - fu ) * fv
+				+ at( i + 1, j + 1 ) * fu * fv;
 			field[ y * size + x ] += value * weight;
 
 		}
@@ -194,7 +199,13 @@ function addWall( positions: number[], normals: number[], uvs: number[], axis: '
 	// Axis → the (a, b) axes in the plane; uv from world coordinates so the tiles line up across walls.
 	const [ ia, ib ] = axis === 'x' ? [ 2, 1 ] : axis === 'y' ? [ 0, 2 ] : [ 0, 1 ];
 	const ifix = axis === 'x' ? 0 : axis === 'y' ? 1 : 2;
-	const cut = ( range: [ number, number ], key: 'a' | 'b' ) => [ ...new Set( [ range[ 0 ], range[ 1 ], ...holes.flatMap( ( h ) => h[ key ] ).filter( ( x ) => x > range[ 0 ] && x < range[ 1 ] ) ] ) ].sort( ( p, q ) => p - q );
+	const cut = ( range: [ number, number ], key: 'a' | 'b' ) => {
+
+		const inside = holes.flatMap( ( h ) => h[ key ] ).filter( ( x ) => x > range[ 0 ] && x < range[ 1 ] );
+		return [ ...new Set( [ range[ 0 ], range[ 1 ], ...inside ] ) ].sort( ( p, q ) => p - q );
+
+	};
+
 	const cutsA = cut( a, 'a' ), cutsB = cut( b, 'b' );
 	const corner = ( u: number, v: number ) => {
 
@@ -294,7 +305,8 @@ export function buildHouse( floorRoughness = 0.12 ): House {
 		const fp: number[] = [], fn: number[] = [], fu: number[] = [];
 		addWall( fp, fn, fu, 'y', y0, [ x0, x1 ], [ z0, z1 ], 1, [] );
 		const floorColour = new Color( spec.floorColour );
-		const floorMap = spec.floorKind === 'tiles' ? tileTexture( srgb( floorColour ), 8, 128, 11 + index ) : plankTexture( floorColour, 11 + index );
+		const floorMap = spec.floorKind === 'tiles' ? tileTexture( srgb( floorColour ), 8, 128, 11 + index )
+			: plankTexture( floorColour, 11 + index );
 		const floorMaterial = new MeshStandardMaterial( { map: floorMap, roughness: floorRoughness, metalness: 0 } );
 		floorMaterial.name = `${spec.name} floor`;
 		const floor = new Mesh( geometryOf( fp, fn, fu ), floorMaterial );
@@ -316,7 +328,8 @@ export function buildHouse( floorRoughness = 0.12 ): House {
 	const frameMaterial = new MeshStandardMaterial( { color: '#6b4a32', roughness: 0.55 } );
 	const windowMaterial = new MeshStandardMaterial( { color: '#f6f6f2', roughness: 0.4 } );
 	materials.push( frameMaterial, windowMaterial );
-	const addBar = ( o: Opening, along: number, width: number, y: number, height: number, depth: number, material: Material, name: string ) => {
+	const addBar = ( o: Opening, along: number, width: number, y: number, height: number, depth: number, material: Material,
+		name: string ) => {
 
 		const bar = new Mesh( o.axis === 'z' ? new BoxGeometry( width, height, depth ) : new BoxGeometry( depth, height, width ), material );
 		bar.position.set( o.axis === 'z' ? along : o.at, y, o.axis === 'z' ? o.at : along );
@@ -350,7 +363,8 @@ export function buildHouse( floorRoughness = 0.12 ): House {
 
 	// Furniture, static (in the captures): a sofa and a rug in the living room, a counter in the
 	// kitchen, a bed in the bedroom, a bench in the corridor. Boxes, each in its room.
-	const furniture = ( room: number, colour: string, roughness: number, boxes: Array<[ number, number, number, number, number, number ]> ) => {
+	const furniture = ( room: number, colour: string, roughness: number,
+		boxes: Array<[ number, number, number, number, number, number ]> ) => {
 
 		const material = new MeshStandardMaterial( { color: colour, roughness, metalness: 0 } );
 		material.name = `${ROOMS[ room ].name} furniture`;
@@ -370,7 +384,8 @@ export function buildHouse( floorRoughness = 0.12 ): House {
 
 	};
 
-	furniture( 2, '#c0504d', 0.8, [[ 4.6, 0.25, 2.1, 2.6, 0.5, 0.9 ], [ 4.6, 0.62, 1.7, 2.6, 0.45, 0.22 ], [ 3.35, 0.45, 2.1, 0.2, 0.4, 0.9 ], [ 5.85, 0.45, 2.1, 0.2, 0.4, 0.9 ]] );
+	furniture( 2, '#c0504d', 0.8, [[ 4.6, 0.25, 2.1, 2.6, 0.5, 0.9 ], [ 4.6, 0.62, 1.7, 2.6, 0.45, 0.22 ], [ 3.35, 0.45, 2.1, 0.2, 0.4, 0.9 ],
+		[ 5.85, 0.45, 2.1, 0.2, 0.4, 0.9 ]] );
 	furniture( 2, '#2f6f73', 0.9, [[ 2.6, 0.006, 4.6, 3.2, 0.012, 2.2 ]] );
 	furniture( 1, '#f7f4ee', 0.35, [[ - 5.65, 0.45, 4.8, 0.7, 0.9, 2.2 ], [ - 4.2, 0.45, 5.65, 2.2, 0.9, 0.7 ]] );
 	furniture( 1, '#3c6e71', 0.6, [[ - 2.6, 0.45, 4.6, 1.0, 0.9, 0.7 ]] );

@@ -68,7 +68,8 @@ const probes = house.rooms.map( ( room ) => new LocalCubemap( {
 const group = new LocalCubemapGroup( probes, { maxProbesPerMaterial: 4 } );
 
 // Each room's walls: soft shadows of the sun through that room's windows, from that room's probe.
-house.rooms.forEach( ( room, i ) => applyLocalCubemap( room.walls, probes[ i ], { reflections: false, shadows: [ { light: sun, softness: 0.6 } ] } ) );
+house.rooms.forEach( ( room, i ) => applyLocalCubemap( room.walls, probes[ i ],
+	{ reflections: false, shadows: [ { light: sun, softness: 0.6 } ] } ) );
 // The floors reflect the house, blended per pixel across the doorways.
 for ( const room of house.rooms ) applyLocalCubemap( room.floor.material, group );
 
@@ -95,11 +96,13 @@ function captureOnce(): void {
 }
 
 // A mirror ball that wanders from room to room (not in the cubemaps).
-const ball = new Mesh( new SphereGeometry( 0.35, 48, 24 ), applyLocalCubemap( new MeshStandardMaterial( { metalness: 1, roughness: 0.05 } ), group ) );
+const ball = new Mesh( new SphereGeometry( 0.35, 48, 24 ),
+	applyLocalCubemap( new MeshStandardMaterial( { metalness: 1, roughness: 0.05 } ), group ) );
 ball.layers.set( DYNAMIC_LAYER );
 ball.receiveShadow = true;
 scene.add( ball );
-const path = [ new Vector3( - 3.6, 0.5, 3.6 ), new Vector3( - 3.6, 0.5, 0 ), new Vector3( 0, 0.5, 0 ), new Vector3( 0, 0.5, - 3.2 ), new Vector3( 0, 0.5, 0 ), new Vector3( 2.5, 0.5, 0 ), new Vector3( 2.4, 0.5, 3.3 ), new Vector3( - 0.2, 0.5, 3.2 ) ];
+const path = [ new Vector3( - 3.6, 0.5, 3.6 ), new Vector3( - 3.6, 0.5, 0 ), new Vector3( 0, 0.5, 0 ), new Vector3( 0, 0.5, - 3.2 ),
+	new Vector3( 0, 0.5, 0 ), new Vector3( 2.5, 0.5, 0 ), new Vector3( 2.4, 0.5, 3.3 ), new Vector3( - 0.2, 0.5, 3.2 ) ];
 
 function placeBall( time: number ): void {
 
@@ -155,7 +158,9 @@ if ( ! isTest ) {
 }
 
 const example = EXAMPLES.find( ( e ) => e.name === 'house' );
-const info = addInfo( `<b>${example?.title ?? 'The house'}</b><br>${probes.length} probes in one group, blended per pixel (up to ${group.maxProbesPerMaterial} per material).<br>Walk: WASD / arrows, drag to look.${renderer.xr.enabled ? ' VR: the button below, thumbstick to move.' : ''}` );
+const info = addInfo( `<b>${example?.title ?? 'The house'}</b><br>${probes.length} probes in one group, blended per pixel (up to ` +
+	`${group.maxProbesPerMaterial} per material).<br>Walk: WASD / arrows, drag to ` +
+		`look.${renderer.xr.enabled ? ' VR: the button below, thumbstick to move.' : ''}` );
 
 window.__example = { renderer, scene, camera, group, probes, helper, ball, captureMs: () => captureMs };
 

@@ -41,7 +41,8 @@ export function targetBytes( target: WebGLRenderTarget | null | undefined, layer
  * Counts one frame: switches three's per-render reset off so the nested passes (reflections,
  * shadow maps) count too, renders, and puts the setting back.
  */
-export function measureFrame( renderer: WebGLRenderer, render: () => void, extra: { textureBytes: number; lights: Light[]; cubemapsRenderedPerFrame: number } ): FrameBudget {
+export function measureFrame( renderer: WebGLRenderer, render: () => void,
+	extra: { textureBytes: number; lights: Light[]; cubemapsRenderedPerFrame: number } ): FrameBudget {
 
 	const autoReset = renderer.info.autoReset;
 	renderer.info.autoReset = false;
@@ -54,7 +55,8 @@ export function measureFrame( renderer: WebGLRenderer, render: () => void, extra
 		trianglesPerEye: renderer.info.render.triangles / eyes,
 		programs: renderer.info.programs?.length ?? 0,
 		textureMegabytes: extra.textureBytes / ( 1024 * 1024 ),
-		shadowMaps: extra.lights.filter( ( l ) => l.castShadow && ( l as { shadow?: unknown } ).shadow ).length, // a HemisphereLight has no shadow to cast
+		// a HemisphereLight has no shadow to cast
+		shadowMaps: extra.lights.filter( ( l ) => l.castShadow && ( l as { shadow?: unknown } ).shadow ).length,
 		cubemapsRenderedPerFrame: extra.cubemapsRenderedPerFrame,
 	};
 	renderer.info.autoReset = autoReset;
@@ -69,7 +71,8 @@ export function formatBudget( b: FrameBudget ): string {
 		`draw calls / eye ${b.drawCallsPerEye.toFixed( 0 )}${mark( b.drawCallsPerEye <= BUDGET.drawCallsPerEye )} (≤ ${BUDGET.drawCallsPerEye})`,
 		`triangles / eye ${( b.trianglesPerEye / 1000 ).toFixed( 1 )}k${mark( b.trianglesPerEye <= BUDGET.trianglesPerEye )} (≤ 150k)`,
 		`programs ${b.programs}`,
-		`texture memory ${b.textureMegabytes.toFixed( 1 )} MB${mark( b.textureMegabytes < BUDGET.textureMegabytes )} (< ${BUDGET.textureMegabytes} MB)`,
+		`texture memory ${b.textureMegabytes.toFixed( 1 )} MB${mark( b.textureMegabytes < BUDGET.textureMegabytes )} (< ` +
+			`${BUDGET.textureMegabytes} MB)`,
 		`shadow maps ${b.shadowMaps}${mark( b.shadowMaps <= BUDGET.shadowMaps )} (≤ 1)`,
 		`cubemaps re-rendered / frame ${b.cubemapsRenderedPerFrame}${mark( b.cubemapsRenderedPerFrame === 0 )}`,
 		`eyes ${b.eyes}`,

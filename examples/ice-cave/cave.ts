@@ -7,7 +7,8 @@ import {
 } from 'three';
 import { Reflector } from 'three/examples/jsm/objects/Reflector.js';
 import { LocalCubemap, StereoReflector, applyLocalCubemap, removeLocalCubemap } from 'three-local-cubemap';
-import { CAVE, createChamberGeometry, createCrystalsGeometry, createIceNormalMap, createStatueGeometry, fbm, floorHeight, ridged } from './geometry.js';
+import { CAVE, createChamberGeometry, createCrystalsGeometry, createIceNormalMap, createStatueGeometry, fbm, floorHeight,
+	ridged } from './geometry.js';
 import { createLightShafts, createParticles, createSky } from './effects.js';
 
 /**
@@ -183,7 +184,8 @@ export function createIceCave( options: IceCaveOptions ): IceCave {
 			{ at: onFloor( 5.2, 1.6 ), count: 6, height: 1.2 },
 			{ at: onFloor( - 5.4, 1.2 ), count: 5, height: 1.0 },
 		] ) ),
-		keep( new MeshStandardMaterial( { name: 'crystals', color: '#8fd3ff', roughness: 0.05, metalness: 0.45, emissive: '#0e3a66', emissiveIntensity: 0.9 } ) ),
+		keep( new MeshStandardMaterial( { name: 'crystals', color: '#8fd3ff', roughness: 0.05, metalness: 0.45, emissive: '#0e3a66',
+			emissiveIntensity: 0.9 } ) ),
 	);
 	crystals.name = 'crystals';
 	crystals.receiveShadow = true;
@@ -193,7 +195,8 @@ export function createIceCave( options: IceCaveOptions ): IceCave {
 	// (refraction looks through it at the cave the probe holds): see STATUE_REFRACTION.
 	const statue = new Mesh(
 		keep( createStatueGeometry( onFloor( STATUE_AT.x, STATUE_AT.z ), 2.3 ) ),
-		keep( new MeshStandardMaterial( { name: 'ice statue', color: '#bfeaff', roughness: 0.03, metalness: 0, emissive: '#123f63', emissiveIntensity: 0.6 } ) ),
+		keep( new MeshStandardMaterial( { name: 'ice statue', color: '#bfeaff', roughness: 0.03, metalness: 0, emissive: '#123f63',
+			emissiveIntensity: 0.6 } ) ),
 	);
 	statue.name = 'statue';
 	statue.castShadow = true;
@@ -242,9 +245,12 @@ export function createIceCave( options: IceCaveOptions ): IceCave {
 
 	// Moving objects: not in the cubemap, shadowed by shadow maps, reflected by the pool's planar pass.
 	const dynamic = new Group();
-	const orb = new Mesh( keep( new IcosahedronGeometry( 0.28, 3 ) ), keep( new MeshStandardMaterial( { color: '#bfefff', emissive: '#3aa6ff', emissiveIntensity: 0.8, roughness: 0.1 } ) ) );
-	const snowball = new Mesh( keep( new SphereGeometry( 0.35, 32, 16 ) ), keep( new MeshStandardMaterial( { color: '#f4f8ff', roughness: 0.9 } ) ) );
-	const shard = new Mesh( keep( new DodecahedronGeometry( 0.3, 0 ) ), keep( new MeshStandardMaterial( { color: '#7fc4ff', roughness: 0.05, metalness: 0.5 } ) ) );
+	const orb = new Mesh( keep( new IcosahedronGeometry( 0.28, 3 ) ),
+		keep( new MeshStandardMaterial( { color: '#bfefff', emissive: '#3aa6ff', emissiveIntensity: 0.8, roughness: 0.1 } ) ) );
+	const snowball = new Mesh( keep( new SphereGeometry( 0.35, 32, 16 ) ),
+		keep( new MeshStandardMaterial( { color: '#f4f8ff', roughness: 0.9 } ) ) );
+	const shard = new Mesh( keep( new DodecahedronGeometry( 0.3, 0 ) ),
+		keep( new MeshStandardMaterial( { color: '#7fc4ff', roughness: 0.05, metalness: 0.5 } ) ) );
 	for ( const mesh of [ orb, snowball, shard ] ) {
 
 		mesh.castShadow = true;
@@ -268,7 +274,8 @@ export function createIceCave( options: IceCaveOptions ): IceCave {
 	}
 
 	const statueMaterial = statue.material as MeshStandardMaterial;
-	const reflective: MeshStandardMaterial[] = [ wallMaterial, crystals.material as MeshStandardMaterial, shard.material as MeshStandardMaterial, orb.material as MeshStandardMaterial, statueMaterial ];
+	const reflective: MeshStandardMaterial[] = [ wallMaterial, crystals.material as MeshStandardMaterial,
+		shard.material as MeshStandardMaterial, orb.material as MeshStandardMaterial, statueMaterial ];
 
 	// The comparison set: each surface's plain twin (three's envMap of the same prefiltered cube, no
 	// cubemap shadows), made before any binding so it carries none.
@@ -337,7 +344,8 @@ export function createIceCave( options: IceCaveOptions ): IceCave {
 
 		// Reflections and cubemap shadows on the static surfaces and the moving objects.
 		const shadows = techniques.cubemapShadows ? [ { light: sun, softness: 0.55 } ] : [];
-		const allShadowed = [ wallMaterial, crystals.material as MeshStandardMaterial, statueMaterial, ...dynamic.children.map( ( m ) => ( m as Mesh ).material as MeshStandardMaterial ) ];
+		const allShadowed = [ wallMaterial, crystals.material as MeshStandardMaterial, statueMaterial,
+			...dynamic.children.map( ( m ) => ( m as Mesh ).material as MeshStandardMaterial ) ];
 		for ( const material of new Set( [ ...reflective, ...allShadowed ] ) ) {
 
 			removeLocalCubemap( material );
@@ -366,7 +374,8 @@ export function createIceCave( options: IceCaveOptions ): IceCave {
 
 		if ( ! cubeTarget ) {
 
-			cubeTarget = new WebGLCubeRenderTarget( options.probeResolution ?? 256, { type: HalfFloatType, generateMipmaps: true, minFilter: LinearMipmapLinearFilter } );
+			cubeTarget = new WebGLCubeRenderTarget( options.probeResolution ?? 256,
+				{ type: HalfFloatType, generateMipmaps: true, minFilter: LinearMipmapLinearFilter } );
 			cubeCamera = new CubeCamera( 0.05, 100, cubeTarget );
 			cubeCamera.position.copy( probe.position );
 			scene.add( cubeCamera );
@@ -399,7 +408,8 @@ export function createIceCave( options: IceCaveOptions ): IceCave {
 	}
 
 	// The comparison's pool: three's plain envMap on a mirror-like surface (no planar pass).
-	const plainPool = new Mesh( keep( new CircleGeometry( CAVE.pool.radius, 64 ) ), keep( new MeshStandardMaterial( { color: '#bfe4f7', roughness: 0.04, metalness: 1 } ) ) );
+	const plainPool = new Mesh( keep( new CircleGeometry( CAVE.pool.radius, 64 ) ),
+		keep( new MeshStandardMaterial( { color: '#bfe4f7', roughness: 0.04, metalness: 1 } ) ) );
 	plainPool.name = 'plain pool';
 	plainPool.rotation.x = - Math.PI / 2;
 	plainPool.position.set( CAVE.pool.x, 0.012, CAVE.pool.z );

@@ -221,7 +221,8 @@ const PARTICLE_VERTEX = /* glsl */`
 			// Snow drifts down slowly, swaying, and starts again at the top.
 			float height = 4.4;
 			float fall = 0.12 + 0.14 * seed.z;
-			p = home + vec3( 0.35 * sin( time * 0.6 + seed.z * 20.0 ), mod( seed.y * height - time * fall, height ), 0.35 * cos( time * 0.5 + seed.x * 20.0 ) );
+			p = home + vec3( 0.35 * sin( time * 0.6 + seed.z * 20.0 ), mod( seed.y * height - time * fall, height ),
+				0.35 * cos( time * 0.5 + seed.x * 20.0 ) );
 
 		}
 
@@ -231,7 +232,8 @@ const PARTICLE_VERTEX = /* glsl */`
 		float offAxis = length( fromOpening - axis * dot( fromOpening, axis ) );
 		float sunlit = ( 1.0 - firefly ) * smoothstep( shaft.w * 1.5, shaft.w * 0.6, offAxis );
 		float pulse = 0.55 + 0.45 * sin( time * ( 2.0 + 3.0 * seed.z ) + seed.x * 50.0 );
-		vColour = firefly > 0.5 ? vec3( 1.0, 0.72, 0.32 ) * 2.2 * pulse : mix( vec3( 0.55, 0.7, 0.85 ) * 0.35, vec3( 1.0, 0.9, 0.7 ) * 2.0, sunlit );
+		vColour = firefly > 0.5 ? vec3( 1.0, 0.72, 0.32 ) * 2.2 * pulse
+			: mix( vec3( 0.55, 0.7, 0.85 ) * 0.35, vec3( 1.0, 0.9, 0.7 ) * 2.0, sunlit );
 		vSoft = firefly;
 		vec4 view = viewMatrix * vec4( p, 1.0 );
 		gl_Position = projectionMatrix * view;

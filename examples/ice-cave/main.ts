@@ -67,10 +67,14 @@ const settings = {
 boxHelper.visible = probeMarker.visible = settings.showProbe;
 
 const gui = new GUI( { title: 'Ice Cave' } );
-gui.add( settings, 'reflections' ).name( 'local cubemap reflections' ).onChange( ( on: boolean ) => cave.setTechniques( { reflections: on ? 'local' : 'none' } ) );
-gui.add( settings, 'cubemapShadows' ).name( 'cubemap soft shadows' ).onChange( ( on: boolean ) => cave.setTechniques( { cubemapShadows: on } ) );
-gui.add( settings, 'shadowMaps' ).name( 'shadow maps (moving objects)' ).onChange( ( on: boolean ) => cave.setTechniques( { shadowMaps: on ? 'sun' : 'none' } ) );
-gui.add( settings, 'pool' ).name( 'frozen pool (StereoReflector)' ).onChange( ( on: boolean ) => cave.setTechniques( { pool: on ? 'combined' : 'none' } ) );
+gui.add( settings, 'reflections' ).name( 'local cubemap reflections' )
+	.onChange( ( on: boolean ) => cave.setTechniques( { reflections: on ? 'local' : 'none' } ) );
+gui.add( settings, 'cubemapShadows' ).name( 'cubemap soft shadows' )
+	.onChange( ( on: boolean ) => cave.setTechniques( { cubemapShadows: on } ) );
+gui.add( settings, 'shadowMaps' ).name( 'shadow maps (moving objects)' )
+	.onChange( ( on: boolean ) => cave.setTechniques( { shadowMaps: on ? 'sun' : 'none' } ) );
+gui.add( settings, 'pool' ).name( 'frozen pool (StereoReflector)' )
+	.onChange( ( on: boolean ) => cave.setTechniques( { pool: on ? 'combined' : 'none' } ) );
 gui.add( settings, 'showProbe' ).name( 'show proxy box and probe' ).onChange( ( on: boolean ) => {
 
 	boxHelper.visible = probeMarker.visible = on;
@@ -98,18 +102,21 @@ Object.assign( budgetPanel.style, { top: 'auto', bottom: '8px', fontFamily: 'ui-
 document.body.appendChild( budgetPanel );
 
 // The side-by-side labels (above the VR button) and the divider (DOM, not in the rendered image).
-const splitLabels = [ 'this package: local cubemap reflections + soft shadows', 'three.js: plain envMap, no cubemap shadows' ].map( ( text, i ) => {
+const splitLabels = [ 'this package: local cubemap reflections + soft shadows', 'three.js: plain envMap, no cubemap shadows' ].map( ( text,
+	i ) => {
 
 	const label = document.createElement( 'div' );
 	label.className = 'info';
 	label.textContent = text;
-	Object.assign( label.style, { top: 'auto', bottom: '64px', left: i === 0 ? 'auto' : 'calc(50% + 8px)', right: i === 0 ? 'calc(50% + 8px)' : 'auto' } );
+	Object.assign( label.style, { top: 'auto', bottom: '64px', left: i === 0 ? 'auto' : 'calc(50% + 8px)',
+		right: i === 0 ? 'calc(50% + 8px)' : 'auto' } );
 	document.body.appendChild( label );
 	return label;
 
 } );
 const divider = document.createElement( 'div' );
-Object.assign( divider.style, { position: 'fixed', top: '0', bottom: '0', left: 'calc(50% - 1px)', width: '2px', background: 'rgba(255,255,255,0.7)', pointerEvents: 'none' } );
+Object.assign( divider.style, { position: 'fixed', top: '0', bottom: '0', left: 'calc(50% - 1px)', width: '2px',
+	background: 'rgba(255,255,255,0.7)', pointerEvents: 'none' } );
 document.body.appendChild( divider );
 
 function updateSplitLabels(): void {
@@ -168,7 +175,8 @@ function measureBudget(): FrameBudget {
 }
 
 // Tests read the budget of the last frame rendered (measured every frame in test mode).
-window.__example = { renderer, scene, camera, cave, settings, xr, render, helpers: [ boxHelper, probeMarker ], budget: () => lastBudget, startupMs: () => startupMs };
+window.__example = { renderer, scene, camera, cave, settings, xr, render, helpers: [ boxHelper, probeMarker ], budget: () => lastBudget,
+	startupMs: () => startupMs };
 
 function renderFrame( delta: number ): void {
 
@@ -177,7 +185,8 @@ function renderFrame( delta: number ): void {
 
 		sinceBudget = 0;
 		lastBudget = measureBudget();
-		budgetPanel.innerHTML = formatBudget( lastBudget ) + ( startupMs !== null ? `<br>first frame after ${( startupMs / 1000 ).toFixed( 1 )} s` : '' );
+		budgetPanel.innerHTML = formatBudget( lastBudget )
+			+ ( startupMs !== null ? `<br>first frame after ${( startupMs / 1000 ).toFixed( 1 )} s` : '' );
 
 	} else render();
 
@@ -227,7 +236,8 @@ const setVRHint = ( supported: boolean ) => {
 
 	vrHint.textContent = supported
 		? 'VR headset: press ENTER VR below, then walk with the thumbstick (the desktop controls do nothing in VR).'
-		: 'VR headset: this browser has no WebXR (hence "VR NOT SUPPORTED" below); open the page in a headset\'s browser, or add ?emulate for an emulated one.';
+		: 'VR headset: this browser has no WebXR (hence "VR NOT SUPPORTED" below); open the page in a headset\'s browser, or add ?emulate for ' +
+			'an emulated one.';
 
 };
 

@@ -36,7 +36,8 @@ const furniture = [
 ];
 for ( const f of furniture ) {
 
-	const mesh = new Mesh( new BoxGeometry( ...( f.size as [ number, number, number ] ) ), new MeshStandardMaterial( { color: f.colour, roughness: 0.8 } ) );
+	const mesh = new Mesh( new BoxGeometry( ...( f.size as [ number, number, number ] ) ),
+		new MeshStandardMaterial( { color: f.colour, roughness: 0.8 } ) );
 	mesh.position.set( ...( f.at as [ number, number, number ] ) );
 	scene.add( mesh );
 
@@ -99,7 +100,8 @@ boxHelper.layers.set( DYNAMIC_LAYER );
 scene.add( boxHelper );
 
 const info = addInfo( `<b>${EXAMPLES.find( ( e ) => e.name === 'reflections' )?.title}</b><br>
-	The floor and the spheres sample a cubemap baked at the yellow dot, corrected against the yellow box. Turn the correction off to see three.js's plain envMap: reflections slide and float.` );
+	The floor and the spheres sample a cubemap baked at the yellow dot,
+	corrected against the yellow box. Turn the correction off to see three.js's plain envMap: reflections slide and float.` );
 
 function moveProbe(): void {
 

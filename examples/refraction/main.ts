@@ -56,7 +56,8 @@ for ( const [ sx, sz, x, z ] of [
 }
 
 const waterLevel = pool.max.y - 0.12;
-const water = new Mesh( new PlaneGeometry( pool.max.x - pool.min.x, pool.max.z - pool.min.z, 32, 32 ).rotateX( - Math.PI / 2 ), new MeshStandardMaterial( { color: 0xe8f6ff, roughness: 0.02 } ) );
+const water = new Mesh( new PlaneGeometry( pool.max.x - pool.min.x, pool.max.z - pool.min.z, 32, 32 ).rotateX( - Math.PI / 2 ),
+	new MeshStandardMaterial( { color: 0xe8f6ff, roughness: 0.02 } ) );
 water.position.set( ( pool.min.x + pool.max.x ) / 2, waterLevel, ( pool.min.z + pool.max.z ) / 2 );
 water.layers.set( REFRACTING_LAYER );
 scene.add( water );
@@ -67,13 +68,15 @@ pedestal.position.set( - 2.6, 0.4, - 1.6 );
 scene.add( pedestal );
 
 const SPHERE_RADIUS = 0.7;
-const glass = new Mesh( new SphereGeometry( SPHERE_RADIUS, 64, 32 ), new MeshPhysicalMaterial( { color: 0xffffff, roughness: 0, metalness: 0, transmission: 1 } ) );
+const glass = new Mesh( new SphereGeometry( SPHERE_RADIUS, 64, 32 ),
+	new MeshPhysicalMaterial( { color: 0xffffff, roughness: 0, metalness: 0, transmission: 1 } ) );
 glass.position.set( - 0.6, SPHERE_RADIUS + 0.02, 0.9 );
 glass.layers.set( REFRACTING_LAYER );
 scene.add( glass );
 
 const CRYSTAL_RADIUS = 0.55;
-const crystal = new Mesh( new IcosahedronGeometry( CRYSTAL_RADIUS, 0 ), new MeshPhongMaterial( { color: 0xffffff, flatShading: true, specular: 0x444444, shininess: 80 } ) );
+const crystal = new Mesh( new IcosahedronGeometry( CRYSTAL_RADIUS, 0 ),
+	new MeshPhongMaterial( { color: 0xffffff, flatShading: true, specular: 0x444444, shininess: 80 } ) );
 crystal.position.set( - 2.6, 0.8 + CRYSTAL_RADIUS + 0.05, - 1.6 );
 crystal.layers.set( REFRACTING_LAYER );
 scene.add( crystal );
@@ -104,16 +107,21 @@ function refraction( ior: number, extra: Partial<LocalCubemapRefractionOptions> 
 function bind(): void {
 
 	const reflections = settings.fresnel;
-	applyLocalCubemap( glass.material, roomProbe, { reflections, refraction: refraction( settings.glassIor, { thickness: settings.glassThickness } ) } );
-	applyLocalCubemap( water.material, poolProbe, { reflections, refraction: refraction( settings.waterIor, { absorption: new Color( settings.waterAbsorption ) } ) } );
-	applyLocalCubemap( crystal.material, roomProbe, { reflections, refraction: refraction( settings.crystalIor, { thickness: 2 * CRYSTAL_RADIUS, dispersion: settings.dispersion } ) } );
+	applyLocalCubemap( glass.material, roomProbe,
+		{ reflections, refraction: refraction( settings.glassIor, { thickness: settings.glassThickness } ) } );
+	applyLocalCubemap( water.material, poolProbe,
+		{ reflections, refraction: refraction( settings.waterIor, { absorption: new Color( settings.waterAbsorption ) } ) } );
+	applyLocalCubemap( crystal.material, roomProbe,
+		{ reflections, refraction: refraction( settings.crystalIor, { thickness: 2 * CRYSTAL_RADIUS, dispersion: settings.dispersion } ) } );
 
 }
 
 bind();
 
 addInfo( `<b>${EXAMPLES.find( ( e ) => e.name === 'refraction' )?.title}</b><br>
-	A glass sphere (MeshPhysicalMaterial, its transmission pass replaced), water over a tiled pool (its own probe and box) and a dispersive crystal: each refracts a cubemap corrected against its box, mixed with the reflection by Fresnel.` );
+	A glass sphere (MeshPhysicalMaterial, its transmission pass replaced),
+	water over a tiled pool (its own probe and box) and a dispersive crystal: each refracts a cubemap corrected against its box,
+	mixed with the reflection by Fresnel.` );
 
 const gui = new GUI( { title: 'Local cubemap refraction' } );
 gui.add( settings, 'fresnel' ).name( 'reflections (Fresnel mix)' ).onChange( bind );

@@ -65,7 +65,8 @@ const ball = new Mesh( new SphereGeometry( 0.55, 48, 24 ), material );
 ball.position.set( 1.0, 0.9, 0.6 );
 scene.add( ball );
 
-addInfo( '<b>ShaderMaterial</b><br>A hand-written shader using <code>#include &lt;localcubemap_pars_fragment&gt;</code> and <code>localCubemapCorrectDirection()</code>.' );
+addInfo( '<b>ShaderMaterial</b><br>A hand-written shader using <code>#include &lt;localcubemap_pars_fragment&gt;</code> and ' +
+	'<code>localCubemapCorrectDirection()</code>.' );
 
 startLoop( {
 	renderer,

@@ -146,7 +146,8 @@ export function readDrawingBuffer( renderer: WebGLRenderer ): string {
 	const context = canvas.getContext( '2d' ) as CanvasRenderingContext2D;
 	const image = context.createImageData( width, height );
 	// GL rows run bottom to top.
-	for ( let y = 0; y < height; y ++ ) image.data.set( pixels.subarray( ( height - 1 - y ) * width * 4, ( height - y ) * width * 4 ), y * width * 4 );
+	for ( let y = 0; y < height; y ++ ) image.data.set( pixels.subarray( ( height - 1 - y ) * width * 4, ( height - y ) * width * 4 ),
+		y * width * 4 );
 	context.putImageData( image, 0, 0 );
 	return canvas.toDataURL( 'image/png' );
 

@@ -64,9 +64,11 @@ export function installRuntimeWithLayers( device: XRDevice ): void {
 /** (3): three r187 attaches multiview targets with OCULUS_multiview's method. */
 export function shimMultiviewAttach( gl: WebGL2RenderingContext ): void {
 
-	const ext = gl.getExtension( 'OVR_multiview2' ) as ( Record<string, unknown> & { framebufferTextureMultiviewOVR: ( ...args: unknown[] ) => void } ) | null;
+	type Multiview = Record<string, unknown> & { framebufferTextureMultiviewOVR: ( ...args: unknown[] ) => void };
+	const ext = gl.getExtension( 'OVR_multiview2' ) as Multiview | null;
 	if ( ! ext || ext.framebufferTextureMultisampleMultiviewOVR ) return;
-	ext.framebufferTextureMultisampleMultiviewOVR = ( target: number, attachment: number, texture: WebGLTexture, level: number, samples: number, baseView: number, views: number ) => {
+	ext.framebufferTextureMultisampleMultiviewOVR = ( target: number, attachment: number, texture: WebGLTexture, level: number,
+		samples: number, baseView: number, views: number ) => {
 
 		if ( samples !== 0 ) throw new Error( `webgpuXR: desktop Chromium has no multisampled multiview (asked for ${samples} samples)` );
 		ext.framebufferTextureMultiviewOVR( target, attachment, texture, level, baseView, views );

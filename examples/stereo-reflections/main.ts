@@ -61,7 +61,8 @@ const pillars = [
 ];
 for ( const p of pillars ) {
 
-	const mesh = new Mesh( new BoxGeometry( ...( p.size as [ number, number, number ] ) ), new MeshStandardMaterial( { color: p.colour, roughness: 0.7 } ) );
+	const mesh = new Mesh( new BoxGeometry( ...( p.size as [ number, number, number ] ) ),
+		new MeshStandardMaterial( { color: p.colour, roughness: 0.7 } ) );
 	mesh.position.set( ...( p.at as [ number, number, number ] ) );
 	scene.add( mesh );
 
@@ -80,13 +81,15 @@ const dynamic = new Group();
 const colours = [ '#ff5544', '#44cc66', '#4488ff' ];
 const balls = colours.map( ( colour ) => {
 
-	const ball = new Mesh( new SphereGeometry( 0.28, 32, 16 ), new MeshStandardMaterial( { color: colour, roughness: 0.35, metalness: 0.1 } ) );
+	const ball = new Mesh( new SphereGeometry( 0.28, 32, 16 ),
+		new MeshStandardMaterial( { color: colour, roughness: 0.35, metalness: 0.1 } ) );
 	ball.layers.set( DYNAMIC_LAYER );
 	dynamic.add( ball );
 	return ball;
 
 } );
-const knot = new Mesh( new TorusKnotGeometry( 0.32, 0.1, 96, 12 ), new MeshStandardMaterial( { color: '#eeeeee', roughness: 0.2, metalness: 0.6 } ) );
+const knot = new Mesh( new TorusKnotGeometry( 0.32, 0.1, 96, 12 ),
+	new MeshStandardMaterial( { color: '#eeeeee', roughness: 0.2, metalness: 0.6 } ) );
 knot.layers.set( DYNAMIC_LAYER );
 knot.position.set( 0, 1.1, 0 );
 dynamic.add( knot );

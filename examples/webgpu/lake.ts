@@ -47,7 +47,8 @@ export function createFrozenLake( renderer: WebGPURenderer ): LakeScene {
 	];
 	for ( const p of pillars ) {
 
-		const mesh = new Mesh( new BoxGeometry( ...( p.size as [ number, number, number ] ) ), new MeshStandardNodeMaterial( { color: p.colour, roughness: 0.7 } ) );
+		const mesh = new Mesh( new BoxGeometry( ...( p.size as [ number, number, number ] ) ),
+			new MeshStandardNodeMaterial( { color: p.colour, roughness: 0.7 } ) );
 		mesh.position.set( ...( p.at as [ number, number, number ] ) );
 		scene.add( mesh );
 
@@ -61,13 +62,15 @@ export function createFrozenLake( renderer: WebGPURenderer ): LakeScene {
 	// themselves reflecting the room through the probe.
 	const balls = [ '#ff5544', '#44cc66', '#4488ff' ].map( ( colour ) => {
 
-		const ball = new Mesh( new SphereGeometry( 0.28, 32, 16 ), new MeshStandardNodeMaterial( { color: colour, roughness: 0.3, metalness: 0.35 } ) );
+		const ball = new Mesh( new SphereGeometry( 0.28, 32, 16 ),
+			new MeshStandardNodeMaterial( { color: colour, roughness: 0.3, metalness: 0.35 } ) );
 		ball.layers.set( DYNAMIC_LAYER );
 		scene.add( ball );
 		return ball;
 
 	} );
-	const knot = new Mesh( new TorusKnotGeometry( 0.32, 0.1, 96, 12 ), new MeshStandardNodeMaterial( { color: '#eeeeee', roughness: 0.08, metalness: 1 } ) );
+	const knot = new Mesh( new TorusKnotGeometry( 0.32, 0.1, 96, 12 ),
+		new MeshStandardNodeMaterial( { color: '#eeeeee', roughness: 0.08, metalness: 1 } ) );
 	knot.layers.set( DYNAMIC_LAYER );
 	knot.position.set( 0, 1.1, 0 );
 	scene.add( knot );
@@ -98,7 +101,8 @@ export function createFrozenLake( renderer: WebGPURenderer ): LakeScene {
 		camera,
 		dolly,
 		lake,
-		info: 'The frozen lake: a <code>StereoReflector</code> of the WebGPU entry, one reflection per eye in WebXR (both in one multiview pass when the session grants it); the moving objects are node materials reflecting the room through a local cubemap.',
+		info: 'The frozen lake: a <code>StereoReflector</code> of the WebGPU entry, one reflection per eye in WebXR (both in one multiview ' +
+			'pass when the session grants it); the moving objects are node materials reflecting the room through a local cubemap.',
 		panel( gui ) {
 
 			gui.addColor( settings, 'tint' ).name( 'ice tint' ).onChange( ( c: string ) => lake.color.set( c ) );

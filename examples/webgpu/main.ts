@@ -21,7 +21,8 @@ const SCENES = { room: 'the reflections room', lake: 'the frozen lake' } as cons
 type SceneName = keyof typeof SCENES;
 const emulate = params.has( 'emulate' );
 const requested = params.get( 'scene' ) ?? ( emulate ? 'lake' : 'room' );
-if ( ! ( requested in SCENES ) ) throw new Error( `three-local-cubemap example: ?scene must be one of ${Object.keys( SCENES ).join( ', ' )}, got "${requested}"` );
+if ( ! ( requested in SCENES ) ) throw new Error( 'three-local-cubemap example: ?scene must be one of ' +
+	`${Object.keys( SCENES ).join( ', ' )}, got "${requested}"` );
 const sceneName = requested as SceneName;
 const xrScene = sceneName === 'lake';
 
@@ -50,7 +51,8 @@ if ( xrScene ) {
 	const canvas = document.createElement( 'canvas' );
 	gl = canvas.getContext( 'webgl2', { antialias, xrCompatible: true } as WebGLContextAttributes ) as WebGL2RenderingContext;
 	if ( device ) shimMultiviewAttach( gl );
-	renderer = new WebGPURenderer( { canvas, context: gl, forceWebGL: true, multiview: true, antialias } as ConstructorParameters<typeof WebGPURenderer>[ 0 ] );
+	renderer = new WebGPURenderer( { canvas, context: gl, forceWebGL: true, multiview: true,
+		antialias } as ConstructorParameters<typeof WebGPURenderer>[ 0 ] );
 
 } else {
 
@@ -74,15 +76,18 @@ const { scene, camera } = example;
 const lake = xrScene ? ( example as LakeScene ).lake : null;
 const title = EXAMPLES.find( ( e ) => e.name === 'webgpu' )?.title;
 const backend = ( renderer.backend as { isWebGPUBackend?: boolean } ).isWebGPUBackend ? 'WebGPU' : 'its WebGL2 backend';
-const xrNote = ! xrScene ? '' : emulate ? ' Emulated Quest 3: press ENTER VR to see both eyes.' : ' Add <code>?emulate</code> to the address for an emulated headset.';
-const info = addInfo( `<b>${title}</b><br>On <code>WebGPURenderer</code> (${backend}). ${example.info}${xrNote}<br><span id="passes"></span>` );
+const xrNote = ! xrScene ? '' : emulate ? ' Emulated Quest 3: press ENTER VR to see both eyes.'
+	: ' Add <code>?emulate</code> to the address for an emulated headset.';
+const info = addInfo( `<b>${title}</b><br>On <code>WebGPURenderer</code> (${backend}). ${example.info}${xrNote}<br><span ` +
+	'id="passes"></span>' );
 const passesLabel = info.querySelector( '#passes' ) as HTMLElement;
 
 if ( ! isTest ) {
 
 	const gui = new GUI( { title: 'Local cubemap (WebGPU)' } );
 	const choice = { scene: sceneName };
-	gui.add( choice, 'scene', Object.fromEntries( Object.entries( SCENES ).map( ( [ k, v ] ) => [ v, k ] ) ) ).name( 'scene' ).onChange( ( name: SceneName ) => {
+	const sceneByLabel = Object.fromEntries( Object.entries( SCENES ).map( ( [ k, v ] ) => [ v, k ] ) );
+	gui.add( choice, 'scene', sceneByLabel ).name( 'scene' ).onChange( ( name: SceneName ) => {
 
 		const next = new URLSearchParams( location.search );
 		next.set( 'scene', name );
@@ -98,7 +103,8 @@ if ( ! isTest ) {
 /** A test has no one to press the button: it enters at once, on the Layers API (multiview's condition). */
 async function enterEmulatedSession(): Promise<void> {
 
-	const session = await ( navigator as Navigator & { xr: XRSystem } ).xr.requestSession( 'immersive-vr', { requiredFeatures: [ 'local-floor', 'layers' ] } );
+	const session = await ( navigator as Navigator & { xr: XRSystem } )
+		.xr.requestSession( 'immersive-vr', { requiredFeatures: [ 'local-floor', 'layers' ] } );
 	await renderer.xr.setSession( session as never );
 
 }
@@ -132,7 +138,8 @@ function eyesImage( eyes: EyeImage[] ): string {
 
 }
 
-const GL_ERRORS: Record<number, string> = { 0x0500: 'INVALID_ENUM', 0x0501: 'INVALID_VALUE', 0x0502: 'INVALID_OPERATION', 0x0505: 'OUT_OF_MEMORY', 0x0506: 'INVALID_FRAMEBUFFER_OPERATION' };
+const GL_ERRORS: Record<number, string> = { 0x0500: 'INVALID_ENUM', 0x0501: 'INVALID_VALUE', 0x0502: 'INVALID_OPERATION',
+	0x0505: 'OUT_OF_MEMORY', 0x0506: 'INVALID_FRAMEBUFFER_OPERATION' };
 const backendGL = ( renderer.backend as { gl?: WebGL2RenderingContext } ).gl ?? null;
 
 /** Pending WebGL errors: reported on the console (where the tests catch them) when they are three's. */
@@ -170,7 +177,8 @@ await renderer.setAnimationLoop( () => {
 	}
 
 	renderer.render( scene, camera );
-	if ( lake ) passesLabel.textContent = `reflection passes this frame: ${lake.info.passes}${lake.info.multiview ? ' (multiview: both eyes in one)' : ''}`;
+	if ( lake ) passesLabel.textContent = 'reflection passes this frame: ' +
+		`${lake.info.passes}${lake.info.multiview ? ' (multiview: both eyes in one)' : ''}`;
 	if ( ! isTest ) return;
 
 	drainGLErrors( `in ${phase} frame ${frames + 1}` );
@@ -191,7 +199,8 @@ await renderer.setAnimationLoop( () => {
 	}
 
 	renderer.setAnimationLoop( null );
-	window.__exampleImage = phase === 'xr' && gl ? eyesImage( readXREyes( renderer as never, gl, renderer.xr.useMultiview() ) ) : renderer.domElement.toDataURL( 'image/png' );
+	window.__exampleImage = phase === 'xr' && gl ? eyesImage( readXREyes( renderer as never, gl, renderer.xr.useMultiview() ) )
+		: renderer.domElement.toDataURL( 'image/png' );
 	window.__exampleReady = true;
 
 } );

@@ -1,6 +1,7 @@
 // The reflections room: a PBR floor and spheres bound to one local cubemap with
 // three-local-cubemap/webgpu; the panel toggles the correction and resizes the proxy box.
-import { AmbientLight, Box3Helper, BoxGeometry, Color, Mesh, MeshStandardMaterial, PerspectiveCamera, PointLight, Scene, SphereGeometry, Vector3 } from 'three';
+import { AmbientLight, Box3Helper, BoxGeometry, Color, Mesh, MeshStandardMaterial, PerspectiveCamera, PointLight, Scene, SphereGeometry,
+	Vector3 } from 'three';
 import { MeshBasicNodeMaterial, MeshStandardNodeMaterial, type WebGPURenderer } from 'three/webgpu';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { LocalCubemap, applyLocalCubemap, removeLocalCubemap } from 'three-local-cubemap/webgpu';
@@ -24,7 +25,8 @@ export function createReflectionsRoom( renderer: WebGPURenderer ): ExampleScene 
 	// The shared room (its plain materials: WebGPURenderer converts them), with a node-material floor.
 	const room = createRoom( new Vector3( 10, 4, 8 ), new Vector3( 0, 2, 0 ) );
 	scene.add( room.group );
-	const floorMaterial = new MeshStandardNodeMaterial( { map: ( room.floor.material as MeshStandardMaterial ).map, roughness: 0.04, metalness: 0.85 } );
+	const floorMaterial = new MeshStandardNodeMaterial( { map: ( room.floor.material as MeshStandardMaterial ).map, roughness: 0.04,
+		metalness: 0.85 } );
 	room.floor.material = floorMaterial;
 
 	const furniture = [
@@ -34,7 +36,8 @@ export function createReflectionsRoom( renderer: WebGPURenderer ): ExampleScene 
 	];
 	for ( const f of furniture ) {
 
-		const mesh = new Mesh( new BoxGeometry( ...( f.size as [ number, number, number ] ) ), new MeshStandardNodeMaterial( { color: f.colour, roughness: 0.8 } ) );
+		const mesh = new Mesh( new BoxGeometry( ...( f.size as [ number, number, number ] ) ),
+			new MeshStandardNodeMaterial( { color: f.colour, roughness: 0.8 } ) );
 		mesh.position.set( ...( f.at as [ number, number, number ] ) );
 		scene.add( mesh );
 
@@ -46,7 +49,8 @@ export function createReflectionsRoom( renderer: WebGPURenderer ): ExampleScene 
 	scene.add( lamp );
 
 	// Spheres on their own layer (not in the cubemap): PBR metals of several roughnesses and a Basic mirror.
-	const materials = [ 0, 0.2, 0.45 ].map( ( roughness ) => new MeshStandardNodeMaterial( { color: 0xffffff, metalness: 1, roughness } ) as MeshStandardNodeMaterial | MeshBasicNodeMaterial );
+	const materials = [ 0, 0.2, 0.45 ].map( ( roughness ) => new MeshStandardNodeMaterial( { color: 0xffffff, metalness: 1,
+		roughness } ) as MeshStandardNodeMaterial | MeshBasicNodeMaterial );
 	materials.push( new MeshBasicNodeMaterial( { color: 0xffffff } ) );
 	const spheres = materials.map( ( material, i ) => {
 
@@ -72,7 +76,8 @@ export function createReflectionsRoom( renderer: WebGPURenderer ): ExampleScene 
 			else {
 
 				removeLocalCubemap( material );
-				material.envMap = ( material as MeshStandardNodeMaterial ).isMeshStandardNodeMaterial ? probe.environmentTexture : probe.texture; // three's plain lookup
+				// three's plain lookup
+				material.envMap = ( material as MeshStandardNodeMaterial ).isMeshStandardNodeMaterial ? probe.environmentTexture : probe.texture;
 				material.needsUpdate = true;
 
 			}
@@ -109,7 +114,8 @@ export function createReflectionsRoom( renderer: WebGPURenderer ): ExampleScene 
 	return {
 		scene,
 		camera,
-		info: 'The reflections room: the floor and the spheres are node materials whose <code>envNode</code> is the corrected lookup. Turn the correction off to see three\'s plain envMap.',
+		info: 'The reflections room: the floor and the spheres are node materials whose <code>envNode</code> is the corrected lookup. Turn ' +
+			'the correction off to see three\'s plain envMap.',
 		panel( gui ) {
 
 			gui.add( settings, 'correction' ).name( 'parallax correction' ).onChange( applyCorrection );

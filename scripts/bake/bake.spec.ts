@@ -27,7 +27,10 @@ const FORMAT = process.env.BAKE_FORMAT ?? 'auto';
 const MANTISSA_BITS = Number( process.env.BAKE_MANTISSA ?? 7 );
 const ONLY = process.env.BAKE_EXAMPLES ? process.env.BAKE_EXAMPLES.split( ',' ) : null;
 
-interface Timing { example: string; probe: string; resolution: number; probes: number; bytes: number; captureMs: number; loadMs: number; uploadMs: number; maxRadiance: number; clipped: number; formats: string }
+interface Timing {
+	example: string; probe: string; resolution: number; probes: number; bytes: number; captureMs: number; loadMs: number; uploadMs: number;
+	maxRadiance: number; clipped: number; formats: string;
+}
 
 const timings: Timing[] = [];
 
@@ -35,7 +38,11 @@ test.afterAll( () => {
 
 	mkdirSync( resolve( TIMES, '..' ), { recursive: true } );
 	writeFileSync( TIMES, JSON.stringify( timings, null, '\t' ) );
-	const rows = timings.map( ( t ) => `${t.example.padEnd( 12 )} ${t.probe.padEnd( 10 )} ${String( t.probes ).padStart( 2 )} × ${String( t.resolution ).padStart( 4 )}²  ${t.formats.padEnd( 4 )} ${( t.bytes / 1024 ).toFixed( 0 ).padStart( 6 )} KiB  capture ${t.captureMs.toFixed( 0 ).padStart( 6 )} ms  load ${t.loadMs.toFixed( 0 ).padStart( 6 )} ms  (${( t.captureMs / t.loadMs ).toFixed( 1 )}×; without the PMREM ${t.uploadMs.toFixed( 0 )} ms)  max radiance ${t.maxRadiance.toFixed( 2 )}, clipped ${( t.clipped * 100 ).toFixed( 2 )} %` );
+	const rows = timings.map( ( t ) => `${t.example.padEnd( 12 )} ${t.probe.padEnd( 10 )} ${String( t.probes ).padStart( 2 )} × ` +
+		`${String( t.resolution ).padStart( 4 )}²  ${t.formats.padEnd( 4 )} ${( t.bytes / 1024 ).toFixed( 0 ).padStart( 6 )} KiB  capture ` +
+			`${t.captureMs.toFixed( 0 ).padStart( 6 )} ms  load ${t.loadMs.toFixed( 0 ).padStart( 6 )} ms  ` +
+				`(${( t.captureMs / t.loadMs ).toFixed( 1 )}×; without the PMREM ${t.uploadMs.toFixed( 0 )} ms)  max radiance ` +
+					`${t.maxRadiance.toFixed( 2 )}, clipped ${( t.clipped * 100 ).toFixed( 2 )} %` );
 	console.log( `\nexample      probe      probes         files        capture            load\n${rows.join( '\n' )}` );
 
 } );
@@ -51,7 +58,8 @@ for ( const example of EXAMPLES.filter( ( e ) => ! ONLY || ONLY.includes( e.name
 
 		} );
 		// The test server reads public/ once at start: the files written here are served from disk by the route.
-		await page.route( '**/probes/**', ( route ) => route.fulfill( { path: resolve( OUT, decodeURIComponent( new URL( route.request().url() ).pathname ).replace( /^\/probes\//, '' ) ) } ) );
+		await page.route( '**/probes/**', ( route ) => route.fulfill( { path: resolve( OUT,
+			decodeURIComponent( new URL( route.request().url() ).pathname ).replace( /^\/probes\//, '' ) ) } ) );
 		await page.goto( `/examples/${example.name}/` );
 		await page.waitForFunction( ( ready ) => {
 
@@ -144,7 +152,8 @@ for ( const example of EXAMPLES.filter( ( e ) => ! ONLY || ONLY.includes( e.name
 				}
 
 				const file = await ( await fetch( url ) ).json();
-				const entries: Array<{ radiance: { max: number; clipped: number }; imageFormat?: string }> = isGroup ? file.probes : [ file ];
+				type ProbeEntry = { resolution: number; radiance: { max: number; clipped: number }; imageFormat?: string };
+				const entries: ProbeEntry[] = isGroup ? file.probes : [ file ];
 				return {
 					captureMs, loadMs, uploadMs, probes: probes.length, resolution: entries[ 0 ].resolution, bounces: settings.bounces,
 					maxRadiance: Math.max( ...entries.map( ( p ) => p.radiance.max ) ),

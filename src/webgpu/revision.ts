@@ -17,7 +17,8 @@ export function assertWebGPURevision( where: string, revision: string = REVISION
 	const number = parseInt( revision, 10 );
 	if ( ! ( number >= WEBGPU_MIN_REVISION ) ) {
 
-		fail( where, `three-local-cubemap/webgpu needs three r${WEBGPU_MIN_REVISION} or later, this page has r${revision}; upgrade three, or use the WebGL entry (three-local-cubemap) with WebGLRenderer` );
+		fail( where, `three-local-cubemap/webgpu needs three r${WEBGPU_MIN_REVISION} or later, this page has r${revision}; upgrade three, or ` +
+			'use the WebGL entry (three-local-cubemap) with WebGLRenderer' );
 
 	}
 

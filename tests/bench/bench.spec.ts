@@ -18,10 +18,12 @@ const frames = Number( process.env.BENCH_FRAMES ?? ( tiny ? 2 : 8 ) );
 const outDir = resolve( process.env.BENCH_OUT ?? join( import.meta.dirname, 'results' ) );
 /** BENCH_VARIANTS=a,b runs only those (their baselines and minimal references come along). */
 const only = process.env.BENCH_VARIANTS?.split( ',' ).filter( Boolean );
-const selected = only ? VARIANTS.filter( ( v ) => only.includes( v.name ) || VARIANTS.some( ( w ) => only.includes( w.name ) && ( w.baseline === v.name || w.reference === v.name ) ) ) : VARIANTS;
+const selected = only ? VARIANTS.filter( ( v ) => only.includes( v.name )
+	|| VARIANTS.some( ( w ) => only.includes( w.name ) && ( w.baseline === v.name || w.reference === v.name ) ) ) : VARIANTS;
 
 type PageKind = 'desktop' | 'xr' | 'spheres' | 'spheres-webgpu';
-const pageKind = ( v: BenchVariant ): PageKind => ( v.renderer === 'webgpu' ? 'spheres-webgpu' : v.spheres ? 'spheres' : v.xr ? 'xr' : 'desktop' );
+const pageKind = ( v: BenchVariant ): PageKind => ( v.renderer === 'webgpu' ? 'spheres-webgpu' : v.spheres ? 'spheres' : v.xr ? 'xr'
+	: 'desktop' );
 
 /** Mean absolute difference (0–255) of two thumbnails. */
 function imageDifference( a: number[], b: number[] ): number {
@@ -61,7 +63,8 @@ function checkImages( thumbnails: Map<string, number[]> ): string[] {
 		const d = imageDifference( ta, tb );
 		const ok = expect === 'same' ? d < sameBelow : d > 4.0;
 		lines.push( `image ${a} vs ${b}: mean |difference| ${d.toFixed( 2 )} / 255 (expected ${expect === 'same' ? `< ${sameBelow}` : '> 4'})` );
-		if ( ! ok ) throw new Error( `bench self-check: ${a} and ${b} should draw ${expect === 'same' ? 'the same image' : 'different images'}, mean |difference| ${d.toFixed( 2 )} / 255` );
+		if ( ! ok ) throw new Error( `bench self-check: ${a} and ${b} should draw ` +
+			`${expect === 'same' ? 'the same image' : 'different images'}, mean |difference| ${d.toFixed( 2 )} / 255` );
 
 	}
 
@@ -107,7 +110,8 @@ test( 'benchmark', async ( { browser } ) => {
 			await page.evaluate( ( name ) => window.bench.prepare( name ), variant.name );
 			const pids = HAS_PROC ? descendants( process.pid ) : [];
 			const before = HAS_PROC ? cpuNanoseconds( pids ) : 0;
-			const run = await page.evaluate( ( [ name, n ] ) => window.bench.run( name as string, n as number, 1 ), [ variant.name, frames ] ) as BenchRun;
+			const run = await page.evaluate( ( [ name, n ] ) => window.bench.run( name as string, n as number, 1 ),
+				[ variant.name, frames ] ) as BenchRun;
 			const cpuMs = HAS_PROC ? ( cpuNanoseconds( pids ) - before ) / 1e6 / frames : NaN;
 			await page.evaluate( ( name ) => window.bench.release( name ), variant.name );
 			const entry = runs.get( variant.name ) ?? { repetitions: [], wall: [], budget: run.budget };
@@ -115,7 +119,8 @@ test( 'benchmark', async ( { browser } ) => {
 			entry.wall.push( ...run.repetitions );
 			runs.set( variant.name, entry );
 			if ( run.thumbnail ) thumbnails.set( variant.name, run.thumbnail );
-			console.log( `round ${round + 1}/${rounds} ${variant.name}: ${run.repetitions.map( ( ms ) => ms.toFixed( 2 ) ).join( ', ' )} ms/frame wall, ${cpuMs.toFixed( 2 )} ms/frame CPU, ${run.budget.drawCallsPerEye} draw calls per eye` );
+			console.log( `round ${round + 1}/${rounds} ${variant.name}: ${run.repetitions.map( ( ms ) => ms.toFixed( 2 ) ).join( ', ' )} ` +
+				`ms/frame wall, ${cpuMs.toFixed( 2 )} ms/frame CPU, ${run.budget.drawCallsPerEye} draw calls per eye` );
 
 		}
 
@@ -126,11 +131,14 @@ test( 'benchmark', async ( { browser } ) => {
 	const goals = targets( results );
 	const sideBySide = comparisons( results );
 	const machine = { cpu: cpus()[ 0 ]?.model ?? 'unknown', cores: cpus().length, gpu, browser: browser.version(), node: process.version };
-	const report = { date: new Date().toISOString(), machine, clock, width, height, spheresSize, rounds, framesPerMeasurement: frames, results, targets: goals, comparisons: sideBySide, imageChecks };
+	const report = { date: new Date().toISOString(), machine, clock, width, height, spheresSize, rounds, framesPerMeasurement: frames,
+		results, targets: goals, comparisons: sideBySide, imageChecks };
 
 	mkdirSync( outDir, { recursive: true } );
 	writeFileSync( join( outDir, 'bench.json' ), JSON.stringify( report, null, 2 ) + '\n' );
-	writeFileSync( join( outDir, 'bench.svg' ), chart( results, `${clock === 'cpu' ? 'CPU' : 'Wall'} time per frame relative to the baseline · ${width}×${height} (spheres ${spheresSize}²) · ${machine.gpu.slice( 0, 60 )}` ) );
+	writeFileSync( join( outDir, 'bench.svg' ),
+		chart( results, `${clock === 'cpu' ? 'CPU' : 'Wall'} time per frame relative to the baseline · ${width}×${height} (spheres ` +
+			`${spheresSize}²) · ${machine.gpu.slice( 0, 60 )}` ) );
 	console.log( `\n${table( results, clock )}\n` );
 	for ( const line of imageChecks ) console.log( line );
 	for ( const c of sideBySide ) console.log( `${c.what}: ${c.ratio.toFixed( 3 )}` );

@@ -1,7 +1,8 @@
 // Runs one benchmark variant in this page: fixed frames of the Ice Cave (or, with ?scene=spheres,
 // of the spheres scene), each timed from the start of its render to the end of the GPU work
 // (gl.finish plus a one-pixel read, so a software rasterizer has really drawn it).
-import { Mesh, MeshPhysicalMaterial, PerspectiveCamera, SphereGeometry, WebGLRenderer, type Camera, type Light, type MeshStandardMaterial, type Scene } from 'three';
+import { Mesh, MeshPhysicalMaterial, PerspectiveCamera, SphereGeometry, WebGLRenderer, type Camera, type Light, type MeshStandardMaterial,
+	type Scene } from 'three';
 import { applyLocalCubemap, getLocalCubemap } from 'three-local-cubemap';
 import { XRDevice, metaQuest3 } from 'iwer';
 import { createIceCave, DYNAMIC_LAYER, POOL_LAYER, type IceCave } from '../../examples/ice-cave/cave.js';
@@ -85,7 +86,8 @@ function addGlass( name: string, cave: IceCave, glass: NonNullable<BenchVariant[
 	const material = new MeshPhysicalMaterial( { color: 0xffffff, roughness: 0, metalness: 0, transmission: 1, thickness: 1.2, ior: 1.5 } );
 	if ( glass === 'local-refraction' ) applyLocalCubemap( material, cave.probe, { refraction: { ior: 1.5, thickness: 1.2 } } );
 	// A variant that silently lost its technique would make every ratio a lie.
-	if ( ( glass === 'local-refraction' ) !== ( getLocalCubemap( material ) === cave.probe ) ) throw new Error( `variant ${name}: the glass is not bound as it should be` );
+	if ( ( glass === 'local-refraction' ) !== ( getLocalCubemap( material ) === cave.probe ) ) throw new Error( `variant ${name}: the ` +
+		'glass is not bound as it should be' );
 	if ( glass === 'transmission' && ! ( material.transmission > 0 ) ) throw new Error( `variant ${name}: the glass has no transmission` );
 	const sphere = new Mesh( geometry, material );
 	sphere.position.lerpVectors( cave.start.position, cave.start.target, 0.45 );
@@ -101,7 +103,8 @@ function addGlass( name: string, cave: IceCave, glass: NonNullable<BenchVariant[
 
 }
 
-function setupCave( name: string, techniques: IceCave[ 'techniques' ], pointLightShadowMap: boolean, glass?: BenchVariant[ 'glass' ] ): Setup {
+function setupCave( name: string, techniques: IceCave[ 'techniques' ], pointLightShadowMap: boolean,
+	glass?: BenchVariant[ 'glass' ] ): Setup {
 
 	const cave: IceCave = createIceCave( { renderer, techniques } );
 	const removeGlass = glass ? addGlass( name, cave, glass ) : () => {};
@@ -160,7 +163,8 @@ function setupSpheres( technique: NonNullable<BenchVariant[ 'spheres' ]> ): Setu
 		update: () => {},
 		check: () => spheres.check(),
 		lights: spheres.lights,
-		textureBytes: probes.reduce( ( sum, probe ) => sum + cubeTextureBytes( probe.texture ) + cubeTextureBytes( probe.environmentTexture ), 0 ),
+		textureBytes: probes.reduce( ( sum, probe ) => sum + cubeTextureBytes( probe.texture ) + cubeTextureBytes( probe.environmentTexture ),
+			0 ),
 		cubemapsRenderedPerFrame: 0,
 		dispose: () => spheres.dispose(),
 	};
@@ -182,14 +186,16 @@ function variantFor( name: string ): BenchVariant {
 	if ( ! variant ) throw new Error( `unknown variant ${name}` );
 	if ( variant.renderer === 'webgpu' ) throw new Error( `variant ${name} runs on WebGPURenderer: bench-webgpu.html` );
 	if ( variant.xr !== xr ) throw new Error( `variant ${name} needs a page ${variant.xr ? 'with' : 'without'} ?xr` );
-	if ( ( variant.spheres !== undefined ) !== spheresPage ) throw new Error( `variant ${name} needs a page ${variant.spheres ? 'with' : 'without'} ?scene=spheres` );
+	if ( ( variant.spheres !== undefined ) !== spheresPage ) throw new Error( `variant ${name} needs a page ` +
+		`${variant.spheres ? 'with' : 'without'} ?scene=spheres` );
 	return variant;
 
 }
 
 async function build( variant: BenchVariant ): Promise<Prepared> {
 
-	const setup = variant.spheres ? setupSpheres( variant.spheres ) : setupCave( variant.name, variant.techniques!, variant.pointLightShadowMap === true, variant.glass );
+	const setup = variant.spheres ? setupSpheres( variant.spheres )
+		: setupCave( variant.name, variant.techniques!, variant.pointLightShadowMap === true, variant.glass );
 	const { scene, camera } = setup;
 
 	let time = 0;

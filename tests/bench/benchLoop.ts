@@ -101,7 +101,10 @@ export function thumbnailOf( pixels: Uint8Array, width: number, height: number )
 
 }
 
-/** Installs window.bench for `page`. The spheres scenes stay prepared between rounds: their set-up (capture, PMREM, compiles) costs far more than the frames timed. */
+/**
+ * Installs window.bench for `page`. The spheres scenes stay prepared between rounds: their set-up (capture, PMREM, compiles) costs far more
+ * than the frames timed.
+ */
 export function installBench( page: BenchPage ): void {
 
 	const prepared = new Map<string, Prepared>();

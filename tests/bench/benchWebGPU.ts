@@ -47,7 +47,8 @@ function variantFor( name: string ): BenchVariant {
 
 	const variant = VARIANTS.find( ( v ) => v.name === name );
 	if ( ! variant ) throw new Error( `unknown variant ${name}` );
-	if ( variant.renderer !== 'webgpu' || variant.spheres === undefined || variant.xr ) throw new Error( `variant ${name} is not a WebGPURenderer spheres variant: bench.html` );
+	if ( variant.renderer !== 'webgpu' || variant.spheres === undefined
+		|| variant.xr ) throw new Error( `variant ${name} is not a WebGPURenderer spheres variant: bench.html` );
 	return variant;
 
 }

@@ -56,7 +56,8 @@ test( 'multiview vs per-eye stereo reflections (WebGPURenderer)', async ( { brow
 			cpu.set( c.name, [ ...( cpu.get( c.name ) ?? [] ), cpuMs ] );
 			wall.set( c.name, [ ...( wall.get( c.name ) ?? [] ), run.wallMs ] );
 			info.set( c.name, await c.page.evaluate( () => window.__mvTest.info() ) );
-			console.log( `round ${round + 1}/${rounds} ${c.name}: ${cpuMs.toFixed( 2 )} ms/frame CPU, ${run.wallMs.toFixed( 2 )} ms/frame wall, ${run.drawCalls} draw calls` );
+			console.log( `round ${round + 1}/${rounds} ${c.name}: ${cpuMs.toFixed( 2 )} ms/frame CPU, ${run.wallMs.toFixed( 2 )} ms/frame wall, ` +
+				`${run.drawCalls} draw calls` );
 
 		}
 

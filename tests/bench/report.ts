@@ -56,7 +56,8 @@ export function summarise( runs: Map<string, { repetitions: number[]; wall: numb
 		const run = runs.get( v.name )!;
 		const medianMs = medians.get( v.name )!;
 		const result: VariantResult = {
-			name: v.name, label: v.label, baseline: v.baseline, repetitions: run.repetitions, medianMs, wall: run.wall, medianWallMs: median( run.wall ),
+			name: v.name, label: v.label, baseline: v.baseline, repetitions: run.repetitions, medianMs, wall: run.wall,
+			medianWallMs: median( run.wall ),
 			ratio: medianMs / medians.get( v.baseline )!,
 			ratioRange: perRoundRange( run.repetitions, runs.get( v.baseline )!.repetitions ),
 			budget: run.budget,
@@ -83,14 +84,21 @@ export function targets( results: VariantResult[] ): Target[] {
 	const toReference = ( name: string ) => results.find( ( v ) => v.name === name )?.ratioToReference ?? NaN;
 	const list: Target[] = [
 		// Issue 11: the package within a hair of the least its technique can cost.
-		{ what: 'spheres: package reflections vs the minimal box correction', measured: toReference( 'spheres-package' ), limit: '≤ 1.02', met: toReference( 'spheres-package' ) <= 1.02 },
-		{ what: 'spheres: package reflections + shadowed light vs the minimal references', measured: toReference( 'spheres-package-shadow' ), limit: '≤ 1.03', met: toReference( 'spheres-package-shadow' ) <= 1.03 },
+		{ what: 'spheres: package reflections vs the minimal box correction', measured: toReference( 'spheres-package' ), limit: '≤ 1.02',
+			met: toReference( 'spheres-package' ) <= 1.02 },
+		{ what: 'spheres: package reflections + shadowed light vs the minimal references', measured: toReference( 'spheres-package-shadow' ),
+			limit: '≤ 1.03', met: toReference( 'spheres-package-shadow' ) <= 1.03 },
 		{ what: 'local reflections vs baseline', measured: r( 'local-reflections' ), limit: '≤ 1.05', met: r( 'local-reflections' ) <= 1.05 },
-		{ what: 'reflections + shadows vs baseline', measured: r( 'local-reflections-shadows' ), limit: '≤ 1.10', met: r( 'local-reflections-shadows' ) <= 1.10 },
-		{ what: 'per-frame CubeCamera vs local reflections', measured: ms( 'cube-camera' ) / ms( 'local-reflections' ), limit: '≥ 5', met: ms( 'cube-camera' ) / ms( 'local-reflections' ) >= 5 },
+		{ what: 'reflections + shadows vs baseline', measured: r( 'local-reflections-shadows' ), limit: '≤ 1.10',
+			met: r( 'local-reflections-shadows' ) <= 1.10 },
+		{ what: 'per-frame CubeCamera vs local reflections', measured: ms( 'cube-camera' ) / ms( 'local-reflections' ), limit: '≥ 5',
+			met: ms( 'cube-camera' ) / ms( 'local-reflections' ) >= 5 },
 		// Both eyes' reflection passes against one: the extra cost over each baseline.
-		{ what: 'stereo reflection cost vs mono (extra over baseline)', measured: ( ms( 'xr-stereo-reflector' ) - ms( 'xr-baseline' ) ) / ( ms( 'stereo-reflector-mono' ) - ms( 'baseline' ) ), limit: '≤ 2', met: ( ms( 'xr-stereo-reflector' ) - ms( 'xr-baseline' ) ) / ( ms( 'stereo-reflector-mono' ) - ms( 'baseline' ) ) <= 2 },
-		{ what: 'XR combined vs XR full mirror', measured: ms( 'xr-combined' ) / ms( 'xr-stereo-reflector' ), limit: '< 1', met: ms( 'xr-combined' ) / ms( 'xr-stereo-reflector' ) < 1 },
+		{ what: 'stereo reflection cost vs mono (extra over baseline)',
+			measured: ( ms( 'xr-stereo-reflector' ) - ms( 'xr-baseline' ) ) / ( ms( 'stereo-reflector-mono' ) - ms( 'baseline' ) ), limit: '≤ 2',
+			met: ( ms( 'xr-stereo-reflector' ) - ms( 'xr-baseline' ) ) / ( ms( 'stereo-reflector-mono' ) - ms( 'baseline' ) ) <= 2 },
+		{ what: 'XR combined vs XR full mirror', measured: ms( 'xr-combined' ) / ms( 'xr-stereo-reflector' ), limit: '< 1',
+			met: ms( 'xr-combined' ) / ms( 'xr-stereo-reflector' ) < 1 },
 	];
 	return list;
 
@@ -101,16 +109,21 @@ export interface Comparison {
 	ratio: number;
 }
 
-/** Ratios across variants that the rows do not show by themselves: the same technique on the two renderers. No target: what they are, side by side. */
+/**
+ * Ratios across variants that the rows do not show by themselves: the same technique on the two renderers. No target: what they are, side
+ * by side.
+ */
 export function comparisons( results: VariantResult[] ): Comparison[] {
 
 	const ms = ( name: string ) => results.find( ( v ) => v.name === name )?.medianMs ?? NaN;
 	return [
 		{ what: 'WebGLRenderer: package reflections / plain envMap', ratio: ms( 'spheres-package' ) / ms( 'spheres-plain' ) },
-		{ what: 'WebGPURenderer (WebGL2): package reflections / plain envMap', ratio: ms( 'webgpu-spheres-package' ) / ms( 'webgpu-spheres-plain' ) },
+		{ what: 'WebGPURenderer (WebGL2): package reflections / plain envMap',
+			ratio: ms( 'webgpu-spheres-package' ) / ms( 'webgpu-spheres-plain' ) },
 		{ what: 'WebGPURenderer / WebGLRenderer, plain envMap', ratio: ms( 'webgpu-spheres-plain' ) / ms( 'spheres-plain' ) },
 		{ what: 'WebGPURenderer / WebGLRenderer, package reflections', ratio: ms( 'webgpu-spheres-package' ) / ms( 'spheres-package' ) },
-		{ what: 'WebGPURenderer package reflections / WebGLRenderer minimal box correction', ratio: ms( 'webgpu-spheres-package' ) / ms( 'spheres-minimal' ) },
+		{ what: 'WebGPURenderer package reflections / WebGLRenderer minimal box correction',
+			ratio: ms( 'webgpu-spheres-package' ) / ms( 'spheres-minimal' ) },
 	].filter( ( c ) => Number.isFinite( c.ratio ) );
 
 }
@@ -120,14 +133,18 @@ export function table( results: VariantResult[], clock: 'cpu' | 'wall' ): string
 	const rows = results.map( ( v ) => {
 
 		const b = v.budget;
-		const of = v.name.startsWith( 'webgpu-' ) ? ' (of the same on WebGLRenderer)' : v.baseline === 'baseline' ? '' : v.baseline === 'xr-baseline' ? ' (of XR baseline)' : v.baseline === 'spheres-package' ? ' (of one probe)' : ' (of plain envMap)';
+		const of = v.name.startsWith( 'webgpu-' ) ? ' (of the same on WebGLRenderer)' : v.baseline === 'baseline' ? ''
+			: v.baseline === 'xr-baseline' ? ' (of XR baseline)' : v.baseline === 'spheres-package' ? ' (of one probe)' : ' (of plain envMap)';
 		const range = ( r: [ number, number ] ) => `${r[ 0 ].toFixed( 3 )}–${r[ 1 ].toFixed( 3 )}`;
 		const reference = v.ratioToReference !== undefined ? `${v.ratioToReference.toFixed( 3 )}× (${range( v.referenceRange! )})` : '';
-		return `| ${v.label} | ${v.medianMs.toFixed( 1 )} | ${v.medianWallMs.toFixed( 1 )} | ${v.ratio.toFixed( 3 )}×${of} | ${range( v.ratioRange )} | ${reference} | ${b.drawCallsPerEye.toFixed( 1 )} | ${( b.trianglesPerEye / 1000 ).toFixed( 1 )}k | ${b.programs} | ${b.textureMegabytes.toFixed( 1 )} | ${b.shadowMaps} | ${b.cubemapsRenderedPerFrame} |`;
+		return `| ${v.label} | ${v.medianMs.toFixed( 1 )} | ${v.medianWallMs.toFixed( 1 )} | ${v.ratio.toFixed( 3 )}×${of} | ` +
+			`${range( v.ratioRange )} | ${reference} | ${b.drawCallsPerEye.toFixed( 1 )} | ${( b.trianglesPerEye / 1000 ).toFixed( 1 )}k | ` +
+				`${b.programs} | ${b.textureMegabytes.toFixed( 1 )} | ${b.shadowMaps} | ${b.cubemapsRenderedPerFrame} |`;
 
 	} );
 	return [
-		`| variant | median ${clock === 'cpu' ? 'CPU' : 'wall'} ms / frame | median wall ms / frame | ratio | per-round ratios | ratio to minimal reference (per-round) | draw calls / eye | triangles / eye | programs | texture MB | shadow maps | cubemaps / frame |`,
+		`| variant | median ${clock === 'cpu' ? 'CPU' : 'wall'} ms / frame | median wall ms / frame | ratio | per-round ratios | ratio to ` +
+			'minimal reference (per-round) | draw calls / eye | triangles / eye | programs | texture MB | shadow maps | cubemaps / frame |',
 		'| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |',
 		...rows,
 	].join( '\n' );
@@ -150,7 +167,8 @@ export function chart( results: VariantResult[], title: string ): string {
 	const bars = results.map( ( v, i ) => {
 
 		const y = top + i * rowHeight;
-		const colour = v.name.includes( 'local' ) || v.name.includes( 'combined' ) || v.name.includes( 'stereo' ) || v.name.includes( 'package' ) ? '#3a8fd8'
+		const colour = v.name.includes( 'local' ) || v.name.includes( 'combined' ) || v.name.includes( 'stereo' )
+			|| v.name.includes( 'package' ) ? '#3a8fd8'
 			: v.name.includes( 'baseline' ) || v.name === 'spheres-plain' ? '#888' : v.name.includes( 'minimal' ) ? '#5a5' : '#d86a3a';
 		const reference = v.ratioToReference !== undefined ? ` (${v.ratioToReference.toFixed( 3 )}× of the minimal reference)` : '';
 		return `<text x="${left - 8}" y="${y + 16}" text-anchor="end">${escape( v.label )}</text>` +

@@ -13,7 +13,8 @@ import {
 } from 'three';
 import { LocalCubemap, LocalCubemapGroup, applyLocalCubemap } from 'three-local-cubemap';
 
-export type SpheresTechnique = 'plain' | 'minimal' | 'package' | 'minimal-shadow' | 'package-shadow' | 'group-1' | 'group-2' | 'group-4' | 'minimal-blend-4';
+export type SpheresTechnique =
+	'plain' | 'minimal' | 'package' | 'minimal-shadow' | 'package-shadow' | 'group-1' | 'group-2' | 'group-4' | 'minimal-blend-4';
 
 export interface SpheresBench {
 	scene: Scene;
@@ -38,7 +39,8 @@ export const SPHERE_LAYER = 1;
  * spheres) is below 1 everywhere and four of them still sum to at most 1: every probe is
  * fetched at every sphere pixel, the worst case of an overlap.
  */
-const GROUP_PROBES = [ new Vector3( 0.4, 1.6, 0.8 ), new Vector3( - 2.2, 2.2, 1.5 ), new Vector3( 2.5, 1.2, - 2.4 ), new Vector3( - 1.0, 3.0, - 2.8 ) ];
+const GROUP_PROBES = [ new Vector3( 0.4, 1.6, 0.8 ), new Vector3( - 2.2, 2.2, 1.5 ), new Vector3( 2.5, 1.2, - 2.4 ),
+	new Vector3( - 1.0, 3.0, - 2.8 ) ];
 const BLEND_DISTANCE = 8;
 
 /** What a hand-written parallax correction needs and nothing more. */
@@ -113,12 +115,16 @@ function minimalReference( material: MeshStandardMaterial, probe: LocalCubemap, 
 
 		Object.assign( shader.uniforms, uniforms );
 		shader.vertexShader = include( shader.vertexShader, 'common', '#include <common>\nvarying vec3 vBenchWorldPosition;' );
-		shader.vertexShader = include( shader.vertexShader, 'worldpos_vertex', '#include <worldpos_vertex>\nvBenchWorldPosition = worldPosition.xyz;' );
-		let fragment = include( shader.fragmentShader, 'envmap_physical_pars_fragment', `${MINIMAL_PARS}\n${patched( 'envmap_physical_pars_fragment', REFLECT_LINE, 'reflectVec = benchBoxCorrect( vBenchWorldPosition, reflectVec );' )}` );
+		shader.vertexShader = include( shader.vertexShader, 'worldpos_vertex',
+			'#include <worldpos_vertex>\nvBenchWorldPosition = worldPosition.xyz;' );
+		let fragment = include( shader.fragmentShader, 'envmap_physical_pars_fragment',
+			`${MINIMAL_PARS}\n${patched( 'envmap_physical_pars_fragment', REFLECT_LINE,
+				'reflectVec = benchBoxCorrect( vBenchWorldPosition, reflectVec );' )}` );
 		if ( light ) {
 
 			fragment = include( fragment, 'lights_pars_begin', `#include <lights_pars_begin>\n${MINIMAL_SHADOW_PARS}` );
-			fragment = include( fragment, 'lights_fragment_begin', patched( 'lights_fragment_begin', POINT_LIGHT_LINE, 'directLight.color *= benchShadowVisibility();' ) );
+			fragment = include( fragment, 'lights_fragment_begin',
+				patched( 'lights_fragment_begin', POINT_LIGHT_LINE, 'directLight.color *= benchShadowVisibility();' ) );
 
 		}
 
@@ -186,7 +192,8 @@ function minimalBlend( material: MeshStandardMaterial, probes: LocalCubemap[] ):
 	const uniforms: Record<string, { value: unknown }> = {
 		benchProbes: { value: probes.map( ( probe ) => ( {
 			boxMin: probe.box.min, boxMax: probe.box.max, position: probe.position,
-			influenceMin: ( probe.influence ?? probe.box ).min, influenceMax: ( probe.influence ?? probe.box ).max, blendDistance: probe.blendDistance,
+			influenceMin: ( probe.influence ?? probe.box ).min, influenceMax: ( probe.influence ?? probe.box ).max,
+			blendDistance: probe.blendDistance,
 		} ) ) },
 	};
 	probes.forEach( ( probe, i ) => ( uniforms[ `benchProbeMap${i}` ] = { value: probe.environmentTexture as CubeTexture } ) );
@@ -194,11 +201,14 @@ function minimalBlend( material: MeshStandardMaterial, probes: LocalCubemap[] ):
 
 		Object.assign( shader.uniforms, uniforms );
 		shader.vertexShader = include( shader.vertexShader, 'common', '#include <common>\nvarying vec3 vBenchWorldPosition;' );
-		shader.vertexShader = include( shader.vertexShader, 'worldpos_vertex', '#include <worldpos_vertex>\nvBenchWorldPosition = worldPosition.xyz;' );
+		shader.vertexShader = include( shader.vertexShader, 'worldpos_vertex',
+			'#include <worldpos_vertex>\nvBenchWorldPosition = worldPosition.xyz;' );
 		const source = ( ShaderChunk as unknown as Record<string, string> ).envmap_physical_pars_fragment;
-		if ( ! PMREM_LOOKUP_LINE.test( source ) ) throw new Error( `bench: THREE.ShaderChunk.envmap_physical_pars_fragment lacks ${PMREM_LOOKUP_LINE}` );
+		if ( ! PMREM_LOOKUP_LINE.test( source ) ) throw new Error( 'bench: THREE.ShaderChunk.envmap_physical_pars_fragment lacks ' +
+			`${PMREM_LOOKUP_LINE}` );
 		shader.fragmentShader = include( shader.fragmentShader, 'envmap_physical_pars_fragment',
-			`${MINIMAL_BLEND_PARS}\n${source.replace( PMREM_LOOKUP_LINE, 'vec4 envMapColor = benchBlend( vBenchWorldPosition, reflectVec, roughnessToMip( roughness ) );' )}` );
+			`${MINIMAL_BLEND_PARS}\n${source.replace( PMREM_LOOKUP_LINE,
+				'vec4 envMapColor = benchBlend( vBenchWorldPosition, reflectVec, roughnessToMip( roughness ) );' )}` );
 
 	};
 
@@ -271,7 +281,8 @@ export function sphereLayout(): Array<{ roughness: number; position: Vector3 }> 
 	const layout: Array<{ roughness: number; position: Vector3 }> = [];
 	for ( let row = 0; row < 3; row ++ ) for ( let column = 0; column < 3; column ++ ) {
 
-		layout.push( { roughness: 0.05 + 0.15 * ( row * 3 + column ) / 8, position: new Vector3( ( column - 1 ) * 1.3, 0.7 + row * 1.3, - 1.2 ) } );
+		layout.push( { roughness: 0.05 + 0.15 * ( row * 3 + column ) / 8,
+			position: new Vector3( ( column - 1 ) * 1.3, 0.7 + row * 1.3, - 1.2 ) } );
 
 	}
 
@@ -289,7 +300,8 @@ export function spheresCamera( width: number, height: number ): PerspectiveCamer
 
 }
 
-export function createSpheresBench( renderer: WebGLRenderer, technique: SpheresTechnique, width: number, height: number, resolution = 128 ): SpheresBench {
+export function createSpheresBench( renderer: WebGLRenderer, technique: SpheresTechnique, width: number, height: number,
+	resolution = 128 ): SpheresBench {
 
 	const scene = new Scene();
 	const textures = Array.from( { length: 6 }, ( _, i ) => checkerTexture( i ) );
@@ -298,7 +310,8 @@ export function createSpheresBench( renderer: WebGLRenderer, technique: SpheresT
 	const blended = technique.startsWith( 'group' ) || technique === 'minimal-blend-4';
 	const probeCount = technique === 'group-1' ? 1 : technique === 'group-2' ? 2 : 4;
 	const probes = blended
-		? GROUP_PROBES.slice( 0, probeCount ).map( ( position ) => new LocalCubemap( { position, box: ROOM, influence: ROOM, blendDistance: BLEND_DISTANCE, resolution } ) )
+		? GROUP_PROBES.slice( 0, probeCount ).map( ( position ) => new LocalCubemap( { position, box: ROOM, influence: ROOM,
+			blendDistance: BLEND_DISTANCE, resolution } ) )
 		: [ new LocalCubemap( { position: PROBE_POSITION, box: ROOM, resolution } ) ];
 	const group = technique.startsWith( 'group' ) ? new LocalCubemapGroup( probes, { maxProbesPerMaterial: probeCount } ) : null;
 	for ( const p of probes ) p.capture( renderer, scene );
@@ -350,7 +363,8 @@ export function createSpheresBench( renderer: WebGLRenderer, technique: SpheresT
 		const gl = renderer.getContext();
 		const program = ( renderer.properties.get( materials[ 0 ] ) as { currentProgram?: { program: WebGLProgram } } ).currentProgram;
 		if ( ! program ) throw new Error( `spheres ${technique}: the spheres have no compiled program` );
-		const fragment = gl.getAttachedShaders( program.program )!.map( ( s ) => gl.getShaderSource( s ) ?? '' ).find( ( s ) => s.includes( 'gl_FragColor' ) || s.includes( 'pc_fragColor' ) ) ?? '';
+		const fragment = gl.getAttachedShaders( program.program )!.map( ( s ) => gl.getShaderSource( s ) ?? '' )
+			.find( ( s ) => s.includes( 'gl_FragColor' ) || s.includes( 'pc_fragColor' ) ) ?? '';
 		const has = ( text: string ) => fragment.includes( text );
 		const expected = {
 			envMap: materials.every( ( m ) => m.envMap !== null && m.envMap === probe.environmentTexture ),
@@ -368,10 +382,12 @@ export function createSpheresBench( renderer: WebGLRenderer, technique: SpheresT
 			group: has( `#define LOCAL_CUBEMAP_GROUP ${probeCount}` ) && has( 'localCubemapGroupRadiance( vLocalCubemapWorldPosition' ),
 			minimalBlend: has( 'envMapColor = benchBlend(' ),
 		};
-		if ( ! found.envMap ) throw new Error( `spheres ${technique}: the spheres do not sample the probe's PMREM (envMap ${expected.envMap}, CUBE_UV ${has( 'ENVMAP_TYPE_PMREM' )}, ${fragment.length} chars)` );
+		if ( ! found.envMap ) throw new Error( `spheres ${technique}: the spheres do not sample the probe's PMREM (envMap ${expected.envMap}, ` +
+			`CUBE_UV ${has( 'ENVMAP_TYPE_PMREM' )}, ${fragment.length} chars)` );
 		for ( const key of [ 'minimal', 'package', 'shadow', 'group', 'minimalBlend' ] as const ) {
 
-			if ( found[ key ] !== expected[ key ] ) throw new Error( `spheres ${technique}: ${key} technique ${expected[ key ] ? 'missing from' : 'found in'} the spheres' program` );
+			if ( found[ key ] !== expected[ key ] ) throw new Error( `spheres ${technique}: ${key} technique ` +
+				`${expected[ key ] ? 'missing from' : 'found in'} the spheres' program` );
 
 		}
 

@@ -17,7 +17,8 @@ export interface SpheresWebGPUBench {
 	dispose(): void;
 }
 
-export function createSpheresWebGPUBench( renderer: WebGPURenderer, technique: SpheresWebGPUTechnique, width: number, height: number, resolution = 128 ): SpheresWebGPUBench {
+export function createSpheresWebGPUBench( renderer: WebGPURenderer, technique: SpheresWebGPUTechnique, width: number, height: number,
+	resolution = 128 ): SpheresWebGPUBench {
 
 	if ( technique !== 'plain' && technique !== 'package' ) throw new Error( `bench: the WebGPU spheres have no technique ${technique}` );
 	const scene = new Scene();
@@ -50,7 +51,9 @@ export function createSpheresWebGPUBench( renderer: WebGPURenderer, technique: S
 
 			const bound = getLocalCubemap( material ) === probe && material.envNode !== null;
 			const plain = material.envMap === probe.environmentTexture && getLocalCubemap( material ) === null;
-			if ( technique === 'package' ? ! bound : ! plain ) throw new Error( `WebGPU spheres ${technique}: a sphere is not bound as the variant says (bound ${bound}, plain envMap ${plain})` );
+			if ( technique === 'package' ? ! bound
+				: ! plain ) throw new Error( `WebGPU spheres ${technique}: a sphere is not bound as the variant says (bound ${bound}, plain envMap ` +
+					`${plain})` );
 
 		}
 

@@ -11,7 +11,10 @@ export interface BenchVariant {
 	techniques?: CaveTechniques;
 	/** The spheres scene (512², its own page) with this technique on the spheres. */
 	spheres?: SpheresTechnique;
-	/** The renderer: WebGLRenderer with the main entry (default), or WebGPURenderer on its WebGL2 backend with three-local-cubemap/webgpu (spheres scene, 'plain' or 'package'). */
+	/**
+	 * The renderer: WebGLRenderer with the main entry (default), or WebGPURenderer on its WebGL2 backend with three-local-cubemap/webgpu
+	 * (spheres scene, 'plain' or 'package').
+	 */
 	renderer?: 'webgpu';
 	/** Emulated WebXR session, both eyes. */
 	xr: boolean;
@@ -29,36 +32,55 @@ const none: CaveTechniques = { reflections: 'plain', cubemapShadows: false, shad
 
 export const VARIANTS: BenchVariant[] = [
 	{ name: 'baseline', label: 'baseline: plain envMap, no shadows', techniques: none, xr: false, baseline: 'baseline' },
-	{ name: 'local-reflections', label: 'local cubemap reflections', techniques: { ...none, reflections: 'local' }, xr: false, baseline: 'baseline' },
-	{ name: 'local-reflections-shadows', label: 'local reflections + cubemap soft shadows', techniques: { ...none, reflections: 'local', cubemapShadows: true }, xr: false, baseline: 'baseline' },
-	{ name: 'cube-camera', label: 'instead: CubeCamera re-captured every frame', techniques: { ...none, reflections: 'cubeCamera' }, xr: false, baseline: 'baseline' },
-	{ name: 'three-reflector', label: 'instead: three.js\'s Reflector for the pool', techniques: { ...none, pool: 'threeReflector' }, xr: false, baseline: 'baseline' },
-	{ name: 'point-shadow-map', label: 'instead: point light shadow map every frame', techniques: { ...none, shadowMaps: 'sunAndPointLight' }, xr: false, pointLightShadowMap: true, baseline: 'baseline' },
-	{ name: 'stereo-reflector-mono', label: 'StereoReflector (full mirror), mono', techniques: { ...none, pool: 'mirror' }, xr: false, baseline: 'baseline' },
+	{ name: 'local-reflections', label: 'local cubemap reflections', techniques: { ...none, reflections: 'local' }, xr: false,
+		baseline: 'baseline' },
+	{ name: 'local-reflections-shadows', label: 'local reflections + cubemap soft shadows',
+		techniques: { ...none, reflections: 'local', cubemapShadows: true }, xr: false, baseline: 'baseline' },
+	{ name: 'cube-camera', label: 'instead: CubeCamera re-captured every frame', techniques: { ...none, reflections: 'cubeCamera' },
+		xr: false, baseline: 'baseline' },
+	{ name: 'three-reflector', label: 'instead: three.js\'s Reflector for the pool', techniques: { ...none, pool: 'threeReflector' },
+		xr: false, baseline: 'baseline' },
+	{ name: 'point-shadow-map', label: 'instead: point light shadow map every frame', techniques: { ...none, shadowMaps: 'sunAndPointLight' },
+		xr: false, pointLightShadowMap: true, baseline: 'baseline' },
+	{ name: 'stereo-reflector-mono', label: 'StereoReflector (full mirror), mono', techniques: { ...none, pool: 'mirror' }, xr: false,
+		baseline: 'baseline' },
 	{ name: 'xr-baseline', label: 'XR baseline: both eyes, no pool', techniques: none, xr: true, baseline: 'xr-baseline' },
-	{ name: 'xr-stereo-reflector', label: 'XR: StereoReflector (full mirror), both eyes', techniques: { ...none, pool: 'mirror' }, xr: true, baseline: 'xr-baseline' },
-	{ name: 'xr-three-reflector', label: 'XR: three.js\'s Reflector', techniques: { ...none, pool: 'threeReflector' }, xr: true, baseline: 'xr-baseline' },
+	{ name: 'xr-stereo-reflector', label: 'XR: StereoReflector (full mirror), both eyes', techniques: { ...none, pool: 'mirror' }, xr: true,
+		baseline: 'xr-baseline' },
+	{ name: 'xr-three-reflector', label: 'XR: three.js\'s Reflector', techniques: { ...none, pool: 'threeReflector' }, xr: true,
+		baseline: 'xr-baseline' },
 	// Same scene as the full mirror but for the pool's mode: the static cave from the probe.
-	{ name: 'xr-combined', label: 'XR: StereoReflector combined (probe + dynamic layer)', techniques: { ...none, pool: 'combined' }, xr: true, baseline: 'xr-baseline' },
+	{ name: 'xr-combined', label: 'XR: StereoReflector combined (probe + dynamic layer)', techniques: { ...none, pool: 'combined' }, xr: true,
+		baseline: 'xr-baseline' },
 	// The same glass sphere in view: three's screen-space transmission pass vs the local cubemap's refraction.
-	{ name: 'glass-three-transmission', label: 'glass sphere: three.js\'s MeshPhysicalMaterial transmission', techniques: none, glass: 'transmission', xr: false, baseline: 'baseline' },
-	{ name: 'glass-local-refraction', label: 'glass sphere: local cubemap refraction (two interfaces)', techniques: none, glass: 'local-refraction', xr: false, baseline: 'baseline' },
+	{ name: 'glass-three-transmission', label: 'glass sphere: three.js\'s MeshPhysicalMaterial transmission', techniques: none,
+		glass: 'transmission', xr: false, baseline: 'baseline' },
+	{ name: 'glass-local-refraction', label: 'glass sphere: local cubemap refraction (two interfaces)', techniques: none,
+		glass: 'local-refraction', xr: false, baseline: 'baseline' },
 	// The held-out scene: the package against minimal references written in spheres.ts.
 	{ name: 'spheres-plain', label: 'spheres: three\'s plain envMap', spheres: 'plain', xr: false, baseline: 'spheres-plain' },
-	{ name: 'spheres-minimal', label: 'spheres: minimal box correction (world AABB slab)', spheres: 'minimal', xr: false, baseline: 'spheres-plain' },
-	{ name: 'spheres-package', label: 'spheres: this package\'s reflections', spheres: 'package', xr: false, baseline: 'spheres-plain', reference: 'spheres-minimal' },
-	{ name: 'spheres-minimal-shadow', label: 'spheres: minimal correction + one minimal shadowed point light', spheres: 'minimal-shadow', xr: false, baseline: 'spheres-plain' },
+	{ name: 'spheres-minimal', label: 'spheres: minimal box correction (world AABB slab)', spheres: 'minimal', xr: false,
+		baseline: 'spheres-plain' },
+	{ name: 'spheres-package', label: 'spheres: this package\'s reflections', spheres: 'package', xr: false, baseline: 'spheres-plain',
+		reference: 'spheres-minimal' },
+	{ name: 'spheres-minimal-shadow', label: 'spheres: minimal correction + one minimal shadowed point light', spheres: 'minimal-shadow',
+		xr: false, baseline: 'spheres-plain' },
 	// Many probes: 1, 2 and 4 overlapping probes of one group (every probe fetched at every sphere
 	// pixel) against one probe, and against a minimal blend of four written in spheres.ts.
 	{ name: 'spheres-group-1', label: 'spheres: a group of 1 probe', spheres: 'group-1', xr: false, baseline: 'spheres-package' },
 	{ name: 'spheres-group-2', label: 'spheres: a group of 2 overlapping probes', spheres: 'group-2', xr: false, baseline: 'spheres-package' },
-	{ name: 'spheres-minimal-blend-4', label: 'spheres: minimal blend of 4 probes (world AABBs)', spheres: 'minimal-blend-4', xr: false, baseline: 'spheres-package' },
-	{ name: 'spheres-group-4', label: 'spheres: a group of 4 overlapping probes', spheres: 'group-4', xr: false, baseline: 'spheres-package', reference: 'spheres-minimal-blend-4' },
+	{ name: 'spheres-minimal-blend-4', label: 'spheres: minimal blend of 4 probes (world AABBs)', spheres: 'minimal-blend-4', xr: false,
+		baseline: 'spheres-package' },
+	{ name: 'spheres-group-4', label: 'spheres: a group of 4 overlapping probes', spheres: 'group-4', xr: false, baseline: 'spheres-package',
+		reference: 'spheres-minimal-blend-4' },
 	// The same spheres on WebGPURenderer (forceWebGL: the backend a headless browser and a WebXR
 	// session get) with node materials bound by three-local-cubemap/webgpu: divided by the same
 	// variant on WebGLRenderer (the renderers compared), the package row also by the minimal box
 	// correction on WebGLRenderer (the least the technique costs).
-	{ name: 'webgpu-spheres-plain', label: 'spheres on WebGPURenderer (WebGL2): three\'s plain envMap', spheres: 'plain', renderer: 'webgpu', xr: false, baseline: 'spheres-plain' },
-	{ name: 'webgpu-spheres-package', label: 'spheres on WebGPURenderer (WebGL2): three-local-cubemap/webgpu reflections', spheres: 'package', renderer: 'webgpu', xr: false, baseline: 'spheres-package', reference: 'spheres-minimal' },
-	{ name: 'spheres-package-shadow', label: 'spheres: this package\'s reflections + one shadowed point light', spheres: 'package-shadow', xr: false, baseline: 'spheres-plain', reference: 'spheres-minimal-shadow' },
+	{ name: 'webgpu-spheres-plain', label: 'spheres on WebGPURenderer (WebGL2): three\'s plain envMap', spheres: 'plain', renderer: 'webgpu',
+		xr: false, baseline: 'spheres-plain' },
+	{ name: 'webgpu-spheres-package', label: 'spheres on WebGPURenderer (WebGL2): three-local-cubemap/webgpu reflections', spheres: 'package',
+		renderer: 'webgpu', xr: false, baseline: 'spheres-package', reference: 'spheres-minimal' },
+	{ name: 'spheres-package-shadow', label: 'spheres: this package\'s reflections + one shadowed point light', spheres: 'package-shadow',
+		xr: false, baseline: 'spheres-plain', reference: 'spheres-minimal-shadow' },
 ];

@@ -31,7 +31,8 @@ test( 'bake → files → load renders as the captured probe (PNG; KTX2 above 1,
 	} );
 	expect( r.names ).toEqual( [ 'probe.json', 'px.png', 'nx.png', 'py.png', 'ny.png', 'pz.png', 'nz.png' ] );
 	expect( r.loadedState ).toEqual( {
-		position: [ 0.4, 1.3, - 0.3 ], box: [[ - 3, 0, - 2 ], [ 3, 3, 2 ]], distanceRoughness: 0.5, flipX: - 1, maxLevel: 6, environmentIsPMREM: true,
+		position: [ 0.4, 1.3, - 0.3 ], box: [[ - 3, 0, - 2 ], [ 3, 3, 2 ]], distanceRoughness: 0.5, flipX: - 1, maxLevel: 6,
+		environmentIsPMREM: true,
 	} );
 
 	// The probe matters in the image (the comparison is not of two unbound renders) ...
@@ -57,10 +58,12 @@ test( 'bake → files → load renders as the captured probe (PNG; KTX2 above 1,
 	// Radiance above 1: 'auto' bakes one KTX2 cube (linear half floats, the capture's 7 mip levels) ...
 	const h = r.hdr;
 	expect( h.names ).toEqual( [ 'probe.json', 'cube.ktx2' ] );
-	expect( h.json ).toMatchObject( { imageFormat: 'ktx2', cube: 'cube.ktx2', levels: 7, resolution: 64, radiance: { encoding: 'rgba16f', clipped: 0 } } );
+	expect( h.json ).toMatchObject( { imageFormat: 'ktx2', cube: 'cube.ktx2', levels: 7, resolution: 64,
+		radiance: { encoding: 'rgba16f', clipped: 0 } } );
 	expect( h.json.faces ).toBeUndefined();
 	expect( h.json.radiance.max ).toBeGreaterThan( 4 );
-	expect( h.loadedState ).toEqual( { type: 1016, isCubeTexture: true, flipX: - 1, maxLevel: 6, environmentIsPMREM: true, resolution: 64 } ); // 1016: HalfFloatType
+	// 1016: HalfFloatType
+	expect( h.loadedState ).toEqual( { type: 1016, isCubeTexture: true, flipX: - 1, maxLevel: 6, environmentIsPMREM: true, resolution: 64 } );
 	// ... that renders as the captured probe (reflections, PMREM, refraction, soft shadow) ...
 	expect( h.ktx2 ).toBeLessThanOrEqual( BUDGET );
 	// ... also with the radiance rounded to 7 mantissa bits (what npm run bake writes), in smaller files.

@@ -12,7 +12,8 @@ import { VARIANTS } from '../bench/variants.js';
  * against), one on WebGPURenderer, and the multiview comparison, to keep CI's budget; `npm run
  * bench` runs them all.
  */
-const SMOKE = [ 'local-reflections-shadows', 'xr-combined', 'glass-local-refraction', 'spheres-package', 'spheres-group-4', 'webgpu-spheres-package' ];
+const SMOKE = [ 'local-reflections-shadows', 'xr-combined', 'glass-local-refraction', 'spheres-package', 'spheres-group-4',
+	'webgpu-spheres-package' ];
 
 test( 'npm run bench completes on a tiny size and writes bench.json and bench.svg', async () => {
 
@@ -29,7 +30,8 @@ test( 'npm run bench completes on a tiny size and writes bench.json and bench.sv
 			stdio: 'pipe',
 		} );
 		const report = JSON.parse( readFileSync( join( out, 'bench.json' ), 'utf8' ) );
-		const expected = VARIANTS.filter( ( v ) => SMOKE.includes( v.name ) || VARIANTS.some( ( w ) => SMOKE.includes( w.name ) && ( w.baseline === v.name || w.reference === v.name ) ) );
+		const expected = VARIANTS.filter( ( v ) => SMOKE.includes( v.name )
+			|| VARIANTS.some( ( w ) => SMOKE.includes( w.name ) && ( w.baseline === v.name || w.reference === v.name ) ) );
 		expect( expected.length ).toBeGreaterThan( SMOKE.length );
 		expect( report.results.map( ( r: { name: string } ) => r.name ) ).toEqual( expected.map( ( v ) => v.name ) );
 		for ( const r of report.results ) {

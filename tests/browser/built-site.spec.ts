@@ -108,8 +108,10 @@ test( 'the built index links every example, the icons and the manifest, all unde
 
 	}
 
-	const manifest = await ( await page.request.get( `${origin}${SUB_PATH}manifest.webmanifest` ) ).json() as { icons: Array<{ src: string }> };
-	for ( const icon of manifest.icons ) expect( ( await page.request.get( `${origin}${SUB_PATH}${icon.src}` ) ).status(), icon.src ).toBe( 200 );
+	const manifest = await ( await page.request.get( `${origin}${SUB_PATH}manifest.webmanifest` ) )
+		.json() as { icons: Array<{ src: string }> };
+	for ( const icon of manifest.icons ) expect( ( await page.request.get( `${origin}${SUB_PATH}${icon.src}` ) ).status(), icon.src )
+		.toBe( 200 );
 	expect( failed ).toEqual( [] );
 
 } );
@@ -125,7 +127,8 @@ for ( const example of EXAMPLES ) {
 		const warnings = watchLibraryWarnings( page );
 		const problems = await watchPage( page );
 		await page.goto( `${origin}${SUB_PATH}${example.name}/?test` );
-		await page.waitForFunction( () => window.__exampleReady === true || document.querySelector( '.fatal' ) !== null, null, { timeout: example.loadTimeout ?? 90_000 } );
+		await page.waitForFunction( () => window.__exampleReady === true || document.querySelector( '.fatal' ) !== null, null,
+			{ timeout: example.loadTimeout ?? 90_000 } );
 		expect( problems.errors, 'console and WebGL errors' ).toEqual( [] );
 		expect( warnings, 'warnings of three.js or three-local-cubemap' ).toEqual( [] );
 		expect( failed, 'requests outside the built site' ).toEqual( [] );
@@ -133,7 +136,8 @@ for ( const example of EXAMPLES ) {
 		const png = decodeDataUrl( await page.evaluate( () => window.__exampleImage ?? '' ) );
 		const image = PNG.sync.read( png );
 		const colours = new Set<number>();
-		for ( let i = 0; i < image.data.length; i += 4 * 97 ) colours.add( ( image.data[ i ] << 16 ) | ( image.data[ i + 1 ] << 8 ) | image.data[ i + 2 ] );
+		for ( let i = 0; i < image.data.length; i += 4 * 97 ) colours.add( ( image.data[ i ] << 16 ) | ( image.data[ i
+			+ 1 ] << 8 ) | image.data[ i + 2 ] );
 		expect( colours.size, 'distinct colours in a sample of the canvas (a blank one has 1)' ).toBeGreaterThan( 100 );
 
 		// The bundle is the same code as the dev server's: the same image as the golden (which
@@ -141,7 +145,8 @@ for ( const example of EXAMPLES ) {
 		if ( UPDATE_GOLDEN ) return;
 		const result = compareGolden( `example-${example.name}`, png, 12, 'test-results/built-site-golden' );
 		expect( result.problem ).toBeUndefined();
-		expect( result.fraction, `${result.differing} of ${result.total} pixels differ from the golden` ).toBeLessThanOrEqual( example.pixelBudget );
+		expect( result.fraction, `${result.differing} of ${result.total} pixels differ from the golden` )
+			.toBeLessThanOrEqual( example.pixelBudget );
 
 	} );
 

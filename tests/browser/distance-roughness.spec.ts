@@ -9,17 +9,20 @@ test( 'distance-based roughness: a mirror at the contact line, the plain roughne
 	const problems = await watchPage( page );
 	await page.goto( '/tests/browser/pages/distance-roughness.html' );
 	await page.waitForFunction( () => typeof window.runDistanceRoughness === 'function' );
-	const run = ( v: DistanceRoughnessVariant ) => page.evaluate( ( variant ) => window.runDistanceRoughness( variant ), v ) as Promise<DistanceRoughnessResult>;
+	const run = ( v: DistanceRoughnessVariant ) => page.evaluate( ( variant ) => window.runDistanceRoughness( variant ),
+		v ) as Promise<DistanceRoughnessResult>;
 
 	const mirror = await run( { roughness: 0, distanceRoughness: 0, label: 'mirror' } );
 	const rough = await run( { roughness: 0.2, distanceRoughness: 0, label: 'rough' } );
 	const graded = await run( { roughness: 0.2, distanceRoughness: 1, label: 'graded' } );
 	await run( { roughness: 0.2, distanceRoughness: 0, legacy: true, label: 'legacy' } );
 	const f = ( r: DistanceRoughnessResult ) => `near ${r.nearContrast.toFixed( 2 )}, far ${r.farContrast.toFixed( 2 )}`;
-	console.log( `neighbour contrast (near ${graded.nearPixels} px, far ${graded.farPixels} px): mirror ${f( mirror )}; roughness 0.2 ${f( rough )}; with distanceRoughness 1 ${f( graded )}` );
+	console.log( `neighbour contrast (near ${graded.nearPixels} px, far ${graded.farPixels} px): mirror ${f( mirror )}; roughness 0.2 ` +
+		`${f( rough )}; with distanceRoughness 1 ${f( graded )}` );
 	const gradedVsRough = await page.evaluate( () => window.diffRenders( 'graded', 'rough' ) );
 	const roughVsLegacy = await page.evaluate( () => window.diffRenders( 'rough', 'legacy' ) );
-	console.log( `pixels differing: distanceRoughness 1 vs 0 ${gradedVsRough.all} (far band ${gradedVsRough.far}); distanceRoughness 0 vs the chunk without it ${roughVsLegacy.all}` );
+	console.log( `pixels differing: distanceRoughness 1 vs 0 ${gradedVsRough.all} (far band ${gradedVsRough.far}); distanceRoughness 0 vs ` +
+		`the chunk without it ${roughVsLegacy.all}` );
 
 	expect( problems.errors ).toEqual( [] );
 	expect( graded.nearPixels ).toBeGreaterThan( 500 );

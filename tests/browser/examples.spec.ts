@@ -41,7 +41,8 @@ test( 'every example links the shared favicon, icons and web app manifest', asyn
 	for ( const path of [ '/examples/', ...EXAMPLES.map( ( example ) => `/examples/${example.name}/` ) ] ) {
 
 		const html = await ( await request.get( path ) ).text();
-		for ( const [ rel, href ] of [[ 'icon', '/favicon.png' ], [ 'apple-touch-icon', '/icon-180.png' ], [ 'manifest', '/manifest.webmanifest' ]] ) {
+		const links = [[ 'icon', '/favicon.png' ], [ 'apple-touch-icon', '/icon-180.png' ], [ 'manifest', '/manifest.webmanifest' ]];
+		for ( const [ rel, href ] of links ) {
 
 			expect( html, `${path} links ${href}` ).toContain( `<link rel="${rel}" href="${href}">` );
 

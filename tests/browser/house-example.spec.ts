@@ -8,7 +8,8 @@ import { EXAMPLES } from '../../examples/shared/catalogue.js';
 
 const LOAD_TIMEOUT = EXAMPLES.find( ( e ) => e.name === 'house' )?.loadTimeout;
 
-// View 2, the bedroom door's fade zone (the default view, the living room, is examples.spec's; the corridor view, ?view=1, has no test: CI's time budget).
+// View 2, the bedroom door's fade zone (the default view, the living room, is examples.spec's; the corridor view, ?view=1, has no test:
+// CI's time budget).
 for ( const view of [ 2 ] ) {
 
 	test( `house example, viewpoint ${view}, matches its golden image`, async ( { page } ) => {
@@ -43,7 +44,8 @@ test( 'house example in an emulated headset renders both eyes without errors', a
 	test.setTimeout( 300_000 );
 	const problems = await openExample( page, 'house', 'emulate&enter', LOAD_TIMEOUT );
 	expect( problems.errors, 'console and WebGL errors' ).toEqual( [] );
-	const presenting = await page.evaluate( () => ( window.__example as { renderer: { xr: { isPresenting: boolean } } } ).renderer.xr.isPresenting );
+	const presenting = await page.evaluate( () => ( window.__example as { renderer: { xr: { isPresenting: boolean } } } )
+		.renderer.xr.isPresenting );
 	expect( presenting ).toBe( true );
 	const result = compareGolden( 'example-house-xr', decodeDataUrl( await page.evaluate( () => window.__exampleImage ?? '' ) ) );
 	expect( result.problem ).toBeUndefined();

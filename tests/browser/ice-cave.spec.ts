@@ -38,7 +38,10 @@ const test = base.extend<object, { desktop: OpenedDemo; headset: OpenedDemo }>( 
 test.use( { viewport: VIEWPORT } );
 test.beforeEach( () => test.setTimeout( LOAD_TIMEOUT + 120_000 ) );
 
-interface Budget { eyes: number; drawCallsPerEye: number; trianglesPerEye: number; programs: number; textureMegabytes: number; shadowMaps: number; cubemapsRenderedPerFrame: number }
+interface Budget {
+	eyes: number; drawCallsPerEye: number; trianglesPerEye: number; programs: number; textureMegabytes: number; shadowMaps: number;
+	cubemapsRenderedPerFrame: number;
+}
 
 const measure = () => ( window.__example!.budget as () => Budget )();
 
@@ -62,7 +65,8 @@ function expectWithinBudget( budget: Budget ): void {
 }
 
 /** The two eyes of a side-by-side stereo frame. */
-const eyes = ( png: PNG ): Region[] => [ { x: 0, y: 0, width: png.width / 2, height: png.height }, { x: png.width / 2, y: 0, width: png.width / 2, height: png.height } ];
+const eyes = ( png: PNG ): Region[] => [ { x: 0, y: 0, width: png.width / 2, height: png.height },
+	{ x: png.width / 2, y: 0, width: png.width / 2, height: png.height } ];
 
 test( 'the demo stays within the mobile budget on desktop', async ( { desktop } ) => {
 
@@ -78,7 +82,8 @@ test( 'the demo stays within the mobile budget on desktop', async ( { desktop } 
 test( 'the demo in an emulated headset: both eyes, within budget, matching the golden image', async ( { headset } ) => {
 
 	const { page, problems, readyMs } = headset;
-	const state = await page.evaluate( () => ( { presenting: ( window.__example!.renderer as { xr: { isPresenting: boolean } } ).xr.isPresenting } ) );
+	const state = await page.evaluate( () => ( { presenting: ( window.__example!.renderer as { xr: { isPresenting: boolean } } )
+		.xr.isPresenting } ) );
 	expect( state.presenting ).toBe( true );
 	const image = decodeDataUrl( await page.evaluate( () => window.__exampleImage ?? '' ) );
 	const budget = await page.evaluate( measure );
@@ -152,7 +157,8 @@ test( 'the live desktop frame has detail and contrast; over-exposed, the same fr
 	// Negative control: four times the exposure clips the sunlit floor and the sky to white.
 	const overExposed = await page.evaluate( () => {
 
-		const { renderer, scene, camera } = window.__example as { renderer: import( 'three' ).WebGLRenderer; scene: import( 'three' ).Scene; camera: import( 'three' ).Camera };
+		const { renderer, scene, camera } = window.__example as { renderer: import( 'three' ).WebGLRenderer; scene: import( 'three' )
+			.Scene; camera: import( 'three' ).Camera };
 		renderer.toneMappingExposure *= 4;
 		renderer.render( scene, camera );
 		renderer.toneMappingExposure /= 4;
@@ -193,13 +199,15 @@ test( 'the panel: the proxy box shows through the walls, and side by side splits
 
 	} );
 	expect( problems.errors ).toEqual( [] );
-	const [ plain, withProbe, split, after ] = [ frames.plain, frames.withProbe, frames.split, frames.after ].map( ( f ) => PNG.sync.read( decodeDataUrl( f ) ) );
+	const [ plain, withProbe, split, after ] = [ frames.plain, frames.withProbe, frames.split,
+		frames.after ].map( ( f ) => PNG.sync.read( decodeDataUrl( f ) ) );
 
 	// The helpers' yellow (0xffe066, not tone mapped): counted where it appears, none without them.
 	const yellow = ( png: PNG ) => {
 
 		let n = 0;
-		for ( let i = 0; i < png.data.length; i += 4 ) if ( png.data[ i ] > 240 && png.data[ i + 1 ] > 205 && png.data[ i + 1 ] < 240 && png.data[ i + 2 ] < 130 ) n ++;
+		for ( let i = 0; i < png.data.length; i += 4 ) if ( png.data[ i ] > 240 && png.data[ i + 1 ] > 205 && png.data[ i + 1 ] < 240
+			&& png.data[ i + 2 ] < 130 ) n ++;
 		return n;
 
 	};
@@ -216,7 +224,8 @@ test( 'the panel: the proxy box shows through the walls, and side by side splits
 		for ( let y = 0; y < a.height; y ++ ) for ( let x = x0; x < x1; x ++ ) {
 
 			const i = ( y * a.width + x ) * 4;
-			if ( Math.max( Math.abs( a.data[ i ] - b.data[ i ] ), Math.abs( a.data[ i + 1 ] - b.data[ i + 1 ] ), Math.abs( a.data[ i + 2 ] - b.data[ i + 2 ] ) ) > 12 ) n ++;
+			if ( Math.max( Math.abs( a.data[ i ] - b.data[ i ] ), Math.abs( a.data[ i + 1 ] - b.data[ i + 1 ] ),
+				Math.abs( a.data[ i + 2 ] - b.data[ i + 2 ] ) ) > 12 ) n ++;
 
 		}
 
@@ -240,7 +249,8 @@ test( 'after a lost and restored WebGL context the probe is re-baked and the fra
 	const before = decodeDataUrl( await page.evaluate( () => window.__exampleImage ?? '' ) );
 	const after = await page.evaluate( async () => {
 
-		const { renderer, scene, camera } = window.__example as { renderer: import( 'three' ).WebGLRenderer; scene: import( 'three' ).Scene; camera: import( 'three' ).Camera };
+		const { renderer, scene, camera } = window.__example as { renderer: import( 'three' ).WebGLRenderer; scene: import( 'three' )
+			.Scene; camera: import( 'three' ).Camera };
 		const canvas = renderer.domElement;
 		const lose = renderer.getContext().getExtension( 'WEBGL_lose_context' )!;
 		const lost = new Promise( ( resolve ) => canvas.addEventListener( 'webglcontextlost', resolve, { once: true } ) );
@@ -265,7 +275,8 @@ test( 'after a lost and restored WebGL context the probe is re-baked and the fra
 	let differing = 0;
 	for ( let i = 0; i < a.data.length; i += 4 ) {
 
-		const d = Math.max( Math.abs( a.data[ i ] - b.data[ i ] ), Math.abs( a.data[ i + 1 ] - b.data[ i + 1 ] ), Math.abs( a.data[ i + 2 ] - b.data[ i + 2 ] ) );
+		const d = Math.max( Math.abs( a.data[ i ] - b.data[ i ] ), Math.abs( a.data[ i + 1 ] - b.data[ i + 1 ] ),
+			Math.abs( a.data[ i + 2 ] - b.data[ i + 2 ] ) );
 		if ( d > 12 ) differing ++;
 
 	}
@@ -297,7 +308,10 @@ test( 'in the emulated headset the thumbstick walks the viewer the way the head 
 			renderer: import( 'three' ).WebGLRenderer;
 			scene: import( 'three' ).Scene;
 			camera: import( 'three' ).PerspectiveCamera;
-			xr: { device: { controllers: Record<string, { updateAxes( id: string, x: number, y: number ): void }> }; locomotion( delta: number ): void };
+			xr: {
+				device: { controllers: Record<string, { updateAxes( id: string, x: number, y: number ): void }> };
+				locomotion( delta: number ): void;
+			};
 		};
 		const { renderer, scene, camera, xr } = example;
 		// The viewer as three places it: the user camera follows the headset, under the dolly.

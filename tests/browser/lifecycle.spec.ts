@@ -33,7 +33,8 @@ test( 'moving the probe, the box or its matrix changes the image without a recom
 	expect( result.errors ).toEqual( [] );
 	expect( result.distinctImages, 'each move changed the render' ).toBe( 5 );
 	expect( result.programsAfterMoves, 'moving the probe and its box' ).toBe( result.programsBefore );
-	expect( result.programsAfterOriented, 'world-aligned to oriented: one program per material type (Basic, Standard)' ).toBe( result.programsBefore + 2 );
+	expect( result.programsAfterOriented, 'world-aligned to oriented: one program per material type (Basic, Standard)' )
+		.toBe( result.programsBefore + 2 );
 	expect( result.programsAfter, 'turning an oriented box further' ).toBe( result.programsAfterOriented );
 
 } );

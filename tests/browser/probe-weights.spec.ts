@@ -9,7 +9,9 @@ test( 'the group GLSL computes the same weights, shares and fallback as src/core
 	await page.goto( '/tests/browser/pages/probe-weights.html' );
 	await page.waitForFunction( () => typeof window.runProbeWeights === 'function' );
 	const result = await page.evaluate( () => window.runProbeWeights() ) as WeightsResult;
-	console.log( `probe weights: ${result.points} points, ${result.blendedPoints} blending >= 2 probes; max error weight ${result.maxWeightError.toExponential( 2 )}, share ${result.maxShareError.toExponential( 2 )}, fallback ${result.maxFallbackError.toExponential( 2 )}; reversed order ${result.reversedOrderError.toFixed( 3 )}` );
+	console.log( `probe weights: ${result.points} points, ${result.blendedPoints} blending >= 2 probes; max error weight ` +
+		`${result.maxWeightError.toExponential( 2 )}, share ${result.maxShareError.toExponential( 2 )}, fallback ` +
+			`${result.maxFallbackError.toExponential( 2 )}; reversed order ${result.reversedOrderError.toFixed( 3 )}` );
 
 	expect( problems.errors ).toEqual( [] );
 	expect( result.blendedPoints ).toBeGreaterThan( 200 );
@@ -27,7 +29,8 @@ test( 'the GLSL box correction equals src/core/math/boxIntersection.ts just insi
 	await page.goto( '/tests/browser/pages/probe-weights.html' );
 	await page.waitForFunction( () => typeof window.runBoxCorrection === 'function' );
 	const result = await page.evaluate( () => window.runBoxCorrection() ) as CorrectionResult;
-	console.log( `box correction: ${result.matched} of ${result.samples} match the TypeScript (${result.outside} outside the box); outside samples on the old rule (uncorrected outside): ${result.outsideMatchingOldRule}` );
+	console.log( `box correction: ${result.matched} of ${result.samples} match the TypeScript (${result.outside} outside the box); outside ` +
+		`samples on the old rule (uncorrected outside): ${result.outsideMatchingOldRule}` );
 	expect( problems.errors ).toEqual( [] );
 	expect( result.outside ).toBeGreaterThan( 0.4 * result.samples );
 	expect( result.matched ).toBeGreaterThanOrEqual( 0.999 * result.samples );

@@ -32,15 +32,18 @@ const CASES: Array<Omit<ReflectionVariant, 'correction'>> = [
 
 for ( const c of CASES ) {
 
-	const name = `${c.material}, ${c.source === 'capture' ? 'captured render target' : 'loaded CubeTexture'}${c.oriented ? ', oriented box' : ''}`;
+	const name = `${c.material}, ` +
+		`${c.source === 'capture' ? 'captured render target' : 'loaded CubeTexture'}${c.oriented ? ', oriented box' : ''}`;
 	test( `reflection oracle: ${name}`, async ( { oracle } ) => {
 
 		const { page, problems } = oracle;
 
-		const run = ( correction: boolean ) => page.evaluate( ( v ) => window.runReflectionOracle( v ), { ...c, correction } ) as Promise<OracleResult>;
+		const run = ( correction: boolean ) => page.evaluate( ( v ) => window.runReflectionOracle( v ),
+			{ ...c, correction } ) as Promise<OracleResult>;
 		const corrected = await run( true );
 		const plain = await run( false );
-		console.log( `${name}: corrected ${( corrected.fraction * 100 ).toFixed( 1 )}% of ${corrected.considered}, plain envMap ${( plain.fraction * 100 ).toFixed( 1 )}%` );
+		console.log( `${name}: corrected ${( corrected.fraction * 100 ).toFixed( 1 )}% of ${corrected.considered}, plain envMap ` +
+			`${( plain.fraction * 100 ).toFixed( 1 )}%` );
 
 		expect( problems.errors ).toEqual( [] );
 		expect( corrected.considered, 'enough sphere pixels away from edges' ).toBeGreaterThan( 3000 );
@@ -56,10 +59,12 @@ for ( const c of CASES ) {
 test( 'roughness still selects the blur of the corrected PBR lookup', async ( { oracle } ) => {
 
 	const { page, problems } = oracle;
-	const run = ( roughness: number ) => page.evaluate( ( v ) => window.runReflectionOracle( v ), { material: 'standard', source: 'capture', oriented: false, correction: true, roughness } as ReflectionVariant ) as Promise<OracleResult>;
+	const run = ( roughness: number ) => page.evaluate( ( v ) => window.runReflectionOracle( v ),
+		{ material: 'standard', source: 'capture', oriented: false, correction: true, roughness } as ReflectionVariant ) as Promise<OracleResult>;
 	const sharp = await run( 0 );
 	const rough = await run( 0.6 );
-	console.log( `neighbour contrast: roughness 0 ${sharp.sharpness.toFixed( 2 )}, roughness 0.6 ${rough.sharpness.toFixed( 2 )}; cells matched ${( rough.fraction * 100 ).toFixed( 1 )}%` );
+	console.log( `neighbour contrast: roughness 0 ${sharp.sharpness.toFixed( 2 )}, roughness 0.6 ${rough.sharpness.toFixed( 2 )}; cells ` +
+		`matched ${( rough.fraction * 100 ).toFixed( 1 )}%` );
 	expect( problems.errors ).toEqual( [] );
 	expect( sharp.fraction ).toBeGreaterThanOrEqual( 0.95 );
 	// The checker's edges wash out: far less contrast between neighbours, and the cells blur together.
@@ -78,15 +83,18 @@ for ( const material of [ 'basic', 'lambert', 'phong', 'standard', 'physical' ] 
 		test.setTimeout( 300_000 );
 		const pbr = material === 'standard' || material === 'physical';
 		const { page, problems } = oracle;
-		const run = ( v: Partial<ReflectionVariant> ) => page.evaluate( ( variant ) => window.runReflectionOracle( variant ), { material, source: 'capture', oriented: false, correction: true, ...v } as ReflectionVariant ) as Promise<OracleResult>;
+		const run = ( v: Partial<ReflectionVariant> ) => page.evaluate( ( variant ) => window.runReflectionOracle( variant ),
+			{ material, source: 'capture', oriented: false, correction: true, ...v } as ReflectionVariant ) as Promise<OracleResult>;
 		const mipmapped = await run( {} );
 		const flat = await run( { mipmaps: false } );
 		const plain = await run( { correction: false } );
 		// The GPU's own level (implicit derivatives), the lookup before this fix: blurrier than the truth.
 		// (PBR materials read the PMREM instead, which this lookup does not touch.)
 		const implicit = pbr ? mipmapped : await run( { mirrorLookup: 'return textureCube( envMap, environmentDirection );' } );
-		const f = ( r: OracleResult ) => `${r.supersampledError.toFixed( 2 )}/255 (silhouette ${r.silhouetteError.toFixed( 2 )}, cells ${( r.fraction * 100 ).toFixed( 1 )}%)`;
-		console.log( `${material}: default probe ${f( mipmapped )}; no-mipmap target ${f( flat )}; plain envMap ${f( plain )}; implicit level ${f( implicit )}` );
+		const f = ( r: OracleResult ) => `${r.supersampledError.toFixed( 2 )}/255 (silhouette ${r.silhouetteError.toFixed( 2 )}, cells ` +
+			`${( r.fraction * 100 ).toFixed( 1 )}%)`;
+		console.log( `${material}: default probe ${f( mipmapped )}; no-mipmap target ${f( flat )}; plain envMap ${f( plain )}; implicit level ` +
+			`${f( implicit )}` );
 
 		expect( problems.errors ).toEqual( [] );
 		expect( mipmapped.supersampledError ).toBeLessThanOrEqual( flat.supersampledError + 0.05 );

@@ -9,7 +9,8 @@ import { watchPage } from './support/page.js';
 const WIDTH = 512, HEIGHT = 256, HALF = WIDTH / 2;
 
 type Pixels = Uint8Array;
-type Render = ( kind: 'three' | 'stereo' | 'stereo-shader' | 'stand-in', options?: Record<string, unknown> | null, shareLeftEye?: boolean ) => Promise<Pixels>;
+type Render = ( kind: 'three' | 'stereo' | 'stereo-shader' | 'stand-in', options?: Record<string, unknown> | null,
+	shareLeftEye?: boolean ) => Promise<Pixels>;
 
 async function open( page: Page ) {
 
@@ -24,7 +25,9 @@ async function open( page: Page ) {
 
 }
 
-interface EyeComparison { pixels: number; maxDifference: number; meanDifference: number; over0: number; over1: number; meanA: number[]; meanB: number[] }
+interface EyeComparison {
+	pixels: number; maxDifference: number; meanDifference: number; over0: number; over1: number; meanA: number[]; meanB: number[];
+}
 
 /** Per eye (0 left, 1 right), over the pixels the flat stand-in of the mirror covered. */
 function compare( mask: Pixels, a: Pixels, b: Pixels ): EyeComparison[] {
@@ -57,14 +60,17 @@ function compare( mask: Pixels, a: Pixels, b: Pixels ): EyeComparison[] {
 
 		return {
 			pixels, maxDifference: max, meanDifference: sum / ( 3 * Math.max( 1, pixels ) ), over0, over1,
-			meanA: meanA.map( ( v ) => Math.round( v / Math.max( 1, pixels ) ) ), meanB: meanB.map( ( v ) => Math.round( v / Math.max( 1, pixels ) ) ),
+			meanA: meanA.map( ( v ) => Math.round( v / Math.max( 1, pixels ) ) ),
+			meanB: meanB.map( ( v ) => Math.round( v / Math.max( 1, pixels ) ) ),
 		};
 
 	} );
 
 }
 
-const describe = ( label: string, r: EyeComparison[] ) => `${label}: ` + r.map( ( e, i ) => `${i === 0 ? 'L' : 'R'} ${e.pixels} px, max ${e.maxDifference}/255, mean ${e.meanDifference.toFixed( 3 )}, px >0: ${e.over0}, >1: ${e.over1}, mean colour three (${e.meanA}) vs ours (${e.meanB})` ).join( '; ' );
+const describe = ( label: string, r: EyeComparison[] ) => `${label}: `
+	+ r.map( ( e, i ) => `${i === 0 ? 'L' : 'R'} ${e.pixels} px, max ${e.maxDifference}/255, mean ${e.meanDifference.toFixed( 3 )}, px >0: ` +
+		`${e.over0}, >1: ${e.over1}, mean colour three (${e.meanA}) vs ours (${e.meanB})` ).join( '; ' );
 
 test( 'the sandbox example with StereoReflector swapped in for three\'s Reflector: the same mirror pixels in each eye; the old look and a shared texture differ', async ( { page } ) => {
 
@@ -76,7 +82,8 @@ test( 'the sandbox example with StereoReflector swapped in for three\'s Reflecto
 	const three = await render( 'three' );
 	const ours = await render( 'stereo' );
 	const state = await page.evaluate( () => window.__dropIn.stereoState() );
-	expect( state, 'one pass per eye before the main pass, the example\'s texture size, three\'s default MSAA' ).toEqual( { passes: 2, skipped: 0, nested: 0, target: [ WIDTH, HEIGHT, 4 ] } );
+	expect( state, 'one pass per eye before the main pass, the example\'s texture size, three\'s default MSAA' )
+		.toEqual( { passes: 2, skipped: 0, nested: 0, target: [ WIDTH, HEIGHT, 4 ] } );
 
 	const swap = compare( mask, three, ours );
 	const notes = [ describe( 'example options', swap ) ];

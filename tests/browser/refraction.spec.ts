@@ -16,7 +16,8 @@ async function open( page: Page ) {
 // Each run builds and bakes a room: slow on a shared software rasterizer.
 test.describe.configure( { timeout: 300_000 } );
 
-const run = ( page: Page, variant: RefractionVariant ) => page.evaluate( ( v ) => window.runRefractionOracle( v ), variant ) as Promise<RefractionResult>;
+const run = ( page: Page, variant: RefractionVariant ) => page.evaluate( ( v ) => window.runRefractionOracle( v ),
+	variant ) as Promise<RefractionResult>;
 const percent = ( r: RefractionResult ) => `${( r.fraction * 100 ).toFixed( 1 )}% of ${r.considered}`;
 
 for ( const material of [ 'basic', 'lambert', 'phong', 'standard', 'physical' ] as const ) {
@@ -63,7 +64,8 @@ test( 'absorption: Beer–Lambert over the way to the box', async ( { page } ) =
 
 	const problems = await open( page );
 	const absorption: [ number, number, number ] = [ 0.55, 0.8, 0.95 ];
-	const tinted = await run( page, { scene: 'water', material: 'basic', refraction: { ior: 1.33, absorption }, truth: { ior: 1.33, absorption } } );
+	const tinted = await run( page, { scene: 'water', material: 'basic', refraction: { ior: 1.33, absorption },
+		truth: { ior: 1.33, absorption } } );
 	const untinted = await run( page, { scene: 'water', material: 'basic', refraction: { ior: 1.33 }, truth: { ior: 1.33, absorption } } );
 	console.log( `absorption: tinted ${percent( tinted )}; without absorption against the tinted truth ${percent( untinted )}` );
 	expect( problems.errors ).toEqual( [] );
@@ -79,15 +81,19 @@ test( 'dispersion: each channel refracts by its documented ior', async ( { page 
 	const dispersed = { ior: 1.5, dispersion: 24 }; // red 1.2, green 1.5, blue 1.8
 	const undispersed = { ior: 1.5 };
 	const wider = { ior: 1.5, dispersion: 36 };
-	const water = ( refraction: RefractionVariant[ 'refraction' ], rival: RefractionVariant[ 'rival' ] ) => run( page, { scene: 'water', material: 'basic', refraction, truth: dispersed, rival } );
+	const water = ( refraction: RefractionVariant[ 'refraction' ], rival: RefractionVariant[ 'rival' ] ) => run( page,
+		{ scene: 'water', material: 'basic', refraction, truth: dispersed, rival } );
 	// Judged where the documented spread and a rival (none, or 1.5 times it) predict different cells.
 	const right = await water( dispersed, undispersed );
 	const none = await water( undispersed, undispersed );
 	const rightAgainstWider = await water( dispersed, wider );
 	const tooWide = await water( wider, wider );
 	const zero = await run( page, { scene: 'water', material: 'basic', refraction: { ior: 1.5, dispersion: 0 }, truth: undispersed } );
-	const share = ( r: RefractionResult ) => `${( 100 * r.discriminatingMatched / Math.max( r.discriminating, 1 ) ).toFixed( 1 )}% of ${r.discriminating}`;
-	console.log( `dispersion 24: ${percent( right )} overall; where no spread predicts otherwise: dispersion 24 ${share( right )}, dispersion 0 ${share( none )}; where spread 36 predicts otherwise: dispersion 24 ${share( rightAgainstWider )}, dispersion 36 ${share( tooWide )}; dispersion 0 against one ior ${percent( zero )}` );
+	const share = ( r: RefractionResult ) => `${( 100 * r.discriminatingMatched / Math.max( r.discriminating, 1 ) ).toFixed( 1 )}% of ` +
+		`${r.discriminating}`;
+	console.log( `dispersion 24: ${percent( right )} overall; where no spread predicts otherwise: dispersion 24 ${share( right )}, ` +
+		`dispersion 0 ${share( none )}; where spread 36 predicts otherwise: dispersion 24 ${share( rightAgainstWider )}, dispersion 36 ` +
+			`${share( tooWide )}; dispersion 0 against one ior ${percent( zero )}` );
 
 	expect( problems.errors ).toEqual( [] );
 	expect( right.fraction ).toBeGreaterThanOrEqual( 0.98 );
@@ -110,7 +116,9 @@ test( 'Fresnel: the combined render is the Schlick mix of reflection-only and re
 
 	const problems = await open( page );
 	const r = await page.evaluate( () => window.runFresnelOracle() ) as FresnelResult;
-	console.log( `Fresnel: max error ${r.normalError.toFixed( 2 )}/255 at normal incidence (${r.normalPixels} px), ${r.grazingError.toFixed( 2 )}/255 grazing (${r.grazingPixels} px); constant mix ${r.constantNormalError.toFixed( 2 )} and ${r.constantGrazingError.toFixed( 2 )}` );
+	console.log( `Fresnel: max error ${r.normalError.toFixed( 2 )}/255 at normal incidence (${r.normalPixels} px), ` +
+		`${r.grazingError.toFixed( 2 )}/255 grazing (${r.grazingPixels} px); constant mix ${r.constantNormalError.toFixed( 2 )} and ` +
+			`${r.constantGrazingError.toFixed( 2 )}` );
 	expect( problems.errors ).toEqual( [] );
 	expect( r.normalPixels ).toBeGreaterThan( 200 );
 	expect( r.grazingPixels ).toBeGreaterThan( 200 );
@@ -125,7 +133,8 @@ test( 'one program for every ior, thickness and absorption; no transmission pass
 
 	const problems = await open( page );
 	const r = await page.evaluate( () => window.runRefractionPrograms() ) as ProgramResult;
-	console.log( `programs ${r.programsBefore} → ${r.programsAfter}, compiles ${r.compilesBefore} → ${r.compilesAfter}, image change ${r.imageChange.toFixed( 2 )}/255; draw calls bound ${r.boundCalls}, three's transmission ${r.threeTransmissionCalls}` );
+	console.log( `programs ${r.programsBefore} → ${r.programsAfter}, compiles ${r.compilesBefore} → ${r.compilesAfter}, image change ` +
+		`${r.imageChange.toFixed( 2 )}/255; draw calls bound ${r.boundCalls}, three's transmission ${r.threeTransmissionCalls}` );
 	expect( problems.errors ).toEqual( [] );
 	// Two materials of different optics compiled once between them.
 	expect( r.compilesBefore ).toBe( 1 );

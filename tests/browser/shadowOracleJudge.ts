@@ -29,8 +29,10 @@ export function judgeShadowOracle( result: ShadowOracleResult, label: string ): 
 	const moved = compareLitDark( ORACLE_ROOM, result.corrected[ 1 ], ORACLE_MOVED_LIGHT, softness );
 	const noBand = compareLitDark( ORACLE_ROOM, result.corrected[ 0 ], ORACLE_LIGHT, softness, 0 );
 	const halfBand = compareLitDark( ORACLE_ROOM, result.corrected[ 0 ], ORACLE_LIGHT, softness, 0.5 );
-	console.log( `${label} shadow oracle, for information: ${( 100 * noBand.agreement ).toFixed( 2 )}% with no band left out, ${( 100 * halfBand.agreement ).toFixed( 2 )}% with half the band` );
-	console.log( `${label} shadow oracle: corrected ${( 100 * corrected.agreement ).toFixed( 2 )}% of ${corrected.compared} px (${corrected.excluded} in the penumbra band left out, lit ${( 100 * corrected.litFraction ).toFixed( 1 )}%), ` +
+	console.log( `${label} shadow oracle, for information: ${( 100 * noBand.agreement ).toFixed( 2 )}% with no band left out, ` +
+		`${( 100 * halfBand.agreement ).toFixed( 2 )}% with half the band` );
+	console.log( `${label} shadow oracle: corrected ${( 100 * corrected.agreement ).toFixed( 2 )}% of ${corrected.compared} px ` +
+		`(${corrected.excluded} in the penumbra band left out, lit ${( 100 * corrected.litFraction ).toFixed( 1 )}%), ` +
 		`uncorrected ${( 100 * uncorrected.agreement ).toFixed( 2 )}%, moved light ${( 100 * moved.agreement ).toFixed( 2 )}%` );
 
 	// The scene is a real test: a sizeable lit patch, a band that leaves most of the floor in.

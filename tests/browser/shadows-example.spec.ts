@@ -49,7 +49,8 @@ test( 'soft-shadows example: window patch, wall shadow and object shadow at comp
 		const sample = () => {
 
 			render();
-			return Object.fromEntries( Object.entries( points ).map( ( [ k, p ] ) => [ k, brightness( p ) ] ) ) as Record<string, { value: number; inView: boolean }>;
+			return Object.fromEntries( Object.entries( points )
+				.map( ( [ k, p ] ) => [ k, brightness( p ) ] ) ) as Record<string, { value: number; inView: boolean }>;
 
 		};
 

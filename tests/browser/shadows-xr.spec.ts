@@ -37,7 +37,8 @@ test( 'XR: in each eye the floor is lit exactly where the segment to the light p
 
 		const a = agreement( samples );
 		const c = agreement( control.samples[ eye ] );
-		console.log( `XR eye ${eye}: ${( 100 * a.agreement ).toFixed( 2 )}% of ${a.compared} floor samples agree (${( 100 * a.lit ).toFixed( 1 )}% lit); uncorrected control ${( 100 * c.agreement ).toFixed( 2 )}%` );
+		console.log( `XR eye ${eye}: ${( 100 * a.agreement ).toFixed( 2 )}% of ${a.compared} floor samples agree ` +
+			`(${( 100 * a.lit ).toFixed( 1 )}% lit); uncorrected control ${( 100 * c.agreement ).toFixed( 2 )}%` );
 		expect( a.compared ).toBeGreaterThan( 2000 );
 		expect( a.lit, 'the lit patch is in view' ).toBeGreaterThan( 0.1 );
 		expect( a.lit ).toBeLessThan( 0.9 );

@@ -47,7 +47,8 @@ function floorBehind( light: Vec3, y: number, z: number, wallX = ORACLE_ROOM.win
 
 test( 'oracle: the floor is lit exactly where the segment to the light passes the window; the uncorrected lookup is not', async ( { page } ) => {
 
-	const result = await page.evaluate( ( [ a, b, s ] ) => window.shadowLab.oracle( [ a, b ], s ), [ LIGHT, MOVED_LIGHT, ORACLE_SOFTNESS ] as [ Vec3, Vec3, number ] );
+	const result = await page.evaluate( ( [ a, b, s ] ) => window.shadowLab.oracle( [ a, b ], s ),
+		[ LIGHT, MOVED_LIGHT, ORACLE_SOFTNESS ] as [ Vec3, Vec3, number ] );
 	expect( result.captureErrors, 'capturing a scene whose floor samples the cubemap' ).toEqual( [] );
 	expect( result.errors ).toEqual( [] );
 	judgeShadowOracle( result, 'WebGL' );
@@ -79,7 +80,8 @@ function penumbraWidth( room: ShadowRoom, image: number[], x: number ): number {
 
 			for ( let k = 1; k < vs.length; k ++ ) {
 
-				if ( vs[ k - 1 ] >= level && vs[ k ] < level ) return zs[ k - 1 ] + ( vs[ k - 1 ] - level ) / ( vs[ k - 1 ] - vs[ k ] ) * ( zs[ k ] - zs[ k - 1 ] );
+				if ( vs[ k - 1 ] >= level && vs[ k ] < level ) return zs[ k - 1 ]
+					+ ( vs[ k - 1 ] - level ) / ( vs[ k - 1 ] - vs[ k ] ) * ( zs[ k ] - zs[ k - 1 ] );
 
 			}
 
@@ -102,11 +104,13 @@ test( 'softness: the penumbra widens with the distance from the opening, and is 
 	expect( result.errors ).toEqual( [] );
 
 	const columns = [ 1.0, 0.0, - 1.0 ]; // distances to the opening 1.22, 2.44, 3.66
-	for ( const x of columns ) expect( windowCrossing( SOFTNESS_ROOM, [ x, 0, 0 ], toLight, true ).lit, `x = ${x} lies in the lit band` ).toBe( true );
+	for ( const x of columns ) expect( windowCrossing( SOFTNESS_ROOM, [ x, 0, 0 ], toLight, true ).lit, `x = ${x} lies in the lit band` )
+		.toBe( true );
 
 	const soft = columns.map( ( x ) => penumbraWidth( SOFTNESS_ROOM, result.images[ 0 ], x ) );
 	const sharp = columns.map( ( x ) => penumbraWidth( SOFTNESS_ROOM, result.images[ 1 ], x ) );
-	console.log( `penumbra widths (m) at distances 1.22, 2.44, 3.66: softness 1 → ${soft.map( ( w ) => w.toFixed( 4 ) ).join( ', ' )}; softness 0 → ${sharp.map( ( w ) => w.toFixed( 4 ) ).join( ', ' )}` );
+	console.log( `penumbra widths (m) at distances 1.22, 2.44, 3.66: softness 1 → ${soft.map( ( w ) => w.toFixed( 4 ) ).join( ', ' )}; ` +
+		`softness 0 → ${sharp.map( ( w ) => w.toFixed( 4 ) ).join( ', ' )}` );
 
 	for ( const w of [ ...soft, ...sharp ] ) expect( Number.isFinite( w ) ).toBe( true );
 	expect( soft[ 1 ] ).toBeGreaterThan( soft[ 0 ] * 1.3 );
@@ -131,12 +135,15 @@ test( 'combined with a shadow map: a dynamic object\'s shadow inside the lit pat
 	expect( windowCrossing( room, C, LIGHT ).lit ).toBe( false );
 
 	const softness = 1;
-	const r = await page.evaluate( ( [ l, c, s ] ) => window.shadowLab.combined( l, [ 0, 0, 0 ], c, 0.3, s ), [ LIGHT, boxCentre, softness ] as [ Vec3, Vec3, number ] );
+	const r = await page.evaluate( ( [ l, c, s ] ) => window.shadowLab.combined( l, [ 0, 0, 0 ], c, 0.3, s ),
+		[ LIGHT, boxCentre, softness ] as [ Vec3, Vec3, number ] );
 	expect( r.errors ).toEqual( [] );
 
 	const v = ( image: number[], p: Vec3 ) => at( room, image, p[ 0 ], p[ 2 ] );
-	const report = ( name: string, image: number[] ) => `${name}: A ${v( image, A ).toFixed( 3 )} B ${v( image, B ).toFixed( 3 )} C ${v( image, C ).toFixed( 3 )}`;
-	console.log( [ report( 'cubemap only', r.cubemapOnly ), report( 'shadow map only', r.shadowMapOnly ), report( 'both', r.both ) ].join( '; ' ) );
+	const report = ( name: string, image: number[] ) => `${name}: A ${v( image, A ).toFixed( 3 )} B ${v( image, B ).toFixed( 3 )} C ` +
+		`${v( image, C ).toFixed( 3 )}`;
+	console.log( [ report( 'cubemap only', r.cubemapOnly ), report( 'shadow map only', r.shadowMapOnly ),
+		report( 'both', r.both ) ].join( '; ' ) );
 
 	// Both at once on the same floor.
 	expect( v( r.both, A ) ).toBeGreaterThan( 0.85 );
@@ -165,7 +172,8 @@ test( 'combined with a shadow map: a dynamic object\'s shadow inside the lit pat
 
 	}
 
-	console.log( `penumbra pixels on the dark side: ${count}, mean cubemap ${( softSum / count ).toFixed( 3 )}, mean |both - cubemap| ${( keptDiff / count ).toFixed( 4 )}, mean with walls in the shadow map ${( twiceSum / count ).toFixed( 3 )}` );
+	console.log( `penumbra pixels on the dark side: ${count}, mean cubemap ${( softSum / count ).toFixed( 3 )}, mean |both - cubemap| ` +
+		`${( keptDiff / count ).toFixed( 4 )}, mean with walls in the shadow map ${( twiceSum / count ).toFixed( 3 )}` );
 	expect( count ).toBeGreaterThan( 100 );
 	expect( keptDiff / count ).toBeLessThan( 0.02 );
 	expect( twiceSum / count, 'negative control: walls in the shadow map shadow the penumbra twice' ).toBeLessThan( 0.05 );
@@ -176,7 +184,8 @@ test( 'only the named lights are shadowed', async ( { page } ) => {
 
 	const r = await page.evaluate( ( [ a, b ] ) => window.shadowLab.onlyNamed( a, b ), [ LIGHT, [ - 4.5, 3.5, 0.5 ]] as [ Vec3, Vec3 ] );
 	expect( r.errors ).toEqual( [] );
-	console.log( `light behind the solid wall: mean visibility ${r.otherWhenUnnamed.toFixed( 4 )} unnamed, ${r.otherWhenNamed.toFixed( 4 )} named` );
+	console.log( `light behind the solid wall: mean visibility ${r.otherWhenUnnamed.toFixed( 4 )} unnamed, ` +
+		`${r.otherWhenNamed.toFixed( 4 )} named` );
 	expect( r.otherWhenUnnamed ).toBeGreaterThan( 0.99 );
 	expect( r.otherWhenNamed, 'control: the same light named is blocked by the wall' ).toBeLessThan( 0.02 );
 
@@ -187,8 +196,10 @@ test( 'capture stores exact alpha (background 0, opaque 1, transparent its opaci
 	const r = await page.evaluate( () => window.shadowLab.captureAlpha() );
 	expect( r.errors ).toEqual( [] );
 	const alpha = r.samples.map( ( s ) => s[ 3 ] );
-	console.log( `captured alpha +x ${alpha[ 0 ]}, +z ${alpha[ 1 ]}, -z ${alpha[ 2 ]}, +y ${alpha[ 3 ]}, -y ${alpha[ 4 ]}, -x ${alpha[ 5 ]}, -x last mip ${alpha[ 6 ]}` );
-	const close = ( value: number, expected: number, what: string ) => expect( Math.abs( value - expected ), `${what}: ${value}` ).toBeLessThan( 0.005 );
+	console.log( `captured alpha +x ${alpha[ 0 ]}, +z ${alpha[ 1 ]}, -z ${alpha[ 2 ]}, +y ${alpha[ 3 ]}, -y ${alpha[ 4 ]}, -x ` +
+		`${alpha[ 5 ]}, -x last mip ${alpha[ 6 ]}` );
+	const close = ( value: number, expected: number, what: string ) => expect( Math.abs( value - expected ), `${what}: ${value}` )
+		.toBeLessThan( 0.005 );
 	close( alpha[ 0 ], 1, 'opaque material (transparent: false, opacity 0.5)' );
 	close( alpha[ 1 ], 0.3, 'pane of opacity 0.3' );
 	close( alpha[ 2 ], 0, 'fully transparent pane' );
@@ -213,11 +224,13 @@ for ( const floorType of [ 'phong', 'standard', 'physical' ] as const ) {
 	test( `oracle on a ${floorType} floor`, async ( { page } ) => {
 
 		const softness = 0.25;
-		const result = await page.evaluate( ( [ a, s, t ] ) => window.shadowLab.oracle( [ a ], s, t ), [ LIGHT, softness, floorType ] as [ Vec3, number, typeof floorType ] );
+		const result = await page.evaluate( ( [ a, s, t ] ) => window.shadowLab.oracle( [ a ], s, t ),
+			[ LIGHT, softness, floorType ] as [ Vec3, number, typeof floorType ] );
 		expect( result.errors ).toEqual( [] );
 		const corrected = compareLitDark( ORACLE_ROOM, result.corrected[ 0 ], LIGHT, softness );
 		const uncorrected = compareLitDark( ORACLE_ROOM, result.uncorrected, LIGHT, softness );
-		console.log( `${floorType}: corrected ${( 100 * corrected.agreement ).toFixed( 2 )}%, uncorrected ${( 100 * uncorrected.agreement ).toFixed( 2 )}%` );
+		console.log( `${floorType}: corrected ${( 100 * corrected.agreement ).toFixed( 2 )}%, uncorrected ` +
+			`${( 100 * uncorrected.agreement ).toFixed( 2 )}%` );
 		expect( corrected.agreement ).toBeGreaterThanOrEqual( 0.97 );
 		expect( uncorrected.agreement ).toBeLessThan( 0.85 );
 
@@ -246,7 +259,8 @@ test( 'a probe on a CubeTexture made elsewhere: the shadow lookup reads the face
 
 	const r = await page.evaluate( () => window.shadowLab.loadedCubeTexture() );
 	expect( r.errors ).toEqual( [] );
-	console.log( `background shows images ${r.shown.join( ', ' )} toward +x -x +y -y +z -z; shadow visibility ${r.visibility.map( ( v ) => v.toFixed( 3 ) ).join( ', ' )}` );
+	console.log( `background shows images ${r.shown.join( ', ' )} toward +x -x +y -y +z -z; shadow visibility ` +
+		`${r.visibility.map( ( v ) => v.toFixed( 3 ) ).join( ', ' )}` );
 	for ( const k of r.shown ) expect( k ).toBeGreaterThanOrEqual( 0 );
 	// The test can tell a mirrored lookup: opposite directions show images of different alpha.
 	expect( r.alphas[ r.shown[ 0 ] ] ).not.toBe( r.alphas[ r.shown[ 1 ] ] );
@@ -275,13 +289,16 @@ test( 'a probe group: deep in each room the room\'s own truth (the other room\'s
 	const { rooms: [ west, east ], light } = GROUP_SHADOW_ROOMS;
 	const deepWest = ( from: Vec3 ) => from[ 2 ] < 0.5; // the east probe's influence starts at z = 0.5
 
-	const agreement = ( room: ShadowRoom, image: number[], include?: ( from: Vec3 ) => boolean ) => compareLitDark( room, image, light, softness, 1, include );
+	const agreement = ( room: ShadowRoom, image: number[], include?: ( from: Vec3 ) => boolean ) => compareLitDark( room, image, light,
+		softness, 1, include );
 	const westGroup = agreement( west, r.rooms[ 0 ].group, deepWest );
 	const westOther = agreement( west, r.rooms[ 0 ].alone[ 1 ], deepWest );
 	const eastGroup = agreement( east, r.rooms[ 1 ].group );
 	const eastOther = agreement( east, r.rooms[ 1 ].alone[ 0 ] );
-	console.log( `group shadows: deep west ${( 100 * westGroup.agreement ).toFixed( 2 )}% of ${westGroup.compared} (lit ${( 100 * westGroup.litFraction ).toFixed( 1 )}%), east probe alone there ${( 100 * westOther.agreement ).toFixed( 2 )}%; ` +
-		`east room ${( 100 * eastGroup.agreement ).toFixed( 2 )}% of ${eastGroup.compared} (lit ${( 100 * eastGroup.litFraction ).toFixed( 1 )}%), west probe alone there ${( 100 * eastOther.agreement ).toFixed( 2 )}%` );
+	console.log( `group shadows: deep west ${( 100 * westGroup.agreement ).toFixed( 2 )}% of ${westGroup.compared} (lit ` +
+		`${( 100 * westGroup.litFraction ).toFixed( 1 )}%), east probe alone there ${( 100 * westOther.agreement ).toFixed( 2 )}%; ` +
+		`east room ${( 100 * eastGroup.agreement ).toFixed( 2 )}% of ${eastGroup.compared} (lit ` +
+			`${( 100 * eastGroup.litFraction ).toFixed( 1 )}%), west probe alone there ${( 100 * eastOther.agreement ).toFixed( 2 )}%` );
 	for ( const a of [ westGroup, eastGroup ] ) {
 
 		expect( a.litFraction ).toBeGreaterThan( 0.1 );
@@ -316,8 +333,10 @@ test( 'a probe group: deep in each room the room\'s own truth (the other room\'s
 
 	} );
 
-	console.log( `group shadows mix: max error ${( 255 * maxError ).toFixed( 3 )}/255 over ${2 * west.size * west.size} px; ${mixed} px mix both probes (their shadows differ by up to ${contrast.toFixed( 2 )}), ` +
-		`${renormalized} px where a probe with a share does not contain the floor; plain share-weighted mix off by up to ${( 255 * naiveError ).toFixed( 1 )}/255` );
+	console.log( `group shadows mix: max error ${( 255 * maxError ).toFixed( 3 )}/255 over ${2 * west.size * west.size} px; ${mixed} px ` +
+		`mix both probes (their shadows differ by up to ${contrast.toFixed( 2 )}), ` +
+		`${renormalized} px where a probe with a share does not contain the floor; plain share-weighted mix off by up to ` +
+			`${( 255 * naiveError ).toFixed( 1 )}/255` );
 	expect( mixed ).toBeGreaterThan( 2000 );
 	expect( renormalized ).toBeGreaterThan( 2000 );
 	expect( contrast ).toBeGreaterThan( 0.5 );

@@ -21,13 +21,15 @@ async function openSnippet( page: Page, name: string ): Promise<{ errors: string
 	const warnings = watchLibraryWarnings( page );
 	const problems = await watchPage( page );
 	await page.goto( `/tests/browser/pages/snippet.html?name=${name}` );
-	await page.waitForFunction( () => window.__snippet && ( window.__snippet.frames >= 3 || window.__snippet.error !== null ), null, { timeout: 90_000 } );
+	await page.waitForFunction( () => window.__snippet && ( window.__snippet.frames >= 3 || window.__snippet.error !== null ), null,
+		{ timeout: 90_000 } );
 	return { errors: problems.errors, warnings };
 
 }
 
 const colourAt = ( page: Page, point: Vec3 ) => page.evaluate( ( p ) => window.__snippet!.colourAt( p ), point );
-const positionOf = ( page: Page, kind: string ) => page.evaluate( ( k ) => window.__snippet!.find( k )!.position.toArray(), kind ) as Promise<Vec3>;
+const positionOf = ( page: Page, kind: string ) => page.evaluate( ( k ) => window.__snippet!.find( k )!.position.toArray(),
+	kind ) as Promise<Vec3>;
 const waitFrames = ( page: Page, count = 2 ) => page.evaluate( ( n ) => window.__snippet!.waitFrames( n ), count );
 
 test( 'quick start: the mirror ball reflects the walls the probe baked (behind the camera blue, left green, right red)', async ( { page } ) => {
@@ -214,7 +216,8 @@ test( 'onEyeCameras: the portal shows the other world, drawn into the eye\'s own
 	// An empty target would be black, this world's background is grey (0x222222).
 	expect( corner[ 2 ] - Math.max( corner[ 0 ], corner[ 1 ] ) ).toBeGreaterThan( 40 );
 	expect( centre[ 2 ] ).toBeGreaterThan( 150 );
-	expect( Math.abs( centre[ 0 ] - corner[ 0 ] ) + Math.abs( centre[ 1 ] - corner[ 1 ] ), 'the cube differs from the background' ).toBeGreaterThan( 60 );
+	expect( Math.abs( centre[ 0 ] - corner[ 0 ] ) + Math.abs( centre[ 1 ] - corner[ 1 ] ), 'the cube differs from the background' )
+		.toBeGreaterThan( 60 );
 
 } );
 

@@ -12,7 +12,8 @@ test( `the test server serves three r${THREE_REVISION}, one copy for the addons 
 
 	} );
 	await page.goto( '/tests/browser/pages/three-revision.html' );
-	const three = await page.waitForFunction( () => ( window as unknown as { __three?: unknown } ).__three ).then( ( handle ) => handle.jsonValue() );
+	const three = await page.waitForFunction( () => ( window as unknown as { __three?: unknown } ).__three )
+		.then( ( handle ) => handle.jsonValue() );
 	expect( three ).toEqual( { revision: THREE_REVISION, addonSeesSameThree: true } );
 	expect( warnings ).toEqual( [] );
 

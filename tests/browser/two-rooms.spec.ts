@@ -28,11 +28,13 @@ for ( const room of [ 0, 1 ] ) {
 		const { page, problems } = rooms;
 		test.setTimeout( 240_000 );
 
-		const run = ( binding: TwoRoomVariant[ 'binding' ] ) => page.evaluate( ( v ) => window.runTwoRooms( v ), { room, binding } ) as Promise<TwoRoomResult>;
+		const run = ( binding: TwoRoomVariant[ 'binding' ] ) => page.evaluate( ( v ) => window.runTwoRooms( v ),
+			{ room, binding } ) as Promise<TwoRoomResult>;
 
 		const own = await run( 'own' );
 		const other = await run( 'other' );
-		console.log( `room ${room}: own probe ${( own.fraction * 100 ).toFixed( 2 )}% of ${own.considered} (${own.throughDoor} through the doorway left out), other room's probe ${( other.fraction * 100 ).toFixed( 2 )}%` );
+		console.log( `room ${room}: own probe ${( own.fraction * 100 ).toFixed( 2 )}% of ${own.considered} (${own.throughDoor} through the ` +
+			`doorway left out), other room's probe ${( other.fraction * 100 ).toFixed( 2 )}%` );
 
 		expect( problems.errors ).toEqual( [] );
 		expect( own.considered ).toBeGreaterThan( 3000 );
@@ -67,7 +69,9 @@ for ( const material of [ 'basic', 'standard' ] as const ) {
 		const { page, problems } = rooms;
 		test.setTimeout( 240_000 );
 		const result = await page.evaluate( ( m ) => window.runBlendZone( m ), material ) as BlendZoneResult;
-		console.log( `blend zone ${material}: ${result.considered} pixels, ${result.mixed} mixing both probes; max error ${result.maxError.toFixed( 2 )}/255; probes differ by up to ${result.probeContrast}; reversed order within 2/255 at ${( result.reversedWithin * 100 ).toFixed( 1 )}%` );
+		console.log( `blend zone ${material}: ${result.considered} pixels, ${result.mixed} mixing both probes; max error ` +
+			`${result.maxError.toFixed( 2 )}/255; probes differ by up to ${result.probeContrast}; reversed order within 2/255 at ` +
+				`${( result.reversedWithin * 100 ).toFixed( 1 )}%` );
 		expect( problems.errors ).toEqual( [] );
 		expect( result.considered ).toBeGreaterThan( 2000 );
 		expect( result.mixed ).toBeGreaterThan( 0.8 * result.considered );
@@ -87,10 +91,14 @@ for ( const material of [ 'basic', 'standard' ] as const ) {
 		const { page, problems } = rooms;
 		test.setTimeout( 300_000 );
 		const blend = await page.evaluate( ( m ) => window.runBlendZone( m, 'refraction' ), material ) as BlendZoneResult;
-		const deep = [ 0, 1 ].map( ( room ) => page.evaluate( ( [ m, r ] ) => window.runGroupDeep( m, 'refraction', r ), [ material, room ] as const ) as Promise<MixResult> );
+		const deep = [ 0, 1 ].map( ( room ) => page.evaluate( ( [ m, r ] ) => window.runGroupDeep( m, 'refraction', r ),
+			[ material, room ] as const ) as Promise<MixResult> );
 		const [ west, east ] = await Promise.all( deep );
-		console.log( `refraction blend zone ${material}: ${blend.considered} px, ${blend.mixed} mixing both; max error ${blend.maxError.toFixed( 2 )}/255; probes differ by up to ${blend.probeContrast}; reversed order within 2/255 at ${( blend.reversedWithin * 100 ).toFixed( 1 )}%` );
-		console.log( `refraction deep ${material}: west room vs west probe ${west.maxErrorAlone[ 0 ]}/255, vs east probe ${west.maxErrorAlone[ 1 ]}/255; east room vs east probe ${east.maxErrorAlone[ 1 ]}/255, vs west probe ${east.maxErrorAlone[ 0 ]}/255` );
+		console.log( `refraction blend zone ${material}: ${blend.considered} px, ${blend.mixed} mixing both; max error ` +
+			`${blend.maxError.toFixed( 2 )}/255; probes differ by up to ${blend.probeContrast}; reversed order within 2/255 at ` +
+				`${( blend.reversedWithin * 100 ).toFixed( 1 )}%` );
+		console.log( `refraction deep ${material}: west room vs west probe ${west.maxErrorAlone[ 0 ]}/255, vs east probe ` +
+			`${west.maxErrorAlone[ 1 ]}/255; east room vs east probe ${east.maxErrorAlone[ 1 ]}/255, vs west probe ${east.maxErrorAlone[ 0 ]}/255` );
 		expect( problems.errors ).toEqual( [] );
 		expect( blend.considered ).toBeGreaterThan( 2000 );
 		expect( blend.mixed ).toBeGreaterThan( 0.8 * blend.considered );
@@ -126,8 +134,13 @@ test( 'no seam: a mirror ball crossing the doorway changes no faster in the fade
 	// |Δ group| ≤ max_i |Δ probe i| + |Δ share| · 255 per pixel (the mix is Σ share_i · probe_i), and 2 for the 8-bit rounding of both.
 	const fadeBound = 255 * seam.step / seam.blendDistance + 2;
 	const steps = seam.inZone.filter( Boolean ).length;
-	console.log( `no seam: ${seam.pixels} ball px, ${steps} of ${seam.inZone.length} steps in the zone; largest patch change in the zone: group ${zone( seam.patch.group ).toFixed( 1 )}, hard ${zone( seam.patch.hard ).toFixed( 1 )}, west alone ${zone( seam.patch.west ).toFixed( 1 )}, east alone ${zone( seam.patch.east ).toFixed( 1 )}; outside the zone: group ${zone( seam.patch.group, false ).toFixed( 1 )}, west alone ${zone( seam.patch.west, false ).toFixed( 1 )}, east alone ${zone( seam.patch.east, false ).toFixed( 1 )}` );
-	console.log( `no seam: change beyond the probes' own, in the zone: group ${zone( seam.excess.group ).toFixed( 1 )}, hard ${zone( seam.excess.hard ).toFixed( 1 )} (bound ${fadeBound.toFixed( 1 )})` );
+	console.log( `no seam: ${seam.pixels} ball px, ${steps} of ${seam.inZone.length} steps in the zone; largest patch change in the zone: ` +
+		`group ${zone( seam.patch.group ).toFixed( 1 )}, hard ${zone( seam.patch.hard ).toFixed( 1 )}, west alone ` +
+			`${zone( seam.patch.west ).toFixed( 1 )}, east alone ${zone( seam.patch.east ).toFixed( 1 )}; outside the zone: group ` +
+				`${zone( seam.patch.group, false ).toFixed( 1 )}, west alone ${zone( seam.patch.west, false ).toFixed( 1 )}, east alone ` +
+					`${zone( seam.patch.east, false ).toFixed( 1 )}` );
+	console.log( `no seam: change beyond the probes' own, in the zone: group ${zone( seam.excess.group ).toFixed( 1 )}, hard ` +
+		`${zone( seam.excess.hard ).toFixed( 1 )} (bound ${fadeBound.toFixed( 1 )})` );
 	expect( problems.errors ).toEqual( [] );
 	expect( seam.pixels ).toBeGreaterThan( 1500 );
 	expect( steps ).toBeGreaterThan( 60 );
@@ -146,7 +159,8 @@ for ( const material of [ 'basic', 'standard' ] as const ) {
 		const { page, problems } = rooms;
 		test.setTimeout( 240_000 );
 		const result = await page.evaluate( ( m ) => window.runFallback( m ), material ) as FallbackResult;
-		console.log( `fallback ${material}: ${result.considered} pixels, ${result.mixed} mixing probe and fallback; max error ${result.maxError.toFixed( 2 )}/255; without the fallback within 2/255 at ${( result.withoutWithin * 100 ).toFixed( 1 )}%` );
+		console.log( `fallback ${material}: ${result.considered} pixels, ${result.mixed} mixing probe and fallback; max error ` +
+			`${result.maxError.toFixed( 2 )}/255; without the fallback within 2/255 at ${( result.withoutWithin * 100 ).toFixed( 1 )}%` );
 		expect( problems.errors ).toEqual( [] );
 		expect( result.considered ).toBeGreaterThan( 2000 );
 		expect( result.mixed ).toBeGreaterThan( 0.5 * result.considered );

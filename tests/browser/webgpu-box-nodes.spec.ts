@@ -11,7 +11,8 @@ test( 'TSL localCubemapCorrectDirection, localCubemapExitDistance, the refractio
 	const problems = await watchPage( page );
 	await page.goto( '/tests/browser/pages/webgpu-box-nodes.html' );
 	await page.waitForFunction( () => document.title === 'ready' || document.title === 'failed' );
-	const run = ( variant: BoxNodeVariant, oriented: boolean ) => page.evaluate( ( [ v, o ] ) => window.runBoxNodes( v, o ), [ variant, oriented ] as const ) as Promise<BoxNodeResult>;
+	const run = ( variant: BoxNodeVariant, oriented: boolean ) => page.evaluate( ( [ v, o ] ) => window.runBoxNodes( v, o ),
+		[ variant, oriented ] as const ) as Promise<BoxNodeResult>;
 
 	for ( const oriented of [ false, true ] ) {
 
@@ -20,9 +21,11 @@ test( 'TSL localCubemapCorrectDirection, localCubemapExitDistance, the refractio
 		const plain = await run( 'uncorrected', oriented );
 		const centre = await run( 'centreTied', oriented );
 		const f = ( r: BoxNodeResult ) => `${( r.fraction * 100 ).toFixed( 2 )}% (max error ${r.maxError.toExponential( 1 )})`;
-		console.log( `${oriented ? 'oriented' : 'axis-aligned'} box: correctDirection ${f( corrected )}, ${corrected.outside} outside the box; exitDistance ${f( exit )}; uncorrected ${f( plain )}; C at the box centre ${f( centre )}` );
+		console.log( `${oriented ? 'oriented' : 'axis-aligned'} box: correctDirection ${f( corrected )}, ${corrected.outside} outside the ` +
+			`box; exitDistance ${f( exit )}; uncorrected ${f( plain )}; C at the box centre ${f( centre )}` );
 
-		if ( corrected.mismatches.length ) console.log( 'correctDirection mismatches [origin, direction, GPU, reference]:', JSON.stringify( corrected.mismatches ) );
+		if ( corrected.mismatches.length ) console.log( 'correctDirection mismatches [origin, direction, GPU, reference]:',
+			JSON.stringify( corrected.mismatches ) );
 		expect( corrected.samples ).toBe( 4096 );
 		expect( corrected.outside, 'samples outside the box, where the correction continues' ).toBeGreaterThan( 200 );
 		// Every sample, the wall-grazing and axis-aligned ones included.
@@ -43,8 +46,10 @@ test( 'TSL localCubemapCorrectDirection, localCubemapExitDistance, the refractio
 		// Distance roughness (distanceRoughness.ts) at amounts 0, 0.5, 1; the control is the roughness as given.
 		const graded = await run( 'lookupRoughness', oriented );
 		const ungraded = await run( 'plainRoughness', oriented );
-		console.log( `${oriented ? 'oriented' : 'axis-aligned'} box: refracted lookup ${f( refracted )}, way inside ${f( inside )}; one interface for all ${f( oneInterface )}; lookup roughness ${f( graded )}; the roughness as given ${f( ungraded )}` );
-		if ( refracted.mismatches.length ) console.log( 'refracted lookup mismatches [origin, view, GPU, reference]:', JSON.stringify( refracted.mismatches ) );
+		console.log( `${oriented ? 'oriented' : 'axis-aligned'} box: refracted lookup ${f( refracted )}, way inside ${f( inside )}; one ` +
+			`interface for all ${f( oneInterface )}; lookup roughness ${f( graded )}; the roughness as given ${f( ungraded )}` );
+		if ( refracted.mismatches.length ) console.log( 'refracted lookup mismatches [origin, view, GPU, reference]:',
+			JSON.stringify( refracted.mismatches ) );
 		expect( refracted.matched ).toBe( refracted.samples );
 		expect( inside.matched ).toBe( inside.samples );
 		expect( graded.matched ).toBe( graded.samples );

@@ -21,7 +21,8 @@ test( 'webgpu combined mode: planar where the mirror sees the dynamic ball, the 
 		const r = await run( mode );
 		const planar = share( r.planarMatched, r.planarConsidered );
 		const still = share( r.staticMatched, r.staticConsidered );
-		console.log( `${mode}: planar ${( planar * 100 ).toFixed( 1 )}% of ${r.planarConsidered}, static ${( still * 100 ).toFixed( 1 )}% of ${r.staticConsidered}` );
+		console.log( `${mode}: planar ${( planar * 100 ).toFixed( 1 )}% of ${r.planarConsidered}, static ${( still * 100 ).toFixed( 1 )}% of ` +
+			`${r.staticConsidered}` );
 		expect.soft( r.planarConsidered, mode ).toBeGreaterThan( 150 );
 		expect.soft( r.staticConsidered, mode ).toBeGreaterThan( 3000 );
 		expect.soft( planar, `${mode}: the ball, from the planar pass` ).toBeGreaterThanOrEqual( 0.98 );
@@ -33,7 +34,8 @@ test( 'webgpu combined mode: planar where the mirror sees the dynamic ball, the 
 	// A lost device (WebGL2 backend): three r187 never restores that renderer; a new renderer
 	// and the probe's re-bake give the image of before; without the re-bake (the control) not.
 	const loss = await page.evaluate( () => window.runDeviceLoss() ) as DeviceLossResult;
-	console.log( `device loss: onDeviceLost got ${loss.lostApi}; new renderer vs before: after the re-bake ${loss.afterRebake}/255, without it ${loss.withoutRebake}/255` );
+	console.log( `device loss: onDeviceLost got ${loss.lostApi}; new renderer vs before: after the re-bake ${loss.afterRebake}/255, ` +
+		`without it ${loss.withoutRebake}/255` );
 	expect.soft( loss.lostApi ).toBe( 'WebGL' );
 	expect.soft( loss.afterRebake, 'the re-baked probe gives the image of before' ).toBeLessThanOrEqual( 1 );
 	expect.soft( loss.withoutRebake, 'without the re-bake the room is missing (negative control)' ).toBeGreaterThan( 100 );

@@ -21,7 +21,9 @@ async function lakeState( page: import( '@playwright/test' ).Page ): Promise<Lak
 
 	return page.evaluate( () => {
 
-		const example = window.__example as { renderer: { xr: { isPresenting: boolean; useMultiview(): boolean } }; lake: { info: LakeState[ 'info' ] } };
+		const example = window.__example as {
+			renderer: { xr: { isPresenting: boolean; useMultiview(): boolean } }; lake: { info: LakeState[ 'info' ] };
+		};
 		return { presenting: example.renderer.xr.isPresenting, multiview: example.renderer.xr.useMultiview(), info: { ...example.lake.info } };
 
 	} );

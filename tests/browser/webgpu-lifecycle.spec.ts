@@ -10,12 +10,15 @@ test( 'webgpu lifecycle: moves recompile nothing, restore is exact, dispose retu
 	await page.goto( '/tests/browser/pages/webgpu-lifecycle.html' );
 	await page.waitForFunction( () => document.title === 'ready' );
 	const r = await page.evaluate( () => window.runNodeLifecycle() ) as NodeLifecycleResult;
-	console.log( `programs bound ${r.programsBound}, after move and turn ${r.programsMoved}; builds ${r.buildsBound} → ${r.buildsMoved}; image change by the move ${r.moveChange.toFixed( 2 )}, by the turn ${r.turnChange.toFixed( 2 )}, after restore ${r.restoreChange.toFixed( 3 )}` );
+	console.log( `programs bound ${r.programsBound}, after move and turn ${r.programsMoved}; builds ${r.buildsBound} → ${r.buildsMoved}; ` +
+		`image change by the move ${r.moveChange.toFixed( 2 )}, by the turn ${r.turnChange.toFixed( 2 )}, after restore ` +
+			`${r.restoreChange.toFixed( 3 )}` );
 	console.log( `uniform buffers after three more bind/unbind cycles: ${r.uniformBuffersPerCycle.join( ', ' )}` );
 	console.log( `memory before ${JSON.stringify( r.memoryBefore )}` );
 	console.log( `memory after  ${JSON.stringify( r.memoryAfter )}` );
 
-	console.log( `GL errors of a capture seeing the bound materials: [${r.feedbackErrors}]; with a mesh sampling the cubemap itself (control): [${r.controlErrors}]` );
+	console.log( `GL errors of a capture seeing the bound materials: [${r.feedbackErrors}]; with a mesh sampling the cubemap itself ` +
+		`(control): [${r.controlErrors}]` );
 	expect( problems.errors ).toEqual( [] );
 	expect( r.feedbackErrors, 'no feedback loop: bound materials sample a stand-in during the capture' ).toEqual( [] );
 	expect( r.controlErrors.length, 'the control (no stand-in) does form the loop' ).toBeGreaterThan( 0 );

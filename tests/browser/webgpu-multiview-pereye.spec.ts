@@ -19,7 +19,8 @@ test( 'WebGPU StereoReflector without multiview: one pass per eye, each eye\'s r
 	await page.evaluate( () => window.__mvTest.build( 'front' ) );
 	const { reflectionDraws } = await page.evaluate( () => window.__mvTest.frames( 3 ) );
 	expect( ( await page.evaluate( () => window.__mvTest.xrState() ) ).useMultiview, 'no multiview' ).toBe( false );
-	expect( await page.evaluate( () => window.__mvTest.info() ), 'a pass per eye' ).toEqual( { passes: 2, views: 2, skipped: 0, multiview: false } );
+	expect( await page.evaluate( () => window.__mvTest.info() ), 'a pass per eye' )
+		.toEqual( { passes: 2, views: 2, skipped: 0, multiview: false } );
 	expect( reflectionDraws, 'marker and wall, once per eye' ).toBe( 4 );
 
 	const measure = async () => {
@@ -51,7 +52,8 @@ test( 'WebGPU StereoReflector without multiview: one pass per eye, each eye\'s r
 	const beforeFix = await measure();
 
 	const px = ( m: BlobMiss ) => `${m.dx.toFixed( 2 )}/${m.dy.toFixed( 2 )}`;
-	const text = `per-eye: miss column/row L ${px( own[ 0 ] )} px, R ${px( own[ 1 ] )} px; one shared layer: L ${px( shared[ 0 ] )}, R ${px( shared[ 1 ] )}; texture matrix before the fix: L ${px( beforeFix[ 0 ] )}, R ${px( beforeFix[ 1 ] )}`;
+	const text = `per-eye: miss column/row L ${px( own[ 0 ] )} px, R ${px( own[ 1 ] )} px; one shared layer: L ${px( shared[ 0 ] )}, R ` +
+		`${px( shared[ 1 ] )}; texture matrix before the fix: L ${px( beforeFix[ 0 ] )}, R ${px( beforeFix[ 1 ] )}`;
 	test.info().annotations.push( { type: 'measured', description: text } );
 	console.log( text );
 	for ( const [ i, eye ] of [ 'left eye', 'right eye' ].entries() ) {

@@ -74,7 +74,8 @@ test( 'WebGPU StereoReflector under multiview: one pass for both eyes, each eye\
 		start = await page.evaluate( () => window.__mvTest.memory() );
 		await page.evaluate( () => window.__mvTest.build( 'front' ) );
 		await frames( page, 3 );
-		expect( await page.evaluate( () => window.__mvTest.xrState() ) ).toEqual( { useMultiview: true, targetDepth: 2, targetMultiview: true, multiViewCamera: true, hasFeature: true } );
+		expect( await page.evaluate( () => window.__mvTest.xrState() ) )
+			.toEqual( { useMultiview: true, targetDepth: 2, targetMultiview: true, multiViewCamera: true, hasFeature: true } );
 
 	} );
 
@@ -99,7 +100,10 @@ test( 'WebGPU StereoReflector under multiview: one pass for both eyes, each eye\
 		const beforeFix = await markerMisses( page );
 		await page.evaluate( () => window.__mvTest.textureMatrixBeforeFix( false ) );
 
-		note( `multiview: miss column/row L ${px( own[ 0 ] )} px, R ${px( own[ 1 ] )} px; one shared layer: L ${px( shared[ 0 ] )}, R ${px( shared[ 1 ] )}; texture matrix before the fix: L ${px( beforeFix[ 0 ] )}, R ${px( beforeFix[ 1 ] )}; expected L (${own[ 0 ].expected.x.toFixed( 2 )}, ${own[ 0 ].expected.y.toFixed( 2 )}), R (${own[ 1 ].expected.x.toFixed( 2 )}, ${own[ 1 ].expected.y.toFixed( 2 )})` );
+		note( `multiview: miss column/row L ${px( own[ 0 ] )} px, R ${px( own[ 1 ] )} px; one shared layer: L ${px( shared[ 0 ] )}, R ` +
+			`${px( shared[ 1 ] )}; texture matrix before the fix: L ${px( beforeFix[ 0 ] )}, R ${px( beforeFix[ 1 ] )}; expected L ` +
+				`(${own[ 0 ].expected.x.toFixed( 2 )}, ${own[ 0 ].expected.y.toFixed( 2 )}), R (${own[ 1 ].expected.x.toFixed( 2 )}, ` +
+					`${own[ 1 ].expected.y.toFixed( 2 )})` );
 		for ( const [ i, eye ] of [ 'left eye', 'right eye' ].entries() ) {
 
 			expect( own[ i ].dx, `${eye}: column` ).toBeLessThan( 1.5 );
@@ -121,7 +125,8 @@ test( 'WebGPU StereoReflector under multiview: one pass for both eyes, each eye\
 
 			await page.evaluate( ( p ) => window.__mvTest.build( p ), placement );
 			const { reflectionDraws } = await frames( page, 2 );
-			expect( { ...( await info( page ) ), reflectionDraws }, placement ).toEqual( { passes: 0, views: 0, skipped: 2, multiview: false, reflectionDraws: 0 } );
+			expect( { ...( await info( page ) ), reflectionDraws }, placement )
+				.toEqual( { passes: 0, views: 0, skipped: 2, multiview: false, reflectionDraws: 0 } );
 
 		}
 
@@ -162,7 +167,8 @@ test( 'WebGPU StereoReflector under multiview: one pass for both eyes, each eye\
 		const own = await offline();
 		await page.evaluate( () => window.__mvTest.shareLeftLayer( true ) );
 		const shared = await offline();
-		note( `no session: miss column/row L ${px( own.out[ 0 ] )} px, R ${px( own.out[ 1 ] )} px; one shared layer: R ${px( shared.out[ 1 ] )}` );
+		note( `no session: miss column/row L ${px( own.out[ 0 ] )} px, R ${px( own.out[ 1 ] )} px; ` +
+			`one shared layer: R ${px( shared.out[ 1 ] )}` );
 		expect( own.passes, 'one multiview pass' ).toEqual( { passes: 1, views: 2, skipped: 0, multiview: true } );
 		for ( const eye of own.out ) {
 
@@ -180,7 +186,8 @@ test( 'WebGPU StereoReflector under multiview: one pass for both eyes, each eye\
 	// three's renders (the reflection passes included) raise no WebGL error. Between frames the
 	// layers polyfill clears a framebuffer with no attachments (GL_INVALID_FRAMEBUFFER_OPERATION,
 	// logged by Chromium as a warning): counted apart, not three's.
-	note( `WebGL errors between frames (the layers polyfill's, not three's): ${( await page.evaluate( () => window.__mvTest.outsideErrors() ) ).length}` );
+	note( 'WebGL errors between frames (the layers polyfill\'s, not three\'s): ' +
+		`${( await page.evaluate( () => window.__mvTest.outsideErrors() ) ).length}` );
 	expect( await page.evaluate( () => window.__mvTest.errors() ), 'WebGL errors in three\'s renders' ).toEqual( [] );
 	expect( problems.errors ).toEqual( [] );
 

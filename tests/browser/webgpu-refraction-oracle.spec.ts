@@ -14,7 +14,8 @@ test( 'refraction and distance roughness on WebGPURenderer: node materials again
 	const problems = await watchPage( page );
 	await page.goto( '/tests/browser/pages/webgpu-refraction-oracle.html' );
 	await page.waitForFunction( () => document.title === 'ready' );
-	const run = ( v: RefractionVariant ) => page.evaluate( ( variant ) => window.runNodeRefractionOracle( variant ), v ) as Promise<RefractionResult>;
+	const run = ( v: RefractionVariant ) => page.evaluate( ( variant ) => window.runNodeRefractionOracle( variant ),
+		v ) as Promise<RefractionResult>;
 	const percent = ( r: RefractionResult ) => `${( r.fraction * 100 ).toFixed( 1 )}% of ${r.considered}`;
 
 	// Water, one interface: every node material; three's own refraction of the cubemap is the negative control.
@@ -53,14 +54,18 @@ test( 'refraction and distance roughness on WebGPURenderer: node materials again
 	const dispersed = { ior: 1.5, dispersion: 24 };
 	const undispersed = { ior: 1.5 };
 	const wider = { ior: 1.5, dispersion: 36 };
-	const water = ( refraction: RefractionVariant[ 'refraction' ], rival: RefractionVariant[ 'rival' ] ) => run( { scene: 'water', material: 'basic', refraction, truth: dispersed, rival } );
+	const water = ( refraction: RefractionVariant[ 'refraction' ],
+		rival: RefractionVariant[ 'rival' ] ) => run( { scene: 'water', material: 'basic', refraction, truth: dispersed, rival } );
 	const right = await water( dispersed, undispersed );
 	const none = await water( undispersed, undispersed );
 	const rightAgainstWider = await water( dispersed, wider );
 	const tooWide = await water( wider, wider );
 	const zero = await run( { scene: 'water', material: 'basic', refraction: { ior: 1.5, dispersion: 0 }, truth: undispersed } );
-	const share = ( r: RefractionResult ) => `${( 100 * r.discriminatingMatched / Math.max( r.discriminating, 1 ) ).toFixed( 1 )}% of ${r.discriminating}`;
-	console.log( `dispersion 24: ${percent( right )} overall; where no spread predicts otherwise: dispersion 24 ${share( right )}, dispersion 0 ${share( none )}; where spread 36 predicts otherwise: dispersion 24 ${share( rightAgainstWider )}, dispersion 36 ${share( tooWide )}; dispersion 0 against one ior ${percent( zero )}` );
+	const share = ( r: RefractionResult ) => `${( 100 * r.discriminatingMatched / Math.max( r.discriminating, 1 ) ).toFixed( 1 )}% of ` +
+		`${r.discriminating}`;
+	console.log( `dispersion 24: ${percent( right )} overall; where no spread predicts otherwise: dispersion 24 ${share( right )}, ` +
+		`dispersion 0 ${share( none )}; where spread 36 predicts otherwise: dispersion 24 ${share( rightAgainstWider )}, dispersion 36 ` +
+			`${share( tooWide )}; dispersion 0 against one ior ${percent( zero )}` );
 	expect.soft( right.fraction, 'dispersion 24' ).toBeGreaterThanOrEqual( 0.98 );
 	for ( const r of [ right, rightAgainstWider ] ) {
 
@@ -75,7 +80,9 @@ test( 'refraction and distance roughness on WebGPURenderer: node materials again
 
 	// Fresnel: the combined render is the Schlick mix of the reflection-only and refraction-only ones.
 	const f = await page.evaluate( () => window.runNodeFresnelOracle() ) as FresnelResult;
-	console.log( `Fresnel: max error ${f.normalError.toFixed( 2 )}/255 at normal incidence (${f.normalPixels} px), ${f.grazingError.toFixed( 2 )}/255 grazing (${f.grazingPixels} px); constant mix ${f.constantNormalError.toFixed( 2 )} and ${f.constantGrazingError.toFixed( 2 )}` );
+	console.log( `Fresnel: max error ${f.normalError.toFixed( 2 )}/255 at normal incidence (${f.normalPixels} px), ` +
+		`${f.grazingError.toFixed( 2 )}/255 grazing (${f.grazingPixels} px); constant mix ${f.constantNormalError.toFixed( 2 )} and ` +
+			`${f.constantGrazingError.toFixed( 2 )}` );
 	expect.soft( f.normalPixels ).toBeGreaterThan( 200 );
 	expect.soft( f.grazingPixels ).toBeGreaterThan( 200 );
 	expect.soft( f.normalError, 'Fresnel at normal incidence' ).toBeLessThanOrEqual( 2 );
@@ -83,7 +90,8 @@ test( 'refraction and distance roughness on WebGPURenderer: node materials again
 	expect.soft( f.constantGrazingError, 'a constant mix (negative control)' ).toBeGreaterThan( 10 );
 
 	// Distance roughness: sharp at the contact, the plain roughness far away, 0 = the plain roughness bit for bit.
-	const rough = ( v: NodeDistanceRoughnessVariant ) => page.evaluate( ( variant ) => window.runNodeDistanceRoughness( variant ), v ) as Promise<DistanceRoughnessResult>;
+	const rough = ( v: NodeDistanceRoughnessVariant ) => page.evaluate( ( variant ) => window.runNodeDistanceRoughness( variant ),
+		v ) as Promise<DistanceRoughnessResult>;
 	const mirror = await rough( { roughness: 0, distanceRoughness: 0, label: 'mirror' } );
 	const plainRough = await rough( { roughness: 0.2, distanceRoughness: 0, label: 'rough' } );
 	const graded = await rough( { roughness: 0.2, distanceRoughness: 1, label: 'graded' } );
@@ -91,7 +99,9 @@ test( 'refraction and distance roughness on WebGPURenderer: node materials again
 	const d = ( r: DistanceRoughnessResult ) => `near ${r.nearContrast.toFixed( 2 )}, far ${r.farContrast.toFixed( 2 )}`;
 	const gradedVsRough = await page.evaluate( () => window.diffNodeRenders( 'graded', 'rough' ) );
 	const roughVsLegacy = await page.evaluate( () => window.diffNodeRenders( 'rough', 'legacy' ) );
-	console.log( `distance roughness, neighbour contrast (near ${graded.nearPixels} px, far ${graded.farPixels} px): mirror ${d( mirror )}; roughness 0.2 ${d( plainRough )}; with distanceRoughness 1 ${d( graded )}; pixels differing 1 vs 0: ${gradedVsRough.all} (far band ${gradedVsRough.far}), 0 vs the lookup without it: ${roughVsLegacy.all}` );
+	console.log( `distance roughness, neighbour contrast (near ${graded.nearPixels} px, far ${graded.farPixels} px): mirror ` +
+		`${d( mirror )}; roughness 0.2 ${d( plainRough )}; with distanceRoughness 1 ${d( graded )}; pixels differing 1 vs 0: ` +
+			`${gradedVsRough.all} (far band ${gradedVsRough.far}), 0 vs the lookup without it: ${roughVsLegacy.all}` );
 	expect.soft( graded.nearPixels ).toBeGreaterThan( 500 );
 	expect.soft( graded.farPixels ).toBeGreaterThan( 500 );
 	expect.soft( plainRough.nearContrast, 'the band tells sharp from rough (negative control)' ).toBeLessThan( 0.7 * mirror.nearContrast );

@@ -12,10 +12,12 @@ test( 'soft shadows on WebGPURenderer: a node material\'s floor against the anal
 	const problems = await watchPage( page );
 	await page.goto( '/tests/browser/pages/webgpu-shadow-oracle.html' );
 	await page.waitForFunction( () => document.title === 'ready' );
-	const result = await page.evaluate( ( [ a, b, s ] ) => window.runNodeShadowOracle( [ a, b ], s ), [ ORACLE_LIGHT, ORACLE_MOVED_LIGHT, ORACLE_SOFTNESS ] as [ Vec3, Vec3, number ] );
+	const result = await page.evaluate( ( [ a, b, s ] ) => window.runNodeShadowOracle( [ a, b ], s ),
+		[ ORACLE_LIGHT, ORACLE_MOVED_LIGHT, ORACLE_SOFTNESS ] as [ Vec3, Vec3, number ] );
 
 	// The coverage capture: alpha 0 through the window (over an opaque background), 1 on a wall.
-	console.log( `WebGPU coverage at C: towards the window ${result.coverageProbe.window.toFixed( 3 )}, towards a wall ${result.coverageProbe.wall.toFixed( 3 )}` );
+	console.log( `WebGPU coverage at C: towards the window ${result.coverageProbe.window.toFixed( 3 )}, towards a wall ` +
+		`${result.coverageProbe.wall.toFixed( 3 )}` );
 	expect( result.coverageProbe.window ).toBeLessThan( 0.01 );
 	expect( result.coverageProbe.wall ).toBeGreaterThan( 0.99 );
 
@@ -25,7 +27,8 @@ test( 'soft shadows on WebGPURenderer: a node material\'s floor against the anal
 	console.log( `WebGPU shadow oracle, standard floor: corrected ${( 100 * standard.agreement ).toFixed( 2 )}%` );
 	expect( standard.agreement ).toBeGreaterThanOrEqual( 0.97 );
 	// Only the named lights (shadows.spec.ts's thresholds): a light behind the solid wall.
-	console.log( `WebGPU light behind the solid wall: mean visibility ${result.otherWhenUnnamed.toFixed( 4 )} unnamed, ${result.otherWhenNamed.toFixed( 4 )} named` );
+	console.log( `WebGPU light behind the solid wall: mean visibility ${result.otherWhenUnnamed.toFixed( 4 )} unnamed, ` +
+		`${result.otherWhenNamed.toFixed( 4 )} named` );
 	expect( result.otherWhenUnnamed ).toBeGreaterThan( 0.99 );
 	expect( result.otherWhenNamed, 'control: the same light named is blocked by the wall' ).toBeLessThan( 0.02 );
 	expect( problems.errors ).toEqual( [] );

@@ -12,7 +12,8 @@ test( 'webgpu quick start: the mirror ball reflects the walls the probe baked (b
 	const warnings = watchLibraryWarnings( page );
 	const problems = await watchPage( page );
 	await page.goto( '/tests/browser/pages/snippet.html?name=webgpu-quick-start' );
-	await page.waitForFunction( () => window.__snippet && ( window.__snippet.frames >= 3 || window.__snippet.error !== null ), null, { timeout: 90_000 } );
+	await page.waitForFunction( () => window.__snippet && ( window.__snippet.frames >= 3 || window.__snippet.error !== null ), null,
+		{ timeout: 90_000 } );
 	const colourAt = ( point: Vec3 ) => page.evaluate( ( p ) => window.__snippet!.colourAt( p ), point );
 	const front: Vec3 = [ 0, 1.4, 0.8 ];
 	const left: Vec3 = [ - 0.8 * Math.sin( Math.PI / 3 ), 1.4, 0.8 * Math.cos( Math.PI / 3 ) ];

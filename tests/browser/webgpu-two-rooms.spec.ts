@@ -22,7 +22,8 @@ test( 'webgpu groups: two-room oracle (group; other room\'s probe fails), blend 
 		const grouped = await run( { room, binding: 'group' } );
 		const other = await run( { room, binding: 'other' } );
 		const pct = ( r: TwoRoomResult ) => `${( r.fraction * 100 ).toFixed( 2 )}%`;
-		console.log( `room ${room}: group ${pct( grouped )} of ${grouped.considered} (${grouped.throughDoor} through the doorway left out), other room's probe ${pct( other )}` );
+		console.log( `room ${room}: group ${pct( grouped )} of ${grouped.considered} (${grouped.throughDoor} through the doorway left out), ` +
+			`other room's probe ${pct( other )}` );
 		expect.soft( grouped.considered, `room ${room}` ).toBeGreaterThan( 3000 );
 		expect.soft( grouped.fraction, `room ${room}: group` ).toBeGreaterThanOrEqual( 0.99 );
 		// Negative control: the other room's probe alone fails the same oracle.
@@ -33,7 +34,9 @@ test( 'webgpu groups: two-room oracle (group; other room\'s probe fails), blend 
 	for ( const kind of [ 'basic', 'standard' ] as const ) {
 
 		const r = await page.evaluate( ( k ) => window.runNodeBlendZone( k ), kind ) as NodeBlendZoneResult;
-		console.log( `blend zone ${kind}: ${r.considered} px, ${r.mixed} mixing both; max error ${r.maxError.toFixed( 2 )}/255; probes differ by up to ${r.probeContrast}; reversed order within 2/255 at ${( r.reversedWithin * 100 ).toFixed( 1 )}%; group of one vs its probe ${r.groupOfOne}/255` );
+		console.log( `blend zone ${kind}: ${r.considered} px, ${r.mixed} mixing both; max error ${r.maxError.toFixed( 2 )}/255; probes differ ` +
+			`by up to ${r.probeContrast}; reversed order within 2/255 at ${( r.reversedWithin * 100 ).toFixed( 1 )}%; group of one vs its probe ` +
+				`${r.groupOfOne}/255` );
 		expect.soft( r.considered, kind ).toBeGreaterThan( 2000 );
 		expect.soft( r.mixed, kind ).toBeGreaterThan( 0.8 * r.considered );
 		expect.soft( r.probeContrast, kind ).toBeGreaterThan( 100 );
@@ -45,7 +48,8 @@ test( 'webgpu groups: two-room oracle (group; other room\'s probe fails), blend 
 	}
 
 	const u = await page.evaluate( () => window.runNodeGroupUniforms() ) as NodeGroupUniformsResult;
-	console.log( `group uniforms: builds ${u.buildsBefore} → ${u.buildsAfter}, programs ${u.programsBefore} → ${u.programsAfter}; image change by the add ${u.addChange.toFixed( 2 )}, by the move ${u.moveChange.toFixed( 2 )}` );
+	console.log( `group uniforms: builds ${u.buildsBefore} → ${u.buildsAfter}, programs ${u.programsBefore} → ${u.programsAfter}; image ` +
+		`change by the add ${u.addChange.toFixed( 2 )}, by the move ${u.moveChange.toFixed( 2 )}` );
 	expect.soft( u.buildsBefore ).toBeGreaterThanOrEqual( 1 );
 	expect.soft( u.buildsAfter, 'no node build when a probe joins and moves' ).toBe( u.buildsBefore );
 	expect.soft( u.programsAfter, 'no program either' ).toBe( u.programsBefore );

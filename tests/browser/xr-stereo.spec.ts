@@ -58,7 +58,10 @@ test.describe( 'StereoReflector in WebXR', () => {
 		const shared = await measure();
 		const sharedErrors = shared.map( ( blob, i ) => Math.abs( blob.x - expected[ i ].x ) );
 
-		test.info().annotations.push( { type: 'measured', description: `per-eye column error L ${ownErrors[ 0 ].toFixed( 2 )} px, R ${ownErrors[ 1 ].toFixed( 2 )} px; shared left texture: L ${sharedErrors[ 0 ].toFixed( 2 )} px, R ${sharedErrors[ 1 ].toFixed( 2 )} px; expected columns L ${columns[ 0 ].toFixed( 2 )}, R ${columns[ 1 ].toFixed( 2 )}` } );
+		test.info().annotations.push( { type: 'measured',
+			description: `per-eye column error L ${ownErrors[ 0 ].toFixed( 2 )} px, R ${ownErrors[ 1 ].toFixed( 2 )} px; shared left texture: L ` +
+				`${sharedErrors[ 0 ].toFixed( 2 )} px, R ${sharedErrors[ 1 ].toFixed( 2 )} px; expected columns L ${columns[ 0 ].toFixed( 2 )}, R ` +
+					`${columns[ 1 ].toFixed( 2 )}` } );
 		console.log( test.info().annotations.at( - 1 )?.description );
 
 		expect( ownErrors[ 0 ], 'left eye' ).toBeLessThan( 1.5 );
@@ -198,7 +201,9 @@ test.describe( 'StereoReflector in WebXR', () => {
 		const probeOnly = find( await canvas( page ), DYNAMIC_MARKER, isRed );
 
 		const fmt = ( r: Array<{ error: number }> ) => r.map( ( e ) => e.error.toFixed( 2 ) ).join( ' / ' );
-		test.info().annotations.push( { type: 'measured', description: `combined, error L / R in px: dynamic (planar) ${fmt( dynamic )}, static (local cubemap) ${fmt( staticRoom )}; controls: static uncorrected ${fmt( uncorrected )}, dynamic from the probe alone ${fmt( probeOnly )}` } );
+		test.info().annotations.push( { type: 'measured',
+			description: `combined, error L / R in px: dynamic (planar) ${fmt( dynamic )}, static (local cubemap) ${fmt( staticRoom )}; ` +
+				`controls: static uncorrected ${fmt( uncorrected )}, dynamic from the probe alone ${fmt( probeOnly )}` } );
 		console.log( test.info().annotations.at( - 1 )?.description );
 
 		for ( const r of [ ...dynamic, ...staticRoom ] ) {
@@ -238,7 +243,9 @@ test.describe( 'StereoReflector in WebXR', () => {
 			}
 
 		} );
-		console.log( `combined with a group: group of one differs from its probe in ${oneDiffers} values; two probes: ${mirrorPixels} mirror px, ${mixed} mixing both, max error ${maxError.toFixed( 2 )}/255 from the mix; ${maxFromWest}/255 from the front probe alone, ${maxFromEast}/255 from the other alone (they differ by up to ${contrast})` );
+		console.log( `combined with a group: group of one differs from its probe in ${oneDiffers} values; two probes: ${mirrorPixels} mirror ` +
+			`px, ${mixed} mixing both, max error ${maxError.toFixed( 2 )}/255 from the mix; ${maxFromWest}/255 from the front probe alone, ` +
+				`${maxFromEast}/255 from the other alone (they differ by up to ${contrast})` );
 		expect( oneDiffers ).toBe( 0 );
 		expect( mirrorPixels ).toBeGreaterThan( 5000 );
 		expect( mixed ).toBeGreaterThan( 2000 );

@@ -45,7 +45,8 @@ export const SOFTNESS_ROOM: ShadowRoom = {
 export const GROUP_SHADOW_ROOMS: { rooms: [ ShadowRoom, ShadowRoom ]; light: Vec3 } = {
 	rooms: [
 		{ ...ORACLE_ROOM, window: { wallX: 2, y: [ 1.2, 2.4 ], z: [ 1.0, 1.9 ] }, probe: [ 0.3, 1.1, - 0.6 ] },
-		{ ...ORACLE_ROOM, min: [ - 2, 0, 2 ], max: [ 2, 3, 6 ], window: { wallX: 2, y: [ 1.2, 2.4 ], z: [ 3.0, 4.2 ] }, probe: [ 0.2, 1.2, 4.4 ] },
+		{ ...ORACLE_ROOM, min: [ - 2, 0, 2 ], max: [ 2, 3, 6 ], window: { wallX: 2, y: [ 1.2, 2.4 ], z: [ 3.0, 4.2 ] },
+			probe: [ 0.2, 1.2, 4.4 ] },
 	],
 	light: [ 4.5, 4.2, 3.0 ],
 };
@@ -112,7 +113,8 @@ export function windowCrossing( room: ShadowRoom, from: Vec3, light: Vec3, direc
  * comparison: two texels of the mip level the shader picks (level = softness · distance) seen
  * from the probe, plus a floor pixel mapped onto the wall and a centimetre.
  */
-export function penumbraBand( room: ShadowRoom, crossing: WindowCrossing, softness: number, light: Vec3, from: Vec3, directional = false ): number {
+export function penumbraBand( room: ShadowRoom, crossing: WindowCrossing, softness: number, light: Vec3, from: Vec3,
+	directional = false ): number {
 
 	const maxLevel = Math.log2( room.resolution );
 	const level = Math.min( Math.max( softness * crossing.distance, 0 ), maxLevel );
@@ -156,7 +158,8 @@ export interface Agreement {
  * Lit/dark of a rendered visibility image (row-major, top row first) against the segment test,
  * leaving out the penumbra band (scaled by bandScale). Lit in the render: visibility > 0.5.
  */
-export function compareLitDark( room: ShadowRoom, visibility: ArrayLike<number>, light: Vec3, softness: number, bandScale = 1, include: ( from: Vec3 ) => boolean = () => true ): Agreement {
+export function compareLitDark( room: ShadowRoom, visibility: ArrayLike<number>, light: Vec3, softness: number, bandScale = 1,
+	include: ( from: Vec3 ) => boolean = () => true ): Agreement {
 
 	let agree = 0, compared = 0, excluded = 0, lit = 0;
 	for ( let j = 0; j < room.size; j ++ ) for ( let i = 0; i < room.size; i ++ ) {

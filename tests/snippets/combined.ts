@@ -14,7 +14,8 @@ camera.lookAt( 0, 0.3, 0 );
 
 // The static room (layer 0, what the probe bakes): coloured walls around a frozen lake.
 const roomBox = new Box3( new Vector3( - 4, 0, - 4 ), new Vector3( 4, 4, 6 ) );
-const room = new Mesh( new BoxGeometry( 8, 4, 10 ), [ 0xcc4444, 0x44aa44, 0xdddddd, 0x555566, 0x4466cc, 0xccaa44 ].map( ( color ) => new MeshLambertMaterial( { color, side: BackSide } ) ) );
+const room = new Mesh( new BoxGeometry( 8, 4, 10 ),
+	[ 0xcc4444, 0x44aa44, 0xdddddd, 0x555566, 0x4466cc, 0xccaa44 ].map( ( color ) => new MeshLambertMaterial( { color, side: BackSide } ) ) );
 room.position.set( 0, 2, 1 );
 const ambient = new AmbientLight( 0xffffff, 0.5 );
 const light = new DirectionalLight( 0xffffff, 2 );

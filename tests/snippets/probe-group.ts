@@ -45,8 +45,10 @@ scene.add( lamp );
 // the room grown by the blend distance, so the probes fade into each other through the doorway.
 const warmBox = new Box3( new Vector3( - 6, 0, - 3 ), new Vector3( 0, 3, 3 ) );
 const coolBox = new Box3( new Vector3( 0, 0, - 3 ), new Vector3( 6, 3, 3 ) );
-const warm = new LocalCubemap( { position: new Vector3( - 3, 1.2, 0 ), box: warmBox, influence: warmBox.clone().expandByScalar( 0.6 ), blendDistance: 0.6 } );
-const cool = new LocalCubemap( { position: new Vector3( 3, 1.2, 0 ), box: coolBox, influence: coolBox.clone().expandByScalar( 0.6 ), blendDistance: 0.6 } );
+const warm = new LocalCubemap( { position: new Vector3( - 3, 1.2, 0 ), box: warmBox, influence: warmBox.clone().expandByScalar( 0.6 ),
+	blendDistance: 0.6 } );
+const cool = new LocalCubemap( { position: new Vector3( 3, 1.2, 0 ), box: coolBox, influence: coolBox.clone().expandByScalar( 0.6 ),
+	blendDistance: 0.6 } );
 const house = new LocalCubemapGroup( [ warm, cool ], { fallback: null } ); // null: what no probe covers stays black
 house.capture( renderer, scene );
 

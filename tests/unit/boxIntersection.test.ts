@@ -29,7 +29,8 @@ describe( 'box exit distance (the TypeScript twin of the GLSL)', () => {
 			const origin = new Vector3( - 1 + 5 * random(), - 2 + 7 * random(), - 3 + 9 * random() );
 			const dir = new Vector3( random() - 0.5, random() - 0.5, random() - 0.5 ).normalize();
 			const t = boxExitDistance( box, origin, dir );
-			const inside = ( s: number ) => boxContains( { ...box, insideMin: box.boxMin, insideMax: box.boxMax }, origin.clone().addScaledVector( dir, s ) );
+			const inside = ( s: number ) => boxContains( { ...box, insideMin: box.boxMin, insideMax: box.boxMax },
+				origin.clone().addScaledVector( dir, s ) );
 			expect( inside( t - 1e-4 ) ).toBe( true );
 			expect( inside( t + 1e-4 ) ).toBe( false );
 
@@ -134,7 +135,10 @@ describe( 'corrected direction', () => {
 	it( 'names the same functions and slab step as the GLSL chunk it mirrors (the oracle tests check the GLSL itself)', async () => {
 
 		const { localcubemap_pars_fragment: glsl } = await import( 'three-local-cubemap/shaders' );
-		for ( const name of [ 'localCubemapContains', 'localCubemapExitDistance', 'localCubemapExitPoint', 'localCubemapCorrectDirection', 'localCubemapSafeDirection' ] ) {
+		const names = [
+			'localCubemapContains', 'localCubemapExitDistance', 'localCubemapExitPoint', 'localCubemapCorrectDirection', 'localCubemapSafeDirection',
+		];
+		for ( const name of names ) {
 
 			expect( glsl ).toContain( name );
 

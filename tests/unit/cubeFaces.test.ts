@@ -22,7 +22,8 @@ describe( 'cube faces: render target → images', () => {
 		const faces = Array.from( { length: 6 }, ( _, face ) => {
 
 			const data = new Array<number>( size * size * 3 );
-			for ( let row = 0; row < size; row ++ ) for ( let column = 0; column < size; column ++ ) data.splice( ( row * size + column ) * 3, 3, face, column, row );
+			for ( let row = 0; row < size; row ++ ) for ( let column = 0; column < size; column ++ ) data.splice( ( row * size + column ) * 3, 3,
+				face, column, row );
 			return data;
 
 		} );

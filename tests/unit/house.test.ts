@@ -11,7 +11,8 @@ function triangles( geometry: BufferGeometry ): Array<[ Vector3, Vector3, Vector
 	const out: Array<[ Vector3, Vector3, Vector3, Vector3 ]> = [];
 	for ( let i = 0; i < p.count; i += 3 ) {
 
-		out.push( [ new Vector3().fromBufferAttribute( p, i ), new Vector3().fromBufferAttribute( p, i + 1 ), new Vector3().fromBufferAttribute( p, i + 2 ), new Vector3().fromBufferAttribute( n, i ) ] );
+		out.push( [ new Vector3().fromBufferAttribute( p, i ), new Vector3().fromBufferAttribute( p, i + 1 ),
+			new Vector3().fromBufferAttribute( p, i + 2 ), new Vector3().fromBufferAttribute( n, i ) ] );
 
 	}
 
@@ -76,7 +77,10 @@ describe( 'the house', () => {
 			for ( const room of rooms ) {
 
 				const walls = house.group.getObjectByName( `${room.spec.name} walls` ) as Mesh;
-				const covered = triangles( walls.geometry ).some( ( [ a, b, c ] ) => new Box3().setFromPoints( [ a, b, c ] ).expandByScalar( 1e-5 ).containsPoint( centre ) && Math.abs( b.clone().sub( a ).cross( c.clone().sub( a ) ).normalize().dot( centre.clone().sub( a ) ) ) < 1e-5 && insideTriangle( centre, a, b, c ) );
+				const covered = triangles( walls.geometry )
+					.some( ( [ a, b, c ] ) => new Box3().setFromPoints( [ a, b, c ] ).expandByScalar( 1e-5 ).containsPoint( centre )
+						&& Math.abs( b.clone().sub( a ).cross( c.clone().sub( a ) ).normalize().dot( centre.clone().sub( a ) ) ) < 1e-5
+							&& insideTriangle( centre, a, b, c ) );
 				expect( covered, `${opening.kind} at ${centre.toArray()} in the ${room.spec.name}` ).toBe( false );
 
 			}

@@ -9,7 +9,8 @@ import { TOUR_SECONDS, VIEWS, tourPose } from '../../examples/ice-cave/tour.js';
 /** Where the eye may be: inside the chamber's ellipsoid shrunk by a margin, above the floor. */
 function insideCave( p: Vector3, margin = 0.8 ): boolean {
 
-	const q = new Vector3( p.x / ( CAVE.radii.x - margin ), ( p.y - CAVE.centerHeight ) / ( CAVE.radii.y - margin ), p.z / ( CAVE.radii.z - margin ) );
+	const q = new Vector3( p.x / ( CAVE.radii.x - margin ), ( p.y - CAVE.centerHeight ) / ( CAVE.radii.y - margin ),
+		p.z / ( CAVE.radii.z - margin ) );
 	return q.lengthSq() < 1 && p.y > 0.7;
 
 }

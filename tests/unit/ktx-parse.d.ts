@@ -3,7 +3,9 @@
 declare module 'three/examples/jsm/libs/ktx-parse.module.js' {
 
 	export interface KTX2Level { levelData: Uint8Array; uncompressedByteLength: number }
-	export interface KTX2Sample { bitOffset: number; bitLength: number; channelType: number; samplePosition: number[]; sampleLower: number; sampleUpper: number }
+	export interface KTX2Sample {
+		bitOffset: number; bitLength: number; channelType: number; samplePosition: number[]; sampleLower: number; sampleUpper: number;
+	}
 	export interface KTX2DataFormatDescriptor {
 		vendorId: number; descriptorType: number; versionNumber: number; colorModel: number; colorPrimaries: number;
 		transferFunction: number; flags: number; texelBlockDimension: number[]; bytesPlane: number[]; samples: KTX2Sample[];

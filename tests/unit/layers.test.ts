@@ -58,7 +58,8 @@ export function placeOf( file: string ): Place {
 /** Every `import … from './x'` / `export … from './x'` / `import './x'` with a relative path. */
 function relativeImports( text: string ): string[] {
 
-	return [ ...text.matchAll( /(?:import|export)\s[^;]*?from\s+['"](\.[^'"]+)['"]|import\s+['"](\.[^'"]+)['"]/g ) ].map( ( m ) => m[ 1 ] ?? m[ 2 ] );
+	return [ ...text.matchAll( /(?:import|export)\s[^;]*?from\s+['"](\.[^'"]+)['"]|import\s+['"](\.[^'"]+)['"]/g ) ].map( ( m ) => m[ 1 ]
+		?? m[ 2 ] );
 
 }
 
@@ -95,8 +96,10 @@ export function problems( file: string, text: string ): string[] {
 
 	const fromThree = [ ...text.matchAll( /import\s+(?:type\s+)?\{([^}]*)\}\s*from\s*['"]three['"]/g ) ].map( ( m ) => m[ 1 ] ).join( ',' );
 	const webglClass = WEBGL_ONLY.exec( fromThree )?.[ 0 ];
-	if ( ( from.part === 'core' || from.part.startsWith( 'webgpu' ) ) && webglClass ) found.push( `${relative( SRC, file )} imports a WebGL-only class (${webglClass})` );
-	if ( ( from.part === 'core' || from.part === 'webgl' || from.part === 'entry' ) && WEBGPU_ONLY.test( text ) ) found.push( `${relative( SRC, file )} imports three/webgpu or three/tsl` );
+	if ( ( from.part === 'core' || from.part.startsWith( 'webgpu' ) )
+		&& webglClass ) found.push( `${relative( SRC, file )} imports a WebGL-only class (${webglClass})` );
+	if ( ( from.part === 'core' || from.part === 'webgl' || from.part === 'entry' )
+		&& WEBGPU_ONLY.test( text ) ) found.push( `${relative( SRC, file )} imports three/webgpu or three/tsl` );
 	return found;
 
 }

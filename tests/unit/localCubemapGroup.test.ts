@@ -7,7 +7,8 @@ function room( x0: number, x1: number, options: { priority?: number; blendDistan
 	const box = new Box3( new Vector3( x0, 0, - 2 ), new Vector3( x1, 3, 2 ) );
 	return new LocalCubemap( {
 		position: box.getCenter( new Vector3() ), box, resolution: 8,
-		influence: box.clone().expandByScalar( options.grow ?? 0.5 ), blendDistance: options.blendDistance ?? 0.5, priority: options.priority ?? 0,
+		influence: box.clone().expandByScalar( options.grow ?? 0.5 ), blendDistance: options.blendDistance ?? 0.5,
+		priority: options.priority ?? 0,
 	} );
 
 }
@@ -78,22 +79,29 @@ describe( 'LocalCubemapGroup', () => {
 		const a = room( 0, 4 );
 		expect( () => new LocalCubemapGroup( a as never ) ).toThrow( /LocalCubemapGroup: probes must be an array of LocalCubemap/ );
 		expect( () => new LocalCubemapGroup( [ a, a ] ) ).toThrow( /already in the group/ );
-		expect( () => new LocalCubemapGroup( [ a ], { maxProbesPerMaterial: 9 } ) ).toThrow( /maxProbesPerMaterial must be an integer from 1 to 8/ );
-		expect( () => new LocalCubemapGroup( [ a ], { fallback: {} as never } ) ).toThrow( /option fallback must be an environment texture .* got Object/ );
+		expect( () => new LocalCubemapGroup( [ a ], { maxProbesPerMaterial: 9 } ) )
+			.toThrow( /maxProbesPerMaterial must be an integer from 1 to 8/ );
+		expect( () => new LocalCubemapGroup( [ a ], { fallback: {} as never } ) )
+			.toThrow( /option fallback must be an environment texture .* got Object/ );
 		expect( () => new LocalCubemapGroup( [ a ], { fallback: new Texture() } ) ).toThrow( /option fallback must be an environment texture/ );
 		const equirect = new Texture();
 		equirect.mapping = EquirectangularReflectionMapping;
 		expect( new LocalCubemapGroup( [ a ], { fallback: equirect } ).fallback ).toBe( equirect );
 		expect( () => new LocalCubemapGroup( [ a ], { fallbak: null } as never ) ).toThrow( /unknown key "fallbak"/ );
-		expect( () => new LocalCubemapGroup( [ a, new LocalCubemap( { position: new Vector3( 1, 1, 0 ), box: a.box, resolution: 16 } ) ] ) ).toThrow( /same cubemap size/ );
+		expect( () => new LocalCubemapGroup( [ a, new LocalCubemap( { position: new Vector3( 1, 1, 0 ), box: a.box, resolution: 16 } ) ] ) )
+			.toThrow( /same cubemap size/ );
 		const group = new LocalCubemapGroup( [ a ] );
-		expect( () => applyLocalCubemap( new MeshBasicMaterial(), group, { reflections: false } ) ).toThrow( /reflections: false with no shadows and no refraction binds nothing/ );
+		expect( () => applyLocalCubemap( new MeshBasicMaterial(), group, { reflections: false } ) )
+			.toThrow( /reflections: false with no shadows and no refraction binds nothing/ );
 		const light = new PointLight();
 		const eight = new LocalCubemapGroup( [ room( 0, 4 ) ], { maxProbesPerMaterial: 8 } );
-		expect( () => applyLocalCubemap( new MeshLambertMaterial(), eight, { shadows: [ { light, softness: 0 } ] } ) ).toThrow( /needs 16 texture samplers with these options.*maxProbesPerMaterial <= 6/ );
+		expect( () => applyLocalCubemap( new MeshLambertMaterial(), eight, { shadows: [ { light, softness: 0 } ] } ) )
+			.toThrow( /needs 16 texture samplers with these options.*maxProbesPerMaterial <= 6/ );
 		eight.dispose();
-		expect( () => new LocalCubemap( { position: new Vector3( 1, 1, 0 ), box: a.box, blendDistance: - 1 } ) ).toThrow( /blendDistance must be a finite number >= 0/ );
-		expect( () => new LocalCubemap( { position: new Vector3( 1, 1, 0 ), box: a.box, influence: new Box3() } ) ).toThrow( /LocalCubemap: influence is empty/ );
+		expect( () => new LocalCubemap( { position: new Vector3( 1, 1, 0 ), box: a.box, blendDistance: - 1 } ) )
+			.toThrow( /blendDistance must be a finite number >= 0/ );
+		expect( () => new LocalCubemap( { position: new Vector3( 1, 1, 0 ), box: a.box, influence: new Box3() } ) )
+			.toThrow( /LocalCubemap: influence is empty/ );
 		group.dispose();
 		expect( () => group.capture( {} as never, {} as never ) ).toThrow( /the group was disposed/ );
 

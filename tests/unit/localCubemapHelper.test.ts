@@ -69,7 +69,8 @@ describe( 'LocalCubemapHelper', () => {
 	it( 'follows boxMatrix for the box and the influence, and collapses a blend zone thinner than twice the distance', () => {
 
 		const matrix = new Matrix4().makeRotationY( Math.PI / 2 ).setPosition( 10, 0, 0 );
-		const probe = probeLike( { boxMatrix: matrix, position: new Vector3( 10, 1, 0 ), influence: new Box3( new Vector3( - 2, 0, - 1 ), new Vector3( 2, 3, 1 ) ), blendDistance: 1.2 } );
+		const probe = probeLike( { boxMatrix: matrix, position: new Vector3( 10, 1, 0 ),
+			influence: new Box3( new Vector3( - 2, 0, - 1 ), new Vector3( 2, 3, 1 ) ), blendDistance: 1.2 } );
 		const helper = new LocalCubemapHelper( probe );
 		// Box-space x (-2..2) runs along world -z; box z (-1..1) along world x around 10.
 		expectBox( bounds( part( helper, 0, 0 ) ), [ 9, 0, - 2 ], [ 11, 3, 2 ] );
@@ -90,7 +91,8 @@ describe( 'LocalCubemapHelper', () => {
 
 	it( 'update() follows a moved probe and a group that grows and shrinks', () => {
 
-		const probes = [ probeLike(), probeLike( { position: new Vector3( 5, 1, 0 ), box: new Box3( new Vector3( 3, 0, - 1 ), new Vector3( 7, 3, 1 ) ) } ) ];
+		const probes = [ probeLike(), probeLike( { position: new Vector3( 5, 1, 0 ),
+			box: new Box3( new Vector3( 3, 0, - 1 ), new Vector3( 7, 3, 1 ) ) } ) ];
 		const group = { probes };
 		const helper = new LocalCubemapHelper( group );
 		expect( helper.lines.geometry.getAttribute( 'position' ).count ).toBe( 2 * HELPER_SEGMENTS_PER_PROBE * 2 );
@@ -114,7 +116,8 @@ describe( 'LocalCubemapHelper', () => {
 
 	it( 'shows a mirror ball at each C with the probe\'s cubemap, on request', () => {
 
-		const probe = new LocalCubemap( { position: new Vector3( 0.5, 1, 0 ), box: new Box3( new Vector3( - 2, 0, - 1 ), new Vector3( 2, 3, 1 ) ), resolution: 8 } );
+		const probe = new LocalCubemap( { position: new Vector3( 0.5, 1, 0 ),
+			box: new Box3( new Vector3( - 2, 0, - 1 ), new Vector3( 2, 3, 1 ) ), resolution: 8 } );
 		const group = { probes: [ probe, probeLike( { position: new Vector3( 1, 2, 0 ) } ) ] };
 		const helper = new LocalCubemapHelper( group, { mirrorBall: 0.2 } );
 		expect( helper.balls ).toHaveLength( 2 );
@@ -148,7 +151,8 @@ describe( 'LocalCubemapHelper', () => {
 
 	it( 'rejects what is not a probe or a group, and unknown options, by name', () => {
 
-		expect( () => new LocalCubemapHelper( {} as never ) ).toThrow( /LocalCubemapHelper: source must be a LocalCubemap or a LocalCubemapGroup, got Object/ );
+		expect( () => new LocalCubemapHelper( {} as never ) )
+			.toThrow( /LocalCubemapHelper: source must be a LocalCubemap or a LocalCubemapGroup, got Object/ );
 		expect( () => new LocalCubemapHelper( probeLike(), { mirrorball: 1 } as never ) ).toThrow( /unknown key "mirrorball"/ );
 		expect( () => new LocalCubemapHelper( probeLike(), { mirrorBall: - 1 } ) ).toThrow( /mirrorBall must be a radius >= 0/ );
 		expect( () => new LocalCubemapHelper( { probes: [ {} as never ] } ) ).toThrow( /every probe needs position, box and boxMatrix/ );

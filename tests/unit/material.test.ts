@@ -7,7 +7,8 @@ import { LocalCubemap, LocalCubemapGroup, applyLocalCubemap, getLocalCubemap, re
 import { expand } from './glsl.js';
 import { boundMaterialCount } from '../../src/webgl/material/probeBindings.js';
 
-const probe = () => new LocalCubemap( { position: new Vector3( 0.5, 1, 0.2 ), box: new Box3( new Vector3( - 2, 0, - 2 ), new Vector3( 2, 3, 2 ) ) } );
+const probe = () => new LocalCubemap( { position: new Vector3( 0.5, 1, 0.2 ),
+	box: new Box3( new Vector3( - 2, 0, - 2 ), new Vector3( 2, 3, 2 ) ) } );
 
 const SHADER_OF: Record<string, string> = {
 	MeshBasicMaterial: 'basic', MeshLambertMaterial: 'lambert', MeshPhongMaterial: 'phong',
@@ -18,7 +19,8 @@ const SHADER_OF: Record<string, string> = {
 function shaderFor( material: Material ): WebGLProgramParametersWithUniforms {
 
 	const lib = ShaderLib[ SHADER_OF[ material.type ] as keyof typeof ShaderLib ];
-	return { vertexShader: lib.vertexShader, fragmentShader: lib.fragmentShader, uniforms: {} } as unknown as WebGLProgramParametersWithUniforms;
+	return { vertexShader: lib.vertexShader, fragmentShader: lib.fragmentShader,
+		uniforms: {} } as unknown as WebGLProgramParametersWithUniforms;
 
 }
 
@@ -122,7 +124,8 @@ describe( 'applyLocalCubemap', () => {
 			const material = new Type();
 			const customKey = () => 'own';
 			if ( Type === MeshPhongMaterial ) material.customProgramCacheKey = customKey;
-			const before = { json: JSON.stringify( material.toJSON() ), own: Object.keys( material ).sort(), defines: ( material as MeshBasicMaterial ).defines };
+			const before = { json: JSON.stringify( material.toJSON() ), own: Object.keys( material ).sort(),
+				defines: ( material as MeshBasicMaterial ).defines };
 			const p = probe();
 			applyLocalCubemap( material, p );
 			expect( getLocalCubemap( material ) ).toBe( p );

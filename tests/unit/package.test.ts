@@ -48,10 +48,15 @@ describe( 'the packed package', () => {
 	it( 'packs dist, shaders, the README and the LICENSE, and nothing of the sources or tests', () => {
 
 		npm( [ 'run', 'build' ], ROOT );
-		const report = JSON.parse( npm( [ 'pack', '--json', '--ignore-scripts', '--pack-destination', work ], ROOT ) ) as Array<{ filename: string; files: Array<{ path: string }> }>;
+		const report = JSON.parse( npm( [ 'pack', '--json', '--ignore-scripts', '--pack-destination', work ],
+			ROOT ) ) as Array<{ filename: string; files: Array<{ path: string }> }>;
 		tarball = join( work, report[ 0 ].filename );
 		files = report[ 0 ].files.map( ( f ) => f.path );
-		for ( const expected of [ 'package.json', 'README.md', 'LICENSE', 'dist/three-local-cubemap.js', 'dist/index.d.ts', 'dist/shaders.js', 'dist/webgl/shaders/index.d.ts', 'shaders/localcubemap_pars_fragment.glsl' ] ) {
+		const packed = [
+			'package.json', 'README.md', 'LICENSE', 'dist/three-local-cubemap.js', 'dist/index.d.ts', 'dist/shaders.js',
+			'dist/webgl/shaders/index.d.ts', 'shaders/localcubemap_pars_fragment.glsl',
+		];
+		for ( const expected of packed ) {
 
 			expect( files ).toContain( expected );
 
@@ -86,8 +91,10 @@ describe( 'the packed package', () => {
 		writeFileSync( join( app, 'package.json' ), JSON.stringify( { name: 'consumer', private: true, type: 'module' } ) );
 		// three and its types from this checkout, the release under test (THREE_VERSION): no registry needed.
 		const types = THREE_PACKAGE === 'three' ? '@types/three' : `@types/${THREE_PACKAGE}`;
-		npm( [ 'install', '--offline', '--no-audit', '--no-fund', tarball, join( ROOT, 'node_modules', THREE_PACKAGE ), join( ROOT, 'node_modules', types ) ], app );
-		const installed = ( name: string ) => JSON.parse( readFileSync( join( app, 'node_modules', name, 'package.json' ), 'utf8' ) ) as { version: string };
+		npm( [ 'install', '--offline', '--no-audit', '--no-fund', tarball, join( ROOT, 'node_modules', THREE_PACKAGE ),
+			join( ROOT, 'node_modules', types ) ], app );
+		const installed = ( name: string ) => JSON.parse( readFileSync( join( app, 'node_modules', name, 'package.json' ),
+			'utf8' ) ) as { version: string };
 		expect( installed( 'three' ).version ).toBe( `0.${THREE_REVISION}.0` );
 		expect( installed( '@types/three' ).version.startsWith( `0.${THREE_REVISION}.` ) ).toBe( true );
 		expect( readdirSync( join( app, 'node_modules' ) ) ).toContain( 'three-local-cubemap' );
@@ -96,12 +103,14 @@ describe( 'the packed package', () => {
 			import { Box3, MeshStandardMaterial, ShaderLib, Vector3 } from 'three';
 			import { LocalCubemap, applyLocalCubemap, removeLocalCubemap } from 'three-local-cubemap';
 			import { localcubemap_pars_fragment } from 'three-local-cubemap/shaders';
-			const probe = new LocalCubemap( { position: new Vector3( 0, 1, 0 ), box: new Box3( new Vector3( -2, 0, -2 ), new Vector3( 2, 3, 2 ) ), resolution: 16 } );
+			const probe = new LocalCubemap( { position: new Vector3( 0, 1, 0 ), box: new Box3( new Vector3( -2, 0, -2 ), new Vector3( 2, 3, 2 ) ),
+				resolution: 16 } );
 			const material = applyLocalCubemap( new MeshStandardMaterial(), probe );
 			const shader = { vertexShader: ShaderLib.standard.vertexShader, fragmentShader: ShaderLib.standard.fragmentShader, uniforms: {} };
 			material.onBeforeCompile( shader as never, {} as never );
 			removeLocalCubemap( material );
-			const ok: boolean = shader.fragmentShader.includes( 'localcubemap_pars_fragment' ) && localcubemap_pars_fragment.includes( 'struct LocalCubemap' );
+			const ok: boolean = shader.fragmentShader.includes( 'localcubemap_pars_fragment' )
+				&& localcubemap_pars_fragment.includes( 'struct LocalCubemap' );
 			console.log( JSON.stringify( { ok } ) );
 		`;
 		writeFileSync( join( app, 'consumer.ts' ), consumer );
@@ -125,8 +134,10 @@ describe( 'the packed package', () => {
 			const webgpu = `
 				import { Box3, Vector3 } from 'three';
 				import { MeshStandardNodeMaterial, MeshBasicNodeMaterial } from 'three/webgpu';
-				import { LocalCubemap, applyLocalCubemap, removeLocalCubemap, localCubemapCorrectDirection, WEBGPU_MIN_REVISION } from 'three-local-cubemap/webgpu';
-				const probe = new LocalCubemap( { position: new Vector3( 0, 1, 0 ), box: new Box3( new Vector3( -2, 0, -2 ), new Vector3( 2, 3, 2 ) ), resolution: 16 } );
+				import { LocalCubemap, applyLocalCubemap, removeLocalCubemap, localCubemapCorrectDirection,
+					WEBGPU_MIN_REVISION } from 'three-local-cubemap/webgpu';
+				const probe = new LocalCubemap( { position: new Vector3( 0, 1, 0 ), box: new Box3( new Vector3( -2, 0, -2 ), new Vector3( 2, 3, 2 ) ),
+					resolution: 16 } );
 				const material = applyLocalCubemap( new MeshBasicNodeMaterial(), probe );
 				const bound: boolean = material.envNode !== null;
 				removeLocalCubemap( applyLocalCubemap( new MeshStandardNodeMaterial(), probe ) );
@@ -141,10 +152,12 @@ describe( 'the packed package', () => {
 		}
 
 		writeFileSync( join( app, 'tsconfig.json' ), JSON.stringify( {
-			compilerOptions: { target: 'ES2022', module: 'NodeNext', moduleResolution: 'NodeNext', strict: true, noEmit: true, skipLibCheck: false, types: [] },
+			compilerOptions: { target: 'ES2022', module: 'NodeNext', moduleResolution: 'NodeNext', strict: true, noEmit: true, skipLibCheck: false,
+				types: [] },
 			files: consumerFiles,
 		} ) );
-		const tsc = spawnSync( 'node', [ join( ROOT, 'node_modules/typescript/bin/tsc' ), '-p', 'tsconfig.json' ], { cwd: app, encoding: 'utf8' } );
+		const tsc = spawnSync( 'node', [ join( ROOT, 'node_modules/typescript/bin/tsc' ), '-p', 'tsconfig.json' ],
+			{ cwd: app, encoding: 'utf8' } );
 		expect( `${tsc.stdout}${tsc.stderr}`, 'tsc of the consumer, declarations included' ).toBe( '' );
 		expect( tsc.status ).toBe( 0 );
 

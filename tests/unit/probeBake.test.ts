@@ -28,7 +28,8 @@ describe( 'probe.toJSON() and group.toJSON()', () => {
 		expect( parsed.boxMatrix.equals( probe.boxMatrix ) ).toBe( true );
 		expect( parsed.position.equals( probe.position ) ).toBe( true );
 		expect( parsed.influence!.equals( probe.influence! ) ).toBe( true );
-		expect( [ parsed.blendDistance, parsed.priority, parsed.near, parsed.far, parsed.resolution, parsed.distanceRoughness ] ).toEqual( [ 0.5, 2, 0.1, 40, 32, 0.75 ] );
+		expect( [ parsed.blendDistance, parsed.priority, parsed.near, parsed.far, parsed.resolution, parsed.distanceRoughness ] )
+			.toEqual( [ 0.5, 2, 0.1, 40, 32, 0.75 ] );
 		// A probe whose influence is its box writes null (and reads back as such).
 		expect( new LocalCubemap( { position: new Vector3( 0, 1, 0 ), box, resolution: 8 } ).toJSON().influence ).toBeNull();
 		probe.dispose();
@@ -51,16 +52,19 @@ describe( 'probe.toJSON() and group.toJSON()', () => {
 	it( 'files of another version or encoding are refused by name', () => {
 
 		const json = new LocalCubemap( { position: new Vector3( 0, 1, 0 ), box, resolution: 8 } ).toJSON();
-		expect( () => parseProbeJSON( 'w', { ...json, radiance: { encoding: 'rgbe', max: 4, clipped: 0 } } ) ).toThrow( /radiance.encoding "rgbe" is not supported/ );
+		expect( () => parseProbeJSON( 'w', { ...json, radiance: { encoding: 'rgbe', max: 4, clipped: 0 } } ) )
+			.toThrow( /radiance.encoding "rgbe" is not supported/ );
 		expect( () => parseProbeJSON( 'w', { ...json, distanceRoughness: 2 } ) ).toThrow( /distanceRoughness must be from 0 to 1, got 2/ );
-		expect( () => parseProbeJSON( 'w', { ...json, imageFormat: 'exr' } ) ).toThrow( /imageFormat "exr" is not supported \(this version reads "png".*and "ktx2"/ );
+		expect( () => parseProbeJSON( 'w', { ...json, imageFormat: 'exr' } ) )
+			.toThrow( /imageFormat "exr" is not supported \(this version reads "png".*and "ktx2"/ );
 
 	} );
 
 	it( 'a KTX2 entry names its cube and mip levels; the encoding must match the format', () => {
 
 		const probe = new LocalCubemap( { position: new Vector3( 0, 1, 0 ), box, resolution: 8 } );
-		const json = probeJSON( probe, 64, [ 'cube.ktx2' ], { imageFormat: 'ktx2', levels: 7, radiance: { encoding: 'rgba16f', max: 20, clipped: 0, above: 0.1 } } );
+		const json = probeJSON( probe, 64, [ 'cube.ktx2' ],
+			{ imageFormat: 'ktx2', levels: 7, radiance: { encoding: 'rgba16f', max: 20, clipped: 0, above: 0.1 } } );
 		expect( json ).toMatchObject( { imageFormat: 'ktx2', cube: 'cube.ktx2', levels: 7, resolution: 64 } );
 		expect( json.faces ).toBeUndefined();
 		const parsed = parseProbeJSON( 'w', json );
@@ -68,9 +72,11 @@ describe( 'probe.toJSON() and group.toJSON()', () => {
 		// Files written before the formats (no imageFormat) are PNG.
 		const png = parseProbeJSON( 'w', probe.toJSON() );
 		expect( [ png.imageFormat, png.levels ] ).toEqual( [ 'png', 1 ] );
-		expect( () => parseProbeJSON( 'w', { ...json, levels: 8 } ) ).toThrow( /levels must be an integer from 1 to 7 \(a 64² cube's mip chain\), got 8/ );
+		expect( () => parseProbeJSON( 'w', { ...json, levels: 8 } ) )
+			.toThrow( /levels must be an integer from 1 to 7 \(a 64² cube's mip chain\), got 8/ );
 		expect( () => parseProbeJSON( 'w', { ...json, cube: undefined } ) ).toThrow( /imageFormat "ktx2" needs cube, the KTX2 file's URL/ );
-		expect( () => parseProbeJSON( 'w', { ...json, radiance: { encoding: 'srgb8', max: 1, clipped: 0 } } ) ).toThrow( /radiance.encoding "srgb8" is not supported with imageFormat "ktx2" \(it stores "rgba16f"\)/ );
+		expect( () => parseProbeJSON( 'w', { ...json, radiance: { encoding: 'srgb8', max: 1, clipped: 0 } } ) )
+			.toThrow( /radiance.encoding "srgb8" is not supported with imageFormat "ktx2" \(it stores "rgba16f"\)/ );
 		probe.dispose();
 
 	} );
@@ -110,16 +116,19 @@ describe( 'toFiles() options', () => {
 
 		expect( resolveToFilesOptions( 'W', 'probe0-' ) ).toEqual( { prefix: 'probe0-' } );
 		expect( resolveToFilesOptions( 'W', { format: 'ktx2', zlib: false } ) ).toEqual( { format: 'ktx2', zlib: false } );
-		expect( () => resolveToFilesOptions( 'W', { format: 'exr' as never } ) ).toThrow( /W: toFiles\(\): format must be 'auto', 'png' or 'ktx2', got string exr/ );
+		expect( () => resolveToFilesOptions( 'W', { format: 'exr' as never } ) )
+			.toThrow( /W: toFiles\(\): format must be 'auto', 'png' or 'ktx2', got string exr/ );
 		expect( () => resolveToFilesOptions( 'W', { formats: 'png' } as never ) ).toThrow( /formats/ );
 		expect( () => resolveToFilesOptions( 'W', { zlib: 1 as never } ) ).toThrow( /zlib must be a boolean/ );
-		expect( () => resolveToFilesOptions( 'W', { mantissaBits: 11 } ) ).toThrow( /mantissaBits must be an integer from 1 to 10 \(a half float has 10\), got number 11/ );
+		expect( () => resolveToFilesOptions( 'W', { mantissaBits: 11 } ) )
+			.toThrow( /mantissaBits must be an integer from 1 to 10 \(a half float has 10\), got number 11/ );
 
 	} );
 
 	it( 'mantissaBits rounds the radiance to nearest, within 2^-(bits+1), never to infinity; the coverage stays exact', () => {
 
-		const values = Float32Array.from( { length: 4000 }, ( _, i ) => ( i % 4 === 3 ? ( i % 13 ) / 13 : ( i * 0.731 % 97 ) * ( i % 2 ? 1 : - 0.5 ) ) );
+		const values = Float32Array.from( { length: 4000 },
+			( _, i ) => ( i % 4 === 3 ? ( i % 13 ) / 13 : ( i * 0.731 % 97 ) * ( i % 2 ? 1 : - 0.5 ) ) );
 		values[ 0 ] = 65504;
 		values[ 3 ] = 0.3; // an alpha
 		const exact = toHalfFloats( values );

@@ -24,7 +24,10 @@ describe( 'a flat box (finding 5)', () => {
 
 	it( 'is rejected as flat, naming the axes, not as empty or inverted', () => {
 
-		const flat = ( min: [ number, number, number ], max: [ number, number, number ] ) => () => new LocalCubemap( { position: new Vector3( 0, 0, 0 ), box: new Box3( new Vector3( ...min ), new Vector3( ...max ) ) } );
+		type Triple = [ number, number, number ];
+		const flat = ( min: Triple, max: Triple ) => () => new LocalCubemap( {
+			position: new Vector3( 0, 0, 0 ), box: new Box3( new Vector3( ...min ), new Vector3( ...max ) ),
+		} );
 		expect( flat( [ - 1, 0, - 1 ], [ 1, 0, 1 ] ) ).toThrow( /LocalCubemap: box is flat: zero thickness along y \(/ );
 		expect( flat( [ - 1, 0, 0 ], [ 1, 0, 0 ] ) ).toThrow( /box is flat: zero thickness along y and z/ );
 		// Control: an inverted box is still called inverted.
@@ -38,7 +41,8 @@ describe( 'unknown option keys and a layer number (finding 3)', () => {
 
 	it( 'LocalCubemap options: a misspelt key is an error naming it and the known keys', () => {
 
-		expect( () => probe( { resolutoin: 64 } ) ).toThrow( /LocalCubemap: options has unknown key "resolutoin" \(known: position, box, boxMatrix, resolution, type, texture, near, far, influence, blendDistance, priority\)/ );
+		expect( () => probe( { resolutoin: 64 } ) )
+			.toThrow( /LocalCubemap: options has unknown key "resolutoin" \(known: position, box, boxMatrix, resolution, type, texture, near, far, influence, blendDistance, priority\)/ );
 		expect( () => probe( { resolution: 64 } ) ).not.toThrow();
 
 	} );
@@ -47,8 +51,10 @@ describe( 'unknown option keys and a layer number (finding 3)', () => {
 
 		const p = probe();
 		const scene = new Object3D();
-		expect( () => p.capture( checkingRenderer(), scene, { layer: new Layers() } as never ) ).toThrow( /capture\(\) options has unknown key "layer" \(known: layers, bounces\)/ );
-		expect( () => p.capture( checkingRenderer(), scene, { layers: 3 } as never ) ).toThrow( /capture\(\): layers must be a THREE\.Layers .*got number 3/ );
+		expect( () => p.capture( checkingRenderer(), scene, { layer: new Layers() } as never ) )
+			.toThrow( /capture\(\) options has unknown key "layer" \(known: layers, bounces\)/ );
+		expect( () => p.capture( checkingRenderer(), scene, { layers: 3 } as never ) )
+			.toThrow( /capture\(\): layers must be a THREE\.Layers .*got number 3/ );
 		// Control: a THREE.Layers passes that check and the capture goes on to the renderer checks.
 		expect( () => p.capture( {} as WebGLRenderer, scene, { layers: new Layers() } ) ).toThrow( /capture\(\) needs a THREE\.WebGLRenderer/ );
 
@@ -84,7 +90,8 @@ describe( 'disposing a probe that materials still use (finding 3)', () => {
 		p.dispose();
 
 		expect( warn ).toHaveBeenCalledTimes( 1 );
-		expect( String( warn.mock.calls[ 0 ][ 0 ] ) ).toMatch( /LocalCubemap\.dispose\(\): 3 materials were still bound to the probe \(MeshBasicMaterial, MeshStandardMaterial, MeshLambertMaterial\); unbound them/ );
+		expect( String( warn.mock.calls[ 0 ][ 0 ] ) )
+			.toMatch( /LocalCubemap\.dispose\(\): 3 materials were still bound to the probe \(MeshBasicMaterial, MeshStandardMaterial, MeshLambertMaterial\); unbound them/ );
 		[ basic, standard, shadowed ].forEach( ( m, k ) => {
 
 			expect( getLocalCubemap( m ) ).toBeNull();
@@ -118,7 +125,8 @@ describe( 'the GPU memory a capture needs (finding 4)', () => {
 		// By hand for 256² half float: radiance 6·256²·8·4/3, depth 6·256²·4, coverage 6·256²·4·4/3,
 		// PMREM 2 · 6·256²·8·4/3 (its target and the source cube the generator holds meanwhile).
 		const face = 256 * 256;
-		expect( estimateCaptureBytes( 256, HalfFloatType ) ).toBeCloseTo( face * ( 6 * 8 * 4 / 3 + 6 * 4 + 6 * 4 * 4 / 3 + 2 * 6 * 8 * 4 / 3 ), 0 );
+		expect( estimateCaptureBytes( 256, HalfFloatType ) )
+			.toBeCloseTo( face * ( 6 * 8 * 4 / 3 + 6 * 4 + 6 * 4 * 4 / 3 + 2 * 6 * 8 * 4 / 3 ), 0 );
 		expect( estimateCaptureBytes( 256, FloatType ) ).toBeGreaterThan( estimateCaptureBytes( 256, HalfFloatType ) );
 		expect( estimateCaptureBytes( 256, UnsignedByteType ) ).toBeLessThan( estimateCaptureBytes( 256, HalfFloatType ) );
 		// The half-float faces alone at 8192² are the 3.2 GB the trial ran out of.
@@ -129,7 +137,8 @@ describe( 'the GPU memory a capture needs (finding 4)', () => {
 	it( 'refuses resolution 8192 before allocating, stating the estimate and the limit; warns at 2048; silent at 1024', () => {
 
 		const warn = vi.spyOn( console, 'warn' ).mockImplementation( () => {} );
-		expect( () => probe( { resolution: 8192 } ) ).toThrow( /resolution 8192 needs about [\d.]+ GiB of GPU memory to capture .*above the limit of 2\.00 GiB/ );
+		expect( () => probe( { resolution: 8192 } ) )
+			.toThrow( /resolution 8192 needs about [\d.]+ GiB of GPU memory to capture .*above the limit of 2\.00 GiB/ );
 		expect( () => probe( { resolution: 4096 } ) ).toThrow( /above the limit/ );
 		expect( warn ).not.toHaveBeenCalled();
 		expect( () => probe( { resolution: 2048 } ) ).not.toThrow();
@@ -142,7 +151,8 @@ describe( 'the GPU memory a capture needs (finding 4)', () => {
 
 	it( 'checks a cube render target made elsewhere when it is first captured', () => {
 
-		const p = new LocalCubemap( { position: new Vector3( 0.5, 1, 0.2 ), box: box(), texture: new WebGLCubeRenderTarget( 8192, { type: HalfFloatType } ) } );
+		const p = new LocalCubemap( { position: new Vector3( 0.5, 1, 0.2 ), box: box(),
+			texture: new WebGLCubeRenderTarget( 8192, { type: HalfFloatType } ) } );
 		expect( () => p.capture( checkingRenderer(), new Object3D() ) ).toThrow( /resolution 8192 needs about .*above the limit/ );
 
 	} );
@@ -156,7 +166,8 @@ describe( 'probe events and shadow uniforms', () => {
 		const p = new LocalCubemap( { position: new Vector3( 0.5, 1, 0.2 ), box: box(), texture: new WebGLCubeRenderTarget( 16 ) } );
 		const reflecting = applyLocalCubemap( new MeshStandardMaterial(), p );
 		const own = new Texture();
-		const shadowsOnly = applyLocalCubemap( new MeshLambertMaterial( { envMap: own as never } ), p, { reflections: false, shadows: [ { light: new PointLight(), softness: 0 } ] } );
+		const shadowsOnly = applyLocalCubemap( new MeshLambertMaterial( { envMap: own as never } ), p,
+			{ reflections: false, shadows: [ { light: new PointLight(), softness: 0 } ] } );
 		reflecting.envMap = null;
 		p.dispatchEvent( { type: 'capture' } );
 		expect( reflecting.envMap ).toBe( p.envMapFor( reflecting ) );
@@ -174,8 +185,10 @@ describe( 'probe events and shadow uniforms', () => {
 		const loaded = new LocalCubemap( { position: new Vector3( 0.5, 1, 0.2 ), box: box(), texture: new CubeTexture() } );
 		expect( loaded.shadowUniforms.localCubemapShadowFlipX.value ).toBe( - 1 );
 
-		const material = applyLocalCubemap( new MeshLambertMaterial(), target, { reflections: false, shadows: [ { light: new PointLight(), softness: 0 } ] } );
-		const shader = { vertexShader: ShaderLib.lambert.vertexShader, fragmentShader: ShaderLib.lambert.fragmentShader, uniforms: {} } as unknown as WebGLProgramParametersWithUniforms;
+		const material = applyLocalCubemap( new MeshLambertMaterial(), target,
+			{ reflections: false, shadows: [ { light: new PointLight(), softness: 0 } ] } );
+		const shader = { vertexShader: ShaderLib.lambert.vertexShader, fragmentShader: ShaderLib.lambert.fragmentShader,
+			uniforms: {} } as unknown as WebGLProgramParametersWithUniforms;
 		material.onBeforeCompile( shader, {} as never );
 		for ( const name of [ 'localCubemapShadowMap', 'localCubemapShadowMaxLevel', 'localCubemapShadowFlipX' ] as const ) {
 

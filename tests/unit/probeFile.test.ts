@@ -8,7 +8,8 @@ function sample() {
 
 	return probeJSON( {
 		position: new Vector3( 1, 2, 3 ), box: new Box3( new Vector3( - 1, 0, - 2 ), new Vector3( 4, 3, 5 ) ),
-		boxMatrix: new Matrix4().makeRotationY( 0.3 ).setPosition( 1, 0, 0 ), influence: new Box3( new Vector3( - 2, - 1, - 3 ), new Vector3( 5, 4, 6 ) ),
+		boxMatrix: new Matrix4().makeRotationY( 0.3 ).setPosition( 1, 0, 0 ),
+		influence: new Box3( new Vector3( - 2, - 1, - 3 ), new Vector3( 5, 4, 6 ) ),
 		blendDistance: 0.5, priority: 2, near: 0.05, far: 100,
 	}, 128, FACES );
 
@@ -31,13 +32,15 @@ describe( 'probe files', () => {
 
 	it( 'names what is wrong in a bad file', () => {
 
-		expect( () => parseProbeJSON( 'LocalCubemap.load(a.json)', null ) ).toThrow( /three-local-cubemap: LocalCubemap.load\(a.json\): a probe file must hold a JSON object, got null/ );
+		expect( () => parseProbeJSON( 'LocalCubemap.load(a.json)', null ) )
+			.toThrow( /three-local-cubemap: LocalCubemap.load\(a.json\): a probe file must hold a JSON object, got null/ );
 		expect( () => parseProbeJSON( 'w', { ...sample(), format: 'x' } ) ).toThrow( /not a probe file: format is "x"/ );
 		expect( () => parseProbeJSON( 'w', { ...sample(), version: 2 } ) ).toThrow( /version 2 is not supported/ );
 		expect( () => parseProbeJSON( 'w', { ...sample(), position: [ 1, 2 ] } ) ).toThrow( /position must be three finite numbers/ );
 		expect( () => parseProbeJSON( 'w', { ...sample(), faces: FACES.slice( 1 ) } ) ).toThrow( /faces must be six URLs/ );
 		expect( () => parseProbeJSON( 'w', { ...sample(), boxMatrix: [ 1 ] } ) ).toThrow( /boxMatrix must be 16 finite numbers/ );
-		expect( () => parseProbeJSON( 'w', { ...sample(), blendDistance: 'a' } ) ).toThrow( /blendDistance must be a finite number, got string a/ );
+		expect( () => parseProbeJSON( 'w', { ...sample(), blendDistance: 'a' } ) )
+			.toThrow( /blendDistance must be a finite number, got string a/ );
 		expect( () => parseProbeJSON( 'w', { ...sample(), resolution: 1.5 } ) ).toThrow( /resolution must be a positive integer/ );
 
 	} );
@@ -47,7 +50,8 @@ describe( 'probe files', () => {
 		const group = { format: 'three-local-cubemap/group', version: 1, maxProbesPerMaterial: 4, probes: [ sample(), sample() ] };
 		expect( parseGroupJSON( 'g', group ).probes ).toHaveLength( 2 );
 		expect( () => parseGroupJSON( 'g', { ...group, probes: [] } ) ).toThrow( /probes must be a non-empty array/ );
-		expect( () => parseGroupJSON( 'g', { ...group, probes: [ sample(), { ...sample(), near: null } ] } ) ).toThrow( /g probes\[1\]: near must be a finite number/ );
+		expect( () => parseGroupJSON( 'g', { ...group, probes: [ sample(), { ...sample(), near: null } ] } ) )
+			.toThrow( /g probes\[1\]: near must be a finite number/ );
 
 	} );
 

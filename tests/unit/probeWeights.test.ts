@@ -1,11 +1,13 @@
 import { describe, expect, it } from 'vitest';
 import { Matrix4, Vector3 } from 'three';
 import {
-	blendShares, compareProbeOrder, groupShadowVisibility, groupShadowWeights, influenceDistance, influenceWeight, influenceWorldVolume, probeOrder, sharesAt,
+	blendShares, compareProbeOrder, groupShadowVisibility, groupShadowWeights, influenceDistance, influenceWeight, influenceWorldVolume,
+	probeOrder, sharesAt,
 	type InfluenceVolume,
 } from '../../src/core/math/probeWeights.js';
 
-function volume( min: [ number, number, number ], max: [ number, number, number ], blendDistance: number, boxToWorld = new Matrix4() ): InfluenceVolume {
+function volume( min: [ number, number, number ], max: [ number, number, number ], blendDistance: number,
+	boxToWorld = new Matrix4() ): InfluenceVolume {
 
 	return {
 		influenceMin: new Vector3( ...min ), influenceMax: new Vector3( ...max ),
@@ -84,7 +86,8 @@ describe( 'front-to-back shares', () => {
 
 	it( 'gives each probe min( weight, what is left ), the fallback the rest', () => {
 
-		expect( blendShares( [ 0.3, 0.5, 0.6 ] ) ).toEqual( { shares: [ 0.3, 0.5, expect.closeTo( 0.2, 12 ) ], fallback: expect.closeTo( 0, 12 ) } );
+		expect( blendShares( [ 0.3, 0.5, 0.6 ] ) )
+			.toEqual( { shares: [ 0.3, 0.5, expect.closeTo( 0.2, 12 ) ], fallback: expect.closeTo( 0, 12 ) } );
 		expect( blendShares( [ 1, 1 ] ) ).toEqual( { shares: [ 1, 0 ], fallback: 0 } );
 		expect( blendShares( [ 0, 0 ] ) ).toEqual( { shares: [ 0, 0 ], fallback: 1 } );
 		expect( blendShares( [] ) ).toEqual( { shares: [], fallback: 1 } );
@@ -143,7 +146,8 @@ describe( 'group shadow weights (the twin of localCubemapGroupShadowWeights)', (
 
 		expect( groupShadowWeights( [ 0.25, 0.75 ], [ true, true ] ) ).toEqual( [ 0.25, 0.75 ] );
 		expect( groupShadowWeights( [ 0.25, 0.75 ], [ true, false ] ) ).toEqual( [ 1, 0 ] );
-		expect( groupShadowWeights( [ 0.2, 0.3, 0.1 ], [ true, false, true ] ) ).toEqual( [ expect.closeTo( 2 / 3, 12 ), 0, expect.closeTo( 1 / 3, 12 ) ] );
+		expect( groupShadowWeights( [ 0.2, 0.3, 0.1 ], [ true, false, true ] ) )
+			.toEqual( [ expect.closeTo( 2 / 3, 12 ), 0, expect.closeTo( 1 / 3, 12 ) ] );
 		// Probes' shares that leave some to the fallback: the containing ones still sum to 1.
 		expect( groupShadowWeights( [ 0.5, 0 ], [ true, true ] ) ).toEqual( [ 1, 0 ] );
 

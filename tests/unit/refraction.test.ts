@@ -7,8 +7,10 @@ import {
 import { distanceBasedRoughness } from '../../src/core/math/distanceRoughness.js';
 import { intersectSphere, snell } from '../oracle/raytrace.js';
 
-const BOX = new LocalCubemapUniforms().updateFrom( { position: new Vector3( 0.3, 0.2, 0.1 ), box: new Box3( new Vector3( - 2, - 1, - 3 ), new Vector3( 2, 2, 3 ) ), boxMatrix: new Matrix4() } );
-const probe = () => new LocalCubemap( { position: new Vector3( 0.5, 1, 0.2 ), box: new Box3( new Vector3( - 2, 0, - 2 ), new Vector3( 2, 3, 2 ) ) } );
+const BOX = new LocalCubemapUniforms().updateFrom( { position: new Vector3( 0.3, 0.2, 0.1 ),
+	box: new Box3( new Vector3( - 2, - 1, - 3 ), new Vector3( 2, 2, 3 ) ), boxMatrix: new Matrix4() } );
+const probe = () => new LocalCubemap( { position: new Vector3( 0.5, 1, 0.2 ),
+	box: new Box3( new Vector3( - 2, 0, - 2 ), new Vector3( 2, 3, 2 ) ) } );
 const unit = ( x: number, y: number, z: number ) => new Vector3( x, y, z ).normalize();
 
 describe( 'refraction models (the TypeScript twin of the GLSL)', () => {
@@ -152,7 +154,8 @@ describe( 'applyLocalCubemap( …, { refraction } )', () => {
 	it( 'one define for every optics; ior and the rest are uniforms', () => {
 
 		const a = applyLocalCubemap( new MeshStandardMaterial(), probe(), { refraction: { ior: 1.3 } } );
-		const b = applyLocalCubemap( new MeshStandardMaterial(), probe(), { refraction: { ior: 1.7, thickness: 2, dispersion: 1, absorption: new Color( 0.5, 0.5, 0.5 ) } } );
+		const b = applyLocalCubemap( new MeshStandardMaterial(), probe(),
+			{ refraction: { ior: 1.7, thickness: 2, dispersion: 1, absorption: new Color( 0.5, 0.5, 0.5 ) } } );
 		expect( a.defines ).toEqual( b.defines );
 		expect( a.customProgramCacheKey() ).toBe( b.customProgramCacheKey() );
 		expect( 'LOCAL_CUBEMAP_REFRACTION' in ( a.defines as object ) ).toBe( true );
@@ -176,7 +179,8 @@ describe( 'applyLocalCubemap( …, { refraction } )', () => {
 	it( 'names the same functions as the GLSL chunk it mirrors (the oracle tests check the GLSL itself)', async () => {
 
 		const { localcubemap_refraction_pars_fragment: glsl } = await import( 'three-local-cubemap/shaders' );
-		for ( const name of [ 'localCubemapSchlickFresnel', 'localCubemapRefractRay', 'localCubemapTransmittance', 'localCubemapRefractedRadiance' ] ) expect( glsl ).toContain( name );
+		for ( const name of [ 'localCubemapSchlickFresnel', 'localCubemapRefractRay', 'localCubemapTransmittance',
+			'localCubemapRefractedRadiance' ] ) expect( glsl ).toContain( name );
 		expect( glsl ).toMatch( /\( ior - 1\.0 \) \* 0\.025 \* localCubemapRefraction\.dispersion/ );
 
 	} );

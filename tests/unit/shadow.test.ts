@@ -19,7 +19,8 @@ const SHADER_OF: Record<string, string> = {
 function compile( material: Material ): WebGLProgramParametersWithUniforms {
 
 	const lib = ShaderLib[ SHADER_OF[ material.type ] as keyof typeof ShaderLib ];
-	const shader = { vertexShader: lib.vertexShader, fragmentShader: lib.fragmentShader, uniforms: {} } as unknown as WebGLProgramParametersWithUniforms;
+	const shader = { vertexShader: lib.vertexShader, fragmentShader: lib.fragmentShader,
+		uniforms: {} } as unknown as WebGLProgramParametersWithUniforms;
 	material.onBeforeCompile( shader, {} as never );
 	return shader;
 
@@ -39,7 +40,11 @@ describe( 'applyLocalCubemap shadows option', () => {
 			const fragment = expand( shader.fragmentShader );
 			expect( material.defines ).toMatchObject( { USE_LOCAL_CUBEMAP: '', LOCAL_CUBEMAP_SHADOWS: '1' } );
 			expect( material.defines ).not.toHaveProperty( 'LOCAL_CUBEMAP_REFLECTION' );
-			for ( const call of [ 'localCubemapPointLightVisibility( pointLight.position )', 'localCubemapSpotLightVisibility( spotLight.position, spotLight.direction )', 'localCubemapDirectionalLightVisibility( directionalLight.direction )' ] ) {
+			const calls = [
+				'localCubemapPointLightVisibility( pointLight.position )', 'localCubemapSpotLightVisibility( spotLight.position, spotLight.direction )',
+				'localCubemapDirectionalLightVisibility( directionalLight.direction )',
+			];
+			for ( const call of calls ) {
 
 				expect( fragment ).toContain( `directLight.color *= ${call};` );
 				// Declared before it is called.
@@ -68,7 +73,9 @@ describe( 'applyLocalCubemap shadows option', () => {
 	it( 'programs depend on the number of shadowed lights only', () => {
 
 		const p = probe();
-		const key = ( shadows: Array<{ light: PointLight | SpotLight | DirectionalLight; softness: number }> ) => applyLocalCubemap( new MeshLambertMaterial(), p, { reflections: false, shadows } ).customProgramCacheKey();
+		type Shadows = Array<{ light: PointLight | SpotLight | DirectionalLight; softness: number }>;
+		const key = ( shadows: Shadows ) => applyLocalCubemap( new MeshLambertMaterial(), p, { reflections: false, shadows } )
+			.customProgramCacheKey();
 		const a = new PointLight(), b = new SpotLight(), c = new DirectionalLight();
 		expect( key( [ { light: a, softness: 0 } ] ) ).toBe( key( [ { light: b, softness: 3 } ] ) );
 		expect( key( [ { light: a, softness: 0 }, { light: c, softness: 1 } ] ) ).not.toBe( key( [ { light: a, softness: 0 } ] ) );
@@ -84,13 +91,19 @@ describe( 'applyLocalCubemap shadows option', () => {
 		expect( apply( new MeshBasicMaterial(), { shadows: [ { light, softness: 1 } ] } ) ).toThrow( /MeshBasicMaterial has no direct lighting/ );
 		expect( apply( new MeshLambertMaterial(), { shadows: { light, softness: 1 } } ) ).toThrow( /shadows must be an array/ );
 		expect( apply( new MeshLambertMaterial(), { shadows: [ null ] } ) ).toThrow( /shadows\[0\] must be an object/ );
-		expect( apply( new MeshLambertMaterial(), { shadows: [ { light: new AmbientLight(), softness: 1 } ] } ) ).toThrow( /shadows\[0\]\.light must be a THREE\.PointLight, SpotLight or DirectionalLight, got AmbientLight/ );
+		expect( apply( new MeshLambertMaterial(), { shadows: [ { light: new AmbientLight(), softness: 1 } ] } ) )
+			.toThrow( /shadows\[0\]\.light must be a THREE\.PointLight, SpotLight or DirectionalLight, got AmbientLight/ );
 		expect( apply( new MeshLambertMaterial(), { shadows: [ { softness: 1 } ] } ) ).toThrow( /shadows\[0\]\.light must be/ );
-		expect( apply( new MeshLambertMaterial(), { shadows: [ { light, softness: - 1 } ] } ) ).toThrow( /shadows\[0\]\.softness must be a finite number >= 0, got number -1/ );
-		expect( apply( new MeshLambertMaterial(), { shadows: [ { light, softness: Number.NaN } ] } ) ).toThrow( /softness must be a finite number/ );
-		expect( apply( new MeshLambertMaterial(), { shadows: [ { light, softness: Infinity } ] } ) ).toThrow( /softness must be a finite number/ );
-		expect( apply( new MeshLambertMaterial(), { shadows: [ { light } ] } ) ).toThrow( /softness must be a finite number >= 0, got undefined/ );
-		expect( apply( new MeshLambertMaterial(), { shadows: [ { light, softness: 1 }, { light, softness: 2 } ] } ) ).toThrow( /shadows\[1\]\.light is listed twice/ );
+		expect( apply( new MeshLambertMaterial(), { shadows: [ { light, softness: - 1 } ] } ) )
+			.toThrow( /shadows\[0\]\.softness must be a finite number >= 0, got number -1/ );
+		expect( apply( new MeshLambertMaterial(), { shadows: [ { light, softness: Number.NaN } ] } ) )
+			.toThrow( /softness must be a finite number/ );
+		expect( apply( new MeshLambertMaterial(), { shadows: [ { light, softness: Infinity } ] } ) )
+			.toThrow( /softness must be a finite number/ );
+		expect( apply( new MeshLambertMaterial(), { shadows: [ { light } ] } ) )
+			.toThrow( /softness must be a finite number >= 0, got undefined/ );
+		expect( apply( new MeshLambertMaterial(), { shadows: [ { light, softness: 1 }, { light, softness: 2 } ] } ) )
+			.toThrow( /shadows\[1\]\.light is listed twice/ );
 		expect( apply( new MeshLambertMaterial(), { shadows: [ { light, softness: 1, sharpness: 2 } ] } ) ).toThrow( /unknown key "sharpness"/ );
 
 	} );
@@ -110,7 +123,8 @@ describe( 'applyLocalCubemap shadows option', () => {
 		const target = new WebGLCubeRenderTarget( 32, { generateMipmaps: false, minFilter: LinearFilter } );
 		const p = new LocalCubemap( { position: new Vector3( 0, 1, 0 ), box: box(), texture: target } );
 		const light = new PointLight();
-		expect( () => applyLocalCubemap( new MeshLambertMaterial(), p, { shadows: [ { light, softness: 0.5 } ] } ) ).toThrow( /softness > 0 needs a mipmapped cubemap/ );
+		expect( () => applyLocalCubemap( new MeshLambertMaterial(), p, { shadows: [ { light, softness: 0.5 } ] } ) )
+			.toThrow( /softness > 0 needs a mipmapped cubemap/ );
 		expect( () => applyLocalCubemap( new MeshLambertMaterial(), p, { shadows: [ { light, softness: 0 } ] } ) ).not.toThrow();
 		expect( maxMipLevel( p.texture ) ).toBe( 0 );
 		expect( maxMipLevel( probe().texture ) ).toBe( 6 ); // 64² faces: levels 0…6
@@ -127,7 +141,8 @@ describe( 'applyLocalCubemap shadows option', () => {
 		const before = { own: Object.keys( material ).sort(), json: JSON.stringify( material.toJSON() ) };
 		applyLocalCubemap( material, probe(), { reflections: false, shadows: [ { light: new SpotLight(), softness: 1 } ] } );
 		// Bound: the binding's hook runs first the material's own (the renderer's properties are three's).
-		material.onBeforeRender( { properties: { get: () => ( {} ) } } as never, null as never, null as never, null as never, null as never, null as never );
+		material.onBeforeRender( { properties: { get: () => ( {} ) } } as never, null as never, null as never, null as never, null as never,
+			null as never );
 		expect( ownRender ).toHaveBeenCalledTimes( 1 );
 		removeLocalCubemap( material );
 		expect( material.onBeforeRender ).toBe( ownRender );
@@ -195,8 +210,10 @@ describe( 'applyLocalCubemap shadows option', () => {
 	it( 'a probe on a CubeTexture made elsewhere flips x in the lookup; a render target does not', () => {
 
 		const loaded = new LocalCubemap( { position: new Vector3( 0, 1, 0 ), box: box(), texture: new CubeTexture() } );
-		const a = applyLocalCubemap( new MeshLambertMaterial(), loaded, { reflections: false, shadows: [ { light: new PointLight(), softness: 0 } ] } );
-		const b = applyLocalCubemap( new MeshLambertMaterial(), probe(), { reflections: false, shadows: [ { light: new PointLight(), softness: 0 } ] } );
+		const a = applyLocalCubemap( new MeshLambertMaterial(), loaded,
+			{ reflections: false, shadows: [ { light: new PointLight(), softness: 0 } ] } );
+		const b = applyLocalCubemap( new MeshLambertMaterial(), probe(),
+			{ reflections: false, shadows: [ { light: new PointLight(), softness: 0 } ] } );
 		const flip = ( m: Material ) => ( compile( m ).uniforms.localCubemapShadowFlipX as { value: number } ).value;
 		expect( flip( a ) ).toBe( - 1 );
 		expect( flip( b ) ).toBe( 1 );

@@ -2,12 +2,14 @@
 // oblique near plane and texture matrix, culling, the per-eye hook, and option errors.
 import { describe, expect, it } from 'vitest';
 import {
-	ArrayCamera, Box3, Group, Layers, Matrix4, OrthographicCamera, PerspectiveCamera, Plane, PlaneGeometry, Scene, ShaderChunk, Sphere, Vector3, Vector4,
+	ArrayCamera, Box3, Group, Layers, Matrix4, OrthographicCamera, PerspectiveCamera, Plane, PlaneGeometry, Scene, ShaderChunk, Sphere,
+	Vector3, Vector4,
 	type ShaderMaterial, type WebGLRenderer,
 } from 'three';
 import { Reflector, type ReflectorOptions } from 'three/examples/jsm/objects/Reflector.js';
 import {
-	eyeSeesMirror, getEyeIndex, LocalCubemap, LocalCubemapGroup, mirrorCamera, onEyeCameras, reflectionMatrix, StereoReflector, type MirrorCameraMatrices,
+	eyeSeesMirror, getEyeIndex, LocalCubemap, LocalCubemapGroup, mirrorCamera, onEyeCameras, reflectionMatrix, StereoReflector,
+	type MirrorCameraMatrices,
 	type ReflectorShader as ReflectorShaderContract,
 } from 'three-local-cubemap';
 
@@ -37,7 +39,8 @@ function eye( x = 0.15 ): PerspectiveCamera {
 
 function matrices(): MirrorCameraMatrices {
 
-	return { matrixWorld: new Matrix4(), matrixWorldInverse: new Matrix4(), projectionMatrix: new Matrix4(), projectionMatrixInverse: new Matrix4(), textureMatrix: new Matrix4() };
+	return { matrixWorld: new Matrix4(), matrixWorldInverse: new Matrix4(), projectionMatrix: new Matrix4(),
+		projectionMatrixInverse: new Matrix4(), textureMatrix: new Matrix4() };
 
 }
 
@@ -59,7 +62,8 @@ describe( 'reflectionMatrix', () => {
 		expect( p.clone().applyMatrix4( r ).distanceTo( mirrorOf( p, tilted ) ) ).toBeLessThan( 1e-12 );
 		const onPlane = tilted.coplanarPoint( new Vector3() ).add( new Vector3( 0.2, 0, - 0.3 ).projectOnPlane( tilted.normal ) );
 		expect( onPlane.clone().applyMatrix4( r ).distanceTo( onPlane ) ).toBeLessThan( 1e-12 );
-		expect( Math.max( ...r.clone().multiply( r ).elements.map( ( v, i ) => Math.abs( v - new Matrix4().elements[ i ] ) ) ) ).toBeLessThan( 1e-12 );
+		expect( Math.max( ...r.clone().multiply( r ).elements.map( ( v, i ) => Math.abs( v - new Matrix4().elements[ i ] ) ) ) )
+			.toBeLessThan( 1e-12 );
 		expect( r.determinant() ).toBeCloseTo( - 1, 12 );
 
 	} );
@@ -77,7 +81,8 @@ describe( 'mirrorCamera', () => {
 		for ( const p of [ new Vector3( 0.3, 1.5, 1.2 ), new Vector3( - 0.8, 2.1, 0.4 ), new Vector3( 0.1, 0.9, 2.2 ) ] ) {
 
 			const viaMirror = clip( m, p );
-			const eyeOfImage = new Vector4( ...mirrorOf( p, wall ).toArray(), 1 ).applyMatrix4( e.matrixWorldInverse ).applyMatrix4( e.projectionMatrix );
+			const eyeOfImage = new Vector4( ...mirrorOf( p, wall ).toArray(), 1 ).applyMatrix4( e.matrixWorldInverse )
+				.applyMatrix4( e.projectionMatrix );
 			expect( - viaMirror.x / viaMirror.w ).toBeCloseTo( eyeOfImage.x / eyeOfImage.w, 10 );
 			expect( viaMirror.y / viaMirror.w ).toBeCloseTo( eyeOfImage.y / eyeOfImage.w, 10 );
 
@@ -91,7 +96,8 @@ describe( 'mirrorCamera', () => {
 		const m = mirrorCamera( e, wall, 0, matrices() );
 		const p = new Vector3( 0.3, 1.5, 1.2 );
 		const wrong = new Vector4( p.x, p.y, p.z, 1 ).applyMatrix4( m.matrixWorldInverse ).applyMatrix4( e.projectionMatrix );
-		const eyeOfImage = new Vector4( ...mirrorOf( p, wall ).toArray(), 1 ).applyMatrix4( e.matrixWorldInverse ).applyMatrix4( e.projectionMatrix );
+		const eyeOfImage = new Vector4( ...mirrorOf( p, wall ).toArray(), 1 ).applyMatrix4( e.matrixWorldInverse )
+			.applyMatrix4( e.projectionMatrix );
 		expect( Math.abs( - wrong.x / wrong.w - eyeOfImage.x / eyeOfImage.w ) ).toBeGreaterThan( 0.05 );
 
 	} );
@@ -133,7 +139,8 @@ describe( 'mirrorCamera', () => {
 			const m = mirrorCamera( e, plane, 0, matrices() );
 			const p = new Vector3( 0.3, 1.5, 1.2 ).addScaledVector( plane.normal, 0.5 );
 			const viaMirror = clip( m, p );
-			const eyeOfImage = new Vector4( ...mirrorOf( p, plane ).toArray(), 1 ).applyMatrix4( e.matrixWorldInverse ).applyMatrix4( e.projectionMatrix );
+			const eyeOfImage = new Vector4( ...mirrorOf( p, plane ).toArray(), 1 ).applyMatrix4( e.matrixWorldInverse )
+				.applyMatrix4( e.projectionMatrix );
 			expect( - viaMirror.x / viaMirror.w ).toBeCloseTo( eyeOfImage.x / eyeOfImage.w, 10 );
 			expect( viaMirror.y / viaMirror.w ).toBeCloseTo( eyeOfImage.y / eyeOfImage.w, 10 );
 			const on = plane.coplanarPoint( new Vector3() ).add( new Vector3( 0.1, 0.05, 0 ).projectOnPlane( plane.normal ) );
@@ -241,21 +248,28 @@ describe( 'StereoReflector options', () => {
 
 	it( 'rejects bad options with the name of the problem', () => {
 
-		expect( () => new StereoReflector( undefined, { resolutionScale: 0 } ) ).toThrow( /StereoReflector: resolutionScale must be a positive number/ );
-		expect( () => new StereoReflector( undefined, { resolutionScale: 0.5, textureWidth: 256 } ) ).toThrow( /give resolutionScale or textureWidth\/textureHeight, not both/ );
-		expect( () => new StereoReflector( undefined, { textureWidth: 0.5, textureHeight: 2 } ) ).toThrow( /textureWidth must be a number of pixels, at least 1, got number 0.5/ );
+		expect( () => new StereoReflector( undefined, { resolutionScale: 0 } ) )
+			.toThrow( /StereoReflector: resolutionScale must be a positive number/ );
+		expect( () => new StereoReflector( undefined, { resolutionScale: 0.5, textureWidth: 256 } ) )
+			.toThrow( /give resolutionScale or textureWidth\/textureHeight, not both/ );
+		expect( () => new StereoReflector( undefined, { textureWidth: 0.5, textureHeight: 2 } ) )
+			.toThrow( /textureWidth must be a number of pixels, at least 1, got number 0.5/ );
 		expect( () => new StereoReflector( undefined, { textureHeight: NaN } ) ).toThrow( /textureHeight must be a number of pixels/ );
 		expect( () => new StereoReflector( undefined, { clipBias: NaN } ) ).toThrow( /clipBias must be a finite number/ );
 		expect( () => new StereoReflector( undefined, { probe: {} as never } ) ).toThrow( /probe must be a LocalCubemap/ );
 		expect( () => new StereoReflector( undefined, { layers: 3 as never } ) ).toThrow( /layers must be a THREE.Layers/ );
 		expect( () => new StereoReflector( undefined, { colour: 1 } as never ) ).toThrow( /options has unknown key "colour"/ );
 		expect( () => new StereoReflector( {} as never ) ).toThrow( /geometry must be a THREE.BufferGeometry/ );
-		expect( () => new StereoReflector( undefined, { multisample: 2.5 } ) ).toThrow( /multisample must be a non-negative integer, got number 2.5/ );
+		expect( () => new StereoReflector( undefined, { multisample: 2.5 } ) )
+			.toThrow( /multisample must be a non-negative integer, got number 2.5/ );
 		expect( () => new StereoReflector( undefined, { samples: - 1 } ) ).toThrow( /samples must be a non-negative integer/ );
-		expect( () => new StereoReflector( undefined, { multisample: 4, samples: 0 } ) ).toThrow( /multisample \(number 4\) and its alias samples \(number 0\) disagree/ );
+		expect( () => new StereoReflector( undefined, { multisample: 4, samples: 0 } ) )
+			.toThrow( /multisample \(number 4\) and its alias samples \(number 0\) disagree/ );
 		expect( () => new StereoReflector( undefined, { color: 0xff0000, tint: 0x00ff00 } ) ).toThrow( /give color .* or tint .*, not both/ );
-		expect( () => new StereoReflector( undefined, { tint: 0x00ff00, blend: 'overlay' } ) ).toThrow( /tint multiplies the reflection; with blend 'overlay' give color instead/ );
-		expect( () => new StereoReflector( undefined, { blend: 'screen' as never } ) ).toThrow( /blend must be 'overlay' or 'multiply', got string screen/ );
+		expect( () => new StereoReflector( undefined, { tint: 0x00ff00, blend: 'overlay' } ) )
+			.toThrow( /tint multiplies the reflection; with blend 'overlay' give color instead/ );
+		expect( () => new StereoReflector( undefined, { blend: 'screen' as never } ) )
+			.toThrow( /blend must be 'overlay' or 'multiply', got string screen/ );
 
 	} );
 
@@ -285,7 +299,8 @@ describe( 'StereoReflector options', () => {
 		expect( ours.material.uniforms.color.value.getHex() ).toBe( ( theirs.material as ShaderMaterial ).uniforms.color.value.getHex() );
 		expect( ours.material.uniforms.color.value.getHex() ).toBe( 0x7f7f7f );
 		const target = ours.getRenderTarget(), theirTarget = theirs.getRenderTarget();
-		expect( [ target.width, target.height, target.samples, target.texture.type ] ).toEqual( [ theirTarget.width, theirTarget.height, theirTarget.samples, theirTarget.texture.type ] );
+		expect( [ target.width, target.height, target.samples, target.texture.type ] )
+			.toEqual( [ theirTarget.width, theirTarget.height, theirTarget.samples, theirTarget.texture.type ] );
 		expect( [ target.width, target.height, target.samples ] ).toEqual( [ 512, 512, 4 ] );
 		expect( ours.clipBias ).toBe( 0 );
 		ours.dispose();
@@ -334,11 +349,16 @@ describe( 'StereoReflector options', () => {
 		r.dispose();
 
 		const noTexture = { ...ReflectorShader, uniforms: { color: { value: null }, textureMatrix: { value: null } } };
-		expect( () => new StereoReflector( undefined, { shader: noTexture } ) ).toThrow( /shader.uniforms lacks "tDiffuse": a Reflector shader declares color, tDiffuse and textureMatrix/ );
-		expect( () => new StereoReflector( undefined, { shader: { uniforms: {} } as never } ) ).toThrow( /shader needs vertexShader and fragmentShader strings/ );
-		expect( () => new StereoReflector( undefined, { shader: ReflectorShader, tint: 0xffffff } ) ).toThrow( /with a shader of your own, give color/ );
-		const probe = new LocalCubemap( { position: new Vector3(), box: new Box3( new Vector3( - 1, - 1, - 1 ), new Vector3( 1, 1, 1 ) ), resolution: 16 } );
-		expect( () => new StereoReflector( undefined, { shader: ReflectorShader, probe } ) ).toThrow( /combined mode \(probe\) needs the built-in shader/ );
+		expect( () => new StereoReflector( undefined, { shader: noTexture } ) )
+			.toThrow( /shader.uniforms lacks "tDiffuse": a Reflector shader declares color, tDiffuse and textureMatrix/ );
+		expect( () => new StereoReflector( undefined, { shader: { uniforms: {} } as never } ) )
+			.toThrow( /shader needs vertexShader and fragmentShader strings/ );
+		expect( () => new StereoReflector( undefined, { shader: ReflectorShader, tint: 0xffffff } ) )
+			.toThrow( /with a shader of your own, give color/ );
+		const probe = new LocalCubemap( { position: new Vector3(), box: new Box3( new Vector3( - 1, - 1, - 1 ), new Vector3( 1, 1, 1 ) ),
+			resolution: 16 } );
+		expect( () => new StereoReflector( undefined, { shader: ReflectorShader, probe } ) )
+			.toThrow( /combined mode \(probe\) needs the built-in shader/ );
 		const custom = new StereoReflector( undefined, { shader: ReflectorShader } );
 		expect( () => {
 
@@ -394,7 +414,8 @@ describe( 'StereoReflector options', () => {
 	it( 'registers its chunks under stereoreflector_*', () => {
 
 		const r = new StereoReflector();
-		for ( const name of [ 'stereoreflector_pars_vertex', 'stereoreflector_vertex', 'stereoreflector_pars_fragment', 'stereoreflector_fragment' ] ) {
+		const chunks = [ 'stereoreflector_pars_vertex', 'stereoreflector_vertex', 'stereoreflector_pars_fragment', 'stereoreflector_fragment' ];
+		for ( const name of chunks ) {
 
 			expect( ( ShaderChunk as unknown as Record<string, string> )[ name ], name ).toContain( 'USE_STEREO_REFLECTOR' );
 
@@ -411,7 +432,8 @@ describe( 'StereoReflector and the scene\'s per-eye hook', () => {
 
 	const fakeRenderer = () => ( { info: { render: { frame: 0 } } } ) as unknown as WebGLRenderer;
 	type BeforeRender = ( renderer: WebGLRenderer, scene: Scene, camera: unknown, target: null ) => void;
-	const render = ( scene: Scene, renderer: WebGLRenderer ) => ( scene.onBeforeRender as unknown as BeforeRender )( renderer, scene, new PerspectiveCamera(), null );
+	const render = ( scene: Scene, renderer: WebGLRenderer ) => ( scene.onBeforeRender as unknown as BeforeRender )( renderer, scene,
+		new PerspectiveCamera(), null );
 
 	it( 'joins when added (directly or with its group), leaves when removed, follows a group moved to another scene', () => {
 

@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { Box3, CubeTexture, Matrix4, MeshBasicMaterial, MeshToonMaterial, ShaderMaterial, Texture, Vector3, WebGLCubeRenderTarget } from 'three';
+import { Box3, CubeTexture, Matrix4, MeshBasicMaterial, MeshToonMaterial, ShaderMaterial, Texture, Vector3,
+	WebGLCubeRenderTarget } from 'three';
 import { LocalCubemap, applyLocalCubemap } from 'three-local-cubemap';
 
 const box = () => new Box3( new Vector3( - 2, 0, - 2 ), new Vector3( 2, 3, 2 ) );
@@ -10,15 +11,18 @@ describe( 'LocalCubemap validation', () => {
 	it( 'rejects an empty or inverted box, naming it', () => {
 
 		expect( () => new LocalCubemap( { position: position(), box: new Box3() } ) ).toThrow( /box is empty or inverted/ );
-		expect( () => new LocalCubemap( { position: position(), box: new Box3( new Vector3( 1, 0, 0 ), new Vector3( - 1, 2, 2 ) ) } ) ).toThrow( /box is empty or inverted/ );
-		expect( () => new LocalCubemap( { position: position(), box: new Box3( new Vector3( 0, 0, 0 ), new Vector3( 2, 0, 2 ) ) } ) ).toThrow( /box is flat: zero thickness along y/ );
+		expect( () => new LocalCubemap( { position: position(), box: new Box3( new Vector3( 1, 0, 0 ), new Vector3( - 1, 2, 2 ) ) } ) )
+			.toThrow( /box is empty or inverted/ );
+		expect( () => new LocalCubemap( { position: position(), box: new Box3( new Vector3( 0, 0, 0 ), new Vector3( 2, 0, 2 ) ) } ) )
+			.toThrow( /box is flat: zero thickness along y/ );
 
 	} );
 
 	it( 'rejects non-finite values', () => {
 
 		expect( () => new LocalCubemap( { position: new Vector3( NaN, 0, 0 ), box: box() } ) ).toThrow( /position has a non-finite component/ );
-		expect( () => new LocalCubemap( { position: position(), box: new Box3( new Vector3( - Infinity, 0, 0 ), new Vector3( 1, 1, 1 ) ) } ) ).toThrow( /box.min has a non-finite component/ );
+		expect( () => new LocalCubemap( { position: position(), box: new Box3( new Vector3( - Infinity, 0, 0 ), new Vector3( 1, 1, 1 ) ) } ) )
+			.toThrow( /box.min has a non-finite component/ );
 		const m = new Matrix4();
 		m.elements[ 3 ] = NaN;
 		expect( () => new LocalCubemap( { position: position(), box: box(), boxMatrix: m } ) ).toThrow( /boxMatrix has non-finite elements/ );
@@ -27,15 +31,18 @@ describe( 'LocalCubemap validation', () => {
 
 	it( 'rejects a singular box matrix and a probe outside its box', () => {
 
-		expect( () => new LocalCubemap( { position: position(), box: box(), boxMatrix: new Matrix4().makeScale( 1, 0, 1 ) } ) ).toThrow( /singular/ );
+		expect( () => new LocalCubemap( { position: position(), box: box(), boxMatrix: new Matrix4().makeScale( 1, 0, 1 ) } ) )
+			.toThrow( /singular/ );
 		expect( () => new LocalCubemap( { position: new Vector3( 5, 1, 0 ), box: box() } ) ).toThrow( /outside the box/ );
 
 	} );
 
 	it( 'rejects textures that are not cubemaps and bad resolutions', () => {
 
-		expect( () => new LocalCubemap( { position: position(), box: box(), texture: new Texture() as unknown as CubeTexture } ) ).toThrow( /texture must be a CubeTexture or a WebGLCubeRenderTarget/ );
-		expect( () => new LocalCubemap( { position: position(), box: box(), resolution: 0 } ) ).toThrow( /resolution must be a positive integer/ );
+		expect( () => new LocalCubemap( { position: position(), box: box(), texture: new Texture() as unknown as CubeTexture } ) )
+			.toThrow( /texture must be a CubeTexture or a WebGLCubeRenderTarget/ );
+		expect( () => new LocalCubemap( { position: position(), box: box(), resolution: 0 } ) )
+			.toThrow( /resolution must be a positive integer/ );
 		expect( () => new LocalCubemap( { position: position(), box: box(), resolution: 12.5 } ) ).toThrow( /resolution/ );
 
 	} );
@@ -76,7 +83,8 @@ describe( 'applyLocalCubemap validation', () => {
 	it( 'names a material type it cannot extend', () => {
 
 		expect( () => applyLocalCubemap( new MeshToonMaterial(), probe ) ).toThrow( /MeshToonMaterial cannot be extended/ );
-		expect( () => applyLocalCubemap( new ShaderMaterial(), probe ) ).toThrow( /ShaderMaterial cannot be extended.*registerLocalCubemapChunks/ );
+		expect( () => applyLocalCubemap( new ShaderMaterial(), probe ) )
+			.toThrow( /ShaderMaterial cannot be extended.*registerLocalCubemapChunks/ );
 		expect( () => applyLocalCubemap( {} as never, probe ) ).toThrow( /material must be a THREE.Material/ );
 
 	} );
@@ -84,8 +92,10 @@ describe( 'applyLocalCubemap validation', () => {
 	it( 'names a bad probe or option', () => {
 
 		expect( () => applyLocalCubemap( new MeshBasicMaterial(), {} as never ) ).toThrow( /probe must be a LocalCubemap/ );
-		expect( () => applyLocalCubemap( new MeshBasicMaterial(), probe, { reflection: true } as never ) ).toThrow( /options has unknown key "reflection"/ );
-		expect( () => applyLocalCubemap( new MeshBasicMaterial(), probe, { reflections: 'yes' } as never ) ).toThrow( /reflections must be a boolean/ );
+		expect( () => applyLocalCubemap( new MeshBasicMaterial(), probe, { reflection: true } as never ) )
+			.toThrow( /options has unknown key "reflection"/ );
+		expect( () => applyLocalCubemap( new MeshBasicMaterial(), probe, { reflections: 'yes' } as never ) )
+			.toThrow( /reflections must be a boolean/ );
 
 	} );
 

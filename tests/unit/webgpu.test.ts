@@ -10,7 +10,8 @@ import { assertWebGPURevision } from '../../src/webgpu/revision.js';
 const MODERN = Number( REVISION ) >= 187;
 const WebGPU = MODERN ? await import( 'three-local-cubemap/webgpu' ) : ( null as never as typeof import( 'three-local-cubemap/webgpu' ) );
 
-const ok = () => ( { position: new Vector3( 0.5, 1, 0 ), box: new Box3( new Vector3( - 2, 0, - 2 ), new Vector3( 2, 3, 2 ) ), resolution: 16 } );
+const ok = () => ( { position: new Vector3( 0.5, 1, 0 ), box: new Box3( new Vector3( - 2, 0, - 2 ), new Vector3( 2, 3, 2 ) ),
+	resolution: 16 } );
 
 /** The error a constructor throws, or '' when it does not. */
 function errorOf( make: () => unknown ): string {
@@ -34,7 +35,8 @@ describe( 'the three.js revision the WebGPU entry needs', () => {
 
 		expect( () => assertWebGPURevision( 'X', '187' ) ).not.toThrow();
 		expect( () => assertWebGPURevision( 'X', '190' ) ).not.toThrow();
-		expect( () => assertWebGPURevision( 'X', '186' ) ).toThrow( /three-local-cubemap: X: three-local-cubemap\/webgpu needs three r187 or later, this page has r186; upgrade three, or use the WebGL entry/ );
+		expect( () => assertWebGPURevision( 'X', '186' ) )
+			.toThrow( /three-local-cubemap: X: three-local-cubemap\/webgpu needs three r187 or later, this page has r186; upgrade three, or use the WebGL entry/ );
 		expect( () => assertWebGPURevision( 'X', 'dev' ) ).toThrow( /needs three r187/ );
 
 	} );
@@ -42,7 +44,8 @@ describe( 'the three.js revision the WebGPU entry needs', () => {
 	// The matrix's r170 leg loads three r170 here: the entry must refuse it at once, clearly.
 	it( `on this leg (three r${REVISION}) the check ${MODERN ? 'passes and the probe is made' : 'refuses the release'}`, () => {
 
-		const message = MODERN ? errorOf( () => new WebGPU.LocalCubemap( ok() ) ) : errorOf( () => assertWebGPURevision( 'LocalCubemap (WebGPU)' ) );
+		const message = MODERN ? errorOf( () => new WebGPU.LocalCubemap( ok() ) )
+			: errorOf( () => assertWebGPURevision( 'LocalCubemap (WebGPU)' ) );
 		if ( MODERN ) expect( message ).toBe( '' );
 		else expect( message ).toMatch( new RegExp( `needs three r187 or later, this page has r${REVISION}` ) );
 
@@ -84,7 +87,8 @@ describe.runIf( MODERN )( 'the WebGPU LocalCubemap and applyLocalCubemap (three 
 		const { WebGPURenderer } = await import( 'three/webgpu' );
 		const probe = new WebGPU.LocalCubemap( ok() );
 		const scene = new ( await import( 'three' ) ).Scene();
-		expect( () => probe.capture( { isWebGLRenderer: true } as never, scene ) ).toThrow( /capture\(\) needs a WebGPURenderer \(three\/webgpu\); for WebGLRenderer use the main entry, three-local-cubemap/ );
+		expect( () => probe.capture( { isWebGLRenderer: true } as never, scene ) )
+			.toThrow( /capture\(\) needs a WebGPURenderer \(three\/webgpu\); for WebGLRenderer use the main entry, three-local-cubemap/ );
 		const uninitialised = Object.create( WebGPURenderer.prototype ) as InstanceType<typeof WebGPURenderer>;
 		Object.assign( uninitialised, { isWebGPURenderer: true, hasInitialized: () => false } );
 		expect( () => probe.capture( uninitialised, scene ) ).toThrow( /not initialised yet; await renderer\.init\(\) first/ );
@@ -98,19 +102,23 @@ describe.runIf( MODERN )( 'the WebGPU LocalCubemap and applyLocalCubemap (three 
 		const { MeshBasicNodeMaterial, MeshStandardNodeMaterial, MeshToonNodeMaterial } = await import( 'three/webgpu' );
 		const probe = new WebGPU.LocalCubemap( ok() );
 		const glProbe = new WebGL.LocalCubemap( ok() );
-		expect( () => WebGPU.applyLocalCubemap( new MeshToonMaterial(), probe ) ).toThrow( /MeshToonMaterial cannot be extended; use MeshBasicNodeMaterial, .*or the plain materials of those five kinds/ );
+		expect( () => WebGPU.applyLocalCubemap( new MeshToonMaterial(), probe ) )
+			.toThrow( /MeshToonMaterial cannot be extended; use MeshBasicNodeMaterial, .*or the plain materials of those five kinds/ );
 		expect( () => WebGPU.applyLocalCubemap( new MeshToonNodeMaterial(), probe ) ).toThrow( /MeshToonNodeMaterial cannot be extended/ );
 		// A plain material of a known kind: WebGPURenderer converts it at each build, envNode included.
 		const plain = WebGPU.applyLocalCubemap( new MeshBasicMaterial(), probe );
 		expect( ( plain as unknown as { envNode: unknown } ).envNode ).toBeTruthy();
 		WebGPU.removeLocalCubemap( plain );
 		expect( Object.prototype.hasOwnProperty.call( plain, 'envNode' ) ).toBe( false );
-		expect( () => WebGPU.applyLocalCubemap( new MeshBasicNodeMaterial(), glProbe as never ) ).toThrow( /probe is a LocalCubemap or LocalCubemapGroup of the main entry \(WebGLRenderer\); make it with the one of three-local-cubemap\/webgpu/ );
-		expect( () => WebGPU.applyLocalCubemap( new MeshBasicNodeMaterial(), probe, { reflection: true } as never ) ).toThrow( /options has unknown key "reflection"/ );
+		expect( () => WebGPU.applyLocalCubemap( new MeshBasicNodeMaterial(), glProbe as never ) )
+			.toThrow( /probe is a LocalCubemap or LocalCubemapGroup of the main entry \(WebGLRenderer\); make it with the one of three-local-cubemap\/webgpu/ );
+		expect( () => WebGPU.applyLocalCubemap( new MeshBasicNodeMaterial(), probe, { reflection: true } as never ) )
+			.toThrow( /options has unknown key "reflection"/ );
 		// Well-formed shadows bind (badly formed ones get the main entry's error, below): an own
 		// setupLightingModel and cache key, both put back exactly on remove.
 		const shadowedMaterial = new MeshStandardNodeMaterial();
-		expect( () => WebGPU.applyLocalCubemap( shadowedMaterial, probe, { shadows: [ { light: new PointLight(), softness: 1 } ] } ) ).not.toThrow();
+		expect( () => WebGPU.applyLocalCubemap( shadowedMaterial, probe, { shadows: [ { light: new PointLight(), softness: 1 } ] } ) )
+			.not.toThrow();
 		expect( Object.prototype.hasOwnProperty.call( shadowedMaterial, 'setupLightingModel' ) ).toBe( true );
 		expect( shadowedMaterial.customProgramCacheKey() ).toMatch( /localCubemapShadows\d+$/ );
 		WebGPU.removeLocalCubemap( shadowedMaterial );
@@ -178,7 +186,8 @@ describe.runIf( MODERN )( 'the WebGPU LocalCubemap and applyLocalCubemap (three 
 		const light = new PointLight();
 		const basicError = errorOf( () => WebGL.applyLocalCubemap( new MeshBasicMaterial(), glProbe, { shadows: [ { light, softness: 1 } ] } ) );
 		expect( basicError ).toMatch( /MeshBasicMaterial has no direct lighting to shadow/ );
-		expect( errorOf( () => WebGPU.applyLocalCubemap( new MeshBasicMaterial(), probe, { shadows: [ { light, softness: 1 } ] } ) ).replace( ' (WebGPU)', '' ) ).toBe( basicError );
+		expect( errorOf( () => WebGPU.applyLocalCubemap( new MeshBasicMaterial(), probe, { shadows: [ { light, softness: 1 } ] } ) )
+			.replace( ' (WebGPU)', '' ) ).toBe( basicError );
 		const duplicate = { shadows: [ { light, softness: 1 }, { light, softness: 2 } ] };
 		expect( errorOf( () => WebGPU.applyLocalCubemap( new MeshStandardNodeMaterial(), probe, duplicate ) ).replace( ' (WebGPU)', '' ) )
 			.toBe( errorOf( () => WebGL.applyLocalCubemap( new MeshStandardMaterial(), glProbe, duplicate ) ) );
@@ -210,15 +219,18 @@ describe.runIf( MODERN )( 'the WebGPU LocalCubemap and applyLocalCubemap (three 
 
 			const material = make();
 			const slots = material as unknown as Record<string, unknown>;
-			const before = [ 'backdropNode', 'backdropAlphaNode', 'setupEnvironment', 'envNode' ].map( ( k ) => [ k, Object.prototype.hasOwnProperty.call( material, k ), slots[ k ] ] );
-			WebGPU.applyLocalCubemap( material, probe, { reflections, refraction: { ior: 1.33, thickness: 0.5, dispersion: 1, absorption: new Color( 0.5, 0.7, 0.9 ) } } );
+			const before = [ 'backdropNode', 'backdropAlphaNode', 'setupEnvironment',
+				'envNode' ].map( ( k ) => [ k, Object.prototype.hasOwnProperty.call( material, k ), slots[ k ] ] );
+			WebGPU.applyLocalCubemap( material, probe,
+				{ reflections, refraction: { ior: 1.33, thickness: 0.5, dispersion: 1, absorption: new Color( 0.5, 0.7, 0.9 ) } } );
 			const pbr = ( material as unknown as { isMeshStandardMaterial?: boolean } ).isMeshStandardMaterial === true;
 			// PBR refraction samples the probe's PMREM: it comes with the first capture (none here).
 			expect( slots.backdropNode ? 'set' : 'none', material.type ).toBe( pbr ? 'none' : 'set' );
 			// Basic, Lambert, Phong: three's envmap combine is off while refracting (the WebGL chunk replaces it too).
 			if ( ! pbr ) expect( ( slots.setupEnvironment as () => unknown )() ).toBe( null );
 			WebGPU.removeLocalCubemap( material );
-			const after = [ 'backdropNode', 'backdropAlphaNode', 'setupEnvironment', 'envNode' ].map( ( k ) => [ k, Object.prototype.hasOwnProperty.call( material, k ), slots[ k ] ] );
+			const after = [ 'backdropNode', 'backdropAlphaNode', 'setupEnvironment',
+				'envNode' ].map( ( k ) => [ k, Object.prototype.hasOwnProperty.call( material, k ), slots[ k ] ] );
 			expect( after, material.type ).toEqual( before );
 
 		}
@@ -227,7 +239,8 @@ describe.runIf( MODERN )( 'the WebGPU LocalCubemap and applyLocalCubemap (three 
 		const water = new T.MeshBasicNodeMaterial();
 		WebGPU.applyLocalCubemap( water, probe, { refraction: { ior: 1.33 } } );
 		const { backdropNode, version } = water as unknown as { backdropNode: unknown; version: number };
-		WebGPU.applyLocalCubemap( water, probe, { refraction: { ior: 1.5, thickness: 1, dispersion: 2, absorption: new Color( 0.5, 0.6, 0.7 ) } } );
+		WebGPU.applyLocalCubemap( water, probe,
+			{ refraction: { ior: 1.5, thickness: 1, dispersion: 2, absorption: new Color( 0.5, 0.6, 0.7 ) } } );
 		expect( ( water as unknown as { backdropNode: unknown } ).backdropNode ).toBe( backdropNode );
 		expect( water.version ).toBe( version );
 		WebGPU.removeLocalCubemap( water );

@@ -15,8 +15,10 @@ const Nodes = MODERN ? await import( 'three/webgpu' ) : ( null as never as typeo
 function rooms() {
 
 	return [
-		{ position: new Vector3( - 2, 1, 0 ), box: new Box3( new Vector3( - 4, 0, - 2 ), new Vector3( 0, 3, 2 ) ), resolution: 16, influence: new Box3( new Vector3( - 4, 0, - 2 ), new Vector3( 0.5, 3, 2 ) ), blendDistance: 0.5 },
-		{ position: new Vector3( 2, 1, 0 ), box: new Box3( new Vector3( 0, 0, - 2 ), new Vector3( 4, 3, 2 ) ), resolution: 16, influence: new Box3( new Vector3( - 0.5, 0, - 2 ), new Vector3( 4, 3, 2 ) ), blendDistance: 0.5, priority: 1 },
+		{ position: new Vector3( - 2, 1, 0 ), box: new Box3( new Vector3( - 4, 0, - 2 ), new Vector3( 0, 3, 2 ) ), resolution: 16,
+			influence: new Box3( new Vector3( - 4, 0, - 2 ), new Vector3( 0.5, 3, 2 ) ), blendDistance: 0.5 },
+		{ position: new Vector3( 2, 1, 0 ), box: new Box3( new Vector3( 0, 0, - 2 ), new Vector3( 4, 3, 2 ) ), resolution: 16,
+			influence: new Box3( new Vector3( - 0.5, 0, - 2 ), new Vector3( 4, 3, 2 ) ), blendDistance: 0.5, priority: 1 },
 	];
 
 }
@@ -53,7 +55,10 @@ describe.runIf( MODERN )( 'LocalCubemapGroup of the WebGPU entry (three r187+)',
 
 		}
 
-		for ( const bad of [ { maxProbesPerMaterial: 0 }, { maxProbesPerMaterial: 9 }, { maxProbesPerMaterial: 2.5 }, { fallback: 42 }, { fallbak: null } ] ) {
+		const refused = [
+			{ maxProbesPerMaterial: 0 }, { maxProbesPerMaterial: 9 }, { maxProbesPerMaterial: 2.5 }, { fallback: 42 }, { fallbak: null },
+		];
+		for ( const bad of refused ) {
 
 			const webgl = errorOf( () => new WebGL.LocalCubemapGroup( [], bad as never ) );
 			const webgpu = errorOf( () => new WebGPU.LocalCubemapGroup( [], bad as never ) );
@@ -63,7 +68,8 @@ describe.runIf( MODERN )( 'LocalCubemapGroup of the WebGPU entry (three r187+)',
 		}
 
 		// Each entry's group takes its own probes only.
-		expect( () => new WebGPU.LocalCubemapGroup( gl as never ) ).toThrow( /LocalCubemapGroup \(WebGPU\): add\(\): probe must be a LocalCubemap/ );
+		expect( () => new WebGPU.LocalCubemapGroup( gl as never ) )
+			.toThrow( /LocalCubemapGroup \(WebGPU\): add\(\): probe must be a LocalCubemap/ );
 		expect( () => new WebGL.LocalCubemapGroup( gpu as never ) ).toThrow( /LocalCubemapGroup: add\(\): probe must be a LocalCubemap/ );
 		// A probe's group options are validated at update(), as in the main entry.
 		gpu[ 0 ].blendDistance = - 1;
@@ -90,9 +96,11 @@ describe.runIf( MODERN )( 'LocalCubemapGroup of the WebGPU entry (three r187+)',
 		expect( ( standard as unknown as { envNode: unknown } ).envNode ).toBe( null );
 		expect( WebGPU.getLocalCubemap( standard ) ).toBe( group );
 
-		expect( () => WebGPU.applyLocalCubemap( new Nodes.MeshBasicNodeMaterial(), new WebGPU.LocalCubemapGroup( [] ) ) ).toThrow( /applyLocalCubemap \(WebGPU\): the LocalCubemapGroup has no probes/ );
+		expect( () => WebGPU.applyLocalCubemap( new Nodes.MeshBasicNodeMaterial(), new WebGPU.LocalCubemapGroup( [] ) ) )
+			.toThrow( /applyLocalCubemap \(WebGPU\): the LocalCubemapGroup has no probes/ );
 		const glGroup = new WebGL.LocalCubemapGroup( rooms().map( ( o ) => new WebGL.LocalCubemap( o ) ) );
-		expect( () => WebGPU.applyLocalCubemap( new Nodes.MeshBasicNodeMaterial(), glGroup as never ) ).toThrow( /probe is a LocalCubemap or LocalCubemapGroup of the main entry \(WebGLRenderer\)/ );
+		expect( () => WebGPU.applyLocalCubemap( new Nodes.MeshBasicNodeMaterial(), glGroup as never ) )
+			.toThrow( /probe is a LocalCubemap or LocalCubemapGroup of the main entry \(WebGLRenderer\)/ );
 
 		// Disposing the group unbinds what is still bound, with a warning.
 		const warn = vi.spyOn( console, 'warn' ).mockImplementation( () => {} );
@@ -118,9 +126,12 @@ describe.runIf( MODERN )( 'LocalCubemapGroup of the WebGPU entry (three r187+)',
 		expect( withProbe.material.colorNode ).not.toBe( plain.material.colorNode );
 		withProbe.probe = null;
 		expect( withProbe.probe ).toBe( null );
-		expect( () => new WebGPU.StereoReflector( undefined, { probe: new WebGL.LocalCubemap( rooms()[ 0 ] ) as never } ) ).toThrow( /StereoReflector \(WebGPU\): probe is a LocalCubemap or LocalCubemapGroup of the main entry/ );
-		expect( () => new WebGPU.StereoReflector( undefined, { probe: 42 as never } ) ).toThrow( /probe must be a LocalCubemap, a LocalCubemapGroup or null, got number 42/ );
-		expect( () => new WebGPU.StereoReflector( undefined, { probe: new WebGPU.LocalCubemapGroup( [] ) } ) ).toThrow( /the LocalCubemapGroup has no probes/ );
+		expect( () => new WebGPU.StereoReflector( undefined, { probe: new WebGL.LocalCubemap( rooms()[ 0 ] ) as never } ) )
+			.toThrow( /StereoReflector \(WebGPU\): probe is a LocalCubemap or LocalCubemapGroup of the main entry/ );
+		expect( () => new WebGPU.StereoReflector( undefined, { probe: 42 as never } ) )
+			.toThrow( /probe must be a LocalCubemap, a LocalCubemapGroup or null, got number 42/ );
+		expect( () => new WebGPU.StereoReflector( undefined, { probe: new WebGPU.LocalCubemapGroup( [] ) } ) )
+			.toThrow( /the LocalCubemapGroup has no probes/ );
 		// A disposed probe or group turns combined mode off, with a warning (as in the WebGL entry).
 		const warn = vi.spyOn( console, 'warn' ).mockImplementation( () => {} );
 		withProbe.probe = gpu[ 1 ];

@@ -11,7 +11,8 @@ import { eyeSeesMirrorIn, mirrorCameraIn } from '../../src/webgpu/xr/mirrorCamer
 
 function matrices(): MirrorCameraMatrices {
 
-	return { matrixWorld: new Matrix4(), matrixWorldInverse: new Matrix4(), projectionMatrix: new Matrix4(), projectionMatrixInverse: new Matrix4(), textureMatrix: new Matrix4() };
+	return { matrixWorld: new Matrix4(), matrixWorldInverse: new Matrix4(), projectionMatrix: new Matrix4(),
+		projectionMatrixInverse: new Matrix4(), textureMatrix: new Matrix4() };
 
 }
 
@@ -89,14 +90,16 @@ describe( 'the WebGPU mirror math (mirrorCameraClip)', () => {
 
 		const camera = eye( coordinateSystem );
 		const image = p.clone().sub( plane.normal.clone().multiplyScalar( 2 * plane.distanceToPoint( p ) ) );
-		const clip = new Vector4( image.x, image.y, image.z, 1 ).applyMatrix4( camera.matrixWorldInverse ).applyMatrix4( camera.projectionMatrix );
+		const clip = new Vector4( image.x, image.y, image.z, 1 ).applyMatrix4( camera.matrixWorldInverse )
+			.applyMatrix4( camera.projectionMatrix );
 		return [ ( 1 - clip.x / clip.w ) / 2, ( 1 - clip.y / clip.w ) / 2 ];
 
 	}
 
 	it( 'on both backends the texture matrix samples each point\'s reflection where its mirror image projects, v down', () => {
 
-		for ( const [ name, coordinateSystem, m ] of [[ 'WebGL2 backend', WebGLCoordinateSystem, gl ], [ 'WebGPU backend', WebGPUCoordinateSystem, gpu ]] as const ) {
+		const backends = [[ 'WebGL2 backend', WebGLCoordinateSystem, gl ], [ 'WebGPU backend', WebGPUCoordinateSystem, gpu ]] as const;
+		for ( const [ name, coordinateSystem, m ] of backends ) {
 
 			for ( const p of [ ...onMirror, ...inFront ] ) {
 

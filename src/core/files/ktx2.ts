@@ -121,13 +121,15 @@ const inflate = ( data: Uint8Array ) => pipe( data, new DecompressionStream( 'de
 const align = ( n: number, to: number ) => Math.ceil( n / to ) * to;
 
 /** Writes a cube (levels largest first, each six faces of size² RGBA half floats) as a KTX2 file. */
-export async function encodeKTX2Cube( levels: readonly KTX2CubeLevel[], options: { zlib?: boolean; keyValue?: Record<string, string> } = {} ): Promise<Uint8Array> {
+export async function encodeKTX2Cube( levels: readonly KTX2CubeLevel[],
+	options: { zlib?: boolean; keyValue?: Record<string, string> } = {} ): Promise<Uint8Array> {
 
 	const where = 'ktx2';
 	if ( levels.length === 0 ) fail( where, 'a cube needs at least one mip level' );
 	const size = levels[ 0 ].size;
 	if ( ! Number.isInteger( size ) || size < 1 ) fail( where, `level 0 size must be a positive integer, got ${size}` );
-	if ( levels.length > Math.floor( Math.log2( size ) ) + 1 ) fail( where, `${levels.length} mip levels is more than a ${size}² cube has (${Math.floor( Math.log2( size ) ) + 1})` );
+	if ( levels.length > Math.floor( Math.log2( size ) ) + 1 ) fail( where,
+		`${levels.length} mip levels is more than a ${size}² cube has (${Math.floor( Math.log2( size ) ) + 1})` );
 	const raw = levels.map( ( level, i ) => {
 
 		const expected = Math.max( 1, size >> i );
@@ -136,7 +138,8 @@ export async function encodeKTX2Cube( levels: readonly KTX2CubeLevel[], options:
 		const bytes = new Uint8Array( 6 * expected * expected * TEXEL_BYTES );
 		level.faces.forEach( ( face, f ) => {
 
-			if ( face.length !== expected * expected * 4 ) fail( where, `mip level ${i} face ${f} has ${face.length} values, expected ${expected * expected * 4}` );
+			if ( face.length !== expected * expected * 4 ) fail( where,
+				`mip level ${i} face ${f} has ${face.length} values, expected ${expected * expected * 4}` );
 			bytes.set( new Uint8Array( face.buffer, face.byteOffset, face.byteLength ), f * expected * expected * TEXEL_BYTES );
 
 		} );
@@ -166,7 +169,8 @@ export async function encodeKTX2Cube( levels: readonly KTX2CubeLevel[], options:
 	const out = new Uint8Array( offset );
 	const view = new DataView( out.buffer );
 	out.set( IDENTIFIER, 0 );
-	const header = [ VK_FORMAT_R16G16B16A16_SFLOAT, 2, size, size, 0, 0, 6, levels.length, zlib ? KTX2_SUPERCOMPRESSION_ZLIB : KTX2_SUPERCOMPRESSION_NONE ];
+	const header = [ VK_FORMAT_R16G16B16A16_SFLOAT, 2, size, size, 0, 0, 6, levels.length,
+		zlib ? KTX2_SUPERCOMPRESSION_ZLIB : KTX2_SUPERCOMPRESSION_NONE ];
 	header.forEach( ( value, i ) => view.setUint32( 12 + 4 * i, value, true ) );
 	view.setUint32( 48, dfdOffset, true );
 	view.setUint32( 52, dfd.length, true );
@@ -197,18 +201,23 @@ export async function encodeKTX2Cube( levels: readonly KTX2CubeLevel[], options:
  */
 export async function decodeKTX2Cube( where: string, data: Uint8Array ): Promise<KTX2Cube> {
 
-	if ( data.length < HEADER_BYTES || IDENTIFIER.some( ( byte, i ) => data[ i ] !== byte ) ) fail( where, 'not a KTX2 file (no «KTX 20» identifier)' );
+	if ( data.length < HEADER_BYTES || IDENTIFIER.some( ( byte, i ) => data[ i ] !== byte ) ) fail( where,
+		'not a KTX2 file (no «KTX 20» identifier)' );
 	const view = new DataView( data.buffer, data.byteOffset, data.byteLength );
 	const u32 = ( at: number ) => view.getUint32( at, true );
 	const u64 = ( at: number ) => Number( view.getBigUint64( at, true ) );
-	const [ vkFormat, typeSize, width, height, depth, layers, faceCount, levelCount, supercompression ] = Array.from( { length: 9 }, ( _, i ) => u32( 12 + 4 * i ) );
-	if ( vkFormat !== VK_FORMAT_R16G16B16A16_SFLOAT ) fail( where, `vkFormat is ${vkFormat}, expected ${VK_FORMAT_R16G16B16A16_SFLOAT} (VK_FORMAT_R16G16B16A16_SFLOAT: linear RGBA half floats)` );
+	const [ vkFormat, typeSize, width, height, depth, layers, faceCount, levelCount, supercompression ] = Array.from( { length: 9 },
+		( _, i ) => u32( 12 + 4 * i ) );
+	if ( vkFormat !== VK_FORMAT_R16G16B16A16_SFLOAT ) fail( where,
+		`vkFormat is ${vkFormat}, expected ${VK_FORMAT_R16G16B16A16_SFLOAT} (VK_FORMAT_R16G16B16A16_SFLOAT: linear RGBA half floats)` );
 	if ( typeSize !== 2 ) fail( where, `typeSize is ${typeSize}, RGBA16 SFLOAT has 2` );
 	if ( faceCount !== 6 ) fail( where, `faceCount is ${faceCount}, a cubemap has 6` );
-	if ( depth !== 0 || layers !== 0 ) fail( where, `a probe is one cube, not a 3D texture or an array (pixelDepth ${depth}, layerCount ${layers})` );
+	if ( depth !== 0 || layers !== 0 ) fail( where,
+		`a probe is one cube, not a 3D texture or an array (pixelDepth ${depth}, layerCount ${layers})` );
 	if ( width !== height || width < 1 ) fail( where, `cube faces must be square, got ${width} × ${height}` );
 	const fullChain = Math.floor( Math.log2( width ) ) + 1;
-	if ( levelCount < 1 || levelCount > fullChain ) fail( where, `levelCount is ${levelCount}; a ${width}² cube with its mip levels in the file has 1 to ${fullChain}` );
+	if ( levelCount < 1 || levelCount > fullChain ) fail( where,
+		`levelCount is ${levelCount}; a ${width}² cube with its mip levels in the file has 1 to ${fullChain}` );
 	if ( supercompression !== KTX2_SUPERCOMPRESSION_NONE && supercompression !== KTX2_SUPERCOMPRESSION_ZLIB ) {
 
 		fail( where, `supercompressionScheme ${supercompression} is not read here (0 none or 3 zlib)` );
@@ -223,7 +232,8 @@ export async function decodeKTX2Cube( where: string, data: Uint8Array ): Promise
 		const offset = u64( at ), length = u64( at + 8 ), uncompressed = u64( at + 16 );
 		const size = Math.max( 1, width >> i );
 		const expected = 6 * size * size * TEXEL_BYTES;
-		if ( offset + length > data.length ) fail( where, `mip level ${i} (${length} bytes at ${offset}) lies beyond the end of the file (${data.length} bytes)` );
+		if ( offset + length > data.length ) fail( where,
+			`mip level ${i} (${length} bytes at ${offset}) lies beyond the end of the file (${data.length} bytes)` );
 		if ( uncompressed !== expected ) fail( where, `mip level ${i} holds ${uncompressed} bytes, six ${size}² RGBA16 faces are ${expected}` );
 		let bytes = data.subarray( offset, offset + length );
 		if ( supercompression === KTX2_SUPERCOMPRESSION_ZLIB ) {

@@ -82,7 +82,8 @@ function triple( where: string, name: string, value: unknown ): Vector3 {
 
 function finite( where: string, name: string, value: unknown ): number {
 
-	if ( typeof value !== 'number' || ! Number.isFinite( value ) ) fail( where, `${name} must be a finite number, got ${describeValue( value )}` );
+	if ( typeof value !== 'number' || ! Number.isFinite( value ) ) fail( where,
+		`${name} must be a finite number, got ${describeValue( value )}` );
 	return value;
 
 }
@@ -100,9 +101,11 @@ export function parseProbeJSON( where: string, json: unknown ): ParsedProbe {
 
 	const j = json as Partial<LocalCubemapJSON> | null;
 	if ( ! j || typeof j !== 'object' ) fail( where, `a probe file must hold a JSON object, got ${describeValue( json )}` );
-	if ( j.format !== 'three-local-cubemap/probe' ) fail( where, `not a probe file: format is ${JSON.stringify( j.format )}, expected "three-local-cubemap/probe"` );
+	if ( j.format !== 'three-local-cubemap/probe' ) fail( where,
+		`not a probe file: format is ${JSON.stringify( j.format )}, expected "three-local-cubemap/probe"` );
 	if ( j.version !== 1 ) fail( where, `probe file version ${JSON.stringify( j.version )} is not supported (this version reads 1)` );
-	if ( ! Array.isArray( j.boxMatrix ) || j.boxMatrix.length !== 16 || ! j.boxMatrix.every( ( x ) => typeof x === 'number' && Number.isFinite( x ) ) ) {
+	if ( ! Array.isArray( j.boxMatrix ) || j.boxMatrix.length !== 16
+		|| ! j.boxMatrix.every( ( x ) => typeof x === 'number' && Number.isFinite( x ) ) ) {
 
 		fail( where, 'boxMatrix must be 16 finite numbers' );
 
@@ -124,15 +127,18 @@ export function parseProbeJSON( where: string, json: unknown ): ParsedProbe {
 
 	} else if ( imageFormat === 'ktx2' ) {
 
-		if ( typeof j.cube !== 'string' || j.cube.length === 0 ) fail( where, `imageFormat "ktx2" needs cube, the KTX2 file's URL, got ${describeValue( j.cube )}` );
+		if ( typeof j.cube !== 'string' || j.cube.length === 0 ) fail( where,
+			`imageFormat "ktx2" needs cube, the KTX2 file's URL, got ${describeValue( j.cube )}` );
 		faces = [ j.cube ];
 		levels = finite( where, 'levels', j.levels );
 		const chain = Math.floor( Math.log2( resolution ) ) + 1;
-		if ( ! Number.isInteger( levels ) || levels < 1 || levels > chain ) fail( where, `levels must be an integer from 1 to ${chain} (a ${resolution}² cube's mip chain), got ${levels}` );
+		if ( ! Number.isInteger( levels ) || levels < 1 || levels > chain ) fail( where,
+			`levels must be an integer from 1 to ${chain} (a ${resolution}² cube's mip chain), got ${levels}` );
 
 	} else {
 
-		fail( where, `imageFormat ${JSON.stringify( imageFormat )} is not supported (this version reads "png": six 8-bit sRGB faces, and "ktx2": one RGBA16 SFLOAT cube)` );
+		fail( where, `imageFormat ${JSON.stringify( imageFormat )} is not supported (this version reads "png": six 8-bit sRGB faces, and ` +
+			'"ktx2": one RGBA16 SFLOAT cube)' );
 
 	}
 
@@ -141,7 +147,8 @@ export function parseProbeJSON( where: string, json: unknown ): ParsedProbe {
 	const encoding = imageFormat === 'png' ? 'srgb8' : 'rgba16f';
 	if ( j.radiance !== undefined && j.radiance.encoding !== encoding ) {
 
-		fail( where, `radiance.encoding ${JSON.stringify( j.radiance.encoding )} is not supported with imageFormat "${imageFormat}" (it stores "${encoding}")` );
+		fail( where, `radiance.encoding ${JSON.stringify( j.radiance.encoding )} is not supported with imageFormat "${imageFormat}" (it ` +
+			`stores "${encoding}")` );
 
 	}
 
@@ -168,7 +175,8 @@ export function parseGroupJSON( where: string, json: unknown ): { maxProbesPerMa
 
 	const j = json as Partial<LocalCubemapGroupJSON> | null;
 	if ( ! j || typeof j !== 'object' ) fail( where, `a group file must hold a JSON object, got ${describeValue( json )}` );
-	if ( j.format !== 'three-local-cubemap/group' ) fail( where, `not a group file: format is ${JSON.stringify( j.format )}, expected "three-local-cubemap/group"` );
+	if ( j.format !== 'three-local-cubemap/group' ) fail( where,
+		`not a group file: format is ${JSON.stringify( j.format )}, expected "three-local-cubemap/group"` );
 	if ( j.version !== 1 ) fail( where, `group file version ${JSON.stringify( j.version )} is not supported (this version reads 1)` );
 	if ( ! Array.isArray( j.probes ) || j.probes.length === 0 ) fail( where, 'probes must be a non-empty array of probe entries' );
 	return {
@@ -194,11 +202,14 @@ export function bakedFileNames( format: 'png' | 'ktx2', prefix = '' ): string[] 
 
 }
 
+/** The parts of a probe's file that its bake, not the probe, knows. */
+type ProbeFileExtra = Pick<LocalCubemapJSON, 'radiance' | 'captured'> & { imageFormat?: 'png' | 'ktx2'; levels?: number };
+
 /** What toJSON() writes for a probe, given its image files (six PNG faces, or a KTX2 cube of `levels` mip levels). */
 export function probeJSON( probe: {
 	position: Vector3; box: Box3; boxMatrix: Matrix4; influence: Box3 | null; blendDistance: number; priority: number;
 	near: number; far: number; distanceRoughness?: number;
-}, resolution: number, files: string[], extra: Pick<LocalCubemapJSON, 'radiance' | 'captured'> & { imageFormat?: 'png' | 'ktx2'; levels?: number } = {} ): LocalCubemapJSON {
+}, resolution: number, files: string[], extra: ProbeFileExtra = {} ): LocalCubemapJSON {
 
 	const { imageFormat = 'png', levels, ...rest } = extra;
 	const image = imageFormat === 'ktx2' ? { imageFormat, cube: files[ 0 ], levels } : { imageFormat, faces: [ ...files ] };

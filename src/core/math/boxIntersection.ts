@@ -87,7 +87,8 @@ export function boxExitPoint( box: ProxyBox, worldOrigin: Vector3, worldDir: Vec
  * side (or the origin, t = 0), continuous through the box faces; C on the exit point falls back
  * to the uncorrected direction.
  */
-export function correctDirection( box: ProxyBox, probePosition: Vector3, worldOrigin: Vector3, worldDir: Vector3, target = new Vector3() ): Vector3 {
+export function correctDirection( box: ProxyBox, probePosition: Vector3, worldOrigin: Vector3, worldDir: Vector3,
+	target = new Vector3() ): Vector3 {
 
 	const corrected = boxExitPoint( box, worldOrigin, worldDir, _corrected ).sub( probePosition );
 

@@ -21,6 +21,7 @@ export function distanceBasedRoughness( hit: Vector3, surface: Vector3, probe: V
 /** A probe's distanceRoughness setter (both entries): a number from 0 to 1, else a clear Error. */
 export function assertDistanceRoughness( where: string, value: unknown ): asserts value is number {
 
-	if ( typeof value !== 'number' || ! ( value >= 0 && value <= 1 ) ) fail( where, `distanceRoughness must be a number from 0 to 1, got ${describeValue( value )}` );
+	if ( typeof value !== 'number' || ! ( value >= 0 && value <= 1 ) ) fail( where,
+		`distanceRoughness must be a number from 0 to 1, got ${describeValue( value )}` );
 
 }

@@ -76,7 +76,8 @@ export function mirrorCamera( eye: Camera, plane: Plane, clipBias: number, out: 
 	// Before the near plane moves: x, y and w rows are unaffected by it anyway.
 	out.textureMatrix.multiplyMatrices( CLIP_TO_TEXTURE, projection ).multiply( out.matrixWorldInverse );
 
-	obliqueNearPlane( projection, plane, out.matrixWorldInverse, clipBias, ( eye as { isOrthographicCamera?: boolean } ).isOrthographicCamera === true );
+	obliqueNearPlane( projection, plane, out.matrixWorldInverse, clipBias,
+		( eye as { isOrthographicCamera?: boolean } ).isOrthographicCamera === true );
 	out.projectionMatrixInverse.copy( projection ).invert();
 
 	return out;
@@ -88,7 +89,8 @@ export function mirrorCamera( eye: Camera, plane: Plane, clipBias: number, out: 
  * the mirror, and nothing behind the mirror lands in the reflection.
  * (terathon.com/lengyel/Lengyel-Oblique.pdf, as in three's Reflector.)
  */
-export function obliqueNearPlane( projection: Matrix4, worldPlane: Plane, worldToView: Matrix4, clipBias: number, orthographic: boolean ): void {
+export function obliqueNearPlane( projection: Matrix4, worldPlane: Plane, worldToView: Matrix4, clipBias: number,
+	orthographic: boolean ): void {
 
 	_plane.copy( worldPlane ).applyMatrix4( worldToView );
 	_clipPlane.set( _plane.normal.x, _plane.normal.y, _plane.normal.z, _plane.constant );

@@ -59,7 +59,8 @@ export interface RefractedRay {
  * diameter touching it at the point (Unity HDRP's sphere model): refract in, travel the chord,
  * refract out through the exit normal.
  */
-export function refractRay( box: ProxyBox, position: Vector3, view: Vector3, normal: Vector3, ior: number, thickness: number ): RefractedRay {
+export function refractRay( box: ProxyBox, position: Vector3, view: Vector3, normal: Vector3, ior: number,
+	thickness: number ): RefractedRay {
 
 	const inward = refractDirection( view, normal, 1 / ior );
 	if ( thickness <= 0 ) {
@@ -82,7 +83,9 @@ export function refractRay( box: ProxyBox, position: Vector3, view: Vector3, nor
 }
 
 /** Mirrors `localCubemapRefractedLookup`: the corrected cubemap direction of the refracted ray (C → where it meets the box). */
-export function refractedLookup( box: ProxyBox, probePosition: Vector3, position: Vector3, view: Vector3, normal: Vector3, ior: number, thickness: number ): { direction: Vector3; inside: number } {
+export function refractedLookup(
+	box: ProxyBox, probePosition: Vector3, position: Vector3, view: Vector3, normal: Vector3, ior: number, thickness: number,
+): { direction: Vector3; inside: number } {
 
 	const ray = refractRay( box, position, view, normal, ior, thickness );
 	return { direction: correctDirection( box, probePosition, ray.origin, ray.direction ), inside: ray.inside };

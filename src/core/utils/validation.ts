@@ -24,13 +24,15 @@ export function assertValidBox( where: string, box: Box3 | undefined, name = 'bo
 
 	if ( ! box || ( box as Box3 ).isBox3 !== true ) fail( where, `${name} must be a THREE.Box3, got ${describeValue( box )}` );
 	// new Box3() is "empty" as three defines it: min +Infinity, max -Infinity.
-	if ( box.isEmpty() && box.min.x === Infinity ) fail( where, `${name} is empty or inverted: an empty Box3 (new Box3() with nothing expanded into it)` );
+	if ( box.isEmpty() && box.min.x === Infinity ) fail( where,
+		`${name} is empty or inverted: an empty Box3 (new Box3() with nothing expanded into it)` );
 	assertFiniteVector( where, `${name}.min`, box.min );
 	assertFiniteVector( where, `${name}.max`, box.max );
 	const { min, max } = box;
 	if ( max.x < min.x || max.y < min.y || max.z < min.z ) {
 
-		fail( where, `${name} is empty or inverted: min (${min.x}, ${min.y}, ${min.z}) must be below max (${max.x}, ${max.y}, ${max.z}) on every axis` );
+		fail( where, `${name} is empty or inverted: min (${min.x}, ${min.y}, ${min.z}) must be below max (${max.x}, ${max.y}, ${max.z}) on ` +
+			'every axis' );
 
 	}
 
@@ -38,7 +40,8 @@ export function assertValidBox( where: string, box: Box3 | undefined, name = 'bo
 	const flat = ( [ 'x', 'y', 'z' ] as const ).filter( ( axis ) => max[ axis ] === min[ axis ] );
 	if ( flat.length > 0 ) {
 
-		fail( where, `${name} is flat: zero thickness along ${flat.join( ' and ' )} (min (${min.x}, ${min.y}, ${min.z}), max (${max.x}, ${max.y}, ${max.z})); a proxy box needs volume, give it some thickness on every axis` );
+		fail( where, `${name} is flat: zero thickness along ${flat.join( ' and ' )} (min (${min.x}, ${min.y}, ${min.z}), max (${max.x}, ` +
+			`${max.y}, ${max.z})); a proxy box needs volume, give it some thickness on every axis` );
 
 	}
 
@@ -46,7 +49,8 @@ export function assertValidBox( where: string, box: Box3 | undefined, name = 'bo
 
 export function assertInvertibleMatrix( where: string, name: string, m: Matrix4 ): void {
 
-	if ( ! m || ( m as unknown as { isMatrix4?: boolean } ).isMatrix4 !== true ) fail( where, `${name} must be a THREE.Matrix4, got ${describeValue( m )}` );
+	if ( ! m || ( m as unknown as { isMatrix4?: boolean } ).isMatrix4 !== true ) fail( where,
+		`${name} must be a THREE.Matrix4, got ${describeValue( m )}` );
 	if ( ! m.elements.every( Number.isFinite ) ) fail( where, `${name} has non-finite elements` );
 	if ( Math.abs( m.determinant() ) < 1e-12 ) fail( where, `${name} is singular (determinant 0): the box would collapse` );
 

@@ -66,7 +66,8 @@ export function readCubeFaces( renderer: WebGLRenderer, target: WebGLCubeRenderT
 	const size = Math.max( 1, target.width >> level );
 	const type = target.texture.type;
 	const float = type === HalfFloatType || type === FloatType;
-	if ( ! float && type !== UnsignedByteType ) fail( 'LocalCubemap', `toFiles(): cannot read a cube of texel type ${type}; capture with HalfFloatType, FloatType or UnsignedByteType` );
+	if ( ! float && type !== UnsignedByteType ) fail( 'LocalCubemap',
+		`toFiles(): cannot read a cube of texel type ${type}; capture with HalfFloatType, FloatType or UnsignedByteType` );
 	const previous = renderer.getRenderTarget();
 	const previousFace = renderer.getActiveCubeFace();
 	const previousLevel = renderer.getActiveMipmapLevel();
@@ -200,7 +201,8 @@ export interface BakedCube {
  * mips on a GPU without half-float rendering). `auto` picks KTX2 when radiance above 1 would clip.
  * Warns when a PNG bake clips.
  */
-export async function bakeCube( renderer: WebGLRenderer, target: WebGLCubeRenderTarget, options: { format: BakeFormat; prefix: string; zlib: boolean; mantissaBits: number }, label: string ): Promise<BakedCube> {
+export async function bakeCube( renderer: WebGLRenderer, target: WebGLCubeRenderTarget,
+	options: { format: BakeFormat; prefix: string; zlib: boolean; mantissaBits: number }, label: string ): Promise<BakedCube> {
 
 	const { format, prefix, zlib, mantissaBits } = options;
 	const faces = readCubeFaces( renderer, target );
@@ -229,7 +231,9 @@ export async function bakeCube( renderer: WebGLRenderer, target: WebGLCubeRender
 	const { faces: bytes, radiance } = quantizeFaces( faces );
 	if ( radiance.clipped > 0 ) {
 
-		console.warn( `three-local-cubemap: ${label}: toFiles(): ${( radiance.clipped * 100 ).toFixed( 2 )} % of the texels have radiance above 1 (up to ${radiance.max.toFixed( 2 )}), clipped by the 8-bit PNG faces; reflections of those parts load darker than captured (toFiles( renderer, { format: 'ktx2' } ) or 'auto' keeps them)` );
+		console.warn( `three-local-cubemap: ${label}: toFiles(): ${( radiance.clipped * 100 ).toFixed( 2 )} % of the texels have radiance ` +
+			`above 1 (up to ${radiance.max.toFixed( 2 )}), clipped by the 8-bit PNG faces; reflections of those parts load darker than captured ` +
+				'(toFiles( renderer, { format: \'ktx2\' } ) or \'auto\' keeps them)' );
 
 	}
 

@@ -34,7 +34,8 @@ async function fetchOk( where: string, what: string, url: string ): Promise<Resp
 
 	}
 
-	if ( ! response.ok ) fail( where, `could not fetch ${what} ${url}: HTTP ${response.status}${response.statusText ? ' ' + response.statusText : ''}` );
+	if ( ! response.ok ) fail( where, `could not fetch ${what} ${url}: HTTP ` +
+		`${response.status}${response.statusText ? ' ' + response.statusText : ''}` );
 	return response;
 
 }
@@ -113,7 +114,8 @@ export async function loadCubeFaces( where: string, baseUrl: string, faces: read
  * Linear radiance, coverage in alpha, the mips as baked (none rebuilt: a half-float cube needs
  * half-float rendering for that, which WebGL2 does not promise). Checked against the JSON.
  */
-export async function loadCubeKTX2( where: string, baseUrl: string, cube: string, resolution: number, levels: number ): Promise<CubeTexture> {
+export async function loadCubeKTX2( where: string, baseUrl: string, cube: string, resolution: number,
+	levels: number ): Promise<CubeTexture> {
 
 	const url = absolute( cube, baseUrl );
 	const bytes = new Uint8Array( await ( await fetchOk( where, 'the KTX2 cube', url ) ).arrayBuffer() );

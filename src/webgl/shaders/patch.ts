@@ -3,7 +3,8 @@
  * `#include`), or fail with the caller's message when the anchor is missing — never a silent no-op.
  * `missing` receives a readable form of the anchor and must throw.
  */
-export function patchAtAnchor( source: string, anchor: string | RegExp, replace: ( match: string ) => string, missing: ( anchor: string ) => never ): string {
+export function patchAtAnchor( source: string, anchor: string | RegExp, replace: ( match: string ) => string,
+	missing: ( anchor: string ) => never ): string {
 
 	const found = typeof anchor === 'string' ? source.includes( anchor ) : anchor.test( source );
 	if ( ! found ) missing( typeof anchor === 'string' ? `\`${anchor}\`` : String( anchor ) );

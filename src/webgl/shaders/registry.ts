@@ -37,9 +37,11 @@ const BASIC_ANCHOR = /(\n[ \t]*#ifdef ENVMAP_TYPE_CUBE\b)/;
 const BASIC_LOOKUP = /textureCube\(\s*envMap\s*,\s*(envMapRotation\s*\*\s*(?:reflectVec|vec3\(\s*flipEnvMap\s*\*\s*reflectVec\.x\s*,\s*reflectVec\.yz\s*\)))\s*\)/;
 const BASIC_BLEND = /(\n[ \t]*#ifdef ENVMAP_BLENDING_MULTIPLY\b[\s\S]*?#endif)/;
 /** The PBR radiance lookup's level: the distance-based roughness picks it. */
-const PHYSICAL_LOOKUP = /(textureLod\(\s*envMap\s*,\s*envMapRotation\s*\*\s*reflectVec\s*,\s*roughnessToMip\(\s*|textureCubeUV\(\s*envMap\s*,\s*envMapRotation\s*\*\s*reflectVec\s*,\s*)roughness\b/; // r187 | 0.170
+// r187 | 0.170
+const PHYSICAL_LOOKUP = /(textureLod\(\s*envMap\s*,\s*envMapRotation\s*\*\s*reflectVec\s*,\s*roughnessToMip\(\s*|textureCubeUV\(\s*envMap\s*,\s*envMapRotation\s*\*\s*reflectVec\s*,\s*)roughness\b/;
 /** The lookups as applyLocalCubemap leaves them, which a group replaces with its blend. */
-const PATCHED_BASIC_LOOKUP = /localCubemapSampleMirror\(\s*envMapRotation\s*\*\s*(?:reflectVec|vec3\(\s*flipEnvMap\s*\*\s*reflectVec\.x\s*,\s*reflectVec\.yz\s*\))\s*\)/; // r187 | 0.170 (a group's slots carry their own flips)
+// r187 | 0.170 (a group's slots carry their own flips)
+const PATCHED_BASIC_LOOKUP = /localCubemapSampleMirror\(\s*envMapRotation\s*\*\s*(?:reflectVec|vec3\(\s*flipEnvMap\s*\*\s*reflectVec\.x\s*,\s*reflectVec\.yz\s*\))\s*\)/;
 const PATCHED_PHYSICAL_LOOKUP = /vec4\s+envMapColor\s*=\s*textureLod\(\s*envMap\s*,\s*envMapRotation\s*\*\s*reflectVec\s*,\s*roughnessToMip\(\s*localCubemapRoughness\s*\)\s*\)\s*;/;
 
 /**
@@ -47,20 +49,25 @@ const PATCHED_PHYSICAL_LOOKUP = /vec4\s+envMapColor\s*=\s*textureLod\(\s*envMap\
  * the loop light's view-space uniforms identify it among the shadowed ones.
  */
 const LIGHT_HOOKS: Array<{ anchor: RegExp; call: string }> = [
-	{ anchor: /getPointLightInfo\(\s*pointLight\s*,\s*geometryPosition\s*,\s*directLight\s*\)\s*;/, call: 'localCubemapPointLightVisibility( pointLight.position )' },
-	{ anchor: /getSpotLightInfo\(\s*spotLight\s*,\s*geometryPosition\s*,\s*directLight\s*\)\s*;/, call: 'localCubemapSpotLightVisibility( spotLight.position, spotLight.direction )' },
-	{ anchor: /getDirectionalLightInfo\(\s*directionalLight\s*,\s*directLight\s*\)\s*;/, call: 'localCubemapDirectionalLightVisibility( directionalLight.direction )' },
+	{ anchor: /getPointLightInfo\(\s*pointLight\s*,\s*geometryPosition\s*,\s*directLight\s*\)\s*;/,
+		call: 'localCubemapPointLightVisibility( pointLight.position )' },
+	{ anchor: /getSpotLightInfo\(\s*spotLight\s*,\s*geometryPosition\s*,\s*directLight\s*\)\s*;/,
+		call: 'localCubemapSpotLightVisibility( spotLight.position, spotLight.direction )' },
+	{ anchor: /getDirectionalLightInfo\(\s*directionalLight\s*,\s*directLight\s*\)\s*;/,
+		call: 'localCubemapDirectionalLightVisibility( directionalLight.direction )' },
 ];
 
 /**
  * A patch of one of three's own chunks (`source`: its text so far, by default as three ships it);
  * the unsupported-version error names the chunk and the line.
  */
-function patchThreeChunk( name: string, anchor: RegExp, insert: ( match: string, ...groups: string[] ) => string, what: string, source: string = shaderChunks()[ name ] ): string {
+function patchThreeChunk( name: string, anchor: RegExp, insert: ( match: string, ...groups: string[] ) => string, what: string,
+	source: string = shaderChunks()[ name ] ): string {
 
 	const missing = ( line: string ): never => {
 
-		throw new LocalCubemapError( 'registerLocalCubemapChunks', `THREE.ShaderChunk.${name} lacks the line ${what} onto (${line}); this three.js version is not supported` );
+		throw new LocalCubemapError( 'registerLocalCubemapChunks',
+			`THREE.ShaderChunk.${name} lacks the line ${what} onto (${line}); this three.js version is not supported` );
 
 	};
 
@@ -89,16 +96,21 @@ export function registerLocalCubemapChunks(): void {
 	// three's own chunks with the correction spliced in, for applyLocalCubemap().
 	let envmap = patchThreeChunk( 'envmap_fragment', BASIC_ANCHOR,
 		( m ) => `\n#include <${CHUNK_PREFIX}reflection_fragment>${m}`, 'the correction hooks' );
-	envmap = patchThreeChunk( 'envmap_fragment', BASIC_LOOKUP, ( _, direction: string ) => `localCubemapSampleMirror( ${direction} )`, 'the mirror lookup replaces', envmap );
+	envmap = patchThreeChunk( 'envmap_fragment', BASIC_LOOKUP, ( _, direction: string ) => `localCubemapSampleMirror( ${direction} )`,
+		'the mirror lookup replaces', envmap );
 	// 0.170 flips loaded cubes with a uniform; later releases fold the flip into envMapRotation.
 	const flip = /flipEnvMap/.test( table.envmap_fragment );
-	table[ `${CHUNK_PREFIX}mirror_pars_fragment` ] = `#define LOCAL_CUBEMAP_ENVMAP_DIRECTION( d ) ( envMapRotation * ${flip ? 'vec3( flipEnvMap * ( d ).x, ( d ).yz )' : '( d )'} )\n${table[ `${CHUNK_PREFIX}mirror_pars_fragment` ]}`;
+	table[ `${CHUNK_PREFIX}mirror_pars_fragment` ] = '#define LOCAL_CUBEMAP_ENVMAP_DIRECTION( d ) ( envMapRotation * ' +
+		`${flip ? 'vec3( flipEnvMap * ( d ).x, ( d ).yz )' : '( d )'} )\n${table[ `${CHUNK_PREFIX}mirror_pars_fragment` ]}`;
 	table[ ENVMAP_CHUNK ] = patchThreeChunk( 'envmap_fragment', BASIC_BLEND,
-		( m ) => `\n#ifdef LOCAL_CUBEMAP_REFRACTION\n#include <${CHUNK_PREFIX}refraction_fragment>\n#else${m}\n#endif`, 'the refraction replaces', envmap );
+		( m ) => `\n#ifdef LOCAL_CUBEMAP_REFRACTION\n#include <${CHUNK_PREFIX}refraction_fragment>\n#else${m}\n#endif`,
+		'the refraction replaces', envmap );
 	const physical = patchThreeChunk( 'envmap_physical_pars_fragment', PHYSICAL_ANCHOR,
-		( m ) => `${m}\n#include <${CHUNK_PREFIX}distance_roughness_fragment>\n#include <${CHUNK_PREFIX}physical_reflection_fragment>`, 'the correction hooks' );
-	table[ ENVMAP_PHYSICAL_CHUNK ] = `#include <${CHUNK_PREFIX}distance_roughness_pars_fragment>\n` + patchThreeChunk( 'envmap_physical_pars_fragment', PHYSICAL_LOOKUP,
+		( m ) => `${m}\n#include <${CHUNK_PREFIX}distance_roughness_fragment>\n#include <${CHUNK_PREFIX}physical_reflection_fragment>`,
+		'the correction hooks' );
+	const roughnessPicked = patchThreeChunk( 'envmap_physical_pars_fragment', PHYSICAL_LOOKUP,
 		( _, before: string ) => `${before}localCubemapRoughness`, 'the distance-based roughness picks the level of', physical );
+	table[ ENVMAP_PHYSICAL_CHUNK ] = `#include <${CHUNK_PREFIX}distance_roughness_pars_fragment>\n${roughnessPicked}`;
 
 	registered = true;
 
@@ -142,7 +154,8 @@ export function registerGroupChunks( physical: boolean ): void {
 
 		table[ GROUP_ENVMAP_PHYSICAL_CHUNK ] = patchThreeChunk( 'envmap_physical_pars_fragment', PATCHED_PHYSICAL_LOOKUP,
 			// The distance-based roughness is the front probe's (localCubemap is the material's front probe).
-			() => 'vec4 envMapColor = localCubemapGroupRadiance( vLocalCubemapWorldPosition, reflectVec, roughnessToMip( localCubemapRoughness ) );', 'the group blend replaces', table[ ENVMAP_PHYSICAL_CHUNK ] );
+			() => 'vec4 envMapColor = localCubemapGroupRadiance( vLocalCubemapWorldPosition, reflectVec, roughnessToMip( localCubemapRoughness ) );',
+			'the group blend replaces', table[ ENVMAP_PHYSICAL_CHUNK ] );
 
 	} else {
 

@@ -302,8 +302,10 @@ async function runHDR() {
 	brighten( false );
 	return {
 		json, names: files.map( ( f ) => f.name ), pngNames: pngFiles.map( ( f ) => f.name ), warnings, loadedState, errors,
-		bytes: { ktx2: files.reduce( ( n, f ) => n + f.data.size, 0 ), ktx2Rounded: roundedFiles.reduce( ( n, f ) => n + f.data.size, 0 ), png: pngFiles.reduce( ( n, f ) => n + f.data.size, 0 ) },
-		ktx2: differing( reference, ktx2 ), ktx2Rounded: differing( reference, ktx2Rounded ), png: differing( reference, png ), memoryBefore, memoryAfter,
+		bytes: { ktx2: files.reduce( ( n, f ) => n + f.data.size, 0 ), ktx2Rounded: roundedFiles.reduce( ( n, f ) => n + f.data.size, 0 ),
+			png: pngFiles.reduce( ( n, f ) => n + f.data.size, 0 ) },
+		ktx2: differing( reference, ktx2 ), ktx2Rounded: differing( reference, ktx2Rounded ), png: differing( reference, png ), memoryBefore,
+		memoryAfter,
 		roundedRadiance: JSON.parse( await roundedFiles[ 0 ].data.text() ).radiance,
 	};
 
@@ -312,7 +314,8 @@ async function runHDR() {
 async function run() {
 
 	// The probe renders into a target of the test's own, so that the controls can read its faces raw.
-	const target = new WebGLCubeRenderTarget( RESOLUTION, { type: HalfFloatType, generateMipmaps: true, minFilter: LinearMipmapLinearFilter } );
+	const target = new WebGLCubeRenderTarget( RESOLUTION,
+		{ type: HalfFloatType, generateMipmaps: true, minFilter: LinearMipmapLinearFilter } );
 	const probeOptions = { position: new Vector3( 0.4, 1.3, - 0.3 ), box };
 	const captured = new LocalCubemap( { ...probeOptions, texture: target } );
 	captured.distanceRoughness = 0.5;
@@ -365,7 +368,8 @@ async function run() {
 	const unflipped = await control( await serve( [ files[ 0 ], ...raw ] ) );
 
 	// A group of two probes, baked and loaded: the same reflections, shadows and refraction.
-	const left = new LocalCubemap( { position: new Vector3( - 1.5, 1.3, 0 ), box, influence: new Box3( new Vector3( - 3, 0, - 2 ), new Vector3( 0.5, 3, 2 ) ), blendDistance: 0.8, priority: 1, resolution: RESOLUTION } );
+	const left = new LocalCubemap( { position: new Vector3( - 1.5, 1.3, 0 ), box,
+		influence: new Box3( new Vector3( - 3, 0, - 2 ), new Vector3( 0.5, 3, 2 ) ), blendDistance: 0.8, priority: 1, resolution: RESOLUTION } );
 	const right = new LocalCubemap( { position: new Vector3( 1.5, 1.3, 0 ), box, resolution: RESOLUTION } );
 	const group = new LocalCubemapGroup( [ left, right ], { maxProbesPerMaterial: 2 } );
 	group.capture( renderer, scene );
@@ -375,7 +379,8 @@ async function run() {
 	const loadedGroup = await LocalCubemapGroup.load( await serve( groupFiles ), { renderer } );
 	bind( loadedGroup );
 	const groupRoundTrip = pixels();
-	const groupState = loadedGroup.probes.map( ( p ) => ( { position: p.position.toArray(), priority: p.priority, blendDistance: p.blendDistance, influence: p.influence?.max.toArray() ?? null } ) );
+	const groupState = loadedGroup.probes.map( ( p ) => ( { position: p.position.toArray(), priority: p.priority,
+		blendDistance: p.blendDistance, influence: p.influence?.max.toArray() ?? null } ) );
 	const hdr = await runHDR();
 	// Last, the scene without the probe: a material rendered unbound and then bound again would keep
 	// the uniforms of its first binding (three reuses a cached program's uniforms only while it is
@@ -387,7 +392,8 @@ async function run() {
 
 	// Bad files: each error names the problem.
 	const png = raw[ 0 ].data;
-	const small = await encodeFaces( quantizeFaces( Array.from( { length: 6 }, () => new Float32Array( 16 * 16 * 4 ) ) ).faces, 16, faceFileNames() );
+	const small = await encodeFaces( quantizeFaces( Array.from( { length: 6 }, () => new Float32Array( 16 * 16 * 4 ) ) ).faces, 16,
+		faceFileNames() );
 	const errors = {
 		missing: await message( LocalCubemap.load( '/tests/browser/pages/no-such-probe.json' ) ),
 		notJson: await message( LocalCubemap.load( blobUrl( png ) ) ),

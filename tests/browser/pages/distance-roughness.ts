@@ -33,7 +33,8 @@ const scene = new Scene();
 scene.add( ...buildWalls( DISTANCE_ROUGHNESS_ROOM ) );
 const floor = distanceRoughnessFloor();
 scene.add( floor );
-const probe = new LocalCubemap( { position: DISTANCE_ROUGHNESS_PROBE.clone(), box: new Box3( DISTANCE_ROUGHNESS_ROOM.min.clone(), DISTANCE_ROUGHNESS_ROOM.max.clone() ), resolution: 256 } );
+const probe = new LocalCubemap( { position: DISTANCE_ROUGHNESS_PROBE.clone(),
+	box: new Box3( DISTANCE_ROUGHNESS_ROOM.min.clone(), DISTANCE_ROUGHNESS_ROOM.max.clone() ), resolution: 256 } );
 probe.capture( renderer, scene );
 
 const camera = distanceRoughnessCamera();

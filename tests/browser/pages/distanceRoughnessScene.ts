@@ -20,7 +20,8 @@ export const DISTANCE_ROUGHNESS_WIDTH = 320;
 export const DISTANCE_ROUGHNESS_HEIGHT = 240;
 const WIDTH = DISTANCE_ROUGHNESS_WIDTH;
 const HEIGHT = DISTANCE_ROUGHNESS_HEIGHT;
-export const DISTANCE_ROUGHNESS_ROOM: CheckerRoomDescription = { min: new Vector3( - 2.1, - 1.3, - 1.9 ), max: new Vector3( 2.3, 1.4, 2.0 ), matrix: new Matrix4() };
+export const DISTANCE_ROUGHNESS_ROOM: CheckerRoomDescription = { min: new Vector3( - 2.1, - 1.3, - 1.9 ),
+	max: new Vector3( 2.3, 1.4, 2.0 ), matrix: new Matrix4() };
 const ROOM = DISTANCE_ROUGHNESS_ROOM;
 const FLOOR_Y = ROOM.min.y + 0.002;
 export const DISTANCE_ROUGHNESS_PROBE = new Vector3( 0.6, 0.3, 0.5 );
@@ -57,7 +58,8 @@ function bandsOf( camera: PerspectiveCamera ): Uint8Array {
 	band = new Uint8Array( WIDTH * HEIGHT );
 	for ( let y = 0; y < HEIGHT; y ++ ) for ( let x = 0; x < WIDTH; x ++ ) {
 
-		const direction = new Vector3( ( x + 0.5 ) / WIDTH * 2 - 1, ( y + 0.5 ) / HEIGHT * 2 - 1, 0.5 ).unproject( camera ).sub( camera.position ).normalize();
+		const direction = new Vector3( ( x + 0.5 ) / WIDTH * 2 - 1, ( y + 0.5 ) / HEIGHT * 2 - 1, 0.5 ).unproject( camera ).sub( camera.position )
+			.normalize();
 		if ( direction.y >= 0 ) continue;
 		const hit = camera.position.clone().addScaledVector( direction, ( FLOOR_Y - camera.position.y ) / direction.y );
 		if ( hit.x < ROOM.min.x || hit.x > ROOM.max.x || hit.z < ROOM.min.z || hit.z > ROOM.max.z ) continue;
@@ -83,7 +85,8 @@ export function scoreDistanceRoughness( pixels: Uint8Array, camera: PerspectiveC
 		const i = y * WIDTH + x;
 		if ( band[ i ] === 0 || band[ i - 1 ] !== band[ i ] ) continue;
 		const k = i * 4;
-		const contrast = Math.abs( pixels[ k ] - pixels[ k - 4 ] ) + Math.abs( pixels[ k + 1 ] - pixels[ k - 3 ] ) + Math.abs( pixels[ k + 2 ] - pixels[ k - 2 ] );
+		const contrast = Math.abs( pixels[ k ] - pixels[ k - 4 ] ) + Math.abs( pixels[ k + 1 ] - pixels[ k - 3 ] )
+			+ Math.abs( pixels[ k + 2 ] - pixels[ k - 2 ] );
 		if ( band[ i ] === 1 ) {
 
 			result.nearPixels ++;

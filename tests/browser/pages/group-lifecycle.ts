@@ -25,7 +25,8 @@ function makeScene( opening = false ): { scene: Scene; camera: PerspectiveCamera
 
 		const material = new MeshLambertMaterial( { color: colour, side: backSide ? 1 : 0 } );
 		// BoxGeometry's first group is its +x face.
-		const mesh = new Mesh( geometry, backSide && opening ? [ new MeshLambertMaterial( { visible: false } ), ...new Array( 5 ).fill( material ) ] : material );
+		const mesh = new Mesh( geometry, backSide
+			&& opening ? [ new MeshLambertMaterial( { visible: false } ), ...new Array( 5 ).fill( material ) ] : material );
 		mesh.position.copy( at );
 		// Uploaded by the first render, whatever the camera sees: memory counts start complete.
 		mesh.frustumCulled = false;
@@ -82,7 +83,8 @@ const api = {
 		scene.add( light );
 		const group = new LocalCubemapGroup( [ probeAt( - 2 ), probeAt( 2 ) ], { maxProbesPerMaterial: 4 } );
 		// Reflections (Basic, Standard), and reflections with the group's shadows (Lambert).
-		const materials: Material[] = [ new MeshBasicMaterial(), new MeshStandardMaterial( { metalness: 1, roughness: 0.1 } ), new MeshLambertMaterial( { color: 0xcccccc } ) ];
+		const materials: Material[] = [ new MeshBasicMaterial(), new MeshStandardMaterial( { metalness: 1, roughness: 0.1 } ),
+			new MeshLambertMaterial( { color: 0xcccccc } ) ];
 		const geometry = new SphereGeometry( 0.5, 32, 16 );
 		materials.forEach( ( m, i ) => {
 
@@ -100,7 +102,8 @@ const api = {
 		const frame = () => {
 
 			renderer.render( scene, camera );
-			frames.push( { programs: renderer.info.programs!.length, hash: hash( pixels() ), keys: renderer.info.programs!.map( ( p ) => ( p as unknown as { name: string } ).name ).join( ',' ) } );
+			frames.push( { programs: renderer.info.programs!.length, hash: hash( pixels() ),
+				keys: renderer.info.programs!.map( ( p ) => ( p as unknown as { name: string } ).name ).join( ',' ) } );
 
 		};
 
@@ -180,14 +183,16 @@ const api = {
 		const shadows = kind === 'lambert-shadows';
 		// Refraction (with dispersion and absorption) mixed with the reflections by Fresnel; the
 		// Standard one also with the probe's distance-based roughness.
-		const refraction = kind.endsWith( 'refraction' ) ? { ior: 1.45, thickness: kind === 'basic-refraction' ? 0 : 0.6, dispersion: 2, absorption: new Color( 0xaaccff ) } : null;
+		const refraction = kind.endsWith( 'refraction' )
+			? { ior: 1.45, thickness: kind === 'basic-refraction' ? 0 : 0.6, dispersion: 2, absorption: new Color( 0xaaccff ) } : null;
 		const { scene, camera, dispose } = makeScene( shadows );
 		const light = new PointLight( 0xffffff, 60, 0, 2 );
 		light.position.copy( OUTSIDE_LIGHT );
 		if ( shadows ) scene.add( light );
 		// basic-oriented: the box turned (the group's probes then all take the transformed path, as the probe does).
 		const boxMatrix = kind === 'basic-oriented' ? new Matrix4().makeRotationY( 0.35 ) : undefined;
-		const probe = new LocalCubemap( { position: new Vector3( 0.5, 1.5, 0.3 ), box: new Box3( new Vector3( - 6, 0, - 3 ), new Vector3( 6, 4, 3 ) ), boxMatrix, resolution: 64 } ).capture( renderer, scene );
+		const probe = new LocalCubemap( { position: new Vector3( 0.5, 1.5, 0.3 ),
+			box: new Box3( new Vector3( - 6, 0, - 3 ), new Vector3( 6, 4, 3 ) ), boxMatrix, resolution: 64 } ).capture( renderer, scene );
 		if ( kind === 'standard-refraction' ) probe.distanceRoughness = 0.6;
 		const render = ( source: LocalCubemap | LocalCubemapGroup, withShadows = shadows ) => {
 
@@ -250,7 +255,8 @@ const api = {
 
 		const { scene, camera, dispose } = makeScene();
 		const a = probeAt( - 2 ).capture( renderer, scene );
-		const b = new LocalCubemap( { position: new Vector3( 2, 1.5, 0 ), box: new Box3( new Vector3( - 6, 0, - 3 ), new Vector3( 6, 4, 3 ) ), resolution: 32 } ).capture( renderer, scene );
+		const b = new LocalCubemap( { position: new Vector3( 2, 1.5, 0 ), box: new Box3( new Vector3( - 6, 0, - 3 ), new Vector3( 6, 4, 3 ) ),
+			resolution: 32 } ).capture( renderer, scene );
 		const sphere = new Mesh( new SphereGeometry( 0.8, 48, 24 ), new MeshBasicMaterial() );
 		sphere.position.set( - 0.5, 1.1, - 0.4 );
 		scene.add( sphere );

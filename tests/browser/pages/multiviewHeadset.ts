@@ -47,7 +47,8 @@ export interface MultiviewHeadset {
 	outsideErrors: string[];
 }
 
-export async function createMultiviewHeadset( width: number, height: number, options: { multiview: boolean; ipd?: number } ): Promise<MultiviewHeadset> {
+export async function createMultiviewHeadset( width: number, height: number,
+	options: { multiview: boolean; ipd?: number } ): Promise<MultiviewHeadset> {
 
 	const { multiview, ipd = 0.3 } = options;
 	const device = new XRDevice( metaQuest3, { stereoEnabled: true, ipd } );
@@ -56,10 +57,12 @@ export async function createMultiviewHeadset( width: number, height: number, opt
 	device.ipd = ipd;
 
 	const canvas = document.createElement( 'canvas' );
-	const gl = canvas.getContext( 'webgl2', { antialias: false, preserveDrawingBuffer: true, xrCompatible: true } as WebGLContextAttributes ) as WebGL2RenderingContext;
+	const gl = canvas.getContext( 'webgl2',
+		{ antialias: false, preserveDrawingBuffer: true, xrCompatible: true } as WebGLContextAttributes ) as WebGL2RenderingContext;
 	shimMultiviewAttach( gl );
 
-	const renderer = new WebGPURenderer( { forceWebGL: true, multiview, antialias: false, canvas, context: gl } as unknown as ConstructorParameters<typeof WebGPURenderer>[ 0 ] );
+	const renderer = new WebGPURenderer( { forceWebGL: true, multiview, antialias: false, canvas,
+		context: gl } as unknown as ConstructorParameters<typeof WebGPURenderer>[ 0 ] );
 	renderer.setPixelRatio( 1 );
 	renderer.setSize( width, height );
 	document.body.appendChild( canvas );
@@ -88,11 +91,21 @@ export async function createMultiviewHeadset( width: number, height: number, opt
 		if ( pending === null || ! xr.isPresenting ) return;
 		frame ++;
 		// Errors raised since the last frame's render are the polyfill's (its composite) or iwer's, not three's.
-		for ( let e = gl.getError(), i = 0; e !== 0 && i < 8; e = gl.getError(), i ++ ) outsideErrors.push( `WebGL error 0x${e.toString( 16 )} before frame ${frame}` );
+		for ( let e = gl.getError(), i = 0; e !== 0 && i < 8; e = gl.getError(), i ++ ) {
+
+			outsideErrors.push( `WebGL error 0x${e.toString( 16 )} before frame ${frame}` );
+
+		}
+
 		resetState(); // (4)
 		pending.record?.( frame );
 		renderer.render( pending.scene, pending.camera );
-		for ( let e = gl.getError(), i = 0; e !== 0 && i < 8; e = gl.getError(), i ++ ) errors.push( `WebGL error 0x${e.toString( 16 )} in frame ${frame}` );
+		for ( let e = gl.getError(), i = 0; e !== 0 && i < 8; e = gl.getError(), i ++ ) {
+
+			errors.push( `WebGL error 0x${e.toString( 16 )} in frame ${frame}` );
+
+		}
+
 		if ( -- pending.count > 0 ) return;
 		readLayers();
 		const { done } = pending;

@@ -52,7 +52,8 @@ function makeVolumes(): InfluenceVolume[] {
 	const specs: Array<{ min: [ number, number, number ]; max: [ number, number, number ]; blend: number; matrix: Matrix4 }> = [
 		{ min: [ - 3, 0, - 2 ], max: [ 0.5, 3, 2 ], blend: 0.8, matrix: new Matrix4() },
 		{ min: [ - 0.5, 0, - 2 ], max: [ 3, 3, 2 ], blend: 1.2, matrix: new Matrix4() },
-		{ min: [ - 1, - 1, - 1 ], max: [ 1, 1, 1 ], blend: 0.3, matrix: new Matrix4().makeRotationY( 0.6 ).multiply( new Matrix4().makeScale( 1.5, 1, 1 ) ).setPosition( 0, 1.5, 0 ) },
+		{ min: [ - 1, - 1, - 1 ], max: [ 1, 1, 1 ], blend: 0.3,
+			matrix: new Matrix4().makeRotationY( 0.6 ).multiply( new Matrix4().makeScale( 1.5, 1, 1 ) ).setPosition( 0, 1.5, 0 ) },
 		{ min: [ 1, 0.5, - 0.5 ], max: [ 2, 2.5, 1.5 ], blend: 0, matrix: new Matrix4() },
 	];
 	return specs.map( ( s ) => {
@@ -115,7 +116,8 @@ window.runProbeWeights = (): WeightsResult => {
 				float shares[ LOCAL_CUBEMAP_GROUP ];
 				float fallback = localCubemapGroupShares( p, shares );
 				if ( mode == 0 ) result = vec4( shares[ 0 ], shares[ 1 ], shares[ 2 ], shares[ 3 ] );
-				else if ( mode == 1 ) result = vec4( localCubemapInfluenceWeight( localCubemapInfluences[ 0 ], p ), localCubemapInfluenceWeight( localCubemapInfluences[ 1 ], p ),
+				else if ( mode == 1 ) result = vec4( localCubemapInfluenceWeight( localCubemapInfluences[ 0 ], p ),
+					localCubemapInfluenceWeight( localCubemapInfluences[ 1 ], p ),
 					localCubemapInfluenceWeight( localCubemapInfluences[ 2 ], p ), localCubemapInfluenceWeight( localCubemapInfluences[ 3 ], p ) );
 				else result = vec4( fallback );
 			}
@@ -208,9 +210,11 @@ function floatTexture( data: Float32Array<ArrayBuffer> ): DataTexture {
 window.runBoxCorrection = (): CorrectionResult => {
 
 	// An oriented, unevenly scaled box with C off its centre; corners exact in float32.
-	const boxMatrix = new Matrix4().compose( new Vector3( 0.7, 1.1, - 0.4 ), new Quaternion().setFromAxisAngle( new Vector3( 0.2, 1, 0.3 ).normalize(), 0.5 ), new Vector3( 1.1, 0.9, 1.2 ) );
+	const boxMatrix = new Matrix4().compose( new Vector3( 0.7, 1.1, - 0.4 ),
+		new Quaternion().setFromAxisAngle( new Vector3( 0.2, 1, 0.3 ).normalize(), 0.5 ), new Vector3( 1.1, 0.9, 1.2 ) );
 	const box = new Box3( new Vector3( - 2, - 1.25, - 1.5 ), new Vector3( 2.5, 1.5, 1.75 ) );
-	const uniforms = new LocalCubemapUniforms().updateFrom( { position: new Vector3( 0.6, - 0.3, 0.4 ).applyMatrix4( boxMatrix ), box, boxMatrix } );
+	const uniforms = new LocalCubemapUniforms()
+		.updateFrom( { position: new Vector3( 0.6, - 0.3, 0.4 ).applyMatrix4( boxMatrix ), box, boxMatrix } );
 	const size = box.getSize( new Vector3() );
 	const count = SIZE * SIZE;
 	const origins = new Float32Array( count * 4 ), directions = new Float32Array( count * 4 );
@@ -233,7 +237,8 @@ window.runBoxCorrection = (): CorrectionResult => {
 		glslVersion: GLSL3,
 		defines: { USE_LOCAL_CUBEMAP: '' },
 		uniforms: { origins: { value: originTexture }, directions: { value: directionTexture }, localCubemap: { value: uniforms } },
-		vertexShader: 'out vec3 vLocalCubemapWorldPosition; void main() { vLocalCubemapWorldPosition = vec3( 0.0 ); gl_Position = vec4( position.xy, 0.0, 1.0 ); }',
+		vertexShader: 'out vec3 vLocalCubemapWorldPosition; void main() { vLocalCubemapWorldPosition = vec3( 0.0 ); gl_Position = vec4( ' +
+			'position.xy, 0.0, 1.0 ); }',
 		fragmentShader: `
 			precision highp float;
 			uniform highp sampler2D origins;

@@ -87,7 +87,8 @@ window.runReflectionOracle = async ( variant: ReflectionVariant ): Promise<Oracl
 
 	const { box, boxMatrix } = oracleProbeBox( variant.oriented, matrix );
 	const cubeTexture = variant.source === 'cubeTexture' ? paintCubeTexture( room, probeWorld, 128 ) : undefined;
-	const flatTarget = variant.mipmaps === false ? new WebGLCubeRenderTarget( 256, { type: HalfFloatType, generateMipmaps: false, minFilter: LinearFilter } ) : undefined;
+	const flatTarget = variant.mipmaps === false
+		? new WebGLCubeRenderTarget( 256, { type: HalfFloatType, generateMipmaps: false, minFilter: LinearFilter } ) : undefined;
 	const probe = new LocalCubemap( { position: probeWorld, box, boxMatrix, resolution: 256, texture: cubeTexture ?? flatTarget } );
 	if ( variant.source === 'capture' ) probe.capture( renderer, scene );
 

@@ -79,10 +79,13 @@ export function paintCubeTexture( room: CheckerRoomDescription, probeWorld: Vect
 }
 
 /** The room of a variant: its matrix, description, and the probe's and the sphere's world positions. */
-export function oracleRoom( oriented: boolean ): { matrix: Matrix4; room: CheckerRoomDescription; probeWorld: Vector3; sphereWorld: Vector3 } {
+export function oracleRoom( oriented: boolean ): {
+	matrix: Matrix4; room: CheckerRoomDescription; probeWorld: Vector3; sphereWorld: Vector3;
+} {
 
 	const matrix = roomMatrix( oriented );
-	return { matrix, room: { min: LOCAL_MIN, max: LOCAL_MAX, matrix }, probeWorld: PROBE_LOCAL.clone().applyMatrix4( matrix ), sphereWorld: SPHERE_LOCAL.clone().applyMatrix4( matrix ) };
+	return { matrix, room: { min: LOCAL_MIN, max: LOCAL_MAX, matrix }, probeWorld: PROBE_LOCAL.clone().applyMatrix4( matrix ),
+		sphereWorld: SPHERE_LOCAL.clone().applyMatrix4( matrix ) };
 
 }
 
@@ -195,14 +198,16 @@ export function scoreReflection( pixels: Uint8Array, camera: PerspectiveCamera, 
 		const k = ( y * WIDTH + x ) * 4;
 		if ( x > 0 && traced[ y * WIDTH + x - 1 ] !== null ) {
 
-			contrast += Math.abs( pixels[ k ] - pixels[ k - 4 ] ) + Math.abs( pixels[ k + 1 ] - pixels[ k - 3 ] ) + Math.abs( pixels[ k + 2 ] - pixels[ k - 2 ] );
+			contrast += Math.abs( pixels[ k ] - pixels[ k - 4 ] ) + Math.abs( pixels[ k + 1 ] - pixels[ k - 3 ] )
+				+ Math.abs( pixels[ k + 2 ] - pixels[ k - 2 ] );
 			pairs ++;
 
 		}
 
 		spherePixels ++;
 		const { expected } = pixel;
-		const pixelError = ( Math.abs( pixels[ k ] - 255 * expected[ 0 ] ) + Math.abs( pixels[ k + 1 ] - 255 * expected[ 1 ] ) + Math.abs( pixels[ k + 2 ] - 255 * expected[ 2 ] ) ) / 3;
+		const pixelError = ( Math.abs( pixels[ k ] - 255 * expected[ 0 ] ) + Math.abs( pixels[ k + 1 ] - 255 * expected[ 1 ] )
+			+ Math.abs( pixels[ k + 2 ] - 255 * expected[ 2 ] ) ) / 3;
 		error += pixelError;
 		if ( pixel.silhouette ) {
 

@@ -59,7 +59,8 @@ const camera = new PerspectiveCamera( 50, WIDTH / HEIGHT, 0.1, 10 );
 camera.position.set( 0, 1.6, 2 );
 
 // The example's torus knot (its rotation frozen at one time), base box and two coloured shadow-casting lights.
-const knot = new Mesh( new TorusKnotGeometry( 0.4, 0.15, 150, 20 ), new MeshStandardMaterial( { roughness: 0.01, metalness: 0.2, envMap: background } ) );
+const knot = new Mesh( new TorusKnotGeometry( 0.4, 0.15, 150, 20 ),
+	new MeshStandardMaterial( { roughness: 0.01, metalness: 0.2, envMap: background } ) );
 knot.position.set( 0, 0.75, - 2 );
 knot.rotation.set( 0.8, 2.0, 0 );
 knot.castShadow = knot.receiveShadow = true;
@@ -168,7 +169,8 @@ const api = {
 
 	async enter(): Promise<void> {
 
-		const session = await ( navigator as Navigator & { xr: XRSystem } ).xr.requestSession( 'immersive-vr', { requiredFeatures: [ 'local-floor' ] } );
+		const session = await ( navigator as Navigator & { xr: XRSystem } )
+			.xr.requestSession( 'immersive-vr', { requiredFeatures: [ 'local-floor' ] } );
 		await renderer.xr.setSession( session as unknown as XRSession );
 
 	},
@@ -184,7 +186,8 @@ const api = {
 		const example = options ?? { textureWidth: WIDTH * window.devicePixelRatio, textureHeight: HEIGHT * window.devicePixelRatio };
 		if ( kind === 'three' ) mirror = new Reflector( mirrorGeometry, example );
 		else if ( kind === 'stereo' ) mirror = new StereoReflector( mirrorGeometry, example );
-		else if ( kind === 'stereo-shader' ) mirror = new StereoReflector( mirrorGeometry, { ...example, shader: ( Reflector as unknown as { ReflectorShader: object } ).ReflectorShader } );
+		else if ( kind === 'stereo-shader' ) mirror = new StereoReflector( mirrorGeometry,
+			{ ...example, shader: ( Reflector as unknown as { ReflectorShader: object } ).ReflectorShader } );
 		else mirror = new Mesh( mirrorGeometry, standInMaterial );
 		place( mirror );
 		if ( shareLeftEye ) shareLeft( mirror as StereoReflector );

@@ -11,7 +11,8 @@ import {
 	type FresnelResult, type RefractionMaterial, type RefractionResult, type RefractionVariant,
 } from './refractionOracleScene.js';
 
-export type { FresnelResult, RefractionMaterial, RefractionResult, RefractionSettings, RefractionVariant } from './refractionOracleScene.js';
+export type { FresnelResult, RefractionMaterial, RefractionResult, RefractionSettings,
+	RefractionVariant } from './refractionOracleScene.js';
 
 export interface ProgramResult {
 	programsBefore: number;
@@ -172,7 +173,8 @@ window.runRefractionPrograms = async (): Promise<ProgramResult> => {
 	const first = counted();
 	const second = counted();
 	applyLocalCubemap( first, stage.probe, { refraction: { ior: 1.3 } } );
-	applyLocalCubemap( second, stage.probe, { refraction: { ior: 1.7, thickness: 1.5, dispersion: 2, absorption: new Color( 0.5, 0.7, 0.9 ) } } );
+	applyLocalCubemap( second, stage.probe,
+		{ refraction: { ior: 1.7, thickness: 1.5, dispersion: 2, absorption: new Color( 0.5, 0.7, 0.9 ) } } );
 	stage.object.material = first;
 	const twin = new Mesh( stage.object.geometry, second );
 	twin.layers.set( OBJECT_LAYER );
@@ -188,7 +190,8 @@ window.runRefractionPrograms = async (): Promise<ProgramResult> => {
 	applyLocalCubemap( first, stage.probe, { refraction: { ior: 1.5, thickness: 1.5, absorption: new Color( 0.6, 0.8, 1 ) } } );
 	const after = render( stage );
 	let change = 0;
-	for ( let i = 0; i < after.length; i += 4 ) change += Math.abs( after[ i ] - before[ i ] ) + Math.abs( after[ i + 1 ] - before[ i + 1 ] ) + Math.abs( after[ i + 2 ] - before[ i + 2 ] );
+	for ( let i = 0; i < after.length; i += 4 ) change += Math.abs( after[ i ] - before[ i ] ) + Math.abs( after[ i + 1 ] - before[ i + 1 ] )
+		+ Math.abs( after[ i + 2 ] - before[ i + 2 ] );
 
 	const result: ProgramResult = {
 		programsBefore, programsAfter: renderer.info.programs?.length ?? 0, compilesBefore, compilesAfter: compiles,

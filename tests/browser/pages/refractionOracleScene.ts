@@ -55,7 +55,8 @@ export const WIDTH = 320;
 export const HEIGHT = 240;
 export const OBJECT_LAYER = 1; // not in the capture: the probe sees the room without the refracting object
 
-export const ROOM: CheckerRoomDescription = { min: new Vector3( - 2.1, - 1.3, - 1.9 ), max: new Vector3( 2.3, 1.4, 2.0 ), matrix: new Matrix4() };
+export const ROOM: CheckerRoomDescription = { min: new Vector3( - 2.1, - 1.3, - 1.9 ), max: new Vector3( 2.3, 1.4, 2.0 ),
+	matrix: new Matrix4() };
 const WATER_Y = - 0.45;
 const WATER_PROBE = new Vector3( 0.6, 0.2, 0.4 );
 const WATER_CAMERA = new Vector3( 1.8, 1.0, 1.7 );
@@ -94,7 +95,8 @@ export function stageLayout( kind: 'water' | 'sphere' ): StageLayout {
 export function toOptions( settings: RefractionSettings ): LocalCubemapRefractionOptions {
 
 	const a = settings.absorption;
-	return { ior: settings.ior, thickness: settings.thickness ?? 0, dispersion: settings.dispersion ?? 0, absorption: a ? new Color( a[ 0 ], a[ 1 ], a[ 2 ] ) : undefined };
+	return { ior: settings.ior, thickness: settings.thickness ?? 0, dispersion: settings.dispersion ?? 0,
+		absorption: a ? new Color( a[ 0 ], a[ 1 ], a[ 2 ] ) : undefined };
 
 }
 
@@ -134,7 +136,9 @@ export function hitSurface( kind: 'water' | 'sphere', ray: { origin: Vector3; di
 }
 
 /** One channel's way through the object: where it meets the wall and how far it went inside. */
-function traceChannel( kind: 'water' | 'sphere', surface: Surface, direction: Vector3, ior: number ): { local: Vector3; inside: number } | null {
+function traceChannel(
+	kind: 'water' | 'sphere', surface: Surface, direction: Vector3, ior: number,
+): { local: Vector3; inside: number } | null {
 
 	const inward = snell( direction, surface.normal, 1 / ior );
 	if ( ! inward ) return null;
@@ -224,12 +228,14 @@ export function scoreRefraction( pixels: Uint8Array, camera: PerspectiveCamera, 
 }
 
 /** The combined render against the Schlick mix of the refraction-only and reflection-only renders of the sphere. */
-export function scoreFresnel( combined: Uint8Array, reflected: Uint8Array, refracted: Uint8Array, camera: PerspectiveCamera, ior: number ): FresnelResult {
+export function scoreFresnel( combined: Uint8Array, reflected: Uint8Array, refracted: Uint8Array, camera: PerspectiveCamera,
+	ior: number ): FresnelResult {
 
 	const IOR = ior;
 	const stage = { camera };
 	const f0 = ( ( IOR - 1 ) / ( IOR + 1 ) ) ** 2;
-	const result: FresnelResult = { normalPixels: 0, grazingPixels: 0, normalError: 0, grazingError: 0, constantNormalError: 0, constantGrazingError: 0 };
+	const result: FresnelResult = { normalPixels: 0, grazingPixels: 0, normalError: 0, grazingError: 0, constantNormalError: 0,
+		constantGrazingError: 0 };
 	for ( let y = 0; y < HEIGHT; y ++ ) for ( let x = 0; x < WIDTH; x ++ ) {
 
 		const surface = hitSurface( 'sphere', cameraRay( stage.camera, x, y ) );

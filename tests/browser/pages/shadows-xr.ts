@@ -37,7 +37,8 @@ scene.add( floor );
 const light = new PointLight( 0xffffff, 3, 0, 0 );
 scene.add( light );
 
-const probe = new LocalCubemap( { position: new Vector3( ...room.probe ), box: new Box3( new Vector3( ...room.min ), new Vector3( ...room.max ) ), resolution: room.resolution } );
+const probe = new LocalCubemap( { position: new Vector3( ...room.probe ),
+	box: new Box3( new Vector3( ...room.min ), new Vector3( ...room.max ) ), resolution: room.resolution } );
 applyLocalCubemap( floorMaterial, probe, { reflections: false, shadows: [ { light, softness: 0.25 } ] } );
 
 let lastPixels = new Uint8Array( 0 );
@@ -87,7 +88,8 @@ const api = {
 		const q = new Quaternion().setFromEuler( new Euler( - 1.0, - Math.PI / 2, 0, 'YXZ' ) );
 		device.quaternion.set( q.x, q.y, q.z, q.w );
 
-		const session = await ( navigator as Navigator & { xr: XRSystem } ).xr.requestSession( 'immersive-vr', { requiredFeatures: [ 'local-floor' ] } );
+		const session = await ( navigator as Navigator & { xr: XRSystem } )
+			.xr.requestSession( 'immersive-vr', { requiredFeatures: [ 'local-floor' ] } );
 		await renderer.xr.setSession( session as unknown as XRSession );
 		await frames( 4 );
 

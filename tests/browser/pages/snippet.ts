@@ -26,7 +26,8 @@ export interface SnippetProbe {
 }
 
 // Keep the drawing buffer, so the last frame can be read after it was shown.
-const getContext = HTMLCanvasElement.prototype.getContext as ( this: HTMLCanvasElement, type: string, attributes?: object ) => RenderingContext | null;
+const getContext = HTMLCanvasElement.prototype.getContext as ( this: HTMLCanvasElement, type: string,
+	attributes?: object ) => RenderingContext | null;
 ( HTMLCanvasElement.prototype as unknown as { getContext: typeof getContext } ).getContext = function ( type, attributes ) {
 
 	return getContext.call( this, type, { ...attributes, preserveDrawingBuffer: true } );

@@ -3,7 +3,8 @@
 // of both rooms (tests/oracle/twoRooms.ts); the test counts matches. Also: the blend zone (every
 // pixel the documented mix of the single-probe renders) and the doorway crossing (no seam).
 import {
-	CubeTexture, DataTexture, LinearSRGBColorSpace, Mesh, RGBAFormat, MeshBasicMaterial, MeshStandardMaterial, NoToneMapping, PerspectiveCamera, Scene, SphereGeometry, Vector3,
+	CubeTexture, DataTexture, LinearSRGBColorSpace, Mesh, RGBAFormat, MeshBasicMaterial, MeshStandardMaterial, NoToneMapping,
+	PerspectiveCamera, Scene, SphereGeometry, Vector3,
 	WebGLRenderer, WebGLRenderTarget, Box3, type Material,
 } from 'three';
 import { LocalCubemap, LocalCubemapGroup, applyLocalCubemap, influenceWeight } from 'three-local-cubemap';
@@ -11,7 +12,8 @@ import { intersectSphere } from '../../oracle/raytrace.js';
 import { TWO_ROOMS } from '../../oracle/twoRooms.js';
 import { buildTwoRoomWalls } from './twoRoomWalls.js';
 import {
-	BLEND_RADIUS, BLEND_SPHERE, blendZoneCamera as sharedBlendZoneCamera, forEachSpherePixel as sharedForEachSpherePixel, judgeMix, judgeTwoRooms,
+	BLEND_RADIUS, BLEND_SPHERE, blendZoneCamera as sharedBlendZoneCamera, forEachSpherePixel as sharedForEachSpherePixel, judgeMix,
+	judgeTwoRooms,
 	roomCamera, type BlendZoneResult, type MixResult, type TwoRoomResult,
 } from './twoRoomsScene.js';
 
@@ -79,7 +81,8 @@ function readPixels(): Uint8Array {
 
 function mirrorMaterial( kind: 'basic' | 'standard' ): Material {
 
-	return kind === 'basic' ? new MeshBasicMaterial( { color: 0xffffff } ) : new MeshStandardMaterial( { color: 0xffffff, metalness: 1, roughness: 0 } );
+	return kind === 'basic' ? new MeshBasicMaterial( { color: 0xffffff } )
+		: new MeshStandardMaterial( { color: 0xffffff, metalness: 1, roughness: 0 } );
 
 }
 
@@ -122,7 +125,8 @@ declare global {
 
 
 /** The mirror sphere in the blend zone drawn with `material` (disposed after). */
-function renderBlendSphere( scene: Scene, camera: PerspectiveCamera, material: Material, centre = BLEND_SPHERE, radius = BLEND_RADIUS ): Uint8Array {
+function renderBlendSphere( scene: Scene, camera: PerspectiveCamera, material: Material, centre = BLEND_SPHERE,
+	radius = BLEND_RADIUS ): Uint8Array {
 
 	const sphere = new Mesh( new SphereGeometry( radius, 128, 64 ), material );
 	sphere.position.copy( centre );
@@ -137,7 +141,8 @@ function renderBlendSphere( scene: Scene, camera: PerspectiveCamera, material: M
 }
 
 /** Each pixel on the blend sphere seen not too obliquely: the world point and the pixel's byte offset. */
-function forEachSpherePixel( camera: PerspectiveCamera, visit: ( hit: Vector3, offset: number ) => void, centre = BLEND_SPHERE, radius = BLEND_RADIUS ): void {
+function forEachSpherePixel( camera: PerspectiveCamera, visit: ( hit: Vector3, offset: number ) => void, centre = BLEND_SPHERE,
+	radius = BLEND_RADIUS ): void {
 
 	sharedForEachSpherePixel( camera, SIZE, visit, centre, radius );
 
@@ -149,7 +154,9 @@ function blendZoneCamera(): PerspectiveCamera {
 
 }
 
-window.runBlendZone = async ( kind: 'basic' | 'standard', effect: GroupEffect = 'reflection' ): Promise<BlendZoneResult> => compareMix( kind, effect, blendZoneCamera(), BLEND_SPHERE, BLEND_RADIUS );
+window.runBlendZone = async ( kind: 'basic' | 'standard',
+	effect: GroupEffect = 'reflection' ): Promise<BlendZoneResult> => compareMix( kind, effect, blendZoneCamera(), BLEND_SPHERE,
+	BLEND_RADIUS );
 
 window.runGroupDeep = async ( kind: 'basic' | 'standard', effect: GroupEffect, room: number ): Promise<MixResult> => {
 
@@ -158,11 +165,13 @@ window.runGroupDeep = async ( kind: 'basic' | 'standard', effect: GroupEffect, r
 };
 
 /** Every sphere pixel of the group's render against the documented mix of the single-probe renders (and against each alone). */
-function compareMix( kind: 'basic' | 'standard', effect: GroupEffect, camera: PerspectiveCamera, centre: Vector3, radius: number ): MixResult {
+function compareMix( kind: 'basic' | 'standard', effect: GroupEffect, camera: PerspectiveCamera, centre: Vector3,
+	radius: number ): MixResult {
 
 	const { scene, probes, group } = world();
 	const options = effect === 'refraction' ? { reflections: false, refraction: REFRACTION } : {};
-	const renderWith = ( source: LocalCubemap | LocalCubemapGroup ) => renderBlendSphere( scene, camera, applyLocalCubemap( mirrorMaterial( kind ), source, options ), centre, radius );
+	const renderWith = ( source: LocalCubemap | LocalCubemapGroup ) => renderBlendSphere( scene, camera,
+		applyLocalCubemap( mirrorMaterial( kind ), source, options ), centre, radius );
 
 	const blended = renderWith( group );
 	const alone = probes.map( ( probe ) => renderWith( probe ) );
@@ -244,7 +253,8 @@ window.runSeam = async (): Promise<SeamResult> => {
 	for ( let y = 0; y < SEAM_HEIGHT; y ++ ) for ( let x = 0; x < SEAM_WIDTH; x ++ ) {
 
 		const origin = camera.position.clone();
-		const direction = new Vector3( ( x + 0.5 ) / SEAM_WIDTH * 2 - 1, ( y + 0.5 ) / SEAM_HEIGHT * 2 - 1, 0.5 ).unproject( camera ).sub( origin ).normalize();
+		const direction = new Vector3( ( x + 0.5 ) / SEAM_WIDTH * 2 - 1, ( y + 0.5 ) / SEAM_HEIGHT * 2 - 1, 0.5 ).unproject( camera )
+			.sub( origin ).normalize();
 		const t = intersectSphere( { origin, direction }, sphere.position, radius );
 		if ( t === null ) continue;
 		const normal = origin.addScaledVector( direction, t ).sub( sphere.position ).divideScalar( radius );
@@ -285,7 +295,8 @@ window.runSeam = async (): Promise<SeamResult> => {
 
 	const blendDistance = TWO_ROOMS.rooms[ 1 ].blendDistance;
 	const touchesZone = ( x: number ) => x + radius >= - blendDistance && x - radius <= 0;
-	const result: SeamResult = { x: [], inZone: [], patch: { group: [], hard: [], west: [], east: [] }, excess: { group: [], hard: [] }, pixels, step: SEAM_STEP, blendDistance };
+	const result: SeamResult = { x: [], inZone: [], patch: { group: [], hard: [], west: [], east: [] }, excess: { group: [], hard: [] },
+		pixels, step: SEAM_STEP, blendDistance };
 	const changes = SEAM_VARIANTS.map( () => new Float32Array( count ) );
 	const excess = new Float32Array( count );
 	let previous: Uint8Array[] | null = null;
@@ -313,7 +324,8 @@ window.runSeam = async (): Promise<SeamResult> => {
 				for ( let p = 0; p < count; p ++ ) {
 
 					const k = p * 4;
-					changes[ v ][ p ] = Math.max( Math.abs( current[ v ][ k ] - before[ v ][ k ] ), Math.abs( current[ v ][ k + 1 ] - before[ v ][ k + 1 ] ), Math.abs( current[ v ][ k + 2 ] - before[ v ][ k + 2 ] ) );
+					changes[ v ][ p ] = Math.max( Math.abs( current[ v ][ k ] - before[ v ][ k ] ),
+						Math.abs( current[ v ][ k + 1 ] - before[ v ][ k + 1 ] ), Math.abs( current[ v ][ k + 2 ] - before[ v ][ k + 2 ] ) );
 
 				}
 

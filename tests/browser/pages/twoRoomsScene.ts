@@ -122,13 +122,15 @@ export function judgeTwoRooms( pixels: Uint8Array, camera: PerspectiveCamera, ro
 }
 
 /** Each pixel on a sphere seen not too obliquely: the world point and the pixel's byte offset. */
-export function forEachSpherePixel( camera: PerspectiveCamera, size: ViewSize, visit: ( hit: Vector3, offset: number ) => void, centre = BLEND_SPHERE, radius = BLEND_RADIUS ): void {
+export function forEachSpherePixel( camera: PerspectiveCamera, size: ViewSize, visit: ( hit: Vector3, offset: number ) => void,
+	centre = BLEND_SPHERE, radius = BLEND_RADIUS ): void {
 
 	const { width, height } = size;
 	for ( let y = 0; y < height; y ++ ) for ( let x = 0; x < width; x ++ ) {
 
 		const origin = camera.position.clone();
-		const direction = new Vector3( ( x + 0.5 ) / width * 2 - 1, ( y + 0.5 ) / height * 2 - 1, 0.5 ).unproject( camera ).sub( origin ).normalize();
+		const direction = new Vector3( ( x + 0.5 ) / width * 2 - 1, ( y + 0.5 ) / height * 2 - 1, 0.5 ).unproject( camera ).sub( origin )
+			.normalize();
 		const t = intersectSphere( { origin, direction }, centre, radius );
 		if ( t === null ) continue;
 		const hit = origin.clone().addScaledVector( direction, t );
@@ -145,7 +147,8 @@ export function forEachSpherePixel( camera: PerspectiveCamera, size: ViewSize, v
  * single-probe renders (`alone`, one per probe of `probes`), against the mix of the other blend
  * order (the negative control), and against each probe alone.
  */
-export function judgeMix( group: JudgedGroup, probes: readonly unknown[], blended: Uint8Array, alone: Uint8Array[], camera: PerspectiveCamera, size: ViewSize, centre: Vector3, radius: number ): MixResult {
+export function judgeMix( group: JudgedGroup, probes: readonly unknown[], blended: Uint8Array, alone: Uint8Array[],
+	camera: PerspectiveCamera, size: ViewSize, centre: Vector3, radius: number ): MixResult {
 
 	// Slot of each probe in the blend order.
 	const slot = probes.map( ( probe ) => group.order.indexOf( probe ) );

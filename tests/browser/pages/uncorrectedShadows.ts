@@ -8,7 +8,8 @@ const CORRECTED_LOOKUP = 'vec3 lookup = exitPoint - probe.position;';
 
 const fail = ( where: string ) => ( anchor: string ): never => {
 
-	throw new Error( `uncorrected shadow control: ${where} has no ${anchor}; the control no longer matches the shadow chunk, update tests/browser/pages/uncorrectedShadows.ts` );
+	throw new Error( `uncorrected shadow control: ${where} has no ${anchor}; the control no longer matches the shadow chunk, update ` +
+		'tests/browser/pages/uncorrectedShadows.ts' );
 
 };
 
@@ -37,7 +38,8 @@ export function setUncorrectedShadows( material: Material, on: boolean ): void {
 		material.onBeforeCompile = function ( this: Material, shader: WebGLProgramParametersWithUniforms, renderer: WebGLRenderer ) {
 
 			own.onBeforeCompile.call( this, shader, renderer );
-			shader.fragmentShader = replaceInclude( shader.fragmentShader, 'localcubemap_shadow_pars_fragment', UNCORRECTED_CHUNK, fail( `the fragment shader of ${material.type}` ) );
+			shader.fragmentShader = replaceInclude( shader.fragmentShader, 'localcubemap_shadow_pars_fragment', UNCORRECTED_CHUNK,
+				fail( `the fragment shader of ${material.type}` ) );
 
 		};
 

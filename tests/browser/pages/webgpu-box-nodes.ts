@@ -59,7 +59,8 @@ function probeState( oriented: boolean, random: () => number ) {
 	// (a zero direction component) then ties the same way in both (exit at t = 0).
 	const box = new Box3( new Vector3( - 2.125, - 1.25, - 1.875 ), new Vector3( 2.25, 1.375, 2.0 ) );
 	const boxMatrix = oriented
-		? new Matrix4().compose( new Vector3( 1.3, 0.9, - 0.6 ), new Quaternion().setFromAxisAngle( new Vector3( 0.3, 1, 0.2 ).normalize(), 0.7 ), new Vector3( 1.2, 0.8, 1.1 ) )
+		? new Matrix4().compose( new Vector3( 1.3, 0.9, - 0.6 ),
+			new Quaternion().setFromAxisAngle( new Vector3( 0.3, 1, 0.2 ).normalize(), 0.7 ), new Vector3( 1.2, 0.8, 1.1 ) )
 		: new Matrix4();
 	const local = new Vector3( 0.6 + 0.2 * random(), - 0.35, 0.5 );
 	return { position: local.applyMatrix4( boxMatrix ), box, boxMatrix };
@@ -140,7 +141,8 @@ window.runBoxNodes = async ( variant, oriented ) => {
 		const roughness = variant === 'plainRoughness' ? extra.x : lookupRoughnessNode( nodes, extra.y, origin, direction, extra.x );
 		answer = vec3( roughness, 0, 0 );
 
-	} else if ( variant === 'exitDistance' ) answer = vec3( localCubemapExitDistance( origin, direction, nodes.boxMin, nodes.boxMax, nodes.worldToBox ), 0, 0 );
+	} else if ( variant === 'exitDistance' ) answer = vec3( localCubemapExitDistance( origin, direction, nodes.boxMin, nodes.boxMax,
+		nodes.worldToBox ), 0, 0 );
 	else if ( variant === 'uncorrected' ) answer = direction;
 	else if ( variant === 'centreTied' ) {
 
@@ -180,7 +182,8 @@ window.runBoxNodes = async ( variant, oriented ) => {
 		} else if ( ROUGHNESS.includes( variant ) ) {
 
 			// As the GLSL: outside the box the roughness as given.
-			const graded = boxContains( uniforms, o ) ? distanceBasedRoughness( boxExitPoint( uniforms, o, d ), o, uniforms.position, e.x, e.y ) : e.x;
+			const graded = boxContains( uniforms, o ) ? distanceBasedRoughness( boxExitPoint( uniforms, o, d ), o, uniforms.position, e.x, e.y )
+				: e.x;
 			expected.set( graded, 0, 0 );
 
 		} else if ( variant === 'exitDistance' ) expected.set( boxExitDistance( uniforms, o, d ), 0, 0 );

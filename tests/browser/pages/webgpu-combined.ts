@@ -3,7 +3,8 @@
 // front of the mirror. Every mirror pixel's answer comes from a CPU trace of the mirrored ray: the
 // ball's colour where the ray meets the ball (the planar pass), else the room's cell (the probe's
 // corrected lookup). Negative control: the probe off (the room is then missing from the mirror).
-import { Color, Layers, LinearSRGBColorSpace, Mesh, NoToneMapping, PerspectiveCamera, PlaneGeometry, Scene, SphereGeometry, UnsignedByteType, Vector3 } from 'three';
+import { Color, Layers, LinearSRGBColorSpace, Mesh, NoToneMapping, PerspectiveCamera, PlaneGeometry, Scene, SphereGeometry,
+	UnsignedByteType, Vector3 } from 'three';
 import { MeshBasicNodeMaterial, RenderTarget, WebGPURenderer } from 'three/webgpu';
 import { LocalCubemap, LocalCubemapGroup, StereoReflector } from 'three-local-cubemap/webgpu';
 import { CELL_COUNT, cellAt, cellColour, cellIndex } from '../../oracle/checkerRoom.js';
@@ -23,7 +24,10 @@ export interface CombinedResult {
 export interface DeviceLossResult {
 	/** What three's onDeviceLost received (the package sets no handler: the app's). */
 	lostApi: string;
-	/** Largest channel difference (0–255) from the image before the loss: on a new renderer, after the probe's re-bake, and before it (the control). */
+	/**
+	 * Largest channel difference (0–255) from the image before the loss: on a new renderer, after the probe's re-bake, and before it (the
+	 * control).
+	 */
 	afterRebake: number;
 	withoutRebake: number;
 }
@@ -132,12 +136,14 @@ window.runCombined = async ( mode ) => {
 	for ( let y = 0; y < HEIGHT; y ++ ) for ( let x = 0; x < WIDTH; x ++ ) {
 
 		const origin = camera.position.clone();
-		const direction = new Vector3( ( x + 0.5 ) / WIDTH * 2 - 1, ( y + 0.5 ) / HEIGHT * 2 - 1, 0.5 ).unproject( camera ).sub( origin ).normalize();
+		const direction = new Vector3( ( x + 0.5 ) / WIDTH * 2 - 1, ( y + 0.5 ) / HEIGHT * 2 - 1, 0.5 ).unproject( camera ).sub( origin )
+			.normalize();
 		const t = ( mirrorCentre.z - origin.z ) / direction.z;
 		if ( ! ( t > 0 ) ) continue;
 		const hit = origin.clone().addScaledVector( direction, t );
 		// On the mirror, away from its rim; the ball not in front of it.
-		if ( Math.abs( hit.x - mirrorCentre.x ) > mirrorSize.x / 2 - 0.05 || Math.abs( hit.y - mirrorCentre.y ) > mirrorSize.y / 2 - 0.05 ) continue;
+		if ( Math.abs( hit.x - mirrorCentre.x ) > mirrorSize.x / 2 - 0.05
+			|| Math.abs( hit.y - mirrorCentre.y ) > mirrorSize.y / 2 - 0.05 ) continue;
 		const direct = intersectSphere( { origin, direction }, ballCentre, BALL_RADIUS + 0.05 );
 		if ( direct !== null && direct < t ) continue;
 

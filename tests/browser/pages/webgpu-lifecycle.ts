@@ -26,7 +26,10 @@ export interface NodeLifecycleResult {
 	restoreChange: number;
 	/** renderer.info.memory.uniformBuffers after each of three more bind/unbind cycles. */
 	uniformBuffersPerCycle: number[];
-	/** GL errors of a capture seeing the bound materials (none: they sample a stand-in), and of the control (a mesh sampling the texture itself). */
+	/**
+	 * GL errors of a capture seeing the bound materials (none: they sample a stand-in), and of the control (a mesh sampling the texture
+	 * itself).
+	 */
 	feedbackErrors: number[];
 	controlErrors: number[];
 	/** What disposing a probe with a material still bound did. */
@@ -103,7 +106,8 @@ window.runNodeLifecycle = async () => {
 	const plain = await snapshot( scene, camera, target );
 	const memoryBefore = memory();
 
-	const probe = new LocalCubemap( { position: new Vector3( 0.5, 0.1, 0.4 ), box: new Box3( room.min.clone(), room.max.clone() ), resolution: 64 } );
+	const probe = new LocalCubemap( { position: new Vector3( 0.5, 0.1, 0.4 ), box: new Box3( room.min.clone(), room.max.clone() ),
+		resolution: 64 } );
 	for ( const m of materials ) m.visible = false;
 	probe.capture( renderer, scene );
 	for ( const m of materials ) m.visible = true;

@@ -1,7 +1,8 @@
 // Test page for the WebGPU StereoReflector in an emulated headset (iwer, Quest 3, IPD 0.3 m,
 // fixed pose), WebGPURenderer on its WebGL2 backend: ?multiview=1 (default) draws both eyes in one
 // multiview pass, ?multiview=0 eye by eye. The spec drives it through window.__mvTest.
-import { ArrayCamera, BoxGeometry, Color, Layers, Matrix4, Mesh, MeshBasicNodeMaterial, PerspectiveCamera, PlaneGeometry, RenderTarget, Scene, SphereGeometry, Vector3, Vector4 } from 'three/webgpu';
+import { ArrayCamera, BoxGeometry, Color, Layers, Matrix4, Mesh, MeshBasicNodeMaterial, PerspectiveCamera, PlaneGeometry, RenderTarget,
+	Scene, SphereGeometry, Vector3, Vector4 } from 'three/webgpu';
 import { uint } from 'three/tsl';
 import { StereoReflector } from '../../../src/webgpu/xr/index.js';
 import { createMultiviewHeadset } from './multiviewHeadset.js';
@@ -76,7 +77,8 @@ function build( placement: MirrorPlacement, clutter = 0 ): void {
 
 	// The row check's negative control: after the mirror writes eye i's texture matrix, flip its v
 	// back (FLIP_V is its own inverse), which is the matrix of before the fix on this backend.
-	const internals = mirror as unknown as { poseEye( eye: unknown, index: number, ...rest: unknown[] ): void; uniforms: { matrices: Matrix4[] } };
+	const internals = mirror as unknown as { poseEye( eye: unknown, index: number,
+		...rest: unknown[] ): void; uniforms: { matrices: Matrix4[] } };
 	const poseEye = internals.poseEye.bind( mirror );
 	internals.poseEye = ( eye, index, ...rest ) => {
 
@@ -113,8 +115,10 @@ let counting = false;
 
 			if ( counting && reflector !== null && gl.getParameter( gl.DRAW_FRAMEBUFFER_BINDING ) !== null ) {
 
-				const target = ( renderer.backend as unknown as { get( o: object ): { textureGPU?: WebGLTexture } } ).get( reflector.getRenderTarget().texture ).textureGPU;
-				if ( target !== undefined && gl.getFramebufferAttachmentParameter( gl.DRAW_FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.FRAMEBUFFER_ATTACHMENT_OBJECT_NAME ) === target ) reflectionDraws ++;
+				const target = ( renderer.backend as unknown as { get( o: object ): { textureGPU?: WebGLTexture } } )
+					.get( reflector.getRenderTarget().texture ).textureGPU;
+				if ( target !== undefined && gl.getFramebufferAttachmentParameter( gl.DRAW_FRAMEBUFFER, gl.COLOR_ATTACHMENT0,
+					gl.FRAMEBUFFER_ATTACHMENT_OBJECT_NAME ) === target ) reflectionDraws ++;
 
 			}
 
@@ -137,7 +141,12 @@ let offlineEyes: Array<{ projection: number[]; view: number[]; viewport: number[
 function renderOffline(): void {
 
 	// What the polyfill's composite left pending since the last frame is not this render's.
-	for ( let e = gl.getError(), i = 0; e !== 0 && i < 8; e = gl.getError(), i ++ ) headset.outsideErrors.push( `WebGL error 0x${e.toString( 16 )} before the offline multiview render` );
+	for ( let e = gl.getError(), i = 0; e !== 0 && i < 8; e = gl.getError(), i ++ ) {
+
+		headset.outsideErrors.push( `WebGL error 0x${e.toString( 16 )} before the offline multiview render` );
+
+	}
+
 	const size = 256;
 	const target = new RenderTarget( size, size, { depth: 2, multiview: true } as ConstructorParameters<typeof RenderTarget>[ 2 ] );
 	const cameras = [ - 0.15, 0.15 ].map( ( x ) => {
@@ -155,7 +164,9 @@ function renderOffline(): void {
 	array.projectionMatrix.copy( cameras[ 0 ].projectionMatrix );
 	array.updateMatrixWorld();
 
-	const output = renderer as unknown as { setOutputRenderTarget( t: RenderTarget | null ): void; getOutputRenderTarget(): RenderTarget | null };
+	const output = renderer as unknown as {
+		setOutputRenderTarget( t: RenderTarget | null ): void; getOutputRenderTarget(): RenderTarget | null;
+	};
 	const previous = output.getOutputRenderTarget();
 	output.setOutputRenderTarget( target );
 	renderer.setRenderTarget( target );
@@ -181,8 +192,14 @@ function renderOffline(): void {
 	gl.bindFramebuffer( gl.READ_FRAMEBUFFER, null );
 	gl.deleteFramebuffer( framebuffer );
 	( renderer as unknown as { resetState(): void } ).resetState();
-	for ( let e = gl.getError(), i = 0; e !== 0 && i < 8; e = gl.getError(), i ++ ) headset.errors.push( `WebGL error 0x${e.toString( 16 )} in the offline multiview render` );
-	offlineEyes = cameras.map( ( c ) => ( { projection: c.projectionMatrix.toArray(), view: c.matrixWorldInverse.toArray(), viewport: [ 0, 0, size, size ] } ) );
+	for ( let e = gl.getError(), i = 0; e !== 0 && i < 8; e = gl.getError(), i ++ ) {
+
+		headset.errors.push( `WebGL error 0x${e.toString( 16 )} in the offline multiview render` );
+
+	}
+
+	offlineEyes = cameras.map( ( c ) => ( { projection: c.projectionMatrix.toArray(), view: c.matrixWorldInverse.toArray(),
+		viewport: [ 0, 0, size, size ] } ) );
 	target.dispose();
 
 }

@@ -2,7 +2,8 @@
 // the WebGL page (reflectionOracleScene.ts), node materials bound with three-local-cubemap/webgpu.
 // Negative controls: three's plain envMap, and three's own getParallaxCorrectNormal (C tied to the
 // box centre; axis-aligned boxes only, as it knows no box orientation).
-import { LinearSRGBColorSpace, type CubeTexture, Mesh, MeshBasicMaterial, MeshStandardMaterial, MixOperation, NoToneMapping, Scene, SphereGeometry, UnsignedByteType, Vector3, type Material } from 'three';
+import { LinearSRGBColorSpace, type CubeTexture, Mesh, MeshBasicMaterial, MeshStandardMaterial, MixOperation, NoToneMapping, Scene,
+	SphereGeometry, UnsignedByteType, Vector3, type Material } from 'three';
 import {
 	MeshBasicNodeMaterial, MeshLambertNodeMaterial, MeshPhongNodeMaterial, MeshPhysicalNodeMaterial, MeshStandardNodeMaterial,
 	RenderTarget, WebGPURenderer, type Node,
@@ -93,7 +94,8 @@ window.runNodeReflectionOracle = async ( variant ) => {
 		const size = uniform( box.getSize( new Vector3() ) );
 		const centre = uniform( box.getCenter( new Vector3() ) );
 		const direction = getParallaxCorrectNormal( reflectVector, size, centre );
-		holder.envNode = ( pbr ? pmremTexture( environment, direction ) : cubeTexture( environment as CubeTexture, direction ) ) as unknown as Node;
+		holder.envNode = ( pbr ? pmremTexture( environment, direction )
+			: cubeTexture( environment as CubeTexture, direction ) ) as unknown as Node;
 
 	}
 

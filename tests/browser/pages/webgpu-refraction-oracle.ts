@@ -14,7 +14,8 @@ import {
 	type FresnelResult, type RefractionMaterial, type RefractionResult, type RefractionVariant,
 } from './refractionOracleScene.js';
 import {
-	DISTANCE_ROUGHNESS_PROBE, DISTANCE_ROUGHNESS_ROOM, diffDistanceRoughness, distanceRoughnessCamera, distanceRoughnessFloor, scoreDistanceRoughness,
+	DISTANCE_ROUGHNESS_PROBE, DISTANCE_ROUGHNESS_ROOM, diffDistanceRoughness, distanceRoughnessCamera, distanceRoughnessFloor,
+	scoreDistanceRoughness,
 	type DistanceRoughnessResult,
 } from './distanceRoughnessScene.js';
 
@@ -79,13 +80,16 @@ for ( const object of Object.values( objects ) ) {
 }
 
 // 256 as the WebGL pages: at 128 the mirror itself is too blurred for the distance-roughness band to tell sharp from rough.
-const probe = new LocalCubemap( { position: DISTANCE_ROUGHNESS_PROBE.clone(), box: new Box3( ROOM.min.clone(), ROOM.max.clone() ), resolution: 256 } );
+const probe = new LocalCubemap( { position: DISTANCE_ROUGHNESS_PROBE.clone(), box: new Box3( ROOM.min.clone(), ROOM.max.clone() ),
+	resolution: 256 } );
 const cameras = { water: water.camera, sphere: sphere.camera, floor: distanceRoughnessCamera( WIDTH / HEIGHT ) };
 let captured = false;
 
 const target = new RenderTarget( WIDTH, HEIGHT, { type: UnsignedByteType } );
 
-/** `material` on one of the objects, into an 8-bit target (linear, no tone mapping, as the WebGL pages' canvas), read back bottom row first. */
+/**
+ * `material` on one of the objects, into an 8-bit target (linear, no tone mapping, as the WebGL pages' canvas), read back bottom row first.
+ */
 async function render( shown: keyof typeof objects, material: Material ): Promise<Uint8Array> {
 
 	if ( ! captured ) {
@@ -108,10 +112,12 @@ async function render( shown: keyof typeof objects, material: Material ): Promis
 const renders = new Map<string, Uint8Array>();
 const bound = new Map<string, Material>();
 
-async function renderRefraction( shown: 'water' | 'sphere', kind: RefractionMaterial, refraction: RefractionVariant[ 'refraction' ], reflections: boolean, ior: number ): Promise<Uint8Array> {
+async function renderRefraction( shown: 'water' | 'sphere', kind: RefractionMaterial, refraction: RefractionVariant[ 'refraction' ],
+	reflections: boolean, ior: number ): Promise<Uint8Array> {
 
 	const options = refraction === 'plain' ? 'plain' : toOptions( refraction );
-	const key = JSON.stringify( [ shown, kind, reflections, options === 'plain' ? `plain ${ior}` : [ options.ior, options.thickness, options.dispersion, options.absorption?.toArray() ] ] );
+	const key = JSON.stringify( [ shown, kind, reflections,
+		options === 'plain' ? `plain ${ior}` : [ options.ior, options.thickness, options.dispersion, options.absorption?.toArray() ] ] );
 	const kept = renders.get( key );
 	if ( kept ) return kept;
 

@@ -2,11 +2,13 @@
 // (shadowLabScene.ts), node materials bound with three-local-cubemap/webgpu, one capture; the
 // spec judges with the WebGL spec's verdict (shadowOracleJudge.ts).
 import { Box3, FloatType, LinearSRGBColorSpace, NoToneMapping, PointLight, RGBAFormat, Vector3, type Material } from 'three';
-import { MeshBasicNodeMaterial, MeshLambertNodeMaterial, MeshStandardNodeMaterial, RenderTarget, WebGPURenderer, type Node } from 'three/webgpu';
+import { MeshBasicNodeMaterial, MeshLambertNodeMaterial, MeshStandardNodeMaterial, RenderTarget, WebGPURenderer,
+	type Node } from 'three/webgpu';
 import { float, length, min, select, vec3, vec4 } from 'three/tsl';
 import { LocalCubemap, applyLocalCubemap, removeLocalCubemap } from 'three-local-cubemap/webgpu';
 import { installShadowHook, type ShadowVisibility } from '../../../src/webgpu/shadow/shadowNodes.js';
-import { localCubemapBoxExitDistance, localCubemapContainsBoxPoint, localCubemapDirectionToBox, localCubemapPointToBox } from '../../../src/webgpu/boxIntersectionNodes.js';
+import { localCubemapBoxExitDistance, localCubemapContainsBoxPoint, localCubemapDirectionToBox,
+	localCubemapPointToBox } from '../../../src/webgpu/boxIntersectionNodes.js';
 import { buildShadowLabScene, visibilityOf } from './shadowLabScene.js';
 import { ORACLE_ROOM, type Vec3 } from '../../oracle/shadowRoom.js';
 
@@ -35,10 +37,12 @@ declare global {
 const uncorrectedVisibility: ShadowVisibility = ( nodes, coverage, maxLevel, worldPosition, toLight, positional, softness ) => {
 
 	const origin = localCubemapPointToBox( worldPosition, nodes.worldToBox );
-	const exitDistance = localCubemapBoxExitDistance( origin, localCubemapDirectionToBox( toLight, nodes.worldToBox ), nodes.boxMin, nodes.boxMax );
+	const exitDistance = localCubemapBoxExitDistance( origin, localCubemapDirectionToBox( toLight, nodes.worldToBox ), nodes.boxMin,
+		nodes.boxMax );
 	const level = min( softness.mul( exitDistance ).mul( length( toLight ) ), maxLevel );
 	const visibility = float( 1 ).sub( coverage.sample( vec3( toLight ) ).level( level ).a );
-	const throughWall = localCubemapContainsBoxPoint( origin, nodes.insideMin, nodes.insideMax ).and( positional.and( exitDistance.greaterThanEqual( 1 ) ).not() );
+	const throughWall = localCubemapContainsBoxPoint( origin, nodes.insideMin, nodes.insideMax )
+		.and( positional.and( exitDistance.greaterThanEqual( 1 ) ).not() );
 	return select( throughWall, visibility, float( 1 ) ) as unknown as Node<'float'>;
 
 };
@@ -92,7 +96,8 @@ window.runNodeShadowOracle = async ( lights, softness ) => {
 	light.position.set( ...lights[ 0 ] );
 	lab.scene.add( light );
 	const probe = new LocalCubemap( {
-		position: new Vector3( ...room.probe ), box: new Box3( new Vector3( ...room.min ), new Vector3( ...room.max ) ), resolution: room.resolution,
+		position: new Vector3( ...room.probe ), box: new Box3( new Vector3( ...room.min ), new Vector3( ...room.max ) ),
+		resolution: room.resolution,
 	} );
 	const shadows = [ { light, softness } ];
 	applyLocalCubemap( shadowed, probe, { reflections: false, shadows } );
@@ -118,7 +123,8 @@ window.runNodeShadowOracle = async ( lights, softness ) => {
 	};
 
 	const w = room.window;
-	const toWindow: Vec3 = [ w.wallX - room.probe[ 0 ], ( w.y[ 0 ] + w.y[ 1 ] ) / 2 - room.probe[ 1 ], ( w.z[ 0 ] + w.z[ 1 ] ) / 2 - room.probe[ 2 ] ];
+	const toWindow: Vec3 = [ w.wallX - room.probe[ 0 ], ( w.y[ 0 ] + w.y[ 1 ] ) / 2 - room.probe[ 1 ],
+		( w.z[ 0 ] + w.z[ 1 ] ) / 2 - room.probe[ 2 ] ];
 	const coverageProbe = { window: await sampleCoverage( toWindow ), wall: await sampleCoverage( [ - 1, 0.1, 0.2 ] ) };
 
 	removeLocalCubemap( shadowed );

@@ -2,7 +2,8 @@
 // judges of the WebGL page (twoRoomsScene.ts), node materials bound with three-local-cubemap/webgpu
 // to one probe or to a LocalCubemapGroup of both rooms' probes. Negative controls: the other room's
 // probe alone; the mix of the reversed blend order.
-import { Box3, LinearSRGBColorSpace, Mesh, NoToneMapping, Scene, SphereGeometry, UnsignedByteType, Vector3, type Material, type PerspectiveCamera } from 'three';
+import { Box3, LinearSRGBColorSpace, Mesh, NoToneMapping, Scene, SphereGeometry, UnsignedByteType, Vector3, type Material,
+	type PerspectiveCamera } from 'three';
 import { MeshBasicNodeMaterial, MeshStandardNodeMaterial, RenderTarget, WebGPURenderer } from 'three/webgpu';
 import { LocalCubemap, LocalCubemapGroup, applyLocalCubemap, influenceWeight } from 'three-local-cubemap/webgpu';
 import { TWO_ROOMS } from '../../oracle/twoRooms.js';
@@ -62,7 +63,8 @@ const group = new LocalCubemapGroup( probes ).capture( renderer, scene );
 
 function mirror( kind: 'basic' | 'standard' ): Material {
 
-	return kind === 'basic' ? new MeshBasicNodeMaterial( { color: 0xffffff } ) : new MeshStandardNodeMaterial( { color: 0xffffff, metalness: 1, roughness: 0 } );
+	return kind === 'basic' ? new MeshBasicNodeMaterial( { color: 0xffffff } )
+		: new MeshStandardNodeMaterial( { color: 0xffffff, metalness: 1, roughness: 0 } );
 
 }
 
@@ -87,7 +89,8 @@ window.runNodeTwoRooms = async ( variant ) => {
 
 	const source = variant.binding === 'group' ? group : probes[ variant.binding === 'own' ? variant.room : 1 - variant.room ];
 	const camera = roomCamera( variant.room, SIZE );
-	const pixels = await renderSphere( applyLocalCubemap( mirror( 'basic' ), source ), camera, TWO_ROOMS.rooms[ variant.room ].sphere, TWO_ROOMS.sphereRadius );
+	const pixels = await renderSphere( applyLocalCubemap( mirror( 'basic' ), source ), camera, TWO_ROOMS.rooms[ variant.room ].sphere,
+		TWO_ROOMS.sphereRadius );
 	return judgeTwoRooms( pixels, camera, variant.room, SIZE );
 
 };
@@ -95,7 +98,8 @@ window.runNodeTwoRooms = async ( variant ) => {
 window.runNodeBlendZone = async ( kind ) => {
 
 	const camera = blendZoneCamera( SIZE );
-	const render = ( source: LocalCubemap | LocalCubemapGroup ) => renderSphere( applyLocalCubemap( mirror( kind ), source ), camera, BLEND_SPHERE, BLEND_RADIUS );
+	const render = ( source: LocalCubemap | LocalCubemapGroup ) => renderSphere( applyLocalCubemap( mirror( kind ), source ), camera,
+		BLEND_SPHERE, BLEND_RADIUS );
 	const blended = await render( group );
 	const alone = [ await render( probes[ 0 ] ), await render( probes[ 1 ] ) ];
 	const result = judgeMix( group, probes, blended, alone, camera, SIZE, BLEND_SPHERE, BLEND_RADIUS );
@@ -119,7 +123,8 @@ window.runNodeGroupUniforms = async () => {
 	const west = probes[ 0 ];
 	const east = new LocalCubemap( {
 		position: probes[ 1 ].position.clone(), box: probes[ 1 ].box.clone(), texture: probes[ 1 ].texture as never,
-		influence: new Box3( TWO_ROOMS.rooms[ 1 ].influenceMin.clone(), TWO_ROOMS.rooms[ 1 ].influenceMax.clone() ), blendDistance: TWO_ROOMS.rooms[ 1 ].blendDistance,
+		influence: new Box3( TWO_ROOMS.rooms[ 1 ].influenceMin.clone(), TWO_ROOMS.rooms[ 1 ].influenceMax.clone() ),
+		blendDistance: TWO_ROOMS.rooms[ 1 ].blendDistance,
 	} );
 	const small = new LocalCubemapGroup( [ west ] );
 	const material = applyLocalCubemap( mirror( 'basic' ), small );

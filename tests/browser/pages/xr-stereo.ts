@@ -186,7 +186,8 @@ function buildCombined(): void {
 
 	probe = new LocalCubemap( { position: new Vector3( ...PROBE_POSITION ), box, resolution: 256 } );
 	// The uncorrected control: the same cubemap against a box so large that the correction vanishes.
-	uncorrectedProbe = new LocalCubemap( { position: probe.position, box: new Box3().setFromCenterAndSize( probe.position, new Vector3( 1e4, 1e4, 1e4 ) ), texture: probe.texture } );
+	uncorrectedProbe = new LocalCubemap( { position: probe.position,
+		box: new Box3().setFromCenterAndSize( probe.position, new Vector3( 1e4, 1e4, 1e4 ) ), texture: probe.texture } );
 
 	const dynamicLayers = new Layers();
 	dynamicLayers.set( MARKER_LAYER );
@@ -254,7 +255,8 @@ let recording: GLEvent[] | null = null;
 		const original = ( gl[ name ] as ( ...args: unknown[] ) => void ).bind( gl );
 		( gl as unknown as Record<string, unknown> )[ name ] = ( ...args: unknown[] ) => {
 
-			if ( recording ) recording.push( { kind: 'draw', framebuffer: drawFramebuffer, viewport: Array.from( gl.getParameter( gl.VIEWPORT ) as Int32Array ) } );
+			if ( recording ) recording.push( { kind: 'draw', framebuffer: drawFramebuffer,
+				viewport: Array.from( gl.getParameter( gl.VIEWPORT ) as Int32Array ) } );
 			original( ...args );
 
 		};
@@ -301,7 +303,12 @@ function frames( count: number, record = false ): Promise<GLEvent[]> {
 			recording = record && n === count ? log : null;
 			renderer.render( scene, camera );
 			recording = null;
-			for ( let e = renderer.getContext().getError(), i = 0; e !== 0 && i < 8; e = renderer.getContext().getError(), i ++ ) console.error( `WebGL error ${e} in frame ${n}` );
+			for ( let e = renderer.getContext().getError(), i = 0; e !== 0 && i < 8; e = renderer.getContext().getError(), i ++ ) {
+
+				console.error( `WebGL error ${e} in frame ${n}` );
+
+			}
+
 			if ( n >= count ) {
 
 				lastPixels = readDrawingBuffer( renderer );
@@ -335,7 +342,8 @@ const api = {
 
 	async enter(): Promise<void> {
 
-		const session = await ( navigator as Navigator & { xr: XRSystem } ).xr.requestSession( 'immersive-vr', { requiredFeatures: [ 'local-floor' ] } );
+		const session = await ( navigator as Navigator & { xr: XRSystem } )
+			.xr.requestSession( 'immersive-vr', { requiredFeatures: [ 'local-floor' ] } );
 		await renderer.xr.setSession( session as unknown as XRSession );
 
 	},
@@ -428,12 +436,15 @@ const api = {
 
 		if ( ! reflector || ! probe ) throw new Error( 'build the combined scene first' );
 		const room = new Box3( new Vector3( ...ROOM.min ), new Vector3( ...ROOM.max ) );
-		const west = new LocalCubemap( { position: probe.position.clone(), box: room, texture: probe.texture, influence: new Box3( new Vector3( - 4, - 3, - 6 ), new Vector3( 1, 6, 5 ) ), blendDistance: 2, priority: 1 } );
+		const west = new LocalCubemap( { position: probe.position.clone(), box: room, texture: probe.texture,
+			influence: new Box3( new Vector3( - 4, - 3, - 6 ), new Vector3( 1, 6, 5 ) ), blendDistance: 2, priority: 1 } );
 		const second = new LocalCubemap( { position: new Vector3( 1.8, 1.1, 1.6 ), box: room, resolution: 256 } ).capture( renderer, scene );
-		const east = new LocalCubemap( { position: second.position.clone(), box: room, texture: second.texture, influence: new Box3( new Vector3( - 10, - 10, - 10 ), new Vector3( 10, 10, 10 ) ) } );
+		const east = new LocalCubemap( { position: second.position.clone(), box: room, texture: second.texture,
+			influence: new Box3( new Vector3( - 10, - 10, - 10 ), new Vector3( 10, 10, 10 ) ) } );
 		const one = new LocalCubemapGroup( [ probe ] );
 		const two = new LocalCubemapGroup( [ west, east ] );
-		const saved = { colorSpace: renderer.outputColorSpace, blend: reflector.material.blend, color: reflector.color.getHex(), probe: reflector.probe };
+		const saved = { colorSpace: renderer.outputColorSpace, blend: reflector.material.blend, color: reflector.color.getHex(),
+			probe: reflector.probe };
 		renderer.outputColorSpace = LinearSRGBColorSpace;
 		reflector.material.blend = 'multiply';
 		reflector.color.set( 0xffffff );
@@ -456,10 +467,12 @@ const api = {
 		for ( let y = 0; y < height; y ++ ) for ( let x = 0; x < width; x ++ ) {
 
 			const origin = camera.position.clone();
-			const direction = new Vector3( ( x + 0.5 ) / width * 2 - 1, ( y + 0.5 ) / height * 2 - 1, 0.5 ).unproject( camera ).sub( origin ).normalize();
+			const direction = new Vector3( ( x + 0.5 ) / width * 2 - 1, ( y + 0.5 ) / height * 2 - 1, 0.5 ).unproject( camera ).sub( origin )
+				.normalize();
 			const t = - origin.y / direction.y;
 			const hit = origin.addScaledVector( direction, t );
-			const onMirror = t > 0 && hit.x > room.min.x + 0.05 && hit.x < room.max.x - 0.05 && hit.z > room.min.z + 0.05 && hit.z < room.max.z - 0.05;
+			const onMirror = t > 0 && hit.x > room.min.x + 0.05 && hit.x < room.max.x - 0.05 && hit.z > room.min.z + 0.05
+				&& hit.z < room.max.z - 0.05;
 			const s = two.sharesAt( hit ).shares;
 			shares.push( onMirror ? slot.map( ( i ) => s[ i ] ) : null );
 

@@ -26,7 +26,8 @@ export function findChromium(): string {
 	}
 
 	if ( bundled && existsSync( bundled ) ) return bundled;
-	throw new Error( 'No Chromium found: set CHROMIUM_PATH, or install Debian\'s (apt-get install -y chromium), or run npx playwright install chromium' );
+	throw new Error( 'No Chromium found: set CHROMIUM_PATH, or install Debian\'s (apt-get install -y chromium), or run npx playwright ' +
+		'install chromium' );
 
 }
 

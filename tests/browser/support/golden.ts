@@ -44,14 +44,16 @@ export function compareGolden( name: string, png: Buffer, threshold = 12, output
 
 	if ( ! existsSync( goldenPath ) ) {
 
-		return { differing: total, total, fraction: 1, updated: false, problem: `no golden image ${goldenPath}; run npm run test:update and look at it` };
+		return { differing: total, total, fraction: 1, updated: false,
+			problem: `no golden image ${goldenPath}; run npm run test:update and look at it` };
 
 	}
 
 	const golden = PNG.sync.read( readFileSync( goldenPath ) );
 	if ( golden.width !== actual.width || golden.height !== actual.height ) {
 
-		return { differing: total, total, fraction: 1, updated: false, problem: `size ${actual.width}x${actual.height} differs from the golden ${golden.width}x${golden.height}` };
+		return { differing: total, total, fraction: 1, updated: false,
+			problem: `size ${actual.width}x${actual.height} differs from the golden ${golden.width}x${golden.height}` };
 
 	}
 

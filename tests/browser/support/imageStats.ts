@@ -72,9 +72,12 @@ export const PICTURE_FLOORS = { meanGradient: 5, clippedWhite: 0.01, lumaStd: 45
 export function pictureProblems( stats: ImageStats, floors = PICTURE_FLOORS ): string[] {
 
 	const problems: string[] = [];
-	if ( ! ( stats.meanGradient >= floors.meanGradient ) ) problems.push( `mean luminance gradient ${stats.meanGradient.toFixed( 2 )} < ${floors.meanGradient}` );
-	if ( ! ( stats.clippedWhite < floors.clippedWhite ) ) problems.push( `${( stats.clippedWhite * 100 ).toFixed( 2 )}% of pixels clipped to white (≥ ${floors.clippedWhite * 100}%)` );
-	if ( ! ( stats.lumaStd >= floors.lumaStd ) ) problems.push( `luminance standard deviation ${stats.lumaStd.toFixed( 1 )} < ${floors.lumaStd}` );
+	if ( ! ( stats.meanGradient >= floors.meanGradient ) ) problems.push( `mean luminance gradient ${stats.meanGradient.toFixed( 2 )} < ` +
+		`${floors.meanGradient}` );
+	if ( ! ( stats.clippedWhite < floors.clippedWhite ) ) problems.push( `${( stats.clippedWhite * 100 ).toFixed( 2 )}% of pixels clipped ` +
+		`to white (≥ ${floors.clippedWhite * 100}%)` );
+	if ( ! ( stats.lumaStd >= floors.lumaStd ) ) problems.push( `luminance standard deviation ${stats.lumaStd.toFixed( 1 )} < ` +
+		`${floors.lumaStd}` );
 	return problems;
 
 }

@@ -54,7 +54,8 @@ export interface Blob { x: number; y: number; count: number }
  * Centroid (pixel centres) of the pixels matching `match` inside columns [x0, x1) and rows
  * [y0, y1) of the image. count 0 when none match.
  */
-export function centroid( png: PNG, region: { x0: number; x1: number; y0: number; y1: number }, match: ( r: number, g: number, b: number ) => boolean ): Blob {
+export function centroid( png: PNG, region: { x0: number; x1: number; y0: number; y1: number },
+	match: ( r: number, g: number, b: number ) => boolean ): Blob {
 
 	let sx = 0, sy = 0, count = 0;
 	const y0 = Math.max( 0, Math.floor( region.y0 ) ), y1 = Math.min( png.height, Math.ceil( region.y1 ) );

@@ -45,7 +45,8 @@ export const programScenarios = {
 
 		const room = makeRoom();
 		const probe = new LocalCubemap( { position: new Vector3( 0, 1.5, 0 ), box: roomBox(), resolution: 64 } ).capture( renderer, room.scene );
-		const floor = new Mesh( new BoxGeometry( 7.9, 0.02, 7.9 ), applyLocalCubemap( new MeshStandardMaterial( { roughness: 0.05, metalness: 1 } ), probe ) );
+		const floor = new Mesh( new BoxGeometry( 7.9, 0.02, 7.9 ),
+			applyLocalCubemap( new MeshStandardMaterial( { roughness: 0.05, metalness: 1 } ), probe ) );
 		floor.position.y = 0.01;
 		const ball = new Mesh( new SphereGeometry( 0.5, 32, 16 ), applyLocalCubemap( new MeshBasicMaterial(), probe ) );
 		ball.position.set( 0, 1, 0 );
@@ -78,7 +79,8 @@ export const programScenarios = {
 		renderer.render( room.scene, room.camera );
 		hashes.push( pixelsHash() );
 
-		return { programsBefore, programsAfterMoves, programsAfterOriented, programsAfter: programs(), distinctImages: new Set( hashes ).size, errors: glErrors( renderer ) };
+		return { programsBefore, programsAfterMoves, programsAfterOriented, programsAfter: programs(), distinctImages: new Set( hashes ).size,
+			errors: glErrors( renderer ) };
 
 	},
 
@@ -89,7 +91,8 @@ export const programScenarios = {
 	rebindToAnotherProbe() {
 
 		const room = makeRoom();
-		const probeA = new LocalCubemap( { position: new Vector3( - 2, 0.5, - 2 ), box: new Box3( new Vector3( - 3, 0, - 3 ), new Vector3( 3, 3, 3 ) ), resolution: 32 } ).capture( renderer, room.scene );
+		const probeA = new LocalCubemap( { position: new Vector3( - 2, 0.5, - 2 ),
+			box: new Box3( new Vector3( - 3, 0, - 3 ), new Vector3( 3, 3, 3 ) ), resolution: 32 } ).capture( renderer, room.scene );
 		const probeB = new LocalCubemap( { position: new Vector3( 1, 2, 1 ), box: roomBox(), resolution: 32 } ).capture( renderer, room.scene );
 		const geometry = new SphereGeometry( 0.9, 32, 16 );
 		const rebound = applyLocalCubemap( new MeshStandardMaterial( { metalness: 1, roughness: 0 } ), probeA );

@@ -56,7 +56,8 @@ export const cubemapScenarios = {
 		} );
 
 		// What the shadow lookup reads: a small plane at C facing the light, directional light along d.
-		const probe = new LocalCubemap( { position: new Vector3(), box: new Box3( new Vector3( - 1, - 1, - 1 ), new Vector3( 1, 1, 1 ) ), texture: cube } );
+		const probe = new LocalCubemap( { position: new Vector3(), box: new Box3( new Vector3( - 1, - 1, - 1 ), new Vector3( 1, 1, 1 ) ),
+			texture: cube } );
 		const scene = new Scene();
 		const light = new DirectionalLight( 0xffffff, 3 );
 		scene.add( light, light.target );
@@ -138,7 +139,8 @@ export const cubemapScenarios = {
 		plane( [ 0, - 1, 0 ], 3, 0xffffff, { transparent: true, opacity: 0.5 } );
 		plane( [ 0, - 1, 0 ], 2, 0xffffff, { transparent: true, opacity: 0.5 } );
 
-		const probe = new LocalCubemap( { position: new Vector3(), box: new Box3( new Vector3( - 5, - 5, - 5 ), new Vector3( 5, 5, 5 ) ), resolution: 64 } );
+		const probe = new LocalCubemap( { position: new Vector3(), box: new Box3( new Vector3( - 5, - 5, - 5 ), new Vector3( 5, 5, 5 ) ),
+			resolution: 64 } );
 
 		// Renderer state a capture must leave alone.
 		const outer = new WebGLRenderTarget( 8, 8 );

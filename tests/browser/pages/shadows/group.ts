@@ -5,7 +5,8 @@
 // its box does not contain the floor there) and one where both boxes contain it (z 1–2), beside
 // the deep west room (z < 0.5) and the east room. Per room the floor is seen from above; every
 // image is a visibility (see lab.ts measure()).
-import { AmbientLight, Box3, Color, DoubleSide, Mesh, MeshBasicMaterial, MeshLambertMaterial, OrthographicCamera, PlaneGeometry, PointLight, RGBAFormat, FloatType, Scene, Vector3, WebGLRenderTarget } from 'three';
+import { AmbientLight, Box3, Color, DoubleSide, Mesh, MeshBasicMaterial, MeshLambertMaterial, OrthographicCamera, PlaneGeometry,
+	PointLight, RGBAFormat, FloatType, Scene, Vector3, WebGLRenderTarget } from 'three';
 import { LocalCubemap, LocalCubemapGroup, applyLocalCubemap } from 'three-local-cubemap';
 import { glErrors } from '../glErrors.js';
 import { addShadowRoomWalls } from '../shadowRoomWalls.js';
@@ -13,7 +14,10 @@ import { renderer, renderFloor, measure, type Lab } from './lab.js';
 import { GROUP_SHADOW_ROOMS, floorPoint, type ShadowRoom } from '../../../oracle/shadowRoom.js';
 
 export interface GroupShadowImages {
-	/** Per room (west, east): the group's visibility, each probe alone's ([ west, east ]), and the group's shadow weights of each probe at every pixel. */
+	/**
+	 * Per room (west, east): the group's visibility, each probe alone's ([ west, east ]), and the group's shadow weights of each probe at
+	 * every pixel.
+	 */
 	rooms: Array<{ group: number[]; alone: [ number[], number[] ]; weights: [ number[], number[] ]; shares: [ number[], number[] ] }>;
 	programs: number;
 	errors: number[];
@@ -61,7 +65,8 @@ export const groupShadowScenarios = {
 			influence: box( [ - 3, - 1, 0.5 ], [ 3, 4, 7 ] ), blendDistance: 1, priority: 1,
 		} );
 		const group = new LocalCubemapGroup( [ westProbe, eastProbe ] );
-		const shadowed = ( source: LocalCubemap | LocalCubemapGroup ) => applyLocalCubemap( new MeshLambertMaterial( { color: 0xffffff } ), source, { reflections: false, shadows: [ { light, softness } ] } );
+		const shadowed = ( source: LocalCubemap | LocalCubemapGroup ) => applyLocalCubemap( new MeshLambertMaterial( { color: 0xffffff } ),
+			source, { reflections: false, shadows: [ { light, softness } ] } );
 		const materials = { group: shadowed( group ), west: shadowed( westProbe ), east: shadowed( eastProbe ) };
 		floor.material = materials.group; // captured with the group bound: the feedback guard
 		group.capture( renderer, scene );
@@ -90,7 +95,8 @@ export const groupShadowScenarios = {
 
 			}
 
-			return { group: image( materials.group ), alone: [ image( materials.west ), image( materials.east ) ] as [ number[], number[] ], weights, shares };
+			return { group: image( materials.group ), alone: [ image( materials.west ), image( materials.east ) ] as [ number[], number[] ],
+				weights, shares };
 
 		} );
 
