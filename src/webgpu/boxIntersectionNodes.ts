@@ -1,5 +1,5 @@
 import { Fn, abs, all, dot, float, mat3, max, min, select, vec3, vec4 } from 'three/tsl';
-import type { Node } from 'three/webgpu';
+import type { M4, V3 } from './tsl.js';
 
 /**
  * The TSL twins of `src/core/math/boxIntersection.ts` (and of `shaders/localcubemap_pars_fragment.glsl`),
@@ -8,8 +8,6 @@ import type { Node } from 'three/webgpu';
  * changes values, not programs. tests/browser/webgpu-box-nodes.spec.ts pins them to the TypeScript.
  */
 
-type V3 = Node<'vec3'>;
-type M4 = Node<'mat4'>;
 
 /** A zero component would make the slab distances 0/0 = NaN; a tiny value puts that pair of planes far away. */
 export const localCubemapSafeDirection = /*@__PURE__*/ Fn( ( [ dir ]: [ V3 ] ) => {
@@ -57,9 +55,12 @@ export const localCubemapContainsBoxPoint = /*@__PURE__*/ Fn( ( [ p, insideMin, 
 } );
 
 /** t at which worldOrigin + t·worldDir leaves the box, from world-space inputs (the transform is affine: t is the same in both spaces). */
-export const localCubemapExitDistance = /*@__PURE__*/ Fn( ( [ worldOrigin, worldDir, boxMin, boxMax, worldToBox ]: [ V3, V3, V3, V3, M4 ] ) => {
+export const localCubemapExitDistance = /*@__PURE__*/ Fn( (
+	[ worldOrigin, worldDir, boxMin, boxMax, worldToBox ]: [ V3, V3, V3, V3, M4 ],
+) => {
 
-	return localCubemapBoxExitDistance( localCubemapPointToBox( worldOrigin, worldToBox ), localCubemapDirectionToBox( worldDir, worldToBox ), boxMin, boxMax );
+	return localCubemapBoxExitDistance( localCubemapPointToBox( worldOrigin, worldToBox ), localCubemapDirectionToBox( worldDir, worldToBox ),
+		boxMin, boxMax );
 
 } );
 
@@ -69,7 +70,9 @@ export const localCubemapExitDistance = /*@__PURE__*/ Fn( ( [ worldOrigin, world
  * the ray crosses, or the origin itself; continuous through the faces); when C coincides with the
  * exit point, the uncorrected direction (as the GLSL and the TypeScript do).
  */
-export const localCubemapCorrectDirection = /*@__PURE__*/ Fn( ( [ worldOrigin, worldDir, probePosition, boxMin, boxMax, worldToBox ]: [ V3, V3, V3, V3, V3, M4 ] ) => {
+export const localCubemapCorrectDirection = /*@__PURE__*/ Fn( (
+	[ worldOrigin, worldDir, probePosition, boxMin, boxMax, worldToBox ]: [ V3, V3, V3, V3, V3, M4 ],
+) => {
 
 	const t = localCubemapExitDistance( worldOrigin, worldDir, boxMin, boxMax, worldToBox );
 	const corrected = vec3( worldOrigin ).add( vec3( worldDir ).mul( t ) ).sub( probePosition ).toConst();

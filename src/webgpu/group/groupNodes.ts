@@ -1,6 +1,7 @@
 import { Matrix4, Vector3, type CubeTexture, type Material, type Object3D, type Texture } from 'three/webgpu';
 import {
-	Fn, clamp, cubeTexture, float, int, max, min, normalWorld, pmremTexture, positionWorld, reflectVector, select, textureSize, uniform, vec3, vec4,
+	Fn, clamp, cubeTexture, float, int, max, min, normalWorld, pmremTexture, positionWorld, reflectVector, select, textureSize, uniform, vec3,
+	vec4,
 } from 'three/tsl';
 import { GroupSlots } from '../../core/probe/groupSlots.js';
 import type { LocalCubemap } from '../LocalCubemap.js';
@@ -20,13 +21,16 @@ type F = N;
  * src/core/math/probeWeights.ts): 0 outside the influence box (beyond the tolerance), a linear fade
  * over blendDistance inside its faces, 1 deeper in (everywhere inside for blendDistance 0).
  */
-export const localCubemapInfluenceWeight = /*@__PURE__*/ Fn( ( [ worldPoint, worldToInfluence, influenceMin, influenceMax, blendDistance, insideTolerance ]: [ V3, M4, V3, V3, F, F ] ) => {
+export const localCubemapInfluenceWeight = /*@__PURE__*/ Fn( (
+	[ worldPoint, worldToInfluence, influenceMin, influenceMax, blendDistance, insideTolerance ]: [ V3, M4, V3, V3, F, F ],
+) => {
 
 	const p = worldToInfluence.mul( vec4( worldPoint, 1.0 ) ).xyz.toConst();
 	const toMin = p.sub( influenceMin ).toConst();
 	const toMax = influenceMax.sub( p ).toConst();
 	const d = min( min( min( toMin.x, toMin.y ), toMin.z ), min( min( toMax.x, toMax.y ), toMax.z ) ).toConst();
-	const fade = select( blendDistance.lessThanEqual( 0.0 ), float( 1.0 ), clamp( max( d, 0.0 ).div( max( blendDistance, 1e-30 ) ), 0.0, 1.0 ) );
+	const fade = select( blendDistance.lessThanEqual( 0.0 ), float( 1.0 ),
+		clamp( max( d, 0.0 ).div( max( blendDistance, 1e-30 ) ), 0.0, 1.0 ) );
 
 	return select( d.lessThan( insideTolerance.negate() ), float( 0.0 ), fade );
 
@@ -79,13 +83,14 @@ export class GroupNodes {
 			sync( frame );
 			return slots.count;
 
-		} ) as unknown as F;
+		} );
 
 		this.mapKinds = [];
 		this.nodes = Array.from( { length: slots.size }, ( _, i ) => {
 
 			const projection = () => slots.projections[ i ];
 			const influence = () => slots.influences[ i ];
+			// The cast: uniform()'s overloads pick the node type from the value's class, which a generic T does not reach.
 			const follow = <T>( initial: T, read: () => T ) => uniform( initial as never ).onObjectUpdate( ( frame: FrameView ) => {
 
 				sync( frame );
@@ -95,7 +100,7 @@ export class GroupNodes {
 
 			const map = cubeTexture( this.mapOf( i ) as CubeTexture );
 			this.mapKinds[ i ] = this.mapOf( i ).isRenderTargetTexture === true;
-			( map as unknown as { onObjectUpdate( callback: ( frame: FrameView ) => Texture ): void } ).onObjectUpdate( ( frame ) => {
+			map.onObjectUpdate( ( frame: FrameView ) => {
 
 				sync( frame );
 				return this.mapOf( i );
@@ -149,7 +154,8 @@ export class GroupNodes {
 		let taken: F = float( 0.0 );
 		this.nodes.forEach( ( slot, i ) => {
 
-			const weight = localCubemapInfluenceWeight( positionWorld, slot.worldToInfluence, slot.influenceMin, slot.influenceMax, slot.blendDistance, slot.insideTolerance );
+			const weight = localCubemapInfluenceWeight( positionWorld, slot.worldToInfluence, slot.influenceMin, slot.influenceMax,
+				slot.blendDistance, slot.insideTolerance );
 			const share = select( float( i ).lessThan( this.count ), min( weight, float( 1.0 ).sub( taken ) ), float( 0.0 ) ).toConst() as F;
 			shares.push( share );
 			taken = taken.add( share ).toConst() as F;
@@ -160,8 +166,11 @@ export class GroupNodes {
 
 	}
 
-	/** Basic, Lambert, Phong: the shares' mix of each slot's mirror lookup, exactly the one-probe lookup of applyLocalCubemap; the fallback the rest. */
-	mirrorColor( worldDir: V3 = reflectVector as unknown as V3 ): N {
+	/**
+	 * Basic, Lambert, Phong: the shares' mix of each slot's mirror lookup, exactly the one-probe lookup of applyLocalCubemap; the fallback the
+	 * rest.
+	 */
+	mirrorColor( worldDir: V3 = reflectVector ): N {
 
 		const { shares, rest } = this.shares();
 		let color: N = vec4( 0.0 );
@@ -206,7 +215,7 @@ export class GroupNodes {
 				const corrected = pmrem.context( {
 					getUV: ( texture: unknown, b: unknown ) => {
 
-						const direction = getUV ? getUV( texture, b ) : reflectVector as unknown as V3;
+						const direction = getUV ? getUV( texture, b ) : reflectVector;
 						return direction === normalWorld ? direction : correctDirectionNode( slot.probe, positionWorld, direction );
 
 					},
@@ -219,7 +228,7 @@ export class GroupNodes {
 			if ( fallback ) color = color.add( pmremTexture( fallback ).mul( rest ) );
 			return color;
 
-		} )() as unknown as N;
+		} )();
 
 	}
 

@@ -1,11 +1,13 @@
-import { cameraWorldMatrix, diffuseColor, dot, float, materialReference, normalWorld, pmremTexture, positionViewDirection, positionWorld, roughness, uniform, vec3 } from 'three/tsl';
+import { cameraWorldMatrix, diffuseColor, dot, float, normalWorld, pmremTexture, positionViewDirection, positionWorld,
+	roughness, uniform, vec3 } from 'three/tsl';
 import type { Color, Material, Node, Texture } from 'three/webgpu';
 import type { LocalCubemapRefractionOptions, RefractionUniform } from '../../core/material/refractionOptions.js';
 import { takeOverTransmission } from '../../core/material/physicalTransmission.js';
-import { localCubemapFresnelMix, localCubemapRefractedRadiance, localCubemapSchlickFresnel, type RefractionNodes } from './refractionNodes.js';
+import { localCubemapFresnelMix, localCubemapRefractedRadiance, localCubemapSchlickFresnel,
+	type RefractionNodes } from './refractionNodes.js';
 import type { LocalCubemapProbeNodes } from '../probeNodes.js';
+import { colorAsVec3, materialFloat, nodeSlots, type V3 } from '../tsl.js';
 
-type V3 = Node<'vec3'>;
 
 /** The probe's lookups the refraction samples through (applyLocalCubemap owns them). */
 export interface RefractionLookups {
@@ -49,14 +51,15 @@ export class NodeRefraction {
 	private readonly saved: Array<{ name: typeof SLOTS[ number ]; own: boolean; value: unknown }>;
 	private readonly restoreTransmission: ( () => void ) | null;
 
-	constructor( private readonly material: Material, private readonly pbr: boolean, private readonly reflections: boolean, resolved: Required<LocalCubemapRefractionOptions> ) {
+	constructor( private readonly material: Material, private readonly pbr: boolean, private readonly reflections: boolean,
+		resolved: Required<LocalCubemapRefractionOptions> ) {
 
 		const weight = uniform( 1 );
 		this.optics = {
 			ior: uniform( resolved.ior ),
 			thickness: uniform( resolved.thickness ),
 			dispersion: uniform( resolved.dispersion ),
-			absorption: uniform( resolved.absorption.clone() ) as unknown as Node<'vec3'>,
+			absorption: colorAsVec3( uniform( resolved.absorption.clone() ) ),
 			weight,
 		};
 		this.values = {
@@ -73,7 +76,7 @@ export class NodeRefraction {
 			},
 		};
 
-		const slots = material as unknown as Record<string, unknown>;
+		const slots = nodeSlots( material );
 		this.saved = SLOTS.map( ( name ) => ( { name, own: Object.prototype.hasOwnProperty.call( material, name ), value: slots[ name ] } ) );
 		this.restoreTransmission = takeOverTransmission( material, this.values );
 
@@ -94,26 +97,29 @@ export class NodeRefraction {
 	apply( lookups: RefractionLookups ): void {
 
 		const target = this.material as unknown as NodeSlots;
-		const view = positionViewDirection.negate().transformDirection( cameraWorldMatrix ).toConst() as unknown as V3;
-		const normal = normalWorld as unknown as V3;
+		const view = positionViewDirection.negate().transformDirection( cameraWorldMatrix ).toConst();
+		const normal = normalWorld;
 		const ior = this.optics.ior;
 		const sample = this.pbr ? lookups.pmrem : lookups.mirror;
 		if ( ! sample ) return; // a PBR material before the probe's first capture: at the capture
 
 		this.applied = true;
-		const radiance = localCubemapRefractedRadiance( lookups.nodes, this.optics, positionWorld as unknown as V3, view, normal, lookups.correct, sample );
-		const transmitted = diffuseColor.rgb.mul( radiance ) as unknown as V3;
+		const radiance = localCubemapRefractedRadiance( lookups.nodes, this.optics, positionWorld, view, normal,
+			lookups.correct, sample );
+		const transmitted = diffuseColor.rgb.mul( radiance );
 		if ( this.pbr ) {
 
-			const intensity = materialReference( 'envMapIntensity', 'float' ) as unknown as Node<'float'>;
-			const fresnel = this.reflections ? float( 1.0 ).sub( localCubemapSchlickFresnel( dot( vec3( view ).negate(), normal ), ior ) ) : float( 1.0 );
-			target.backdropNode = transmitted.mul( intensity ).mul( fresnel ) as unknown as Node;
-			target.backdropAlphaNode = this.optics.weight as unknown as Node;
+			const intensity = materialFloat( 'envMapIntensity' );
+			const fresnel = this.reflections ? float( 1.0 ).sub( localCubemapSchlickFresnel( dot( vec3( view ).negate(), normal ), ior ) )
+				: float( 1.0 );
+			target.backdropNode = transmitted.mul( intensity ).mul( fresnel );
+			target.backdropAlphaNode = this.optics.weight;
 			if ( ! this.reflections ) target.setupEnvironment = () => null;
 
 		} else {
 
-			target.backdropNode = ( lookups.reflection ? localCubemapFresnelMix( transmitted, lookups.reflection, view, normal, ior ) : transmitted ) as unknown as Node;
+			target.backdropNode = ( lookups.reflection ? localCubemapFresnelMix( transmitted, lookups.reflection, view, normal, ior )
+				: transmitted );
 			target.backdropAlphaNode = null;
 			target.setupEnvironment = () => null;
 
@@ -126,7 +132,7 @@ export class NodeRefraction {
 	/** Puts back the material's backdrop, environment and transmission as they were. */
 	restore(): void {
 
-		const slots = this.material as unknown as Record<string, unknown>;
+		const slots = nodeSlots( this.material );
 		for ( const { name, own, value } of this.saved ) {
 
 			if ( own ) slots[ name ] = value;
@@ -144,6 +150,6 @@ export class NodeRefraction {
 /** A PMREM's lookup at the material's (geometry-adjusted) roughness, as the WebGL chunk's roughnessToMip( material.roughness ). */
 export function pmremAtRoughness( environment: Texture ): ( direction: V3 ) => V3 {
 
-	return ( direction ) => pmremTexture( environment, direction, roughness ) as unknown as V3;
+	return ( direction ) => pmremTexture( environment, direction, roughness );
 
 }

@@ -1,7 +1,7 @@
 import { Fn, clamp, dot, exp, float, log, max, mix, pow, reflect, refract, select, vec3 } from 'three/tsl';
-import type { Node } from 'three/webgpu';
 import { localCubemapExitDistance } from '../boxIntersectionNodes.js';
 import type { LocalCubemapProbeNodes } from '../probeNodes.js';
+import type { F, V3 } from '../tsl.js';
 
 /**
  * The TSL twins of `src/core/math/refractionModels.ts` (and of
@@ -9,8 +9,6 @@ import type { LocalCubemapProbeNodes } from '../probeNodes.js';
  * as uniform nodes (RefractionNodes): new values change no program.
  */
 
-type V3 = Node<'vec3'>;
-type F = Node<'float'>;
 
 /** Schlick's approximation of the Fresnel reflectance of air → ior at cos θ (θ from the normal). */
 export const localCubemapSchlickFresnel = /*@__PURE__*/ Fn( ( [ cosTheta, ior ]: [ F, F ] ) => {
@@ -41,10 +39,11 @@ export interface RefractedRayNodes {
  * in, travel the chord, refract out. Both are computed and one is selected by the uniform thickness
  * (no program per case).
  */
-export function localCubemapRefractRay( probe: LocalCubemapProbeNodes, position: V3, view: V3, normal: V3, ior: F, thickness: F ): RefractedRayNodes {
+export function localCubemapRefractRay( probe: LocalCubemapProbeNodes, position: V3, view: V3, normal: V3, ior: F,
+	thickness: F ): RefractedRayNodes {
 
 	const inward = refract( view, normal, float( 1.0 ).div( ior ) ).toConst();
-	const oneInterface = localCubemapExitDistance( position, inward, probe.boxMin, probe.boxMax, probe.worldToBox ) as unknown as F;
+	const oneInterface = localCubemapExitDistance( position, inward, probe.boxMin, probe.boxMax, probe.worldToBox );
 
 	const radius = float( thickness ).mul( 0.5 ).toConst();
 	const safeRadius = max( radius, 1e-6 );
@@ -57,9 +56,9 @@ export function localCubemapRefractRay( probe: LocalCubemapProbeNodes, position:
 
 	const single = float( thickness ).lessThanEqual( 0.0 );
 	return {
-		origin: select( single, position, exitPoint ) as unknown as V3,
-		direction: select( single, inward, twoInterfaces ) as unknown as V3,
-		inside: select( single, oneInterface, chord ) as unknown as F,
+		origin: select( single, position, exitPoint ),
+		direction: select( single, inward, twoInterfaces ),
+		inside: select( single, oneInterface, chord ),
 	};
 
 }
@@ -88,7 +87,7 @@ export function localCubemapRefractedRadiance(
 	const one = ( ior: F ): V3 => {
 
 		const ray = localCubemapRefractRay( probe, position, view, normal, ior, optics.thickness );
-		return sample( correct( ray.origin, ray.direction ) ).mul( localCubemapTransmittance( optics.absorption, ray.inside ) ) as unknown as V3;
+		return sample( correct( ray.origin, ray.direction ) ).mul( localCubemapTransmittance( optics.absorption, ray.inside ) );
 
 	};
 
@@ -96,13 +95,13 @@ export function localCubemapRefractedRadiance(
 	const halfSpread = float( ior ).sub( 1.0 ).mul( 0.025 ).mul( optics.dispersion ).toConst();
 	const middle = one( ior ).toConst();
 	const dispersed = vec3( one( float( ior ).sub( halfSpread ) ).x, middle.y, one( float( ior ).add( halfSpread ) ).z );
-	return select( float( optics.dispersion ).lessThanEqual( 0.0 ), middle, dispersed ) as unknown as V3;
+	return select( float( optics.dispersion ).lessThanEqual( 0.0 ), middle, dispersed );
 
 }
 
 /** Fresnel mix of the refraction (transmitted) and the reflection, as the Basic, Lambert and Phong chunk: mix( T, R, F ). */
 export function localCubemapFresnelMix( transmitted: V3, reflected: V3, view: V3, normal: V3, ior: F ): V3 {
 
-	return mix( transmitted, reflected, localCubemapSchlickFresnel( dot( vec3( view ).negate(), normal ), ior ) ) as unknown as V3;
+	return mix( transmitted, reflected, localCubemapSchlickFresnel( dot( vec3( view ).negate(), normal ), ior ) );
 
 }

@@ -35,7 +35,8 @@ export class NodeCoverageCapture {
 
 	constructor( resolution: number ) {
 
-		this.target = new CubeRenderTarget( resolution, { type: UnsignedByteType, generateMipmaps: true, minFilter: LinearMipmapLinearFilter, magFilter: LinearFilter } );
+		this.target = new CubeRenderTarget( resolution,
+			{ type: UnsignedByteType, generateMipmaps: true, minFilter: LinearMipmapLinearFilter, magFilter: LinearFilter } );
 		this.target.texture.name = 'LocalCubemap coverage';
 
 	}

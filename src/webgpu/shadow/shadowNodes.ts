@@ -1,11 +1,10 @@
 import { Fn, float, length, min, positionWorld, renderGroup, select, uniform, vec3 } from 'three/tsl';
 import type { Material, Node } from 'three/webgpu';
 import { ShadowLightUniform, type LocalCubemapShadowOptions } from '../../core/material/shadowLights.js';
-import { localCubemapBoxExitDistance, localCubemapContainsBoxPoint, localCubemapDirectionToBox, localCubemapPointToBox } from '../boxIntersectionNodes.js';
+import { localCubemapBoxExitDistance, localCubemapContainsBoxPoint, localCubemapDirectionToBox,
+	localCubemapPointToBox } from '../boxIntersectionNodes.js';
 import type { LocalCubemapProbeNodes } from '../probeNodes.js';
-
-type V3 = Node<'vec3'>;
-type F = Node<'float'>;
+import type { F, V3 } from '../tsl.js';
 
 /** What the visibility samples: a cube-texture node whose alpha is the coverage seen from C, mipmapped. */
 export interface CoverageCubeNode {
@@ -25,15 +24,17 @@ export function localCubemapShadowVisibility( nodes: LocalCubemapProbeNodes, cov
 	return Fn( () => {
 
 		const origin = localCubemapPointToBox( worldPosition, nodes.worldToBox ).toConst();
-		const exitDistance = localCubemapBoxExitDistance( origin, localCubemapDirectionToBox( toLight, nodes.worldToBox ), nodes.boxMin, nodes.boxMax ).toConst();
+		const exitDistance = localCubemapBoxExitDistance( origin, localCubemapDirectionToBox( toLight, nodes.worldToBox ), nodes.boxMin,
+			nodes.boxMax ).toConst();
 		const exitPoint = vec3( worldPosition ).add( vec3( toLight ).mul( exitDistance ) );
 		const lookup = exitPoint.sub( nodes.position );
 		const level = min( softness.mul( exitDistance ).mul( length( toLight ) ), maxLevel );
 		const visibility = float( 1 ).sub( coverage.sample( lookup ).level( level ).a );
-		const throughWall = localCubemapContainsBoxPoint( origin, nodes.insideMin, nodes.insideMax ).and( positional.and( exitDistance.greaterThanEqual( 1 ) ).not() );
+		const throughWall = localCubemapContainsBoxPoint( origin, nodes.insideMin, nodes.insideMax )
+			.and( positional.and( exitDistance.greaterThanEqual( 1 ) ).not() );
 		return select( throughWall, visibility, float( 1 ) );
 
-	} )() as unknown as F;
+	} )();
 
 }
 
@@ -57,13 +58,13 @@ function shadowLightNodes( entry: LocalCubemapShadowOptions ): ShadowLightNodes 
 
 		record.refresh();
 
-	} ) as unknown as V3;
+	} );
 	const softness = uniform( record.softness ).setGroup( renderGroup ).onRenderUpdate( () => {
 
 		record.refresh(); // softness is read live from the entry, and checked as the main entry does
 		return record.softness;
 
-	} ) as unknown as F;
+	} );
 	return { light: record.light, origin, positional: float( record.positional ), softness };
 
 }
@@ -76,7 +77,7 @@ export interface NodeShadowSource {
 }
 
 interface LightingModelLike {
-	direct( input: { lightColor: Node; lightNode: { light?: unknown } } & Record<string, unknown>, builder: unknown ): void;
+	direct( input: { lightColor: Node<'vec3'>; lightNode: { light?: unknown } } & Record<string, unknown>, builder: unknown ): void;
 }
 
 type LightingModeled = Material & { setupLightingModel( builder: unknown ): LightingModelLike | null; customProgramCacheKey(): string };
@@ -95,7 +96,8 @@ export interface NodeShadowHook {
  * that light's colour by its cubemap visibility. three's shadow maps are already in the colour,
  * so the two combine; the ambient and environment light are not touched.
  */
-export function installShadowHook( material: Material, probe: NodeShadowSource, shadows: LocalCubemapShadowOptions[], visibilityOf: ShadowVisibility = localCubemapShadowVisibility ): NodeShadowHook {
+export function installShadowHook( material: Material, probe: NodeShadowSource, shadows: LocalCubemapShadowOptions[],
+	visibilityOf: ShadowVisibility = localCubemapShadowVisibility ): NodeShadowHook {
 
 	const target = material as LightingModeled;
 	const own = Object.prototype.hasOwnProperty.call( material, 'setupLightingModel' );
@@ -123,8 +125,8 @@ export function installShadowHook( material: Material, probe: NodeShadowSource, 
 			if ( ! shadowed ) return direct.call( this, input, b );
 			const toLight = shadowed.origin.sub( positionWorld.mul( shadowed.positional ) );
 			const visibility = visibilityOf( probe.nodes, probe.shadowTextureNode, probe.shadowMaxLevelNode,
-				positionWorld, toLight, shadowed.positional.greaterThan( 0.5 ) as unknown as Node<'bool'>, shadowed.softness );
-			return direct.call( this, { ...input, lightColor: ( input.lightColor as unknown as V3 ).mul( visibility ) }, b );
+				positionWorld, toLight, shadowed.positional.greaterThan( 0.5 ), shadowed.softness );
+			return direct.call( this, { ...input, lightColor: input.lightColor.mul( visibility ) }, b );
 
 		};
 
