@@ -26,6 +26,9 @@ const beingRewritten = [
 	'src/webgpu/applyLocalCubemap.ts',
 	'src/webgpu/group/bindGroup.ts',
 	'src/core/material/**',
+	// The README shows these verbatim (tests/unit/readme.test.ts); they are linted with the README's
+	// update, on the branch that splits it into docs/.
+	'tests/snippets/**',
 ];
 
 export default defineConfig( [

@@ -23,11 +23,7 @@ function room( x: number, floor: number, walls: number ) {
 		new Mesh( new PlaneGeometry( 6, 3 ).translate( 0, 1.5, - 3 ), wall ),
 		new Mesh( new PlaneGeometry( 6, 3 ).rotateY( Math.PI / 2 ).translate( 3 * Math.sign( x ), 1.5, 0 ), wall ),
 	];
-	parts.forEach( ( part ) => {
-
-		part.position.x = x; scene.add( part );
-
-	} );
+	parts.forEach( ( part ) => { part.position.x = x; scene.add( part ); } );
 
 }
 
@@ -45,10 +41,8 @@ scene.add( lamp );
 // the room grown by the blend distance, so the probes fade into each other through the doorway.
 const warmBox = new Box3( new Vector3( - 6, 0, - 3 ), new Vector3( 0, 3, 3 ) );
 const coolBox = new Box3( new Vector3( 0, 0, - 3 ), new Vector3( 6, 3, 3 ) );
-const warm = new LocalCubemap( { position: new Vector3( - 3, 1.2, 0 ), box: warmBox, influence: warmBox.clone().expandByScalar( 0.6 ),
-	blendDistance: 0.6 } );
-const cool = new LocalCubemap( { position: new Vector3( 3, 1.2, 0 ), box: coolBox, influence: coolBox.clone().expandByScalar( 0.6 ),
-	blendDistance: 0.6 } );
+const warm = new LocalCubemap( { position: new Vector3( - 3, 1.2, 0 ), box: warmBox, influence: warmBox.clone().expandByScalar( 0.6 ), blendDistance: 0.6 } );
+const cool = new LocalCubemap( { position: new Vector3( 3, 1.2, 0 ), box: coolBox, influence: coolBox.clone().expandByScalar( 0.6 ), blendDistance: 0.6 } );
 const house = new LocalCubemapGroup( [ warm, cool ], { fallback: null } ); // null: what no probe covers stays black
 house.capture( renderer, scene );
 

@@ -13,8 +13,7 @@ camera.lookAt( 0, 1.4, 0 );
 
 // The static shell: a room whose walls (+x, −x, ceiling, floor, +z, −z) have six colours.
 const roomBox = new Box3( new Vector3( - 5, 0, - 4 ), new Vector3( 5, 4, 4 ) ); // the proxy box, world space
-const walls = [ 0xcc3333, 0x33cc33, 0xeeeeee, 0x777777, 0x3366ee,
-	0xeecc33 ].map( ( color ) => new MeshLambertNodeMaterial( { color, side: BackSide } ) );
+const walls = [ 0xcc3333, 0x33cc33, 0xeeeeee, 0x777777, 0x3366ee, 0xeecc33 ].map( ( color ) => new MeshLambertNodeMaterial( { color, side: BackSide } ) );
 const room = new Mesh( new BoxGeometry( 10, 4, 8 ), walls );
 room.position.set( 0, 2, 0 );
 scene.add( room, new AmbientLight( 0xffffff, 0.6 ) );
