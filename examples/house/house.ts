@@ -70,10 +70,14 @@ export const BLEND_DISTANCE = 0.6;
 const DOOR_HEIGHT = 2.15;
 
 export const ROOMS: RoomSpec[] = [
-	{ name: 'corridor', min: [ - 6, 0, - 1 ], max: [ 6, 2.6, 1 ], colour: '#efe6d2', floorColour: '#a87a4c', floorKind: 'planks', probe: [ 0.3, 1.3, 0.1 ], priority: 0 },
-	{ name: 'kitchen', min: [ - 6, 0, 1 ], max: [ - 1, 3.0, 6 ], colour: '#f3d27a', floorColour: '#e8e4dc', floorKind: 'tiles', probe: [ - 3.2, 1.4, 3.9 ], priority: 1 },
-	{ name: 'living room', min: [ - 1, 0, 1 ], max: [ 6, 3.4, 7.5 ], colour: '#8fb4e3', floorColour: '#c89a66', floorKind: 'planks', probe: [ 2.4, 1.5, 4.0 ], priority: 1 },
-	{ name: 'bedroom', min: [ - 3, 0, - 6 ], max: [ 3.5, 2.8, - 1 ], colour: '#a8d49a', floorColour: '#d2ad84', floorKind: 'planks', probe: [ 0.6, 1.3, - 3.4 ], priority: 1 },
+	{ name: 'corridor', min: [ - 6, 0, - 1 ], max: [ 6, 2.6, 1 ], colour: '#efe6d2', floorColour: '#a87a4c', floorKind: 'planks',
+		probe: [ 0.3, 1.3, 0.1 ], priority: 0 },
+	{ name: 'kitchen', min: [ - 6, 0, 1 ], max: [ - 1, 3.0, 6 ], colour: '#f3d27a', floorColour: '#e8e4dc', floorKind: 'tiles',
+		probe: [ - 3.2, 1.4, 3.9 ], priority: 1 },
+	{ name: 'living room', min: [ - 1, 0, 1 ], max: [ 6, 3.4, 7.5 ], colour: '#8fb4e3', floorColour: '#c89a66', floorKind: 'planks',
+		probe: [ 2.4, 1.5, 4.0 ], priority: 1 },
+	{ name: 'bedroom', min: [ - 3, 0, - 6 ], max: [ 3.5, 2.8, - 1 ], colour: '#a8d49a', floorColour: '#d2ad84', floorKind: 'planks',
+		probe: [ 0.6, 1.3, - 3.4 ], priority: 1 },
 ];
 
 export const OPENINGS: Opening[] = [
@@ -106,7 +110,8 @@ function noiseField( size: number, seed: number, cells: number[] ): Float32Array
 			const u = x / size * n, v = y / size * n;
 			const i = Math.floor( u ), j = Math.floor( v );
 			const fu = ( u - i ) * ( u - i ) * ( 3 - 2 * ( u - i ) ), fv = ( v - j ) * ( v - j ) * ( 3 - 2 * ( v - j ) );
-			const value = at( i, j ) * ( 1 - fu ) * ( 1 - fv ) + at( i + 1, j ) * fu * ( 1 - fv ) + at( i, j + 1 ) * ( 1 - fu ) * fv + at( i + 1, j + 1 ) * fu * fv;
+			const value = at( i, j ) * ( 1 - fu ) * ( 1 - fv ) + at( i + 1, j ) * fu * ( 1 - fv ) + at( i, j + 1 ) * ( 1 - fu ) * fv
+				+ at( i + 1, j + 1 ) * fu * fv;
 			field[ y * size + x ] += value * weight;
 
 		}
@@ -194,7 +199,13 @@ function addWall( positions: number[], normals: number[], uvs: number[], axis: '
 	// Axis → the (a, b) axes in the plane; uv from world coordinates so the tiles line up across walls.
 	const [ ia, ib ] = axis === 'x' ? [ 2, 1 ] : axis === 'y' ? [ 0, 2 ] : [ 0, 1 ];
 	const ifix = axis === 'x' ? 0 : axis === 'y' ? 1 : 2;
-	const cut = ( range: [ number, number ], key: 'a' | 'b' ) => [ ...new Set( [ range[ 0 ], range[ 1 ], ...holes.flatMap( ( h ) => h[ key ] ).filter( ( x ) => x > range[ 0 ] && x < range[ 1 ] ) ] ) ].sort( ( p, q ) => p - q );
+	const cut = ( range: [ number, number ], key: 'a' | 'b' ) => {
+
+		const inside = holes.flatMap( ( h ) => h[ key ] ).filter( ( x ) => x > range[ 0 ] && x < range[ 1 ] );
+		return [ ...new Set( [ range[ 0 ], range[ 1 ], ...inside ] ) ].sort( ( p, q ) => p - q );
+
+	};
+
 	const cutsA = cut( a, 'a' ), cutsB = cut( b, 'b' );
 	const corner = ( u: number, v: number ) => {
 
@@ -210,7 +221,7 @@ function addWall( positions: number[], normals: number[], uvs: number[], axis: '
 		const um = ( u0 + u1 ) / 2, vm = ( v0 + v1 ) / 2;
 		if ( holes.some( ( h ) => um > h.a[ 0 ] && um < h.a[ 1 ] && vm > h.b[ 0 ] && vm < h.b[ 1 ] ) ) continue;
 
-		let quad = [ [ u0, v0 ], [ u1, v0 ], [ u1, v1 ], [ u0, v0 ], [ u1, v1 ], [ u0, v1 ] ];
+		let quad = [[ u0, v0 ], [ u1, v0 ], [ u1, v1 ], [ u0, v0 ], [ u1, v1 ], [ u0, v1 ]];
 		// (a × b) points along +axis for x and z walls' (z, y) / (x, y) pairs as chosen, and -y for the floor plane:
 		// flip the winding when that is not the inward side.
 		const sign = axis === 'x' ? - 1 : axis === 'y' ? - 1 : 1;
@@ -294,7 +305,8 @@ export function buildHouse( floorRoughness = 0.12 ): House {
 		const fp: number[] = [], fn: number[] = [], fu: number[] = [];
 		addWall( fp, fn, fu, 'y', y0, [ x0, x1 ], [ z0, z1 ], 1, [] );
 		const floorColour = new Color( spec.floorColour );
-		const floorMap = spec.floorKind === 'tiles' ? tileTexture( srgb( floorColour ), 8, 128, 11 + index ) : plankTexture( floorColour, 11 + index );
+		const floorMap = spec.floorKind === 'tiles' ? tileTexture( srgb( floorColour ), 8, 128, 11 + index )
+			: plankTexture( floorColour, 11 + index );
 		const floorMaterial = new MeshStandardMaterial( { map: floorMap, roughness: floorRoughness, metalness: 0 } );
 		floorMaterial.name = `${spec.name} floor`;
 		const floor = new Mesh( geometryOf( fp, fn, fu ), floorMaterial );
@@ -316,7 +328,8 @@ export function buildHouse( floorRoughness = 0.12 ): House {
 	const frameMaterial = new MeshStandardMaterial( { color: '#6b4a32', roughness: 0.55 } );
 	const windowMaterial = new MeshStandardMaterial( { color: '#f6f6f2', roughness: 0.4 } );
 	materials.push( frameMaterial, windowMaterial );
-	const addBar = ( o: Opening, along: number, width: number, y: number, height: number, depth: number, material: Material, name: string ) => {
+	const addBar = ( o: Opening, along: number, width: number, y: number, height: number, depth: number, material: Material,
+		name: string ) => {
 
 		const bar = new Mesh( o.axis === 'z' ? new BoxGeometry( width, height, depth ) : new BoxGeometry( depth, height, width ), material );
 		bar.position.set( o.axis === 'z' ? along : o.at, y, o.axis === 'z' ? o.at : along );
@@ -350,7 +363,8 @@ export function buildHouse( floorRoughness = 0.12 ): House {
 
 	// Furniture, static (in the captures): a sofa and a rug in the living room, a counter in the
 	// kitchen, a bed in the bedroom, a bench in the corridor. Boxes, each in its room.
-	const furniture = ( room: number, colour: string, roughness: number, boxes: Array<[ number, number, number, number, number, number ]> ) => {
+	const furniture = ( room: number, colour: string, roughness: number,
+		boxes: Array<[ number, number, number, number, number, number ]> ) => {
 
 		const material = new MeshStandardMaterial( { color: colour, roughness, metalness: 0 } );
 		material.name = `${ROOMS[ room ].name} furniture`;
@@ -370,13 +384,14 @@ export function buildHouse( floorRoughness = 0.12 ): House {
 
 	};
 
-	furniture( 2, '#c0504d', 0.8, [ [ 4.6, 0.25, 2.1, 2.6, 0.5, 0.9 ], [ 4.6, 0.62, 1.7, 2.6, 0.45, 0.22 ], [ 3.35, 0.45, 2.1, 0.2, 0.4, 0.9 ], [ 5.85, 0.45, 2.1, 0.2, 0.4, 0.9 ] ] );
-	furniture( 2, '#2f6f73', 0.9, [ [ 2.6, 0.006, 4.6, 3.2, 0.012, 2.2 ] ] );
-	furniture( 1, '#f7f4ee', 0.35, [ [ - 5.65, 0.45, 4.8, 0.7, 0.9, 2.2 ], [ - 4.2, 0.45, 5.65, 2.2, 0.9, 0.7 ] ] );
-	furniture( 1, '#3c6e71', 0.6, [ [ - 2.6, 0.45, 4.6, 1.0, 0.9, 0.7 ] ] );
-	furniture( 3, '#f0ece4', 0.85, [ [ - 1.3, 0.25, - 4.4, 1.6, 0.5, 2.2 ] ] );
-	furniture( 3, '#7b5cae', 0.7, [ [ - 1.3, 0.52, - 4.0, 1.64, 0.06, 1.5 ], [ - 1.3, 0.55, - 5.45, 1.6, 1.1, 0.1 ] ] );
-	furniture( 0, '#7a5a3c', 0.6, [ [ - 1.8, 0.22, - 0.75, 1.6, 0.44, 0.4 ] ] );
+	furniture( 2, '#c0504d', 0.8, [[ 4.6, 0.25, 2.1, 2.6, 0.5, 0.9 ], [ 4.6, 0.62, 1.7, 2.6, 0.45, 0.22 ], [ 3.35, 0.45, 2.1, 0.2, 0.4, 0.9 ],
+		[ 5.85, 0.45, 2.1, 0.2, 0.4, 0.9 ]] );
+	furniture( 2, '#2f6f73', 0.9, [[ 2.6, 0.006, 4.6, 3.2, 0.012, 2.2 ]] );
+	furniture( 1, '#f7f4ee', 0.35, [[ - 5.65, 0.45, 4.8, 0.7, 0.9, 2.2 ], [ - 4.2, 0.45, 5.65, 2.2, 0.9, 0.7 ]] );
+	furniture( 1, '#3c6e71', 0.6, [[ - 2.6, 0.45, 4.6, 1.0, 0.9, 0.7 ]] );
+	furniture( 3, '#f0ece4', 0.85, [[ - 1.3, 0.25, - 4.4, 1.6, 0.5, 2.2 ]] );
+	furniture( 3, '#7b5cae', 0.7, [[ - 1.3, 0.52, - 4.0, 1.64, 0.06, 1.5 ], [ - 1.3, 0.55, - 5.45, 1.6, 1.1, 0.1 ]] );
+	furniture( 0, '#7a5a3c', 0.6, [[ - 1.8, 0.22, - 0.75, 1.6, 0.44, 0.4 ]] );
 
 	// The glass table in the living room: a thick glass top on four wooden legs, a glass ball on it.
 	// Moving-object layer in main.ts: the refracting glass is not in its own probe's capture.
@@ -395,7 +410,7 @@ export function buildHouse( floorRoughness = 0.12 ): House {
 	ball.name = 'glass ball';
 	group.add( ball );
 	const legs: Mesh[] = [];
-	for ( const [ dx, dz ] of [ [ - 0.7, - 0.38 ], [ 0.7, - 0.38 ], [ - 0.7, 0.38 ], [ 0.7, 0.38 ] ] ) {
+	for ( const [ dx, dz ] of [[ - 0.7, - 0.38 ], [ 0.7, - 0.38 ], [ - 0.7, 0.38 ], [ 0.7, 0.38 ]] ) {
 
 		const leg = new Mesh( new BoxGeometry( 0.06, 0.7, 0.06 ), wood );
 		leg.position.set( top.position.x + dx, 0.35, top.position.z + dz );
@@ -417,7 +432,7 @@ export function buildHouse( floorRoughness = 0.12 ): House {
 	const bark = new MeshLambertMaterial( { color: '#6a4a30' } );
 	const leaves = new MeshLambertMaterial( { color: '#3f7a3a' } );
 	materials.push( lawn.material, bark, leaves );
-	for ( const [ x, z, h ] of [ [ 11, 4, 4 ], [ 9.5, - 3, 3.2 ], [ - 10, 3.5, 3.6 ], [ 2, 12, 4.4 ], [ - 3, - 11, 3.8 ], [ 4, - 10, 3 ] ] ) {
+	for ( const [ x, z, h ] of [[ 11, 4, 4 ], [ 9.5, - 3, 3.2 ], [ - 10, 3.5, 3.6 ], [ 2, 12, 4.4 ], [ - 3, - 11, 3.8 ], [ 4, - 10, 3 ]] ) {
 
 		const trunk = new Mesh( new CylinderGeometry( 0.15, 0.2, h * 0.4, 8 ), bark );
 		trunk.position.set( x, h * 0.2, z );

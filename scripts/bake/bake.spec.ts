@@ -27,7 +27,10 @@ const FORMAT = process.env.BAKE_FORMAT ?? 'auto';
 const MANTISSA_BITS = Number( process.env.BAKE_MANTISSA ?? 7 );
 const ONLY = process.env.BAKE_EXAMPLES ? process.env.BAKE_EXAMPLES.split( ',' ) : null;
 
-interface Timing { example: string; probe: string; resolution: number; probes: number; bytes: number; captureMs: number; loadMs: number; uploadMs: number; maxRadiance: number; clipped: number; formats: string }
+interface Timing {
+	example: string; probe: string; resolution: number; probes: number; bytes: number; captureMs: number; loadMs: number; uploadMs: number;
+	maxRadiance: number; clipped: number; formats: string;
+}
 
 const timings: Timing[] = [];
 
@@ -35,7 +38,11 @@ test.afterAll( () => {
 
 	mkdirSync( resolve( TIMES, '..' ), { recursive: true } );
 	writeFileSync( TIMES, JSON.stringify( timings, null, '\t' ) );
-	const rows = timings.map( ( t ) => `${t.example.padEnd( 12 )} ${t.probe.padEnd( 10 )} ${String( t.probes ).padStart( 2 )} × ${String( t.resolution ).padStart( 4 )}²  ${t.formats.padEnd( 4 )} ${( t.bytes / 1024 ).toFixed( 0 ).padStart( 6 )} KiB  capture ${t.captureMs.toFixed( 0 ).padStart( 6 )} ms  load ${t.loadMs.toFixed( 0 ).padStart( 6 )} ms  (${( t.captureMs / t.loadMs ).toFixed( 1 )}×; without the PMREM ${t.uploadMs.toFixed( 0 )} ms)  max radiance ${t.maxRadiance.toFixed( 2 )}, clipped ${( t.clipped * 100 ).toFixed( 2 )} %` );
+	const rows = timings.map( ( t ) => `${t.example.padEnd( 12 )} ${t.probe.padEnd( 10 )} ${String( t.probes ).padStart( 2 )} × ` +
+		`${String( t.resolution ).padStart( 4 )}²  ${t.formats.padEnd( 4 )} ${( t.bytes / 1024 ).toFixed( 0 ).padStart( 6 )} KiB  capture ` +
+			`${t.captureMs.toFixed( 0 ).padStart( 6 )} ms  load ${t.loadMs.toFixed( 0 ).padStart( 6 )} ms  ` +
+				`(${( t.captureMs / t.loadMs ).toFixed( 1 )}×; without the PMREM ${t.uploadMs.toFixed( 0 )} ms)  max radiance ` +
+					`${t.maxRadiance.toFixed( 2 )}, clipped ${( t.clipped * 100 ).toFixed( 2 )} %` );
 	console.log( `\nexample      probe      probes         files        capture            load\n${rows.join( '\n' )}` );
 
 } );
@@ -45,9 +52,14 @@ for ( const example of EXAMPLES.filter( ( e ) => ! ONLY || ONLY.includes( e.name
 	test( `bake ${example.name}`, async ( { page } ) => {
 
 		page.on( 'pageerror', ( error ) => console.log( `${example.name}: ${error.message}` ) );
-		page.on( 'console', ( message ) => { if ( message.type() === 'warning' || message.type() === 'error' ) console.log( `${example.name}: ${message.text()}` ); } );
+		page.on( 'console', ( message ) => {
+
+			if ( message.type() === 'warning' || message.type() === 'error' ) console.log( `${example.name}: ${message.text()}` );
+
+		} );
 		// The test server reads public/ once at start: the files written here are served from disk by the route.
-		await page.route( '**/probes/**', ( route ) => route.fulfill( { path: resolve( OUT, decodeURIComponent( new URL( route.request().url() ).pathname ).replace( /^\/probes\//, '' ) ) } ) );
+		await page.route( '**/probes/**', ( route ) => route.fulfill( { path: resolve( OUT,
+			decodeURIComponent( new URL( route.request().url() ).pathname ).replace( /^\/probes\//, '' ) ) } ) );
 		await page.goto( `/examples/${example.name}/` );
 		await page.waitForFunction( ( ready ) => {
 
@@ -66,6 +78,7 @@ for ( const example of EXAMPLES.filter( ( e ) => ! ONLY || ONLY.includes( e.name
 			// Bake: the files, base64, back to Node.
 			const baked = await page.evaluate( async ( { key, format, mantissaBits } ) => {
 
+				// eslint-disable-next-line @typescript-eslint/no-explicit-any -- any example's probes and renderer, typed in the example itself
 				const e = window.__example as Record<string, any>;
 				e.renderer.setAnimationLoop( null ); // nothing else drawing meanwhile
 				const files = await e[ key ].toFiles( e.renderer, { format, mantissaBits } ) as Array<{ name: string; data: Blob }>;
@@ -95,12 +108,18 @@ for ( const example of EXAMPLES.filter( ( e ) => ! ONLY || ONLY.includes( e.name
 			const url = `/probes/${example.name}/${probeName}/${isGroup ? 'group' : 'probe'}.json`;
 			const measured = await page.evaluate( async ( { key, url, isGroup, repeats } ) => {
 
+				// eslint-disable-next-line @typescript-eslint/no-explicit-any -- any example's probes and renderer, typed in the example itself
 				const e = window.__example as Record<string, any>;
 				const renderer = e.renderer;
 				const gl = renderer.getContext() as WebGL2RenderingContext;
 				const pixel = new Uint8Array( 4 );
 				// readPixels waits for the GPU: the times include the work, not just its queuing.
-				const finish = () => { renderer.setRenderTarget( null ); gl.readPixels( 0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel ); };
+				const finish = () => {
+
+					renderer.setRenderTarget( null ); gl.readPixels( 0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, pixel );
+
+				};
+
 				const source = e[ key ];
 				const probes = isGroup ? source.probes : [ source ];
 				const json = isGroup ? source.toJSON() : source.toJSON();
@@ -133,12 +152,13 @@ for ( const example of EXAMPLES.filter( ( e ) => ! ONLY || ONLY.includes( e.name
 				}
 
 				const file = await ( await fetch( url ) ).json();
-				const entries = isGroup ? file.probes : [ file ];
+				type ProbeEntry = { resolution: number; radiance: { max: number; clipped: number }; imageFormat?: string };
+				const entries: ProbeEntry[] = isGroup ? file.probes : [ file ];
 				return {
 					captureMs, loadMs, uploadMs, probes: probes.length, resolution: entries[ 0 ].resolution, bounces: settings.bounces,
-					maxRadiance: Math.max( ...entries.map( ( p: any ) => p.radiance.max ) ),
-					clipped: Math.max( ...entries.map( ( p: any ) => p.radiance.clipped ) ),
-					formats: [ ...new Set( entries.map( ( p: any ) => p.imageFormat ?? 'png' ) ) ].join( '+' ),
+					maxRadiance: Math.max( ...entries.map( ( p ) => p.radiance.max ) ),
+					clipped: Math.max( ...entries.map( ( p ) => p.radiance.clipped ) ),
+					formats: [ ...new Set( entries.map( ( p ) => p.imageFormat ?? 'png' ) ) ].join( '+' ),
 				};
 
 			}, { key, url, isGroup, repeats: REPEATS } );

@@ -56,8 +56,18 @@ function rect( material: Material, axis: 'x' | 'y' | 'z', at: number, a0: number
 	if ( a1 - a0 <= 0 || b1 - b0 <= 0 ) return;
 	const mesh = new Mesh( new PlaneGeometry( a1 - a0, b1 - b0 ), material );
 	const ca = ( a0 + a1 ) / 2, cb = ( b0 + b1 ) / 2;
-	if ( axis === 'x' ) { mesh.rotation.y = - Math.PI / 2; mesh.position.set( at, cb, ca ); } // a = z, b = y
-	if ( axis === 'y' ) { mesh.rotation.x = Math.PI / 2; mesh.position.set( ca, at, cb ); } // a = x, b = z
+	if ( axis === 'x' ) {
+
+		mesh.rotation.y = - Math.PI / 2; mesh.position.set( at, cb, ca );
+
+	} // a = z, b = y
+
+	if ( axis === 'y' ) {
+
+		mesh.rotation.x = Math.PI / 2; mesh.position.set( ca, at, cb );
+
+	} // a = x, b = z
+
 	if ( axis === 'z' ) mesh.position.set( ca, cb, at ); // a = x, b = y
 	scene.add( mesh );
 
@@ -91,7 +101,7 @@ scene.add( sun );
 const mirror = new MeshBasicMaterial( { color: 0xffffff } );
 const metal = new MeshStandardMaterial( { color: 0xffffff, metalness: 1, roughness: 0.25 } );
 const glass = new MeshBasicMaterial( { color: 0xffffff } );
-[ [ mirror, - 1.3 ], [ metal, 0 ], [ glass, 1.3 ] ].forEach( ( [ material, x ] ) => {
+[[ mirror, - 1.3 ], [ metal, 0 ], [ glass, 1.3 ]].forEach( ( [ material, x ] ) => {
 
 	const ball = new Mesh( new SphereGeometry( 0.6, 32, 16 ), material as Material );
 	ball.position.set( x as number, 1.1, 0 );
@@ -181,6 +191,7 @@ async function serve( files: BakedFile[], edit: ( json: Record<string, unknown> 
 		if ( entry.cube ) entry.cube = byName.get( entry.cube ) ?? entry.cube;
 
 	};
+
 	if ( json.probes ) json.probes.forEach( relink ); else relink( json );
 	edit( json );
 	return blobUrl( new Blob( [ JSON.stringify( json ) ], { type: 'application/json' } ) );
@@ -216,7 +227,12 @@ async function runHDR() {
 	const json = JSON.parse( await files[ 0 ].data.text() );
 	const warnings: string[] = [];
 	const warn = console.warn;
-	console.warn = ( ...args: unknown[] ) => { warnings.push( args.join( ' ' ) ); };
+	console.warn = ( ...args: unknown[] ) => {
+
+		warnings.push( args.join( ' ' ) );
+
+	};
+
 	let pngFiles: BakedFile[];
 	try {
 
@@ -260,13 +276,25 @@ async function runHDR() {
 
 	};
 
-	const withCube = ( url: string, edit: ( j: Record<string, unknown> ) => void = () => {} ) => serve( files, ( j ) => { j.cube = url; edit( j ); } );
+	const withCube = ( url: string, edit: ( j: Record<string, unknown> ) => void = () => {} ) => serve( files, ( j ) => {
+
+		j.cube = url; edit( j );
+
+	} );
 	const errors = {
 		vkFormat: await message( LocalCubemap.load( await withCube( patched( 12, 37 ) ) ) ),
 		faceCount: await message( LocalCubemap.load( await withCube( patched( 36, 1 ) ) ) ),
 		notKTX2: await message( LocalCubemap.load( await withCube( blobUrl( pngFiles[ 1 ].data ) ) ) ),
-		size: await message( LocalCubemap.load( await serve( files, ( j ) => { j.resolution = 32; j.levels = 6; } ) ) ),
-		levels: await message( LocalCubemap.load( await serve( files, ( j ) => { j.levels = 5; } ) ) ),
+		size: await message( LocalCubemap.load( await serve( files, ( j ) => {
+
+			j.resolution = 32; j.levels = 6;
+
+		} ) ) ),
+		levels: await message( LocalCubemap.load( await serve( files, ( j ) => {
+
+			j.levels = 5;
+
+		} ) ) ),
 		missing: await message( LocalCubemap.load( await withCube( '/tests/browser/pages/no-such-cube.ktx2' ) ) ),
 	};
 
@@ -274,8 +302,10 @@ async function runHDR() {
 	brighten( false );
 	return {
 		json, names: files.map( ( f ) => f.name ), pngNames: pngFiles.map( ( f ) => f.name ), warnings, loadedState, errors,
-		bytes: { ktx2: files.reduce( ( n, f ) => n + f.data.size, 0 ), ktx2Rounded: roundedFiles.reduce( ( n, f ) => n + f.data.size, 0 ), png: pngFiles.reduce( ( n, f ) => n + f.data.size, 0 ) },
-		ktx2: differing( reference, ktx2 ), ktx2Rounded: differing( reference, ktx2Rounded ), png: differing( reference, png ), memoryBefore, memoryAfter,
+		bytes: { ktx2: files.reduce( ( n, f ) => n + f.data.size, 0 ), ktx2Rounded: roundedFiles.reduce( ( n, f ) => n + f.data.size, 0 ),
+			png: pngFiles.reduce( ( n, f ) => n + f.data.size, 0 ) },
+		ktx2: differing( reference, ktx2 ), ktx2Rounded: differing( reference, ktx2Rounded ), png: differing( reference, png ), memoryBefore,
+		memoryAfter,
 		roundedRadiance: JSON.parse( await roundedFiles[ 0 ].data.text() ).radiance,
 	};
 
@@ -284,7 +314,8 @@ async function runHDR() {
 async function run() {
 
 	// The probe renders into a target of the test's own, so that the controls can read its faces raw.
-	const target = new WebGLCubeRenderTarget( RESOLUTION, { type: HalfFloatType, generateMipmaps: true, minFilter: LinearMipmapLinearFilter } );
+	const target = new WebGLCubeRenderTarget( RESOLUTION,
+		{ type: HalfFloatType, generateMipmaps: true, minFilter: LinearMipmapLinearFilter } );
 	const probeOptions = { position: new Vector3( 0.4, 1.3, - 0.3 ), box };
 	const captured = new LocalCubemap( { ...probeOptions, texture: target } );
 	captured.distanceRoughness = 0.5;
@@ -322,14 +353,23 @@ async function run() {
 
 	}
 
-	const moved = await control( await serve( files, ( j ) => { ( j.position as number[] )[ 0 ] += 0.8; } ) );
-	const swapped = await control( await serve( files, ( j ) => { const f = j.faces as string[]; [ f[ 4 ], f[ 5 ] ] = [ f[ 5 ], f[ 4 ] ]; } ) );
+	const moved = await control( await serve( files, ( j ) => {
+
+		( j.position as number[] )[ 0 ] += 0.8;
+
+	} ) );
+	const swapped = await control( await serve( files, ( j ) => {
+
+		const f = j.faces as string[]; [ f[ 4 ], f[ 5 ] ] = [ f[ 5 ], f[ 4 ] ];
+
+	} ) );
 	// The faces as the render target stores them, without the texel move for three's mirrored lookup.
 	const raw = await encodeFaces( quantizeFaces( readCubeFaces( renderer, target ) ).faces, RESOLUTION, faceFileNames() );
 	const unflipped = await control( await serve( [ files[ 0 ], ...raw ] ) );
 
 	// A group of two probes, baked and loaded: the same reflections, shadows and refraction.
-	const left = new LocalCubemap( { position: new Vector3( - 1.5, 1.3, 0 ), box, influence: new Box3( new Vector3( - 3, 0, - 2 ), new Vector3( 0.5, 3, 2 ) ), blendDistance: 0.8, priority: 1, resolution: RESOLUTION } );
+	const left = new LocalCubemap( { position: new Vector3( - 1.5, 1.3, 0 ), box,
+		influence: new Box3( new Vector3( - 3, 0, - 2 ), new Vector3( 0.5, 3, 2 ) ), blendDistance: 0.8, priority: 1, resolution: RESOLUTION } );
 	const right = new LocalCubemap( { position: new Vector3( 1.5, 1.3, 0 ), box, resolution: RESOLUTION } );
 	const group = new LocalCubemapGroup( [ left, right ], { maxProbesPerMaterial: 2 } );
 	group.capture( renderer, scene );
@@ -339,7 +379,8 @@ async function run() {
 	const loadedGroup = await LocalCubemapGroup.load( await serve( groupFiles ), { renderer } );
 	bind( loadedGroup );
 	const groupRoundTrip = pixels();
-	const groupState = loadedGroup.probes.map( ( p ) => ( { position: p.position.toArray(), priority: p.priority, blendDistance: p.blendDistance, influence: p.influence?.max.toArray() ?? null } ) );
+	const groupState = loadedGroup.probes.map( ( p ) => ( { position: p.position.toArray(), priority: p.priority,
+		blendDistance: p.blendDistance, influence: p.influence?.max.toArray() ?? null } ) );
 	const hdr = await runHDR();
 	// Last, the scene without the probe: a material rendered unbound and then bound again would keep
 	// the uniforms of its first binding (three reuses a cached program's uniforms only while it is
@@ -351,16 +392,33 @@ async function run() {
 
 	// Bad files: each error names the problem.
 	const png = raw[ 0 ].data;
-	const small = await encodeFaces( quantizeFaces( Array.from( { length: 6 }, () => new Float32Array( 16 * 16 * 4 ) ) ).faces, 16, faceFileNames() );
+	const small = await encodeFaces( quantizeFaces( Array.from( { length: 6 }, () => new Float32Array( 16 * 16 * 4 ) ) ).faces, 16,
+		faceFileNames() );
 	const errors = {
 		missing: await message( LocalCubemap.load( '/tests/browser/pages/no-such-probe.json' ) ),
 		notJson: await message( LocalCubemap.load( blobUrl( png ) ) ),
 		notProbe: await message( LocalCubemap.load( blobUrl( new Blob( [ '{ "format": "something" }' ] ) ) ) ),
-		faceMissing: await message( LocalCubemap.load( await serve( files, ( j ) => { ( j.faces as string[] )[ 2 ] = '/tests/browser/pages/no-such-face.png'; } ) ) ),
-		faceNotImage: await message( LocalCubemap.load( await serve( files, ( j ) => { ( j.faces as string[] )[ 1 ] = blobUrl( new Blob( [ 'text' ] ) ); } ) ) ),
+		faceMissing: await message( LocalCubemap.load( await serve( files, ( j ) => {
+
+			( j.faces as string[] )[ 2 ] = '/tests/browser/pages/no-such-face.png';
+
+		} ) ) ),
+		faceNotImage: await message( LocalCubemap.load( await serve( files, ( j ) => {
+
+			( j.faces as string[] )[ 1 ] = blobUrl( new Blob( [ 'text' ] ) );
+
+		} ) ) ),
 		faceSize: await message( LocalCubemap.load( await serve( [ files[ 0 ], ...small ] ) ) ),
-		outsideBox: await message( LocalCubemap.load( await serve( files, ( j ) => { ( j.position as number[] )[ 1 ] = 9; } ) ) ),
-		groupProbe: await message( LocalCubemapGroup.load( await serve( groupFiles, ( j ) => { ( j.probes as Array<{ near: unknown }> )[ 1 ].near = 'x'; } ) ) ),
+		outsideBox: await message( LocalCubemap.load( await serve( files, ( j ) => {
+
+			( j.position as number[] )[ 1 ] = 9;
+
+		} ) ) ),
+		groupProbe: await message( LocalCubemapGroup.load( await serve( groupFiles, ( j ) => {
+
+			( j.probes as Array<{ near: unknown }> )[ 1 ].near = 'x';
+
+		} ) ) ),
 	};
 
 	captured.dispose();

@@ -19,7 +19,7 @@ export const cubemapScenarios = {
 	 */
 	loadedCubeTexture() {
 
-		const colours = [ [ 255, 0, 0 ], [ 0, 255, 0 ], [ 0, 0, 255 ], [ 255, 255, 0 ], [ 0, 255, 255 ], [ 255, 0, 255 ] ];
+		const colours = [[ 255, 0, 0 ], [ 0, 255, 0 ], [ 0, 0, 255 ], [ 255, 255, 0 ], [ 0, 255, 255 ], [ 255, 0, 255 ]];
 		const alphas = [ 0, 255, 0, 255, 255, 255 ];
 		const faces = colours.map( ( c, k ) => {
 
@@ -34,7 +34,7 @@ export const cubemapScenarios = {
 		cube.format = RGBAFormat;
 		cube.needsUpdate = true;
 
-		const directions: Vec3[] = [ [ 1, 0, 0 ], [ - 1, 0, 0 ], [ 0, 1, 0 ], [ 0, - 1, 0 ], [ 0, 0, 1 ], [ 0, 0, - 1 ] ];
+		const directions: Vec3[] = [[ 1, 0, 0 ], [ - 1, 0, 0 ], [ 0, 1, 0 ], [ 0, - 1, 0 ], [ 0, 0, 1 ], [ 0, 0, - 1 ]];
 
 		// What three shows for this texture in each direction.
 		const backgroundScene = new Scene();
@@ -56,7 +56,8 @@ export const cubemapScenarios = {
 		} );
 
 		// What the shadow lookup reads: a small plane at C facing the light, directional light along d.
-		const probe = new LocalCubemap( { position: new Vector3(), box: new Box3( new Vector3( - 1, - 1, - 1 ), new Vector3( 1, 1, 1 ) ), texture: cube } );
+		const probe = new LocalCubemap( { position: new Vector3(), box: new Box3( new Vector3( - 1, - 1, - 1 ), new Vector3( 1, 1, 1 ) ),
+			texture: cube } );
 		const scene = new Scene();
 		const light = new DirectionalLight( 0xffffff, 3 );
 		scene.add( light, light.target );
@@ -78,6 +79,7 @@ export const cubemapScenarios = {
 			return rgba[ 0 ];
 
 		};
+
 		const visibility = directions.map( ( d ) => {
 
 			light.position.set( ...d );
@@ -137,7 +139,8 @@ export const cubemapScenarios = {
 		plane( [ 0, - 1, 0 ], 3, 0xffffff, { transparent: true, opacity: 0.5 } );
 		plane( [ 0, - 1, 0 ], 2, 0xffffff, { transparent: true, opacity: 0.5 } );
 
-		const probe = new LocalCubemap( { position: new Vector3(), box: new Box3( new Vector3( - 5, - 5, - 5 ), new Vector3( 5, 5, 5 ) ), resolution: 64 } );
+		const probe = new LocalCubemap( { position: new Vector3(), box: new Box3( new Vector3( - 5, - 5, - 5 ), new Vector3( 5, 5, 5 ) ),
+			resolution: 64 } );
 
 		// Renderer state a capture must leave alone.
 		const outer = new WebGLRenderTarget( 8, 8 );
@@ -163,7 +166,7 @@ export const cubemapScenarios = {
 		renderer.setClearColor( 0x000000, 0 );
 
 		// Read the cube back along the six axes at level 0, and -x at the last mip level.
-		const directions: Vec3[] = [ [ 1, 0, 0 ], [ 0, 0, 1 ], [ 0, 0, - 1 ], [ 0, 1, 0 ], [ 0, - 1, 0 ], [ - 1, 0, 0 ], [ - 1, 0, 0 ] ];
+		const directions: Vec3[] = [[ 1, 0, 0 ], [ 0, 0, 1 ], [ 0, 0, - 1 ], [ 0, 1, 0 ], [ 0, - 1, 0 ], [ - 1, 0, 0 ], [ - 1, 0, 0 ]];
 		const levels = [ 0, 0, 0, 0, 0, 0, Math.log2( 64 ) ];
 		const readout = new ShaderMaterial( {
 			uniforms: {
