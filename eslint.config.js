@@ -7,37 +7,13 @@ import { defineConfig } from 'eslint/config';
 import globals from 'globals';
 import tseslint from 'typescript-eslint';
 
-// TEMPORARY (issue 18): files being rewritten on other branches at the same time as this config
-// landed; they are linted once those branches are merged. Remove this list then.
-const beingRewritten = [
-	'src/webgl/probe/LocalCubemap.ts',
-	'src/webgl/probe/LocalCubemapGroup.ts',
-	'src/webgpu/LocalCubemap.ts',
-	'src/webgpu/capture.ts',
-	'src/webgpu/group/LocalCubemapGroup.ts',
-	'src/core/probe/**',
-	'src/index.ts',
-	'src/webgpu/index.ts',
-	'src/webgl/xr/**',
-	'src/webgpu/xr/**',
-	'src/core/xr/**',
-	'src/core/helpers/**',
-	'src/webgl/material/**',
-	'src/webgpu/applyLocalCubemap.ts',
-	'src/webgpu/group/bindGroup.ts',
-	'src/core/material/**',
-	// The README shows these verbatim (tests/unit/readme.test.ts); they are linted with the README's
-	// update, on the branch that splits it into docs/.
-	'tests/snippets/**',
-];
-
 export default defineConfig( [
-
-	{ name: 'being rewritten (temporary)', ignores: beingRewritten },
 
 	{
 		name: 'not ours or generated',
-		ignores: [ 'dist/**', 'dist-examples/**', 'node_modules/**', 'test-results/**', 'playwright-report/**', 'public/**' ],
+		ignores: [ 'dist/**', 'dist-examples/**', 'docs-site/**',
+			// The guides show these files verbatim (tests/unit/readme.test.ts), as a reader copies them.
+			'tests/snippets/**', 'node_modules/**', 'test-results/**', 'playwright-report/**', 'public/**' ],
 	},
 
 	js.configs.recommended,
@@ -63,7 +39,7 @@ export default defineConfig( [
 			// prints a title whole, and a test's expected message or a GLSL anchor split with + can no
 			// longer be found by searching for the text it matches.
 			'max-len': [ 'error', {
-				code: 140, tabWidth: 1, ignoreUrls: true, ignoreRegExpLiterals: true,
+				code: 140, tabWidth: 1, ignoreUrls: true, ignoreRegExpLiterals: true, ignoreTemplateLiterals: true, ignoreStrings: true,
 				ignorePattern: '^\\s*(await )?(it|test|describe)(\\.\\w+)*\\( [\'`]',
 			} ],
 			// TypeScript checks names and unused locals itself (tsconfig: strict, noUnusedLocals).

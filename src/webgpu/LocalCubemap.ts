@@ -76,7 +76,8 @@ export class LocalCubemap extends LocalCubemapBase<CubeRenderTarget, WebGPURende
 		const shadowTexture = this.coverage ? this.coverage.target.texture : this.texture;
 		this.shadowTextureNode = cubeTexture( shadowTexture );
 		// A loaded cube's face size may come later: then no clamp but the GPU's own (to the last level).
-		const faceSize = this.renderTarget ? this.renderTarget.width : ( shadowTexture.image as Array<{ width?: number }> | undefined )?.[ 0 ]?.width;
+		const faces = shadowTexture.image as Array<{ width?: number }> | undefined;
+		const faceSize = this.renderTarget ? this.renderTarget.width : faces?.[ 0 ]?.width;
 		this.shadowMaxLevelNode = float( faceSize ? Math.log2( faceSize ) : 16 ) as unknown as Node<'float'>;
 
 	}

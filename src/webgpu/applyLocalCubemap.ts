@@ -70,7 +70,8 @@ function pbrEnvironmentNode( probe: LocalCubemap, environment: Texture ): Node {
 				const level = ( getTextureLevel ? getTextureLevel( texture ) : float( 0 ) ) as Node<'float'>;
 				const direction = directions.get( texture );
 				// The irradiance lookup (along the normal) keeps its level; the radiance takes HDRP's distance-based roughness.
-				return ! direction || direction === normalWorld ? level : lookupRoughnessNode( probe.nodes, probe.distanceRoughnessNode, positionWorld, direction, level );
+				return ! direction || direction === normalWorld ? level : lookupRoughnessNode( probe.nodes, probe.distanceRoughnessNode,
+					positionWorld, direction, level );
 
 			},
 		} );
@@ -184,11 +185,13 @@ function isOpticsChange( bound: Binding | undefined, plan: BindingPlan ): bound 
  * Gives a node material (MeshBasicNodeMaterial, MeshLambertNodeMaterial, MeshPhongNodeMaterial,
  * MeshStandardNodeMaterial, MeshPhysicalNodeMaterial) parallax-corrected reflections of a probe
  * of this entry, through `material.envNode`. The plain materials of those kinds work too:
- * WebGPURenderer converts a material at each build, copying its properties, envNode included. The probe's moves are uniforms: no rebuild. A PBR
+ * WebGPURenderer converts a material at each build, copying its properties, envNode included. The probe's moves
+ * are uniforms: no rebuild. A PBR
  * material bound before the probe's first capture gets its envNode at that capture (one build).
  * A refused call (a clear error) leaves the material as it was, still bound to its probe.
  */
-export function applyLocalCubemap<T extends Material>( material: T, probe: LocalCubemap | LocalCubemapGroup, options: LocalCubemapMaterialOptions = {} ): T {
+export function applyLocalCubemap<T extends Material>( material: T, probe: LocalCubemap | LocalCubemapGroup,
+	options: LocalCubemapMaterialOptions = {} ): T {
 
 	const plan = planBinding( material, probe, options );
 	const bound = bindings.get( material );
@@ -240,7 +243,10 @@ function bindProbe( material: Material, probe: LocalCubemap, plan: BindingPlan )
 
 }
 
-/** The first capture makes the PMREM a PBR material bound before it was waiting for; later bakes reuse its target (the nodes stay valid, no rebuild). */
+/**
+ * The first capture makes the PMREM a PBR material bound before it was waiting for; later bakes reuse
+ * its target (the nodes stay valid, no rebuild).
+ */
 function onProbeCapture( material: Material, binding: Binding ): void {
 
 	const physical = binding.kind === 'physical';

@@ -27,7 +27,8 @@ export class NodeProbeCapture {
 	private placeholder: CubeRenderTarget | null = null;
 	private renderer: WebGPURenderer | null = null;
 
-	constructor( private readonly target: CubeRenderTarget, private readonly source: NodeCaptureSource, private readonly coverage: NodeCoverageCapture | null = null ) {}
+	constructor( private readonly target: CubeRenderTarget, private readonly source: NodeCaptureSource,
+		private readonly coverage: NodeCoverageCapture | null = null ) {}
 
 	/** One bake: the six faces (mipmaps rebuilt by the renderer after the last), then the PMREM. */
 	bake( renderer: WebGPURenderer, scene: Object3D, layers: Layers | undefined ): void {
@@ -93,7 +94,8 @@ export class NodeProbeCapture {
  */
 function createPlaceholder( renderer: WebGPURenderer, texture: CubeTexture ): CubeRenderTarget {
 
-	const placeholder = new CubeRenderTarget( 1, { type: texture.type, minFilter: texture.minFilter, magFilter: texture.magFilter, generateMipmaps: false, depthBuffer: false } );
+	const placeholder = new CubeRenderTarget( 1, { type: texture.type, minFilter: texture.minFilter, magFilter: texture.magFilter,
+		generateMipmaps: false, depthBuffer: false } );
 	placeholder.texture.name = 'LocalCubemap capture stand-in';
 	const clearColor = renderer.getClearColor( new Color() );
 	const clearAlpha = renderer.getClearAlpha();

@@ -49,7 +49,8 @@ test( 'webgpu quick start: LocalCubemapHelper (shared by both entries) draws on 
 
 	const problems = await watchPage( page );
 	await page.goto( '/tests/browser/pages/snippet.html?name=webgpu-quick-start' );
-	await page.waitForFunction( () => window.__snippet && ( window.__snippet.frames >= 3 || window.__snippet.error !== null ), null, { timeout: 90_000 } );
+	await page.waitForFunction( () => window.__snippet && ( window.__snippet.frames >= 3
+		|| window.__snippet.error !== null ), null, { timeout: 90_000 } );
 	const colourAt = ( point: Vec3 ) => page.evaluate( ( p ) => window.__snippet!.colourAt( p ), point );
 	// C moved in front of the metal sphere, left of it (the helper's ball sits at C); the box's
 	// bottom front edge, drawn in magenta, runs across the view at y 0.9.
@@ -72,7 +73,8 @@ test( 'webgpu quick start: LocalCubemapHelper (shared by both entries) draws on 
 			const helper = new entry.LocalCubemapHelper( probe, { mirrorBall: 0.25, centerSize: 0 } );
 			helper.name = 'helper';
 			// A second, small probe-shaped box, so one edge crosses the view where a pixel can be read.
-			const box = new entry.LocalCubemapHelper( { position: new Vector3( 0, 1.2, 1.5 ), box: new Box3( new Vector3( - 1, 0.9, 1.5 ), new Vector3( 1, 1.5, 1.6 ) ), boxMatrix: probe.boxMatrix }, { boxColor: 0xff00ff, centerSize: 0 } );
+			const box = new entry.LocalCubemapHelper( { position: new Vector3( 0, 1.2, 1.5 ), box: new Box3( new Vector3( - 1, 0.9, 1.5 ),
+				new Vector3( 1, 1.5, 1.6 ) ), boxMatrix: probe.boxMatrix }, { boxColor: 0xff00ff, centerSize: 0 } );
 			helper.add( box );
 			scene.add( helper );
 

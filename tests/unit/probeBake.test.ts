@@ -28,7 +28,8 @@ describe( 'probe.toJSON() and group.toJSON()', () => {
 		expect( parsed.boxMatrix.equals( probe.boxMatrix ) ).toBe( true );
 		expect( parsed.position.equals( probe.position ) ).toBe( true );
 		expect( parsed.influence!.equals( probe.influence! ) ).toBe( true );
-		expect( [ parsed.blendDistance, parsed.priority, parsed.near, parsed.far, parsed.resolution, parsed.distanceRoughness ] ).toEqual( [ 0.5, 2, 0.1, 40, 32, 0.75 ] );
+		expect( [ parsed.blendDistance, parsed.priority, parsed.near, parsed.far, parsed.resolution,
+			parsed.distanceRoughness ] ).toEqual( [ 0.5, 2, 0.1, 40, 32, 0.75 ] );
 		// A probe whose influence is its box writes null (and reads back as such).
 		expect( new LocalCubemap( { position: new Vector3( 0, 1, 0 ), box, resolution: 8 } ).toJSON().influence ).toBeNull();
 		probe.dispose();
@@ -119,7 +120,8 @@ describe( 'toFiles() options', () => {
 
 	it( 'mantissaBits rounds the radiance to nearest, within 2^-(bits+1), never to infinity; the coverage stays exact', () => {
 
-		const values = Float32Array.from( { length: 4000 }, ( _, i ) => ( i % 4 === 3 ? ( i % 13 ) / 13 : ( i * 0.731 % 97 ) * ( i % 2 ? 1 : - 0.5 ) ) );
+		const values = Float32Array.from( { length: 4000 }, ( _,
+			i ) => ( i % 4 === 3 ? ( i % 13 ) / 13 : ( i * 0.731 % 97 ) * ( i % 2 ? 1 : - 0.5 ) ) );
 		values[ 0 ] = 65504;
 		values[ 3 ] = 0.3; // an alpha
 		const exact = toHalfFloats( values );

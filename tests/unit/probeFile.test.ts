@@ -8,7 +8,8 @@ function sample() {
 
 	return probeJSON( {
 		position: new Vector3( 1, 2, 3 ), box: new Box3( new Vector3( - 1, 0, - 2 ), new Vector3( 4, 3, 5 ) ),
-		boxMatrix: new Matrix4().makeRotationY( 0.3 ).setPosition( 1, 0, 0 ), influence: new Box3( new Vector3( - 2, - 1, - 3 ), new Vector3( 5, 4, 6 ) ),
+		boxMatrix: new Matrix4().makeRotationY( 0.3 ).setPosition( 1, 0, 0 ), influence: new Box3( new Vector3( - 2, - 1, - 3 ),
+			new Vector3( 5, 4, 6 ) ),
 		blendDistance: 0.5, priority: 2, near: 0.05, far: 100,
 	}, 128, FACES );
 

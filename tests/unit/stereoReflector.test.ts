@@ -2,12 +2,14 @@
 // oblique near plane and texture matrix, culling, the per-eye hook, and option errors.
 import { describe, expect, it } from 'vitest';
 import {
-	ArrayCamera, Box3, Group, Layers, Matrix4, OrthographicCamera, PerspectiveCamera, Plane, PlaneGeometry, Scene, ShaderChunk, Sphere, Vector3, Vector4,
+	ArrayCamera, Box3, Group, Layers, Matrix4, OrthographicCamera, PerspectiveCamera, Plane, PlaneGeometry, Scene, ShaderChunk, Sphere,
+	Vector3, Vector4,
 	type ShaderMaterial, type WebGLRenderer,
 } from 'three';
 import { Reflector, type ReflectorOptions } from 'three/examples/jsm/objects/Reflector.js';
 import {
-	eyeSeesMirror, getEyeIndex, LocalCubemap, LocalCubemapGroup, mirrorCamera, onEyeCameras, reflectionMatrix, StereoReflector, type MirrorCameraMatrices,
+	eyeSeesMirror, getEyeIndex, LocalCubemap, LocalCubemapGroup, mirrorCamera, onEyeCameras, reflectionMatrix, StereoReflector,
+	type MirrorCameraMatrices,
 	type ReflectorShader as ReflectorShaderContract,
 } from 'three-local-cubemap';
 
@@ -37,7 +39,8 @@ function eye( x = 0.15 ): PerspectiveCamera {
 
 function matrices(): MirrorCameraMatrices {
 
-	return { matrixWorld: new Matrix4(), matrixWorldInverse: new Matrix4(), projectionMatrix: new Matrix4(), projectionMatrixInverse: new Matrix4(), textureMatrix: new Matrix4() };
+	return { matrixWorld: new Matrix4(), matrixWorldInverse: new Matrix4(), projectionMatrix: new Matrix4(),
+		projectionMatrixInverse: new Matrix4(), textureMatrix: new Matrix4() };
 
 }
 
@@ -59,7 +62,8 @@ describe( 'reflectionMatrix', () => {
 		expect( p.clone().applyMatrix4( r ).distanceTo( mirrorOf( p, tilted ) ) ).toBeLessThan( 1e-12 );
 		const onPlane = tilted.coplanarPoint( new Vector3() ).add( new Vector3( 0.2, 0, - 0.3 ).projectOnPlane( tilted.normal ) );
 		expect( onPlane.clone().applyMatrix4( r ).distanceTo( onPlane ) ).toBeLessThan( 1e-12 );
-		expect( Math.max( ...r.clone().multiply( r ).elements.map( ( v, i ) => Math.abs( v - new Matrix4().elements[ i ] ) ) ) ).toBeLessThan( 1e-12 );
+		expect( Math.max( ...r.clone().multiply( r ).elements.map( ( v,
+			i ) => Math.abs( v - new Matrix4().elements[ i ] ) ) ) ).toBeLessThan( 1e-12 );
 		expect( r.determinant() ).toBeCloseTo( - 1, 12 );
 
 	} );
@@ -77,7 +81,8 @@ describe( 'mirrorCamera', () => {
 		for ( const p of [ new Vector3( 0.3, 1.5, 1.2 ), new Vector3( - 0.8, 2.1, 0.4 ), new Vector3( 0.1, 0.9, 2.2 ) ] ) {
 
 			const viaMirror = clip( m, p );
-			const eyeOfImage = new Vector4( ...mirrorOf( p, wall ).toArray(), 1 ).applyMatrix4( e.matrixWorldInverse ).applyMatrix4( e.projectionMatrix );
+			const eyeOfImage = new Vector4( ...mirrorOf( p, wall ).toArray(),
+				1 ).applyMatrix4( e.matrixWorldInverse ).applyMatrix4( e.projectionMatrix );
 			expect( - viaMirror.x / viaMirror.w ).toBeCloseTo( eyeOfImage.x / eyeOfImage.w, 10 );
 			expect( viaMirror.y / viaMirror.w ).toBeCloseTo( eyeOfImage.y / eyeOfImage.w, 10 );
 
@@ -91,7 +96,8 @@ describe( 'mirrorCamera', () => {
 		const m = mirrorCamera( e, wall, 0, matrices() );
 		const p = new Vector3( 0.3, 1.5, 1.2 );
 		const wrong = new Vector4( p.x, p.y, p.z, 1 ).applyMatrix4( m.matrixWorldInverse ).applyMatrix4( e.projectionMatrix );
-		const eyeOfImage = new Vector4( ...mirrorOf( p, wall ).toArray(), 1 ).applyMatrix4( e.matrixWorldInverse ).applyMatrix4( e.projectionMatrix );
+		const eyeOfImage = new Vector4( ...mirrorOf( p, wall ).toArray(),
+			1 ).applyMatrix4( e.matrixWorldInverse ).applyMatrix4( e.projectionMatrix );
 		expect( Math.abs( - wrong.x / wrong.w - eyeOfImage.x / eyeOfImage.w ) ).toBeGreaterThan( 0.05 );
 
 	} );
@@ -133,7 +139,8 @@ describe( 'mirrorCamera', () => {
 			const m = mirrorCamera( e, plane, 0, matrices() );
 			const p = new Vector3( 0.3, 1.5, 1.2 ).addScaledVector( plane.normal, 0.5 );
 			const viaMirror = clip( m, p );
-			const eyeOfImage = new Vector4( ...mirrorOf( p, plane ).toArray(), 1 ).applyMatrix4( e.matrixWorldInverse ).applyMatrix4( e.projectionMatrix );
+			const eyeOfImage = new Vector4( ...mirrorOf( p, plane ).toArray(),
+				1 ).applyMatrix4( e.matrixWorldInverse ).applyMatrix4( e.projectionMatrix );
 			expect( - viaMirror.x / viaMirror.w ).toBeCloseTo( eyeOfImage.x / eyeOfImage.w, 10 );
 			expect( viaMirror.y / viaMirror.w ).toBeCloseTo( eyeOfImage.y / eyeOfImage.w, 10 );
 			const on = plane.coplanarPoint( new Vector3() ).add( new Vector3( 0.1, 0.05, 0 ).projectOnPlane( plane.normal ) );
@@ -285,7 +292,8 @@ describe( 'StereoReflector options', () => {
 		expect( ours.material.uniforms.color.value.getHex() ).toBe( ( theirs.material as ShaderMaterial ).uniforms.color.value.getHex() );
 		expect( ours.material.uniforms.color.value.getHex() ).toBe( 0x7f7f7f );
 		const target = ours.getRenderTarget(), theirTarget = theirs.getRenderTarget();
-		expect( [ target.width, target.height, target.samples, target.texture.type ] ).toEqual( [ theirTarget.width, theirTarget.height, theirTarget.samples, theirTarget.texture.type ] );
+		expect( [ target.width, target.height, target.samples, target.texture.type ] ).toEqual( [ theirTarget.width, theirTarget.height,
+			theirTarget.samples, theirTarget.texture.type ] );
 		expect( [ target.width, target.height, target.samples ] ).toEqual( [ 512, 512, 4 ] );
 		expect( ours.clipBias ).toBe( 0 );
 		ours.dispose();
@@ -326,17 +334,26 @@ describe( 'StereoReflector options', () => {
 		expect( r.material.uniforms.color.value.getHex() ).toBe( 0x336699 );
 		expect( r.material.uniforms.textureMatrix.value ).not.toBe( ReflectorShader.uniforms.textureMatrix.value );
 		expect( ReflectorShader.uniforms.color.value ).toBeNull(); // the shared shader object is untouched
-		expect( () => { r.material.blend = 'multiply'; } ).toThrow( /blend is the business of your own shader/ );
+		expect( () => {
+
+			r.material.blend = 'multiply';
+
+		} ).toThrow( /blend is the business of your own shader/ );
 		r.dispose();
 
 		const noTexture = { ...ReflectorShader, uniforms: { color: { value: null }, textureMatrix: { value: null } } };
 		expect( () => new StereoReflector( undefined, { shader: noTexture } ) ).toThrow( /shader.uniforms lacks "tDiffuse": a Reflector shader declares color, tDiffuse and textureMatrix/ );
 		expect( () => new StereoReflector( undefined, { shader: { uniforms: {} } as never } ) ).toThrow( /shader needs vertexShader and fragmentShader strings/ );
 		expect( () => new StereoReflector( undefined, { shader: ReflectorShader, tint: 0xffffff } ) ).toThrow( /with a shader of your own, give color/ );
-		const probe = new LocalCubemap( { position: new Vector3(), box: new Box3( new Vector3( - 1, - 1, - 1 ), new Vector3( 1, 1, 1 ) ), resolution: 16 } );
+		const probe = new LocalCubemap( { position: new Vector3(), box: new Box3( new Vector3( - 1, - 1, - 1 ), new Vector3( 1, 1, 1 ) ),
+			resolution: 16 } );
 		expect( () => new StereoReflector( undefined, { shader: ReflectorShader, probe } ) ).toThrow( /combined mode \(probe\) needs the built-in shader/ );
 		const custom = new StereoReflector( undefined, { shader: ReflectorShader } );
-		expect( () => { custom.probe = probe; } ).toThrow( /combined mode \(probe\) needs the built-in shader/ );
+		expect( () => {
+
+			custom.probe = probe;
+
+		} ).toThrow( /combined mode \(probe\) needs the built-in shader/ );
 		custom.dispose();
 		probe.dispose();
 
@@ -403,7 +420,8 @@ describe( 'StereoReflector and the scene\'s per-eye hook', () => {
 
 	const fakeRenderer = () => ( { info: { render: { frame: 0 } } } ) as unknown as WebGLRenderer;
 	type BeforeRender = ( renderer: WebGLRenderer, scene: Scene, camera: unknown, target: null ) => void;
-	const render = ( scene: Scene, renderer: WebGLRenderer ) => ( scene.onBeforeRender as unknown as BeforeRender )( renderer, scene, new PerspectiveCamera(), null );
+	const render = ( scene: Scene,
+		renderer: WebGLRenderer ) => ( scene.onBeforeRender as unknown as BeforeRender )( renderer, scene, new PerspectiveCamera(), null );
 
 	it( 'joins when added (directly or with its group), leaves when removed, follows a group moved to another scene', () => {
 
@@ -451,7 +469,11 @@ describe( 'EyeReflections (the per-eye targets)', () => {
 	const disposed = ( reflection: EyeReflection ) => {
 
 		const state = { disposed: false };
-		reflection.target.addEventListener( 'dispose', () => { state.disposed = true; } );
+		reflection.target.addEventListener( 'dispose', () => {
+
+			state.disposed = true;
+
+		} );
 		return state;
 
 	};

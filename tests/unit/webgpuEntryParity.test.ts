@@ -84,6 +84,7 @@ describe( 'the exported helpers', () => {
 		const gpu = coreExports( WebGPU as Record<string, unknown> );
 		expect( gpu ).toEqual( gl );
 		// Control: the check sees a helper missing from one entry.
+		// eslint-disable-next-line @typescript-eslint/no-unused-vars -- the rest is what the control needs
 		const { sharesAt: _left, ...withoutSharesAt } = WebGPU as Record<string, unknown>;
 		expect( coreExports( withoutSharesAt ) ).not.toEqual( gl );
 
@@ -113,7 +114,8 @@ describe( 'one probe implementation', () => {
 
 		};
 
-		const mistakes = [ { position: new Vector3( 9, 1, 0 ) }, { near: 0 }, { resolution: 0 }, { blendDistance: - 1 }, { texture: new Box3() } ];
+		const mistakes = [ { position: new Vector3( 9, 1, 0 ) }, { near: 0 }, { resolution: 0 }, { blendDistance: - 1 },
+			{ texture: new Box3() } ];
 		for ( const mistake of mistakes ) {
 
 			const gl = reason( () => new WebGL.LocalCubemap( { ...options(), ...mistake } as never ) );

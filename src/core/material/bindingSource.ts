@@ -32,7 +32,9 @@ export interface BindingSource {
  */
 export function bindingSourceOf( value: unknown ): BindingSource | null {
 
-	const flags = value as { isLocalCubemap?: boolean; isLocalCubemapGroup?: boolean; isNodeLocalCubemap?: boolean; isNodeLocalCubemapGroup?: boolean } | null;
+	const flags = value as {
+		isLocalCubemap?: boolean; isLocalCubemapGroup?: boolean; isNodeLocalCubemap?: boolean; isNodeLocalCubemapGroup?: boolean;
+	} | null;
 	if ( ! flags || ( typeof flags !== 'object' && typeof flags !== 'function' ) ) return null;
 	const group = flags.isLocalCubemapGroup === true || flags.isNodeLocalCubemapGroup === true;
 	if ( ! group && flags.isLocalCubemap !== true && flags.isNodeLocalCubemap !== true ) return null;

@@ -73,9 +73,11 @@ export function resolveRefraction( where: string, options: unknown ): Required<L
 /** The uniform values of a resolved refraction; `weight` as RefractionUniform says. */
 export function createRefractionUniform( resolved: Required<LocalCubemapRefractionOptions>, weight = 1 ): RefractionUniform {
 
-	return { ior: resolved.ior, thickness: resolved.thickness, dispersion: resolved.dispersion, absorption: resolved.absorption.clone(), weight };
+	return { ior: resolved.ior, thickness: resolved.thickness, dispersion: resolved.dispersion,
+		absorption: resolved.absorption.clone(), weight };
 
 }
 
 /** The stand-in a material's uniform table reads when its binding has no refraction. */
-export const NO_REFRACTION: Readonly<RefractionUniform> = Object.freeze( { ior: 1.5, thickness: 0, dispersion: 0, absorption: new Color( 1, 1, 1 ), weight: 0 } );
+export const NO_REFRACTION: Readonly<RefractionUniform> = Object.freeze( { ior: 1.5, thickness: 0, dispersion: 0,
+	absorption: new Color( 1, 1, 1 ), weight: 0 } );

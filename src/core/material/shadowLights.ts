@@ -164,7 +164,8 @@ export interface ShadowUniforms extends LocalCubemapShadowUniforms {
  * after it updated the scene's matrices), so moving a light needs no call and never recompiles;
  * nothing is allocated per frame.
  */
-export function createShadowUniforms( probe: { readonly shadowUniforms: LocalCubemapShadowUniforms }, shadows: LocalCubemapShadowOptions[] ): ShadowUniforms {
+export function createShadowUniforms( probe: { readonly shadowUniforms: LocalCubemapShadowUniforms },
+	shadows: LocalCubemapShadowOptions[] ): ShadowUniforms {
 
 	const lights = shadows.map( ( s ) => new ShadowLightUniform( s ) );
 	return {

@@ -54,7 +54,8 @@ interface ProbeTexture<Target> {
  * of this renderer capture() renders into), or a render target of its own, refused before it is
  * made when its capture would need too much GPU memory.
  */
-function resolveTexture<Target extends ProbeRenderTarget>( where: string, options: ProbeOptions<unknown>, targets: ProbeRenderTargets<Target> ): ProbeTexture<Target> {
+function resolveTexture<Target extends ProbeRenderTarget>( where: string, options: ProbeOptions<unknown>,
+	targets: ProbeRenderTargets<Target> ): ProbeTexture<Target> {
 
 	const texture = options.texture;
 	if ( texture === undefined ) {
@@ -69,7 +70,8 @@ function resolveTexture<Target extends ProbeRenderTarget>( where: string, option
 	}
 
 	if ( targets.is( texture ) ) return { renderTarget: texture, externalTexture: null, ownsRenderTarget: false };
-	if ( texture && ( texture as CubeTexture ).isCubeTexture === true ) return { renderTarget: null, externalTexture: texture as CubeTexture, ownsRenderTarget: false };
+	if ( texture && ( texture as CubeTexture ).isCubeTexture === true ) return { renderTarget: null,
+		externalTexture: texture as CubeTexture, ownsRenderTarget: false };
 	fail( where, targets.foreign( texture )
 		?? `texture must be a CubeTexture or a ${targets.described}, got ${describeValue( texture )} (an equirectangular or 2D texture is not a cubemap)` );
 

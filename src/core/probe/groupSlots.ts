@@ -120,7 +120,9 @@ export class GroupSlots<P extends SlotProbe = SlotProbe> {
 		const bounds = _bounds.makeEmpty();
 		scene.traverseVisible( ( object ) => {
 
-			const mesh = object as Object3D & { material?: Material | Material[]; geometry?: { boundingBox: Box3 | null; computeBoundingBox(): void } };
+			const mesh = object as Object3D & {
+			material?: Material | Material[]; geometry?: { boundingBox: Box3 | null; computeBoundingBox(): void };
+		};
 			const material = mesh.material;
 			if ( ! material || ! mesh.geometry ) return;
 			if ( material !== this.material && ! ( Array.isArray( material ) && material.includes( this.material ) ) ) return;

@@ -95,7 +95,8 @@ export class ProbeGroup<P extends GroupProbe<Renderer>, Renderer = unknown> exte
 	private readonly volumes = new Map<P, InfluenceVolume>();
 	private blendOrder: P[] = [];
 
-	constructor( protected readonly where: string, probes: readonly P[], options: ProbeGroupOptions, private readonly isProbe: ( value: unknown ) => value is P ) {
+	constructor( protected readonly where: string, probes: readonly P[], options: ProbeGroupOptions,
+		private readonly isProbe: ( value: unknown ) => value is P ) {
 
 		super();
 
@@ -296,7 +297,8 @@ export class ProbeGroup<P extends GroupProbe<Renderer>, Renderer = unknown> exte
 
 		}
 
-		const keys = this.list.map( ( probe, index ) => ( { priority: probe.priority, volume: influenceWorldVolume( this.volumes.get( probe )! ), index } ) );
+		const keys = this.list.map( ( probe, index ) => ( { priority: probe.priority,
+			volume: influenceWorldVolume( this.volumes.get( probe )! ), index } ) );
 		this.blendOrder = probeOrder( keys ).map( ( i ) => this.list[ i ] );
 		this.dispatchEvent( { type: 'update' } );
 

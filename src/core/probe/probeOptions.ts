@@ -73,7 +73,9 @@ export interface ProbeShape {
  * The probe's geometry and clip planes from its options (copies, validated); the texture is the
  * caller's. `keys`: the options the caller's probe knows (an entry may know more than these).
  */
-export function resolveProbeShape( where: string, options: { position: Vector3; box: Box3; boxMatrix?: Matrix4; near?: number; far?: number }, keys: readonly string[] = PROBE_OPTION_KEYS ): ProbeShape {
+type ProbeShapeOptions = { position: Vector3; box: Box3; boxMatrix?: Matrix4; near?: number; far?: number };
+
+export function resolveProbeShape( where: string, options: ProbeShapeOptions, keys: readonly string[] = PROBE_OPTION_KEYS ): ProbeShape {
 
 	if ( ! options || typeof options !== 'object' ) fail( where, `options must be an object with position and box, got ${describeValue( options )}` );
 	assertKnownKeys( where, 'options', options, keys );
@@ -149,7 +151,8 @@ export function resolveCaptureOptions( where: string, options: CaptureOptions ):
  * A probe's update() for both entries: checks its shape (C, box, boxMatrix) and refreshes its
  * uniforms from it; C must lie inside the box.
  */
-export function updateProbeShape( where: string, probe: { position: Vector3; box: Box3; boxMatrix: Matrix4; uniform: { value: LocalCubemapUniforms } } ): void {
+export function updateProbeShape( where: string,
+	probe: { position: Vector3; box: Box3; boxMatrix: Matrix4; uniform: { value: LocalCubemapUniforms } } ): void {
 
 	assertFiniteVector( where, 'position', probe.position );
 	assertValidBox( where, probe.box );
@@ -178,7 +181,8 @@ export interface GroupMember {
 export function resolveGroupMember( where: string, options: { influence?: Box3; blendDistance?: number; priority?: number } ): GroupMember {
 
 	if ( options.influence !== undefined ) assertValidBox( where, options.influence, 'influence' );
-	const member = { influence: options.influence ? options.influence.clone() : null, blendDistance: options.blendDistance ?? 0, priority: options.priority ?? 0 };
+	const member = { influence: options.influence ? options.influence.clone() : null, blendDistance: options.blendDistance ?? 0,
+		priority: options.priority ?? 0 };
 	checkGroupMember( where, member );
 	return member;
 

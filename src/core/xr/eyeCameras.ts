@@ -15,6 +15,7 @@ function frameOf( renderer: EyeRenderer ): number {
 	return ( renderer.info as { render?: { frame?: number } } ).render?.frame ?? - 1;
 
 }
+
 import { describeValue, fail } from '../utils/validation.js';
 
 /**
@@ -122,6 +123,7 @@ export function onEyeCameras<R extends EyeRenderer>( scene: Scene, callback: Eye
 		fail( 'onEyeCameras', `needs a THREE.Scene (only a Scene's render calls onBeforeRender), got ${describeValue( scene )}` );
 
 	}
+
 	if ( typeof callback !== 'function' ) fail( 'onEyeCameras', `callback must be a function, got ${describeValue( callback )}` );
 
 	const hook = hooks.get( scene ) ?? install( scene );

@@ -66,7 +66,8 @@ function setAxisAligned( material: Material, axisAligned: boolean ): void {
  * materials with the same type and options share one program. Applying again rebinds; a refused
  * call (a clear error) leaves the material as it was, still bound to its probe.
  */
-export function applyLocalCubemap<T extends Material>( material: T, source: LocalCubemap | LocalCubemapGroup, options: LocalCubemapMaterialOptions = {} ): T {
+export function applyLocalCubemap<T extends Material>( material: T, source: LocalCubemap | LocalCubemapGroup,
+	options: LocalCubemapMaterialOptions = {} ): T {
 
 	const plan = planBinding( material, source, options );
 	if ( bindings.has( material ) ) removeLocalCubemap( material );
@@ -261,7 +262,8 @@ function restoreMaterial( material: Material, binding: Binding ): void {
 
 	material.removeEventListener( 'dispose', binding.onDispose );
 	const listeners = ( material as unknown as { _listeners?: Record<string, unknown[]> } )._listeners;
-	if ( ! binding.ownListeners && listeners && Object.values( listeners ).every( ( list ) => list.length === 0 ) ) delete properties._listeners;
+	if ( ! binding.ownListeners && listeners
+		&& Object.values( listeners ).every( ( list ) => list.length === 0 ) ) delete properties._listeners;
 
 }
 

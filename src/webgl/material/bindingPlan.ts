@@ -15,7 +15,10 @@ import { GroupSlots } from '../../core/probe/groupSlots.js';
 export const WHERE = 'applyLocalCubemap';
 /** Of WebGL2's 16 fragment samplers, what a group's slots may take (the material's own maps need the rest). */
 const MAX_GROUP_SAMPLERS = 12;
-/** Set while the probe's boxMatrix is the identity: the shaders skip the box transform. The binding toggles it when the probe's update() changes that (one recompile). */
+/**
+ * Set while the probe's boxMatrix is the identity: the shaders skip the box transform. The binding
+ * toggles it when the probe's update() changes that (one recompile).
+ */
 export const AXIS_ALIGNED_DEFINE = 'LOCAL_CUBEMAP_AXIS_ALIGNED';
 
 /**
@@ -110,7 +113,8 @@ export function isAxisAligned( probe: LocalCubemap, group: LocalCubemapGroup | n
 
 }
 
-function definesFor( kind: MaterialKind, options: ResolvedMaterialOptions, axisAligned: boolean, slots: GroupSlots | null, fallback: boolean ): Record<string, string> {
+function definesFor( kind: MaterialKind, options: ResolvedMaterialOptions, axisAligned: boolean, slots: GroupSlots | null,
+	fallback: boolean ): Record<string, string> {
 
 	const defines: Record<string, string> = { USE_LOCAL_CUBEMAP: '' };
 	if ( axisAligned ) defines[ AXIS_ALIGNED_DEFINE ] = '';
@@ -135,7 +139,8 @@ function programKeyOf( defines: Record<string, string> ): string {
 }
 
 /** Plans applyLocalCubemap( material, source, options ), refusing what cannot be bound; the material is not touched. */
-export function planBinding( material: Material, source: LocalCubemap | LocalCubemapGroup, options: LocalCubemapMaterialOptions ): BindingPlan {
+export function planBinding( material: Material, source: LocalCubemap | LocalCubemapGroup,
+	options: LocalCubemapMaterialOptions ): BindingPlan {
 
 	const kind = kindOf( material );
 	const group = groupOf( source );

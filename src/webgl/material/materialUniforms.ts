@@ -25,23 +25,87 @@ export class MaterialUniforms {
 		// eslint-disable-next-line @typescript-eslint/no-this-alias
 		const self = this;
 		this.entries = {
-			localCubemap: { get value() { return self.probe?.uniform.value ?? null; } },
-			localCubemapDistanceRoughness: { get value() { return self.probe?.distanceRoughness ?? 0; } },
-			localCubemapShadowLights: { get value() { return self.shadows?.localCubemapShadowLights.value ?? NO_LIGHTS; } },
-			localCubemapShadowMap: { get value() { return self.shadows?.localCubemapShadowMap.value ?? null; } },
-			localCubemapShadowMaxLevel: { get value() { return self.shadows?.localCubemapShadowMaxLevel.value ?? 0; } },
-			localCubemapShadowFlipX: { get value() { return self.shadows?.localCubemapShadowFlipX.value ?? 1; } },
-			localCubemapRefraction: { get value() { return self.refraction ?? NO_REFRACTION; } },
+			localCubemap: { get value() {
+
+				return self.probe?.uniform.value ?? null;
+
+			} },
+			localCubemapDistanceRoughness: { get value() {
+
+				return self.probe?.distanceRoughness ?? 0;
+
+			} },
+			localCubemapShadowLights: { get value() {
+
+				return self.shadows?.localCubemapShadowLights.value ?? NO_LIGHTS;
+
+			} },
+			localCubemapShadowMap: { get value() {
+
+				return self.shadows?.localCubemapShadowMap.value ?? null;
+
+			} },
+			localCubemapShadowMaxLevel: { get value() {
+
+				return self.shadows?.localCubemapShadowMaxLevel.value ?? 0;
+
+			} },
+			localCubemapShadowFlipX: { get value() {
+
+				return self.shadows?.localCubemapShadowFlipX.value ?? 1;
+
+			} },
+			localCubemapRefraction: { get value() {
+
+				return self.refraction ?? NO_REFRACTION;
+
+			} },
 			// A probe group's slots (see GroupSlots); read only by programs compiled for a group.
-			localCubemaps: { get value() { return self.slots?.projections ?? null; } },
-			localCubemapInfluences: { get value() { return self.slots?.influences ?? null; } },
-			localCubemapGroupCount: { get value() { return self.slots?.count ?? 0; } },
-			localCubemapGroupMaps: { get value() { return self.slots?.maps ?? null; } },
-			localCubemapGroupFlipX: { get value() { return self.slots?.flips ?? null; } },
-			localCubemapGroupShadowMaps: { get value() { return self.slots?.shadowMaps ?? null; } },
-			localCubemapGroupShadowMaxLevel: { get value() { return self.slots?.shadowMaxLevels ?? null; } },
-			localCubemapGroupShadowFlipX: { get value() { return self.slots?.shadowFlips ?? null; } },
-			localCubemapGroupFallback: { get value() { return self.slots?.fallback ?? null; } },
+			localCubemaps: { get value() {
+
+				return self.slots?.projections ?? null;
+
+			} },
+			localCubemapInfluences: { get value() {
+
+				return self.slots?.influences ?? null;
+
+			} },
+			localCubemapGroupCount: { get value() {
+
+				return self.slots?.count ?? 0;
+
+			} },
+			localCubemapGroupMaps: { get value() {
+
+				return self.slots?.maps ?? null;
+
+			} },
+			localCubemapGroupFlipX: { get value() {
+
+				return self.slots?.flips ?? null;
+
+			} },
+			localCubemapGroupShadowMaps: { get value() {
+
+				return self.slots?.shadowMaps ?? null;
+
+			} },
+			localCubemapGroupShadowMaxLevel: { get value() {
+
+				return self.slots?.shadowMaxLevels ?? null;
+
+			} },
+			localCubemapGroupShadowFlipX: { get value() {
+
+				return self.slots?.shadowFlips ?? null;
+
+			} },
+			localCubemapGroupFallback: { get value() {
+
+				return self.slots?.fallback ?? null;
+
+			} },
 		};
 
 	}
@@ -54,7 +118,8 @@ export class MaterialUniforms {
 	}
 
 	/** Points every entry at this binding. */
-	bind( probe: LocalCubemap, shadows: ShadowUniforms | null, refraction: RefractionUniform | null = null, slots: GroupSlots | null = null ): void {
+	bind( probe: LocalCubemap, shadows: ShadowUniforms | null, refraction: RefractionUniform | null = null,
+		slots: GroupSlots | null = null ): void {
 
 		this.probe = probe;
 		this.shadows = shadows;

@@ -76,7 +76,8 @@ const RENDER_TARGETS: ProbeRenderTargets<WebGLCubeRenderTarget> = {
 	name: 'WebGLCubeRenderTarget',
 	described: 'WebGLCubeRenderTarget',
 	// Read structurally: @types/three 0.170 does not declare the flag (three sets it in every release).
-	is: ( value ): value is WebGLCubeRenderTarget => !! value && ( value as { isWebGLCubeRenderTarget?: boolean } ).isWebGLCubeRenderTarget === true,
+	is: ( value ): value is WebGLCubeRenderTarget => !! value
+		&& ( value as { isWebGLCubeRenderTarget?: boolean } ).isWebGLCubeRenderTarget === true,
 	foreign: () => null,
 	create: ( resolution, options ) => new WebGLCubeRenderTarget( resolution, options ),
 };
@@ -120,8 +121,16 @@ export class LocalCubemap extends LocalCubemapBase<WebGLCubeRenderTarget, WebGLR
 		const probe = this;
 		this.shadowUniforms = {
 			localCubemapShadowMap: this.shadowTexture,
-			localCubemapShadowMaxLevel: { get value() { return maxMipLevel( probe.texture ); } },
-			localCubemapShadowFlipX: { get value() { return cubeFlipX( probe.texture ); } },
+			localCubemapShadowMaxLevel: { get value() {
+
+				return maxMipLevel( probe.texture );
+
+			} },
+			localCubemapShadowFlipX: { get value() {
+
+				return cubeFlipX( probe.texture );
+
+			} },
 		};
 
 	}

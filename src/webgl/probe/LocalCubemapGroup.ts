@@ -17,7 +17,8 @@ const WHERE = 'LocalCubemapGroup';
 
 function isProbe( value: unknown ): value is LocalCubemap {
 
-	return !! value && ( value as LocalCubemap ).isLocalCubemap === true && ( value as { isNodeLocalCubemap?: boolean } ).isNodeLocalCubemap !== true;
+	return !! value && ( value as LocalCubemap ).isLocalCubemap === true
+		&& ( value as { isNodeLocalCubemap?: boolean } ).isNodeLocalCubemap !== true;
 
 }
 

@@ -60,7 +60,8 @@ const LIGHT_HOOKS: Array<{ anchor: RegExp; call: string }> = [
  * A patch of one of three's own chunks (`source`: its text so far, by default as three ships it);
  * the unsupported-version error names the chunk and the line.
  */
-function patchThreeChunk( name: string, anchor: RegExp, insert: ( match: string, ...groups: string[] ) => string, what: string, source: string = shaderChunks()[ name ] ): string {
+function patchThreeChunk( name: string, anchor: RegExp, insert: ( match: string,
+	...groups: string[] ) => string, what: string, source: string = shaderChunks()[ name ] ): string {
 
 	const missing = ( line: string ): never => {
 

@@ -191,7 +191,11 @@ export class StereoReflectorMaterial extends ShaderMaterial {
 					localCubemap: slots.group.probes[ 0 ].uniform,
 					localCubemaps: { value: slots.projections },
 					localCubemapInfluences: { value: slots.influences },
-					localCubemapGroupCount: { get value() { return slots.count; } },
+					localCubemapGroupCount: { get value() {
+
+						return slots.count;
+
+					} },
 					localCubemapGroupMaps: { value: slots.maps },
 					localCubemapGroupFlipX: { value: slots.flips },
 				} );

@@ -34,7 +34,8 @@ function inWebGLClip( eye: Camera, coordinateSystem: CoordinateSystem ): Camera 
  * mirrorCamera() for WebGPURenderer, an eye whose projection is in `coordinateSystem`'s clip space
  * (the backend's); the results are in it too, and the texture matrix samples with WebGPURenderer's v down.
  */
-export function mirrorCameraIn( coordinateSystem: CoordinateSystem, eye: Camera, plane: Plane, clipBias: number, out: MirrorCameraMatrices ): MirrorCameraMatrices {
+export function mirrorCameraIn( coordinateSystem: CoordinateSystem, eye: Camera, plane: Plane, clipBias: number,
+	out: MirrorCameraMatrices ): MirrorCameraMatrices {
 
 	mirrorCamera( inWebGLClip( eye, coordinateSystem ), plane, clipBias, out );
 	if ( coordinateSystem === WebGPUCoordinateSystem ) {
@@ -51,7 +52,8 @@ export function mirrorCameraIn( coordinateSystem: CoordinateSystem, eye: Camera,
 }
 
 /** eyeSeesMirror() for an eye whose projection is in `coordinateSystem`'s clip space. */
-export function eyeSeesMirrorIn( coordinateSystem: CoordinateSystem, eye: Camera, plane: Plane, worldSphere: Sphere, worldBox?: Box3 ): boolean {
+export function eyeSeesMirrorIn( coordinateSystem: CoordinateSystem, eye: Camera, plane: Plane, worldSphere: Sphere,
+	worldBox?: Box3 ): boolean {
 
 	return eyeSeesMirror( inWebGLClip( eye, coordinateSystem ), plane, worldSphere, worldBox );
 

@@ -10,10 +10,13 @@ import type { StereoReflectorBlend } from '../../core/xr/reflectorOptions.js';
 export type { StereoReflectorBlend };
 
 /** A TSL node, as three's typings name the graph's values (kept loose: the typings lag r187). */
+// eslint-disable-next-line @typescript-eslint/no-explicit-any -- the one loose node type, for the multiview graph
 export type Node = any;
 
+type ViewCamera = { camera: { isArrayCamera?: boolean; isMultiViewCamera?: boolean; cameras?: unknown[] } };
+
 /** The view being drawn, as a node: what the texture layer and texture matrix are picked by. */
-export const reflectionViewIndex: Node = ( Fn as Node )( ( { camera }: { camera: { isArrayCamera?: boolean; isMultiViewCamera?: boolean; cameras?: unknown[] } } ) => {
+export const reflectionViewIndex: Node = ( Fn as Node )( ( { camera }: ViewCamera ) => {
 
 	if ( camera.isArrayCamera === true && ( camera.cameras?.length ?? 0 ) > 0 ) return camera.isMultiViewCamera === true ? builtin( 'gl_ViewID_OVR' ) : cameraIndex;
 	return uint( 0 );
@@ -49,7 +52,8 @@ export function createStereoReflectionUniforms( reflection: Texture, color: Colo
  * blended with `color` as three's Reflector does (overlay), or multiplied. `viewIndex` defaults to
  * the view being drawn; a test can give a fixed one (one shared layer for both eyes).
  */
-export function stereoReflectionColor( uniforms: StereoReflectionUniforms, blend: StereoReflectorBlend, viewIndex: Node = reflectionViewIndex, staticColor: Node | null = null ): Node {
+export function stereoReflectionColor( uniforms: StereoReflectionUniforms, blend: StereoReflectorBlend,
+	viewIndex: Node = reflectionViewIndex, staticColor: Node | null = null ): Node {
 
 	return ( Fn as Node )( () => {
 
@@ -63,7 +67,8 @@ export function stereoReflectionColor( uniforms: StereoReflectionUniforms, blend
 		if ( blend === 'multiply' ) return vec4( reflected.mul( tint ), 1 );
 
 		// three's Reflector: blendOverlay( texture, color ) per channel.
-		const overlay = ( base: Node, over: Node ) => select( base.lessThan( 0.5 ), base.mul( over ).mul( 2 ), float( 1 ).sub( float( 2 ).mul( float( 1 ).sub( base ) ).mul( float( 1 ).sub( over ) ) ) );
+		const screen = ( base: Node, over: Node ) => float( 1 ).sub( float( 2 ).mul( float( 1 ).sub( base ) ).mul( float( 1 ).sub( over ) ) );
+		const overlay = ( base: Node, over: Node ) => select( base.lessThan( 0.5 ), base.mul( over ).mul( 2 ), screen( base, over ) );
 		return vec4( vec3( overlay( reflected.r, tint.r ), overlay( reflected.g, tint.g ), overlay( reflected.b, tint.b ) ), 1 );
 
 	} )();
