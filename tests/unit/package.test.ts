@@ -92,6 +92,36 @@ function bareImportsOf( entry: string ): Set<string> {
 
 }
 
+/** The names a built file and the chunks it pulls in import from one bare module (`three`). */
+function namesImportedFrom( entry: string, module: string ): Set<string> {
+
+	const names = new Set<string>();
+	const seen = new Set<string>();
+	const visit = ( file: string ) => {
+
+		if ( seen.has( file ) ) return;
+		seen.add( file );
+		const text = readFileSync( file, 'utf8' );
+		for ( const m of text.matchAll( /import\s*\{([^}]*)\}\s*from\s*["']([^"']+)["']/g ) ) {
+
+			if ( m[ 2 ].startsWith( '.' ) ) visit( resolve( dirname( file ), m[ 2 ] ) );
+			else if ( m[ 2 ] === module ) for ( const name of m[ 1 ].split( ',' ) ) names.add( name.trim().split( /\s+as\s+/ )[ 0 ] );
+
+		}
+
+		for ( const m of text.matchAll( /(?:\bfrom\s*|\bimport\s*\(?\s*)["'](\.[^"']+)["']/g ) ) visit( resolve( dirname( file ), m[ 1 ] ) );
+
+	};
+
+	visit( entry );
+	names.delete( '' );
+	return names;
+
+}
+
+/** Classes of three only WebGLRenderer uses: the WebGPU bundle must pull in none (tests/unit/layers.test.ts checks the sources). */
+const WEBGL_ONLY = [ 'WebGLRenderer', 'WebGLRenderTarget', 'WebGLCubeRenderTarget', 'PMREMGenerator', 'ShaderChunk', 'ShaderLib', 'UniformsLib', 'ShaderMaterial' ];
+
 describe( 'the packed package', () => {
 
 	let tarball = '';
@@ -142,6 +172,14 @@ describe( 'the packed package', () => {
 		writeFileSync( join( fake, 'main.js' ), 'import { a } from "./chunk-1.js";\nimport { Vector3 } from "three";\nexport { a, Vector3 };\n' );
 		writeFileSync( join( fake, 'chunk-1.js' ), 'import { WebGPURenderer } from "three/webgpu";\nexport const a = WebGPURenderer;\n' );
 		expect( [ ...bareImportsOf( join( fake, 'main.js' ) ) ].sort() ).toEqual( [ 'three', 'three/webgpu' ] );
+
+		// The WebGPU bundle takes no WebGL-only class from three (its own PMREMGenerator comes from three/webgpu).
+		expect( [ ...namesImportedFrom( join( ROOT, 'dist/webgpu.js' ), 'three' ) ].filter( ( n ) => WEBGL_ONLY.includes( n ) ) ).toEqual( [] );
+		expect( namesImportedFrom( join( ROOT, 'dist/three-local-cubemap.js' ), 'three' ).has( 'PMREMGenerator' ) ).toBe( true );
+		// The check itself can fail: a WebGPU bundle whose shared chunk takes WebGLCubeRenderTarget.
+		writeFileSync( join( fake, 'gpu.js' ), 'import { a } from "./chunk-2.js";\nexport { a };\n' );
+		writeFileSync( join( fake, 'chunk-2.js' ), 'import { Vector3, WebGLCubeRenderTarget as W } from "three";\nexport const a = [ Vector3, W ];\n' );
+		expect( [ ...namesImportedFrom( join( fake, 'gpu.js' ), 'three' ) ].filter( ( n ) => WEBGL_ONLY.includes( n ) ) ).toEqual( [ 'WebGLCubeRenderTarget' ] );
 
 	} );
 
