@@ -3,7 +3,7 @@ import { Fn, float, int, normalWorld, pmremTexture, positionWorld, reflectVector
 import { describeValue, fail } from '../core/utils/validation.js';
 import { reportUnbound } from '../core/probe/disposeWarning.js';
 import { resolveMaterialOptions, type LocalCubemapMaterialOptions, type ResolvedMaterialOptions } from '../core/material/materialOptions.js';
-import { bindingSourceOf, materialKindOf, type MaterialKind } from '../core/material/bindingSource.js';
+import { assertMaterialKind, bindingSourceOf, type MaterialKind } from '../core/material/bindingSource.js';
 import type { LocalCubemap } from './LocalCubemap.js';
 import { assertGroupBindable, bindGroup, boundGroup, unbindGroup } from './group/bindGroup.js';
 import type { LocalCubemapGroup } from './group/LocalCubemapGroup.js';
@@ -134,15 +134,7 @@ interface BindingPlan {
 /** The material's family, or the refusal naming the five it can be. */
 function kindOf( material: Material ): MaterialKind {
 
-	if ( ! material || ( material as Material ).isMaterial !== true ) fail( WHERE, `material must be a THREE.Material, got ${describeValue( material )}` );
-	const kind = materialKindOf( material );
-	if ( kind === null ) {
-
-		fail( WHERE, `${material.type} cannot be extended; use MeshBasicNodeMaterial, MeshLambertNodeMaterial, MeshPhongNodeMaterial, MeshStandardNodeMaterial or MeshPhysicalNodeMaterial (from three/webgpu), or the plain materials of those five kinds, which WebGPURenderer converts` );
-
-	}
-
-	return kind;
+	return assertMaterialKind( WHERE, material, 'MeshBasicNodeMaterial, MeshLambertNodeMaterial, MeshPhongNodeMaterial, MeshStandardNodeMaterial or MeshPhysicalNodeMaterial (from three/webgpu), or the plain materials of those five kinds, which WebGPURenderer converts' );
 
 }
 

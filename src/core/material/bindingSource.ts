@@ -1,4 +1,5 @@
 import type { Material } from 'three';
+import { describeValue, fail } from '../utils/validation.js';
 
 /** The built-in material families a binding extends: Standard and Physical are 'physical' (PBR). */
 export type MaterialKind = 'basic' | 'lambert' | 'phong' | 'physical';
@@ -15,6 +16,16 @@ export function materialKindOf( material: Material ): MaterialKind | null {
 	if ( flags.isMeshLambertMaterial === true ) return 'lambert';
 	if ( flags.isMeshBasicMaterial === true ) return 'basic';
 	return null;
+
+}
+
+/** The material's family, or the refusal: `which` names the materials the entry can extend. */
+export function assertMaterialKind( where: string, material: Material, which: string ): MaterialKind {
+
+	if ( ! material || ( material as Material ).isMaterial !== true ) fail( where, `material must be a THREE.Material, got ${describeValue( material )}` );
+	const kind = materialKindOf( material );
+	if ( kind === null ) fail( where, `${material.type} cannot be extended; use ${which}` );
+	return kind;
 
 }
 

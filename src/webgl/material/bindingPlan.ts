@@ -9,7 +9,7 @@ import {
 	assertGroupBindsSomething, resolveMaterialOptions, type LocalCubemapMaterialOptions, type ResolvedMaterialOptions,
 } from '../../core/material/materialOptions.js';
 import { createRefractionUniform, type RefractionUniform } from '../../core/material/refractionOptions.js';
-import { bindingSourceOf, materialKindOf, type MaterialKind } from '../../core/material/bindingSource.js';
+import { assertMaterialKind, bindingSourceOf, type MaterialKind } from '../../core/material/bindingSource.js';
 import { GroupSlots } from '../../core/probe/groupSlots.js';
 
 export const WHERE = 'applyLocalCubemap';
@@ -46,15 +46,7 @@ export interface BindingPlan {
 /** The material's family, or the refusal naming the five it can be. */
 function kindOf( material: Material ): MaterialKind {
 
-	if ( ! material || ( material as Material ).isMaterial !== true ) fail( WHERE, `material must be a THREE.Material, got ${describeValue( material )}` );
-	const kind = materialKindOf( material );
-	if ( kind === null ) {
-
-		fail( WHERE, `${material.type} cannot be extended; use MeshBasicMaterial, MeshLambertMaterial, MeshPhongMaterial, MeshStandardMaterial or MeshPhysicalMaterial (a ShaderMaterial can #include the chunks after registerLocalCubemapChunks())` );
-
-	}
-
-	return kind;
+	return assertMaterialKind( WHERE, material, 'MeshBasicMaterial, MeshLambertMaterial, MeshPhongMaterial, MeshStandardMaterial or MeshPhysicalMaterial (a ShaderMaterial can #include the chunks after registerLocalCubemapChunks())' );
 
 }
 
