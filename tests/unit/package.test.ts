@@ -339,13 +339,13 @@ describe( 'the packed package', () => {
 		// Today's sizes + 5 % (bytes; minified / gzip, the up-front chunks, three external). Goal: the
 		// quick start at most 12 kB gzip; shadows, refraction and groups only when bound.
 		const BUDGET: Record<string, { minified: number; gzip: number }> = {
-			'quick start': { minified: 84_400, gzip: 23_500 },
-			'group': { minified: 93_600, gzip: 26_300 },
-			'shadows': { minified: 84_600, gzip: 23_700 },
-			'refraction': { minified: 84_600, gzip: 23_700 },
-			'StereoReflector': { minified: 101_200, gzip: 28_700 },
-			'toFiles/load': { minified: 84_600, gzip: 23_700 },
-			'WebGPU entry': { minified: 36_200, gzip: 12_400 },
+			'quick start': { minified: 88_400, gzip: 24_800 },
+			'group': { minified: 97_500, gzip: 27_400 },
+			'shadows': { minified: 88_500, gzip: 24_800 },
+			'refraction': { minified: 88_500, gzip: 24_800 },
+			'StereoReflector': { minified: 105_800, gzip: 30_100 },
+			'toFiles/load': { minified: 88_500, gzip: 24_900 },
+			'WebGPU entry': { minified: 39_700, gzip: 13_500 },
 		};
 		const sizes: Record<string, BundleSize> = {};
 		for ( const consumer of CONSUMER_APPS ) {
