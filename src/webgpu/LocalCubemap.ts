@@ -78,7 +78,7 @@ export class LocalCubemap extends LocalCubemapBase<CubeRenderTarget, WebGPURende
 		// A loaded cube's face size may come later: then no clamp but the GPU's own (to the last level).
 		const faces = shadowTexture.image as Array<{ width?: number }> | undefined;
 		const faceSize = this.renderTarget ? this.renderTarget.width : faces?.[ 0 ]?.width;
-		this.shadowMaxLevelNode = float( faceSize ? Math.log2( faceSize ) : 16 ) as unknown as Node<'float'>;
+		this.shadowMaxLevelNode = float( faceSize ? Math.log2( faceSize ) : 16 ) as Node<'float'>;
 
 	}
 
@@ -90,9 +90,9 @@ export class LocalCubemap extends LocalCubemapBase<CubeRenderTarget, WebGPURende
 
 	protected assertCaptureRenderer( renderer: WebGPURenderer ): void {
 
-		if ( ! renderer || ( renderer as unknown as { isWebGPURenderer?: boolean } ).isWebGPURenderer !== true ) {
+		if ( ! renderer || ( renderer as { isWebGPURenderer?: boolean } ).isWebGPURenderer !== true ) {
 
-			const webgl = !! renderer && ( renderer as unknown as { isWebGLRenderer?: boolean } ).isWebGLRenderer === true;
+			const webgl = !! renderer && ( renderer as { isWebGLRenderer?: boolean } ).isWebGLRenderer === true;
 			fail( WHERE, webgl ? 'capture() needs a WebGPURenderer (three/webgpu); for WebGLRenderer use the main entry, three-local-cubemap' : `capture() needs a WebGPURenderer, got ${describeValue( renderer )}` );
 
 		}

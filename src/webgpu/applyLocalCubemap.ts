@@ -15,6 +15,7 @@ import { assertWebGPURevision } from './revision.js';
 import { assertShadowsFit } from '../core/material/shadowLights.js';
 import { hasMipmaps } from '../core/utils/mipmaps.js';
 import { installShadowHook, type NodeShadowHook } from './shadow/shadowNodes.js';
+import { rgbOf, slotsOf } from './tsl.js';
 
 /** The main entry's material options and validation; the README's feature table says what of them the WebGPU entry has. */
 export type { LocalCubemapMaterialOptions };
@@ -35,7 +36,8 @@ interface Binding {
 	onMaterialDispose: () => void;
 }
 
-type EnvNoded = Material & { envNode: Node | null };
+/** The slot a binding sets. */
+type EnvNodeSlot = { envNode: Node | null };
 
 const WHERE = 'applyLocalCubemap (WebGPU)';
 const bindings = new WeakMap<Material, Binding>();
@@ -76,15 +78,16 @@ function pbrEnvironmentNode( probe: LocalCubemap, environment: Texture ): Node {
 			},
 		} );
 
-	} )() as unknown as Node;
+	} )() as Node;
 
 }
 
 /** The probe's cubemap along a corrected direction, at the mirror's level. */
 function mirrorLookup( probe: LocalCubemap, direction: Node<'vec3'> ): Node {
 
+	// The cast: TextureSizeNode is typed without the node extensions (.x) every node has.
 	const faceSize = float( ( textureSize( probe.textureNode, int( 0 ) ) as unknown as Node<'ivec2'> ).x );
-	return probe.textureNode.sample( direction ).level( localCubemapMirrorLevel( direction, faceSize ) ) as unknown as Node;
+	return probe.textureNode.sample( direction ).level( localCubemapMirrorLevel( direction, faceSize ) ) as Node;
 
 }
 
@@ -103,9 +106,9 @@ function refractionLookups( binding: Binding ): RefractionLookups {
 	return {
 		nodes: probe.nodes,
 		correct: ( origin, direction ) => correctDirectionNode( probe.nodes, origin, direction ),
-		mirror: ( direction ) => ( mirrorLookup( probe, direction ) as unknown as Node<'vec4'> ).rgb as unknown as Node<'vec3'>,
+		mirror: ( direction ) => rgbOf( mirrorLookup( probe, direction ) ),
 		pmrem: environment ? pmremAtRoughness( environment ) : null,
-		reflection: binding.reflections && binding.kind !== 'physical' ? ( basicEnvironmentNode( probe ) as unknown as Node<'vec4'> ).rgb as unknown as Node<'vec3'> : null,
+		reflection: binding.reflections && binding.kind !== 'physical' ? rgbOf( basicEnvironmentNode( probe ) ) : null,
 	};
 
 }
@@ -204,7 +207,7 @@ export function applyLocalCubemap<T extends Material>( material: T, probe: Local
 /** Binds to one probe: the envNode, the refraction's backdrop and the shadow hook, and the listeners that keep them current. */
 function bindProbe( material: Material, probe: LocalCubemap, plan: BindingPlan ): void {
 
-	const target = material as unknown as EnvNoded;
+	const target = slotsOf<EnvNodeSlot>( material );
 	const { kind, options } = plan;
 	const binding: Binding = {
 		probe,
@@ -243,7 +246,7 @@ function onProbeCapture( material: Material, binding: Binding ): void {
 
 	const physical = binding.kind === 'physical';
 	if ( physical && binding.refraction && ! binding.refraction.applied ) binding.refraction.apply( refractionLookups( binding ) );
-	const target = material as unknown as EnvNoded;
+	const target = slotsOf<EnvNodeSlot>( material );
 	if ( ! binding.reflections || ! physical || target.envNode !== binding.envNode ) return;
 	const envNode = environmentFor( binding );
 	if ( envNode ) {
@@ -266,7 +269,7 @@ export function removeLocalCubemap<T extends Material>( material: T ): T {
 
 	}
 
-	const target = material as unknown as EnvNoded;
+	const target = slotsOf<EnvNodeSlot>( material );
 	if ( binding.ownEnvNode ) target.envNode = binding.envNode;
 	else delete ( target as { envNode?: Node | null } ).envNode;
 	binding.refraction?.restore();

@@ -29,6 +29,23 @@ export function materialFloat( name: string ): F {
 }
 
 /**
+ * A material as the node slots a binding sets (`envNode`, `backdropNode`…). The cast: `Material`
+ * (what the package accepts) declares none of a node material's slots.
+ */
+export function slotsOf<Slots extends object>( material: Material ): Material & Slots {
+
+	return material as unknown as Material & Slots;
+
+}
+
+/** The colour of a sampled vec4 node. The cast: a lookup built in an Fn comes back typed as a plain Node. */
+export function rgbOf( node: Node ): V3 {
+
+	return ( node as unknown as V4 ).rgb;
+
+}
+
+/**
  * A node material's slots by name, to save, set and put back. The cast: `Material` (what the
  * package accepts, the one type of every node material) declares none of a node material's slots,
  * and the slots taken over differ by material class.

@@ -3,6 +3,7 @@ import { fail } from '../../core/utils/validation.js';
 import { reportUnbound } from '../../core/probe/disposeWarning.js';
 import { assertGroupBindsSomething, type ResolvedMaterialOptions } from '../../core/material/materialOptions.js';
 import { GroupNodes } from './groupNodes.js';
+import { slotsOf } from '../tsl.js';
 import type { LocalCubemapGroup } from './LocalCubemapGroup.js';
 
 /** What binding a node material to a group changed, to put back exactly. */
@@ -17,7 +18,8 @@ interface GroupBinding {
 	onMaterialDispose: () => void;
 }
 
-type EnvNoded = Material & { envNode: Node | null };
+/** The slot a binding sets. */
+type EnvNodeSlot = { envNode: Node | null };
 
 const WHERE = 'applyLocalCubemap (WebGPU)';
 const groupBindings = new WeakMap<Material, GroupBinding>();
@@ -43,7 +45,7 @@ export function assertGroupBindable( group: LocalCubemapGroup, options: Resolved
  */
 export function bindGroup( material: Material, group: LocalCubemapGroup, pbr: boolean, reflections: boolean ): void {
 
-	const target = material as unknown as EnvNoded;
+	const target = slotsOf<EnvNodeSlot>( material );
 	const nodes = new GroupNodes( group, material, pbr );
 	const blend = () => reflections && nodes.ready ? ( pbr ? nodes.environmentNode() : nodes.mirrorColor() ) : null;
 	const binding: GroupBinding = {
@@ -77,7 +79,7 @@ export function bindGroup( material: Material, group: LocalCubemapGroup, pbr: bo
 function onGroupCapture( material: Material, binding: GroupBinding, blend: () => Node | null ): void {
 
 	binding.nodes.refresh();
-	const target = material as unknown as EnvNoded;
+	const target = slotsOf<EnvNodeSlot>( material );
 	if ( target.envNode !== binding.envNode ) return;
 	const envNode = blend();
 	if ( envNode ) {
@@ -94,7 +96,7 @@ export function unbindGroup( material: Material ): boolean {
 
 	const binding = groupBindings.get( material );
 	if ( ! binding ) return false;
-	const target = material as unknown as EnvNoded;
+	const target = slotsOf<EnvNodeSlot>( material );
 	if ( binding.ownEnvNode ) target.envNode = binding.envNode;
 	else delete ( target as { envNode?: Node | null } ).envNode;
 	binding.group.removeEventListener( 'update', binding.onUpdate );

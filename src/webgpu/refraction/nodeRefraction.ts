@@ -6,7 +6,7 @@ import { takeOverTransmission } from '../../core/material/physicalTransmission.j
 import { localCubemapFresnelMix, localCubemapRefractedRadiance, localCubemapSchlickFresnel,
 	type RefractionNodes } from './refractionNodes.js';
 import type { LocalCubemapProbeNodes } from '../probeNodes.js';
-import { colorAsVec3, materialFloat, nodeSlots, type V3 } from '../tsl.js';
+import { colorAsVec3, materialFloat, nodeSlots, slotsOf, type V3 } from '../tsl.js';
 
 
 /** The probe's lookups the refraction samples through (applyLocalCubemap owns them). */
@@ -85,6 +85,7 @@ export class NodeRefraction {
 	/** New ior, thickness, dispersion and absorption: uniform values, the program stays. */
 	setOptics( resolved: Required<LocalCubemapRefractionOptions> ): void {
 
+		// The cast: the optics are uniform nodes of four types; only their values are set here.
 		const optics = this.optics as unknown as Record<'ior' | 'thickness' | 'dispersion' | 'absorption', { value: unknown }>;
 		optics.ior.value = resolved.ior;
 		optics.thickness.value = resolved.thickness;
@@ -96,7 +97,7 @@ export class NodeRefraction {
 	/** Sets the material's backdrop from the probe's lookups (again after a capture: a PBR material's PMREM). */
 	apply( lookups: RefractionLookups ): void {
 
-		const target = this.material as unknown as NodeSlots;
+		const target = slotsOf<NodeSlots>( this.material );
 		const view = positionViewDirection.negate().transformDirection( cameraWorldMatrix ).toConst();
 		const normal = normalWorld;
 		const ior = this.optics.ior;

@@ -94,6 +94,7 @@ interface PassState {
 function passesAreMultiview( renderer: WebGPURenderer, eyes: readonly Camera[] ): boolean {
 
 	if ( eyes.length > VIEWS ) fail( WHERE, `renders at most ${VIEWS} views, the render has ${eyes.length} cameras` );
+	// The cast: getOutputRenderTarget is r187's XR output target, which @types/three does not declare.
 	const output = ( renderer as unknown as { getOutputRenderTarget?: () => MultiviewTarget | null } ).getOutputRenderTarget?.();
 	const multiview = output?.multiview === true;
 	if ( multiview && eyes.length !== VIEWS ) fail( WHERE, `a multiview render needs ${VIEWS} eye cameras, got ${eyes.length}` );
@@ -170,6 +171,7 @@ export class StereoReflector extends Mesh<BufferGeometry, MeshBasicNodeMaterial>
 		this.probe = options.probe ?? null;
 
 		this.arrayCamera.cameras = this.eyes.map( ( eye ) => eye.camera );
+		// The cast: @types/three declares isMultiViewCamera read-only; three reads it to pick multiview.
 		( this.arrayCamera as unknown as { isMultiViewCamera: boolean } ).isMultiViewCamera = true;
 		this.arrayCamera.matrixAutoUpdate = false;
 		this.arrayCamera.matrixWorldAutoUpdate = false;

@@ -26,6 +26,7 @@ function inWebGLClip( eye: Camera, coordinateSystem: CoordinateSystem ): Camera 
 	_eye.matrixWorldInverse.copy( eye.matrixWorldInverse );
 	_eye.projectionMatrix.multiplyMatrices( WEBGPU_TO_WEBGL_DEPTH, eye.projectionMatrix );
 	_eye.isOrthographicCamera = ( eye as { isOrthographicCamera?: boolean } ).isOrthographicCamera;
+	// The cast: the mirror math reads only the matrices and the flag set here, not a whole Camera.
 	return _eye as unknown as Camera;
 
 }
