@@ -22,21 +22,17 @@ light.position.set( 1, 4, 2 );
 scene.add( room, ambient, light );
 
 // The moving things on a layer of their own: the planar pass renders only that layer.
-const DYNAMIC = 3; // not 1 or 2: three uses those for the left and right eye in XR
+const DYNAMIC = 3;                  // not 1 or 2: three uses those for the left and right eye in XR
 const ball = new Mesh( new SphereGeometry( 0.4, 32, 16 ), new MeshStandardMaterial( { color: 0xffaa00, roughness: 0.5 } ) );
 ball.position.set( 0, 0.7, 0 );
 const movingThings = [ ball ];
-movingThings.forEach( ( o ) => {
-
-	o.layers.set( DYNAMIC ); scene.add( o );
-
-} );
+movingThings.forEach( ( o ) => { o.layers.set( DYNAMIC ); scene.add( o ); } );
 camera.layers.enable( DYNAMIC );
-light.layers.enable( DYNAMIC ); // lights light only what shares a layer with the camera…
-ambient.layers.enable( DYNAMIC ); // …the ambient too, or the reflected undersides are black
+light.layers.enable( DYNAMIC );     // lights light only what shares a layer with the camera…
+ambient.layers.enable( DYNAMIC );   // …the ambient too, or the reflected undersides are black
 
 const probe = new LocalCubemap( { position: new Vector3( 0, 1.5, 0 ), box: roomBox } );
-probe.capture( renderer, scene ); // layer 0: the static room
+probe.capture( renderer, scene );   // layer 0: the static room
 
 const dynamic = new Layers();
 dynamic.set( DYNAMIC );

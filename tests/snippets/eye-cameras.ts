@@ -25,35 +25,27 @@ portal.position.set( 0, 1.6, - 1 );
 scene.add( portal );
 
 const off = onEyeCameras( scene, ( renderer, _scene, eyes ) => {
-
 	// eyes: [ left, right ] XR cameras with this frame's pose, projection and viewport,
 	// or [ camera ] outside XR. Nothing has been drawn yet: render your passes here,
 	// and put back what you change.
 	const target = renderer.getRenderTarget(), xr = renderer.xr.enabled;
 	renderer.xr.enabled = false;
 	eyes.forEach( ( eye, i ) => {
-
 		renderer.setRenderTarget( targets[ i ] );
 		renderer.render( otherWorld, eye );
-
 	} );
 	renderer.xr.enabled = xr;
 	renderer.setRenderTarget( target );
-
 } );
 
 portal.onBeforeRender = ( renderer, scene, camera ) => {
-
 	const eye = getEyeIndex( scene, renderer, camera ); // 0, 1, or −1 if the hook did not run for this camera
 	if ( eye >= 0 ) portal.material.map = targets[ eye ].texture;
-
 };
 
 renderer.setAnimationLoop( () => {
-
 	cube.rotation.y += 0.01;
 	renderer.render( scene, camera );
-
 } );
 
 export { off }; // off() removes the callback (and the hook, if nothing else uses it)

@@ -15,13 +15,13 @@ camera.position.set( 0, 1.6, 2 );
 camera.lookAt( 0, 1.5, - 2 );
 
 const ball = new Mesh( new SphereGeometry( 0.3, 32, 16 ), new MeshLambertMaterial( { color: 0xff2020 } ) );
-ball.position.set( 1, 1.5, 0 ); // in front of the mirror: seen directly and in it
+ball.position.set( 1, 1.5, 0 );                  // in front of the mirror: seen directly and in it
 const frame = new Mesh( new BoxGeometry( 4.2, 3.2, 0.1 ), new MeshLambertMaterial( { color: 0x707070 } ) );
 frame.position.set( 0, 1.5, - 2.06 );
 scene.add( ball, frame );
 
 const mirror = new StereoReflector( new PlaneGeometry( 4, 3 ), { tint: 0xdddddd } );
-mirror.position.set( 0, 1.5, - 2 ); // reflects towards its local +z, like PlaneGeometry faces
+mirror.position.set( 0, 1.5, - 2 );              // reflects towards its local +z, like PlaneGeometry faces
 scene.add( mirror );
 
 renderer.xr.enabled = true;

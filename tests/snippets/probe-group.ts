@@ -23,11 +23,7 @@ function room( x: number, floor: number, walls: number ) {
 		new Mesh( new PlaneGeometry( 6, 3 ).translate( 0, 1.5, - 3 ), wall ),
 		new Mesh( new PlaneGeometry( 6, 3 ).rotateY( Math.PI / 2 ).translate( 3 * Math.sign( x ), 1.5, 0 ), wall ),
 	];
-	parts.forEach( ( part ) => {
-
-		part.position.x = x; scene.add( part );
-
-	} );
+	parts.forEach( ( part ) => { part.position.x = x; scene.add( part ); } );
 
 }
 

@@ -28,14 +28,14 @@ const floor = new Mesh( new PlaneGeometry( 6, 6 ), new MeshLambertMaterial( { co
 floor.rotation.x = - Math.PI / 2;
 scene.add( walls, windowWall, floor );
 
-const sun = new PointLight( 0xfff1d6, 400, 0, 2 ); // outside the room, by the window
+const sun = new PointLight( 0xfff1d6, 400, 0, 2 );           // outside the room, by the window
 sun.position.set( 7, 5, 0 );
 scene.add( sun );
 
 const probe = new LocalCubemap( { position: new Vector3( 0, 1.7, 0 ), box: roomBox, resolution: 256 } );
-probe.capture( renderer, scene ); // alpha: 1 on walls, 0 through the window
+probe.capture( renderer, scene );                           // alpha: 1 on walls, 0 through the window
 
-const settings = { softness: 0.3 }; // e.g. bound to a slider
+const settings = { softness: 0.3 };                         // e.g. bound to a slider
 const shadow = { light: sun, softness: settings.softness };
 for ( const material of [ floor.material, wallMaterial ] ) {
 
@@ -45,8 +45,8 @@ for ( const material of [ floor.material, wallMaterial ] ) {
 
 renderer.setAnimationLoop( ( t ) => {
 
-	sun.position.z = 3 * Math.sin( t / 3000 ); // the shadows follow: nothing else to call
-	shadow.softness = settings.softness; // read every frame, no recompile
+	sun.position.z = 3 * Math.sin( t / 3000 );                // the shadows follow: nothing else to call
+	shadow.softness = settings.softness;                      // read every frame, no recompile
 	renderer.render( scene, camera );
 
 } );

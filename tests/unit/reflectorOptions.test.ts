@@ -63,7 +63,7 @@ describe.skipIf( three170 )( 'StereoReflector options on both entries', () => {
 		}
 
 		const tintScreen = messageOf( () => new WebGLStereoReflector( undefined, { tint: 0x00ff00, blend: 'screen' as never } ) );
-		expect( tintScreen ).toMatch( /blend must be 'overlay' or 'multiply', got string screen/ );
+		expect( tintScreen ).toMatch( /blend must be 'overlay' or 'multiply', got the string 'screen'/ );
 		const unknown = messageOf( () => new WebGLStereoReflector( undefined, { colour: 1 } as never ) );
 		expect( unknown ).toContain( '(known: color, tint, blend, textureWidth, textureHeight, resolutionScale, clipBias, multisample, samples, shader, layers, probe)' );
 		// Negative control: options only one entry takes are refused by the other.
