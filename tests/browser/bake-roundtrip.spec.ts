@@ -90,7 +90,7 @@ test( 'bake → files → load renders as the captured probe (PNG; KTX2 above 1,
 	expect( e.faceMissing ).toMatch( /could not fetch face \+y .*no-such-face\.png: HTTP 404/ );
 	expect( e.faceNotImage ).toMatch( /face -x blob:.* is not an image this browser decodes/ );
 	expect( e.faceSize ).toMatch( /face \+x blob:.* is 16 × 16, the file says resolution 64/ );
-	expect( e.outsideBox ).toMatch( /LocalCubemap\.load\(blob:.*\): LocalCubemap: position \(0\.4, 9, -0\.3\) lies outside the box/ );
+	expect( e.outsideBox ).toMatch( /LocalCubemap\.load\(blob:.*\): position \(0\.4, 9, -0\.3\) lies outside the box/ );
 	expect( e.groupProbe ).toMatch( /LocalCubemapGroup\.load\(blob:.*\) probes\[1\]: near must be a finite number/ );
 
 	// The browser logs the three 404s the missing files above asked for; nothing else.
