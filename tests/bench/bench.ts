@@ -1,8 +1,7 @@
 // Runs one benchmark variant in this page: fixed frames of the Ice Cave (or, with ?scene=spheres,
 // of the spheres scene), each timed from the start of its render to the end of the GPU work
 // (gl.finish plus a one-pixel read, so a software rasterizer has really drawn it).
-import { Mesh, MeshPhysicalMaterial, PerspectiveCamera, SphereGeometry, WebGLRenderer, type Camera, type Light, type MeshStandardMaterial,
-	type Scene } from 'three';
+import { Mesh, MeshPhysicalMaterial, PerspectiveCamera, SphereGeometry, WebGLRenderer, type Camera, type Light, type MeshStandardMaterial, type Scene } from 'three';
 import { applyLocalCubemap, getLocalCubemap } from 'three-local-cubemap';
 import { XRDevice, metaQuest3 } from 'iwer';
 import { createIceCave, DYNAMIC_LAYER, POOL_LAYER, type IceCave } from '../../examples/ice-cave/cave.js';
@@ -86,8 +85,7 @@ function addGlass( name: string, cave: IceCave, glass: NonNullable<BenchVariant[
 	const material = new MeshPhysicalMaterial( { color: 0xffffff, roughness: 0, metalness: 0, transmission: 1, thickness: 1.2, ior: 1.5 } );
 	if ( glass === 'local-refraction' ) applyLocalCubemap( material, cave.probe, { refraction: { ior: 1.5, thickness: 1.2 } } );
 	// A variant that silently lost its technique would make every ratio a lie.
-	if ( ( glass === 'local-refraction' ) !== ( getLocalCubemap( material ) === cave.probe ) ) throw new Error( `variant ${name}: the ` +
-		'glass is not bound as it should be' );
+	if ( ( glass === 'local-refraction' ) !== ( getLocalCubemap( material ) === cave.probe ) ) throw new Error( `variant ${name}: the glass is not bound as it should be` );
 	if ( glass === 'transmission' && ! ( material.transmission > 0 ) ) throw new Error( `variant ${name}: the glass has no transmission` );
 	const sphere = new Mesh( geometry, material );
 	sphere.position.lerpVectors( cave.start.position, cave.start.target, 0.45 );
@@ -103,8 +101,7 @@ function addGlass( name: string, cave: IceCave, glass: NonNullable<BenchVariant[
 
 }
 
-function setupCave( name: string, techniques: IceCave[ 'techniques' ], pointLightShadowMap: boolean,
-	glass?: BenchVariant[ 'glass' ] ): Setup {
+function setupCave( name: string, techniques: IceCave[ 'techniques' ], pointLightShadowMap: boolean, glass?: BenchVariant[ 'glass' ] ): Setup {
 
 	const cave: IceCave = createIceCave( { renderer, techniques } );
 	const removeGlass = glass ? addGlass( name, cave, glass ) : () => {};
@@ -153,9 +150,9 @@ function setupCave( name: string, techniques: IceCave[ 'techniques' ], pointLigh
 
 }
 
-function setupSpheres( technique: NonNullable<BenchVariant[ 'spheres' ]> ): Setup {
+function setupSpheres( technique: NonNullable<BenchVariant[ 'spheres' ]>, without: BenchVariant[ 'without' ] ): Setup {
 
-	const spheres = createSpheresBench( renderer, technique, width, height, probeResolution );
+	const spheres = createSpheresBench( renderer, technique, width, height, probeResolution, without );
 	const { probes } = spheres;
 	return {
 		scene: spheres.scene,
@@ -186,15 +183,14 @@ function variantFor( name: string ): BenchVariant {
 	if ( ! variant ) throw new Error( `unknown variant ${name}` );
 	if ( variant.renderer === 'webgpu' ) throw new Error( `variant ${name} runs on WebGPURenderer: bench-webgpu.html` );
 	if ( variant.xr !== xr ) throw new Error( `variant ${name} needs a page ${variant.xr ? 'with' : 'without'} ?xr` );
-	if ( ( variant.spheres !== undefined ) !== spheresPage ) throw new Error( `variant ${name} needs a page ` +
-		`${variant.spheres ? 'with' : 'without'} ?scene=spheres` );
+	if ( ( variant.spheres !== undefined ) !== spheresPage ) throw new Error( `variant ${name} needs a page ${variant.spheres ? 'with' : 'without'} ?scene=spheres` );
 	return variant;
 
 }
 
 async function build( variant: BenchVariant ): Promise<Prepared> {
 
-	const setup = variant.spheres ? setupSpheres( variant.spheres )
+	const setup = variant.spheres ? setupSpheres( variant.spheres, variant.without )
 		: setupCave( variant.name, variant.techniques!, variant.pointLightShadowMap === true, variant.glass );
 	const { scene, camera } = setup;
 

@@ -39,6 +39,8 @@ export interface BenchPage {
 
 export interface BenchApi {
 	prepare( name: string ): Promise<void>;
+	/** Untimed frames of a prepared variant (after every switch of variant: its programs and textures back in the caches). */
+	warm( name: string, frames: number ): Promise<void>;
 	run( name: string, frames: number, repetitions: number ): Promise<BenchRun>;
 	release( name: string ): void;
 	xr: boolean;
@@ -143,6 +145,19 @@ export function installBench( page: BenchPage ): void {
 
 	}
 
+	async function warm( name: string, frames: number ): Promise<void> {
+
+		const ready = prepared.get( name );
+		if ( ! ready ) throw new Error( `variant ${name}: call bench.prepare() first` );
+		await eachFrame( page, frames, () => {
+
+			ready.render();
+			page.finishFrame();
+
+		} );
+
+	}
+
 	function release( name: string ): void {
 
 		const ready = prepared.get( name );
@@ -152,6 +167,6 @@ export function installBench( page: BenchPage ): void {
 
 	}
 
-	window.bench = { prepare, run, release, xr: page.xr };
+	window.bench = { prepare, warm, run, release, xr: page.xr };
 
 }

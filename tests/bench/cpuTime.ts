@@ -84,3 +84,24 @@ export function cpuNanoseconds( pids: number[] ): number {
 	return total;
 
 }
+
+/** The Chromium GPU process among `pids` (where SwiftShader draws), or null. */
+export function gpuProcess( pids: number[] ): number | null {
+
+	for ( const pid of pids ) {
+
+		try {
+
+			if ( readFileSync( `/proc/${pid}/cmdline`, 'utf8' ).includes( '--type=gpu-process' ) ) return pid;
+
+		} catch {
+
+			// gone meanwhile
+
+		}
+
+	}
+
+	return null;
+
+}

@@ -13,8 +13,75 @@ import {
 } from 'three';
 import { LocalCubemap, LocalCubemapGroup, applyLocalCubemap } from 'three-local-cubemap';
 
-export type SpheresTechnique =
-	'plain' | 'minimal' | 'package' | 'minimal-shadow' | 'package-shadow' | 'group-1' | 'group-2' | 'group-4' | 'minimal-blend-4';
+export type SpheresTechnique = 'plain' | 'minimal' | 'package' | 'minimal-shadow' | 'package-shadow' | 'group-1' | 'group-2' | 'group-4' | 'minimal-blend-4';
+
+/**
+ * A piece of the package's one-probe shader work, switched off in a test-only variant to measure
+ * what it costs (never shipped: the bench patches the compiled source). Each is a no-op on this
+ * scene (spheres inside the box, distance roughness 0, one point light above the box, a rendered
+ * cube), so the image must not change; the bench checks it does not.
+ */
+export type CostSwitch = 'distance-roughness' | 'direction-guard' | 'exit-clamp' | 'wall-fallback' | 'light-matching' | 'through-wall' | 'coverage-flip' | 'level-clamp';
+
+const COST_PATCHES: Record<CostSwitch, { from: string; to: string }> = {
+	'distance-roughness': { from: 'float localCubemapRoughness = localCubemapLookupRoughness( vLocalCubemapWorldPosition, reflectVec, roughness );', to: 'float localCubemapRoughness = roughness;' },
+	'direction-guard': { from: 'vec3 dir = localCubemapSafeDirection( boxDir );', to: 'vec3 dir = boxDir;' },
+	'exit-clamp': { from: 'return max( min( min( furthest.x, furthest.y ), furthest.z ), 0.0 );', to: 'return min( min( furthest.x, furthest.y ), furthest.z );' },
+	'wall-fallback': { from: 'return dot( corrected, corrected ) > 1e-12 ? corrected : worldDir;', to: 'return corrected;' },
+	'light-matching': { from: 'localCubemapPointLightVisibility( pointLight.position )', to: 'LOCAL_CUBEMAP_SHADOW_VISIBILITY( 0 )' },
+	'through-wall': { from: 'return throughWall ? visibility : 1.0;', to: 'return visibility;' },
+	'coverage-flip': { from: 'lookup.x *= flipX;', to: '' },
+	'level-clamp': { from: 'float level = min( softness * exitDistance * length( toLight ), maxLevel );', to: 'float level = softness * exitDistance * length( toLight );' },
+};
+
+/** The package's own chunks expanded in place (three expands the rest), so a cost switch can reach into them. */
+function expandLocalCubemapChunks( source: string ): string {
+
+	const table = ShaderChunk as unknown as Record<string, string>;
+	let expanded = source;
+	for ( let depth = 0; depth < 8 && /#include <localcubemap_/.test( expanded ); depth ++ ) {
+
+		expanded = expanded.replace( /#include <(localcubemap_[a-z_]+)>/g, ( _, name: string ) => {
+
+			if ( typeof table[ name ] !== 'string' ) throw new Error( `bench: no chunk ${name}` );
+			return table[ name ];
+
+		} );
+
+	}
+
+	return expanded;
+
+}
+
+/** Switches pieces of the package's work off on a bound material; each patch must find its line, or the variant would measure nothing. */
+function switchOff( material: MeshStandardMaterial, switches: CostSwitch[] ): void {
+
+	const packageCompile = material.onBeforeCompile;
+	const packageKey = material.customProgramCacheKey;
+	material.onBeforeCompile = function ( shader, renderer ) {
+
+		packageCompile.call( this, shader, renderer );
+		let fragment = expandLocalCubemapChunks( shader.fragmentShader );
+		for ( const name of switches ) {
+
+			const { from, to } = COST_PATCHES[ name ];
+			if ( ! fragment.includes( from ) ) throw new Error( `bench: cost switch ${name} finds no \`${from}\`` );
+			fragment = fragment.split( from ).join( to );
+
+		}
+
+		shader.fragmentShader = fragment;
+
+	};
+
+	material.customProgramCacheKey = function () {
+
+		return `${packageKey.call( this )}|bench-without-${switches.join( '+' )}`;
+
+	};
+
+}
 
 export interface SpheresBench {
 	scene: Scene;
@@ -30,8 +97,8 @@ export interface SpheresBench {
 
 export const ROOM = new Box3( new Vector3( - 4, 0, - 4 ), new Vector3( 4, 4, 4 ) );
 export const PROBE_POSITION = new Vector3( 0.4, 1.6, 0.8 );
-const LIGHT_POSITION = new Vector3( 0.5, 6.0, - 0.5 );
-const SOFTNESS = 0.6;
+export const LIGHT_POSITION = new Vector3( 0.5, 6.0, - 0.5 );
+export const SOFTNESS = 0.6;
 export const SPHERE_LAYER = 1;
 /**
  * The group rows' probes: C spread over the room, every influence the room itself with a fade
@@ -115,16 +182,12 @@ function minimalReference( material: MeshStandardMaterial, probe: LocalCubemap, 
 
 		Object.assign( shader.uniforms, uniforms );
 		shader.vertexShader = include( shader.vertexShader, 'common', '#include <common>\nvarying vec3 vBenchWorldPosition;' );
-		shader.vertexShader = include( shader.vertexShader, 'worldpos_vertex',
-			'#include <worldpos_vertex>\nvBenchWorldPosition = worldPosition.xyz;' );
-		let fragment = include( shader.fragmentShader, 'envmap_physical_pars_fragment',
-			`${MINIMAL_PARS}\n${patched( 'envmap_physical_pars_fragment', REFLECT_LINE,
-				'reflectVec = benchBoxCorrect( vBenchWorldPosition, reflectVec );' )}` );
+		shader.vertexShader = include( shader.vertexShader, 'worldpos_vertex', '#include <worldpos_vertex>\nvBenchWorldPosition = worldPosition.xyz;' );
+		let fragment = include( shader.fragmentShader, 'envmap_physical_pars_fragment', `${MINIMAL_PARS}\n${patched( 'envmap_physical_pars_fragment', REFLECT_LINE, 'reflectVec = benchBoxCorrect( vBenchWorldPosition, reflectVec );' )}` );
 		if ( light ) {
 
 			fragment = include( fragment, 'lights_pars_begin', `#include <lights_pars_begin>\n${MINIMAL_SHADOW_PARS}` );
-			fragment = include( fragment, 'lights_fragment_begin',
-				patched( 'lights_fragment_begin', POINT_LIGHT_LINE, 'directLight.color *= benchShadowVisibility();' ) );
+			fragment = include( fragment, 'lights_fragment_begin', patched( 'lights_fragment_begin', POINT_LIGHT_LINE, 'directLight.color *= benchShadowVisibility();' ) );
 
 		}
 
@@ -201,14 +264,11 @@ function minimalBlend( material: MeshStandardMaterial, probes: LocalCubemap[] ):
 
 		Object.assign( shader.uniforms, uniforms );
 		shader.vertexShader = include( shader.vertexShader, 'common', '#include <common>\nvarying vec3 vBenchWorldPosition;' );
-		shader.vertexShader = include( shader.vertexShader, 'worldpos_vertex',
-			'#include <worldpos_vertex>\nvBenchWorldPosition = worldPosition.xyz;' );
+		shader.vertexShader = include( shader.vertexShader, 'worldpos_vertex', '#include <worldpos_vertex>\nvBenchWorldPosition = worldPosition.xyz;' );
 		const source = ( ShaderChunk as unknown as Record<string, string> ).envmap_physical_pars_fragment;
-		if ( ! PMREM_LOOKUP_LINE.test( source ) ) throw new Error( 'bench: THREE.ShaderChunk.envmap_physical_pars_fragment lacks ' +
-			`${PMREM_LOOKUP_LINE}` );
+		if ( ! PMREM_LOOKUP_LINE.test( source ) ) throw new Error( `bench: THREE.ShaderChunk.envmap_physical_pars_fragment lacks ${PMREM_LOOKUP_LINE}` );
 		shader.fragmentShader = include( shader.fragmentShader, 'envmap_physical_pars_fragment',
-			`${MINIMAL_BLEND_PARS}\n${source.replace( PMREM_LOOKUP_LINE,
-				'vec4 envMapColor = benchBlend( vBenchWorldPosition, reflectVec, roughnessToMip( roughness ) );' )}` );
+			`${MINIMAL_BLEND_PARS}\n${source.replace( PMREM_LOOKUP_LINE, 'vec4 envMapColor = benchBlend( vBenchWorldPosition, reflectVec, roughnessToMip( roughness ) );' )}` );
 
 	};
 
@@ -301,7 +361,7 @@ export function spheresCamera( width: number, height: number ): PerspectiveCamer
 }
 
 export function createSpheresBench( renderer: WebGLRenderer, technique: SpheresTechnique, width: number, height: number,
-	resolution = 128 ): SpheresBench {
+	resolution = 128, without: CostSwitch[] = [] ): SpheresBench {
 
 	const scene = new Scene();
 	const textures = Array.from( { length: 6 }, ( _, i ) => checkerTexture( i ) );
@@ -348,6 +408,13 @@ export function createSpheresBench( renderer: WebGLRenderer, technique: SpheresT
 
 		} else applyLocalCubemap( material, probe, shadowed ? { shadows: [ { light: lights[ 0 ], softness: SOFTNESS } ] } : {} );
 
+		if ( without.length > 0 ) {
+
+			if ( ! technique.startsWith( 'package' ) ) throw new Error( `spheres ${technique}: cost switches are for the package's variants` );
+			switchOff( material, without );
+
+		}
+
 		const sphere = new Mesh( geometry, material );
 		sphere.position.copy( position );
 		sphere.layers.set( SPHERE_LAYER );
@@ -363,8 +430,7 @@ export function createSpheresBench( renderer: WebGLRenderer, technique: SpheresT
 		const gl = renderer.getContext();
 		const program = ( renderer.properties.get( materials[ 0 ] ) as { currentProgram?: { program: WebGLProgram } } ).currentProgram;
 		if ( ! program ) throw new Error( `spheres ${technique}: the spheres have no compiled program` );
-		const fragment = gl.getAttachedShaders( program.program )!.map( ( s ) => gl.getShaderSource( s ) ?? '' )
-			.find( ( s ) => s.includes( 'gl_FragColor' ) || s.includes( 'pc_fragColor' ) ) ?? '';
+		const fragment = gl.getAttachedShaders( program.program )!.map( ( s ) => gl.getShaderSource( s ) ?? '' ).find( ( s ) => s.includes( 'gl_FragColor' ) || s.includes( 'pc_fragColor' ) ) ?? '';
 		const has = ( text: string ) => fragment.includes( text );
 		const expected = {
 			envMap: materials.every( ( m ) => m.envMap !== null && m.envMap === probe.environmentTexture ),
@@ -382,12 +448,10 @@ export function createSpheresBench( renderer: WebGLRenderer, technique: SpheresT
 			group: has( `#define LOCAL_CUBEMAP_GROUP ${probeCount}` ) && has( 'localCubemapGroupRadiance( vLocalCubemapWorldPosition' ),
 			minimalBlend: has( 'envMapColor = benchBlend(' ),
 		};
-		if ( ! found.envMap ) throw new Error( `spheres ${technique}: the spheres do not sample the probe's PMREM (envMap ${expected.envMap}, ` +
-			`CUBE_UV ${has( 'ENVMAP_TYPE_PMREM' )}, ${fragment.length} chars)` );
+		if ( ! found.envMap ) throw new Error( `spheres ${technique}: the spheres do not sample the probe's PMREM (envMap ${expected.envMap}, CUBE_UV ${has( 'ENVMAP_TYPE_PMREM' )}, ${fragment.length} chars)` );
 		for ( const key of [ 'minimal', 'package', 'shadow', 'group', 'minimalBlend' ] as const ) {
 
-			if ( found[ key ] !== expected[ key ] ) throw new Error( `spheres ${technique}: ${key} technique ` +
-				`${expected[ key ] ? 'missing from' : 'found in'} the spheres' program` );
+			if ( found[ key ] !== expected[ key ] ) throw new Error( `spheres ${technique}: ${key} technique ${expected[ key ] ? 'missing from' : 'found in'} the spheres' program` );
 
 		}
 

@@ -5,15 +5,14 @@ import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { expect, test } from '@playwright/test';
-import { VARIANTS } from '../bench/variants.js';
+import { BENCH_PAGES } from '../bench/variants.js';
 
 /**
  * One variant of each kind of scene (with the baselines and minimal references they are measured
  * against), one on WebGPURenderer, and the multiview comparison, to keep CI's budget; `npm run
  * bench` runs them all.
  */
-const SMOKE = [ 'local-reflections-shadows', 'xr-combined', 'glass-local-refraction', 'spheres-package', 'spheres-group-4',
-	'webgpu-spheres-package' ];
+const SMOKE = [ 'local-reflections-shadows', 'xr-combined', 'glass-local-refraction', 'spheres-package', 'spheres-group-4', 'webgpu-spheres-package' ];
 
 test( 'npm run bench completes on a tiny size and writes bench.json and bench.svg', async () => {
 
@@ -30,10 +29,10 @@ test( 'npm run bench completes on a tiny size and writes bench.json and bench.sv
 			stdio: 'pipe',
 		} );
 		const report = JSON.parse( readFileSync( join( out, 'bench.json' ), 'utf8' ) );
-		const expected = VARIANTS.filter( ( v ) => SMOKE.includes( v.name )
-			|| VARIANTS.some( ( w ) => SMOKE.includes( w.name ) && ( w.baseline === v.name || w.reference === v.name ) ) );
+		// Every (non-diagnostic) page that holds a smoke variant, whole: its baseline and minimal references come along.
+		const expected = BENCH_PAGES.filter( ( p ) => ! p.diagnostic && p.variants.some( ( v ) => SMOKE.includes( v ) ) ).flatMap( ( p ) => p.variants.map( ( v ) => `${p.name}/${v}` ) );
 		expect( expected.length ).toBeGreaterThan( SMOKE.length );
-		expect( report.results.map( ( r: { name: string } ) => r.name ) ).toEqual( expected.map( ( v ) => v.name ) );
+		expect( report.results.map( ( r: { page: string; name: string } ) => `${r.page}/${r.name}` ) ).toEqual( expected );
 		for ( const r of report.results ) {
 
 			expect( r.repetitions.length ).toBeGreaterThan( 0 );
