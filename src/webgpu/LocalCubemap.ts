@@ -35,7 +35,8 @@ const RENDER_TARGETS: ProbeRenderTargets<CubeRenderTarget> = {
  * box, the same options, validation and events (one implementation: LocalCubemapBase). Its state
  * reaches node materials as TSL uniform nodes (`nodes`), its cubemap as one shared texture node
  * (`textureNode`): mutate position, box or boxMatrix and call update(), and bound materials follow
- * without a rebuild. capture() takes a WebGPURenderer after `await renderer.init()`.
+ * without a rebuild (but one, when the box turns from world-aligned to oriented or back: an aligned
+ * box's lookup has no transform). capture() takes a WebGPURenderer after `await renderer.init()`.
  */
 export class LocalCubemap extends LocalCubemapBase<CubeRenderTarget, WebGPURenderer> {
 

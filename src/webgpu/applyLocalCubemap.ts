@@ -32,6 +32,9 @@ interface Binding {
 	/** The per-light shadow hook, when the options name lights. */
 	shadows: NodeShadowHook | null;
 	onCapture: () => void;
+	/** The probe's state the build assumed (builtState): a change rebuilds. */
+	built: string;
+	onUpdate: () => void;
 	onDispose: () => void;
 	onMaterialDispose: () => void;
 }
@@ -48,10 +51,15 @@ export { localCubemapMirrorLevel };
  * The corrected radiance lookup of PBR node materials: the probe's PMREM, sampled along the
  * direction from C to where the (roughness-bent) reflection leaves the box. EnvironmentNode asks
  * this node for radiance and irradiance through its context's getUV; like the WebGL chunk
- * (radiance only), the irradiance lookup along the normal stays as three makes it.
+ * (radiance only), the irradiance lookup along the normal stays as three makes it. Made for the
+ * probe's state now (builtState): a world-aligned box's lookup has no box transform, and distance
+ * roughness at 0 is left out (a select on the uniform would still cost a software rasterizer all
+ * of it); the binding makes a new node when that state changes.
  */
 function pbrEnvironmentNode( probe: LocalCubemap, environment: Texture ): Node {
 
+	const axisAligned = probe.uniform.value.axisAligned;
+	const graded = probe.distanceRoughness > 0;
 	return Fn( ( builder ) => {
 
 		const outer = builder.context as { getUV?: ( texture: unknown, builder: unknown ) => Node<'vec3'>; getTextureLevel?: ( texture: unknown ) => Node };
@@ -64,7 +72,7 @@ function pbrEnvironmentNode( probe: LocalCubemap, environment: Texture ): Node {
 
 				const direction = getUV ? getUV( texture, b ) : reflectVector;
 				directions.set( texture, direction );
-				return direction === normalWorld ? direction : correctDirectionNode( probe.nodes, positionWorld, direction );
+				return direction === normalWorld ? direction : correctDirectionNode( probe.nodes, positionWorld, direction, axisAligned );
 
 			},
 			getTextureLevel: ( texture: object ) => {
@@ -72,13 +80,20 @@ function pbrEnvironmentNode( probe: LocalCubemap, environment: Texture ): Node {
 				const level = ( getTextureLevel ? getTextureLevel( texture ) : float( 0 ) ) as Node<'float'>;
 				const direction = directions.get( texture );
 				// The irradiance lookup (along the normal) keeps its level; the radiance takes HDRP's distance-based roughness.
-				return ! direction || direction === normalWorld ? level : lookupRoughnessNode( probe.nodes, probe.distanceRoughnessNode,
-					positionWorld, direction, level );
+				if ( ! direction || direction === normalWorld || ! graded ) return level;
+				return lookupRoughnessNode( probe.nodes, probe.distanceRoughnessNode, positionWorld, direction, level );
 
 			},
 		} );
 
 	} )() as Node;
+
+}
+
+/** What the PBR lookup and the shadow visibility are built for: a world-aligned box, distance roughness above 0. */
+function builtState( probe: LocalCubemap ): string {
+
+	return `${probe.uniform.value.axisAligned}|${probe.distanceRoughness > 0}`;
 
 }
 
@@ -180,9 +195,10 @@ function isOpticsChange( bound: Binding | undefined, plan: BindingPlan ): bound 
  * Gives a node material (MeshBasicNodeMaterial, MeshLambertNodeMaterial, MeshPhongNodeMaterial,
  * MeshStandardNodeMaterial, MeshPhysicalNodeMaterial) parallax-corrected reflections of a probe
  * of this entry, through `material.envNode`. The plain materials of those kinds work too:
- * WebGPURenderer converts a material at each build, copying its properties, envNode included. The probe's moves
- * are uniforms: no rebuild. A PBR
- * material bound before the probe's first capture gets its envNode at that capture (one build).
+ * WebGPURenderer converts a material at each build, copying its properties, envNode included. The
+ * probe's moves are uniforms: no rebuild, but one when its box turns world-aligned or oriented, or
+ * its distanceRoughness turns on from 0 or back. A PBR material bound before the probe's first
+ * capture gets its envNode at that capture (one build).
  * A refused call (a clear error) leaves the material as it was, still bound to its probe.
  */
 export function applyLocalCubemap<T extends Material>( material: T, probe: LocalCubemap | LocalCubemapGroup,
@@ -218,6 +234,8 @@ function bindProbe( material: Material, probe: LocalCubemap, plan: BindingPlan )
 		refraction: options.refraction ? new NodeRefraction( material, kind === 'physical', options.reflections, options.refraction ) : null,
 		shadows: options.shadows.length > 0 ? installShadowHook( material, probe, options.shadows ) : null,
 		onCapture: () => onProbeCapture( material, binding ),
+		built: builtState( probe ),
+		onUpdate: () => onProbeUpdate( material, binding ),
 		onDispose: () => {
 
 			reportUnbound( probe as LocalCubemap, material );
@@ -232,6 +250,7 @@ function bindProbe( material: Material, probe: LocalCubemap, plan: BindingPlan )
 	binding.refraction?.apply( refractionLookups( binding ) );
 	bindings.set( material, binding );
 	probe.addEventListener( 'capture', binding.onCapture );
+	probe.addEventListener( 'update', binding.onUpdate );
 	probe.addEventListener( 'dispose', binding.onDispose );
 	material.addEventListener( 'dispose', binding.onMaterialDispose );
 	material.needsUpdate = true;
@@ -258,6 +277,29 @@ function onProbeCapture( material: Material, binding: Binding ): void {
 
 }
 
+/**
+ * The probe moved (uniforms carry that), or what the build assumed of it changed: a box turned
+ * oriented or back, distance roughness turned on or off. Then a new PBR lookup and a rebuild (the
+ * shadow hook's key follows the box).
+ */
+function onProbeUpdate( material: Material, binding: Binding ): void {
+
+	const state = builtState( binding.probe );
+	if ( state === binding.built ) return;
+	binding.built = state;
+	const target = slotsOf<EnvNodeSlot>( material );
+	// A PBR lookup of ours (not the material's own envNode kept until the first capture) is made again.
+	if ( binding.reflections && binding.kind === 'physical' && target.envNode !== binding.envNode ) {
+
+		const envNode = environmentFor( binding );
+		if ( envNode ) target.envNode = envNode;
+
+	}
+
+	material.needsUpdate = true;
+
+}
+
 /** Undoes applyLocalCubemap() (of a probe or a group): the material's envNode is what it was before. */
 export function removeLocalCubemap<T extends Material>( material: T ): T {
 
@@ -275,6 +317,7 @@ export function removeLocalCubemap<T extends Material>( material: T ): T {
 	binding.refraction?.restore();
 	binding.shadows?.restore();
 	binding.probe.removeEventListener( 'capture', binding.onCapture );
+	binding.probe.removeEventListener( 'update', binding.onUpdate );
 	binding.probe.removeEventListener( 'dispose', binding.onDispose );
 	material.removeEventListener( 'dispose', binding.onMaterialDispose );
 	bindings.delete( material );

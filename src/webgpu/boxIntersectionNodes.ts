@@ -80,3 +80,19 @@ export const localCubemapCorrectDirection = /*@__PURE__*/ Fn( (
 	return select( dot( corrected, corrected ).greaterThan( 1e-12 ), corrected, worldDir );
 
 } );
+
+/**
+ * localCubemapCorrectDirection for a world-aligned box (worldToBox the identity): box space is world
+ * space, so the transforms are left out and the numbers are the same (the GLSL's
+ * LOCAL_CUBEMAP_AXIS_ALIGNED path).
+ */
+export const localCubemapAlignedCorrectDirection = /*@__PURE__*/ Fn( (
+	[ worldOrigin, worldDir, probePosition, boxMin, boxMax ]: [ V3, V3, V3, V3, V3 ],
+) => {
+
+	const t = localCubemapBoxExitDistance( worldOrigin, worldDir, boxMin, boxMax );
+	const corrected = vec3( worldOrigin ).add( vec3( worldDir ).mul( t ) ).sub( probePosition ).toConst();
+
+	return select( dot( corrected, corrected ).greaterThan( 1e-12 ), corrected, worldDir );
+
+} );

@@ -1,7 +1,7 @@
 import { uniform } from 'three/tsl';
 import type { Node } from 'three/webgpu';
 import type { LocalCubemapUniforms } from '../core/probe/LocalCubemapUniforms.js';
-import { localCubemapCorrectDirection } from './boxIntersectionNodes.js';
+import { localCubemapAlignedCorrectDirection, localCubemapCorrectDirection } from './boxIntersectionNodes.js';
 
 /**
  * A probe's state as TSL uniform nodes. Each node holds the very Vector3 / Matrix4 of the probe's
@@ -15,6 +15,8 @@ export interface LocalCubemapProbeNodes {
 	readonly insideMin: Node<'vec3'>;
 	readonly insideMax: Node<'vec3'>;
 	readonly worldToBox: Node<'mat4'>;
+	/** The uniforms themselves: whether the box is world-aligned now, for a build that leaves out the box transform. */
+	readonly uniforms: LocalCubemapUniforms;
 }
 
 const cache = new WeakMap<LocalCubemapUniforms, LocalCubemapProbeNodes>();
@@ -32,6 +34,7 @@ export function localCubemapProbeNodes( uniforms: LocalCubemapUniforms ): LocalC
 			insideMin: uniform( uniforms.insideMin ),
 			insideMax: uniform( uniforms.insideMax ),
 			worldToBox: uniform( uniforms.worldToBox ),
+			uniforms,
 		};
 		cache.set( uniforms, nodes );
 
@@ -41,8 +44,19 @@ export function localCubemapProbeNodes( uniforms: LocalCubemapUniforms ): LocalC
 
 }
 
-/** localCubemapCorrectDirection with a probe's own uniform nodes: the lookup direction C→exit point. */
-export function correctDirectionNode( nodes: LocalCubemapProbeNodes, worldOrigin: Node<'vec3'>, worldDir: Node<'vec3'> ): Node<'vec3'> {
+/**
+ * localCubemapCorrectDirection with a probe's own uniform nodes: the lookup direction C→exit point.
+ * `axisAligned`: the caller builds for a world-aligned box (and rebuilds when it turns oriented):
+ * the same numbers without the box transform.
+ */
+export function correctDirectionNode( nodes: LocalCubemapProbeNodes, worldOrigin: Node<'vec3'>, worldDir: Node<'vec3'>,
+	axisAligned = false ): Node<'vec3'> {
+
+	if ( axisAligned ) {
+
+		return localCubemapAlignedCorrectDirection( worldOrigin, worldDir, nodes.position, nodes.boxMin, nodes.boxMax ) as Node<'vec3'>;
+
+	}
 
 	return localCubemapCorrectDirection( worldOrigin, worldDir, nodes.position, nodes.boxMin, nodes.boxMax, nodes.worldToBox ) as Node<'vec3'>;
 

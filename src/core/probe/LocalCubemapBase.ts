@@ -154,7 +154,9 @@ export abstract class LocalCubemapBase<Target extends ProbeRenderTarget, Rendere
 	/**
 	 * Distance-based roughness of PBR reflections (Unity HDRP's, after Frostbite): 0 (default) keeps
 	 * the material's roughness; 1 sharpens a rough reflection where it touches what it reflects
-	 * (contact), the full roughness far away. A uniform: changing it recompiles nothing.
+	 * (contact), the full roughness far away. A uniform: changing it recompiles nothing, except
+	 * turning it on from 0 (or back to 0), which recompiles (WebGL) or rebuilds (WebGPU) the bound
+	 * materials once: at 0 they leave its work out. That switch dispatches `update`.
 	 */
 	get distanceRoughness(): number {
 
@@ -165,7 +167,9 @@ export abstract class LocalCubemapBase<Target extends ProbeRenderTarget, Rendere
 	set distanceRoughness( value: number ) {
 
 		assertDistanceRoughness( this.where, value );
+		const switched = ( value > 0 ) !== ( this.distanceRoughnessValue.value > 0 );
 		this.distanceRoughnessValue.value = value;
+		if ( switched ) this.dispatchEvent( { type: 'update' } );
 
 	}
 

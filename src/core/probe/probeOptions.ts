@@ -45,7 +45,10 @@ export interface CaptureOptions {
 	bounces?: number;
 }
 
-/** A probe's events: `capture` after each bake, `update` after update(), `dispose` before its GPU memory goes. */
+/**
+ * A probe's events: `capture` after each bake, `update` after update() (and when distanceRoughness
+ * turns on from 0 or back), `dispose` before its GPU memory goes.
+ */
 export interface LocalCubemapEventMap {
 	capture: object;
 	update: object;

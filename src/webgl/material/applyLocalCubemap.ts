@@ -7,7 +7,7 @@ import { bindToProbe, unbindFromProbe } from './probeBindings.js';
 import { reportUnbound } from '../../core/probe/disposeWarning.js';
 import { takeOverTransmission } from '../../core/material/physicalTransmission.js';
 import type { GroupSlots } from '../../core/probe/groupSlots.js';
-import { AXIS_ALIGNED_DEFINE, isAxisAligned, planBinding, type BindingPlan } from './bindingPlan.js';
+import { AXIS_ALIGNED_DEFINE, DISTANCE_ROUGHNESS_DEFINE, isAxisAligned, planBinding, type BindingPlan } from './bindingPlan.js';
 import { patchShader } from './patchShader.js';
 
 export type { LocalCubemapMaterialOptions } from '../../core/material/materialOptions.js';
@@ -48,14 +48,21 @@ const bindings = new WeakMap<Material, Binding>();
 /** Each material's uniforms, kept across bindings (see MaterialUniforms). */
 const materialUniforms = new WeakMap<Material, MaterialUniforms>();
 
+/** Switches a define of a bound material (one recompile, or a program three still has), when its condition changed. */
+function setDefine( material: Material, name: string, on: boolean ): void {
+
+	const defines = ( material as unknown as EnvMapped ).defines;
+	if ( ! defines || on === ( name in defines ) ) return;
+	if ( on ) defines[ name ] = '';
+	else delete defines[ name ];
+	material.needsUpdate = true;
+
+}
+
 /** Switches the box fast path of a bound material (one recompile), when a box turned oriented or back. */
 function setAxisAligned( material: Material, axisAligned: boolean ): void {
 
-	const defines = ( material as unknown as EnvMapped ).defines;
-	if ( ! defines || axisAligned === ( AXIS_ALIGNED_DEFINE in defines ) ) return;
-	if ( axisAligned ) defines[ AXIS_ALIGNED_DEFINE ] = '';
-	else delete defines[ AXIS_ALIGNED_DEFINE ];
-	material.needsUpdate = true;
+	setDefine( material, AXIS_ALIGNED_DEFINE, axisAligned );
 
 }
 
@@ -142,16 +149,24 @@ function installMaterial( material: Material, plan: BindingPlan, binding: Bindin
 
 	};
 
-	material.onBeforeRender = onBeforeRenderFor( material, binding.onBeforeRender, uniforms, plan.slots );
+	material.onBeforeRender = onBeforeRenderFor( material, binding, uniforms, plan );
 
 }
 
-/** The material's own onBeforeRender, then the binding's uniform table and group slots made current for this draw. */
-function onBeforeRenderFor( material: Material, previous: Material[ 'onBeforeRender' ], uniforms: MaterialUniforms, slots: GroupSlots | null ): Material[ 'onBeforeRender' ] {
+/**
+ * The material's own onBeforeRender, then the binding's distance-roughness define, uniform table and
+ * group slots made current for this draw.
+ */
+function onBeforeRenderFor( material: Material, binding: Binding, uniforms: MaterialUniforms, plan: BindingPlan ): Material[ 'onBeforeRender' ] {
 
+	const previous = binding.onBeforeRender;
+	const slots = plan.slots;
+	const reflections = plan.options.reflections;
 	return function ( this: Material, renderer, scene, camera, geometry, object, renderGroup ) {
 
 		previous.call( this, renderer, scene, camera, geometry, object, renderGroup );
+		// A setter cannot reach every material (a group's front probe changes): checked here, it costs a compare per draw.
+		if ( reflections ) setDefine( material, DISTANCE_ROUGHNESS_DEFINE, binding.probe.distanceRoughness > 0 );
 		// three keeps one uniform table per material, the one of its last compile, and goes back to a
 		// program it compiled earlier without calling onBeforeCompile: after an unbound draw (a
 		// rebind, a toggle) that table lacks the entries, and the program would keep the old probe.

@@ -20,6 +20,14 @@ const MAX_GROUP_SAMPLERS = 12;
  * toggles it when the probe's update() changes that (one recompile).
  */
 export const AXIS_ALIGNED_DEFINE = 'LOCAL_CUBEMAP_AXIS_ALIGNED';
+/**
+ * Set while the probe's distanceRoughness is above 0: at 0 the shaders leave its work out (a branch
+ * on the uniform would still cost a software rasterizer all of it). The binding keeps it current
+ * before each draw (one recompile when it turns on or off).
+ */
+export const DISTANCE_ROUGHNESS_DEFINE = 'LOCAL_CUBEMAP_DISTANCE_ROUGHNESS';
+/** The defines the binding toggles after planning, kept out of the program key. */
+const TOGGLED_DEFINES = [ AXIS_ALIGNED_DEFINE, DISTANCE_ROUGHNESS_DEFINE ];
 
 /**
  * Everything applyLocalCubemap installs, computed without touching the material: every check that
@@ -105,15 +113,24 @@ export function isAxisAligned( probe: LocalCubemap, group: LocalCubemapGroup | n
 
 }
 
-function definesFor( kind: MaterialKind, options: ResolvedMaterialOptions, axisAligned: boolean, slots: GroupSlots | null,
-	fallback: boolean ): Record<string, string> {
+/** What the defines depend on besides the options: the probe's (or group's) state at planning. */
+interface ProbeState {
+	axisAligned: boolean;
+	distanceRoughness: boolean;
+	slots: GroupSlots | null;
+	fallback: boolean;
+}
 
+function definesFor( kind: MaterialKind, options: ResolvedMaterialOptions, state: ProbeState ): Record<string, string> {
+
+	const { axisAligned, distanceRoughness, slots, fallback } = state;
 	const defines: Record<string, string> = { USE_LOCAL_CUBEMAP: '' };
 	if ( axisAligned ) defines[ AXIS_ALIGNED_DEFINE ] = '';
 	// The compiled maximum only: the probes in it are uniforms.
 	if ( slots ) defines.LOCAL_CUBEMAP_GROUP = String( slots.size );
 	if ( fallback ) defines.LOCAL_CUBEMAP_GROUP_FALLBACK = '';
 	if ( options.reflections ) defines.LOCAL_CUBEMAP_REFLECTION = '';
+	if ( options.reflections && distanceRoughness ) defines[ DISTANCE_ROUGHNESS_DEFINE ] = '';
 	// ior, thickness, dispersion and absorption are uniforms: every refracting material of a type shares one program.
 	if ( options.refraction ) defines.LOCAL_CUBEMAP_REFRACTION = '';
 	if ( kind === 'basic' && ( options.reflections || options.refraction ) ) defines.LOCAL_CUBEMAP_WORLD_NORMAL = '';
@@ -123,10 +140,11 @@ function definesFor( kind: MaterialKind, options: ResolvedMaterialOptions, axisA
 
 }
 
-/** three's key holds the defines too; this one keeps out the box define, which the probe toggles. */
+/** three's key holds the defines too; this one keeps out the defines the binding toggles with the probe's state. */
 function programKeyOf( defines: Record<string, string> ): string {
 
-	return `local-cubemap:${Object.entries( defines ).filter( ( [ k ] ) => k !== AXIS_ALIGNED_DEFINE ).map( ( [ k, v ] ) => v ? `${k}=${v}` : k ).join( ',' )}`;
+	const kept = Object.entries( defines ).filter( ( [ k ] ) => ! TOGGLED_DEFINES.includes( k ) );
+	return `local-cubemap:${kept.map( ( [ k, v ] ) => v ? `${k}=${v}` : k ).join( ',' )}`;
 
 }
 
@@ -144,7 +162,10 @@ export function planBinding( material: Material, source: LocalCubemap | LocalCub
 	assertShadowsFit( WHERE, resolved.shadows, kind === 'basic', shadowProbes.every( ( p ) => hasMipmaps( p.texture ) ), group ? 'texture of a probe of the group' : undefined );
 	registerChunks( kind, resolved, group );
 
-	const defines = definesFor( kind, resolved, isAxisAligned( probe, group ), slots, group !== null && group.fallback !== null );
+	const defines = definesFor( kind, resolved, {
+		axisAligned: isAxisAligned( probe, group ), distanceRoughness: probe.distanceRoughness > 0,
+		slots, fallback: group !== null && group.fallback !== null,
+	} );
 	return {
 		kind, options: resolved, group, slots, probe, defines,
 		setsEnvMap: resolved.reflections || resolved.refraction !== null,

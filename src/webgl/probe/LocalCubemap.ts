@@ -48,7 +48,8 @@ export interface LocalCubemapLoadOptions {
 
 /**
  * The probe's events (three's EventDispatcher): `capture` after each bake (each bounce), once the
- * cubemap and its PMREM are new; `update` after update() refreshed the uniforms; `dispose` when
+ * cubemap and its PMREM are new; `update` after update() refreshed the uniforms (and when
+ * distanceRoughness turns on from 0 or back); `dispose` when
  * dispose() is about to free the GPU memory. Whatever samples the probe listens to these.
  */
 

@@ -16,16 +16,18 @@ export interface CoverageCubeNode {
  * 1 - coverage where the ray from the fragment towards the light leaves the probe's box at P,
  * looked up along C → P at mip level softness · |P - fragment| (at most maxLevel). toLight need
  * not be unit length; for a positional light it ends at the light. Outside the box, and for a
- * light inside it, 1 (the cubemap says nothing about what lies between).
+ * light inside it, 1 (the cubemap says nothing about what lies between). `axisAligned`: the
+ * caller builds for a world-aligned box (and rebuilds when it turns oriented): the same numbers
+ * without the box transform.
  */
 export function localCubemapShadowVisibility( nodes: LocalCubemapProbeNodes, coverage: CoverageCubeNode, maxLevel: F,
-	worldPosition: V3, toLight: V3, positional: Node<'bool'>, softness: F ): F {
+	worldPosition: V3, toLight: V3, positional: Node<'bool'>, softness: F, axisAligned = false ): F {
 
 	return Fn( () => {
 
-		const origin = localCubemapPointToBox( worldPosition, nodes.worldToBox ).toConst();
-		const exitDistance = localCubemapBoxExitDistance( origin, localCubemapDirectionToBox( toLight, nodes.worldToBox ), nodes.boxMin,
-			nodes.boxMax ).toConst();
+		const origin = ( axisAligned ? vec3( worldPosition ) : localCubemapPointToBox( worldPosition, nodes.worldToBox ) ).toConst();
+		const boxDirection = axisAligned ? toLight : localCubemapDirectionToBox( toLight, nodes.worldToBox );
+		const exitDistance = localCubemapBoxExitDistance( origin, boxDirection, nodes.boxMin, nodes.boxMax ).toConst();
 		const exitPoint = vec3( worldPosition ).add( vec3( toLight ).mul( exitDistance ) );
 		const lookup = exitPoint.sub( nodes.position );
 		const level = min( softness.mul( exitDistance ).mul( length( toLight ) ), maxLevel );
@@ -107,10 +109,13 @@ export function installShadowHook( material: Material, probe: NodeShadowSource, 
 	// each hook gets its own key, or a rebinding would find the build of the one before.
 	const ownKey = Object.prototype.hasOwnProperty.call( material, 'customProgramCacheKey' );
 	const previousKey = target.customProgramCacheKey;
+	// The box's alignment too: the build leaves out the box transform of a world-aligned box, so a box
+	// turned oriented (or back) must find another build (the binding marks the material for it).
 	const key = `|localCubemapShadows${hooks ++}`;
+	const aligned = () => probe.nodes.uniforms.axisAligned;
 	target.customProgramCacheKey = function ( this: LightingModeled ) {
 
-		return previousKey.call( this ) + key;
+		return previousKey.call( this ) + key + ( aligned() ? '' : '-oriented' );
 
 	};
 
@@ -125,7 +130,7 @@ export function installShadowHook( material: Material, probe: NodeShadowSource, 
 			if ( ! shadowed ) return direct.call( this, input, b );
 			const toLight = shadowed.origin.sub( positionWorld.mul( shadowed.positional ) );
 			const visibility = visibilityOf( probe.nodes, probe.shadowTextureNode, probe.shadowMaxLevelNode,
-				positionWorld, toLight, shadowed.positional.greaterThan( 0.5 ), shadowed.softness );
+				positionWorld, toLight, shadowed.positional.greaterThan( 0.5 ), shadowed.softness, aligned() );
 			return direct.call( this, { ...input, lightColor: input.lightColor.mul( visibility ) }, b );
 
 		};
