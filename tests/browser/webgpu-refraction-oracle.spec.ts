@@ -96,9 +96,24 @@ test( 'refraction and distance roughness on WebGPURenderer: node materials again
 	const plainRough = await rough( { roughness: 0.2, distanceRoughness: 0, label: 'rough' } );
 	const graded = await rough( { roughness: 0.2, distanceRoughness: 1, label: 'graded' } );
 	await rough( { roughness: 0.2, distanceRoughness: 0, legacy: true, label: 'legacy' } );
+	// A bound material drawn before the switch: at 0 (or with an aligned box) its build leaves the work out, so the switch must rebuild it.
+	await rough( { roughness: 0.2, distanceRoughness: 1, switchedFrom: 0, label: 'switched-on' } );
+	await rough( { roughness: 0.2, distanceRoughness: 0, switchedFrom: 1, label: 'switched-off' } );
+	await rough( { roughness: 0.2, distanceRoughness: 0, turnBox: 0.15, turnAfterDraw: true, label: 'turned' } );
+	await rough( { roughness: 0.2, distanceRoughness: 0, turnBox: 0.15, label: 'turned-fresh' } );
 	const d = ( r: DistanceRoughnessResult ) => `near ${r.nearContrast.toFixed( 2 )}, far ${r.farContrast.toFixed( 2 )}`;
 	const gradedVsRough = await page.evaluate( () => window.diffNodeRenders( 'graded', 'rough' ) );
 	const roughVsLegacy = await page.evaluate( () => window.diffNodeRenders( 'rough', 'legacy' ) );
+	const switched = await page.evaluate( () => [ window.diffNodeRenders( 'switched-on', 'graded' ).all,
+		window.diffNodeRenders( 'switched-off', 'rough' ).all ] );
+	const turned = await page.evaluate( () => ( {
+		// The turned box's image of a material drawn aligned first, against ...
+		vsAligned: window.diffNodeRenders( 'turned', 'rough' ).all, // the aligned image (the turn must change it)
+		vsFresh: window.diffNodeRenders( 'turned', 'turned-fresh' ).all, // a material whose first draw had the box turned
+		back: window.diffNodeRenders( 'turned-back', 'rough' ).all, // turned back: the aligned image again
+	} ) );
+	console.log( `after a switch, pixels differing from a material bound in that state: distance roughness on ${switched[ 0 ]}, off ` +
+		`${switched[ 1 ]}; box turned ${turned.vsFresh} (the turn changes ${turned.vsAligned}), turned back ${turned.back}` );
 	console.log( `distance roughness, neighbour contrast (near ${graded.nearPixels} px, far ${graded.farPixels} px): mirror ` +
 		`${d( mirror )}; roughness 0.2 ${d( plainRough )}; with distanceRoughness 1 ${d( graded )}; pixels differing 1 vs 0: ` +
 			`${gradedVsRough.all} (far band ${gradedVsRough.far}), 0 vs the lookup without it: ${roughVsLegacy.all}` );
@@ -109,6 +124,10 @@ test( 'refraction and distance roughness on WebGPURenderer: node materials again
 	expect.soft( gradedVsRough.far, 'far away exactly the plain roughness' ).toBe( 0 );
 	expect.soft( gradedVsRough.all ).toBeGreaterThan( 500 );
 	expect.soft( roughVsLegacy.all, '0: today\'s image, bit for bit' ).toBe( 0 );
+	expect.soft( switched, 'switched on, switched off: the image of a material bound in that state' ).toEqual( [ 0, 0 ] );
+	expect.soft( turned.vsAligned, 'turning the box changes the image (else the next check could not fail)' ).toBeGreaterThan( 500 );
+	expect.soft( turned.vsFresh, 'box turned after a draw: the image of a material first drawn with it turned' ).toBe( 0 );
+	expect.soft( turned.back, 'box turned back: the aligned image' ).toBe( 0 );
 
 	expect( problems.errors ).toEqual( [] );
 

@@ -15,6 +15,8 @@ export interface DistanceRoughnessVariant {
 	distanceRoughness: number;
 	/** Test-injected: the physical chunk as it was before distance roughness (today's image). */
 	legacy?: boolean;
+	/** Drawn first with the probe at this distanceRoughness, then switched: the kept image is the draw after the switch. */
+	switchedFrom?: number;
 	/** Keep the image under this name for diffRenders. */
 	label: string;
 }
@@ -72,8 +74,15 @@ window.runDistanceRoughness = async ( variant: DistanceRoughnessVariant ): Promi
 	const material = new MeshStandardMaterial( { color: 0xffffff, metalness: 1, roughness: variant.roughness } );
 	if ( variant.legacy ) injectLegacy( material );
 	applyLocalCubemap( material, probe );
-	probe.distanceRoughness = variant.distanceRoughness;
 	floor.material = material;
+	if ( variant.switchedFrom !== undefined ) {
+
+		probe.distanceRoughness = variant.switchedFrom;
+		renderer.render( scene, camera );
+
+	}
+
+	probe.distanceRoughness = variant.distanceRoughness;
 	renderer.render( scene, camera );
 	const gl = renderer.getContext();
 	const pixels = new Uint8Array( DISTANCE_ROUGHNESS_WIDTH * DISTANCE_ROUGHNESS_HEIGHT * 4 );

@@ -24,6 +24,12 @@ export interface NodeDistanceRoughnessVariant {
 	distanceRoughness: number;
 	/** Test-injected: the PBR lookup without distance roughness (today's image). */
 	legacy?: boolean;
+	/** Drawn first with the probe at this distanceRoughness, then switched: the kept image is the draw after the switch. */
+	switchedFrom?: number;
+	/** The probe's box turned about y by this angle for the kept image (then world-aligned again). */
+	turnBox?: number;
+	/** With turnBox: drawn first with the world-aligned box, turned, drawn (kept), turned back and drawn (kept as `${label}-back`). */
+	turnAfterDraw?: boolean;
 	label: string;
 }
 
@@ -194,14 +200,37 @@ function legacyEnvironmentNode(): Node {
 
 }
 
+/** The probe's box turned about y (0: world-aligned again). */
+function turnBox( angle: number ): void {
+
+	probe.boxMatrix.makeRotationY( angle );
+	probe.update();
+
+}
+
 window.runNodeDistanceRoughness = async ( variant ) => {
 
 	const material = new MeshStandardNodeMaterial( { color: 0xffffff, metalness: 1, roughness: variant.roughness } );
 	if ( variant.legacy ) material.envNode = legacyEnvironmentNode();
 	else applyLocalCubemap( material, probe );
+	if ( variant.switchedFrom !== undefined || variant.turnAfterDraw ) {
+
+		probe.distanceRoughness = variant.switchedFrom ?? variant.distanceRoughness;
+		await render( 'floor', material );
+
+	}
+
 	probe.distanceRoughness = variant.distanceRoughness;
+	if ( variant.turnBox !== undefined ) turnBox( variant.turnBox );
 	const pixels = await render( 'floor', material );
 	kept.set( variant.label, pixels );
+	if ( variant.turnBox !== undefined ) {
+
+		turnBox( 0 );
+		if ( variant.turnAfterDraw ) kept.set( `${variant.label}-back`, await render( 'floor', material ) );
+
+	}
+
 	if ( ! variant.legacy ) removeLocalCubemap( material );
 	material.dispose();
 	return scoreDistanceRoughness( pixels, cameras.floor );
