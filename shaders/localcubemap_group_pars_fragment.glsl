@@ -27,7 +27,17 @@
 	// tolerance), at least 0 inside and on the faces (the bounds are inclusive).
 	float localCubemapInfluenceDistance( const in LocalCubemapInfluence influence, const in vec3 worldPoint ) {
 
-		vec3 p = ( influence.worldToInfluence * vec4( worldPoint, 1.0 ) ).xyz;
+		#ifdef LOCAL_CUBEMAP_AXIS_ALIGNED
+
+			// Every box of the group world-aligned: the influence (in its box's space) is too, worldToInfluence the identity.
+			vec3 p = worldPoint;
+
+		#else
+
+			vec3 p = ( influence.worldToInfluence * vec4( worldPoint, 1.0 ) ).xyz;
+
+		#endif
+
 		vec3 toMin = p - influence.influenceMin;
 		vec3 toMax = influence.influenceMax - p;
 		float d = min( min( min( toMin.x, toMin.y ), toMin.z ), min( min( toMax.x, toMax.y ), toMax.z ) );
