@@ -109,7 +109,7 @@ export class LocalCubemap extends LocalCubemapBase<CubeRenderTarget, WebGPURende
 
 	protected prefiltered(): Texture | null {
 
-		return this.capturePipeline?.pmremTarget?.texture ?? null;
+		return this.capturePipeline ? this.capturePipeline.prefiltered() : null;
 
 	}
 

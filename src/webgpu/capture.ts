@@ -2,6 +2,7 @@ import {
 	Color, CubeCamera, CubeRenderTarget, PMREMGenerator, Scene,
 	type CubeTexture, type Layers, type Object3D, type Texture, type Vector3, type WebGPURenderer,
 } from 'three/webgpu';
+import { LazyPrefilter } from '../core/probe/lazyPrefilter.js';
 import type { NodeCoverageCapture } from './shadow/coverageCapture.js';
 
 /** What a bake reads of its probe. */
@@ -21,8 +22,15 @@ export interface NodeCaptureSource {
  */
 export class NodeProbeCapture {
 
-	/** The probe's own PMREM (what PBR node materials sample), after the first bake. */
+	/** The probe's own PMREM (what PBR node materials sample), once something asked for it (prefiltered()). */
 	pmremTarget: CubeRenderTarget | null = null;
+	private readonly pmrem = new LazyPrefilter<WebGPURenderer>( ( renderer ) => {
+
+		const generator = new PMREMGenerator( renderer );
+		this.pmremTarget = generator.fromCubemap( this.target.texture, this.pmremTarget );
+		generator.dispose();
+
+	} );
 	private cubeCamera: CubeCamera | null = null;
 	private placeholder: CubeRenderTarget | null = null;
 	private renderer: WebGPURenderer | null = null;
@@ -30,7 +38,7 @@ export class NodeProbeCapture {
 	constructor( private readonly target: CubeRenderTarget, private readonly source: NodeCaptureSource,
 		private readonly coverage: NodeCoverageCapture | null = null ) {}
 
-	/** One bake: the six faces (mipmaps rebuilt by the renderer after the last), then the PMREM. */
+	/** One bake: the six faces (mipmaps rebuilt by the renderer after the last), then the PMREM if it is in use. */
 	bake( renderer: WebGPURenderer, scene: Object3D, layers: Layers | undefined ): void {
 
 		// Another renderer (a new one after a lost device): the stand-in was cleared by the old one.
@@ -69,9 +77,15 @@ export class NodeProbeCapture {
 
 		}
 
-		const generator = new PMREMGenerator( renderer );
-		this.pmremTarget = generator.fromCubemap( target.texture, this.pmremTarget );
-		generator.dispose();
+		this.pmrem.baked( renderer );
+
+	}
+
+	/** The PMREM of the last bake, made now if that bake left it out (see LazyPrefilter). */
+	prefiltered(): Texture | null {
+
+		this.pmrem.request();
+		return this.pmremTarget ? this.pmremTarget.texture : null;
 
 	}
 
@@ -80,6 +94,7 @@ export class NodeProbeCapture {
 
 		for ( const target of [ this.pmremTarget, this.placeholder ] ) target?.dispose();
 		this.pmremTarget = this.placeholder = null;
+		this.pmrem.reset();
 		this.cubeCamera = null;
 		this.renderer = null;
 

@@ -177,8 +177,9 @@ export abstract class LocalCubemapBase<Target extends ProbeRenderTarget, Rendere
 	}
 
 	/**
-	 * What PBR materials sample: the probe's own PMREM once captured (roughness picks its mip), a
-	 * cubemap made elsewhere as is (three.js prefilters it), or null before the first capture.
+	 * What PBR materials sample: the probe's own PMREM once captured (roughness picks its mip; made
+	 * on the first read after a bake that left it out), a cubemap made elsewhere as is (three.js
+	 * prefilters it), or null before the first capture.
 	 */
 	get environmentTexture(): Texture | null {
 

@@ -39,8 +39,8 @@ export interface ToFilesOptions {
 
 export interface LocalCubemapLoadOptions {
 	/**
-	 * Makes the probe's PMREM at once, as capture() does (what Standard and Physical materials
-	 * sample, and what a group's PBR blend needs). Without it a probe bound alone hands three the
+	 * Makes the probe's PMREM at once (what Standard and Physical materials sample, and what a
+	 * group's PBR blend needs). Without it a probe bound alone hands three the
 	 * loaded CubeTexture, which three prefilters on first use.
 	 */
 	renderer?: WebGLRenderer;
@@ -48,7 +48,8 @@ export interface LocalCubemapLoadOptions {
 
 /**
  * The probe's events (three's EventDispatcher): `capture` after each bake (each bounce), once the
- * cubemap and its PMREM are new; `update` after update() refreshed the uniforms; `dispose` when
+ * cubemap is new (and its PMREM, when anything samples it: a probe no PBR material uses leaves
+ * three's GGX prefilter, most of a bake's cost, until environmentTexture is first read); `update` after update() refreshed the uniforms; `dispose` when
  * dispose() is about to free the GPU memory. Whatever samples the probe listens to these.
  */
 
@@ -148,7 +149,7 @@ export class LocalCubemap extends LocalCubemapBase<WebGLCubeRenderTarget, WebGLR
 
 	/**
 	 * Bakes the cubemap from C (see ProbeCapture.bake): rgb = radiance, alpha = exact coverage,
-	 * then the coverage copy and the PMREM. Dispatches `capture` after each bake. A lost WebGL
+	 * then the coverage copy and the PMREM (left out until a PBR material or environmentTexture asks for it). Dispatches `capture` after each bake. A lost WebGL
 	 * context takes the texels with it: the probe bakes again, the same way, when it comes back.
 	 */
 	override capture( renderer: WebGLRenderer, scene: Object3D, options: CaptureOptions = {} ): this {
@@ -175,8 +176,8 @@ export class LocalCubemap extends LocalCubemapBase<WebGLCubeRenderTarget, WebGLR
 
 	protected prefiltered(): Texture | null {
 
-		const pmrem = this.capturePipeline?.pmremTarget ?? this.loaded?.pmrem;
-		return pmrem ? pmrem.texture : null;
+		if ( this.capturePipeline ) return this.capturePipeline.prefiltered();
+		return this.loaded?.pmrem ? this.loaded.pmrem.texture : null;
 
 	}
 

@@ -3,6 +3,7 @@ import {
 	type CubeTexture, type Layers, type Material, type Object3D, type Texture, type Vector3,
 	type WebGLCubeRenderTarget, type WebGLRenderer,
 } from 'three';
+import { LazyPrefilter } from '../../core/probe/lazyPrefilter.js';
 import { createSolidCubeTexture } from '../../core/utils/solidCubeTexture.js';
 import { createRendererState, restoreRendererState, saveRendererState } from '../utils/rendererState.js';
 import { CoverageCube } from './coverageCube.js';
@@ -23,9 +24,16 @@ export interface CaptureSource {
  */
 export class ProbeCapture {
 
-	/** The probe's own PMREM (what PBR materials sample), after the first bake. */
+	/** The probe's own PMREM (what PBR materials sample), once something asked for it (prefiltered()). */
 	// fromCubemap's own type: @types/three 0.170 says WebGLRenderTarget, later releases WebGLCubeRenderTarget.
 	pmremTarget: ReturnType<PMREMGenerator[ 'fromCubemap' ]> | null = null;
+	private readonly pmrem = new LazyPrefilter<WebGLRenderer>( ( renderer ) => {
+
+		const generator = new PMREMGenerator( renderer );
+		this.pmremTarget = generator.fromCubemap( this.target.texture, this.pmremTarget );
+		generator.dispose();
+
+	} );
 	/** The 8-bit copy of the captured alpha the shadow lookups sample, after the first bake. */
 	private coverage: CoverageCube | null = null;
 	private cubeCamera: CubeCamera | null = null;
@@ -45,7 +53,7 @@ export class ProbeCapture {
 	/**
 	 * One bake. rgb: the scene rendered as is (radiance). alpha: exact coverage from a second,
 	 * colour-masked pass over a cleared alpha of 0; the mipmaps are rebuilt after it. Then the
-	 * alpha is copied for the shadows and the rgb prefiltered for PBR roughness.
+	 * alpha is copied for the shadows and, once a PBR material uses it, the rgb prefiltered for roughness.
 	 */
 	bake( renderer: WebGLRenderer, scene: Object3D, layers: Layers | undefined ): void {
 
@@ -95,10 +103,15 @@ export class ProbeCapture {
 		}
 
 		target.texture.needsPMREMUpdate = true;
+		this.pmrem.baked( renderer );
 
-		const generator = new PMREMGenerator( renderer );
-		this.pmremTarget = generator.fromCubemap( target.texture, this.pmremTarget );
-		generator.dispose();
+	}
+
+	/** The PMREM of the last bake, made now if that bake left it out (see LazyPrefilter). */
+	prefiltered(): Texture | null {
+
+		this.pmrem.request();
+		return this.pmremTarget ? this.pmremTarget.texture : null;
 
 	}
 
@@ -129,6 +142,7 @@ export class ProbeCapture {
 		this.recapture = null;
 		this.pmremTarget?.dispose();
 		this.pmremTarget = null;
+		this.pmrem.reset();
 		this.feedbackPlaceholder?.dispose();
 		this.feedbackPlaceholder = null;
 		this.shadowPlaceholder?.dispose();
