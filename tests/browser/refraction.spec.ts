@@ -1,7 +1,7 @@
 // Refraction through the local cubemap against a CPU ray trace of the checker room, each oracle
 // with a negative control the same test must reject.
 import { expect, test, type Page } from '@playwright/test';
-import { watchPage } from './support/page.js';
+import { watchPage, type PageProblems } from './support/page.js';
 import type { FresnelResult, ProgramResult, RefractionResult, RefractionVariant } from './pages/refraction-oracle.js';
 
 async function open( page: Page ) {
@@ -13,8 +13,27 @@ async function open( page: Page ) {
 
 }
 
-// Each run builds and bakes a room: slow on a shared software rasterizer.
+// One page for the file: it bakes each scene's room once (its stage), and every oracle renders its
+// own material in it. A failed test restarts the worker, which opens the page again.
 test.describe.configure( { timeout: 300_000 } );
+let page: Page;
+let problems: PageProblems;
+test.beforeAll( async ( { browser } ) => {
+
+	page = await browser.newPage();
+	problems = await open( page );
+
+} );
+test.beforeEach( () => {
+
+	problems.errors.length = 0;
+
+} );
+test.afterAll( async () => {
+
+	await page?.close();
+
+} );
 
 const run = ( page: Page, variant: RefractionVariant ) => page.evaluate( ( v ) => window.runRefractionOracle( v ),
 	variant ) as Promise<RefractionResult>;
@@ -22,9 +41,8 @@ const percent = ( r: RefractionResult ) => `${( r.fraction * 100 ).toFixed( 1 )}
 
 for ( const material of [ 'basic', 'lambert', 'phong', 'standard', 'physical' ] as const ) {
 
-	test( `water oracle: one interface, ${material}`, async ( { page } ) => {
+	test( `water oracle: one interface, ${material}`, async () => {
 
-		const problems = await open( page );
 		const truth = { ior: 1.33 };
 		const corrected = await run( page, { scene: 'water', material, refraction: { ior: 1.33 }, truth } );
 		const plain = await run( page, { scene: 'water', material: 'basic', refraction: 'plain', truth } );
@@ -42,9 +60,8 @@ for ( const material of [ 'basic', 'lambert', 'phong', 'standard', 'physical' ] 
 
 for ( const material of [ 'basic', 'standard', 'physical' ] as const ) {
 
-	test( `glass sphere oracle: two interfaces, ${material}`, async ( { page } ) => {
+	test( `glass sphere oracle: two interfaces, ${material}`, async () => {
 
-		const problems = await open( page );
 		const truth = { ior: 1.5 };
 		const sphere = await run( page, { scene: 'sphere', material, refraction: { ior: 1.5, thickness: 1.5 }, truth } );
 		const oneInterface = await run( page, { scene: 'sphere', material, refraction: { ior: 1.5, thickness: 0 }, truth } );
@@ -60,9 +77,8 @@ for ( const material of [ 'basic', 'standard', 'physical' ] as const ) {
 
 }
 
-test( 'absorption: Beer–Lambert over the way to the box', async ( { page } ) => {
+test( 'absorption: Beer–Lambert over the way to the box', async () => {
 
-	const problems = await open( page );
 	const absorption: [ number, number, number ] = [ 0.55, 0.8, 0.95 ];
 	const tinted = await run( page, { scene: 'water', material: 'basic', refraction: { ior: 1.33, absorption },
 		truth: { ior: 1.33, absorption } } );
@@ -74,9 +90,8 @@ test( 'absorption: Beer–Lambert over the way to the box', async ( { page } ) =
 
 } );
 
-test( 'dispersion: each channel refracts by its documented ior', async ( { page } ) => {
+test( 'dispersion: each channel refracts by its documented ior', async () => {
 
-	const problems = await open( page );
 	// A spread far beyond glass, so that the channels land in different cells of the coarse checker.
 	const dispersed = { ior: 1.5, dispersion: 24 }; // red 1.2, green 1.5, blue 1.8
 	const undispersed = { ior: 1.5 };
@@ -112,9 +127,8 @@ test( 'dispersion: each channel refracts by its documented ior', async ( { page 
 
 } );
 
-test( 'Fresnel: the combined render is the Schlick mix of reflection-only and refraction-only', async ( { page } ) => {
+test( 'Fresnel: the combined render is the Schlick mix of reflection-only and refraction-only', async () => {
 
-	const problems = await open( page );
 	const r = await page.evaluate( () => window.runFresnelOracle() ) as FresnelResult;
 	console.log( `Fresnel: max error ${r.normalError.toFixed( 2 )}/255 at normal incidence (${r.normalPixels} px), ` +
 		`${r.grazingError.toFixed( 2 )}/255 grazing (${r.grazingPixels} px); constant mix ${r.constantNormalError.toFixed( 2 )} and ` +
@@ -129,9 +143,8 @@ test( 'Fresnel: the combined render is the Schlick mix of reflection-only and re
 
 } );
 
-test( 'one program for every ior, thickness and absorption; no transmission pass', async ( { page } ) => {
+test( 'one program for every ior, thickness and absorption; no transmission pass', async () => {
 
-	const problems = await open( page );
 	const r = await page.evaluate( () => window.runRefractionPrograms() ) as ProgramResult;
 	console.log( `programs ${r.programsBefore} → ${r.programsAfter}, compiles ${r.compilesBefore} → ${r.compilesAfter}, image change ` +
 		`${r.imageChange.toFixed( 2 )}/255; draw calls bound ${r.boundCalls}, three's transmission ${r.threeTransmissionCalls}` );

@@ -58,6 +58,17 @@ interface Stage {
 	dispose(): void;
 }
 
+const stages = new Map<'water' | 'sphere', Stage>();
+
+/** The stage of a scene, built and baked on first use: every oracle of the page renders its own material in it. */
+function stageOf( kind: 'water' | 'sphere' ): Stage {
+
+	let stage = stages.get( kind );
+	if ( ! stage ) stages.set( kind, stage = buildStage( kind ) );
+	return stage;
+
+}
+
 /** The room, the refracting object (out of the capture) and the probe, baked. */
 function buildStage( kind: 'water' | 'sphere' ): Stage {
 
@@ -104,11 +115,12 @@ function render( stage: Stage ): Uint8Array {
 
 window.runRefractionOracle = async ( variant: RefractionVariant ): Promise<RefractionResult> => {
 
-	const stage = buildStage( variant.scene );
+	const stage = stageOf( variant.scene );
 	const material = createMaterial( variant.material );
+	const texture = stage.probe.texture;
+	const mapping = texture.mapping;
 	if ( variant.refraction === 'plain' ) {
 
-		const texture = stage.probe.texture;
 		texture.mapping = CubeRefractionMapping;
 		Object.assign( material, { envMap: texture, refractionRatio: 1 / variant.truth.ior } );
 
@@ -120,11 +132,11 @@ window.runRefractionOracle = async ( variant: RefractionVariant ): Promise<Refra
 
 	stage.object.material = material;
 	const pixels = render( stage );
+	texture.mapping = mapping;
 
 	const result = scoreRefraction( pixels, stage.camera, variant );
 	if ( variant.refraction !== 'plain' ) removeLocalCubemap( material );
 	material.dispose();
-	stage.dispose();
 	return result;
 
 };
@@ -132,7 +144,7 @@ window.runRefractionOracle = async ( variant: RefractionVariant ): Promise<Refra
 window.runFresnelOracle = async (): Promise<FresnelResult> => {
 
 	const IOR = 1.5;
-	const stage = buildStage( 'sphere' );
+	const stage = stageOf( 'sphere' );
 	const material = new MeshBasicMaterial( { color: 0xffffff } );
 	stage.object.material = material;
 	const refraction = { ior: IOR, thickness: 2 * SPHERE_RADIUS };
@@ -147,14 +159,13 @@ window.runFresnelOracle = async (): Promise<FresnelResult> => {
 	const result = scoreFresnel( combined, reflected, refracted, stage.camera, IOR );
 	removeLocalCubemap( material );
 	material.dispose();
-	stage.dispose();
 	return result;
 
 };
 
 window.runRefractionPrograms = async (): Promise<ProgramResult> => {
 
-	const stage = buildStage( 'sphere' );
+	const stage = stageOf( 'sphere' );
 	let compiles = 0;
 	const counted = () => {
 
@@ -224,7 +235,6 @@ window.runRefractionPrograms = async (): Promise<ProgramResult> => {
 
 	}
 
-	stage.dispose();
 	return result;
 
 };
