@@ -9,7 +9,7 @@ import {
 	RenderTarget, WebGPURenderer, type Node,
 } from 'three/webgpu';
 import { cubeTexture, getParallaxCorrectNormal, pmremTexture, positionWorld, reflectVector, uniform } from 'three/tsl';
-import { LocalCubemap, applyLocalCubemap, correctDirectionNode } from 'three-local-cubemap/webgpu';
+import { LocalCubemap, applyLocalCubemap, correctDirectionNode, removeLocalCubemap } from 'three-local-cubemap/webgpu';
 import { buildWalls } from './checkerRoomWalls.js';
 import type { OracleMaterial } from './reflection-oracle.js';
 import {
@@ -64,18 +64,40 @@ function createMirror( kind: OracleMaterial, converted: boolean ): Material {
 
 }
 
-window.runNodeReflectionOracle = async ( variant ) => {
+interface Stage {
+	scene: Scene;
+	probe: LocalCubemap;
+	room: ReturnType<typeof oracleRoom>[ 'room' ];
+	matrix: ReturnType<typeof oracleRoom>[ 'matrix' ];
+	sphereWorld: Vector3;
+	box: ReturnType<typeof oracleProbeBox>[ 'box' ];
+}
+
+const stages = new Map<string, Stage>();
+
+/** The room of a variant with its probe, captured (or painted) once: every variant of it renders its own mirror in it. */
+function stageOf( variant: NodeReflectionVariant ): Stage {
+
+	const key = `${variant.source} ${variant.oriented}`;
+	let stage = stages.get( key );
+	if ( stage ) return stage;
 
 	const { matrix, room, probeWorld, sphereWorld } = oracleRoom( variant.oriented );
 	const scene = new Scene();
-	const walls = buildWalls( room );
-	scene.add( ...walls );
-
+	scene.add( ...buildWalls( room ) );
 	const { box, boxMatrix } = oracleProbeBox( variant.oriented, matrix );
 	const painted = variant.source === 'cubeTexture' ? paintCubeTexture( room, probeWorld, 128 ) : undefined;
 	const probe = new LocalCubemap( { position: probeWorld, box, boxMatrix, resolution: 256, texture: painted } );
 	if ( variant.source === 'capture' ) probe.capture( renderer, scene );
+	stage = { scene, probe, room, matrix, sphereWorld, box };
+	stages.set( key, stage );
+	return stage;
 
+}
+
+window.runNodeReflectionOracle = async ( variant ) => {
+
+	const { scene, probe, room, matrix, sphereWorld, box } = stageOf( variant );
 	const material = createMirror( variant.material, variant.converted === true );
 	const pbr = variant.material === 'standard' || variant.material === 'physical';
 	const environment = pbr ? probe.environmentTexture : probe.texture;
@@ -112,17 +134,10 @@ window.runNodeReflectionOracle = async ( variant ) => {
 	const pixels = new Uint8Array( await renderer.readRenderTargetPixelsAsync( target, 0, 0, WIDTH, HEIGHT ) as Uint8Array );
 	const result = scoreReflection( pixels, camera, room );
 
-	for ( const wall of walls ) {
-
-		wall.geometry.dispose();
-		( wall.material as Material ).dispose();
-
-	}
-
+	scene.remove( sphere );
 	sphere.geometry.dispose();
+	if ( variant.correction === 'package' ) removeLocalCubemap( material );
 	material.dispose();
-	probe.dispose();
-	painted?.dispose();
 	target.dispose();
 	return result;
 
