@@ -4,9 +4,9 @@
 import {
 	HalfFloatType, LinearFilter, Mesh, MeshBasicMaterial,
 	MeshLambertMaterial, MeshPhongMaterial, MeshPhysicalMaterial, MeshStandardMaterial, MixOperation, Scene, ShaderChunk, SphereGeometry,
-	WebGLCubeRenderTarget, type Material,
+	Vector3, WebGLCubeRenderTarget, type Material,
 } from 'three';
-import { LocalCubemap, applyLocalCubemap, registerLocalCubemapChunks } from 'three-local-cubemap';
+import { LocalCubemap, applyLocalCubemap, registerLocalCubemapChunks, removeLocalCubemap } from 'three-local-cubemap';
 import { buildWalls, createOracleRenderer } from './checkerRoomWalls.js';
 import {
 	HEIGHT, SPHERE_RADIUS, WIDTH, oracleCamera, oracleProbeBox, oracleRoom, paintCubeTexture, scoreReflection, type OracleResult,
@@ -77,21 +77,41 @@ function injectMirrorLookup( material: Material, body: string ): void {
 
 const renderer = createOracleRenderer( WIDTH, HEIGHT );
 
-window.runReflectionOracle = async ( variant: ReflectionVariant ): Promise<OracleResult> => {
+interface Stage {
+	scene: Scene;
+	probe: LocalCubemap;
+	room: ReturnType<typeof oracleRoom>[ 'room' ];
+	matrix: ReturnType<typeof oracleRoom>[ 'matrix' ];
+	sphereWorld: Vector3;
+}
+
+const stages = new Map<string, Stage>();
+
+/** The room of a variant with its probe, captured (or painted) once: every variant of it renders its own mirror in it. */
+function stageOf( variant: ReflectionVariant ): Stage {
+
+	const key = `${variant.source} ${variant.oriented} ${variant.mipmaps !== false}`;
+	let stage = stages.get( key );
+	if ( stage ) return stage;
 
 	const { matrix, room, probeWorld, sphereWorld } = oracleRoom( variant.oriented );
-
 	const scene = new Scene();
-	const walls = buildWalls( room );
-	scene.add( ...walls );
-
+	scene.add( ...buildWalls( room ) );
 	const { box, boxMatrix } = oracleProbeBox( variant.oriented, matrix );
 	const cubeTexture = variant.source === 'cubeTexture' ? paintCubeTexture( room, probeWorld, 128 ) : undefined;
 	const flatTarget = variant.mipmaps === false
 		? new WebGLCubeRenderTarget( 256, { type: HalfFloatType, generateMipmaps: false, minFilter: LinearFilter } ) : undefined;
 	const probe = new LocalCubemap( { position: probeWorld, box, boxMatrix, resolution: 256, texture: cubeTexture ?? flatTarget } );
 	if ( variant.source === 'capture' ) probe.capture( renderer, scene );
+	stage = { scene, probe, room, matrix, sphereWorld };
+	stages.set( key, stage );
+	return stage;
 
+}
+
+window.runReflectionOracle = async ( variant: ReflectionVariant ): Promise<OracleResult> => {
+
+	const { scene, probe, room, matrix, sphereWorld } = stageOf( variant );
 	const material = createMirror( variant.material, variant.roughness ?? 0 );
 	if ( variant.mirrorLookup !== undefined ) injectMirrorLookup( material, variant.mirrorLookup );
 	if ( variant.correction ) applyLocalCubemap( material, probe );
@@ -110,19 +130,11 @@ window.runReflectionOracle = async ( variant: ReflectionVariant ): Promise<Oracl
 
 	const result = scoreReflection( pixels, camera, room );
 
-	// Leave nothing behind for the next variant.
-	for ( const wall of walls ) {
-
-		wall.geometry.dispose();
-		( wall.material as Material ).dispose();
-
-	}
-
+	// The stage stays for the next variant; the mirror goes.
+	scene.remove( sphere );
 	sphere.geometry.dispose();
+	if ( variant.correction ) removeLocalCubemap( material );
 	material.dispose();
-	probe.dispose();
-	cubeTexture?.dispose();
-	flatTarget?.dispose();
 
 	return result;
 
