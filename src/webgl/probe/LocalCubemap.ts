@@ -39,8 +39,8 @@ export interface ToFilesOptions {
 
 export interface LocalCubemapLoadOptions {
 	/**
-	 * Makes the probe's PMREM at once (what Standard and Physical materials sample, and what a
-	 * group's PBR blend needs). Without it a probe bound alone hands three the
+	 * The renderer that makes the probe's own PMREM (what Standard and Physical materials sample, and
+	 * what a group's PBR blend needs), when the first of them asks for it. Without it a probe bound alone hands three the
 	 * loaded CubeTexture, which three prefilters on first use.
 	 */
 	renderer?: WebGLRenderer;
@@ -110,8 +110,8 @@ export class LocalCubemap extends LocalCubemapBase<WebGLCubeRenderTarget, WebGLR
 
 	protected readonly distanceRoughnessValue = { value: 0 };
 	private capturePipeline: ProbeCapture | null = null;
-	/** What load() made for the probe (its cube of images and PMREM): the probe's to free. */
-	private loaded: { texture: CubeTexture; pmrem: ReturnType<typeof prefilter> | null } | null = null;
+	/** What load() made for the probe (its cube of images, and its PMREM once asked for): the probe's to free. */
+	private loaded: { texture: CubeTexture; renderer: WebGLRenderer | null; pmrem: ReturnType<typeof prefilter> | null } | null = null;
 
 	constructor( options: LocalCubemapOptions ) {
 
@@ -177,7 +177,10 @@ export class LocalCubemap extends LocalCubemapBase<WebGLCubeRenderTarget, WebGLR
 	protected prefiltered(): Texture | null {
 
 		if ( this.capturePipeline ) return this.capturePipeline.prefiltered();
-		return this.loaded?.pmrem ? this.loaded.pmrem.texture : null;
+		const loaded = this.loaded;
+		if ( ! loaded?.renderer ) return null;
+		loaded.pmrem ??= prefilter( loaded.renderer, loaded.texture );
+		return loaded.pmrem.texture;
 
 	}
 
@@ -257,7 +260,7 @@ export class LocalCubemap extends LocalCubemapBase<WebGLCubeRenderTarget, WebGLR
 
 		}
 
-		probe.loaded = { texture, pmrem: renderer ? prefilter( renderer, texture ) : null };
+		probe.loaded = { texture, renderer: renderer ?? null, pmrem: null };
 		return probe;
 
 	}
