@@ -102,7 +102,8 @@ function basicEnvironmentNode( probe: LocalCubemap ): Node {
 function refractionLookups( binding: Binding ): RefractionLookups {
 
 	const probe = binding.probe;
-	const environment = probe.environmentTexture;
+	// Only Standard and Physical refract through the PMREM: the others leave it unmade (LazyPrefilter).
+	const environment = binding.kind === 'physical' ? probe.environmentTexture : null;
 	return {
 		nodes: probe.nodes,
 		correct: ( origin, direction ) => correctDirectionNode( probe.nodes, origin, direction ),
