@@ -8,9 +8,10 @@ import { NodeProbeCapture } from './capture.js';
 import { localCubemapProbeNodes, type LocalCubemapProbeNodes } from './probeNodes.js';
 import { NodeCoverageCapture } from './shadow/coverageCapture.js';
 import { assertWebGPURevision } from './revision.js';
-import type { CaptureOptions, LocalCubemapEventMap, ProbeOptions } from '../core/probe/probeOptions.js';
+import type { CaptureOptions, LocalCubemapEventMap, ProbeOptions, ProgressiveCaptureOptions } from '../core/probe/probeOptions.js';
+import type { BakeSteps } from '../core/probe/bakeSteps.js';
 
-export type { CaptureOptions, LocalCubemapEventMap };
+export type { CaptureOptions, LocalCubemapEventMap, ProgressiveCaptureOptions };
 
 /** The probe's options (shared by both entries: `ProbeOptions`). */
 export type LocalCubemapOptions = ProbeOptions<CubeTexture | CubeRenderTarget>;
@@ -101,9 +102,10 @@ export class LocalCubemap extends LocalCubemapBase<CubeRenderTarget, WebGPURende
 
 	}
 
-	protected bake( renderer: WebGPURenderer, scene: Object3D, layers: Layers | undefined, target: CubeRenderTarget ): void {
+	protected bakeSteps( renderer: WebGPURenderer, scene: Object3D, layers: Layers | undefined, target: CubeRenderTarget,
+		progressive: boolean ): BakeSteps {
 
-		( this.capturePipeline ??= new NodeProbeCapture( target, this, this.coverage ) ).bake( renderer, scene, layers );
+		return ( this.capturePipeline ??= new NodeProbeCapture( target, this, this.coverage ) ).bakeSteps( renderer, scene, layers, progressive );
 
 	}
 

@@ -1,7 +1,8 @@
 import {
 	Color, CubeCamera, CubeRenderTarget, PMREMGenerator, Scene,
-	type CubeTexture, type Layers, type Object3D, type Texture, type Vector3, type WebGPURenderer,
+	type Camera, type CubeTexture, type Layers, type Object3D, type Texture, type Vector3, type WebGPURenderer,
 } from 'three/webgpu';
+import type { BakeStep, BakeSteps } from '../core/probe/bakeSteps.js';
 import { LazyPrefilter } from '../core/probe/lazyPrefilter.js';
 import type { NodeCoverageCapture } from './shadow/coverageCapture.js';
 
@@ -38,8 +39,8 @@ export class NodeProbeCapture {
 	constructor( private readonly target: CubeRenderTarget, private readonly source: NodeCaptureSource,
 		private readonly coverage: NodeCoverageCapture | null = null ) {}
 
-	/** One bake: the six faces (mipmaps rebuilt by the renderer after the last), then the PMREM if it is in use. */
-	bake( renderer: WebGPURenderer, scene: Object3D, layers: Layers | undefined ): void {
+	/** One bake, as steps: the coverage pass, the six faces (mipmaps rebuilt by the renderer after the last), the PMREM if it is in use. */
+	bakeSteps( renderer: WebGPURenderer, scene: Object3D, layers: Layers | undefined, progressive: boolean ): BakeSteps {
 
 		// Another renderer (a new one after a lost device): the stand-in was cleared by the old one.
 		if ( this.renderer !== renderer ) {
@@ -50,19 +51,32 @@ export class NodeProbeCapture {
 
 		}
 
-		this.coverage?.bake( renderer, scene, this.source, layers );
-
 		const target = this.target;
 		const camera = this.cubeCamera ??= new CubeCamera( this.source.near, this.source.far, target as never );
 		camera.position.copy( this.source.position );
 		for ( const face of camera.children ) face.layers.mask = layers ? layers.mask : 1;
 		camera.updateMatrixWorld( true );
 
-		// Materials sampling the cubemap being rendered into would be a feedback loop: they sample
-		// a black stand-in meanwhile. It matches the cubemap in what the shader depends on (the
-		// render-target flag picks the x flip, type and filters are in the node's cache key), so
-		// no material is built differently for the capture.
-		const placeholder = this.placeholder ??= createPlaceholder( renderer, target.texture );
+		const steps: BakeStep[] = [
+			{ name: 'colour', run: () => this.renderFaces( renderer, scene, camera ) },
+			{ name: 'prefilter', run: () => this.pmrem.baked( renderer ) },
+		];
+		const coverage = this.coverage;
+		if ( coverage ) steps.unshift( { name: 'coverage', run: () => coverage.bake( renderer, scene, this.source, layers ) } );
+		if ( progressive ) steps.unshift( { name: 'compile', run: () => compileForTarget( renderer, scene, camera, target ) } );
+		return { steps, abort: () => {} };
+
+	}
+
+	/**
+	 * The six faces. Materials sampling the cubemap being rendered into would be a feedback loop:
+	 * they sample a black stand-in meanwhile. It matches the cubemap in what the shader depends on
+	 * (the render-target flag picks the x flip, type and filters are in the node's cache key), so no
+	 * material is built differently for the capture.
+	 */
+	private renderFaces( renderer: WebGPURenderer, scene: Object3D, camera: CubeCamera ): void {
+
+		const placeholder = this.placeholder ??= createPlaceholder( renderer, this.target.texture );
 		const textureNode = this.source.textureNode;
 		const sampled = textureNode.value;
 		textureNode.value = placeholder.texture;
@@ -76,8 +90,6 @@ export class NodeProbeCapture {
 			textureNode.value = sampled;
 
 		}
-
-		this.pmrem.baked( renderer );
 
 	}
 
@@ -126,5 +138,26 @@ function createPlaceholder( renderer: WebGPURenderer, texture: CubeTexture ): Cu
 	}
 
 	return placeholder;
+
+}
+
+/** Compiles the scene's node materials as the capture draws them (into the cube target), asynchronously. */
+async function compileForTarget( renderer: WebGPURenderer, scene: Object3D, camera: CubeCamera,
+	target: CubeRenderTarget ): Promise<void> {
+
+	const previous = renderer.getRenderTarget();
+	renderer.setRenderTarget( target as never );
+	let compiled: Promise<unknown>;
+	try {
+
+		compiled = renderer.compileAsync( scene, camera.children[ 0 ] as Camera );
+
+	} finally {
+
+		renderer.setRenderTarget( previous );
+
+	}
+
+	await compiled;
 
 }

@@ -8,9 +8,10 @@ import { LocalCubemapUniforms } from './LocalCubemapUniforms.js';
 import { dispatchDispose } from './disposeWarning.js';
 import {
 	GROUP_MEMBER_OPTION_KEYS, PROBE_OPTION_KEYS, checkCaptureMemory, checkGroupMember, resolveCaptureOptions, resolveGroupMember,
-	resolveProbeShape, resolveResolution, updateProbeShape,
-	type CaptureOptions, type LocalCubemapEventMap, type ProbeOptions,
+	resolveProbeShape, resolveProgressiveCaptureOptions, resolveResolution, updateProbeShape,
+	type CaptureOptions, type LocalCubemapEventMap, type ProbeOptions, type ProgressiveCaptureOptions,
 } from './probeOptions.js';
+import { runBakeSteps, yieldToPage, type BakeSteps } from './bakeSteps.js';
 import { describeValue, fail } from '../utils/validation.js';
 
 /** A renderer's cube render target, as far as the probe uses it. */
@@ -122,6 +123,8 @@ export abstract class LocalCubemapBase<Target extends ProbeRenderTarget, Rendere
 	private readonly targetName: string;
 	/** A probe given a render target checks the capture's memory at its first capture(). */
 	private memoryChecked: boolean;
+	/** The captureAsync() in flight (a token), or null: dispose() clears it, which stops that capture. */
+	private progressiveRun: object | null = null;
 
 	protected constructor( where: string, options: ProbeOptions<unknown>, targets: ProbeRenderTargets<Target> ) {
 
@@ -209,21 +212,11 @@ export abstract class LocalCubemapBase<Target extends ProbeRenderTarget, Rendere
 	capture( renderer: Renderer, scene: Object3D, options: CaptureOptions = {} ): this {
 
 		const { layers, bounces } = resolveCaptureOptions( this.where, options );
-		const target = this.renderTarget;
-		if ( ! target ) fail( this.where, `capture(): this probe wraps a CubeTexture made elsewhere and has nothing to render into; give it a resolution or a ${this.targetName} instead` );
-		this.assertCaptureRenderer( renderer, target );
-		if ( ! scene || ( scene as Object3D ).isObject3D !== true ) fail( this.where, `capture() needs a scene (Object3D), got ${describeValue( scene )}` );
-		if ( ! this.memoryChecked ) {
-
-			checkCaptureMemory( this.where, target.width, target.texture.type );
-			this.memoryChecked = true;
-
-		}
-
+		const target = this.checkCapture( 'capture()', renderer, scene );
 		this.update();
 		for ( let bounce = 0; bounce < bounces; bounce ++ ) {
 
-			this.bake( renderer, scene, layers, target );
+			runBakeSteps( this.bakeSteps( renderer, scene, layers, target, false ) );
 			// PBR materials bound before the first capture had no PMREM to sample yet; a second
 			// bounce must see the first one's reflections.
 			this.dispatchEvent( { type: 'capture' } );
@@ -236,12 +229,92 @@ export abstract class LocalCubemapBase<Target extends ProbeRenderTarget, Rendere
 	}
 
 	/**
+	 * capture() spread over the page's tasks: the scene's shaders compiled asynchronously first
+	 * (where the browser compiles in parallel), then each pass of the bake a task apart, so the page
+	 * keeps drawing (a loading bar: `onProgress( fraction, step )`). Resolves to the probe once
+	 * the last bounce is baked; `capture` is dispatched after each bounce as capture() does.
+	 * Aborting `signal`, or disposing the probe, stops it between two steps: it rejects (the
+	 * signal's reason, an AbortError by default) and the probe keeps the cubemap it had.
+	 */
+	async captureAsync( renderer: Renderer, scene: Object3D, options: ProgressiveCaptureOptions = {} ): Promise<this> {
+
+		const { layers, bounces, onProgress, signal } = resolveProgressiveCaptureOptions( this.where, options );
+		const target = this.checkCapture( 'captureAsync()', renderer, scene );
+		this.update();
+		const run = this.progressiveRun = {};
+		try {
+
+			for ( let bounce = 0; bounce < bounces; bounce ++ ) {
+
+				await this.runStepsApart( this.bakeSteps( renderer, scene, layers, target, true ), run, signal, ( done, step ) =>
+					onProgress?.( ( bounce + done ) / bounces, step ) );
+				this.dispatchEvent( { type: 'capture' } );
+
+			}
+
+		} finally {
+
+			if ( this.progressiveRun === run ) this.progressiveRun = null;
+
+		}
+
+		this.lastCapture = { layers: layers ? layers.mask : 1, bounces };
+		return this;
+
+	}
+
+	/** One bake's steps a task apart; stops (putting back what the steps swapped) when aborted or disposed. */
+	private async runStepsApart( bake: BakeSteps, run: object, signal: AbortSignal | null,
+		progress: ( done: number, step: string ) => void ): Promise<void> {
+
+		try {
+
+			for ( const [ index, step ] of bake.steps.entries() ) {
+
+				signal?.throwIfAborted();
+				if ( this.progressiveRun !== run ) fail( this.where, 'captureAsync(): the probe was disposed during the capture' );
+				await step.run();
+				progress( ( index + 1 ) / bake.steps.length, step.name );
+				await yieldToPage();
+
+			}
+
+		} catch ( error ) {
+
+			bake.abort();
+			throw error;
+
+		}
+
+	}
+
+	/** What capture() and captureAsync() check before touching anything: the target, the renderer, the scene, the memory. */
+	private checkCapture( method: string, renderer: Renderer, scene: Object3D ): Target {
+
+		if ( this.progressiveRun ) fail( this.where, `${method}: a captureAsync() of this probe is still running; await it (or abort its signal) first` );
+		const target = this.renderTarget;
+		if ( ! target ) fail( this.where, `capture(): this probe wraps a CubeTexture made elsewhere and has nothing to render into; give it a resolution or a ${this.targetName} instead` );
+		this.assertCaptureRenderer( renderer, target );
+		if ( ! scene || ( scene as Object3D ).isObject3D !== true ) fail( this.where, `capture() needs a scene (Object3D), got ${describeValue( scene )}` );
+		if ( ! this.memoryChecked ) {
+
+			checkCaptureMemory( this.where, target.width, target.texture.type );
+			this.memoryChecked = true;
+
+		}
+
+		return target;
+
+	}
+
+	/**
 	 * Frees the GPU memory the probe owns (not a cubemap made elsewhere). Dispatches `dispose`
 	 * first: materials still bound are unbound then, with one warning for the probe.
 	 */
 	dispose(): void {
 
 		dispatchDispose( this, this.where, 'probe' );
+		this.progressiveRun = null; // a running captureAsync() stops at its next step
 		if ( this.ownsRenderTarget ) this.renderTarget?.dispose();
 		this.release();
 
@@ -250,8 +323,12 @@ export abstract class LocalCubemapBase<Target extends ProbeRenderTarget, Rendere
 	/** Refuses a renderer capture() cannot use (another renderer's, one not ready, a cubemap too big for it). */
 	protected abstract assertCaptureRenderer( renderer: Renderer, target: Target ): void;
 
-	/** One bake into `target`: the six faces from C, and what the front-end derives from them (its PMREM). */
-	protected abstract bake( renderer: Renderer, scene: Object3D, layers: Layers | undefined, target: Target ): void;
+	/**
+	 * One bake into `target`, as steps: the six faces from C, and what the front-end derives from them
+	 * (coverage, its PMREM). `progressive`: captureAsync() runs them a task apart, with an async compile first.
+	 */
+	protected abstract bakeSteps( renderer: Renderer, scene: Object3D, layers: Layers | undefined, target: Target,
+		progressive: boolean ): BakeSteps;
 
 	/** The probe's own prefiltered cubemap (its PMREM), or null before there is one. */
 	protected abstract prefiltered(): Texture | null;

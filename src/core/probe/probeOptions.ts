@@ -45,6 +45,14 @@ export interface CaptureOptions {
 	bounces?: number;
 }
 
+/** captureAsync()'s options: capture()'s, and how it reports and stops. */
+export interface ProgressiveCaptureOptions extends CaptureOptions {
+	/** Called after each step with the fraction done (0–1] and what the step was ('compile', 'colour', …). */
+	onProgress?: ( fraction: number, step: string ) => void;
+	/** Aborting it stops the capture between two steps: the promise rejects with an AbortError and the probe keeps its last cubemap. */
+	signal?: AbortSignal;
+}
+
 /** A probe's events: `capture` after each bake, `update` after update(), `dispose` before its GPU memory goes. */
 export interface LocalCubemapEventMap {
 	capture: object;
@@ -60,6 +68,7 @@ export interface LocalCubemapEventMap {
 /** The options every probe knows. */
 export const PROBE_OPTION_KEYS = [ 'position', 'box', 'boxMatrix', 'resolution', 'type', 'texture', 'near', 'far' ] as const;
 const CAPTURE_KEYS = [ 'layers', 'bounces' ] as const;
+const PROGRESSIVE_CAPTURE_KEYS = [ ...CAPTURE_KEYS, 'onProgress', 'signal' ] as const;
 
 export interface ProbeShape {
 	position: Vector3;
@@ -134,6 +143,37 @@ export function resolveCaptureOptions( where: string, options: CaptureOptions ):
 
 	if ( ! options || typeof options !== 'object' ) fail( where, `capture(): options must be an object { layers, bounces }, got ${describeValue( options )}` );
 	assertKnownKeys( where, 'capture() options', options, CAPTURE_KEYS );
+	return resolveCaptureSettings( where, options );
+
+}
+
+/** captureAsync()'s options: capture()'s, a progress callback and an AbortSignal. */
+export function resolveProgressiveCaptureOptions( where: string, options: ProgressiveCaptureOptions ): {
+	layers: Layers | undefined; bounces: number; onProgress: ( ( fraction: number, step: string ) => void ) | null;
+	signal: AbortSignal | null; } {
+
+	if ( ! options || typeof options !== 'object' ) {
+
+		fail( where, `captureAsync(): options must be an object { layers, bounces, onProgress, signal }, got ${describeValue( options )}` );
+
+	}
+
+	assertKnownKeys( where, 'captureAsync() options', options, PROGRESSIVE_CAPTURE_KEYS );
+	const { onProgress, signal } = options;
+	if ( onProgress !== undefined && typeof onProgress !== 'function' ) {
+
+		fail( where, `captureAsync(): onProgress must be a function ( fraction, step ) => void, got ${describeValue( onProgress )}` );
+
+	}
+
+	const isSignal = !! signal && typeof signal === 'object' && typeof ( signal as AbortSignal ).aborted === 'boolean';
+	if ( signal !== undefined && ! isSignal ) fail( where, `captureAsync(): signal must be an AbortSignal, got ${describeValue( signal )}` );
+	return { ...resolveCaptureSettings( where, options ), onProgress: onProgress ?? null, signal: signal ?? null };
+
+}
+
+function resolveCaptureSettings( where: string, options: CaptureOptions ): { layers: Layers | undefined; bounces: number } {
+
 	const layers = options.layers;
 	if ( layers !== undefined && ! isLayers( layers ) ) {
 

@@ -6,14 +6,15 @@ import { BAKE_FORMATS, bakeCube, type BakedFile, type BakeFormat } from './probe
 import { fetchProbeFile, loadCubeFaces, loadCubeKTX2, prefilter } from './probeFetch.js';
 import { faceFileNames, parseProbeJSON, probeJSON, type LocalCubemapJSON, type ParsedProbe } from '../../core/files/probeFile.js';
 import { ProbeCapture } from './capture.js';
+import type { BakeSteps } from '../../core/probe/bakeSteps.js';
 import { cubeFlipX } from '../../core/utils/cubeFlipX.js';
 import { maxMipLevel } from '../../core/utils/mipmaps.js';
 import { assertKnownKeys, describeValue, fail } from '../../core/utils/validation.js';
 import { reasonOf } from '../../core/errors.js';
 import type { LocalCubemapShadowUniforms } from '../../core/material/shadowLights.js';
-import type { CaptureOptions, LocalCubemapEventMap, ProbeOptions } from '../../core/probe/probeOptions.js';
+import type { CaptureOptions, LocalCubemapEventMap, ProbeOptions, ProgressiveCaptureOptions } from '../../core/probe/probeOptions.js';
 
-export type { CaptureOptions, LocalCubemapEventMap };
+export type { CaptureOptions, LocalCubemapEventMap, ProgressiveCaptureOptions };
 
 /** The probe's options (shared by both entries: `ProbeOptions`). */
 export type LocalCubemapOptions = ProbeOptions<CubeTexture | WebGLCubeRenderTarget>;
@@ -49,8 +50,9 @@ export interface LocalCubemapLoadOptions {
 /**
  * The probe's events (three's EventDispatcher): `capture` after each bake (each bounce), once the
  * cubemap is new (and its PMREM, when anything samples it: a probe no PBR material uses leaves
- * three's GGX prefilter, most of a bake's cost, until environmentTexture is first read); `update` after update() refreshed the uniforms; `dispose` when
- * dispose() is about to free the GPU memory. Whatever samples the probe listens to these.
+ * three's GGX prefilter, most of a bake's cost, until environmentTexture is first read);
+ * `update` after update() refreshed the uniforms; `dispose` when dispose() is about to free the
+ * GPU memory. Whatever samples the probe listens to these.
  */
 
 export type { LocalCubemapShadowUniforms } from '../../core/material/shadowLights.js';
@@ -148,14 +150,25 @@ export class LocalCubemap extends LocalCubemapBase<WebGLCubeRenderTarget, WebGLR
 	}
 
 	/**
-	 * Bakes the cubemap from C (see ProbeCapture.bake): rgb = radiance, alpha = exact coverage,
-	 * then the coverage copy and the PMREM (left out until a PBR material or environmentTexture asks for it). Dispatches `capture` after each bake. A lost WebGL
-	 * context takes the texels with it: the probe bakes again, the same way, when it comes back.
+	 * Bakes the cubemap from C (see ProbeCapture.bakeSteps): rgb = radiance, alpha = exact coverage,
+	 * then the coverage copy and the PMREM (left out until a PBR material or environmentTexture asks
+	 * for it). Dispatches `capture` after each bake. A lost WebGL context takes the texels with it:
+	 * the probe bakes again, the same way, when it comes back.
 	 */
 	override capture( renderer: WebGLRenderer, scene: Object3D, options: CaptureOptions = {} ): this {
 
 		super.capture( renderer, scene, options );
 		this.capturePipeline?.watchContextRestore( renderer, () => this.capture( renderer, scene, options ) );
+		return this;
+
+	}
+
+	/** capture() spread over the page's tasks (see LocalCubemapBase); a lost context re-bakes it at once, as capture()'s. */
+	override async captureAsync( renderer: WebGLRenderer, scene: Object3D, options: ProgressiveCaptureOptions = {} ): Promise<this> {
+
+		await super.captureAsync( renderer, scene, options );
+		const { layers, bounces } = options;
+		this.capturePipeline?.watchContextRestore( renderer, () => this.capture( renderer, scene, { layers, bounces } ) );
 		return this;
 
 	}
@@ -168,9 +181,10 @@ export class LocalCubemap extends LocalCubemapBase<WebGLCubeRenderTarget, WebGLR
 
 	}
 
-	protected bake( renderer: WebGLRenderer, scene: Object3D, layers: Layers | undefined, target: WebGLCubeRenderTarget ): void {
+	protected bakeSteps( renderer: WebGLRenderer, scene: Object3D, layers: Layers | undefined, target: WebGLCubeRenderTarget,
+		progressive: boolean ): BakeSteps {
 
-		( this.capturePipeline ??= new ProbeCapture( target, this ) ).bake( renderer, scene, layers );
+		return ( this.capturePipeline ??= new ProbeCapture( target, this ) ).bakeSteps( renderer, scene, layers, progressive );
 
 	}
 

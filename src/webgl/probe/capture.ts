@@ -1,8 +1,9 @@
 import {
 	CubeCamera, PMREMGenerator,
-	type CubeTexture, type Layers, type Material, type Object3D, type Texture, type Vector3,
+	type Camera, type CubeTexture, type Layers, type Material, type Object3D, type Texture, type Vector3,
 	type WebGLCubeRenderTarget, type WebGLRenderer,
 } from 'three';
+import type { BakeStep, BakeSteps } from '../../core/probe/bakeSteps.js';
 import { LazyPrefilter } from '../../core/probe/lazyPrefilter.js';
 import { createSolidCubeTexture } from '../../core/utils/solidCubeTexture.js';
 import { createRendererState, restoreRendererState, saveRendererState } from '../utils/rendererState.js';
@@ -51,11 +52,12 @@ export class ProbeCapture {
 	}
 
 	/**
-	 * One bake. rgb: the scene rendered as is (radiance). alpha: exact coverage from a second,
-	 * colour-masked pass over a cleared alpha of 0; the mipmaps are rebuilt after it. Then the
-	 * alpha is copied for the shadows and, once a PBR material uses it, the rgb prefiltered for roughness.
+	 * One bake, as steps. rgb: the scene rendered as is (radiance). alpha: exact coverage from a
+	 * second, colour-masked pass over a cleared alpha of 0; the mipmaps are rebuilt after it. Then
+	 * the alpha is copied for the shadows and, once a PBR material uses it, the rgb prefiltered for
+	 * roughness. `progressive`: the scene's programs are compiled asynchronously first.
 	 */
-	bake( renderer: WebGLRenderer, scene: Object3D, layers: Layers | undefined ): void {
+	bakeSteps( renderer: WebGLRenderer, scene: Object3D, layers: Layers | undefined, progressive: boolean ): BakeSteps {
 
 		const target = this.target;
 		const camera = this.cubeCamera ??= new CubeCamera( this.source.near, this.source.far, target );
@@ -63,8 +65,36 @@ export class ProbeCapture {
 		for ( const face of camera.children ) face.layers.mask = layers ? layers.mask : 1;
 		camera.updateMatrixWorld( true );
 
-		// A material sampling the very cubemap being rendered into is a WebGL feedback loop;
-		// give those a black stand-in of the same kind (same program) for the capture.
+		const swap = this.swapFeedback( scene );
+		const steps: BakeStep[] = [
+			{ name: 'colour', run: () => camera.update( renderer, scene ) },
+			{ name: 'alpha', run: () => captureAlpha( renderer, scene, camera ) },
+			{ name: 'coverage', run: () => {
+
+				( this.coverage ??= new CoverageCube( target.width ) ).copy( renderer, target.texture, target.width );
+				swap.restore();
+
+			} },
+			{ name: 'prefilter', run: () => {
+
+				target.texture.needsPMREMUpdate = true;
+				this.pmrem.baked( renderer );
+
+			} },
+		];
+		if ( progressive ) steps.unshift( { name: 'compile', run: () => compileForTarget( renderer, scene, camera, target ) } );
+		return { steps, abort: () => swap.restore() };
+
+	}
+
+	/**
+	 * A material sampling the very cubemap being rendered into is a WebGL feedback loop: those get a
+	 * black stand-in of the same kind (same program) until restore(). Shadow receivers sample the
+	 * cubemap too: a transparent stand-in leaves them lit meanwhile.
+	 */
+	private swapFeedback( scene: Object3D ): { restore(): void } {
+
+		const target = this.target;
 		const placeholder = this.feedbackPlaceholder ??= createSolidCubeTexture( 255 );
 		const swapped: Array<{ envMap: Texture | null }> = [];
 		scene.traverse( ( object ) => {
@@ -85,25 +115,17 @@ export class ProbeCapture {
 
 		} );
 
-		// Shadow receivers sample the cubemap too: a transparent stand-in leaves them lit meanwhile.
 		const shadowTexture = this.source.shadowTexture;
 		shadowTexture.value = this.shadowPlaceholder ??= createSolidCubeTexture( 0 );
+		let restored = false;
+		return { restore: () => {
 
-		try {
-
-			camera.update( renderer, scene );
-			captureAlpha( renderer, scene, camera );
-			( this.coverage ??= new CoverageCube( target.width ) ).copy( renderer, target.texture, target.width );
-
-		} finally {
-
+			if ( restored ) return;
+			restored = true;
 			for ( const holder of swapped ) holder.envMap = target.texture;
 			shadowTexture.value = this.coverage ? this.coverage.texture : target.texture;
 
-		}
-
-		target.texture.needsPMREMUpdate = true;
-		this.pmrem.baked( renderer );
+		} };
 
 	}
 
@@ -156,6 +178,31 @@ export class ProbeCapture {
 }
 
 const _rendererState = createRendererState();
+
+/**
+ * Compiles the scene's programs as the capture will draw them (into the cube target: its colour
+ * space and tone mapping are in the program key), without waiting on them where the browser
+ * compiles in parallel (KHR_parallel_shader_compile).
+ */
+async function compileForTarget( renderer: WebGLRenderer, scene: Object3D, camera: CubeCamera,
+	target: WebGLCubeRenderTarget ): Promise<void> {
+
+	const previous = renderer.getRenderTarget();
+	renderer.setRenderTarget( target );
+	let compiled: Promise<unknown>;
+	try {
+
+		compiled = renderer.compileAsync( scene, camera.children[ 0 ] as Camera );
+
+	} finally {
+
+		renderer.setRenderTarget( previous );
+
+	}
+
+	await compiled;
+
+}
 
 /**
  * The alpha pass: every object's own shader (so map/alphaMap alpha and alphaTest cut-outs count)
