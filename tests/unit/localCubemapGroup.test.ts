@@ -107,4 +107,32 @@ describe( 'LocalCubemapGroup', () => {
 
 	} );
 
+	it( 'captureAsync bakes each probe in blend order, bounces times round, with the progress over the whole group', async () => {
+
+		const west = room( - 4, 0 ), east = room( 0, 4, { priority: 1 } );
+		const group = new LocalCubemapGroup( [ west, east ] );
+		const baked: string[] = [];
+		for ( const [ name, probe ] of [[ 'west', west ], [ 'east', east ]] as const ) {
+
+			// Each probe's own schedule is tested on its own (captureAsync.test.ts); here only the group's order.
+			vi.spyOn( probe, 'captureAsync' ).mockImplementation( async ( _renderer, _scene, options ) => {
+
+				baked.push( name );
+				options?.onProgress?.( 1, 'prefilter' );
+				return probe;
+
+			} );
+
+		}
+
+		const progress: number[] = [];
+		vi.spyOn( group, 'updateFallback' ).mockImplementation( () => group );
+		await group.captureAsync( {} as never, {} as never, { bounces: 2, onProgress: ( fraction ) => progress.push( fraction ) } );
+		expect( baked ).toEqual( [ 'east', 'west', 'east', 'west' ] );
+		expect( progress ).toEqual( [ 0.25, 0.5, 0.75, 1 ] );
+		await expect( group.captureAsync( {} as never, {} as never, { onProgress: 'x' as never } ) ).rejects.toThrow( 'onProgress must be a function' );
+		group.dispose();
+
+	} );
+
 } );

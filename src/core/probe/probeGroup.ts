@@ -4,7 +4,9 @@ import {
 	groupShadowWeights, influenceWorldVolume, probeOrder, sharesAt, type BlendShares, type InfluenceVolume,
 } from '../math/probeWeights.js';
 import { boxContains } from '../math/boxIntersection.js';
-import { resolveCaptureOptions, type CaptureOptions, type GroupMember } from './probeOptions.js';
+import {
+	resolveCaptureOptions, resolveProgressiveCaptureOptions, type CaptureOptions, type GroupMember, type ProgressiveCaptureOptions,
+} from './probeOptions.js';
 import { assertEnvironmentTexture } from './environmentTexture.js';
 import { dispatchDispose } from './disposeWarning.js';
 import { assertKnownKeys, describeValue, fail } from '../utils/validation.js';
@@ -23,6 +25,7 @@ export interface GroupProbe<Renderer = unknown> extends GroupMember {
 	addEventListener( type: 'update' | 'capture' | 'dispose', listener: ( event: { target: unknown } ) => void ): void;
 	removeEventListener( type: 'update' | 'capture' | 'dispose', listener: ( event: { target: unknown } ) => void ): void;
 	capture( renderer: Renderer, scene: Object3D, options: CaptureOptions ): unknown;
+	captureAsync( renderer: Renderer, scene: Object3D, options: ProgressiveCaptureOptions ): Promise<unknown>;
 	dispose(): void;
 }
 
@@ -168,6 +171,36 @@ export class ProbeGroup<P extends GroupProbe<Renderer>, Renderer = unknown> exte
 		for ( let bounce = 0; bounce < bounces; bounce ++ ) {
 
 			for ( const probe of this.order ) probe.capture( renderer, scene, layers ? { layers } : {} );
+
+		}
+
+		this.lastBounces = bounces;
+		return this;
+
+	}
+
+	/**
+	 * capture() spread over the page's tasks: each probe's captureAsync() in turn, `onProgress`
+	 * over the whole group, `signal` stopping whichever probe is baking (the others keep theirs).
+	 */
+	async captureAsync( renderer: Renderer, scene: Object3D, options: ProgressiveCaptureOptions = {} ): Promise<this> {
+
+		this.assertUsable( 'captureAsync()' );
+		const { layers, bounces, onProgress, signal } = resolveProgressiveCaptureOptions( this.where, options );
+		this.beforeCapture( renderer );
+		const total = bounces * this.order.length;
+		let done = 0;
+		for ( let bounce = 0; bounce < bounces; bounce ++ ) {
+
+			for ( const probe of this.order ) {
+
+				await probe.captureAsync( renderer, scene, {
+					...( layers ? { layers } : {} ), ...( signal ? { signal } : {} ),
+					onProgress: ( fraction, step ) => onProgress?.( ( done + fraction ) / total, step ),
+				} );
+				done ++;
+
+			}
 
 		}
 
