@@ -1,7 +1,9 @@
 import {
 	Color, CubeCamera, CubeRenderTarget, PMREMGenerator, Scene,
-	type CubeTexture, type Layers, type Object3D, type Texture, type Vector3, type WebGPURenderer,
+	type Camera, type CubeTexture, type Layers, type Object3D, type Texture, type Vector3, type WebGPURenderer,
 } from 'three/webgpu';
+import type { BakeStep, BakeSteps } from '../core/probe/bakeSteps.js';
+import { LazyPrefilter } from '../core/probe/lazyPrefilter.js';
 import type { NodeCoverageCapture } from './shadow/coverageCapture.js';
 
 /** What a bake reads of its probe. */
@@ -21,8 +23,15 @@ export interface NodeCaptureSource {
  */
 export class NodeProbeCapture {
 
-	/** The probe's own PMREM (what PBR node materials sample), after the first bake. */
+	/** The probe's own PMREM (what PBR node materials sample), once something asked for it (prefiltered()). */
 	pmremTarget: CubeRenderTarget | null = null;
+	private readonly pmrem = new LazyPrefilter<WebGPURenderer>( ( renderer ) => {
+
+		const generator = new PMREMGenerator( renderer );
+		this.pmremTarget = generator.fromCubemap( this.target.texture, this.pmremTarget );
+		generator.dispose();
+
+	} );
 	private cubeCamera: CubeCamera | null = null;
 	private placeholder: CubeRenderTarget | null = null;
 	private renderer: WebGPURenderer | null = null;
@@ -30,8 +39,8 @@ export class NodeProbeCapture {
 	constructor( private readonly target: CubeRenderTarget, private readonly source: NodeCaptureSource,
 		private readonly coverage: NodeCoverageCapture | null = null ) {}
 
-	/** One bake: the six faces (mipmaps rebuilt by the renderer after the last), then the PMREM. */
-	bake( renderer: WebGPURenderer, scene: Object3D, layers: Layers | undefined ): void {
+	/** One bake, as steps: the coverage pass, the six faces (mipmaps rebuilt by the renderer after the last), the PMREM if it is in use. */
+	bakeSteps( renderer: WebGPURenderer, scene: Object3D, layers: Layers | undefined, progressive: boolean ): BakeSteps {
 
 		// Another renderer (a new one after a lost device): the stand-in was cleared by the old one.
 		if ( this.renderer !== renderer ) {
@@ -42,19 +51,32 @@ export class NodeProbeCapture {
 
 		}
 
-		this.coverage?.bake( renderer, scene, this.source, layers );
-
 		const target = this.target;
 		const camera = this.cubeCamera ??= new CubeCamera( this.source.near, this.source.far, target as never );
 		camera.position.copy( this.source.position );
 		for ( const face of camera.children ) face.layers.mask = layers ? layers.mask : 1;
 		camera.updateMatrixWorld( true );
 
-		// Materials sampling the cubemap being rendered into would be a feedback loop: they sample
-		// a black stand-in meanwhile. It matches the cubemap in what the shader depends on (the
-		// render-target flag picks the x flip, type and filters are in the node's cache key), so
-		// no material is built differently for the capture.
-		const placeholder = this.placeholder ??= createPlaceholder( renderer, target.texture );
+		const steps: BakeStep[] = [
+			{ name: 'colour', run: () => this.renderFaces( renderer, scene, camera ) },
+			{ name: 'prefilter', run: () => this.pmrem.baked( renderer ) },
+		];
+		const coverage = this.coverage;
+		if ( coverage ) steps.unshift( { name: 'coverage', run: () => coverage.bake( renderer, scene, this.source, layers ) } );
+		if ( progressive ) steps.unshift( { name: 'compile', run: () => compileForTarget( renderer, scene, camera, target ) } );
+		return { steps, abort: () => {} };
+
+	}
+
+	/**
+	 * The six faces. Materials sampling the cubemap being rendered into would be a feedback loop:
+	 * they sample a black stand-in meanwhile. It matches the cubemap in what the shader depends on
+	 * (the render-target flag picks the x flip, type and filters are in the node's cache key), so no
+	 * material is built differently for the capture.
+	 */
+	private renderFaces( renderer: WebGPURenderer, scene: Object3D, camera: CubeCamera ): void {
+
+		const placeholder = this.placeholder ??= createPlaceholder( renderer, this.target.texture );
 		const textureNode = this.source.textureNode;
 		const sampled = textureNode.value;
 		textureNode.value = placeholder.texture;
@@ -69,9 +91,13 @@ export class NodeProbeCapture {
 
 		}
 
-		const generator = new PMREMGenerator( renderer );
-		this.pmremTarget = generator.fromCubemap( target.texture, this.pmremTarget );
-		generator.dispose();
+	}
+
+	/** The PMREM of the last bake, made now if that bake left it out (see LazyPrefilter). */
+	prefiltered(): Texture | null {
+
+		this.pmrem.request();
+		return this.pmremTarget ? this.pmremTarget.texture : null;
 
 	}
 
@@ -80,6 +106,7 @@ export class NodeProbeCapture {
 
 		for ( const target of [ this.pmremTarget, this.placeholder ] ) target?.dispose();
 		this.pmremTarget = this.placeholder = null;
+		this.pmrem.reset();
 		this.cubeCamera = null;
 		this.renderer = null;
 
@@ -111,5 +138,26 @@ function createPlaceholder( renderer: WebGPURenderer, texture: CubeTexture ): Cu
 	}
 
 	return placeholder;
+
+}
+
+/** Compiles the scene's node materials as the capture draws them (into the cube target), asynchronously. */
+async function compileForTarget( renderer: WebGPURenderer, scene: Object3D, camera: CubeCamera,
+	target: CubeRenderTarget ): Promise<void> {
+
+	const previous = renderer.getRenderTarget();
+	renderer.setRenderTarget( target as never );
+	let compiled: Promise<unknown>;
+	try {
+
+		compiled = renderer.compileAsync( scene, camera.children[ 0 ] as Camera );
+
+	} finally {
+
+		renderer.setRenderTarget( previous );
+
+	}
+
+	await compiled;
 
 }

@@ -6,14 +6,15 @@ import { BAKE_FORMATS, bakeCube, type BakedFile, type BakeFormat } from './probe
 import { fetchProbeFile, loadCubeFaces, loadCubeKTX2, prefilter } from './probeFetch.js';
 import { faceFileNames, parseProbeJSON, probeJSON, type LocalCubemapJSON, type ParsedProbe } from '../../core/files/probeFile.js';
 import { ProbeCapture } from './capture.js';
+import type { BakeSteps } from '../../core/probe/bakeSteps.js';
 import { cubeFlipX } from '../../core/utils/cubeFlipX.js';
 import { maxMipLevel } from '../../core/utils/mipmaps.js';
 import { assertKnownKeys, describeValue, fail } from '../../core/utils/validation.js';
 import { reasonOf } from '../../core/errors.js';
 import type { LocalCubemapShadowUniforms } from '../../core/material/shadowLights.js';
-import type { CaptureOptions, LocalCubemapEventMap, ProbeOptions } from '../../core/probe/probeOptions.js';
+import type { CaptureOptions, LocalCubemapEventMap, ProbeOptions, ProgressiveCaptureOptions } from '../../core/probe/probeOptions.js';
 
-export type { CaptureOptions, LocalCubemapEventMap };
+export type { CaptureOptions, LocalCubemapEventMap, ProgressiveCaptureOptions };
 
 /** The probe's options (shared by both entries: `ProbeOptions`). */
 export type LocalCubemapOptions = ProbeOptions<CubeTexture | WebGLCubeRenderTarget>;
@@ -39,8 +40,8 @@ export interface ToFilesOptions {
 
 export interface LocalCubemapLoadOptions {
 	/**
-	 * Makes the probe's PMREM at once, as capture() does (what Standard and Physical materials
-	 * sample, and what a group's PBR blend needs). Without it a probe bound alone hands three the
+	 * The renderer that makes the probe's own PMREM (what Standard and Physical materials sample, and
+	 * what a group's PBR blend needs), when the first of them asks for it. Without it a probe bound alone hands three the
 	 * loaded CubeTexture, which three prefilters on first use.
 	 */
 	renderer?: WebGLRenderer;
@@ -48,9 +49,11 @@ export interface LocalCubemapLoadOptions {
 
 /**
  * The probe's events (three's EventDispatcher): `capture` after each bake (each bounce), once the
- * cubemap and its PMREM are new; `update` after update() refreshed the uniforms (and when
- * distanceRoughness turns on from 0 or back); `dispose` when
- * dispose() is about to free the GPU memory. Whatever samples the probe listens to these.
+ * cubemap is new (and its PMREM, when anything samples it: a probe no PBR material uses leaves
+ * three's GGX prefilter, most of a bake's cost, until environmentTexture is first read);
+ * `update` after update() refreshed the uniforms (and when distanceRoughness turns on from 0 or
+ * back); `dispose` when dispose() is about to free the GPU memory. Whatever samples the probe
+ * listens to these.
  */
 
 export type { LocalCubemapShadowUniforms } from '../../core/material/shadowLights.js';
@@ -110,8 +113,8 @@ export class LocalCubemap extends LocalCubemapBase<WebGLCubeRenderTarget, WebGLR
 
 	protected readonly distanceRoughnessValue = { value: 0 };
 	private capturePipeline: ProbeCapture | null = null;
-	/** What load() made for the probe (its cube of images and PMREM): the probe's to free. */
-	private loaded: { texture: CubeTexture; pmrem: ReturnType<typeof prefilter> | null } | null = null;
+	/** What load() made for the probe (its cube of images, and its PMREM once asked for): the probe's to free. */
+	private loaded: { texture: CubeTexture; renderer: WebGLRenderer | null; pmrem: ReturnType<typeof prefilter> | null } | null = null;
 
 	constructor( options: LocalCubemapOptions ) {
 
@@ -148,14 +151,25 @@ export class LocalCubemap extends LocalCubemapBase<WebGLCubeRenderTarget, WebGLR
 	}
 
 	/**
-	 * Bakes the cubemap from C (see ProbeCapture.bake): rgb = radiance, alpha = exact coverage,
-	 * then the coverage copy and the PMREM. Dispatches `capture` after each bake. A lost WebGL
-	 * context takes the texels with it: the probe bakes again, the same way, when it comes back.
+	 * Bakes the cubemap from C (see ProbeCapture.bakeSteps): rgb = radiance, alpha = exact coverage,
+	 * then the coverage copy and the PMREM (left out until a PBR material or environmentTexture asks
+	 * for it). Dispatches `capture` after each bake. A lost WebGL context takes the texels with it:
+	 * the probe bakes again, the same way, when it comes back.
 	 */
 	override capture( renderer: WebGLRenderer, scene: Object3D, options: CaptureOptions = {} ): this {
 
 		super.capture( renderer, scene, options );
 		this.capturePipeline?.watchContextRestore( renderer, () => this.capture( renderer, scene, options ) );
+		return this;
+
+	}
+
+	/** capture() spread over the page's tasks (see LocalCubemapBase); a lost context re-bakes it at once, as capture()'s. */
+	override async captureAsync( renderer: WebGLRenderer, scene: Object3D, options: ProgressiveCaptureOptions = {} ): Promise<this> {
+
+		await super.captureAsync( renderer, scene, options );
+		const { layers, bounces } = options;
+		this.capturePipeline?.watchContextRestore( renderer, () => this.capture( renderer, scene, { layers, bounces } ) );
 		return this;
 
 	}
@@ -168,16 +182,20 @@ export class LocalCubemap extends LocalCubemapBase<WebGLCubeRenderTarget, WebGLR
 
 	}
 
-	protected bake( renderer: WebGLRenderer, scene: Object3D, layers: Layers | undefined, target: WebGLCubeRenderTarget ): void {
+	protected bakeSteps( renderer: WebGLRenderer, scene: Object3D, layers: Layers | undefined, target: WebGLCubeRenderTarget,
+		progressive: boolean ): BakeSteps {
 
-		( this.capturePipeline ??= new ProbeCapture( target, this ) ).bake( renderer, scene, layers );
+		return ( this.capturePipeline ??= new ProbeCapture( target, this ) ).bakeSteps( renderer, scene, layers, progressive );
 
 	}
 
 	protected prefiltered(): Texture | null {
 
-		const pmrem = this.capturePipeline?.pmremTarget ?? this.loaded?.pmrem;
-		return pmrem ? pmrem.texture : null;
+		if ( this.capturePipeline ) return this.capturePipeline.prefiltered();
+		const loaded = this.loaded;
+		if ( ! loaded?.renderer ) return null;
+		loaded.pmrem ??= prefilter( loaded.renderer, loaded.texture );
+		return loaded.pmrem.texture;
 
 	}
 
@@ -257,7 +275,7 @@ export class LocalCubemap extends LocalCubemapBase<WebGLCubeRenderTarget, WebGLR
 
 		}
 
-		probe.loaded = { texture, pmrem: renderer ? prefilter( renderer, texture ) : null };
+		probe.loaded = { texture, renderer: renderer ?? null, pmrem: null };
 		return probe;
 
 	}
