@@ -15,6 +15,11 @@ import { addInfo, createRenderer, isTest, params, readDrawingBuffer, startLoop }
 import { setupXR } from '../shared/xr.js';
 import { EXAMPLES } from '../shared/catalogue.js';
 import { buildHouse } from './house.js';
+import { addModeSwitch, captureLive, loadingScreen, readyToDraw } from '../shared/loading.js';
+import { captureProbes, loadBakedGroup, startupSteps } from '../shared/probes.js';
+
+const example = EXAMPLES.find( ( e ) => e.name === 'house' );
+loadingScreen( example?.title ?? 'The house' );
 
 /** Moving things: not in the cubemaps. 1 and 2 are three's eye layers in WebXR. */
 const DYNAMIC_LAYER = 3;
@@ -48,7 +53,7 @@ scene.add( new HemisphereLight( 0xdcecff, 0xd8c8b0, 1.6 ) );
 const sun = new DirectionalLight( 0xffe9c8, 4.2 );
 sun.position.set( 13.5, 10.5, - 9 );
 sun.castShadow = true;
-sun.shadow.mapSize.setScalar( isTest ? 1024 : 2048 );
+sun.shadow.mapSize.setScalar( 2048 );
 sun.shadow.camera.left = sun.shadow.camera.bottom = - 13;
 sun.shadow.camera.right = sun.shadow.camera.top = 13;
 sun.shadow.camera.near = 1;
@@ -57,15 +62,19 @@ sun.shadow.bias = - 0.0005;
 sun.shadow.normalBias = 0.02;
 scene.add( sun );
 
-/** Cube face size: small in the tests (a CPU rasterizer), ?resolution= for the README's screenshot. */
-const resolution = Number( params.get( 'resolution' ) ?? ( isTest ? 32 : 256 ) );
+/** Cube face size of a live capture: the baked files' (public/probes/house/), ?resolution= for the README's screenshot. */
+const resolution = Number( params.get( 'resolution' ) ?? 128 );
+/** A second bounce shows the floors in each other's reflections. */
+const BOUNCES = 2;
 
 // A probe per room: the room is its box, its influence the room grown by the blend distance.
-const probes = house.rooms.map( ( room ) => new LocalCubemap( {
-	position: room.probe, box: room.box, influence: room.influence, blendDistance: room.blendDistance,
-	priority: room.spec.priority, resolution,
-} ) );
-const group = new LocalCubemapGroup( probes, { maxProbesPerMaterial: 4 } );
+const group = captureLive
+	? new LocalCubemapGroup( house.rooms.map( ( room ) => new LocalCubemap( {
+		position: room.probe, box: room.box, influence: room.influence, blendDistance: room.blendDistance,
+		priority: room.spec.priority, resolution,
+	} ) ), { maxProbesPerMaterial: 4 } )
+	: await loadBakedGroup( 'house', renderer );
+const probes = group.probes;
 
 // Each room's walls: soft shadows of the sun through that room's windows, from that room's probe.
 house.rooms.forEach( ( room, i ) => applyLocalCubemap( room.walls, probes[ i ], { reflections: false, shadows: [ { light: sun, softness: 0.6 } ] } ) );
@@ -81,18 +90,6 @@ applyLocalCubemap( house.table.ball.material, glassSource, { refraction: { ...re
 house.table.top.layers.set( DYNAMIC_LAYER );
 house.table.ball.layers.set( DYNAMIC_LAYER );
 
-// Captured in the first frame, after the page has loaded (a second bounce shows the floors in
-// each other's reflections; tests take one, on a CPU rasterizer).
-let captureMs = - 1;
-function captureOnce(): void {
-
-	if ( captureMs >= 0 ) return;
-	const start = performance.now();
-	group.capture( renderer, scene, { bounces: isTest ? 1 : 2 } );
-	captureMs = performance.now() - start;
-	info.innerHTML += `<br>Captured in ${captureMs.toFixed( 0 )} ms.`;
-
-}
 
 // A mirror ball that wanders from room to room (not in the cubemaps).
 const ball = new Mesh( new SphereGeometry( 0.35, 48, 24 ), applyLocalCubemap( new MeshStandardMaterial( { metalness: 1, roughness: 0.05 } ), group ) );
@@ -154,10 +151,22 @@ if ( ! isTest ) {
 
 }
 
-const example = EXAMPLES.find( ( e ) => e.name === 'house' );
 const info = addInfo( `<b>${example?.title ?? 'The house'}</b><br>${probes.length} probes in one group, blended per pixel (up to ${group.maxProbesPerMaterial} per material).<br>Walk: WASD / arrows, drag to look.${renderer.xr.enabled ? ' VR: the button below, thumbstick to move.' : ''}` );
 
-window.__example = { renderer, scene, camera, group, probes, helper, ball, captureMs: () => captureMs };
+// Captured live (?capture) once the scene is bound: the group's probes, both bounces.
+let captureMs = 0;
+if ( captureLive ) {
+
+	const start = performance.now();
+	await captureProbes( [ { name: `${probes.length} probes, ${BOUNCES} bounces`, capture: () => group.capture( renderer, scene, { bounces: BOUNCES } ) } ] );
+	captureMs = performance.now() - start;
+	info.innerHTML += `<br>Captured in ${captureMs.toFixed( 0 )} ms.`;
+
+}
+
+window.__example = { renderer, scene, camera, group, probes, helper, ball, captureMs: () => captureMs, startup: startupSteps };
+addModeSwitch();
+await readyToDraw();
 
 const entering = params.has( 'emulate' ) && params.has( 'enter' );
 let time = 0;
@@ -170,7 +179,6 @@ startLoop( {
 	capture: entering ? () => readDrawingBuffer( renderer ) : undefined,
 	frame: ( _t, delta ) => {
 
-		captureOnce();
 		if ( settings.moving ) {
 
 			time += delta;

@@ -11,10 +11,15 @@ import { setupXR } from '../shared/xr.js';
 import { createIceCave, DYNAMIC_LAYER, POOL_LAYER } from './cave.js';
 import { caveTextureBytes, formatBudget, measureFrame, type FrameBudget } from './budget.js';
 import { tourPose, VIEWS } from './tour.js';
+import { loadingScreen, readyToDraw } from '../shared/loading.js';
+import { timed, startupSteps } from '../shared/probes.js';
 
+loadingScreen( 'The Ice Cave' );
 const renderer = createRenderer();
 renderer.shadowMap.enabled = true;
-const cave = createIceCave( { renderer } );
+// The cave's probe is captured live (no baked file for it yet): the builder blocks, painted first.
+await loadingScreen().step( 'Building the cave and capturing its probe', 0, 1, 'geometry, normal map, six faces, shadow coverage, PMREM' );
+const cave = await timed( 'capture the cave', () => createIceCave( { renderer } ) );
 const { scene, probe } = cave;
 
 // ?view=pool|statue|floor: a fixed view; ?time=<s>: the scene's clock starts there (tests, README).
@@ -168,7 +173,7 @@ function measureBudget(): FrameBudget {
 }
 
 // Tests read the budget of the last frame rendered (measured every frame in test mode).
-window.__example = { renderer, scene, camera, cave, settings, xr, render, helpers: [ boxHelper, probeMarker ], budget: () => lastBudget, startupMs: () => startupMs };
+window.__example = { renderer, scene, camera, cave, settings, xr, render, helpers: [ boxHelper, probeMarker ], budget: () => lastBudget, startupMs: () => startupMs, startup: startupSteps };
 
 function renderFrame( delta: number ): void {
 
@@ -188,6 +193,7 @@ function renderFrame( delta: number ): void {
 const tourTarget = new Vector3();
 
 const entering = params.has( 'emulate' ) && params.has( 'enter' );
+await readyToDraw();
 
 startLoop( {
 	renderer,

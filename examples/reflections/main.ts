@@ -9,6 +9,11 @@ import { LocalCubemap, applyLocalCubemap, removeLocalCubemap } from 'three-local
 import { addInfo, createRenderer, isTest, startLoop } from '../shared/harness.js';
 import { createRoom } from '../shared/room.js';
 import { EXAMPLES } from '../shared/catalogue.js';
+import { addModeSwitch, captureLive, loadingScreen, readyToDraw } from '../shared/loading.js';
+import { captureProbes, loadBakedProbes, startupSteps } from '../shared/probes.js';
+
+const TITLE = EXAMPLES.find( ( e ) => e.name === 'reflections' )?.title ?? 'Reflections';
+loadingScreen( TITLE );
 
 const DYNAMIC_LAYER = 3; // 1 and 2 are three's left and right eye layers in WebXR
 
@@ -59,8 +64,21 @@ const spheres = roughnesses.map( ( roughness, i ) => {
 
 } );
 
-const probe = new LocalCubemap( { position: new Vector3( 0.5, 1.4, 0.3 ), box: room.box, resolution: 256 } );
-probe.capture( renderer, scene );
+const RESOLUTION = 256;
+/** A probe of this page's own capture (not a loaded one, which cannot capture again). */
+const liveProbe = ( position: Vector3, box: Box3 ) => new LocalCubemap( { position, box, resolution: RESOLUTION } );
+let probe: LocalCubemap;
+let probeIsLive = captureLive;
+if ( captureLive ) {
+
+	probe = liveProbe( new Vector3( 0.5, 1.4, 0.3 ), room.box );
+	await captureProbes( [ { name: 'the room', capture: () => probe.capture( renderer, scene ) } ] );
+
+} else {
+
+	[ probe ] = await loadBakedProbes( 'reflections', [ 'probe' ], renderer );
+
+}
 
 const reflective = [ room.floor.material as MeshStandardMaterial, ...spheres.map( ( s ) => s.material as MeshStandardMaterial ) ];
 
@@ -98,10 +116,23 @@ scene.add( probeMarker );
 boxHelper.layers.set( DYNAMIC_LAYER );
 scene.add( boxHelper );
 
-const info = addInfo( `<b>${EXAMPLES.find( ( e ) => e.name === 'reflections' )?.title}</b><br>
+const info = addInfo( `<b>${TITLE}</b><br>
 	The floor and the spheres sample a cubemap baked at the yellow dot, corrected against the yellow box. Turn the correction off to see three.js's plain envMap: reflections slide and float.` );
 
 function moveProbe(): void {
+
+	if ( ! probeIsLive ) {
+
+		// The baked probe cannot capture: a live one takes its place (the box helper follows its box).
+		const baked = probe;
+		probe = liveProbe( baked.position.clone(), baked.box.clone() );
+		baked.dispose();
+		boxHelper.box = probe.box;
+		probeIsLive = true;
+		applyCorrection();
+		window.__example!.probe = probe;
+
+	}
 
 	probe.position.set( settings.probeX, settings.probeY, settings.probeZ );
 	try {
@@ -154,7 +185,9 @@ gui.add( settings, 'showBox' ).name( 'show box and probe' ).onChange( ( v: boole
 
 } );
 
-window.__example = { renderer, scene, camera, probe, settings, applyCorrection };
+window.__example = { renderer, scene, camera, probe, settings, applyCorrection, startup: startupSteps };
+addModeSwitch();
+await readyToDraw();
 
 startLoop( {
 	renderer,

@@ -10,6 +10,11 @@ import { LocalCubemap, applyLocalCubemap, type LocalCubemapRefractionOptions } f
 import { addInfo, createRenderer, isTest, startLoop } from '../shared/harness.js';
 import { createRoom, tileTexture } from '../shared/room.js';
 import { EXAMPLES } from '../shared/catalogue.js';
+import { addModeSwitch, captureLive, loadingScreen, readyToDraw } from '../shared/loading.js';
+import { captureProbes, loadBakedProbes, startupSteps } from '../shared/probes.js';
+
+const TITLE = EXAMPLES.find( ( e ) => e.name === 'refraction' )?.title ?? 'Refraction';
+loadingScreen( TITLE );
 
 /** Refracting objects live on this layer: the captures (layer 0) see the room without them, as ARM does. */
 const REFRACTING_LAYER = 3; // 1 and 2 are three's left and right eye layers in WebXR
@@ -79,10 +84,21 @@ crystal.layers.set( REFRACTING_LAYER );
 scene.add( crystal );
 
 // The room's probe sits at the glass sphere's centre (ARM's set-up); the pool has its own, under water.
-const roomProbe = new LocalCubemap( { position: glass.position.clone(), box: room.box, resolution: 256 } );
-roomProbe.capture( renderer, scene );
-const poolProbe = new LocalCubemap( { position: pool.getCenter( new Vector3() ).setY( 0.25 ), box: pool, resolution: 128 } );
-poolProbe.capture( renderer, scene );
+let roomProbe: LocalCubemap, poolProbe: LocalCubemap;
+if ( captureLive ) {
+
+	roomProbe = new LocalCubemap( { position: glass.position.clone(), box: room.box, resolution: 256 } );
+	poolProbe = new LocalCubemap( { position: pool.getCenter( new Vector3() ).setY( 0.25 ), box: pool, resolution: 128 } );
+	await captureProbes( [
+		{ name: 'the room', capture: () => roomProbe.capture( renderer, scene ) },
+		{ name: 'the pool', capture: () => poolProbe.capture( renderer, scene ) },
+	] );
+
+} else {
+
+	[ roomProbe, poolProbe ] = await loadBakedProbes( 'refraction', [ 'room', 'pool' ], renderer );
+
+}
 
 const settings = {
 	fresnel: true,
@@ -112,7 +128,7 @@ function bind(): void {
 
 bind();
 
-addInfo( `<b>${EXAMPLES.find( ( e ) => e.name === 'refraction' )?.title}</b><br>
+addInfo( `<b>${TITLE}</b><br>
 	A glass sphere (MeshPhysicalMaterial, its transmission pass replaced), water over a tiled pool (its own probe and box) and a dispersive crystal: each refracts a cubemap corrected against its box, mixed with the reflection by Fresnel.` );
 
 const gui = new GUI( { title: 'Local cubemap refraction' } );
@@ -127,7 +143,9 @@ const crystalFolder = gui.addFolder( 'Crystal' );
 crystalFolder.add( settings, 'crystalIor', 1.01, 2.4, 0.01 ).name( 'ior' ).onChange( bind );
 crystalFolder.add( settings, 'dispersion', 0, 20, 0.1 ).name( 'dispersion (20 / Abbe)' ).onChange( bind );
 
-window.__example = { renderer, scene, camera, roomProbe, poolProbe, settings, bind };
+window.__example = { renderer, scene, camera, roomProbe, poolProbe, settings, bind, startup: startupSteps };
+addModeSwitch();
+await readyToDraw();
 
 startLoop( {
 	renderer,

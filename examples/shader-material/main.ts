@@ -3,6 +3,10 @@ import { Color, Mesh, PerspectiveCamera, Scene, ShaderMaterial, SphereGeometry, 
 import { LocalCubemap, registerLocalCubemapChunks } from 'three-local-cubemap';
 import { addInfo, createRenderer, startLoop } from '../shared/harness.js';
 import { createRoom } from '../shared/room.js';
+import { addModeSwitch, captureLive, loadingScreen, readyToDraw } from '../shared/loading.js';
+import { captureProbes, loadBakedProbes, startupSteps } from '../shared/probes.js';
+
+loadingScreen( 'The chunks in a ShaderMaterial' );
 
 const renderer = createRenderer();
 const scene = new Scene();
@@ -22,8 +26,17 @@ for ( const material of room.materials ) {
 
 scene.add( room.group );
 
-const probe = new LocalCubemap( { position: new Vector3( 0, 1.5, 0 ), box: room.box, resolution: 128 } );
-probe.capture( renderer, scene );
+let probe: LocalCubemap;
+if ( captureLive ) {
+
+	probe = new LocalCubemap( { position: new Vector3( 0, 1.5, 0 ), box: room.box, resolution: 128 } );
+	await captureProbes( [ { name: 'the room', capture: () => probe.capture( renderer, scene ) } ] );
+
+} else {
+
+	[ probe ] = await loadBakedProbes( 'shader-material', [ 'probe' ], renderer );
+
+}
 
 registerLocalCubemapChunks(); // puts localcubemap_* into THREE.ShaderChunk, once
 
@@ -66,6 +79,10 @@ ball.position.set( 1.0, 0.9, 0.6 );
 scene.add( ball );
 
 addInfo( '<b>ShaderMaterial</b><br>A hand-written shader using <code>#include &lt;localcubemap_pars_fragment&gt;</code> and <code>localCubemapCorrectDirection()</code>.' );
+
+window.__example = { renderer, scene, camera, probe, startup: startupSteps };
+addModeSwitch();
+await readyToDraw();
 
 startLoop( {
 	renderer,

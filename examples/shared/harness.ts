@@ -1,5 +1,6 @@
 // What every example shares: the renderer, a deterministic test mode (?test) and the frame loop.
 import { WebGLRenderer } from 'three';
+import { finishLoading } from './loading.js';
 
 declare global {
 	interface Window {
@@ -80,6 +81,7 @@ export function startLoop( { renderer, frame, testFrames = 3, onResize, readyWhe
 	let time = 0;
 	let last = performance.now();
 	let frames = 0;
+	let first = true;
 
 	renderer.setAnimationLoop( () => {
 
@@ -101,6 +103,13 @@ export function startLoop( { renderer, frame, testFrames = 3, onResize, readyWhe
 		if ( counting || ! isTest ) time += delta;
 		frame( time, delta );
 		if ( counting ) frames ++;
+		if ( first ) {
+
+			// The scene is drawn: the loading screen goes (the browser paints both together).
+			first = false;
+			finishLoading();
+
+		}
 
 		if ( isTest ) {
 

@@ -12,6 +12,11 @@ import { LocalCubemap, applyLocalCubemap, type LocalCubemapShadowOptions } from 
 import { addInfo, createRenderer, isTest, startLoop } from '../shared/harness.js';
 import { tileTexture } from '../shared/room.js';
 import { EXAMPLES } from '../shared/catalogue.js';
+import { addModeSwitch, captureLive, loadingScreen, readyToDraw } from '../shared/loading.js';
+import { captureProbes, loadBakedProbes, startupSteps } from '../shared/probes.js';
+
+const TITLE = EXAMPLES.find( ( e ) => e.name === 'soft-shadows' )?.title ?? 'Soft shadows';
+loadingScreen( TITLE );
 
 /** Static geometry lives on layer 0 (in the cubemap), moving objects on this one (in the shadow map). */
 const DYNAMIC_LAYER = 3; // 1 and 2 are three's left and right eye layers in WebXR
@@ -133,8 +138,17 @@ function placeObjects( t: number ): void {
 }
 
 // The probe, baked once from the room's centre: layer 0 only, so the moving objects stay out.
-const probe = new LocalCubemap( { position: new Vector3( 0, 1.7, 0 ), box, resolution: 256 } );
-probe.capture( renderer, scene );
+let probe: LocalCubemap;
+if ( captureLive ) {
+
+	probe = new LocalCubemap( { position: new Vector3( 0, 1.7, 0 ), box, resolution: 256 } );
+	await captureProbes( [ { name: 'the room', capture: () => probe.capture( renderer, scene ) } ] );
+
+} else {
+
+	[ probe ] = await loadBakedProbes( 'soft-shadows', [ 'probe' ], renderer );
+
+}
 
 const settings = {
 	cubemapShadows: true,
@@ -166,7 +180,7 @@ probeMarker.layers.set( DYNAMIC_LAYER );
 probeMarker.visible = settings.showProbe;
 scene.add( probeMarker );
 
-addInfo( `<b>${EXAMPLES.find( ( e ) => e.name === 'soft-shadows' )?.title}</b><br>
+addInfo( `<b>${TITLE}</b><br>
 	The window's shadow comes from the cubemap's alpha, baked once: sharp at the sill, softer the further the light travels.
 	The moving objects cast ordinary shadow maps into the same light; the room is kept out of the shadow map by layers.` );
 
@@ -190,7 +204,9 @@ gui.add( settings, 'showProbe' ).name( 'show probe' ).onChange( ( v: boolean ) =
 
 } );
 
-window.__example = { renderer, scene, camera, probe, settings, sun, sunShadow, applyShadows, windowRect, box, knot };
+window.__example = { renderer, scene, camera, probe, settings, sun, sunShadow, applyShadows, windowRect, box, knot, startup: startupSteps };
+addModeSwitch();
+await readyToDraw();
 
 // Each animation runs on its own clock, so pausing one freezes it where it is. In ?test mode both
 // follow the harness's time (fixed steps), so every run renders the same frames.

@@ -13,6 +13,11 @@ import { LocalCubemap, StereoReflector } from 'three-local-cubemap';
 import { addInfo, createRenderer, isTest, params, readDrawingBuffer, startLoop } from '../shared/harness.js';
 import { createRoom } from '../shared/room.js';
 import { EXAMPLES } from '../shared/catalogue.js';
+import { addModeSwitch, captureLive, loadingScreen, readyToDraw } from '../shared/loading.js';
+import { captureProbes, loadBakedProbes, startupSteps } from '../shared/probes.js';
+
+const TITLE = EXAMPLES.find( ( e ) => e.name === 'stereo-reflections' )?.title ?? 'Stereo reflections';
+loadingScreen( TITLE );
 
 /** Layers 1 and 2 are three's left/right-eye layers in XR: the moving objects take 3. */
 const DYNAMIC_LAYER = 3;
@@ -93,8 +98,17 @@ dynamic.add( knot );
 scene.add( dynamic );
 
 // Baked once, from the middle of the room, before the lake is in it.
-const probe = new LocalCubemap( { position: new Vector3( 0, 1.5, 0 ), box: room.box, resolution: 256 } );
-probe.capture( renderer, scene );
+let probe: LocalCubemap;
+if ( captureLive ) {
+
+	probe = new LocalCubemap( { position: new Vector3( 0, 1.5, 0 ), box: room.box, resolution: 256 } );
+	await captureProbes( [ { name: 'the room', capture: () => probe.capture( renderer, scene ) } ] );
+
+} else {
+
+	[ probe ] = await loadBakedProbes( 'stereo-reflections', [ 'probe' ], renderer );
+
+}
 
 const dynamicLayers = new Layers();
 dynamicLayers.set( DYNAMIC_LAYER );
@@ -112,7 +126,7 @@ scene.add( lake );
 
 const settings = { combined: true, tint: '#d4ecff', resolutionScale: isTest ? 0.5 : 1 };
 
-const info = addInfo( `<b>${EXAMPLES.find( ( e ) => e.name === 'stereo-reflections' )?.title}</b><br>
+const info = addInfo( `<b>${TITLE}</b><br>
 	The lake reflects the room from a local cubemap and the moving objects from one planar pass per eye, rendered before the main pass.
 	${emulate ? 'Emulated Quest 3: press ENTER VR to see both eyes.' : 'Add <code>?emulate</code> to the address for an emulated headset.'}<br>
 	<span id="passes"></span>` );
@@ -140,7 +154,9 @@ if ( ! isTest ) {
 
 }
 
-window.__example = { renderer, scene, camera, probe, lake, device };
+window.__example = { renderer, scene, camera, probe, lake, device, startup: startupSteps };
+addModeSwitch();
+await readyToDraw();
 
 const ORBIT = new Vector3();
 startLoop( {

@@ -16,6 +16,10 @@ import { installRuntimeWithLayers, readXREyes, shimMultiviewAttach, type EyeImag
 import { createReflectionsRoom } from './room.js';
 import { createFrozenLake, type LakeScene } from './lake.js';
 import type { ExampleScene } from './scene.js';
+import { finishLoading, loadingScreen, readyToDraw } from '../shared/loading.js';
+
+const title = EXAMPLES.find( ( e ) => e.name === 'webgpu' )?.title;
+loadingScreen( title );
 
 const SCENES = { room: 'the reflections room', lake: 'the frozen lake' } as const;
 type SceneName = keyof typeof SCENES;
@@ -69,10 +73,11 @@ if ( xrScene ) {
 
 }
 
+// The WebGPU entry has no probe files yet (no load()): the probe is captured here, live.
+await loadingScreen().step( 'Building the scene and capturing the probe', 0, 1, 'the WebGPU entry captures live: it has no baked files yet' );
 const example: ExampleScene = xrScene ? createFrozenLake( renderer ) : createReflectionsRoom( renderer );
 const { scene, camera } = example;
 const lake = xrScene ? ( example as LakeScene ).lake : null;
-const title = EXAMPLES.find( ( e ) => e.name === 'webgpu' )?.title;
 const backend = ( renderer.backend as { isWebGPUBackend?: boolean } ).isWebGPUBackend ? 'WebGPU' : 'its WebGL2 backend';
 const xrNote = ! xrScene ? '' : emulate ? ' Emulated Quest 3: press ENTER VR to see both eyes.' : ' Add <code>?emulate</code> to the address for an emulated headset.';
 const info = addInfo( `<b>${title}</b><br>On <code>WebGPURenderer</code> (${backend}). ${example.info}${xrNote}<br><span id="passes"></span>` );
@@ -153,6 +158,7 @@ function drainGLErrors( report: string | null ): void {
 const TEST_FRAMES = EXAMPLES.find( ( e ) => e.name === 'webgpu' )?.testFrames ?? 3;
 let phase: 'desktop' | 'entering' | 'xr' = 'desktop';
 let time = 0, frames = 0, last = performance.now();
+await readyToDraw();
 await renderer.setAnimationLoop( () => {
 
 	const presenting = renderer.xr.isPresenting;
@@ -170,6 +176,7 @@ await renderer.setAnimationLoop( () => {
 	}
 
 	renderer.render( scene, camera );
+	finishLoading();
 	if ( lake ) passesLabel.textContent = `reflection passes this frame: ${lake.info.passes}${lake.info.multiview ? ' (multiview: both eyes in one)' : ''}`;
 	if ( ! isTest ) return;
 

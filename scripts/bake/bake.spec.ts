@@ -1,8 +1,9 @@
-// Bakes each example's probes, as the example captures them (full resolution, its own capture
+// Bakes each example's probes, as the example captures them (?capture: full resolution, its own capture
 // settings), to public/probes/<example>/<probe>/ (probe.json or group.json beside the cube: six PNG
 // faces, or one KTX2 cube where the radiance goes above 1, toFiles()' 'auto'; BAKE_FORMAT=png|ktx2
 // forces one; KTX2 radiance rounded to 7 mantissa bits, within 0.4 %, files ~2.8× smaller,
-// BAKE_MANTISSA=10 keeps every half-float bit; BAKE_EXAMPLES=reflections,refraction bakes only those),
+// BAKE_MANTISSA=10 keeps every half-float bit; BAKE_EXAMPLES=reflections,refraction bakes only those;
+// BAKE_MEASURE=0 writes the files and skips the measurement below),
 // then measures in the same page: capturing again (the capture() call, GPU finished) against
 // loading the written files from the server (LocalCubemap.load / LocalCubemapGroup.load with the
 // renderer: fetch, decode, upload, mipmaps, PMREM; and without the PMREM). Times go to test-results/bake/times.json and
@@ -15,11 +16,13 @@ const OUT = resolve( import.meta.dirname, '../../public/probes' );
 const TIMES = resolve( import.meta.dirname, '../../test-results/bake/times.json' );
 
 /** Each example and the names its page gives its probes on window.__example (a group: its probes are baked as one group file). */
-const EXAMPLES: Array<{ name: string; probes: string[]; group?: string; ready?: string }> = [
+const EXAMPLES: Array<{ name: string; probes: string[]; group?: string }> = [
 	{ name: 'reflections', probes: [ 'probe' ] },
 	{ name: 'soft-shadows', probes: [ 'probe' ] },
 	{ name: 'refraction', probes: [ 'roomProbe', 'poolProbe' ] },
-	{ name: 'house', probes: [], group: 'group', ready: 'captureMs' },
+	{ name: 'shader-material', probes: [ 'probe' ] },
+	{ name: 'stereo-reflections', probes: [ 'probe' ] },
+	{ name: 'house', probes: [], group: 'group' },
 ];
 
 const REPEATS = 2;
@@ -48,13 +51,9 @@ for ( const example of EXAMPLES.filter( ( e ) => ! ONLY || ONLY.includes( e.name
 		page.on( 'console', ( message ) => { if ( message.type() === 'warning' || message.type() === 'error' ) console.log( `${example.name}: ${message.text()}` ); } );
 		// The test server reads public/ once at start: the files written here are served from disk by the route.
 		await page.route( '**/probes/**', ( route ) => route.fulfill( { path: resolve( OUT, decodeURIComponent( new URL( route.request().url() ).pathname ).replace( /^\/probes\//, '' ) ) } ) );
-		await page.goto( `/examples/${example.name}/` );
-		await page.waitForFunction( ( ready ) => {
-
-			const e = window.__example as Record<string, unknown> | undefined;
-			return !! e && ( ! ready || ( e[ ready ] as () => number )() >= 0 );
-
-		}, example.ready, { timeout: 10 * 60_000 } );
+		// ?capture: the example captures its probes live (by default it loads the files written here).
+		await page.goto( `/examples/${example.name}/?capture`, { waitUntil: 'commit' } );
+		await page.waitForFunction( () => window.__example !== undefined, null, { timeout: 10 * 60_000 } );
 
 		const entries = example.group ? [ example.group ] : example.probes;
 		const dir = resolve( OUT, example.name );
@@ -92,6 +91,7 @@ for ( const example of EXAMPLES.filter( ( e ) => ! ONLY || ONLY.includes( e.name
 
 			}
 
+			if ( process.env.BAKE_MEASURE === '0' ) continue; // the files only
 			const url = `/probes/${example.name}/${probeName}/${isGroup ? 'group' : 'probe'}.json`;
 			const measured = await page.evaluate( async ( { key, url, isGroup, repeats } ) => {
 

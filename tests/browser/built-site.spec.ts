@@ -19,7 +19,8 @@ const SITE = resolve( ROOT, 'test-results/built-site' );
 const SUB_PATH = '/three-local-cubemap/';
 const TYPES: Record<string, string> = {
 	'.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.png': 'image/png',
-	'.webmanifest': 'application/manifest+json', '.svg': 'image/svg+xml', '.map': 'application/json',
+	'.webmanifest': 'application/manifest+json', '.svg': 'image/svg+xml', '.map': 'application/json', '.json': 'application/json',
+	'.ktx2': 'image/ktx2',
 };
 
 let server: Server;
@@ -91,10 +92,13 @@ test( 'the built index links every example, the icons and the manifest, all unde
 
 	const failed = watchFailedRequests( page );
 	await page.goto( `${origin}${SUB_PATH}` );
-	await expect( page.locator( '#examples a' ) ).toHaveCount( EXAMPLES.length );
+	await expect( page.locator( '#examples a.title' ) ).toHaveCount( EXAMPLES.length );
 	for ( const example of EXAMPLES ) {
 
-		const href = await page.locator( `#examples a[href="./${example.name}/"]` ).evaluate( ( a: HTMLAnchorElement ) => a.href );
+		// The thumbnail decoded from under the sub-path too.
+		const thumbnail = page.locator( `#examples a.thumb[href="./${example.name}/"] img` );
+		await expect.poll( () => thumbnail.evaluate( ( img: HTMLImageElement ) => img.naturalWidth ), example.name ).toBe( 320 );
+		const href = await page.locator( `#examples a.title[href="./${example.name}/"]` ).evaluate( ( a: HTMLAnchorElement ) => a.href );
 		expect( href ).toBe( `${origin}${SUB_PATH}${example.name}/` );
 		expect( ( await page.request.get( href ) ).status(), href ).toBe( 200 );
 
