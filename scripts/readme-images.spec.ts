@@ -14,7 +14,7 @@ for ( const view of views ) {
 	test( `house screenshot, viewpoint ${view}`, async ( { page } ) => {
 
 		await page.setViewportSize( { width: 960, height: 540 } );
-		const problems = await openExample( page, 'house', `view=${view}&resolution=256`, 400_000 );
+		const problems = await openExample( page, 'house', `view=${view}&resolution=256&capture`, 400_000 );
 		expect( problems.errors ).toEqual( [] );
 		const image = await page.evaluate( () => window.__exampleImage ?? '' );
 		mkdirSync( out, { recursive: true } );

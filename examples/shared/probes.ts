@@ -12,9 +12,10 @@ export const startupSteps: StartupStep[] = [];
 /** Times a step (sync or async) into startupSteps. */
 export async function timed<T>( step: string, run: () => T | Promise<T> ): Promise<T> {
 
-	const start = performance.now();
+	// User Timing, not performance.now(): the browser's own clock, which a test's frozen one leaves alone.
+	const start = performance.mark( `${step} start` );
 	const result = await run();
-	startupSteps.push( { step, ms: performance.now() - start } );
+	startupSteps.push( { step, ms: performance.measure( step, start.name ).duration } );
 	return result;
 
 }

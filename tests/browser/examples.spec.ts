@@ -21,6 +21,9 @@ const CONTROL_FRACTION = 0.02;
 /** The examples whose bake-vs-live test also runs the control (a page load each: CI's time). */
 const CONTROLS = [ 'reflections', 'house' ];
 
+/** How long a page may take to its test frames when its entry does not say: a shared CPU rasterizer compiles slowly. */
+const DEFAULT_PATIENCE = 180_000;
+
 const startupRows: Parameters<typeof formatStartupTable>[ 0 ] = [];
 
 test.afterAll( () => {
@@ -79,11 +82,12 @@ const bakedImages = new Map<string, Buffer>();
 async function openMeasured( page: Page, example: ExampleEntry, query: string, mode: string ) {
 
 	// Each opening may take the example's whole patience (a test opens up to three pages).
-	test.setTimeout( test.info().timeout + ( example.loadTimeout ?? 90_000 ) + 60_000 );
+	const patience = example.loadTimeout ?? DEFAULT_PATIENCE;
+	test.setTimeout( test.info().timeout + patience + 60_000 );
 	if ( example.viewport ) await page.setViewportSize( example.viewport );
 	const warnings = watchLibraryWarnings( page );
 	await measureStartup( page );
-	const problems = await openExample( page, example.name, query, example.loadTimeout );
+	const problems = await openExample( page, example.name, query, patience );
 	const image = decodeDataUrl( await page.evaluate( () => window.__exampleImage ?? '' ) );
 	const startup = await readStartup( page );
 	const steps = await page.evaluate( () => ( window.__example?.startup ?? [] ) as Array<{ step: string; ms: number }> );
@@ -91,6 +95,10 @@ async function openMeasured( page: Page, example: ExampleEntry, query: string, m
 	// A budget, not a timing assertion: only that the measurement exists.
 	expect( startup.firstFrameMs, 'the first frame was measured' ).toBeGreaterThan( 0 );
 	expect( startup.observed, 'the Long Tasks API observed the start-up' ).toBe( true );
+	// The loading screen had a frame of its own before the scene's first, and went with it.
+	expect( startup.loadingPaintedMs, 'the loading screen was painted' ).not.toBeNull();
+	expect( startup.loadingPaintedMs! ).toBeLessThan( startup.firstFrameMs! );
+	expect( startup.loadingGone, 'the loading screen is gone once the scene is drawn' ).toBe( true );
 	expect( problems.errors, 'console and WebGL errors' ).toEqual( [] );
 	expect( warnings, 'warnings of three.js or three-local-cubemap' ).toEqual( [] );
 	return image;

@@ -11,6 +11,9 @@ export interface StartupMeasure {
 	observed: boolean;
 	/** Every long task (≥ 50 ms) so far: start (ms from navigation) and duration. */
 	longTasks: Array<{ start: number; duration: number }>;
+	/** When the loading screen was attached, and the animation frame after it (ms from navigation). */
+	loadingShownMs: number | null;
+	loadingPaintedMs: number | null;
 }
 
 declare global {
@@ -22,7 +25,7 @@ declare global {
 const MEASURE = `
 	(() => {
 		const now = performance.now.bind( performance );
-		const startup = window.__startup = { firstFrameMs: null, observed: false, longTasks: [] };
+		const startup = window.__startup = { firstFrameMs: null, observed: false, longTasks: [], loadingShownMs: null, loadingPaintedMs: null };
 		try {
 			new PerformanceObserver( ( list ) => {
 				for ( const e of list.getEntries() ) startup.longTasks.push( { start: e.startTime, duration: e.duration } );
@@ -31,6 +34,13 @@ const MEASURE = `
 		} catch ( error ) {
 			startup.observed = false;
 		}
+		// When the loading screen was attached, and the next animation frame after it (it was painted by then).
+		new MutationObserver( ( records, observer ) => {
+			if ( ! records.some( ( r ) => [ ...r.addedNodes ].some( ( n ) => n.classList?.contains( 'loading' ) ) ) ) return;
+			observer.disconnect();
+			startup.loadingShownMs = now();
+			requestAnimationFrame( () => { startup.loadingPaintedMs = now(); } );
+		} ).observe( document, { childList: true, subtree: true } );
 		const draws = [ 'drawArrays', 'drawElements', 'drawArraysInstanced', 'drawElementsInstanced', 'drawRangeElements' ];
 		for ( const proto of [ WebGL2RenderingContext.prototype, WebGLRenderingContext.prototype ] ) {
 			for ( const name of draws ) {
@@ -53,12 +63,13 @@ export async function measureStartup( page: Page ): Promise<void> {
 }
 
 /** What the page measured up to now: first frame and the longest task. */
-export async function readStartup( page: Page ): Promise<{ firstFrameMs: number | null; longestTaskMs: number | null; longTasks: number; observed: boolean }> {
+export async function readStartup( page: Page ): Promise<{ firstFrameMs: number | null; longestTaskMs: number | null; longTasks: number; observed: boolean; loadingPaintedMs: number | null; loadingGone: boolean }> {
 
 	const m = await page.evaluate( () => window.__startup ?? null );
-	if ( ! m ) return { firstFrameMs: null, longestTaskMs: null, longTasks: 0, observed: false };
+	const loadingGone = await page.evaluate( () => document.querySelector( '.loading' ) === null );
+	if ( ! m ) return { firstFrameMs: null, longestTaskMs: null, longTasks: 0, observed: false, loadingPaintedMs: null, loadingGone };
 	const longest = m.longTasks.reduce( ( max, t ) => Math.max( max, t.duration ), 0 );
-	return { firstFrameMs: m.firstFrameMs, longestTaskMs: m.observed ? longest : null, longTasks: m.longTasks.length, observed: m.observed };
+	return { firstFrameMs: m.firstFrameMs, longestTaskMs: m.observed ? longest : null, longTasks: m.longTasks.length, observed: m.observed, loadingPaintedMs: m.loadingPaintedMs, loadingGone };
 
 }
 
