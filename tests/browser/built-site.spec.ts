@@ -1,16 +1,19 @@
 // The static site `npm run build:examples` writes, served from a sub-path the way a project page
-// is (/three-local-cubemap/), in the pixel tests' browser: the index links every example, every
-// example renders its test frames (a non-blank canvas, the same image as its golden), with no
-// console errors, no three.js warnings and no request outside the sub-path; the API reference
+// is (/three-local-cubemap/), in the pixel tests' browser: the index links every example; every
+// example page loads its scripts and baked probe files from the sub-path (no failed request, no
+// HTML where a file was asked for, no console error); two examples render their test frames (a
+// non-blank canvas, the same image as its golden, no three.js warnings); the API reference
 // (TypeDoc, built by the same script) is linked from the index and has both entries' pages.
+// The pixels of every example are examples.spec.ts's: the bundle is the same code.
 import { execFileSync } from 'node:child_process';
+import { readFileSync } from 'node:fs';
 import { readFile } from 'node:fs/promises';
 import { createServer, type Server } from 'node:http';
 import type { AddressInfo } from 'node:net';
 import { extname, join, normalize, resolve } from 'node:path';
 import { expect, test } from '@playwright/test';
 import { PNG } from 'pngjs';
-import { EXAMPLES } from '../../examples/shared/catalogue.js';
+import { EXAMPLES, type ExampleEntry } from '../../examples/shared/catalogue.js';
 import { UPDATE_GOLDEN, compareGolden, decodeDataUrl } from './support/golden.js';
 import { watchPage } from './support/page.js';
 import { watchLibraryWarnings } from './support/warnings.js';
@@ -145,7 +148,60 @@ test( 'the built index links the API reference, which has a page for LocalCubema
 
 } );
 
-for ( const example of EXAMPLES ) {
+/** The files a baked example fetches: each probe or group JSON under public/probes/<name>/ and the images it names. */
+function bakedFiles( example: ExampleEntry ): string[] {
+
+	return ( example.baked ?? [] ).flatMap( ( file ) => {
+
+		const json = JSON.parse( readFileSync( resolve( ROOT, 'public/probes', example.name, file ), 'utf8' ) ) as ProbeFile;
+		const dir = file.slice( 0, file.lastIndexOf( '/' ) + 1 );
+		const images = ( json.probes ?? [ json ] ).flatMap( ( probe ) => probe.cube ? [ probe.cube ] : probe.faces ?? [] );
+		return [ file, ...images.map( ( image ) => dir + image ) ];
+
+	} );
+
+}
+
+interface ProbeFile { cube?: string; faces?: string[]; probes?: ProbeFile[] }
+
+test( 'every built example page loads its scripts and its baked probe files from the sub-path', async ( { browser } ) => {
+
+	test.setTimeout( 60_000 * EXAMPLES.length );
+	for ( const example of EXAMPLES ) {
+
+		// A page of its own, closed once its files have come: rendering is the test below's, for two examples.
+		const page = await browser.newPage();
+		const failed = watchFailedRequests( page );
+		const problems = await watchPage( page );
+		const responses: Array<{ url: string; type: string }> = [];
+		page.on( 'response', ( response ) => responses.push( { url: response.url(), type: response.headers()[ 'content-type' ] ?? '' } ) );
+		const pageUrl = `${origin}${SUB_PATH}${example.name}/?test`;
+		const files = bakedFiles( example ).map( ( file ) => `${origin}${SUB_PATH}probes/${example.name}/${file}` );
+		const arrived = Promise.all( files.map( ( url ) => page.waitForResponse( url, { timeout: 50_000 } ) ) );
+		// 'commit': the page's start-up holds the main thread (a capture, a PMREM), and with it the load event.
+		await page.goto( pageUrl, { waitUntil: 'commit' } );
+		// The loading screen is the first thing its module does: every static import has come by then.
+		await page.locator( '.loading' ).waitFor( { state: 'attached', timeout: 50_000 } );
+		for ( const response of await arrived ) expect( response.status(), response.url() ).toBe( 200 );
+		await page.close();
+
+		expect( failed, `${example.name}: failed requests` ).toEqual( [] );
+		expect( problems.errors, `${example.name}: console errors` ).toEqual( [] );
+		const outside = responses.filter( ( r ) => ! r.url.startsWith( `${origin}${SUB_PATH}` ) );
+		expect( outside, `${example.name}: requests outside the sub-path` ).toEqual( [] );
+		// A missing file that a server answered with an index.html (an SPA fallback) would be HTML too.
+		const html = responses.filter( ( r ) => r.url !== pageUrl && r.type.startsWith( 'text/html' ) );
+		expect( html, `${example.name}: files answered with HTML` ).toEqual( [] );
+		expect( responses.some( ( r ) => r.url.endsWith( '.js' ) && r.type === 'text/javascript' ), `${example.name}: its script` ).toBe( true );
+
+	}
+
+} );
+
+/** The examples rendered from the built site: a baked one on WebGLRenderer, and the WebGPU entry's bundle. */
+const RENDERED = [ 'reflections', 'webgpu' ];
+
+for ( const example of EXAMPLES.filter( ( e ) => RENDERED.includes( e.name ) ) ) {
 
 	test( `built example ${example.name} renders from the sub-path`, async ( { page } ) => {
 
