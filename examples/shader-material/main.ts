@@ -45,6 +45,8 @@ const material = new ShaderMaterial( {
 	uniforms: {
 		localCubemap: probe.uniform,
 		probeTexture: { value: probe.texture },
+		// three samples a cube of images (a loaded probe) mirrored in x, a cube render target (a captured one) not.
+		probeFlipX: { value: probe.texture.isRenderTargetTexture ? 1 : - 1 },
 	},
 	vertexShader: /* glsl */`
 		#include <common>
@@ -60,13 +62,14 @@ const material = new ShaderMaterial( {
 		#include <common>
 		#include <localcubemap_pars_fragment>
 		uniform samplerCube probeTexture;
+		uniform float probeFlipX;
 		varying vec3 vNormalWorld;
 		void main() {
 			vec3 view = normalize( vLocalCubemapWorldPosition - cameraPosition );
 			vec3 reflected = reflect( view, normalize( vNormalWorld ) );
 			// Sample along C→P, where the reflected ray leaves the proxy box.
 			vec3 lookup = localCubemapCorrectDirection( vLocalCubemapWorldPosition, reflected );
-			gl_FragColor = vec4( textureCube( probeTexture, lookup ).rgb, 1.0 );
+			gl_FragColor = vec4( textureCube( probeTexture, vec3( probeFlipX * lookup.x, lookup.yz ) ).rgb, 1.0 );
 			#include <colorspace_fragment>
 		}`,
 } );

@@ -102,6 +102,7 @@ test( 'the built index links every example, the icons and the manifest, all unde
 
 		// The thumbnail decoded from under the sub-path too.
 		const thumbnail = page.locator( `#examples a.thumb[href="./${example.name}/"] img` );
+		await thumbnail.scrollIntoViewIfNeeded(); // lazy: a visitor's scrolling loads it
 		await expect.poll( () => thumbnail.evaluate( ( img: HTMLImageElement ) => img.naturalWidth ), example.name ).toBe( 320 );
 		const href = await page.locator( `#examples a.title[href="./${example.name}/"]` ).evaluate( ( a: HTMLAnchorElement ) => a.href );
 		expect( href ).toBe( `${origin}${SUB_PATH}${example.name}/` );

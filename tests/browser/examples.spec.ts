@@ -159,6 +159,7 @@ test( 'the index shows every example: its thumbnail, what it shows, links to its
 		await expect( card.locator( '.summary' ) ).toHaveText( example.summary );
 		// The thumbnail is the golden image made small (npm run thumbnails): it loads, 320 wide.
 		const img = card.locator( `a.thumb[href="./${example.name}/"] img` );
+		await img.scrollIntoViewIfNeeded(); // lazy: a visitor's scrolling loads it
 		await expect.poll( () => img.evaluate( ( i: HTMLImageElement ) => i.naturalWidth ), example.name ).toBe( 320 );
 		const modes = await card.locator( '.modes a' ).evaluateAll( ( links ) => links.map( ( a ) => a.getAttribute( 'href' ) ) );
 		const expected = [ ...( example.baked ? [ 'capture' ] : [] ), ...( example.modes ?? [] ).map( ( m ) => m.query ) ];
