@@ -165,25 +165,33 @@ function bakedFiles( example: ExampleEntry ): string[] {
 
 interface ProbeFile { cube?: string; faces?: string[]; probes?: ProbeFile[] }
 
+/**
+ * Stops a page at its first painted loading step: every example's first step() waits for two animation
+ * frames, and these never come. A baked example has downloaded its files by then and has not begun
+ * its PMREM or its shaders; the Ice Cave and the WebGPU example stop before they build and capture.
+ */
+const STOP_AT_FIRST_STEP = `
+	window.__stoppedAtFirstStep = false;
+	window.requestAnimationFrame = () => { window.__stoppedAtFirstStep = true; return 0; };
+`;
+
 test( 'every built example page loads its scripts and its baked probe files from the sub-path', async ( { browser } ) => {
 
 	test.setTimeout( 60_000 * EXAMPLES.length );
 	for ( const example of EXAMPLES ) {
 
-		// A page of its own, closed once its files have come: rendering is the test below's, for two examples.
+		// A page of its own, stopped before its heavy start-up: rendering is the test below's, for two examples.
 		const page = await browser.newPage();
 		const failed = watchFailedRequests( page );
 		const problems = await watchPage( page );
+		await page.addInitScript( STOP_AT_FIRST_STEP );
 		const responses: Array<{ url: string; type: string }> = [];
 		page.on( 'response', ( response ) => responses.push( { url: response.url(), type: response.headers()[ 'content-type' ] ?? '' } ) );
 		const pageUrl = `${origin}${SUB_PATH}${example.name}/?test`;
 		const files = bakedFiles( example ).map( ( file ) => `${origin}${SUB_PATH}probes/${example.name}/${file}` );
-		const arrived = Promise.all( files.map( ( url ) => page.waitForResponse( url, { timeout: 50_000 } ) ) );
-		// 'commit': the page's start-up holds the main thread (a capture, a PMREM), and with it the load event.
 		await page.goto( pageUrl, { waitUntil: 'commit' } );
-		// The loading screen is the first thing its module does: every static import has come by then.
-		await page.locator( '.loading' ).waitFor( { state: 'attached', timeout: 50_000 } );
-		for ( const response of await arrived ) expect( response.status(), response.url() ).toBe( 200 );
+		await page.waitForFunction( () => ( window as { __stoppedAtFirstStep?: boolean } ).__stoppedAtFirstStep === true, null,
+			{ polling: 100, timeout: 50_000 } );
 		await page.close();
 
 		expect( failed, `${example.name}: failed requests` ).toEqual( [] );
@@ -194,6 +202,8 @@ test( 'every built example page loads its scripts and its baked probe files from
 		const html = responses.filter( ( r ) => r.url !== pageUrl && r.type.startsWith( 'text/html' ) );
 		expect( html, `${example.name}: files answered with HTML` ).toEqual( [] );
 		expect( responses.some( ( r ) => r.url.endsWith( '.js' ) && r.type === 'text/javascript' ), `${example.name}: its script` ).toBe( true );
+		const fetched = responses.map( ( r ) => r.url );
+		for ( const file of files ) expect( fetched, `${example.name}: its baked file` ).toContain( file );
 
 	}
 
