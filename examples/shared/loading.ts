@@ -7,7 +7,8 @@
 export const captureLive = new URLSearchParams( location.search ).has( 'capture' );
 
 const STYLE = `
-	.loading { position: fixed; inset: 0; display: flex; align-items: center; justify-content: center; background: #0b0d10; z-index: 10; }
+	/* Above the panel (lil-gui's z-index is 1001): its controls do nothing until the scene is there. */
+	.loading { position: fixed; inset: 0; display: flex; align-items: center; justify-content: center; background: #0b0d10; z-index: 2000; }
 	.loading .box { width: min( 26rem, 80vw ); font: 14px/1.5 system-ui, sans-serif; color: #dde; }
 	.loading .title { font-weight: 600; margin-bottom: .4rem; }
 	.loading .bar { height: 6px; margin: .6rem 0 .3rem; background: #223; border-radius: 3px; overflow: hidden; }
