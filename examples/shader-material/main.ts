@@ -14,6 +14,9 @@ scene.background = new Color( '#202020' );
 const camera = new PerspectiveCamera( 55, innerWidth / innerHeight, 0.05, 100 );
 camera.position.set( 3.5, 2.2, 4.5 );
 camera.lookAt( 0, 1.2, 0 );
+/** The shiny objects: off the capture's layer, or a capture would draw them into the cube they sample. */
+const DYNAMIC_LAYER = 3; // 1 and 2 are three's eye layers in WebXR
+camera.layers.enable( DYNAMIC_LAYER );
 
 const room = createRoom( new Vector3( 8, 4, 8 ), new Vector3( 0, 2, 0 ) );
 for ( const material of room.materials ) {
@@ -76,9 +79,11 @@ const material = new ShaderMaterial( {
 
 const knot = new Mesh( new TorusKnotGeometry( 0.6, 0.22, 160, 24 ), material );
 knot.position.set( - 0.9, 1.3, 0 );
+knot.layers.set( DYNAMIC_LAYER );
 scene.add( knot );
 const ball = new Mesh( new SphereGeometry( 0.55, 48, 24 ), material );
 ball.position.set( 1.0, 0.9, 0.6 );
+ball.layers.set( DYNAMIC_LAYER );
 scene.add( ball );
 
 addInfo( '<b>ShaderMaterial</b><br>A hand-written shader using <code>#include &lt;localcubemap_pars_fragment&gt;</code> and ' +
