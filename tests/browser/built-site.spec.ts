@@ -1,16 +1,19 @@
 // The static site `npm run build:examples` writes, served from a sub-path the way a project page
-// is (/three-local-cubemap/), in the pixel tests' browser: the index links every example, every
-// example renders its test frames (a non-blank canvas, the same image as its golden), with no
-// console errors, no three.js warnings and no request outside the sub-path; the API reference
+// is (/three-local-cubemap/), in the pixel tests' browser: the index links every example; every
+// example page loads its scripts and baked probe files from the sub-path (no failed request, no
+// HTML where a file was asked for, no console error); two examples render their test frames (a
+// non-blank canvas, the same image as its golden, no three.js warnings); the API reference
 // (TypeDoc, built by the same script) is linked from the index and has both entries' pages.
+// The pixels of every example are examples.spec.ts's: the bundle is the same code.
 import { execFileSync } from 'node:child_process';
+import { readFileSync } from 'node:fs';
 import { readFile } from 'node:fs/promises';
 import { createServer, type Server } from 'node:http';
 import type { AddressInfo } from 'node:net';
 import { extname, join, normalize, resolve } from 'node:path';
 import { expect, test } from '@playwright/test';
 import { PNG } from 'pngjs';
-import { EXAMPLES } from '../../examples/shared/catalogue.js';
+import { EXAMPLES, type ExampleEntry } from '../../examples/shared/catalogue.js';
 import { UPDATE_GOLDEN, compareGolden, decodeDataUrl } from './support/golden.js';
 import { watchPage } from './support/page.js';
 import { watchLibraryWarnings } from './support/warnings.js';
@@ -20,7 +23,8 @@ const SITE = resolve( ROOT, 'test-results/built-site' );
 const SUB_PATH = '/three-local-cubemap/';
 const TYPES: Record<string, string> = {
 	'.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.png': 'image/png',
-	'.webmanifest': 'application/manifest+json', '.svg': 'image/svg+xml', '.map': 'application/json',
+	'.webmanifest': 'application/manifest+json', '.svg': 'image/svg+xml', '.map': 'application/json', '.json': 'application/json',
+	'.ktx2': 'image/ktx2',
 };
 
 let server: Server;
@@ -93,10 +97,14 @@ test( 'the built index links every example, the icons and the manifest, all unde
 
 	const failed = watchFailedRequests( page );
 	await page.goto( `${origin}${SUB_PATH}` );
-	await expect( page.locator( '#examples a' ) ).toHaveCount( EXAMPLES.length );
+	await expect( page.locator( '#examples a.title' ) ).toHaveCount( EXAMPLES.length );
 	for ( const example of EXAMPLES ) {
 
-		const href = await page.locator( `#examples a[href="./${example.name}/"]` ).evaluate( ( a: HTMLAnchorElement ) => a.href );
+		// The thumbnail decoded from under the sub-path too.
+		const thumbnail = page.locator( `#examples a.thumb[href="./${example.name}/"] img` );
+		await thumbnail.scrollIntoViewIfNeeded(); // lazy: a visitor's scrolling loads it
+		await expect.poll( () => thumbnail.evaluate( ( img: HTMLImageElement ) => img.naturalWidth ), example.name ).toBe( 320 );
+		const href = await page.locator( `#examples a.title[href="./${example.name}/"]` ).evaluate( ( a: HTMLAnchorElement ) => a.href );
 		expect( href ).toBe( `${origin}${SUB_PATH}${example.name}/` );
 		expect( ( await page.request.get( href ) ).status(), href ).toBe( 200 );
 
@@ -141,7 +149,70 @@ test( 'the built index links the API reference, which has a page for LocalCubema
 
 } );
 
-for ( const example of EXAMPLES ) {
+/** The files a baked example fetches: each probe or group JSON under public/probes/<name>/ and the images it names. */
+function bakedFiles( example: ExampleEntry ): string[] {
+
+	return ( example.baked ?? [] ).flatMap( ( file ) => {
+
+		const json = JSON.parse( readFileSync( resolve( ROOT, 'public/probes', example.name, file ), 'utf8' ) ) as ProbeFile;
+		const dir = file.slice( 0, file.lastIndexOf( '/' ) + 1 );
+		const images = ( json.probes ?? [ json ] ).flatMap( ( probe ) => probe.cube ? [ probe.cube ] : probe.faces ?? [] );
+		return [ file, ...images.map( ( image ) => dir + image ) ];
+
+	} );
+
+}
+
+interface ProbeFile { cube?: string; faces?: string[]; probes?: ProbeFile[] }
+
+/**
+ * Stops a page at its first painted loading step: every example's first step() waits for two animation
+ * frames, and these never come. A baked example has downloaded its files by then and has not begun
+ * its PMREM or its shaders; the Ice Cave and the WebGPU example stop before they build and capture.
+ */
+const STOP_AT_FIRST_STEP = `
+	window.__stoppedAtFirstStep = false;
+	window.requestAnimationFrame = () => { window.__stoppedAtFirstStep = true; return 0; };
+`;
+
+test( 'every built example page loads its scripts and its baked probe files from the sub-path', async ( { browser } ) => {
+
+	test.setTimeout( 60_000 * EXAMPLES.length );
+	for ( const example of EXAMPLES ) {
+
+		// A page of its own, stopped before its heavy start-up: rendering is the test below's, for two examples.
+		const page = await browser.newPage();
+		const failed = watchFailedRequests( page );
+		const problems = await watchPage( page );
+		await page.addInitScript( STOP_AT_FIRST_STEP );
+		const responses: Array<{ url: string; type: string }> = [];
+		page.on( 'response', ( response ) => responses.push( { url: response.url(), type: response.headers()[ 'content-type' ] ?? '' } ) );
+		const pageUrl = `${origin}${SUB_PATH}${example.name}/?test`;
+		const files = bakedFiles( example ).map( ( file ) => `${origin}${SUB_PATH}probes/${example.name}/${file}` );
+		await page.goto( pageUrl, { waitUntil: 'commit' } );
+		await page.waitForFunction( () => ( window as { __stoppedAtFirstStep?: boolean } ).__stoppedAtFirstStep === true, null,
+			{ polling: 100, timeout: 50_000 } );
+		await page.close();
+
+		expect( failed, `${example.name}: failed requests` ).toEqual( [] );
+		expect( problems.errors, `${example.name}: console errors` ).toEqual( [] );
+		const outside = responses.filter( ( r ) => ! r.url.startsWith( `${origin}${SUB_PATH}` ) );
+		expect( outside, `${example.name}: requests outside the sub-path` ).toEqual( [] );
+		// A missing file that a server answered with an index.html (an SPA fallback) would be HTML too.
+		const html = responses.filter( ( r ) => r.url !== pageUrl && r.type.startsWith( 'text/html' ) );
+		expect( html, `${example.name}: files answered with HTML` ).toEqual( [] );
+		expect( responses.some( ( r ) => r.url.endsWith( '.js' ) && r.type === 'text/javascript' ), `${example.name}: its script` ).toBe( true );
+		const fetched = responses.map( ( r ) => r.url );
+		for ( const file of files ) expect( fetched, `${example.name}: its baked file` ).toContain( file );
+
+	}
+
+} );
+
+/** The examples rendered from the built site: a baked one on WebGLRenderer, and the WebGPU entry's bundle. */
+const RENDERED = [ 'reflections', 'webgpu' ];
+
+for ( const example of EXAMPLES.filter( ( e ) => RENDERED.includes( e.name ) ) ) {
 
 	test( `built example ${example.name} renders from the sub-path`, async ( { page } ) => {
 
