@@ -292,7 +292,7 @@ test( 'disposing the demo scene returns renderer.info.memory and programs to the
 	await page.goto( '/tests/browser/pages/ice-cave-lifecycle.html' );
 	await page.waitForFunction( () => window.caveLifecycle !== undefined );
 	await page.evaluate( () => window.caveLifecycle.run( 1 ) ); // warm-up: three's lazily made shared resources
-	const result = await page.evaluate( () => window.caveLifecycle.run( 3 ) );
+	const result = await page.evaluate( () => window.caveLifecycle.run( 2 ) ); // a leak shows after one round; two show it does not settle
 	expect( problems.errors ).toEqual( [] );
 	expect( result.end ).toEqual( result.start );
 
@@ -331,9 +331,9 @@ test( 'in the emulated headset the thumbstick walks the viewer the way the head 
 			let frames = 0;
 			renderer.setAnimationLoop( () => {
 
-				xr.locomotion( 1 / 60 );
+				xr.locomotion( 1 / 20 ); // 10 frames of 1/20 s: each stereo frame of the cave is dear on a CPU rasterizer
 				renderer.render( scene, camera );
-				if ( ++ frames === 30 ) {
+				if ( ++ frames === 10 ) {
 
 					renderer.setAnimationLoop( null );
 					resolve();
@@ -352,7 +352,7 @@ test( 'in the emulated headset the thumbstick walks the viewer the way the head 
 	const moved = { x: walked.after.x - walked.before.x, z: walked.after.z - walked.before.z };
 	const distance = Math.hypot( moved.x, moved.z );
 	const facingLength = Math.hypot( walked.facing.x, walked.facing.z );
-	// 30 frames at 1.6 m/s with the stick fully forward: about 0.8 m, along the head's facing on the floor
+	// 0.5 s at 1.6 m/s with the stick fully forward: about 0.8 m, along the head's facing on the floor
 	// (the viewer starts turned towards the pool, so a walk along the untouched -z would fail).
 	expect( distance ).toBeGreaterThan( 0.6 );
 	expect( distance ).toBeLessThan( 1.0 );
