@@ -8,11 +8,12 @@ import { expect, test } from '@playwright/test';
 import { BENCH_PAGES } from '../bench/variants.js';
 
 /**
- * One variant of each kind of scene (with the baselines and minimal references they are measured
- * against), one on WebGPURenderer, and the multiview comparison, to keep CI's budget; `npm run
- * bench` runs them all.
+ * Three pages, one of each kind of scene the bench drives: the Ice Cave in an emulated headset
+ * (probe, reflector, multiview), the spheres with their minimal reference on WebGLRenderer, and on
+ * WebGPURenderer. A page is run whole (its baseline and references come along); `npm run bench`
+ * runs them all.
  */
-const SMOKE = [ 'local-reflections-shadows', 'xr-combined', 'glass-local-refraction', 'spheres-package', 'spheres-group-4', 'webgpu-spheres-package' ];
+const SMOKE_PAGES = [ 'cave-xr', 'spheres-reflections', 'webgpu-reflections' ];
 
 test( 'npm run bench completes on a tiny size and writes bench.json and bench.svg', async () => {
 
@@ -24,14 +25,13 @@ test( 'npm run bench completes on a tiny size and writes bench.json and bench.sv
 			cwd: resolve( import.meta.dirname, '../..' ),
 			env: {
 				...process.env, BENCH_SIZE: 'tiny', BENCH_OUT: out, BENCH_PORT: String( 5300 + ( process.pid % 200 ) ),
-				BENCH_VARIANTS: SMOKE.join( ',' ), BENCH_ROUNDS: '1', BENCH_FRAMES: '2', BENCH_MULTIVIEW_CLUTTER: '20',
+				BENCH_PAGES: SMOKE_PAGES.join( ',' ), BENCH_ROUNDS: '1', BENCH_FRAMES: '2', BENCH_MULTIVIEW_CLUTTER: '20',
 			},
 			stdio: 'pipe',
 		} );
 		const report = JSON.parse( readFileSync( join( out, 'bench.json' ), 'utf8' ) );
-		// Every (non-diagnostic) page that holds a smoke variant, whole: its baseline and minimal references come along.
-		const expected = BENCH_PAGES.filter( ( p ) => ! p.diagnostic && p.variants.some( ( v ) => SMOKE.includes( v ) ) ).flatMap( ( p ) => p.variants.map( ( v ) => `${p.name}/${v}` ) );
-		expect( expected.length ).toBeGreaterThan( SMOKE.length );
+		const expected = BENCH_PAGES.filter( ( p ) => SMOKE_PAGES.includes( p.name ) ).flatMap( ( p ) => p.variants.map( ( v ) => `${p.name}/${v}` ) );
+		expect( expected.length ).toBeGreaterThan( SMOKE_PAGES.length );
 		expect( report.results.map( ( r: { page: string; name: string } ) => `${r.page}/${r.name}` ) ).toEqual( expected );
 		for ( const r of report.results ) {
 
