@@ -17,7 +17,7 @@ export type { LocalCubemapState } from './core/probe/LocalCubemapUniforms.js';
 export { boxContains, boxExitDistance, boxExitPoint, correctDirection } from './core/math/boxIntersection.js';
 export type { ProxyBox } from './core/math/boxIntersection.js';
 export { applyLocalCubemap, removeLocalCubemap, getLocalCubemap } from './webgl/material/applyLocalCubemap.js';
-export type { LocalCubemapMaterialOptions } from './webgl/material/applyLocalCubemap.js';
+export type { LocalCubemapMaterialOptions, LocalCubemapMaterial } from './webgl/material/applyLocalCubemap.js';
 export { registerLocalCubemapChunks, CHUNK_PREFIX } from './webgl/shaders/registry.js';
 export { LocalCubemapHelper } from './core/helpers/LocalCubemapHelper.js';
 export type { LocalCubemapHelperOptions, LocalCubemapHelperProbe, LocalCubemapHelperGroup } from './core/helpers/LocalCubemapHelper.js';

@@ -8,7 +8,7 @@ import {
 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import GUI from 'lil-gui';
-import { LocalCubemap, applyLocalCubemap, type LocalCubemapShadowOptions } from 'three-local-cubemap';
+import { LocalCubemap, applyLocalCubemap, type LocalCubemapShadowOptions, type LocalCubemapMaterial } from 'three-local-cubemap';
 import { addInfo, createRenderer, isTest, startLoop } from '../shared/harness.js';
 import { tileTexture } from '../shared/room.js';
 import { EXAMPLES } from '../shared/catalogue.js';
@@ -35,7 +35,7 @@ const box = new Box3( new Vector3( - 4, 0, - 3 ), new Vector3( 4, 4, 3 ) );
 const windowRect = { y: [ 1.0, 3.2 ], z: [ - 1.6, 1.2 ] };
 const mullion = 0.12;
 const statics: Mesh[] = [];
-const shadowReceivers: Material[] = [];
+const shadowReceivers: LocalCubemapMaterial[] = [];
 
 function wallMaterial( colour: string, seed: number, repeat: [ number, number ] ): MeshLambertMaterial {
 

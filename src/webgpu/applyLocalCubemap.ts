@@ -3,7 +3,7 @@ import { Fn, float, int, normalWorld, pmremTexture, positionWorld, reflectVector
 import { describeValue, fail } from '../core/utils/validation.js';
 import { reportUnbound } from '../core/probe/disposeWarning.js';
 import { resolveMaterialOptions, type LocalCubemapMaterialOptions, type ResolvedMaterialOptions } from '../core/material/materialOptions.js';
-import { assertMaterialKind, bindingSourceOf, type MaterialKind } from '../core/material/bindingSource.js';
+import { assertMaterialKind, bindingSourceOf, type LocalCubemapNodeMaterial, type MaterialKind } from '../core/material/bindingSource.js';
 import type { LocalCubemap } from './LocalCubemap.js';
 import { assertGroupBindable, bindGroup, boundGroup, unbindGroup } from './group/bindGroup.js';
 import type { LocalCubemapGroup } from './group/LocalCubemapGroup.js';
@@ -18,7 +18,7 @@ import { installShadowHook, type NodeShadowHook } from './shadow/shadowNodes.js'
 import { rgbOf, slotsOf } from './tsl.js';
 
 /** The main entry's material options and validation; the README's feature table says what of them the WebGPU entry has. */
-export type { LocalCubemapMaterialOptions };
+export type { LocalCubemapMaterialOptions, LocalCubemapNodeMaterial };
 
 /** What applyLocalCubemap changed, to put back exactly. */
 interface Binding {
@@ -185,7 +185,7 @@ function isOpticsChange( bound: Binding | undefined, plan: BindingPlan ): bound 
  * material bound before the probe's first capture gets its envNode at that capture (one build).
  * A refused call (a clear error) leaves the material as it was, still bound to its probe.
  */
-export function applyLocalCubemap<T extends Material>( material: T, probe: LocalCubemap | LocalCubemapGroup,
+export function applyLocalCubemap<T extends LocalCubemapNodeMaterial>( material: T, probe: LocalCubemap | LocalCubemapGroup,
 	options: LocalCubemapMaterialOptions = {} ): T {
 
 	const plan = planBinding( material, probe, options );

@@ -17,7 +17,7 @@ export type { LocalCubemapState } from '../core/probe/LocalCubemapUniforms.js';
 export { LocalCubemap } from './LocalCubemap.js';
 export type { LocalCubemapOptions, CaptureOptions, LocalCubemapEventMap } from './LocalCubemap.js';
 export { applyLocalCubemap, removeLocalCubemap, getLocalCubemap, localCubemapMirrorLevel } from './applyLocalCubemap.js';
-export type { LocalCubemapMaterialOptions } from './applyLocalCubemap.js';
+export type { LocalCubemapMaterialOptions, LocalCubemapNodeMaterial } from './applyLocalCubemap.js';
 export { WEBGPU_MIN_REVISION } from './revision.js';
 export { LocalCubemapGroup, GroupNodes, localCubemapInfluenceWeight } from './group/index.js';
 export type { LocalCubemapGroupOptions } from './group/index.js';

@@ -6,9 +6,9 @@
 import { describe, expect, it } from 'vitest';
 import {
 	Box3, LinearFilter, MeshBasicMaterial, MeshPhongMaterial, MeshPhysicalMaterial, MeshStandardMaterial, MeshToonMaterial, PointLight,
-	REVISION, Vector3, WebGLCubeRenderTarget, type Material,
+	REVISION, Vector3, WebGLCubeRenderTarget,
 } from 'three';
-import { LocalCubemap, LocalCubemapGroup, applyLocalCubemap, getLocalCubemap } from 'three-local-cubemap';
+import { LocalCubemap, LocalCubemapGroup, applyLocalCubemap, getLocalCubemap, type LocalCubemapMaterial } from 'three-local-cubemap';
 import {
 	badMaterialOptions, errorOf, expectSameState, listenerState, materialState, optionsLabel, webglProgramState as programState,
 } from './bindingState.js';
@@ -28,10 +28,10 @@ const unmipmapped = () => room( 8, { texture: new WebGLCubeRenderTarget( 16, { g
 interface Refusal {
 	name: string;
 	/** The call, with the other probe or group; the material bound to A, or one that cannot be bound. */
-	call: ( material: Material, b: { probe: LocalCubemap; group: LocalCubemapGroup } ) => unknown;
+	call: ( material: LocalCubemapMaterial, b: { probe: LocalCubemap; group: LocalCubemapGroup } ) => unknown;
 	error: RegExp;
 	/** The bound material (default a MeshPhongMaterial). */
-	material?: () => Material;
+	material?: () => LocalCubemapMaterial;
 	/** Bound to a probe only (a group cannot take this material here). */
 	probeOnly?: boolean;
 }
@@ -124,7 +124,7 @@ describe( 'a refused applyLocalCubemap (main entry) leaves the material exactly 
 		const toon = new MeshToonMaterial();
 		const b = room( 4 );
 		const before = [ ...materialState( toon ), ...listenerState( 'B', b ) ];
-		expect( errorOf( () => applyLocalCubemap( toon, b ) ) ).toMatch( /applyLocalCubemap: MeshToonMaterial cannot be extended; use MeshBasicMaterial/ );
+		expect( errorOf( () => applyLocalCubemap( toon as never, b ) ) ).toMatch( /applyLocalCubemap: MeshToonMaterial cannot be extended; use MeshBasicMaterial/ );
 		expect( errorOf( () => applyLocalCubemap( null as never, b ) ) ).toMatch( /applyLocalCubemap: material must be a THREE\.Material, got null/ );
 		expect( getLocalCubemap( toon ) ).toBeNull();
 		expectSameState( [ ...materialState( toon ), ...listenerState( 'B', b ) ], before, 'MeshToonMaterial' );

@@ -4,7 +4,7 @@ import {
 	MeshPhysicalMaterial, MeshStandardMaterial, PointLight, ShaderLib, SpotLight, Vector3, WebGLCubeRenderTarget,
 	type Material, type WebGLProgramParametersWithUniforms,
 } from 'three';
-import { LocalCubemap, applyLocalCubemap, removeLocalCubemap } from 'three-local-cubemap';
+import { LocalCubemap, applyLocalCubemap, removeLocalCubemap, type LocalCubemapMaterial } from 'three-local-cubemap';
 import { expand } from './glsl.js';
 import { ShadowLightUniform } from '../../src/core/material/shadowLights.js';
 import { maxMipLevel } from '../../src/core/utils/mipmaps.js';
@@ -87,7 +87,7 @@ describe( 'applyLocalCubemap shadows option', () => {
 
 		const p = probe();
 		const light = new PointLight();
-		const apply = ( material: Material, options: unknown ) => () => applyLocalCubemap( material, p, options as never );
+		const apply = ( material: LocalCubemapMaterial, options: unknown ) => () => applyLocalCubemap( material, p, options as never );
 		expect( apply( new MeshBasicMaterial(), { shadows: [ { light, softness: 1 } ] } ) ).toThrow( /MeshBasicMaterial has no direct lighting/ );
 		expect( apply( new MeshLambertMaterial(), { shadows: { light, softness: 1 } } ) ).toThrow( /shadows must be an array/ );
 		expect( apply( new MeshLambertMaterial(), { shadows: [ null ] } ) ).toThrow( /shadows\[0\] must be an object/ );

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { Box3, CubeTexture, Matrix4, MeshBasicMaterial, MeshToonMaterial, ShaderMaterial, Texture, Vector3,
+import { Box3, CubeTexture, Matrix4, MeshBasicMaterial, MeshNormalMaterial, MeshToonMaterial, ShaderMaterial, Texture, Vector3,
 	WebGLCubeRenderTarget } from 'three';
 import { LocalCubemap, applyLocalCubemap } from 'three-local-cubemap';
 
@@ -80,9 +80,13 @@ describe( 'applyLocalCubemap validation', () => {
 
 	const probe = new LocalCubemap( { position: position(), box: box() } );
 
-	it( 'names a material type it cannot extend', () => {
+	it( 'names a material type it cannot extend (and tsc refuses it: the @ts-expect-error lines fail the typecheck if the type is widened)', () => {
 
+		// @ts-expect-error a MeshToonMaterial is not a material the main entry extends
 		expect( () => applyLocalCubemap( new MeshToonMaterial(), probe ) ).toThrow( /MeshToonMaterial cannot be extended/ );
+		// @ts-expect-error nor is a MeshNormalMaterial
+		expect( () => applyLocalCubemap( new MeshNormalMaterial(), probe ) ).toThrow( /MeshNormalMaterial cannot be extended/ );
+		// @ts-expect-error nor a ShaderMaterial (registerLocalCubemapChunks is its way)
 		expect( () => applyLocalCubemap( new ShaderMaterial(), probe ) )
 			.toThrow( /ShaderMaterial cannot be extended.*registerLocalCubemapChunks/ );
 		expect( () => applyLocalCubemap( {} as never, probe ) ).toThrow( /material must be a THREE.Material/ );

@@ -99,12 +99,16 @@ describe.runIf( MODERN )( 'the WebGPU LocalCubemap and applyLocalCubemap (three 
 
 	it( 'applyLocalCubemap takes node materials and this entry\'s probes, and says what is not here yet', async () => {
 
-		const { MeshBasicNodeMaterial, MeshStandardNodeMaterial, MeshToonNodeMaterial } = await import( 'three/webgpu' );
+		const { MeshBasicNodeMaterial, MeshNormalNodeMaterial, MeshStandardNodeMaterial, MeshToonNodeMaterial } = await import( 'three/webgpu' );
 		const probe = new WebGPU.LocalCubemap( ok() );
 		const glProbe = new WebGL.LocalCubemap( ok() );
+		// @ts-expect-error tsc refuses what the entry cannot extend (this line fails the typecheck if the type is widened)
 		expect( () => WebGPU.applyLocalCubemap( new MeshToonMaterial(), probe ) )
 			.toThrow( /MeshToonMaterial cannot be extended; use MeshBasicNodeMaterial, .*or the plain materials of those five kinds/ );
+		// @ts-expect-error a MeshToonNodeMaterial is refused at compile time too
 		expect( () => WebGPU.applyLocalCubemap( new MeshToonNodeMaterial(), probe ) ).toThrow( /MeshToonNodeMaterial cannot be extended/ );
+		// @ts-expect-error a MeshNormalNodeMaterial too
+		expect( () => WebGPU.applyLocalCubemap( new MeshNormalNodeMaterial(), probe ) ).toThrow( /MeshNormalNodeMaterial cannot be extended/ );
 		// A plain material of a known kind: WebGPURenderer converts it at each build, envNode included.
 		const plain = WebGPU.applyLocalCubemap( new MeshBasicMaterial(), probe );
 		expect( ( plain as unknown as { envNode: unknown } ).envNode ).toBeTruthy();

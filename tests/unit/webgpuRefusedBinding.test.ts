@@ -16,7 +16,7 @@ const Nodes = MODERN ? await import( 'three/webgpu' ) : ( null as never as typeo
 
 type Probe = InstanceType<typeof WebGPU.LocalCubemap>;
 type Group = InstanceType<typeof WebGPU.LocalCubemapGroup>;
-type Material = InstanceType<typeof Nodes.Material>;
+type Material = import( 'three-local-cubemap/webgpu' ).LocalCubemapNodeMaterial;
 
 const roomOptions = ( x0: number ) => {
 
@@ -141,7 +141,7 @@ describe.runIf( MODERN )( 'a refused applyLocalCubemap (WebGPU entry, three r187
 
 			const before = [ ...materialState( toon ), ...listenerState( 'B', b ) ];
 			const refused = new RegExp( `applyLocalCubemap \\(WebGPU\\): ${toon.type} cannot be extended` );
-			expect( errorOf( () => WebGPU.applyLocalCubemap( toon, b ) ) ).toMatch( refused );
+			expect( errorOf( () => WebGPU.applyLocalCubemap( toon as never, b ) ) ).toMatch( refused );
 			expect( WebGPU.getLocalCubemap( toon ) ).toBeNull();
 			expectSameState( [ ...materialState( toon ), ...listenerState( 'B', b ) ], before, toon.type );
 

@@ -19,6 +19,18 @@ export function materialKindOf( material: Material ): MaterialKind | null {
 
 }
 
+/**
+ * The materials the main entry extends, told by three's flags (a MeshNormalMaterial, a
+ * ShaderMaterial or a node material is refused at compile time as at run time).
+ */
+export type LocalCubemapMaterial = Material & ( { readonly isMeshBasicMaterial: boolean } | { readonly isMeshLambertMaterial: boolean }
+	| { readonly isMeshPhongMaterial: boolean } | { readonly isMeshStandardMaterial: boolean } );
+
+/** The materials the WebGPU entry extends: the node materials of the five kinds, and the plain ones WebGPURenderer converts. */
+export type LocalCubemapNodeMaterial = LocalCubemapMaterial | ( Material & ( { readonly isMeshBasicNodeMaterial: boolean }
+	| { readonly isMeshLambertNodeMaterial: boolean } | { readonly isMeshPhongNodeMaterial: boolean }
+	| { readonly isMeshStandardNodeMaterial: boolean } ) );
+
 /** The material's family, or the refusal: `which` names the materials the entry can extend. */
 export function assertMaterialKind( where: string, material: Material, which: string ): MaterialKind {
 

@@ -9,8 +9,10 @@ import { takeOverTransmission } from '../../core/material/physicalTransmission.j
 import type { GroupSlots } from '../../core/probe/groupSlots.js';
 import { AXIS_ALIGNED_DEFINE, isAxisAligned, planBinding, type BindingPlan } from './bindingPlan.js';
 import { patchShader } from './patchShader.js';
+import type { LocalCubemapMaterial } from '../../core/material/bindingSource.js';
 
 export type { LocalCubemapMaterialOptions } from '../../core/material/materialOptions.js';
+export type { LocalCubemapMaterial } from '../../core/material/bindingSource.js';
 
 /** The parts of a binding to a LocalCubemapGroup. */
 interface GroupBinding {
@@ -66,7 +68,7 @@ function setAxisAligned( material: Material, axisAligned: boolean ): void {
  * materials with the same type and options share one program. Applying again rebinds; a refused
  * call (a clear error) leaves the material as it was, still bound to its probe.
  */
-export function applyLocalCubemap<T extends Material>( material: T, source: LocalCubemap | LocalCubemapGroup,
+export function applyLocalCubemap<T extends LocalCubemapMaterial>( material: T, source: LocalCubemap | LocalCubemapGroup,
 	options: LocalCubemapMaterialOptions = {} ): T {
 
 	const plan = planBinding( material, source, options );

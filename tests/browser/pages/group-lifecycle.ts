@@ -2,9 +2,9 @@
 // after dispose; a group of one against the probe alone.
 import {
 	AmbientLight, Box3, BoxGeometry, Color, Matrix4, Mesh, MeshBasicMaterial, MeshLambertMaterial, MeshStandardMaterial,
-	PerspectiveCamera, PlaneGeometry, PointLight, Scene, SphereGeometry, Vector3, WebGLRenderer, type Material,
+	PerspectiveCamera, PlaneGeometry, PointLight, Scene, SphereGeometry, Vector3, WebGLRenderer,
 } from 'three';
-import { LocalCubemap, LocalCubemapGroup, applyLocalCubemap, removeLocalCubemap } from 'three-local-cubemap';
+import { LocalCubemap, LocalCubemapGroup, applyLocalCubemap, removeLocalCubemap, type LocalCubemapMaterial } from 'three-local-cubemap';
 
 const WIDTH = 128, HEIGHT = 96;
 const renderer = new WebGLRenderer( { antialias: false, preserveDrawingBuffer: true } );
@@ -83,7 +83,7 @@ const api = {
 		scene.add( light );
 		const group = new LocalCubemapGroup( [ probeAt( - 2 ), probeAt( 2 ) ], { maxProbesPerMaterial: 4 } );
 		// Reflections (Basic, Standard), and reflections with the group's shadows (Lambert).
-		const materials: Material[] = [ new MeshBasicMaterial(), new MeshStandardMaterial( { metalness: 1, roughness: 0.1 } ),
+		const materials: LocalCubemapMaterial[] = [ new MeshBasicMaterial(), new MeshStandardMaterial( { metalness: 1, roughness: 0.1 } ),
 			new MeshLambertMaterial( { color: 0xcccccc } ) ];
 		const geometry = new SphereGeometry( 0.5, 32, 16 );
 		materials.forEach( ( m, i ) => {

@@ -6,7 +6,7 @@ import {
 	MeshLambertMaterial, MeshPhongMaterial, MeshPhysicalMaterial, MeshStandardMaterial, MixOperation, Scene, ShaderChunk, SphereGeometry,
 	WebGLCubeRenderTarget, type Material,
 } from 'three';
-import { LocalCubemap, applyLocalCubemap, registerLocalCubemapChunks } from 'three-local-cubemap';
+import { LocalCubemap, applyLocalCubemap, registerLocalCubemapChunks, type LocalCubemapMaterial } from 'three-local-cubemap';
 import { buildWalls, createOracleRenderer } from './checkerRoomWalls.js';
 import {
 	HEIGHT, SPHERE_RADIUS, WIDTH, oracleCamera, oracleProbeBox, oracleRoom, paintCubeTexture, scoreReflection, type OracleResult,
@@ -37,7 +37,7 @@ declare global {
 }
 
 /** A mirror of each kind: Lambert and Phong mix the envMap in fully (MixOperation), PBR is a smooth metal. */
-function createMirror( kind: OracleMaterial, roughness = 0 ): Material {
+function createMirror( kind: OracleMaterial, roughness = 0 ): LocalCubemapMaterial {
 
 	switch ( kind ) {
 

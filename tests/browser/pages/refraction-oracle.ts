@@ -4,7 +4,7 @@ import {
 	Color, CubeRefractionMapping, Mesh, MeshBasicMaterial, MeshLambertMaterial,
 	MeshPhongMaterial, MeshPhysicalMaterial, MeshStandardMaterial, Scene, type Material, type PerspectiveCamera,
 } from 'three';
-import { LocalCubemap, applyLocalCubemap, removeLocalCubemap } from 'three-local-cubemap';
+import { LocalCubemap, applyLocalCubemap, removeLocalCubemap, type LocalCubemapMaterial } from 'three-local-cubemap';
 import { buildWalls, createOracleRenderer } from './checkerRoomWalls.js';
 import {
 	HEIGHT, OBJECT_LAYER, ROOM, SPHERE_RADIUS, WIDTH, scoreFresnel, scoreRefraction, stageLayout, toOptions,
@@ -36,7 +36,7 @@ declare global {
 
 const renderer = createOracleRenderer( WIDTH, HEIGHT );
 
-function createMaterial( kind: RefractionMaterial ): Material {
+function createMaterial( kind: RefractionMaterial ): LocalCubemapMaterial {
 
 	switch ( kind ) {
 

@@ -7,7 +7,7 @@ import {
 	PerspectiveCamera, Scene, SphereGeometry, Vector3,
 	WebGLRenderer, WebGLRenderTarget, Box3, type Material,
 } from 'three';
-import { LocalCubemap, LocalCubemapGroup, applyLocalCubemap, influenceWeight } from 'three-local-cubemap';
+import { LocalCubemap, LocalCubemapGroup, applyLocalCubemap, influenceWeight, type LocalCubemapMaterial } from 'three-local-cubemap';
 import { intersectSphere } from '../../oracle/raytrace.js';
 import { TWO_ROOMS } from '../../oracle/twoRooms.js';
 import { buildTwoRoomWalls } from './twoRoomWalls.js';
@@ -79,7 +79,7 @@ function readPixels(): Uint8Array {
 
 }
 
-function mirrorMaterial( kind: 'basic' | 'standard' ): Material {
+function mirrorMaterial( kind: 'basic' | 'standard' ): LocalCubemapMaterial {
 
 	return kind === 'basic' ? new MeshBasicMaterial( { color: 0xffffff } )
 		: new MeshStandardMaterial( { color: 0xffffff, metalness: 1, roughness: 0 } );

@@ -7,7 +7,7 @@ import {
 	PerspectiveCamera, RenderTarget, WebGPURenderer,
 } from 'three/webgpu';
 import { cubeTexture, vec3 } from 'three/tsl';
-import { LocalCubemap, applyLocalCubemap, getLocalCubemap, removeLocalCubemap } from 'three-local-cubemap/webgpu';
+import { LocalCubemap, applyLocalCubemap, getLocalCubemap, removeLocalCubemap, type LocalCubemapNodeMaterial } from 'three-local-cubemap/webgpu';
 import { buildWalls } from './checkerRoomWalls.js';
 
 export interface NodeLifecycleResult {
@@ -80,7 +80,7 @@ window.runNodeLifecycle = async () => {
 	camera.lookAt( 0, 0, 0 );
 	camera.updateMatrixWorld();
 	const geometry = new SphereGeometry( 0.35, 32, 16 );
-	const materials: Material[] = [
+	const materials: LocalCubemapNodeMaterial[] = [
 		new MeshBasicNodeMaterial(), new MeshLambertNodeMaterial( { combine: MixOperation, reflectivity: 1 } ),
 		new MeshPhongNodeMaterial( { combine: MixOperation, reflectivity: 1, specular: 0 } ),
 		new MeshStandardNodeMaterial( { metalness: 1, roughness: 0 } ), new MeshPhysicalNodeMaterial( { metalness: 1, roughness: 0.2 } ),

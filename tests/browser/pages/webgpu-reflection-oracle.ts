@@ -9,7 +9,7 @@ import {
 	RenderTarget, WebGPURenderer, type Node,
 } from 'three/webgpu';
 import { cubeTexture, getParallaxCorrectNormal, pmremTexture, positionWorld, reflectVector, uniform } from 'three/tsl';
-import { LocalCubemap, applyLocalCubemap, correctDirectionNode } from 'three-local-cubemap/webgpu';
+import { LocalCubemap, applyLocalCubemap, correctDirectionNode, type LocalCubemapNodeMaterial } from 'three-local-cubemap/webgpu';
 import { buildWalls } from './checkerRoomWalls.js';
 import type { OracleMaterial } from './reflection-oracle.js';
 import {
@@ -42,7 +42,7 @@ renderer.toneMapping = NoToneMapping;
 document.body.appendChild( renderer.domElement );
 
 /** The WebGL page's mirrors, as node materials (or as the plain materials, which WebGPURenderer converts). */
-function createMirror( kind: OracleMaterial, converted: boolean ): Material {
+function createMirror( kind: OracleMaterial, converted: boolean ): LocalCubemapNodeMaterial {
 
 	if ( converted ) switch ( kind ) {
 

@@ -7,7 +7,7 @@ import {
 	RenderTarget, WebGPURenderer, type Node,
 } from 'three/webgpu';
 import { Fn, cubeTexture, normalWorld, pmremTexture, positionWorld, reflectVector, refractVector } from 'three/tsl';
-import { LocalCubemap, applyLocalCubemap, correctDirectionNode, removeLocalCubemap } from 'three-local-cubemap/webgpu';
+import { LocalCubemap, applyLocalCubemap, correctDirectionNode, removeLocalCubemap, type LocalCubemapNodeMaterial } from 'three-local-cubemap/webgpu';
 import { buildWalls } from './checkerRoomWalls.js';
 import {
 	HEIGHT, OBJECT_LAYER, ROOM, SPHERE_RADIUS, WIDTH, scoreFresnel, scoreRefraction, stageLayout, toOptions,
@@ -44,7 +44,7 @@ renderer.toneMapping = NoToneMapping;
 document.body.appendChild( renderer.domElement );
 
 /** The WebGL page's materials, as node materials. */
-function createMaterial( kind: RefractionMaterial ): Material {
+function createMaterial( kind: RefractionMaterial ): LocalCubemapNodeMaterial {
 
 	switch ( kind ) {
 
@@ -110,7 +110,7 @@ async function render( shown: keyof typeof objects, material: Material ): Promis
 
 /** Renders kept by what was drawn: the judges that hold one image to several truths render it once. */
 const renders = new Map<string, Uint8Array>();
-const bound = new Map<string, Material>();
+const bound = new Map<string, LocalCubemapNodeMaterial>();
 
 async function renderRefraction( shown: 'water' | 'sphere', kind: RefractionMaterial, refraction: RefractionVariant[ 'refraction' ],
 	reflections: boolean, ior: number ): Promise<Uint8Array> {
@@ -121,7 +121,7 @@ async function renderRefraction( shown: 'water' | 'sphere', kind: RefractionMate
 	const kept = renders.get( key );
 	if ( kept ) return kept;
 
-	let material: Material;
+	let material: LocalCubemapNodeMaterial;
 	if ( options === 'plain' ) {
 
 		// three's own refraction of the probe's cubemap (refractVector, ratio 1 / ior): the negative control.

@@ -5,7 +5,7 @@ import { Box3, FloatType, LinearSRGBColorSpace, NoToneMapping, PointLight, RGBAF
 import { MeshBasicNodeMaterial, MeshLambertNodeMaterial, MeshStandardNodeMaterial, RenderTarget, WebGPURenderer,
 	type Node } from 'three/webgpu';
 import { float, length, min, select, vec3, vec4 } from 'three/tsl';
-import { LocalCubemap, applyLocalCubemap, removeLocalCubemap } from 'three-local-cubemap/webgpu';
+import { LocalCubemap, applyLocalCubemap, removeLocalCubemap, type LocalCubemapNodeMaterial } from 'three-local-cubemap/webgpu';
 import { installShadowHook, type ShadowVisibility } from '../../../src/webgpu/shadow/shadowNodes.js';
 import { localCubemapBoxExitDistance, localCubemapContainsBoxPoint, localCubemapDirectionToBox,
 	localCubemapPointToBox } from '../../../src/webgpu/boxIntersectionNodes.js';
@@ -60,8 +60,8 @@ document.body.appendChild( renderer.domElement );
 const target = new RenderTarget( n, n, { type: FloatType, format: RGBAFormat } );
 
 const wallMaterial = new MeshBasicNodeMaterial( { color: 0x808080 } );
-let shadowed: Material = new MeshLambertNodeMaterial( { color: 0xffffff } );
-let plain: Material = new MeshLambertNodeMaterial( { color: 0xffffff } );
+let shadowed: LocalCubemapNodeMaterial = new MeshLambertNodeMaterial( { color: 0xffffff } );
+let plain: LocalCubemapNodeMaterial = new MeshLambertNodeMaterial( { color: 0xffffff } );
 const lab = buildShadowLabScene( room, wallMaterial, shadowed );
 
 /** The red channel of a render of the floor, top row first. */

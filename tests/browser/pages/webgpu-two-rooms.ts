@@ -5,7 +5,7 @@
 import { Box3, LinearSRGBColorSpace, Mesh, NoToneMapping, Scene, SphereGeometry, UnsignedByteType, Vector3, type Material,
 	type PerspectiveCamera } from 'three';
 import { MeshBasicNodeMaterial, MeshStandardNodeMaterial, RenderTarget, WebGPURenderer } from 'three/webgpu';
-import { LocalCubemap, LocalCubemapGroup, applyLocalCubemap, influenceWeight } from 'three-local-cubemap/webgpu';
+import { LocalCubemap, LocalCubemapGroup, applyLocalCubemap, influenceWeight, type LocalCubemapNodeMaterial } from 'three-local-cubemap/webgpu';
 import { TWO_ROOMS } from '../../oracle/twoRooms.js';
 import { buildTwoRoomWalls } from './twoRoomWalls.js';
 import {
@@ -61,7 +61,7 @@ const probes = TWO_ROOMS.rooms.map( ( room ) => new LocalCubemap( {
 await renderer.init();
 const group = new LocalCubemapGroup( probes ).capture( renderer, scene );
 
-function mirror( kind: 'basic' | 'standard' ): Material {
+function mirror( kind: 'basic' | 'standard' ): LocalCubemapNodeMaterial {
 
 	return kind === 'basic' ? new MeshBasicNodeMaterial( { color: 0xffffff } )
 		: new MeshStandardNodeMaterial( { color: 0xffffff, metalness: 1, roughness: 0 } );
