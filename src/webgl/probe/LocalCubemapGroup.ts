@@ -6,6 +6,7 @@ import { fetchProbeFile } from './probeFetch.js';
 import { faceFileNames, parseGroupJSON, type LocalCubemapGroupJSON } from '../../core/files/probeFile.js';
 import { ProbeGroup, probeFaceSize, type ProbeGroupOptions } from '../../core/probe/probeGroup.js';
 import { assertKnownKeys, describeValue, fail } from '../../core/utils/validation.js';
+import { reasonOf } from '../../core/errors.js';
 import { createSolidCubeTexture } from '../../core/utils/solidCubeTexture.js';
 
 export { MAX_PROBES_PER_MATERIAL, probeFaceSize, type LocalCubemapGroupEventMap } from '../../core/probe/probeGroup.js';
@@ -151,7 +152,7 @@ export class LocalCubemapGroup extends ProbeGroup<LocalCubemap, WebGLRenderer> {
 		} catch ( error ) {
 
 			probes.forEach( ( probe ) => probe.dispose() );
-			fail( where, ( error as Error ).message.replace( /^three-local-cubemap: /, '' ) );
+			fail( where, reasonOf( error ) );
 
 		}
 

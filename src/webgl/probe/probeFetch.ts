@@ -35,7 +35,23 @@ async function fetchOk( where: string, what: string, url: string ): Promise<Resp
 
 	if ( ! response.ok ) fail( where, `could not fetch ${what} ${url}: HTTP ` +
 		`${response.status}${response.statusText ? ' ' + response.statusText : ''}` );
+	if ( ( response.headers.get( 'content-type' ) ?? '' ).toLowerCase().startsWith( 'text/html' ) ) fail( where, htmlPage( what, url ) );
 	return response;
+
+}
+
+/** A dev server (Vite's dev and preview servers) answers a file it does not have with its index.html, status 200. */
+function htmlPage( what: string, url: string ): string {
+
+	return `${what} ${url} came back as an HTML page, not the file: the path is likely wrong (a dev server such as Vite's answers ` +
+		'a missing file with index.html); check that the files toFiles() wrote are served at that URL (in Vite, under public/)';
+
+}
+
+/** An HTML page served without its content type (or as text/plain) is told by its first characters. */
+function looksLikeHTML( text: string ): boolean {
+
+	return /^\s*<(!doctype html|html[\s>])/i.test( text );
 
 }
 
@@ -45,6 +61,7 @@ export async function fetchProbeFile( where: string, url: string ): Promise<{ js
 	if ( typeof url !== 'string' || url.length === 0 ) fail( where, `url must be a non-empty string, got ${JSON.stringify( url )}` );
 	const resolved = absolute( url );
 	const text = await ( await fetchOk( where, 'the probe file', resolved ) ).text();
+	if ( looksLikeHTML( text ) ) fail( where, htmlPage( 'the probe file', resolved ) );
 	try {
 
 		return { json: JSON.parse( text ), url: resolved };
