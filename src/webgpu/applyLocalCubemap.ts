@@ -16,6 +16,7 @@ import { assertShadowsFit } from '../core/material/shadowLights.js';
 import { hasMipmaps } from '../core/utils/mipmaps.js';
 import { installShadowHook, type NodeShadowHook } from './shadow/shadowNodes.js';
 import { rgbOf, slotsOf } from './tsl.js';
+import { materialLabel, warnOnce, warnUntilCaptured } from '../core/warnings.js';
 
 /** The main entry's material options and validation; the README's feature table says what of them the WebGPU entry has. */
 export type { LocalCubemapMaterialOptions, LocalCubemapNodeMaterial };
@@ -27,6 +28,8 @@ interface Binding {
 	reflections: boolean;
 	envNode: Node | null;
 	ownEnvNode: boolean;
+	/** The envNode the binding installed (null while a PBR material waits for the first capture). */
+	installed: Node | null;
 	/** The refraction's backdrop, when the options have one. */
 	refraction: NodeRefraction | null;
 	/** The per-light shadow hook, when the options name lights. */
@@ -215,6 +218,7 @@ function bindProbe( material: Material, probe: LocalCubemap, plan: BindingPlan )
 		reflections: options.reflections,
 		envNode: target.envNode,
 		ownEnvNode: Object.prototype.hasOwnProperty.call( material, 'envNode' ),
+		installed: null,
 		refraction: options.refraction ? new NodeRefraction( material, kind === 'physical', options.reflections, options.refraction ) : null,
 		shadows: options.shadows.length > 0 ? installShadowHook( material, probe, options.shadows ) : null,
 		onCapture: () => onProbeCapture( material, binding ),
@@ -228,7 +232,9 @@ function bindProbe( material: Material, probe: LocalCubemap, plan: BindingPlan )
 	};
 
 	const envNode = environmentFor( binding );
-	if ( envNode ) target.envNode = envNode;
+	if ( envNode ) target.envNode = binding.installed = envNode;
+	else if ( binding.reflections ) warnUntilCaptured( WHERE, probe, material, 'envNode',
+		() => bindings.get( material ) === binding && binding.installed === null );
 	binding.refraction?.apply( refractionLookups( binding ) );
 	bindings.set( material, binding );
 	probe.addEventListener( 'capture', binding.onCapture );
@@ -247,14 +253,17 @@ function onProbeCapture( material: Material, binding: Binding ): void {
 	const physical = binding.kind === 'physical';
 	if ( physical && binding.refraction && ! binding.refraction.applied ) binding.refraction.apply( refractionLookups( binding ) );
 	const target = slotsOf<EnvNodeSlot>( material );
-	if ( ! binding.reflections || ! physical || target.envNode !== binding.envNode ) return;
-	const envNode = environmentFor( binding );
-	if ( envNode ) {
-
-		target.envNode = envNode;
-		material.needsUpdate = true;
-
-	}
+	if ( ! binding.reflections ) return;
+	const replaced = target.envNode !== ( binding.installed ?? binding.envNode );
+	if ( binding.installed !== null && ! replaced ) return;
+	const envNode = binding.installed ?? environmentFor( binding );
+	if ( ! envNode ) return;
+	// While getLocalCubemap( material ) reports the probe, the probe's lookup is what the material shows.
+	if ( replaced ) warnOnce( material, 'envNode', WHERE, `the ${materialLabel( material )}'s envNode was ` +
+		'set by hand while the material is bound to a probe; the probe\'s lookup replaces it at the probe\'s capture (call ' +
+		'removeLocalCubemap( material ) first to give it an envNode of your own)' );
+	target.envNode = binding.installed = envNode;
+	material.needsUpdate = true;
 
 }
 

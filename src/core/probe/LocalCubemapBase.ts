@@ -12,6 +12,29 @@ import {
 	type CaptureOptions, type LocalCubemapEventMap, type ProbeOptions,
 } from './probeOptions.js';
 import { describeValue, fail } from '../utils/validation.js';
+import { warnOnce } from '../warnings.js';
+
+/**
+ * capture( …, { layers } ) with layers no drawn object of the scene is on bakes an empty cubemap
+ * (transparent black: black reflections, no shadow): it warns, once per probe and mask.
+ */
+function warnIfNothingOn( probe: object, where: string, scene: Object3D, layers: Layers ): void {
+
+	let found = false;
+	scene.traverseVisible( ( object ) => {
+
+		if ( ! found && ( object as { material?: unknown } ).material !== undefined && object.layers.test( layers ) ) found = true;
+
+	} );
+	if ( found ) return;
+	const on = [ ...Array( 32 ).keys() ].filter( ( layer ) => ( layers.mask >>> layer ) & 1 );
+	const background = ( scene as { background?: unknown } ).background;
+	warnOnce( probe, `layers ${layers.mask}`, where, 'capture(): no visible object of the scene is on the capture\'s layers (mask ' +
+		`${layers.mask}: ${on.length === 0 ? 'no layer' : `layer${on.length > 1 ? 's' : ''} ${on.join( ', ' )}`}); the cubemap ` +
+		`${background ? 'holds the background only' : 'is empty (transparent black: black reflections, no shadow)'}. Enable those ` +
+		'layers on the objects to capture ( object.layers.enable( n ) ), or capture without the layers option' );
+
+}
 
 /** A renderer's cube render target, as far as the probe uses it. */
 export interface ProbeRenderTarget {
@@ -219,6 +242,7 @@ export abstract class LocalCubemapBase<Target extends ProbeRenderTarget, Rendere
 
 		}
 
+		if ( layers ) warnIfNothingOn( this, this.where, scene, layers );
 		this.update();
 		for ( let bounce = 0; bounce < bounces; bounce ++ ) {
 

@@ -8,6 +8,7 @@ import { resolveCaptureOptions, type CaptureOptions, type GroupMember } from './
 import { assertEnvironmentTexture } from './environmentTexture.js';
 import { dispatchDispose } from './disposeWarning.js';
 import { assertKnownKeys, describeValue, fail } from '../utils/validation.js';
+import { warn } from '../warnings.js';
 
 /**
  * What a group needs of its probes, in either entry (the WebGL LocalCubemap and the one of
@@ -316,10 +317,19 @@ export class ProbeGroup<P extends GroupProbe<Renderer>, Renderer = unknown> exte
 
 	};
 
-	/** A probe disposed on its own leaves the group. */
+	/**
+	 * A probe disposed on its own leaves the group, with a warning: the group's materials lose it
+	 * (group.remove( probe ) first says that was meant).
+	 */
 	private readonly onProbeDispose = ( event: { target: unknown } ): void => {
 
-		if ( ! this.disposed ) this.remove( event.target as P );
+		if ( this.disposed ) return;
+		this.remove( event.target as P );
+		const left = this.list.length;
+		warn( this.where, `a probe of the group was disposed while in it; it left the group (${left === 1 ? '1 probe remains' :
+			`${left} probes remain`}), and the materials bound to the group no longer blend it: where only it reached they show ` +
+			`${this.fallback ? 'the fallback' : 'black (the group has no fallback)'}. Call group.remove( probe ) before probe.dispose() ` +
+			'to take a probe out on purpose' );
 
 	};
 

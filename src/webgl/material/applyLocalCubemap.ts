@@ -10,6 +10,7 @@ import type { GroupSlots } from '../../core/probe/groupSlots.js';
 import { AXIS_ALIGNED_DEFINE, isAxisAligned, planBinding, type BindingPlan } from './bindingPlan.js';
 import { patchShader } from './patchShader.js';
 import type { LocalCubemapMaterial } from '../../core/material/bindingSource.js';
+import { materialLabel, warnOnce, warnUntilCaptured } from '../../core/warnings.js';
 
 export type { LocalCubemapMaterialOptions } from '../../core/material/materialOptions.js';
 export type { LocalCubemapMaterial } from '../../core/material/bindingSource.js';
@@ -30,6 +31,8 @@ interface Binding {
 	/** Whether the binding set envMap (reflections or refraction on): only then does a capture refresh it. */
 	setsEnvMap: boolean;
 	envMap: Texture | null;
+	/** The envMap the binding set last: one found in its place was set by hand meanwhile. */
+	installedEnvMap: Texture | null;
 	defines: Record<string, unknown> | undefined;
 	ownOnBeforeCompile: boolean;
 	onBeforeCompile: Material[ 'onBeforeCompile' ];
@@ -46,6 +49,7 @@ interface Binding {
 
 type EnvMapped = Material & { envMap: Texture | null; defines?: Record<string, unknown> };
 
+const WHERE = 'applyLocalCubemap';
 const bindings = new WeakMap<Material, Binding>();
 /** Each material's uniforms, kept across bindings (see MaterialUniforms). */
 const materialUniforms = new WeakMap<Material, MaterialUniforms>();
@@ -95,6 +99,7 @@ function saveMaterial( material: Material, plan: BindingPlan ): Binding {
 		group: null,
 		setsEnvMap: plan.setsEnvMap,
 		envMap: target.envMap,
+		installedEnvMap: null,
 		defines: target.defines,
 		ownOnBeforeCompile: own( 'onBeforeCompile' ),
 		onBeforeCompile: material.onBeforeCompile,
@@ -121,7 +126,13 @@ function installMaterial( material: Material, plan: BindingPlan, binding: Bindin
 	binding.restoreTransmission = plan.refraction ? takeOverTransmission( material, plan.refraction ) : null;
 	target.defines = { ...( binding.defines ?? {} ), ...plan.defines };
 	// Refraction samples the probe through the envMap too.
-	if ( plan.setsEnvMap ) target.envMap = plan.probe.envMapFor( material );
+	if ( plan.setsEnvMap ) {
+
+		target.envMap = binding.installedEnvMap = plan.probe.envMapFor( material );
+		if ( target.envMap === null && ! plan.group ) warnUntilCaptured( WHERE, plan.probe, material, 'envMap',
+			() => bindings.get( material ) === binding && binding.installedEnvMap === null );
+
+	}
 
 	const uniforms = materialUniforms.get( material ) ?? new MaterialUniforms();
 	uniforms.bind( plan.probe, plan.shadowUniforms, plan.refraction, plan.slots );
@@ -213,6 +224,10 @@ function refreshEnvMap( material: Material, binding: Binding ): void {
 	if ( ! binding.setsEnvMap ) return; // shadows only: the material keeps its own envMap
 	const target = material as unknown as EnvMapped;
 	const envMap = binding.probe.envMapFor( material );
+	if ( target.envMap !== binding.installedEnvMap ) warnOnce( material, 'envMap', WHERE, `the ${materialLabel( material )}'s envMap ` +
+		'was set by hand while the material is bound to a probe; the probe\'s lookup replaces it (call removeLocalCubemap( material ) ' +
+		'first to give it an envMap of your own)' );
+	binding.installedEnvMap = envMap;
 	if ( target.envMap !== envMap ) target.envMap = envMap;
 
 }
