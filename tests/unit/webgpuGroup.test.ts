@@ -141,6 +141,8 @@ describe.runIf( MODERN )( 'LocalCubemapGroup of the WebGPU entry (three r187+)',
 		group.dispose();
 		expect( withGroup.probe ).toBe( null );
 		expect( warn.mock.calls.map( ( call ) => String( call[ 0 ] ) ) ).toEqual( [
+			// gpu[ 1 ] is in the group too: it leaves it, with the group's warning.
+			expect.stringMatching( /LocalCubemapGroup \(WebGPU\): a probe of the group was disposed while in it; it left the group/ ),
 			expect.stringMatching( /StereoReflector \(WebGPU\): its probe was disposed while the mirror used it; combined mode is off/ ),
 			expect.stringMatching( /StereoReflector \(WebGPU\): its group was disposed while the mirror used it/ ),
 		] );
