@@ -3,7 +3,7 @@ import { Fn, float, int, normalWorld, pmremTexture, positionWorld, reflectVector
 import { describeValue, fail } from '../core/utils/validation.js';
 import { reportUnbound } from '../core/probe/disposeWarning.js';
 import { resolveMaterialOptions, type LocalCubemapMaterialOptions, type ResolvedMaterialOptions } from '../core/material/materialOptions.js';
-import { assertMaterialKind, bindingSourceOf, type MaterialKind } from '../core/material/bindingSource.js';
+import { assertMaterialKind, bindingSourceOf, type LocalCubemapNodeMaterial, type MaterialKind } from '../core/material/bindingSource.js';
 import type { LocalCubemap } from './LocalCubemap.js';
 import { assertGroupBindable, bindGroup, boundGroup, unbindGroup } from './group/bindGroup.js';
 import type { LocalCubemapGroup } from './group/LocalCubemapGroup.js';
@@ -16,9 +16,10 @@ import { assertShadowsFit } from '../core/material/shadowLights.js';
 import { hasMipmaps } from '../core/utils/mipmaps.js';
 import { installShadowHook, type NodeShadowHook } from './shadow/shadowNodes.js';
 import { rgbOf, slotsOf } from './tsl.js';
+import { materialLabel, warnOnce, warnUntilCaptured } from '../core/warnings.js';
 
 /** The main entry's material options and validation; the README's feature table says what of them the WebGPU entry has. */
-export type { LocalCubemapMaterialOptions };
+export type { LocalCubemapMaterialOptions, LocalCubemapNodeMaterial };
 
 /** What applyLocalCubemap changed, to put back exactly. */
 interface Binding {
@@ -27,6 +28,8 @@ interface Binding {
 	reflections: boolean;
 	envNode: Node | null;
 	ownEnvNode: boolean;
+	/** The envNode the binding installed (null while a PBR material waits for the first capture). */
+	installed: Node | null;
 	/** The refraction's backdrop, when the options have one. */
 	refraction: NodeRefraction | null;
 	/** The per-light shadow hook, when the options name lights. */
@@ -202,7 +205,7 @@ function isOpticsChange( bound: Binding | undefined, plan: BindingPlan ): bound 
  * capture gets its envNode at that capture (one build).
  * A refused call (a clear error) leaves the material as it was, still bound to its probe.
  */
-export function applyLocalCubemap<T extends Material>( material: T, probe: LocalCubemap | LocalCubemapGroup,
+export function applyLocalCubemap<T extends LocalCubemapNodeMaterial>( material: T, probe: LocalCubemap | LocalCubemapGroup,
 	options: LocalCubemapMaterialOptions = {} ): T {
 
 	const plan = planBinding( material, probe, options );
@@ -232,6 +235,7 @@ function bindProbe( material: Material, probe: LocalCubemap, plan: BindingPlan )
 		reflections: options.reflections,
 		envNode: target.envNode,
 		ownEnvNode: Object.prototype.hasOwnProperty.call( material, 'envNode' ),
+		installed: null,
 		refraction: options.refraction ? new NodeRefraction( material, kind === 'physical', options.reflections, options.refraction ) : null,
 		shadows: options.shadows.length > 0 ? installShadowHook( material, probe, options.shadows ) : null,
 		onCapture: () => onProbeCapture( material, binding ),
@@ -247,7 +251,9 @@ function bindProbe( material: Material, probe: LocalCubemap, plan: BindingPlan )
 	};
 
 	const envNode = environmentFor( binding );
-	if ( envNode ) target.envNode = envNode;
+	if ( envNode ) target.envNode = binding.installed = envNode;
+	else if ( binding.reflections ) warnUntilCaptured( WHERE, probe, material, 'envNode',
+		() => bindings.get( material ) === binding && binding.installed === null );
 	binding.refraction?.apply( refractionLookups( binding ) );
 	bindings.set( material, binding );
 	probe.addEventListener( 'capture', binding.onCapture );
@@ -267,14 +273,17 @@ function onProbeCapture( material: Material, binding: Binding ): void {
 	const physical = binding.kind === 'physical';
 	if ( physical && binding.refraction && ! binding.refraction.applied ) binding.refraction.apply( refractionLookups( binding ) );
 	const target = slotsOf<EnvNodeSlot>( material );
-	if ( ! binding.reflections || ! physical || target.envNode !== binding.envNode ) return;
-	const envNode = environmentFor( binding );
-	if ( envNode ) {
-
-		target.envNode = envNode;
-		material.needsUpdate = true;
-
-	}
+	if ( ! binding.reflections ) return;
+	const replaced = target.envNode !== ( binding.installed ?? binding.envNode );
+	if ( binding.installed !== null && ! replaced ) return;
+	const envNode = binding.installed ?? environmentFor( binding );
+	if ( ! envNode ) return;
+	// While getLocalCubemap( material ) reports the probe, the probe's lookup is what the material shows.
+	if ( replaced ) warnOnce( material, 'envNode', WHERE, `the ${materialLabel( material )}'s envNode was ` +
+		'set by hand while the material is bound to a probe; the probe\'s lookup replaces it at the probe\'s capture (call ' +
+		'removeLocalCubemap( material ) first to give it an envNode of your own)' );
+	target.envNode = binding.installed = envNode;
+	material.needsUpdate = true;
 
 }
 

@@ -3,13 +3,15 @@
 // Negative controls: three's plain envMap, and three's own getParallaxCorrectNormal (C tied to the
 // box centre; axis-aligned boxes only, as it knows no box orientation).
 import { LinearSRGBColorSpace, type CubeTexture, Mesh, MeshBasicMaterial, MeshStandardMaterial, MixOperation, NoToneMapping, Scene,
-	SphereGeometry, UnsignedByteType, Vector3, type Material } from 'three';
+	SphereGeometry, UnsignedByteType, Vector3 } from 'three';
 import {
 	MeshBasicNodeMaterial, MeshLambertNodeMaterial, MeshPhongNodeMaterial, MeshPhysicalNodeMaterial, MeshStandardNodeMaterial,
 	RenderTarget, WebGPURenderer, type Node,
 } from 'three/webgpu';
 import { cubeTexture, getParallaxCorrectNormal, pmremTexture, positionWorld, reflectVector, uniform } from 'three/tsl';
-import { LocalCubemap, applyLocalCubemap, correctDirectionNode, removeLocalCubemap } from 'three-local-cubemap/webgpu';
+import {
+	LocalCubemap, applyLocalCubemap, correctDirectionNode, removeLocalCubemap, type LocalCubemapNodeMaterial,
+} from 'three-local-cubemap/webgpu';
 import { buildWalls } from './checkerRoomWalls.js';
 import type { OracleMaterial } from './reflection-oracle.js';
 import {
@@ -42,7 +44,7 @@ renderer.toneMapping = NoToneMapping;
 document.body.appendChild( renderer.domElement );
 
 /** The WebGL page's mirrors, as node materials (or as the plain materials, which WebGPURenderer converts). */
-function createMirror( kind: OracleMaterial, converted: boolean ): Material {
+function createMirror( kind: OracleMaterial, converted: boolean ): LocalCubemapNodeMaterial {
 
 	if ( converted ) switch ( kind ) {
 
