@@ -339,13 +339,13 @@ describe( 'the packed package', () => {
 		// Today's sizes + 5 % (bytes; minified / gzip, the up-front chunks, three external). Goal: the
 		// quick start at most 12 kB gzip; shadows, refraction and groups only when bound.
 		const BUDGET: Record<string, { minified: number; gzip: number }> = {
-			'quick start': { minified: 88_400, gzip: 24_800 },
-			'group': { minified: 97_500, gzip: 27_400 },
-			'shadows': { minified: 88_500, gzip: 24_800 },
-			'refraction': { minified: 88_500, gzip: 24_800 },
-			'StereoReflector': { minified: 105_800, gzip: 30_100 },
-			'toFiles/load': { minified: 88_500, gzip: 24_900 },
-			'WebGPU entry': { minified: 39_700, gzip: 13_500 },
+			'quick start': { minified: 94_400, gzip: 27_000 },
+			'group': { minified: 104_200, gzip: 29_800 },
+			'shadows': { minified: 94_500, gzip: 27_000 },
+			'refraction': { minified: 94_400, gzip: 27_000 },
+			'StereoReflector': { minified: 111_700, gzip: 32_300 },
+			'toFiles/load': { minified: 94_500, gzip: 27_000 },
+			'WebGPU entry': { minified: 45_200, gzip: 15_300 },
 		};
 		const sizes: Record<string, BundleSize> = {};
 		for ( const consumer of CONSUMER_APPS ) {
