@@ -37,7 +37,13 @@ export class NodeProbeCapture {
 	private renderer: WebGPURenderer | null = null;
 
 	constructor( private readonly target: CubeRenderTarget, private readonly source: NodeCaptureSource,
-		private readonly coverage: NodeCoverageCapture | null = null ) {}
+		private readonly coverage: NodeCoverageCapture | null = null ) {
+
+		// Every bake prefilters at once here: node materials ask for the PMREM while WebGPURenderer
+		// builds them, inside a render, where a prefilter of its own would break the render in progress.
+		this.pmrem.request();
+
+	}
 
 	/** One bake, as steps: the coverage pass, the six faces (mipmaps rebuilt by the renderer after the last), the PMREM if it is in use. */
 	bakeSteps( renderer: WebGPURenderer, scene: Object3D, layers: Layers | undefined, progressive: boolean ): BakeSteps {

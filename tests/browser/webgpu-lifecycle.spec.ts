@@ -1,5 +1,6 @@
 // three-local-cubemap/webgpu's lifecycle on WebGPURenderer: probe moves are uniforms (no build, no
-// program), removeLocalCubemap restores the image exactly, disposing returns the memory.
+// program; a box turned oriented rebuilds the PBR materials once), removeLocalCubemap restores the
+// image exactly, disposing returns the memory.
 import { expect, test } from '@playwright/test';
 import { watchPage } from './support/page.js';
 import type { NodeLifecycleResult } from './pages/webgpu-lifecycle.js';
@@ -23,8 +24,12 @@ test( 'webgpu lifecycle: moves recompile nothing, restore is exact, dispose retu
 	expect( r.feedbackErrors, 'no feedback loop: bound materials sample a stand-in during the capture' ).toEqual( [] );
 	expect( r.controlErrors.length, 'the control (no stand-in) does form the loop' ).toBeGreaterThan( 0 );
 	expect( r.buildsBound, 'the five bound materials were built' ).toBeGreaterThanOrEqual( 5 );
-	expect( r.buildsMoved, 'no node build after the moves' ).toBe( r.buildsBound );
-	expect( r.programsMoved, 'no program after the moves' ).toBe( r.programsBound );
+	expect( r.buildsAfterMove, 'no node build after the move' ).toBe( r.buildsBound );
+	// The turn: an aligned box turned oriented leaves the PBR lookup's fast path, one rebuild per PBR material.
+	expect( r.pbrMaterials ).toBeGreaterThan( 0 );
+	expect( r.buildsMoved - r.buildsAfterMove, 'the turn rebuilds each PBR material once, nothing else' ).toBe( r.pbrMaterials );
+	// renderer.info.memory.programs counts shader stages: a vertex and a fragment stage per rebuilt material.
+	expect( r.programsMoved - r.programsBound, 'at most one pair of stages per rebuilt PBR material' ).toBeLessThanOrEqual( 2 * r.pbrMaterials );
 	// The moves reach the image (the uniforms flow), and unbinding gives the image of before.
 	expect( r.moveChange ).toBeGreaterThan( 0.5 );
 	expect( r.turnChange ).toBeGreaterThan( 0.2 );

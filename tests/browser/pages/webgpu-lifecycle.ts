@@ -18,7 +18,11 @@ export interface NodeLifecycleResult {
 	programsBound: number;
 	programsMoved: number;
 	buildsBound: number;
+	/** After the move (uniforms only), and after the turn (an aligned box turned oriented: the PBR lookups' fast path goes). */
+	buildsAfterMove: number;
 	buildsMoved: number;
+	/** The bound Standard and Physical materials, which the turn rebuilds once each. */
+	pbrMaterials: number;
 	/** Mean |Δ| of the image (0–255) between before and after each move: the move must show. */
 	moveChange: number;
 	turnChange: number;
@@ -160,6 +164,7 @@ window.runNodeLifecycle = async () => {
 	probe.box.min.x += 0.3;
 	probe.update();
 	const moved = await snapshot( scene, camera, target );
+	const buildsAfterMove = builds;
 	probe.boxMatrix.makeRotationY( 0.3 );
 	probe.update();
 	const turned = await snapshot( scene, camera, target );
@@ -217,7 +222,8 @@ window.runNodeLifecycle = async () => {
 	target.dispose();
 
 	return {
-		memoryBefore, memoryAfter, programsBound, programsMoved, buildsBound, buildsMoved,
+		memoryBefore, memoryAfter, programsBound, programsMoved, buildsBound, buildsAfterMove, buildsMoved,
+		pbrMaterials: materials.filter( ( m ) => ( m as { isMeshStandardMaterial?: boolean } ).isMeshStandardMaterial === true ).length,
 		moveChange: meanChange( bound, moved ), turnChange: meanChange( moved, turned ), restoreChange: meanChange( plain, restored ),
 		disposeWarnings, unboundOnDispose, uniformBuffersPerCycle, feedbackErrors, controlErrors,
 	};
