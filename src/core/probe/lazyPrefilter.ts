@@ -1,7 +1,8 @@
 /**
  * When a probe's PMREM is made. three.js's GGX prefilter is most of a bake's cost (about 95 % of a
  * 256² capture on a CPU rasterizer), and only PBR lookups read it: a bake leaves it out until
- * something asks for it (a Standard or Physical material bound, or `environmentTexture` read).
+ * something asks for it (a Standard or Physical material bound, or `environmentTexture` read). The
+ * WebGPU front-end asks at once (its node materials ask while the renderer builds them).
  * From then on every bake refreshes it at once, since whoever took it samples its texture without
  * asking again.
  */
