@@ -3,6 +3,7 @@ import {
 	type Camera, type CubeTexture, type Layers, type Object3D, type Texture, type Vector3, type WebGPURenderer,
 } from 'three/webgpu';
 import type { BakeStep, BakeSteps } from '../core/probe/bakeSteps.js';
+import { compileForTarget, type CompilingRenderer } from '../core/probe/compileForTarget.js';
 import { LazyPrefilter } from '../core/probe/lazyPrefilter.js';
 import type { NodeCoverageCapture } from './shadow/coverageCapture.js';
 
@@ -69,7 +70,8 @@ export class NodeProbeCapture {
 		];
 		const coverage = this.coverage;
 		if ( coverage ) steps.unshift( { name: 'coverage', run: () => coverage.bake( renderer, scene, this.source, layers ) } );
-		if ( progressive ) steps.unshift( { name: 'compile', run: () => compileForTarget( renderer, scene, camera, target ) } );
+		// @types/three's WebGPURenderer.setRenderTarget takes a RenderTarget, which CubeRenderTarget is at run time.
+		if ( progressive ) steps.unshift( { name: 'compile', run: () => compileForTarget( renderer as unknown as CompilingRenderer<CubeRenderTarget>, scene, camera.children[ 0 ] as Camera, target ) } );
 		return { steps, abort: () => {} };
 
 	}
@@ -147,23 +149,3 @@ function createPlaceholder( renderer: WebGPURenderer, texture: CubeTexture ): Cu
 
 }
 
-/** Compiles the scene's node materials as the capture draws them (into the cube target), asynchronously. */
-async function compileForTarget( renderer: WebGPURenderer, scene: Object3D, camera: CubeCamera,
-	target: CubeRenderTarget ): Promise<void> {
-
-	const previous = renderer.getRenderTarget();
-	renderer.setRenderTarget( target as never );
-	let compiled: Promise<unknown>;
-	try {
-
-		compiled = renderer.compileAsync( scene, camera.children[ 0 ] as Camera );
-
-	} finally {
-
-		renderer.setRenderTarget( previous );
-
-	}
-
-	await compiled;
-
-}

@@ -1,9 +1,10 @@
 import {
 	CubeCamera, PMREMGenerator,
 	type Camera, type CubeTexture, type Layers, type Material, type Object3D, type Texture, type Vector3,
-	type WebGLCubeRenderTarget, type WebGLRenderer,
+	type WebGLCubeRenderTarget, type WebGLRenderer, type WebGLRenderTarget,
 } from 'three';
 import type { BakeStep, BakeSteps } from '../../core/probe/bakeSteps.js';
+import { compileForTarget } from '../../core/probe/compileForTarget.js';
 import { LazyPrefilter } from '../../core/probe/lazyPrefilter.js';
 import { createSolidCubeTexture } from '../../core/utils/solidCubeTexture.js';
 import { createRendererState, restoreRendererState, saveRendererState } from '../utils/rendererState.js';
@@ -82,7 +83,7 @@ export class ProbeCapture {
 
 			} },
 		];
-		if ( progressive ) steps.unshift( { name: 'compile', run: () => compileForTarget( renderer, scene, camera, target ) } );
+		if ( progressive ) steps.unshift( { name: 'compile', run: () => compileForTarget<WebGLRenderTarget>( renderer, scene, camera.children[ 0 ] as Camera, target ) } );
 		return { steps, abort: () => swap.restore() };
 
 	}
@@ -179,30 +180,6 @@ export class ProbeCapture {
 
 const _rendererState = createRendererState();
 
-/**
- * Compiles the scene's programs as the capture will draw them (into the cube target: its colour
- * space and tone mapping are in the program key), without waiting on them where the browser
- * compiles in parallel (KHR_parallel_shader_compile).
- */
-async function compileForTarget( renderer: WebGLRenderer, scene: Object3D, camera: CubeCamera,
-	target: WebGLCubeRenderTarget ): Promise<void> {
-
-	const previous = renderer.getRenderTarget();
-	renderer.setRenderTarget( target );
-	let compiled: Promise<unknown>;
-	try {
-
-		compiled = renderer.compileAsync( scene, camera.children[ 0 ] as Camera );
-
-	} finally {
-
-		renderer.setRenderTarget( previous );
-
-	}
-
-	await compiled;
-
-}
 
 /**
  * The alpha pass: every object's own shader (so map/alphaMap alpha and alphaTest cut-outs count)
