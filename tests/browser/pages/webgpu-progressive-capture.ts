@@ -1,10 +1,11 @@
 // captureAsync() on WebGPURenderer (WebGL2 backend): the reflection oracle's room and mirror
 // sphere, the probe baked at once or a task per step, and a probe 0.4 m away as the control.
-import { LinearSRGBColorSpace, Mesh, NoToneMapping, Scene, SphereGeometry, UnsignedByteType } from 'three';
-import { MeshBasicNodeMaterial, RenderTarget, WebGPURenderer } from 'three/webgpu';
+import { Mesh, Scene, SphereGeometry, UnsignedByteType } from 'three';
+import { MeshBasicNodeMaterial, RenderTarget } from 'three/webgpu';
 import { LocalCubemap, applyLocalCubemap } from 'three-local-cubemap/webgpu';
 import { buildWalls } from './checkerRoomWalls.js';
 import { HEIGHT, SPHERE_RADIUS, WIDTH, oracleCamera, oracleProbeBox, oracleRoom } from './reflectionOracleScene.js';
+import { createNodeOracleRenderer } from './webgpu-oracleRenderer.js';
 
 export interface NodeProgressiveRun {
 	pixels: number[];
@@ -16,12 +17,7 @@ declare global {
 	interface Window { runNodeProgressive: ( mode: 'capture' | 'captureAsync', offset: number ) => Promise<NodeProgressiveRun> }
 }
 
-const renderer = new WebGPURenderer( { forceWebGL: true, antialias: false } );
-renderer.setPixelRatio( 1 );
-renderer.setSize( WIDTH, HEIGHT );
-renderer.outputColorSpace = LinearSRGBColorSpace;
-renderer.toneMapping = NoToneMapping;
-document.body.appendChild( renderer.domElement );
+const renderer = createNodeOracleRenderer( WIDTH, HEIGHT );
 
 const { matrix, room, probeWorld, sphereWorld } = oracleRoom( false );
 const scene = new Scene();

@@ -2,11 +2,11 @@
 // the WebGL page (reflectionOracleScene.ts), node materials bound with three-local-cubemap/webgpu.
 // Negative controls: three's plain envMap, and three's own getParallaxCorrectNormal (C tied to the
 // box centre; axis-aligned boxes only, as it knows no box orientation).
-import { LinearSRGBColorSpace, type CubeTexture, Mesh, MeshBasicMaterial, MeshStandardMaterial, MixOperation, NoToneMapping, Scene,
+import { type CubeTexture, Mesh, MeshBasicMaterial, MeshStandardMaterial, MixOperation, Scene,
 	SphereGeometry, UnsignedByteType, Vector3 } from 'three';
 import {
 	MeshBasicNodeMaterial, MeshLambertNodeMaterial, MeshPhongNodeMaterial, MeshPhysicalNodeMaterial, MeshStandardNodeMaterial,
-	RenderTarget, WebGPURenderer, type Node,
+	RenderTarget, type Node,
 } from 'three/webgpu';
 import { cubeTexture, getParallaxCorrectNormal, pmremTexture, positionWorld, reflectVector, uniform } from 'three/tsl';
 import {
@@ -17,6 +17,7 @@ import type { OracleMaterial } from './reflection-oracle.js';
 import {
 	HEIGHT, SPHERE_RADIUS, WIDTH, oracleCamera, oracleProbeBox, oracleRoom, paintCubeTexture, scoreReflection, type OracleResult,
 } from './reflectionOracleScene.js';
+import { createNodeOracleRenderer } from './webgpu-oracleRenderer.js';
 
 export interface NodeReflectionVariant {
 	material: OracleMaterial;
@@ -36,12 +37,7 @@ declare global {
 	interface Window { runNodeReflectionOracle: ( variant: NodeReflectionVariant ) => Promise<OracleResult> }
 }
 
-const renderer = new WebGPURenderer( { forceWebGL: true, antialias: false } );
-renderer.setPixelRatio( 1 );
-renderer.setSize( WIDTH, HEIGHT );
-renderer.outputColorSpace = LinearSRGBColorSpace;
-renderer.toneMapping = NoToneMapping;
-document.body.appendChild( renderer.domElement );
+const renderer = createNodeOracleRenderer( WIDTH, HEIGHT );
 
 /** The WebGL page's mirrors, as node materials (or as the plain materials, which WebGPURenderer converts). */
 function createMirror( kind: OracleMaterial, converted: boolean ): LocalCubemapNodeMaterial {

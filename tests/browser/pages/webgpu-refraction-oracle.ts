@@ -1,10 +1,10 @@
 // The refraction oracles on WebGPURenderer (WebGL2 backend): the scene, CPU trace and judge of the
 // WebGL page (refractionOracleScene.ts), node materials bound with three-local-cubemap/webgpu.
 // Also distance-based roughness: the WebGL page's rough floor, judged the same way.
-import { Box3, LinearSRGBColorSpace, Mesh, NoToneMapping, Scene, UnsignedByteType, type Material } from 'three';
+import { Box3, Mesh, Scene, UnsignedByteType, type Material } from 'three';
 import {
 	MeshBasicNodeMaterial, MeshLambertNodeMaterial, MeshPhongNodeMaterial, MeshPhysicalNodeMaterial, MeshStandardNodeMaterial,
-	RenderTarget, WebGPURenderer, type Node,
+	RenderTarget, type Node,
 } from 'three/webgpu';
 import { Fn, cubeTexture, normalWorld, pmremTexture, positionWorld, reflectVector, refractVector } from 'three/tsl';
 import { LocalCubemap, applyLocalCubemap, correctDirectionNode, removeLocalCubemap, type LocalCubemapNodeMaterial } from 'three-local-cubemap/webgpu';
@@ -18,6 +18,7 @@ import {
 	scoreDistanceRoughness,
 	type DistanceRoughnessResult,
 } from './distanceRoughnessScene.js';
+import { createNodeOracleRenderer } from './webgpu-oracleRenderer.js';
 
 export interface NodeDistanceRoughnessVariant {
 	roughness: number;
@@ -42,12 +43,7 @@ declare global {
 	}
 }
 
-const renderer = new WebGPURenderer( { forceWebGL: true, antialias: false } );
-renderer.setPixelRatio( 1 );
-renderer.setSize( WIDTH, HEIGHT );
-renderer.outputColorSpace = LinearSRGBColorSpace;
-renderer.toneMapping = NoToneMapping;
-document.body.appendChild( renderer.domElement );
+const renderer = createNodeOracleRenderer( WIDTH, HEIGHT );
 
 /** The WebGL page's materials, as node materials. */
 function createMaterial( kind: RefractionMaterial ): LocalCubemapNodeMaterial {
