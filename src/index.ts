@@ -5,7 +5,7 @@
  * @module three-local-cubemap
  */
 export { LocalCubemap } from './webgl/probe/LocalCubemap.js';
-export type { LocalCubemapOptions, CaptureOptions, LocalCubemapEventMap, LocalCubemapShadowUniforms } from './webgl/probe/LocalCubemap.js';
+export type { LocalCubemapOptions, CaptureOptions, ProgressiveCaptureOptions, LocalCubemapEventMap, LocalCubemapShadowUniforms } from './webgl/probe/LocalCubemap.js';
 export { LocalCubemapGroup } from './webgl/probe/LocalCubemapGroup.js';
 export type { LocalCubemapGroupOptions, LocalCubemapGroupEventMap } from './webgl/probe/LocalCubemapGroup.js';
 export { MAX_PROBES_PER_MATERIAL } from './core/probe/probeGroup.js';

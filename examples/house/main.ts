@@ -164,7 +164,7 @@ if ( captureLive ) {
 
 	const start = performance.now();
 	await captureProbes( [ {
-		name: `${probes.length} probes, ${BOUNCES} bounces`, capture: () => group.capture( renderer, scene, { bounces: BOUNCES } ),
+		name: `${probes.length} probes, ${BOUNCES} bounces`, capture: ( options ) => group.captureAsync( renderer, scene, { ...options, bounces: BOUNCES } ),
 	} ] );
 	captureMs = performance.now() - start;
 	info.innerHTML += `<br>Captured in ${captureMs.toFixed( 0 )} ms.`;

@@ -6,7 +6,7 @@ import {
 	type BufferGeometry, type Material, type ToneMapping, type WebGLRenderer,
 } from 'three';
 import { Reflector } from 'three/examples/jsm/objects/Reflector.js';
-import { LocalCubemap, StereoReflector, applyLocalCubemap, removeLocalCubemap } from 'three-local-cubemap';
+import { LocalCubemap, StereoReflector, applyLocalCubemap, removeLocalCubemap, type ProgressiveCaptureOptions } from 'three-local-cubemap';
 import { CAVE, createChamberGeometry, createCrystalsGeometry, createIceNormalMap, createStatueGeometry, fbm, floorHeight,
 	ridged } from './geometry.js';
 import { createLightShafts, createParticles, createSky } from './effects.js';
@@ -39,6 +39,8 @@ export interface IceCaveOptions {
 	renderer: WebGLRenderer;
 	techniques?: Partial<CaveTechniques>;
 	probeResolution?: number;
+	/** false: the builder does not capture the probe; call captureAsync() (the page does, to stay responsive). Default true. */
+	captureAtStart?: boolean;
 	/** Reflection texture scale of the pool (share of the eye's resolution). */
 	poolResolutionScale?: number;
 }
@@ -58,6 +60,8 @@ export interface IceCave {
 	setTechniques( techniques: Partial<CaveTechniques> ): void;
 	/** Re-bakes the probe (e.g. after the static scene changed). */
 	capture(): void;
+	/** capture() a task per step (captureAsync()), for a page that stays responsive while it bakes. */
+	captureAsync( options?: ProgressiveCaptureOptions ): Promise<void>;
 	/**
 	 * The comparison view: true swaps every surface to three.js's plain equivalent (the same
 	 * prefiltered cubemap as a plain envMap, no cubemap shadows, a plain envMap mirror for the
@@ -386,13 +390,28 @@ export function createIceCave( options: IceCaveOptions ): IceCave {
 
 	}
 
+	// The bake sees layer 0 (and the bounce light): not the moving objects, not the pool, and not
+	// the sun (its patch moves and is shadowed per frame), so it holds the ambient light. One bounce: a
+	// second (the walls' reflections in the bake) doubled the start-up for a change hardly seen.
+	// The probe bakes the same way again by itself after a lost WebGL context.
+	const bakeOptions = { bounces: 1, layers: bakeLayers };
+
 	function capture(): void {
 
-		// The bake sees layer 0 (and the bounce light): not the moving objects, not the pool, and not
-		// the sun (its patch moves and is shadowed per frame), so it holds the ambient light. One bounce: a
-		// second (the walls' reflections in the bake) doubled the start-up for a change hardly seen.
-		// The probe bakes the same way again by itself after a lost WebGL context.
-		probe.capture( renderer, scene, { bounces: 1, layers: bakeLayers } );
+		probe.capture( renderer, scene, bakeOptions );
+		usePrefiltered();
+
+	}
+
+	async function captureAsync( options: ProgressiveCaptureOptions = {} ): Promise<void> {
+
+		await probe.captureAsync( renderer, scene, { ...options, ...bakeOptions } );
+		usePrefiltered();
+
+	}
+
+	function usePrefiltered(): void {
+
 		// The PMREM exists from the first bake on; materials with plain reflections get it now.
 		if ( techniques.reflections === 'plain' ) for ( const material of reflective ) material.envMap = probe.environmentTexture;
 		for ( const { plain } of plainTwins.values() ) {
@@ -459,7 +478,7 @@ export function createIceCave( options: IceCaveOptions ): IceCave {
 
 	update( 0 );
 	applyTechniques();
-	capture();
+	if ( options.captureAtStart !== false ) capture();
 
 	return {
 		scene, probe, sun, techniques, viewLayers, statue,
@@ -473,6 +492,7 @@ export function createIceCave( options: IceCaveOptions ): IceCave {
 		start: { position: new Vector3( - 4.6, 1.6, 3.9 ), target: new Vector3( 1.0, 0.7, - 0.4 ) },
 		update,
 		capture,
+		captureAsync,
 		setTechniques( next ) {
 
 			Object.assign( techniques, next );

@@ -17,9 +17,14 @@ import { timed, startupSteps } from '../shared/probes.js';
 loadingScreen( 'The Ice Cave' );
 const renderer = createRenderer();
 renderer.shadowMap.enabled = true;
-// The cave's probe is captured live (no baked file for it yet): the builder blocks, painted first.
-await loadingScreen().step( 'Building the cave and capturing its probe', 0, 1, 'geometry, normal map, six faces, shadow coverage, PMREM' );
-const cave = await timed( 'capture the cave', () => createIceCave( { renderer } ) );
+// The cave's probe is captured live (no baked file for it yet), with captureAsync(): the geometry
+// is built at once (painted first), then the probe a task per step, the loading screen following.
+const screen = loadingScreen();
+await screen.step( 'Building the cave', 0, 1, 'geometry, normal map' );
+const cave = await timed( 'build the cave', () => createIceCave( { renderer, captureAtStart: false } ) );
+await timed( 'capture the cave', () => cave.captureAsync( {
+	onProgress: ( fraction, step ) => screen.set( 'Capturing the cave\'s probe', fraction, 1, step ),
+} ) );
 const { scene, probe } = cave;
 
 // ?view=pool|statue|floor: a fixed view; ?time=<s>: the scene's clock starts there (tests, README).

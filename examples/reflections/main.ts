@@ -73,7 +73,7 @@ let probeIsLive = captureLive;
 if ( captureLive ) {
 
 	probe = liveProbe( new Vector3( 0.5, 1.4, 0.3 ), room.box );
-	await captureProbes( [ { name: 'the room', capture: () => probe.capture( renderer, scene ) } ] );
+	await captureProbes( [ { name: 'the room', capture: ( options ) => probe.captureAsync( renderer, scene, options ) } ] );
 
 } else {
 

@@ -93,8 +93,8 @@ if ( captureLive ) {
 	roomProbe = new LocalCubemap( { position: glass.position.clone(), box: room.box, resolution: 256 } );
 	poolProbe = new LocalCubemap( { position: pool.getCenter( new Vector3() ).setY( 0.25 ), box: pool, resolution: 128 } );
 	await captureProbes( [
-		{ name: 'the room', capture: () => roomProbe.capture( renderer, scene ) },
-		{ name: 'the pool', capture: () => poolProbe.capture( renderer, scene ) },
+		{ name: 'the room', capture: ( options ) => roomProbe.captureAsync( renderer, scene, options ) },
+		{ name: 'the pool', capture: ( options ) => poolProbe.captureAsync( renderer, scene, options ) },
 	] );
 
 } else {

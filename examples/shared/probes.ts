@@ -2,7 +2,7 @@
 // with the loading screen saying how far along: each file is downloaded here (progress per file),
 // then handed to LocalCubemap.load / LocalCubemapGroup.load from memory (decode, upload, PMREM).
 import type { WebGLRenderer } from 'three';
-import { LocalCubemap, LocalCubemapGroup } from 'three-local-cubemap';
+import { LocalCubemap, LocalCubemapGroup, type ProgressiveCaptureOptions } from 'three-local-cubemap';
 import { loadingScreen } from './loading.js';
 
 /** What the start-up took, step by step, for the tests and the curious (window.__example.startup). */
@@ -123,15 +123,22 @@ export async function loadBakedGroup( example: string, renderer: WebGLRenderer )
 
 }
 
-/** Captures probes live one after another, the loading screen counting them (each capture blocks: painted first). */
-export async function captureProbes( captures: Array<{ name: string; capture: () => void }> ): Promise<void> {
+/** One live capture for captureProbes(): a probe's or group's captureAsync() with the options given. */
+export interface LiveCapture { name: string; capture: ( options: ProgressiveCaptureOptions ) => Promise<unknown> }
+
+/**
+ * Captures probes live one after another with captureAsync(): a task per face and step, so the
+ * page stays responsive and the loading screen follows each step.
+ */
+export async function captureProbes( captures: LiveCapture[] ): Promise<void> {
 
 	const screen = loadingScreen();
 	for ( let i = 0; i < captures.length; i ++ ) {
 
-		await screen.step( `Capturing ${captures[ i ].name} (${i + 1} of ${captures.length})`, i, captures.length,
-			'six faces, mipmaps, shadow coverage, PMREM' );
-		await timed( `capture ${captures[ i ].name}`, captures[ i ].capture );
+		const label = `Capturing ${captures[ i ].name} (${i + 1} of ${captures.length})`;
+		await screen.step( label, i, captures.length, 'compiling the capture shaders' ); // painted before the first step
+		const onProgress = ( fraction: number, step: string ): void => screen.set( label, i + fraction, captures.length, step );
+		await timed( `capture ${captures[ i ].name}`, () => captures[ i ].capture( { onProgress } ) );
 
 	}
 

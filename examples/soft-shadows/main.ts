@@ -157,7 +157,7 @@ let probe: LocalCubemap;
 if ( captureLive ) {
 
 	probe = new LocalCubemap( { position: new Vector3( 0, 1.7, 0 ), box, resolution: 256 } );
-	await captureProbes( [ { name: 'the room', capture: () => probe.capture( renderer, scene ) } ] );
+	await captureProbes( [ { name: 'the room', capture: ( options ) => probe.captureAsync( renderer, scene, options ) } ] );
 
 } else {
 

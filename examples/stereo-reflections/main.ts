@@ -105,7 +105,7 @@ let probe: LocalCubemap;
 if ( captureLive ) {
 
 	probe = new LocalCubemap( { position: new Vector3( 0, 1.5, 0 ), box: room.box, resolution: 256 } );
-	await captureProbes( [ { name: 'the room', capture: () => probe.capture( renderer, scene ) } ] );
+	await captureProbes( [ { name: 'the room', capture: ( options ) => probe.captureAsync( renderer, scene, options ) } ] );
 
 } else {
 

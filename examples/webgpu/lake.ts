@@ -7,7 +7,7 @@ import {
 } from 'three';
 import { MeshStandardNodeMaterial, type WebGPURenderer } from 'three/webgpu';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
-import { LocalCubemap, StereoReflector, applyLocalCubemap, removeLocalCubemap } from 'three-local-cubemap/webgpu';
+import { LocalCubemap, StereoReflector, applyLocalCubemap, removeLocalCubemap, type ProgressiveCaptureOptions } from 'three-local-cubemap/webgpu';
 import { isTest } from '../shared/harness.js';
 import { createRoom } from '../shared/room.js';
 import type { ExampleScene } from './scene.js';
@@ -21,7 +21,7 @@ export interface LakeScene extends ExampleScene {
 	lake: StereoReflector;
 }
 
-export function createFrozenLake( renderer: WebGPURenderer ): LakeScene {
+export async function createFrozenLake( renderer: WebGPURenderer, capture: ProgressiveCaptureOptions = {} ): Promise<LakeScene> {
 
 	const scene = new Scene();
 	scene.background = new Color( '#202020' );
@@ -78,7 +78,7 @@ export function createFrozenLake( renderer: WebGPURenderer ): LakeScene {
 
 	// Baked once, from the middle of the room, before the lake is in it.
 	const probe = new LocalCubemap( { position: new Vector3( 0, 1.5, 0 ), box: room.box, resolution: isTest ? 128 : 256 } );
-	probe.capture( renderer, scene );
+	await probe.captureAsync( renderer, scene, capture );
 	for ( const material of bound ) applyLocalCubemap( material, probe );
 
 	const settings = { tint: '#cfe6ff', probe: true };

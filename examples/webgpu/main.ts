@@ -75,9 +75,13 @@ if ( xrScene ) {
 
 }
 
-// The WebGPU entry has no probe files yet (no load()): the probe is captured here, live.
-await loadingScreen().step( 'Building the scene and capturing the probe', 0, 1, 'the WebGPU entry captures live: it has no baked files yet' );
-const example: ExampleScene = xrScene ? createFrozenLake( renderer ) : createReflectionsRoom( renderer );
+// The WebGPU entry has no probe files yet (no load()): the probe is captured here, live, with
+// captureAsync() (a task per step, the loading screen following).
+const screen = loadingScreen();
+const capturing = 'Building the scene and capturing the probe';
+await screen.step( capturing, 0, 1, 'the WebGPU entry captures live: it has no baked files yet' );
+const capture = { onProgress: ( fraction: number, step: string ) => screen.set( capturing, fraction, 1, step ) };
+const example: ExampleScene = await ( xrScene ? createFrozenLake( renderer, capture ) : createReflectionsRoom( renderer, capture ) );
 const { scene, camera } = example;
 const lake = xrScene ? ( example as LakeScene ).lake : null;
 const backend = ( renderer.backend as { isWebGPUBackend?: boolean } ).isWebGPUBackend ? 'WebGPU' : 'its WebGL2 backend';

@@ -4,14 +4,14 @@ import { AmbientLight, Box3Helper, BoxGeometry, Color, Mesh, MeshStandardMateria
 	Vector3 } from 'three';
 import { MeshBasicNodeMaterial, MeshStandardNodeMaterial, type WebGPURenderer } from 'three/webgpu';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
-import { LocalCubemap, applyLocalCubemap, removeLocalCubemap } from 'three-local-cubemap/webgpu';
+import { LocalCubemap, applyLocalCubemap, removeLocalCubemap, type ProgressiveCaptureOptions } from 'three-local-cubemap/webgpu';
 import { isTest } from '../shared/harness.js';
 import { createRoom } from '../shared/room.js';
 import type { ExampleScene } from './scene.js';
 
 const DYNAMIC_LAYER = 3;
 
-export function createReflectionsRoom( renderer: WebGPURenderer ): ExampleScene {
+export async function createReflectionsRoom( renderer: WebGPURenderer, capture: ProgressiveCaptureOptions = {} ): Promise<ExampleScene> {
 
 	const scene = new Scene();
 	scene.background = new Color( '#202020' );
@@ -63,7 +63,7 @@ export function createReflectionsRoom( renderer: WebGPURenderer ): ExampleScene 
 	} );
 
 	const probe = new LocalCubemap( { position: new Vector3( 0.5, 1.4, 0.3 ), box: room.box, resolution: 256 } );
-	probe.capture( renderer, scene );
+	await probe.captureAsync( renderer, scene, capture );
 
 	const reflective = [ floorMaterial, ...materials ];
 	const settings = { correction: true, boxScale: 1, showBox: true };

@@ -31,6 +31,8 @@ export function materialLabel( material: { type: string; name?: string } ): stri
 
 /** What can be captured: a probe of either entry. */
 export interface CaptureDispatcher {
+	/** True while a captureAsync() runs: its 'capture' event is on the way. */
+	readonly capturing: boolean;
 	addEventListener( type: 'capture', listener: () => void ): void;
 	removeEventListener( type: 'capture', listener: () => void ): void;
 }
@@ -38,8 +40,9 @@ export interface CaptureDispatcher {
 /**
  * A PBR material bound to a probe not captured yet has nothing to sample: it renders without the
  * reflection (a metal black) until the probe's first capture() installs the PMREM. Binding first
- * and capturing right after is the usual order, so this warns (once per probe) only when no capture
- * came by the end of the current task and the material is still waiting (`waiting()`).
+ * and capturing right after is the usual order, so this warns (once per probe) only when by the end
+ * of the current task no capture came and none is running (captureAsync() started by a promise
+ * that resolved meanwhile) and the material is still waiting (`waiting()`).
  */
 export function warnUntilCaptured( where: string, probe: CaptureDispatcher, material: { type: string; name?: string },
 	slot: 'envMap' | 'envNode', waiting: () => boolean ): void {
@@ -52,14 +55,14 @@ export function warnUntilCaptured( where: string, probe: CaptureDispatcher, mate
 	};
 
 	probe.addEventListener( 'capture', onCapture );
-	queueMicrotask( () => {
+	setTimeout( () => {
 
 		probe.removeEventListener( 'capture', onCapture );
-		if ( captured || ! waiting() ) return;
+		if ( captured || probe.capturing || ! waiting() ) return;
 		warnOnce( probe, 'uncaptured', where, `the ${materialLabel( material )} is bound to a probe that has not been captured yet: ` +
 			`it has no ${slot} and renders without the reflection (a metal renders black) until probe.capture( renderer, scene ), ` +
 			'which gives every PBR material bound meanwhile the probe\'s prefiltered cubemap' );
 
-	} );
+	}, 0 );
 
 }

@@ -15,7 +15,7 @@ export type { ProxyBox } from '../core/math/boxIntersection.js';
 export { LocalCubemapUniforms } from '../core/probe/LocalCubemapUniforms.js';
 export type { LocalCubemapState } from '../core/probe/LocalCubemapUniforms.js';
 export { LocalCubemap } from './LocalCubemap.js';
-export type { LocalCubemapOptions, CaptureOptions, LocalCubemapEventMap } from './LocalCubemap.js';
+export type { LocalCubemapOptions, CaptureOptions, ProgressiveCaptureOptions, LocalCubemapEventMap } from './LocalCubemap.js';
 export { applyLocalCubemap, removeLocalCubemap, getLocalCubemap, localCubemapMirrorLevel } from './applyLocalCubemap.js';
 export type { LocalCubemapMaterialOptions, LocalCubemapNodeMaterial } from './applyLocalCubemap.js';
 export { WEBGPU_MIN_REVISION } from './revision.js';

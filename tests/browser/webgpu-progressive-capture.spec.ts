@@ -38,5 +38,7 @@ test( 'captureAsync bakes what capture() bakes, a task per step (a moved C is to
 	expect( spread.steps ).toEqual( [ 'compile', 'coverage', 'colour', 'prefilter' ] );
 	expect( spread.pageTurns ).toBeGreaterThanOrEqual( spread.steps.length - 1 );
 	expect( once.pageTurns ).toBe( 0 );
+	// The renderer draws where it drew before the capture (WebGPURenderer's compileAsync() puts its target back late).
+	expect( [ once.targetAfter, spread.targetAfter ] ).toEqual( [ 'canvas', 'canvas' ] );
 
 } );

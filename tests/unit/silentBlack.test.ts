@@ -128,6 +128,23 @@ for ( const entry of entries ) describe( `no silent black (${entry.name})`, () =
 
 	} );
 
+	it( 'bound, then a captureAsync() started after an await (a page building its scene, then baking): no warning', async () => {
+
+		const probe = entry.probe();
+		stubBake( probe );
+		const ball = entry.pbr();
+		entry.apply( ball, probe );
+		await Promise.resolve();
+		const capture = probe.captureAsync( entry.renderer as never, new Scene() );
+		expect( probe.capturing ).toBe( true );
+		await endOfTask();
+		expect( warnings() ).toEqual( [] );
+		await capture;
+		expect( probe.capturing ).toBe( false );
+		expect( entry.slotValue( ball ) ).toBeTruthy();
+
+	} );
+
 	it( `an ${entry.slot} set by hand after applyLocalCubemap and before the first capture: the probe's lookup wins, with a warning`, () => {
 
 		const probe = entry.probe();

@@ -292,6 +292,13 @@ export abstract class LocalCubemapBase<Target extends ProbeRenderTarget, Rendere
 
 	}
 
+	/** True while a captureAsync() of this probe runs (its 'capture' event comes when it is done). */
+	get capturing(): boolean {
+
+		return this.progressiveRun !== null;
+
+	}
+
 	/** One bake's steps a task apart; stops (putting back what the steps swapped) when aborted or disposed. */
 	private async runStepsApart( bake: BakeSteps, run: object, signal: AbortSignal | null,
 		progress: ( done: number, step: string ) => void ): Promise<void> {

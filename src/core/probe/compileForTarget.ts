@@ -10,7 +10,8 @@ export interface CompilingRenderer<Target> {
 /**
  * Compiles the scene's programs as a capture draws them (into the cube target: its colour space
  * and tone mapping are in the program key), without waiting on them where the browser compiles in
- * parallel (KHR_parallel_shader_compile). The renderer's target is back at once.
+ * parallel (KHR_parallel_shader_compile). The renderer's target is back at once, and again when the
+ * compile is done.
  */
 export async function compileForTarget<Target>( renderer: CompilingRenderer<Target>, scene: Object3D, camera: Camera,
 	target: Target ): Promise<void> {
@@ -29,5 +30,8 @@ export async function compileForTarget<Target>( renderer: CompilingRenderer<Targ
 	}
 
 	await compiled;
+	// WebGPURenderer (r187) ends compileAsync() by putting back the target it was called with, long
+	// after the call returned: the cube's, where the next frame would then draw (a feedback loop).
+	if ( renderer.getRenderTarget() === target ) renderer.setRenderTarget( previous );
 
 }

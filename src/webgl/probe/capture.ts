@@ -4,7 +4,7 @@ import {
 	type WebGLCubeRenderTarget, type WebGLRenderer, type WebGLRenderTarget,
 } from 'three';
 import type { BakeStep, BakeSteps } from '../../core/probe/bakeSteps.js';
-import { compileForTarget } from '../../core/probe/compileForTarget.js';
+import { compileForTarget, type CompilingRenderer } from '../../core/probe/compileForTarget.js';
 import { LazyPrefilter } from '../../core/probe/lazyPrefilter.js';
 import { createSolidCubeTexture } from '../../core/utils/solidCubeTexture.js';
 import { createRendererState, restoreRendererState, saveRendererState } from '../utils/rendererState.js';
@@ -83,7 +83,7 @@ export class ProbeCapture {
 
 			} },
 		];
-		if ( progressive ) steps.unshift( { name: 'compile', run: () => compileForTarget<WebGLRenderTarget>( renderer, scene, camera.children[ 0 ] as Camera, target ) } );
+		if ( progressive ) steps.unshift( { name: 'compile', run: () => compileForTarget( compilingRenderer( renderer ), scene, camera.children[ 0 ] as Camera, target ) } );
 		return { steps, abort: () => swap.restore() };
 
 	}
@@ -220,5 +220,21 @@ function captureAlpha( renderer: WebGLRenderer, scene: Object3D, camera: CubeCam
 		restoreRendererState( renderer, state );
 
 	}
+
+}
+
+/**
+ * The renderer as compileForTarget() uses it: compileAsync() where the browser compiles in parallel,
+ * else compile() (what compileAsync() would do first anyway, without three's warning that
+ * KHR_parallel_shader_compile is missing, as on SwiftShader and some mobile browsers).
+ */
+function compilingRenderer( renderer: WebGLRenderer ): CompilingRenderer<WebGLRenderTarget> {
+
+	if ( renderer.extensions.has( 'KHR_parallel_shader_compile' ) ) return renderer;
+	return {
+		getRenderTarget: () => renderer.getRenderTarget(),
+		setRenderTarget: ( target ) => renderer.setRenderTarget( target ),
+		compileAsync: async ( scene, camera ) => renderer.compile( scene, camera ),
+	};
 
 }

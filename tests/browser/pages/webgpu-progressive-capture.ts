@@ -11,6 +11,8 @@ export interface NodeProgressiveRun {
 	pixels: number[];
 	steps: string[];
 	pageTurns: number;
+	/** Where the renderer draws after the capture. */
+	targetAfter: 'canvas' | 'a render target';
 }
 
 declare global {
@@ -44,6 +46,8 @@ window.runNodeProgressive = async ( mode, offset ) => {
 	else await probe.captureAsync( renderer, scene, { onProgress: ( _fraction, step ) => steps.push( step ) } );
 	ticking = false;
 	const turns = pageTurns;
+	// What the page's next frame would draw into: the canvas (null), as before the capture.
+	const targetAfter = renderer.getRenderTarget() === null ? 'canvas' : 'a render target';
 
 	const material = new MeshBasicNodeMaterial( { color: 0xffffff } );
 	applyLocalCubemap( material, probe );
@@ -60,7 +64,7 @@ window.runNodeProgressive = async ( mode, offset ) => {
 	material.dispose();
 	target.dispose();
 	probe.dispose();
-	return { pixels, steps, pageTurns: turns };
+	return { pixels, steps, pageTurns: turns, targetAfter };
 
 };
 
