@@ -174,7 +174,7 @@ if ( captureLive ) {
 window.__example = { renderer, scene, camera, group, probes, helper, ball, captureMs: () => captureMs,
 	startup: startupSteps };
 addModeSwitch();
-await readyToDraw();
+await readyToDraw( { renderer, scene, camera } );
 
 const entering = params.has( 'emulate' ) && params.has( 'enter' );
 let time = 0;

@@ -207,7 +207,7 @@ function renderFrame( delta: number ): void {
 const tourTarget = new Vector3();
 
 const entering = params.has( 'emulate' ) && params.has( 'enter' );
-await readyToDraw();
+await readyToDraw( { renderer, scene, camera } );
 
 startLoop( {
 	renderer,

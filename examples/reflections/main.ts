@@ -189,7 +189,7 @@ gui.add( settings, 'showBox' ).name( 'show box and probe' ).onChange( ( v: boole
 
 window.__example = { renderer, scene, camera, probe, settings, applyCorrection, startup: startupSteps };
 addModeSwitch();
-await readyToDraw();
+await readyToDraw( { renderer, scene, camera } );
 
 startLoop( {
 	renderer,

@@ -153,7 +153,7 @@ crystalFolder.add( settings, 'dispersion', 0, 20, 0.1 ).name( 'dispersion (20 / 
 
 window.__example = { renderer, scene, camera, roomProbe, poolProbe, settings, bind, startup: startupSteps };
 addModeSwitch();
-await readyToDraw();
+await readyToDraw( { renderer, scene, camera } );
 
 startLoop( {
 	renderer,

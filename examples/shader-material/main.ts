@@ -91,7 +91,7 @@ addInfo( '<b>ShaderMaterial</b><br>A hand-written shader using <code>#include &l
 
 window.__example = { renderer, scene, camera, probe, startup: startupSteps };
 addModeSwitch();
-await readyToDraw();
+await readyToDraw( { renderer, scene, camera } );
 
 startLoop( {
 	renderer,

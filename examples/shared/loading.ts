@@ -2,6 +2,7 @@
 // probe files, capturing, building the PMREM, compiling) and how far along, then the scene. It is
 // painted before the heavy work: step() waits for the browser to draw it. And how the probes come:
 // from their baked files (the default) or captured live (?capture, or the button).
+import type { Camera, Material, Mesh, Object3D, Scene, WebGLRenderer } from 'three';
 
 /** ?capture: the probes are captured live in the page instead of loaded from their baked files. */
 export const captureLive = new URLSearchParams( location.search ).has( 'capture' );
@@ -107,9 +108,45 @@ export function addModeSwitch(): void {
 
 }
 
-/** The last step before the loop starts: the first frame compiles the materials' programs (it blocks). */
-export async function readyToDraw(): Promise<void> {
+/** What readyToDraw() compiles ahead of the first frame (WebGL examples). */
+export interface FirstFrame { renderer: WebGLRenderer; scene: Scene; camera: Camera }
 
-	await loadingScreen().step( 'Compiling the shaders and drawing the first frame', 1, 1 );
+/**
+ * The last step before the loop starts. Given the scene, its programs are compiled a material per
+ * task first, so no single task holds the page for all of them (a CPU rasterizer compiles each in
+ * hundreds of milliseconds); the first frame then finds them made.
+ */
+export async function readyToDraw( first?: FirstFrame ): Promise<void> {
+
+	const screen = loadingScreen();
+	const owners = first ? materialOwners( first.scene ) : [];
+	for ( const [ i, object ] of owners.entries() ) {
+
+		screen.set( 'Compiling the shaders', i, owners.length, `${i} of ${owners.length} materials` );
+		await new Promise( ( resolve ) => setTimeout( resolve, 0 ) );
+		first!.renderer.compile( object, first!.camera, first!.scene );
+
+	}
+
+	await screen.step( 'Drawing the first frame', 1, 1 );
+
+}
+
+/** One object per distinct material of the scene (the first that has it), leaves only: compile() takes children too. */
+function materialOwners( scene: Object3D ): Object3D[] {
+
+	const seen = new Set<Material>();
+	const owners: Object3D[] = [];
+	scene.traverse( ( object ) => {
+
+		const material = ( object as Mesh ).material as Material | Material[] | undefined;
+		if ( ! material || object.children.length > 0 ) return;
+		const materials = Array.isArray( material ) ? material : [ material ];
+		if ( materials.every( ( m ) => seen.has( m ) ) ) return;
+		materials.forEach( ( m ) => seen.add( m ) );
+		owners.push( object );
+
+	} );
+	return owners;
 
 }

@@ -221,7 +221,7 @@ gui.add( settings, 'showProbe' ).name( 'show probe' ).onChange( ( v: boolean ) =
 
 window.__example = { renderer, scene, camera, probe, settings, sun, sunShadow, applyShadows, windowRect, box, knot, startup: startupSteps };
 addModeSwitch();
-await readyToDraw();
+await readyToDraw( { renderer, scene, camera } );
 
 // Each animation runs on its own clock, so pausing one freezes it where it is. In ?test mode both
 // follow the harness's time (fixed steps), so every run renders the same frames.

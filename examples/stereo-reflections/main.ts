@@ -159,7 +159,7 @@ if ( ! isTest ) {
 
 window.__example = { renderer, scene, camera, probe, lake, device, startup: startupSteps };
 addModeSwitch();
-await readyToDraw();
+await readyToDraw( { renderer, scene, camera } );
 
 const ORBIT = new Vector3();
 startLoop( {
