@@ -3,7 +3,8 @@ import { Box3, DataUtils, Matrix4, Vector3 } from 'three';
 import { PNG } from 'pngjs';
 import { LocalCubemap, LocalCubemapGroup } from '../../src/index.js';
 import { resolveToFilesOptions } from '../../src/webgl/probe/LocalCubemap.js';
-import { faceFileNames, parseGroupJSON, parseProbeJSON, probeJSON } from '../../src/core/files/probeFile.js';
+import { faceFileNames, probeJSON } from '../../src/core/files/probeFile.js';
+import { parseGroupJSON, parseProbeJSON } from '../../src/core/files/probeParse.js';
 import { measureRadiance, quantizeFaces, toHalfFloats } from '../../src/webgl/probe/probeBake.js';
 import { encodePNG } from '../../src/core/files/png.js';
 

@@ -1,6 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { Box3, Matrix4, Vector3 } from 'three';
-import { parseGroupJSON, parseProbeJSON, probeJSON } from '../../src/core/files/probeFile.js';
+import { probeJSON } from '../../src/core/files/probeFile.js';
+import { parseGroupJSON, parseProbeJSON } from '../../src/core/files/probeParse.js';
 
 const FACES = [ 'px.png', 'nx.png', 'py.png', 'ny.png', 'pz.png', 'nz.png' ];
 

@@ -3,14 +3,14 @@ import type { LocalCubemap } from '../probe/LocalCubemap.js';
 import type { LocalCubemapGroup } from '../probe/LocalCubemapGroup.js';
 import { describeValue, fail } from '../../core/utils/validation.js';
 import { hasMipmaps } from '../../core/utils/mipmaps.js';
-import { registerGroupChunks, registerLocalCubemapChunks, registerShadowChunks } from '../shaders/registry.js';
+import { registerReflectionChunks, registerRefractionChunks, registerShadowChunks } from '../shaders/registry.js';
 import { assertShadowsFit, createShadowUniforms, type ShadowUniforms } from '../../core/material/shadowLights.js';
 import {
 	assertGroupBindsSomething, resolveMaterialOptions, type LocalCubemapMaterialOptions, type ResolvedMaterialOptions,
 } from '../../core/material/materialOptions.js';
 import { createRefractionUniform, type RefractionUniform } from '../../core/material/refractionOptions.js';
 import { assertMaterialKind, bindingSourceOf, type MaterialKind } from '../../core/material/bindingSource.js';
-import { GroupSlots } from '../../core/probe/groupSlots.js';
+import type { GroupSlots } from '../../core/probe/groupSlots.js';
 
 export const WHERE = 'applyLocalCubemap';
 /** Of WebGL2's 16 fragment samplers, what a group's slots may take (the material's own maps need the rest). */
@@ -93,16 +93,24 @@ function assertGroupFits( group: LocalCubemapGroup, options: ResolvedMaterialOpt
 }
 
 /**
- * Registers the chunks the plan's shaders include. This changes THREE.ShaderChunk only (once,
- * idempotent), never a material, and it can refuse: a group's PBR reflections or refraction
- * sample each probe's PMREM as a cube, which three 0.170 (cube-UV) cannot, and the registration
- * says so by name.
+ * Registers the chunks the plan's shaders include, each capability's only when the binding uses it
+ * (a group's come with its slots, see LocalCubemapGroup.slotsFor). This changes THREE.ShaderChunk
+ * only (once, idempotent), never a material, and it can refuse: a group's PBR reflections or
+ * refraction sample each probe's PMREM as a cube, which three 0.170 (cube-UV) cannot, and the
+ * registration says so by name.
  */
-function registerChunks( kind: MaterialKind, options: ResolvedMaterialOptions, group: LocalCubemapGroup | null ): void {
+function registerChunks( options: ResolvedMaterialOptions ): void {
 
-	registerLocalCubemapChunks();
+	registerReflectionChunks();
 	if ( options.shadows.length > 0 ) registerShadowChunks();
-	if ( group && ( options.reflections || ( options.refraction !== null && kind === 'physical' ) ) ) registerGroupChunks( kind === 'physical' );
+	if ( options.refraction ) registerRefractionChunks();
+
+}
+
+/** Whether a group's blended lookups replace the probe's: for its reflections, and for a PBR material's refraction. */
+function blendsLookups( kind: MaterialKind, options: ResolvedMaterialOptions ): boolean {
+
+	return options.reflections || ( options.refraction !== null && kind === 'physical' );
 
 }
 
@@ -156,11 +164,11 @@ export function planBinding( material: Material, source: LocalCubemap | LocalCub
 	const group = groupOf( source );
 	const resolved = resolveMaterialOptions( WHERE, options );
 	if ( group ) assertGroupFits( group, resolved );
-	const slots = group ? new GroupSlots<LocalCubemap>( group, material, kind === 'physical' ) : null;
+	registerChunks( resolved );
+	const slots = group ? group.slotsFor( material, kind === 'physical', blendsLookups( kind, resolved ) ) : null;
 	const probe = slots ? slots.selection[ 0 ] : source as LocalCubemap;
 	const shadowProbes = group ? group.probes : [ probe ];
 	assertShadowsFit( WHERE, resolved.shadows, kind === 'basic', shadowProbes.every( ( p ) => hasMipmaps( p.texture ) ), group ? 'texture of a probe of the group' : undefined );
-	registerChunks( kind, resolved, group );
 
 	const defines = definesFor( kind, resolved, {
 		axisAligned: isAxisAligned( probe, group ), distanceRoughness: probe.distanceRoughness > 0,

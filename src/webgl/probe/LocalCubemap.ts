@@ -1,10 +1,9 @@
 import {
-	WebGLCubeRenderTarget, type CubeTexture, type Layers, type Material, type Object3D, type Texture, type WebGLRenderer,
+	PMREMGenerator, WebGLCubeRenderTarget, type CubeTexture, type Layers, type Material, type Object3D, type Texture, type WebGLRenderer,
 } from 'three';
 import { LocalCubemapBase, type ProbeRenderTargets } from '../../core/probe/LocalCubemapBase.js';
-import { BAKE_FORMATS, bakeCube, type BakedFile, type BakeFormat } from './probeBake.js';
-import { fetchProbeFile, loadCubeFaces, loadCubeKTX2, prefilter } from './probeFetch.js';
-import { faceFileNames, parseProbeJSON, probeJSON, type LocalCubemapJSON, type ParsedProbe } from '../../core/files/probeFile.js';
+import type { BakedFile, BakeFormat } from './probeBake.js';
+import { faceFileNames, probeJSON, type LocalCubemapJSON, type ParsedProbe } from '../../core/files/probeFile.js';
 import { ProbeCapture } from './capture.js';
 import type { BakeSteps } from '../../core/probe/bakeSteps.js';
 import { cubeFlipX } from '../../core/utils/cubeFlipX.js';
@@ -59,6 +58,23 @@ export interface LocalCubemapLoadOptions {
 export type { LocalCubemapShadowUniforms } from '../../core/material/shadowLights.js';
 
 const WHERE = 'LocalCubemap';
+const BAKE_FORMATS: readonly BakeFormat[] = [ 'auto', 'png', 'ktx2' ];
+
+/** The PMREM of a loaded cube, as capture() makes one of a captured cube (what PBR materials sample). */
+function prefilter( renderer: WebGLRenderer, texture: CubeTexture ): ReturnType<PMREMGenerator[ 'fromCubemap' ]> {
+
+	const generator = new PMREMGenerator( renderer );
+	try {
+
+		return generator.fromCubemap( texture );
+
+	} finally {
+
+		generator.dispose();
+
+	}
+
+}
 
 /** toFiles()' options checked (a string is the prefix). */
 export function resolveToFilesOptions( where: string, options: ToFilesOptions | string ): ToFilesOptions {
@@ -226,6 +242,8 @@ export class LocalCubemap extends LocalCubemapBase<WebGLCubeRenderTarget, WebGLR
 		if ( ! target || ! this.capturePipeline ) fail( WHERE, 'toFiles(): the probe has not been captured (call capture() first; a loaded probe is its files already)' );
 		if ( ! isWebGLRenderer( renderer ) ) fail( WHERE, `toFiles() needs the THREE.WebGLRenderer that captured the probe, got ${describeValue( renderer )}` );
 		const { prefix = '', format = 'auto', zlib = true, mantissaBits = 10 } = resolveToFilesOptions( WHERE, options );
+		// The readback and the writers come with the first bake: an app that never bakes does not carry them.
+		const { bakeCube } = await import( './probeBake.js' );
 		const baked = await bakeCube( renderer, target, { format, prefix, zlib, mantissaBits }, WHERE );
 		const json = probeJSON( this, target.width, baked.files.map( ( f ) => f.name ), {
 			imageFormat: baked.format, levels: baked.format === 'ktx2' ? baked.levels : undefined,
@@ -246,6 +264,8 @@ export class LocalCubemap extends LocalCubemapBase<WebGLCubeRenderTarget, WebGLR
 		const where = `LocalCubemap.load(${url})`;
 		if ( ! options || typeof options !== 'object' ) fail( where, `options must be an object { renderer }, got ${describeValue( options )}` );
 		assertKnownKeys( where, 'options', options, [ 'renderer' ] );
+		// The fetch and the parser come with the first load: an app that never loads does not carry them.
+		const [ { fetchProbeFile }, { parseProbeJSON } ] = await Promise.all( [ import( './probeFetch.js' ), import( '../../core/files/probeParse.js' ) ] );
 		const file = await fetchProbeFile( where, url );
 		return LocalCubemap.fromParsed( where, file.url, parseProbeJSON( where, file.json ), options );
 
@@ -256,6 +276,7 @@ export class LocalCubemap extends LocalCubemapBase<WebGLCubeRenderTarget, WebGLR
 
 		const renderer = options.renderer;
 		if ( renderer !== undefined && ! isWebGLRenderer( renderer ) ) fail( where, `options.renderer must be a THREE.WebGLRenderer, got ${describeValue( renderer )}` );
+		const { loadCubeFaces, loadCubeKTX2 } = await import( './probeFetch.js' );
 		const texture = parsed.imageFormat === 'ktx2'
 			? await loadCubeKTX2( where, baseUrl, parsed.faces[ 0 ], parsed.resolution, parsed.levels )
 			: await loadCubeFaces( where, baseUrl, parsed.faces, parsed.resolution );

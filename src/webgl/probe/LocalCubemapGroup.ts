@@ -1,13 +1,14 @@
-import type { CubeTexture, Texture, WebGLRenderer } from 'three';
+import type { CubeTexture, Material, Texture, WebGLRenderer } from 'three';
 import { FallbackEnvironment } from './fallbackEnvironment.js';
 import { LocalCubemap, resolveToFilesOptions, type LocalCubemapLoadOptions, type ToFilesOptions } from './LocalCubemap.js';
 import type { BakedFile } from './probeBake.js';
-import { fetchProbeFile } from './probeFetch.js';
-import { faceFileNames, parseGroupJSON, type LocalCubemapGroupJSON } from '../../core/files/probeFile.js';
+import { faceFileNames, type LocalCubemapGroupJSON } from '../../core/files/probeFile.js';
 import { ProbeGroup, probeFaceSize, type ProbeGroupOptions } from '../../core/probe/probeGroup.js';
 import { assertKnownKeys, describeValue, fail } from '../../core/utils/validation.js';
 import { reasonOf } from '../../core/errors.js';
 import { createSolidCubeTexture } from '../../core/utils/solidCubeTexture.js';
+import { GroupSlots } from '../../core/probe/groupSlots.js';
+import { registerGroupBlendChunks, registerGroupChunks } from '../shaders/registry.js';
 
 export { MAX_PROBES_PER_MATERIAL, probeFaceSize, type LocalCubemapGroupEventMap } from '../../core/probe/probeGroup.js';
 
@@ -74,6 +75,20 @@ export class LocalCubemapGroup extends ProbeGroup<LocalCubemap, WebGLRenderer> {
 	}
 
 	/**
+	 * @internal A material's slots (applyLocalCubemap binds it to them), with the group's chunks
+	 * registered: the blend's, and the patched envmap chunk of the material's family when the group
+	 * gives its lookups (`lookups`). Here rather than in the binding, so that a bundle carries the
+	 * group's code only with the group. The registration can refuse (a PBR blend on three 0.170).
+	 */
+	slotsFor( material: Material, physical: boolean, lookups: boolean ): GroupSlots<LocalCubemap> {
+
+		registerGroupBlendChunks();
+		if ( lookups ) registerGroupChunks( physical );
+		return new GroupSlots<LocalCubemap>( this, material, physical );
+
+	}
+
+	/**
 	 * The group as a group file's JSON: maxProbesPerMaterial and every probe's entry (its
 	 * toJSON()), in group order, the faces named probe<i>-px.png … beside the file. Versioned.
 	 */
@@ -131,6 +146,8 @@ export class LocalCubemapGroup extends ProbeGroup<LocalCubemap, WebGLRenderer> {
 		const where = `LocalCubemapGroup.load(${url})`;
 		if ( ! options || typeof options !== 'object' ) fail( where, `options must be an object { renderer, fallback }, got ${describeValue( options )}` );
 		assertKnownKeys( where, 'options', options, [ 'renderer', 'fallback' ] );
+		// The fetch and the parser come with the first load (see LocalCubemap.load).
+		const [ { fetchProbeFile }, { parseGroupJSON } ] = await Promise.all( [ import( './probeFetch.js' ), import( '../../core/files/probeParse.js' ) ] );
 		const file = await fetchProbeFile( where, url );
 		const parsed = parseGroupJSON( where, file.json );
 		const probeOptions = { renderer: options.renderer };

@@ -20,7 +20,6 @@ export interface BakedFile {
  * else PNG.
  */
 export type BakeFormat = 'auto' | 'png' | 'ktx2';
-export const BAKE_FORMATS: readonly BakeFormat[] = [ 'auto', 'png', 'ktx2' ];
 
 /** What the bake learnt of the radiance it wrote. */
 export interface BakedRadiance {

@@ -1,6 +1,6 @@
 import {
-	CompressedCubeTexture, CubeTexture, HalfFloatType, LinearFilter, LinearMipmapLinearFilter, LinearSRGBColorSpace, PMREMGenerator,
-	RGBAFormat, SRGBColorSpace, type WebGLRenderer,
+	CompressedCubeTexture, CubeTexture, HalfFloatType, LinearFilter, LinearMipmapLinearFilter, LinearSRGBColorSpace,
+	RGBAFormat, SRGBColorSpace,
 } from 'three';
 import { fail } from '../../core/utils/validation.js';
 
@@ -154,21 +154,5 @@ export async function loadCubeKTX2( where: string, baseUrl: string, cube: string
 	texture.magFilter = LinearFilter;
 	texture.needsUpdate = true;
 	return texture as unknown as CubeTexture;
-
-}
-
-/** The PMREM of a loaded cube, as capture() makes one of a captured cube (what PBR materials sample). */
-export function prefilter( renderer: WebGLRenderer, texture: CubeTexture ): ReturnType<PMREMGenerator[ 'fromCubemap' ]> {
-
-	const generator = new PMREMGenerator( renderer );
-	try {
-
-		return generator.fromCubemap( texture );
-
-	} finally {
-
-		generator.dispose();
-
-	}
 
 }

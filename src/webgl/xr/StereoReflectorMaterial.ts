@@ -8,7 +8,7 @@ import { GroupSlots } from '../../core/probe/groupSlots.js';
 import { describeValue, fail } from '../../core/utils/validation.js';
 import { createSolidCubeTexture } from '../../core/utils/solidCubeTexture.js';
 import { cubeFlipX } from '../../core/utils/cubeFlipX.js';
-import { registerLocalCubemapChunks } from '../shaders/registry.js';
+import { registerStereoReflectorChunks } from '../shaders/registry.js';
 import { STEREO_REFLECTOR_SHADER } from '../shaders/programs.js';
 
 /** How the reflection and `color` combine: `overlay` as three's Reflector does, or `multiply` (a tint). */
@@ -87,7 +87,7 @@ export class StereoReflectorMaterial extends ShaderMaterial {
 		const { shader } = parameters;
 		if ( shader !== undefined ) assertShader( shader );
 
-		registerLocalCubemapChunks();
+		registerStereoReflectorChunks();
 
 		super( shader ? {
 			name: shader.name ?? 'unspecified',
