@@ -5,7 +5,7 @@ import { reportUnbound } from '../core/probe/disposeWarning.js';
 import { resolveMaterialOptions, type LocalCubemapMaterialOptions, type ResolvedMaterialOptions } from '../core/material/materialOptions.js';
 import { assertMaterialKind, bindingSourceOf, type LocalCubemapNodeMaterial, type MaterialKind } from '../core/material/bindingSource.js';
 import type { LocalCubemap } from './LocalCubemap.js';
-import { assertGroupBindable, bindGroup, boundGroup, unbindGroup } from './group/bindGroup.js';
+import { assertGroupBindable, boundGroup, unbindGroup } from './group/bindGroup.js';
 import type { LocalCubemapGroup } from './group/LocalCubemapGroup.js';
 import { localCubemapMirrorLevel } from './mirrorLevel.js';
 import { correctDirectionNode } from './probeNodes.js';
@@ -218,7 +218,7 @@ export function applyLocalCubemap<T extends LocalCubemapNodeMaterial>( material:
 	}
 
 	removeLocalCubemap( material );
-	if ( plan.group ) bindGroup( material, plan.group, plan.kind === 'physical', plan.options.reflections );
+	if ( plan.group ) plan.group.bindMaterial( material, plan.kind === 'physical', plan.options.reflections );
 	else bindProbe( material, plan.probe!, plan );
 	return material;
 

@@ -1,7 +1,8 @@
-import type { Texture, WebGPURenderer } from 'three/webgpu';
+import type { Material, Texture, WebGPURenderer } from 'three/webgpu';
 import { ProbeGroup, type ProbeGroupOptions } from '../../core/probe/probeGroup.js';
 import type { LocalCubemap } from '../LocalCubemap.js';
 import { assertWebGPURevision } from '../revision.js';
+import { bindGroup } from './bindGroup.js';
 
 /** The group's options (shared by both entries: `ProbeGroupOptions`). */
 export type LocalCubemapGroupOptions = ProbeGroupOptions;
@@ -31,6 +32,16 @@ export class LocalCubemapGroup extends ProbeGroup<LocalCubemap, WebGPURenderer> 
 
 		assertWebGPURevision( WHERE );
 		super( WHERE, probes, options, isNodeProbe );
+
+	}
+
+	/**
+	 * @internal applyLocalCubemap( material, group ) once planned (see bindGroup): here rather than
+	 * in the binding, so that a bundle carries the group's blend nodes only with the group.
+	 */
+	bindMaterial( material: Material, pbr: boolean, reflections: boolean ): void {
+
+		bindGroup( material, this, pbr, reflections );
 
 	}
 
