@@ -27,9 +27,22 @@ const WITHOUT = `
 	const material = new MeshStandardMaterial();
 	export { renderer, scene, material, Box3, Vector3, PointLight };`;
 
+/** The WebGPU entry's quick start (what 'WebGPU group' adds to is measured against it). */
+const WEBGPU_QUICK_START = `
+	import { Box3, Vector3 } from 'three';
+	import { MeshStandardNodeMaterial, Scene, WebGPURenderer } from 'three/webgpu';
+	import { LocalCubemap, applyLocalCubemap } from 'three-local-cubemap/webgpu';
+	const renderer = new WebGPURenderer();
+	const scene = new Scene();
+	${PROBE}
+	const material = applyLocalCubemap( new MeshStandardNodeMaterial(), probe );`;
+
 export interface ConsumerApp {
 	name: string;
-	/** The app's source; `quick start` is measured against `three only`, every other app against the quick start. */
+	/**
+	 * The app's source; `quick start` is measured against `three only`, `WebGPU group` against
+	 * `WebGPU entry` (alone), every other app against the quick start.
+	 */
 	source: string;
 }
 
@@ -50,14 +63,12 @@ export const CONSUMER_APPS: ConsumerApp[] = [
 	{ name: 'toFiles/load', source: `${QUICK_START}
 		export const files = probe.toFiles( renderer );
 		export const loaded = LocalCubemap.load( 'probe.json', { renderer } );` },
-	{ name: 'WebGPU entry', source: `
-		import { Box3, Vector3 } from 'three';
-		import { MeshStandardNodeMaterial, Scene, WebGPURenderer } from 'three/webgpu';
-		import { LocalCubemap, applyLocalCubemap } from 'three-local-cubemap/webgpu';
-		const renderer = new WebGPURenderer();
-		const scene = new Scene();
-		${PROBE}
-		export const material = applyLocalCubemap( new MeshStandardNodeMaterial(), probe );` },
+	{ name: 'WebGPU entry', source: `${WEBGPU_QUICK_START}
+	export { material };` },
+	{ name: 'WebGPU group', source: `${WEBGPU_QUICK_START}
+		import { LocalCubemapGroup } from 'three-local-cubemap/webgpu';
+		const group = new LocalCubemapGroup( [ probe ] );
+		export const grouped = applyLocalCubemap( new MeshStandardNodeMaterial(), group );` },
 ];
 
 export interface BundleSize {
@@ -110,5 +121,41 @@ export async function bundleApp( project: string, app: ConsumerApp ): Promise<Bu
 	}
 
 	return size;
+
+}
+
+/** A string of the group slots' code (both entries): up front only in an app that binds a group. */
+export const GROUP_SLOTS_MARKER = 'more than its maxProbesPerMaterial';
+/** A string of the probe file parser: only in the chunk a load imports. */
+export const PARSER_MARKER = 'must be three finite numbers';
+
+/**
+ * For each app using a capability of the main entry, a string of that capability's code (GLSL or
+ * script) that the quick start must not carry: the group blend's GLSL, StereoReflector's.
+ */
+export const CAPABILITY_MARKERS: Array<[ app: string, marker: string ]> = [
+	[ 'group', 'localCubemapGroupRadiance' ],
+	[ 'group', GROUP_SLOTS_MARKER ],
+	[ 'StereoReflector', 'reflectorPlanar' ],
+];
+
+/** What each app measured, and what it adds to the app it builds on (see ConsumerApp.source), one line each. */
+export function bundleTable( sizes: Record<string, BundleSize> ): string[] {
+
+	const baseOf = ( name: string ) => {
+
+		if ( name === 'quick start' ) return sizes[ 'three only' ];
+		if ( name === 'WebGPU group' ) return sizes[ 'WebGPU entry' ];
+		return name === 'three only' || name === 'WebGPU entry' ? null : sizes[ 'quick start' ];
+
+	};
+
+	return Object.entries( sizes ).map( ( [ name, size ] ) => {
+
+		const base = baseOf( name );
+		const adds = base ? `+${size.minified - base.minified} B min, +${size.gzip - base.gzip} B gzip` : 'alone';
+		return `${name.padEnd( 16 )} ${size.minified} B min, ${size.gzip} B gzip up front (${adds}); lazy ${size.lazyMinified} B min, ${size.lazyGzip} B gzip`;
+
+	} );
 
 }

@@ -2,10 +2,9 @@ import { describe, expect, it } from 'vitest';
 import { Box3, DataUtils, Matrix4, Vector3 } from 'three';
 import { PNG } from 'pngjs';
 import { LocalCubemap, LocalCubemapGroup } from '../../src/index.js';
-import { resolveToFilesOptions } from '../../src/webgl/probe/LocalCubemap.js';
 import { faceFileNames, probeJSON } from '../../src/core/files/probeFile.js';
 import { parseGroupJSON, parseProbeJSON } from '../../src/core/files/probeParse.js';
-import { measureRadiance, quantizeFaces, toHalfFloats } from '../../src/webgl/probe/probeBake.js';
+import { measureRadiance, quantizeFaces, resolveToFilesOptions, toHalfFloats } from '../../src/webgl/probe/probeBake.js';
 import { encodePNG } from '../../src/core/files/png.js';
 
 const box = new Box3( new Vector3( - 2, 0, - 1 ), new Vector3( 2, 3, 1 ) );

@@ -58,7 +58,6 @@ export interface LocalCubemapLoadOptions {
 export type { LocalCubemapShadowUniforms } from '../../core/material/shadowLights.js';
 
 const WHERE = 'LocalCubemap';
-const BAKE_FORMATS: readonly BakeFormat[] = [ 'auto', 'png', 'ktx2' ];
 
 /** The PMREM of a loaded cube, as capture() makes one of a captured cube (what PBR materials sample). */
 function prefilter( renderer: WebGLRenderer, texture: CubeTexture ): ReturnType<PMREMGenerator[ 'fromCubemap' ]> {
@@ -73,21 +72,6 @@ function prefilter( renderer: WebGLRenderer, texture: CubeTexture ): ReturnType<
 		generator.dispose();
 
 	}
-
-}
-
-/** toFiles()' options checked (a string is the prefix). */
-export function resolveToFilesOptions( where: string, options: ToFilesOptions | string ): ToFilesOptions {
-
-	const resolved = typeof options === 'string' ? { prefix: options } : options;
-	if ( ! resolved || typeof resolved !== 'object' ) fail( where, `toFiles() options must be an object { prefix, format, zlib, mantissaBits }, got ${describeValue( options )}` );
-	assertKnownKeys( where, 'toFiles() options', resolved, [ 'prefix', 'format', 'zlib', 'mantissaBits' ] );
-	if ( resolved.prefix !== undefined && typeof resolved.prefix !== 'string' ) fail( where, `toFiles(): prefix must be a string, got ${describeValue( resolved.prefix )}` );
-	if ( resolved.format !== undefined && ! BAKE_FORMATS.includes( resolved.format ) ) fail( where, `toFiles(): format must be 'auto', 'png' or 'ktx2', got ${describeValue( resolved.format )}` );
-	if ( resolved.zlib !== undefined && typeof resolved.zlib !== 'boolean' ) fail( where, `toFiles(): zlib must be a boolean, got ${describeValue( resolved.zlib )}` );
-	const bits = resolved.mantissaBits;
-	if ( bits !== undefined && ! ( Number.isInteger( bits ) && bits >= 1 && bits <= 10 ) ) fail( where, `toFiles(): mantissaBits must be an integer from 1 to 10 (a half float has 10), got ${describeValue( bits )}` );
-	return resolved;
 
 }
 
@@ -241,9 +225,9 @@ export class LocalCubemap extends LocalCubemapBase<WebGLCubeRenderTarget, WebGLR
 		const target = this.renderTarget;
 		if ( ! target || ! this.capturePipeline ) fail( WHERE, 'toFiles(): the probe has not been captured (call capture() first; a loaded probe is its files already)' );
 		if ( ! isWebGLRenderer( renderer ) ) fail( WHERE, `toFiles() needs the THREE.WebGLRenderer that captured the probe, got ${describeValue( renderer )}` );
-		const { prefix = '', format = 'auto', zlib = true, mantissaBits = 10 } = resolveToFilesOptions( WHERE, options );
 		// The readback and the writers come with the first bake: an app that never bakes does not carry them.
-		const { bakeCube } = await import( './probeBake.js' );
+		const { bakeCube, resolveToFilesOptions } = await import( './probeBake.js' );
+		const { prefix = '', format = 'auto', zlib = true, mantissaBits = 10 } = resolveToFilesOptions( WHERE, options );
 		const baked = await bakeCube( renderer, target, { format, prefix, zlib, mantissaBits }, WHERE );
 		const json = probeJSON( this, target.width, baked.files.map( ( f ) => f.name ), {
 			imageFormat: baked.format, levels: baked.format === 'ktx2' ? baked.levels : undefined,

@@ -1,6 +1,6 @@
 import type { CubeTexture, Material, Texture, WebGLRenderer } from 'three';
 import { FallbackEnvironment } from './fallbackEnvironment.js';
-import { LocalCubemap, resolveToFilesOptions, type LocalCubemapLoadOptions, type ToFilesOptions } from './LocalCubemap.js';
+import { LocalCubemap, type LocalCubemapLoadOptions, type ToFilesOptions } from './LocalCubemap.js';
 import type { BakedFile } from './probeBake.js';
 import { faceFileNames, type LocalCubemapGroupJSON } from '../../core/files/probeFile.js';
 import { ProbeGroup, probeFaceSize, type ProbeGroupOptions } from '../../core/probe/probeGroup.js';
@@ -118,6 +118,7 @@ export class LocalCubemapGroup extends ProbeGroup<LocalCubemap, WebGLRenderer> {
 
 		this.assertUsable( 'toFiles()' );
 		if ( options && typeof options === 'object' && 'prefix' in options ) fail( WHERE, 'toFiles(): a group names its probes\' files itself (probe<i>-…); prefix is not an option here' );
+		const { resolveToFilesOptions } = await import( './probeBake.js' );
 		const { format, zlib, mantissaBits } = resolveToFilesOptions( WHERE, options );
 		const json = this.toJSON();
 		const files: BakedFile[] = [];

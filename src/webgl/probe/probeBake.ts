@@ -2,7 +2,8 @@ import { DataUtils, FloatType, HalfFloatType, UnsignedByteType, type WebGLCubeRe
 import { renderTargetToImageFaces } from '../../core/files/cubeFaces.js';
 import { bakedFileNames } from '../../core/files/probeFile.js';
 import { maxMipLevel } from '../../core/utils/mipmaps.js';
-import { fail } from '../../core/utils/validation.js';
+import { assertKnownKeys, describeValue, fail } from '../../core/utils/validation.js';
+import type { ToFilesOptions } from './LocalCubemap.js';
 
 // The KTX2 and PNG writers are imported when a bake writes files (toFiles()), not with the module:
 // an app that never bakes does not carry them.
@@ -20,6 +21,22 @@ export interface BakedFile {
  * else PNG.
  */
 export type BakeFormat = 'auto' | 'png' | 'ktx2';
+const BAKE_FORMATS: readonly BakeFormat[] = [ 'auto', 'png', 'ktx2' ];
+
+/** toFiles()' options checked (a string is the prefix). */
+export function resolveToFilesOptions( where: string, options: ToFilesOptions | string ): ToFilesOptions {
+
+	const resolved = typeof options === 'string' ? { prefix: options } : options;
+	if ( ! resolved || typeof resolved !== 'object' ) fail( where, `toFiles() options must be an object { prefix, format, zlib, mantissaBits }, got ${describeValue( options )}` );
+	assertKnownKeys( where, 'toFiles() options', resolved, [ 'prefix', 'format', 'zlib', 'mantissaBits' ] );
+	if ( resolved.prefix !== undefined && typeof resolved.prefix !== 'string' ) fail( where, `toFiles(): prefix must be a string, got ${describeValue( resolved.prefix )}` );
+	if ( resolved.format !== undefined && ! BAKE_FORMATS.includes( resolved.format ) ) fail( where, `toFiles(): format must be 'auto', 'png' or 'ktx2', got ${describeValue( resolved.format )}` );
+	if ( resolved.zlib !== undefined && typeof resolved.zlib !== 'boolean' ) fail( where, `toFiles(): zlib must be a boolean, got ${describeValue( resolved.zlib )}` );
+	const bits = resolved.mantissaBits;
+	if ( bits !== undefined && ! ( Number.isInteger( bits ) && bits >= 1 && bits <= 10 ) ) fail( where, `toFiles(): mantissaBits must be an integer from 1 to 10 (a half float has 10), got ${describeValue( bits )}` );
+	return resolved;
+
+}
 
 /** What the bake learnt of the radiance it wrote. */
 export interface BakedRadiance {
