@@ -6,7 +6,9 @@ import {
 	Box3, MeshBasicMaterial, MeshPhysicalMaterial, MeshStandardMaterial, PointLight, ShaderChunk, ShaderLib, Vector3,
 	type Material, type WebGLProgramParametersWithUniforms,
 } from 'three';
-import { LocalCubemap, LocalCubemapGroup, StereoReflectorMaterial, applyLocalCubemap, type LocalCubemapMaterialOptions } from 'three-local-cubemap';
+import { LocalCubemap, LocalCubemapGroup, StereoReflectorMaterial, applyLocalCubemap,
+	type LocalCubemapMaterial, type LocalCubemapMaterialOptions,
+} from 'three-local-cubemap';
 import { expand } from './glsl.js';
 
 const chunks = ShaderChunk as unknown as Record<string, string | undefined>;
@@ -33,7 +35,7 @@ function compiled( material: Material ): { vertex: string; fragment: string } {
 }
 
 /** Binds and compiles; the chunk names (`localcubemap_*`, `stereoreflector_*`) registered afterwards. */
-function bindAndCompile( material: Material, source: LocalCubemap | LocalCubemapGroup,
+function bindAndCompile( material: LocalCubemapMaterial, source: LocalCubemap | LocalCubemapGroup,
 	options: LocalCubemapMaterialOptions = {} ): string[] {
 
 	applyLocalCubemap( material, source, options );
