@@ -35,14 +35,21 @@ export interface CaptureDispatcher {
 	removeEventListener( type: 'capture', listener: () => void ): void;
 }
 
+/** What the uncaptured warning says of a probe and of a group: what is not captured, what to call, what it gives. */
+const UNCAPTURED = {
+	probe: [ 'a probe that has not', 'probe.capture( renderer, scene )', 'the probe\'s prefiltered cubemap' ],
+	group: [ 'a group whose probes have not', 'group.capture( renderer, scene )', 'the blend of the probes\' prefiltered cubemaps' ],
+} as const;
+
 /**
  * A PBR material bound to a probe not captured yet has nothing to sample: it renders without the
- * reflection (a metal black) until the probe's first capture() installs the PMREM. Binding first
- * and capturing right after is the usual order, so this warns (once per probe) only when no capture
- * came by the end of the current task and the material is still waiting (`waiting()`).
+ * reflection (a metal black) until the probe's first capture() installs the PMREM; a group's blend
+ * waits the same way for its probes' (`source`: which one the material is bound to). Binding first
+ * and capturing right after is the usual order, so this warns (once per probe or group) only when
+ * no capture came by the end of the current task and the material is still waiting (`waiting()`).
  */
 export function warnUntilCaptured( where: string, probe: CaptureDispatcher, material: { type: string; name?: string },
-	slot: 'envMap' | 'envNode', waiting: () => boolean ): void {
+	slot: 'envMap' | 'envNode', waiting: () => boolean, source: 'probe' | 'group' = 'probe' ): void {
 
 	let captured = false;
 	const onCapture = () => {
@@ -56,9 +63,10 @@ export function warnUntilCaptured( where: string, probe: CaptureDispatcher, mate
 
 		probe.removeEventListener( 'capture', onCapture );
 		if ( captured || ! waiting() ) return;
-		warnOnce( probe, 'uncaptured', where, `the ${materialLabel( material )} is bound to a probe that has not been captured yet: ` +
-			`it has no ${slot} and renders without the reflection (a metal renders black) until probe.capture( renderer, scene ), ` +
-			'which gives every PBR material bound meanwhile the probe\'s prefiltered cubemap' );
+		const [ what, call, gives ] = UNCAPTURED[ source ];
+		warnOnce( probe, 'uncaptured', where, `the ${materialLabel( material )} is bound to ${what} been captured yet: ` +
+			`it has no ${slot} and renders without the reflection (a metal renders black) until ${call}, ` +
+			`which gives every PBR material bound meanwhile ${gives}` );
 
 	} );
 

@@ -22,7 +22,7 @@ interface Entry {
 	name: string;
 	where: string;
 	slot: 'envMap' | 'envNode';
-	probe(): WebGL.LocalCubemap;
+	probe( x0?: number ): WebGL.LocalCubemap;
 	group( probes: WebGL.LocalCubemap[] ): WebGL.LocalCubemapGroup;
 	pbr(): Material;
 	basic(): Material;
@@ -37,7 +37,7 @@ interface Entry {
 
 const webgl: Entry = {
 	name: 'main entry', where: 'applyLocalCubemap', slot: 'envMap',
-	probe: () => new WebGL.LocalCubemap( room() ),
+	probe: ( x0 ) => new WebGL.LocalCubemap( room( x0 ) ),
 	group: ( probes ) => new WebGL.LocalCubemapGroup( probes ),
 	pbr: () => new MeshStandardMaterial( { metalness: 1, roughness: 0, name: 'ball' } ),
 	basic: () => new MeshBasicMaterial(),
@@ -54,7 +54,7 @@ if ( WebGPU && Nodes ) {
 	const { cubeTexture } = await import( 'three/tsl' );
 	entries.push( {
 		name: 'WebGPU entry', where: 'applyLocalCubemap (WebGPU)', slot: 'envNode',
-		probe: () => new WebGPU.LocalCubemap( room() ) as never,
+		probe: ( x0 ) => new WebGPU.LocalCubemap( room( x0 ) ) as never,
 		group: ( probes ) => new WebGPU.LocalCubemapGroup( probes as never ) as never,
 		pbr: () => new Nodes.MeshStandardNodeMaterial( { metalness: 1, roughness: 0, name: 'ball' } ),
 		basic: () => new Nodes.MeshBasicNodeMaterial(),
@@ -122,6 +122,37 @@ for ( const entry of entries ) describe( `no silent black (${entry.name})`, () =
 		entry.apply( entry.basic(), entry.probe() );
 		const unbound = entry.pbr();
 		entry.apply( unbound, entry.probe() );
+		( entry === webgl ? WebGL.removeLocalCubemap : WebGPU!.removeLocalCubemap )( unbound as never );
+		await endOfTask();
+		expect( warnings() ).toEqual( [] );
+
+	} );
+
+	it( 'a PBR material bound to a group whose probes get no capture in the same task: one warning for the group, naming the material', async () => {
+
+		const group = entry.group( [ entry.probe(), entry.probe( 2 ) ] );
+		for ( const ball of [ entry.pbr(), entry.pbr() ] ) entry.apply( ball, group );
+		expect( warnings() ).toEqual( [] );
+		await endOfTask();
+		expect( warnings() ).toEqual( [ `three-local-cubemap: ${entry.where}: the MeshStandard${entry.slot === 'envNode' ? 'Node' : ''}Material ` +
+			`"ball" is bound to a group whose probes have not been captured yet: it has no ${entry.slot} and renders without the reflection ` +
+			'(a metal renders black) until group.capture( renderer, scene ), which gives every PBR material bound meanwhile the blend of ' +
+			'the probes\' prefiltered cubemaps' ] );
+
+	} );
+
+	it( 'controls for a group: bound then captured in the same task, a basic material, unbound meanwhile: no warning', async () => {
+
+		const probes = [ entry.probe(), entry.probe( 2 ) ];
+		probes.forEach( ( probe ) => stubBake( probe ) );
+		const group = entry.group( probes );
+		const ball = entry.pbr();
+		entry.apply( ball, group );
+		group.capture( entry.renderer as never, new Scene() );
+		expect( entry.slotValue( ball ) ).toBeTruthy(); // the capture installed the group's blend
+		entry.apply( entry.basic(), entry.group( [ entry.probe() ] ) );
+		const unbound = entry.pbr();
+		entry.apply( unbound, entry.group( [ entry.probe() ] ) );
 		( entry === webgl ? WebGL.removeLocalCubemap : WebGPU!.removeLocalCubemap )( unbound as never );
 		await endOfTask();
 		expect( warnings() ).toEqual( [] );

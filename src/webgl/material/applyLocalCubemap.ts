@@ -136,8 +136,8 @@ function installMaterial( material: Material, plan: BindingPlan, binding: Bindin
 	if ( plan.setsEnvMap ) {
 
 		target.envMap = binding.installedEnvMap = plan.probe.envMapFor( material );
-		if ( target.envMap === null && ! plan.group ) warnUntilCaptured( WHERE, plan.probe, material, 'envMap',
-			() => bindings.get( material ) === binding && binding.installedEnvMap === null );
+		if ( target.envMap === null ) warnUntilCaptured( WHERE, plan.group ?? plan.probe, material, 'envMap',
+			() => bindings.get( material ) === binding && binding.installedEnvMap === null, plan.group ? 'group' : 'probe' );
 
 	}
 

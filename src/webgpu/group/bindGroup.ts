@@ -4,6 +4,7 @@ import { reportUnbound } from '../../core/probe/disposeWarning.js';
 import { assertGroupBindsSomething, type ResolvedMaterialOptions } from '../../core/material/materialOptions.js';
 import { GroupNodes } from './groupNodes.js';
 import { slotsOf } from '../tsl.js';
+import { warnUntilCaptured } from '../../core/warnings.js';
 import type { LocalCubemapGroup } from './LocalCubemapGroup.js';
 
 /** What binding a node material to a group changed, to put back exactly. */
@@ -66,6 +67,8 @@ export function bindGroup( material: Material, group: LocalCubemapGroup, pbr: bo
 
 	const envNode = blend();
 	if ( envNode ) target.envNode = envNode;
+	else if ( reflections && pbr ) warnUntilCaptured( WHERE, group, material, 'envNode',
+		() => groupBindings.get( material ) === binding && target.envNode === binding.envNode, 'group' );
 	groupBindings.set( material, binding );
 	group.addEventListener( 'update', binding.onUpdate );
 	group.addEventListener( 'capture', binding.onCapture );
