@@ -5,7 +5,7 @@ import { reportUnbound } from '../core/probe/disposeWarning.js';
 import { resolveMaterialOptions, type LocalCubemapMaterialOptions, type ResolvedMaterialOptions } from '../core/material/materialOptions.js';
 import { assertMaterialKind, bindingSourceOf, type LocalCubemapNodeMaterial, type MaterialKind } from '../core/material/bindingSource.js';
 import type { LocalCubemap } from './LocalCubemap.js';
-import { assertGroupBindable, boundGroup, unbindGroup } from './group/bindGroup.js';
+import { boundGroup, unbindGroup } from './group/bindGroup.js';
 import type { LocalCubemapGroup } from './group/LocalCubemapGroup.js';
 import { localCubemapMirrorLevel } from './mirrorLevel.js';
 import { correctDirectionNode } from './probeNodes.js';
@@ -181,7 +181,7 @@ function planBinding( material: Material, source: unknown, options: LocalCubemap
 	const kind = kindOf( material );
 	const { probe, group } = sourceOf( source );
 	const resolved = resolveMaterialOptions( WHERE, options );
-	if ( group ) assertGroupBindable( group, resolved );
+	if ( group ) group.assertBindable( resolved );
 	else assertShadowsFit( WHERE, resolved.shadows, kind === 'basic', hasMipmaps( probe!.shadowTextureNode.value ) );
 	return { kind, options: resolved, probe, group };
 

@@ -2,7 +2,8 @@ import type { Material, Texture, WebGPURenderer } from 'three/webgpu';
 import { ProbeGroup, type ProbeGroupOptions } from '../../core/probe/probeGroup.js';
 import type { LocalCubemap } from '../LocalCubemap.js';
 import { assertWebGPURevision } from '../revision.js';
-import { bindGroup } from './bindGroup.js';
+import { assertGroupBindable, bindGroup } from './bindGroup.js';
+import type { ResolvedMaterialOptions } from '../../core/material/materialOptions.js';
 
 /** The group's options (shared by both entries: `ProbeGroupOptions`). */
 export type LocalCubemapGroupOptions = ProbeGroupOptions;
@@ -32,6 +33,13 @@ export class LocalCubemapGroup extends ProbeGroup<LocalCubemap, WebGPURenderer> 
 
 		assertWebGPURevision( WHERE );
 		super( WHERE, probes, options, isNodeProbe );
+
+	}
+
+	/** @internal What applyLocalCubemap( material, group, options ) refuses of a group (see assertGroupBindable), checked while planning. */
+	assertBindable( options: ResolvedMaterialOptions ): void {
+
+		assertGroupBindable( this, options );
 
 	}
 
