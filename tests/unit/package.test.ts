@@ -339,14 +339,14 @@ describe( 'the packed package', () => {
 		// Up front (bytes; minified / gzip, the entry chunk and its static imports, three external): the
 		// measured sizes + 5 %. The quick start's goal is 12 kB gzip; what keeps it above is in docs/testing.md.
 		const BUDGET: Record<string, { minified: number; gzip: number }> = {
-			'quick start': { minified: 71_700, gzip: 20_800 },
-			'group': { minified: 91_100, gzip: 25_500 },
-			'shadows': { minified: 71_700, gzip: 20_800 },
-			'refraction': { minified: 71_700, gzip: 20_800 },
-			'StereoReflector': { minified: 101_400, gzip: 28_500 },
-			'toFiles/load': { minified: 71_800, gzip: 20_800 },
-			'WebGPU entry': { minified: 38_100, gzip: 13_200 },
-			'WebGPU group': { minified: 51_600, gzip: 17_100 },
+			'quick start': { minified: 71_900, gzip: 20_900 },
+			'group': { minified: 91_300, gzip: 25_600 },
+			'shadows': { minified: 72_000, gzip: 20_900 },
+			'refraction': { minified: 72_000, gzip: 20_900 },
+			'StereoReflector': { minified: 101_700, gzip: 28_600 },
+			'toFiles/load': { minified: 72_000, gzip: 20_900 },
+			'WebGPU entry': { minified: 37_600, gzip: 13_100 },
+			'WebGPU group': { minified: 51_900, gzip: 17_300 },
 		};
 		const sizes: Record<string, BundleSize> = {};
 		for ( const consumer of CONSUMER_APPS ) {
