@@ -3,7 +3,7 @@
 // the steps run in order, each adding a capability to what the ones before registered.
 import { describe, expect, it } from 'vitest';
 import {
-	Box3, MeshBasicMaterial, MeshPhysicalMaterial, MeshStandardMaterial, PointLight, ShaderChunk, ShaderLib, Vector3,
+	Box3, MeshBasicMaterial, MeshPhysicalMaterial, MeshStandardMaterial, PointLight, REVISION, ShaderChunk, ShaderLib, Vector3,
 	type Material, type WebGLProgramParametersWithUniforms,
 } from 'three';
 import { LocalCubemap, LocalCubemapGroup, StereoReflectorMaterial, applyLocalCubemap,
@@ -91,7 +91,8 @@ describe( 'chunk registration per capability', () => {
 		expect( basic ).toContain( 'localcubemap_group_reflection_pars_fragment' );
 		expect( basic ).toContain( 'localcubemap_group_envmap_fragment' );
 		expect( basic ).not.toContain( 'localcubemap_group_envmap_physical_pars_fragment' );
-		expect( bindAndCompile( new MeshStandardMaterial(), group ) ).toContain( 'localcubemap_group_envmap_physical_pars_fragment' );
+		// A group's PBR blend needs three r171 (0.170 refuses it by name: tests/unit/refusedBinding.test.ts).
+		if ( Number( REVISION ) >= 171 ) expect( bindAndCompile( new MeshStandardMaterial(), group ) ).toContain( 'localcubemap_group_envmap_physical_pars_fragment' );
 		expect( registered() ).not.toContain( 'stereoreflector_fragment' );
 		const mirror = new StereoReflectorMaterial();
 		expect( registered() ).toContain( 'stereoreflector_fragment' );

@@ -11,6 +11,8 @@ import { afterEach, beforeEach, describe, expect, it, vi, type MockInstance } fr
 import * as WebGL from 'three-local-cubemap';
 
 const MODERN = Number( REVISION ) >= 187;
+/** A group's PBR blend needs three r171 (0.170 refuses it by name: tests/unit/refusedBinding.test.ts). */
+const PBR_GROUPS = Number( REVISION ) >= 171;
 const WebGPU = MODERN ? await import( 'three-local-cubemap/webgpu' ) : null;
 const Nodes = MODERN ? await import( 'three/webgpu' ) : null;
 
@@ -128,7 +130,7 @@ for ( const entry of entries ) describe( `no silent black (${entry.name})`, () =
 
 	} );
 
-	it( 'a PBR material bound to a group whose probes get no capture in the same task: one warning for the group, naming the material', async () => {
+	it.runIf( PBR_GROUPS )( 'a PBR material bound to a group whose probes get no capture in the same task: one warning for the group, naming the material', async () => {
 
 		const group = entry.group( [ entry.probe(), entry.probe( 2 ) ] );
 		for ( const ball of [ entry.pbr(), entry.pbr() ] ) entry.apply( ball, group );
@@ -141,7 +143,7 @@ for ( const entry of entries ) describe( `no silent black (${entry.name})`, () =
 
 	} );
 
-	it( 'controls for a group: bound then captured in the same task, a basic material, unbound meanwhile: no warning', async () => {
+	it.runIf( PBR_GROUPS )( 'controls for a group: bound then captured in the same task, a basic material, unbound meanwhile: no warning', async () => {
 
 		const probes = [ entry.probe(), entry.probe( 2 ) ];
 		probes.forEach( ( probe ) => stubBake( probe ) );
