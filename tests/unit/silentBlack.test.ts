@@ -11,6 +11,8 @@ import { afterEach, beforeEach, describe, expect, it, vi, type MockInstance } fr
 import * as WebGL from 'three-local-cubemap';
 
 const MODERN = Number( REVISION ) >= 187;
+/** A group's PBR blend needs three r171 (0.170 refuses it by name: tests/unit/refusedBinding.test.ts). */
+const PBR_GROUPS = Number( REVISION ) >= 171;
 const WebGPU = MODERN ? await import( 'three-local-cubemap/webgpu' ) : null;
 const Nodes = MODERN ? await import( 'three/webgpu' ) : null;
 
@@ -22,7 +24,7 @@ interface Entry {
 	name: string;
 	where: string;
 	slot: 'envMap' | 'envNode';
-	probe(): WebGL.LocalCubemap;
+	probe( x0?: number ): WebGL.LocalCubemap;
 	group( probes: WebGL.LocalCubemap[] ): WebGL.LocalCubemapGroup;
 	pbr(): Material;
 	basic(): Material;
@@ -37,7 +39,7 @@ interface Entry {
 
 const webgl: Entry = {
 	name: 'main entry', where: 'applyLocalCubemap', slot: 'envMap',
-	probe: () => new WebGL.LocalCubemap( room() ),
+	probe: ( x0 ) => new WebGL.LocalCubemap( room( x0 ) ),
 	group: ( probes ) => new WebGL.LocalCubemapGroup( probes ),
 	pbr: () => new MeshStandardMaterial( { metalness: 1, roughness: 0, name: 'ball' } ),
 	basic: () => new MeshBasicMaterial(),
@@ -54,7 +56,7 @@ if ( WebGPU && Nodes ) {
 	const { cubeTexture } = await import( 'three/tsl' );
 	entries.push( {
 		name: 'WebGPU entry', where: 'applyLocalCubemap (WebGPU)', slot: 'envNode',
-		probe: () => new WebGPU.LocalCubemap( room() ) as never,
+		probe: ( x0 ) => new WebGPU.LocalCubemap( room( x0 ) ) as never,
 		group: ( probes ) => new WebGPU.LocalCubemapGroup( probes as never ) as never,
 		pbr: () => new Nodes.MeshStandardNodeMaterial( { metalness: 1, roughness: 0, name: 'ball' } ),
 		basic: () => new Nodes.MeshBasicNodeMaterial(),
@@ -142,6 +144,53 @@ for ( const entry of entries ) describe( `no silent black (${entry.name})`, () =
 		await capture;
 		expect( probe.capturing ).toBe( false );
 		expect( entry.slotValue( ball ) ).toBeTruthy();
+
+	} );
+
+	it.runIf( PBR_GROUPS )( 'a PBR material bound to a group whose probes get no capture in the same task: one warning for the group, naming the material', async () => {
+
+		const group = entry.group( [ entry.probe(), entry.probe( 2 ) ] );
+		for ( const ball of [ entry.pbr(), entry.pbr() ] ) entry.apply( ball, group );
+		expect( warnings() ).toEqual( [] );
+		await endOfTask();
+		expect( warnings() ).toEqual( [ `three-local-cubemap: ${entry.where}: the MeshStandard${entry.slot === 'envNode' ? 'Node' : ''}Material ` +
+			`"ball" is bound to a group whose probes have not been captured yet: it has no ${entry.slot} and renders without the reflection ` +
+			'(a metal renders black) until group.capture( renderer, scene ), which gives every PBR material bound meanwhile the blend of ' +
+			'the probes\' prefiltered cubemaps' ] );
+
+	} );
+
+	it.runIf( PBR_GROUPS )( 'bound to a group, then its captureAsync() started after an await: no warning', async () => {
+
+		const probes = [ entry.probe(), entry.probe( 2 ) ];
+		probes.forEach( ( probe ) => stubBake( probe ) );
+		const group = entry.group( probes );
+		entry.apply( entry.pbr(), group );
+		await Promise.resolve();
+		const capture = group.captureAsync( entry.renderer as never, new Scene() );
+		expect( group.capturing ).toBe( true );
+		await endOfTask();
+		expect( warnings() ).toEqual( [] );
+		await capture;
+		expect( group.capturing ).toBe( false );
+
+	} );
+
+	it.runIf( PBR_GROUPS )( 'controls for a group: bound then captured in the same task, a basic material, unbound meanwhile: no warning', async () => {
+
+		const probes = [ entry.probe(), entry.probe( 2 ) ];
+		probes.forEach( ( probe ) => stubBake( probe ) );
+		const group = entry.group( probes );
+		const ball = entry.pbr();
+		entry.apply( ball, group );
+		group.capture( entry.renderer as never, new Scene() );
+		expect( entry.slotValue( ball ) ).toBeTruthy(); // the capture installed the group's blend
+		entry.apply( entry.basic(), entry.group( [ entry.probe() ] ) );
+		const unbound = entry.pbr();
+		entry.apply( unbound, entry.group( [ entry.probe() ] ) );
+		( entry === webgl ? WebGL.removeLocalCubemap : WebGPU!.removeLocalCubemap )( unbound as never );
+		await endOfTask();
+		expect( warnings() ).toEqual( [] );
 
 	} );
 

@@ -96,6 +96,8 @@ export class ProbeGroup<P extends GroupProbe<Renderer>, Renderer = unknown> exte
 	protected disposed = false;
 	/** The bounces of the group's last capture() (each probe records one bounce of its own per round). */
 	protected lastBounces: number | null = null;
+	/** captureAsync() calls running (the uncaptured warning waits for them). */
+	private progressiveRuns = 0;
 	private readonly volumes = new Map<P, InfluenceVolume>();
 	private blendOrder: P[] = [];
 
@@ -191,22 +193,38 @@ export class ProbeGroup<P extends GroupProbe<Renderer>, Renderer = unknown> exte
 		this.beforeCapture( renderer );
 		const total = bounces * this.order.length;
 		let done = 0;
-		for ( let bounce = 0; bounce < bounces; bounce ++ ) {
+		this.progressiveRuns ++;
+		try {
 
-			for ( const probe of this.order ) {
+			for ( let bounce = 0; bounce < bounces; bounce ++ ) {
 
-				await probe.captureAsync( renderer, scene, {
-					...( layers ? { layers } : {} ), ...( signal ? { signal } : {} ),
-					onProgress: ( fraction, step ) => onProgress?.( ( done + fraction ) / total, step ),
-				} );
-				done ++;
+				for ( const probe of this.order ) {
+
+					await probe.captureAsync( renderer, scene, {
+						...( layers ? { layers } : {} ), ...( signal ? { signal } : {} ),
+						onProgress: ( fraction, step ) => onProgress?.( ( done + fraction ) / total, step ),
+					} );
+					done ++;
+
+				}
 
 			}
+
+		} finally {
+
+			this.progressiveRuns --;
 
 		}
 
 		this.lastBounces = bounces;
 		return this;
+
+	}
+
+	/** True while a captureAsync() of the group runs. */
+	get capturing(): boolean {
+
+		return this.progressiveRuns > 0;
 
 	}
 
