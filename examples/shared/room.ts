@@ -1,6 +1,6 @@
 // A box room built in code: six inward-facing walls with generated tile textures.
 import {
-	Box3, BoxGeometry, Color, DataTexture, Group, Mesh, MeshLambertMaterial, MeshStandardMaterial, NearestFilter,
+	Box3, BoxGeometry, Color, DataTexture, Group, Mesh, MeshLambertMaterial, MeshStandardMaterial, NearestFilter, LinearMipmapLinearFilter,
 	RepeatWrapping, RGBAFormat, SRGBColorSpace, Vector3, type Material,
 } from 'three';
 
@@ -27,7 +27,12 @@ export function tileTexture( base: Color, tiles = 4, size = 64, seed = 1 ): Data
 
 	const texture = new DataTexture( data, size, size, RGBAFormat );
 	texture.colorSpace = SRGBColorSpace;
-	texture.magFilter = NearestFilter;
+	texture.magFilter = NearestFilter; // crisp grout up close
+	// Mipmaps and anisotropy far away: without them the grout lines alias into streaks and moiré on
+	// walls seen at a grazing angle (a DataTexture makes no mipmaps unless asked).
+	texture.generateMipmaps = true;
+	texture.minFilter = LinearMipmapLinearFilter;
+	texture.anisotropy = 8;
 	texture.wrapS = texture.wrapT = RepeatWrapping;
 	texture.needsUpdate = true;
 	return texture;

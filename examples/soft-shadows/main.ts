@@ -52,10 +52,30 @@ function wallMaterial( colour: string, seed: number, repeat: [ number, number ] 
 
 }
 
+/**
+ * A plane for the piece [a0, a1] × [b0, b1] of the room's wall on `axis`, its UVs those of the whole
+ * wall there: the pieces around the window continue one tiling instead of each squeezing all of it.
+ */
+function wallPiece( axis: 'x' | 'y' | 'z', a0: number, a1: number, b0: number, b1: number ): PlaneGeometry {
+
+	const [ a, b ] = ( { x: [ 'z', 'y' ], y: [ 'x', 'z' ], z: [ 'x', 'y' ] } as const )[ axis ];
+	const geometry = new PlaneGeometry( a1 - a0, b1 - b0 );
+	const uv = geometry.attributes.uv;
+	for ( let i = 0; i < uv.count; i ++ ) {
+
+		const wa = a0 + uv.getX( i ) * ( a1 - a0 ), wb = b0 + uv.getY( i ) * ( b1 - b0 );
+		uv.setXY( i, ( wa - box.min[ a ] ) / ( box.max[ a ] - box.min[ a ] ), ( wb - box.min[ b ] ) / ( box.max[ b ] - box.min[ b ] ) );
+
+	}
+
+	return geometry;
+
+}
+
 function rect( material: Material, axis: 'x' | 'y' | 'z', at: number, a0: number, a1: number, b0: number, b1: number ): void {
 
 	if ( a1 - a0 <= 1e-6 || b1 - b0 <= 1e-6 ) return;
-	const mesh = new Mesh( new PlaneGeometry( a1 - a0, b1 - b0 ), material );
+	const mesh = new Mesh( wallPiece( axis, a0, a1, b0, b1 ), material );
 	const ca = ( a0 + a1 ) / 2, cb = ( b0 + b1 ) / 2;
 	if ( axis === 'x' ) {
 
