@@ -136,7 +136,8 @@ export async function captureProbes( captures: LiveCapture[] ): Promise<void> {
 	for ( let i = 0; i < captures.length; i ++ ) {
 
 		const label = `Capturing ${captures[ i ].name} (${i + 1} of ${captures.length})`;
-		await screen.step( label, i, captures.length, 'compiling the capture shaders' ); // painted before the first step
+		// Not waiting for a paint: a captureAsync() started now keeps the uncaptured warning of materials bound before quiet.
+		screen.set( label, i, captures.length, 'compiling the capture shaders' );
 		const onProgress = ( fraction: number, step: string ): void => screen.set( label, i + fraction, captures.length, step );
 		await timed( `capture ${captures[ i ].name}`, () => captures[ i ].capture( { onProgress } ) );
 

@@ -126,16 +126,18 @@ for ( const example of EXAMPLES ) {
 
 		expect( example.baked, `${example.name} loads a bake` ).toBeDefined();
 		const live = await openMeasured( page, example, 'capture', 'capture' );
-		const baked = bakedImages.get( example.name ) ?? await openMeasured( page, example, '', 'baked' );
+		// A page of its own for each further opening: the start-up measure is installed per page.
+		const freshPage = () => browser.newPage( {
+			baseURL: test.info().project.use.baseURL, viewport: example.viewport ?? { width: 640, height: 480 },
+		} );
+		const baked = bakedImages.get( example.name ) ?? await openMeasured( await freshPage(), example, '', 'baked' );
 		const same = compareImages( baked, live );
 		console.log( `${example.name}: bake vs live ${formatDifference( same )}` );
 		expect( same.over, `${same.over} pixels differ by more than ${SAME_LEVELS}/255 (largest ${same.max}/255)` )
 			.toBeLessThanOrEqual( same.total * SAME_FRACTION );
 
 		// The control: the same bake with one probe's C moved 0.25 m (still inside its box) is rejected.
-		const controlPage = await browser.newPage( {
-			baseURL: test.info().project.use.baseURL, viewport: example.viewport ?? { width: 640, height: 480 },
-		} );
+		const controlPage = await freshPage();
 		await moveBakedC( controlPage, example );
 		const moved = await openMeasured( controlPage, example, '', 'moved C' );
 		await controlPage.close();
