@@ -142,7 +142,7 @@ renderer.xr.addEventListener( 'sessionend', updateSplitLabels );
 
 
 let lastBudget: FrameBudget | null = null;
-let sinceBudget = 0;
+let sinceBudget = Infinity; // the first frame fills the budget panel at once (it stood empty for half a second)
 let time = startTime;
 /** Milliseconds from the page's start to the end of its first frame (performance.now's origin). */
 let startupMs: number | null = null;
