@@ -38,3 +38,8 @@ export type { LocalCubemapLoadOptions, ToFilesOptions } from './webgl/probe/Loca
 export type { BakedFile, BakedRadiance, BakeFormat } from './webgl/probe/probeBake.js';
 export type { LocalCubemapJSON, LocalCubemapGroupJSON } from './core/files/probeFile.js';
 export { LocalCubemapError } from './core/errors.js';
+export { LocalCubemapGLTFPlugin, applyGLTFLocalCubemaps } from './webgl/gltf/LocalCubemapGLTFPlugin.js';
+export type { LocalCubemapGLTFPluginOptions, GLTFLocalCubemaps } from './webgl/gltf/LocalCubemapGLTFPlugin.js';
+export { readProbeExtras, LOCAL_CUBEMAP_EXTRAS, LOCAL_CUBEMAP_EXTRAS_VERSION } from './core/gltf/probeExtras.js';
+export type { GLTFProbeDescription } from './core/gltf/probeExtras.js';
+export { MX_REFLECTION_PROBES } from './core/gltf/reflectionProbes.js';

@@ -42,3 +42,8 @@ export { localCubemapLookupRoughness, lookupRoughnessNode } from './distanceRoug
 export { localCubemapShadowVisibility } from './shadow/shadowNodes.js';
 export type { CoverageCubeNode } from './shadow/shadowNodes.js';
 export { LocalCubemapError } from '../core/errors.js';
+export { LocalCubemapGLTFPlugin, applyGLTFLocalCubemaps } from './gltf/LocalCubemapGLTFPlugin.js';
+export type { LocalCubemapGLTFPluginOptions, GLTFLocalCubemaps } from './gltf/LocalCubemapGLTFPlugin.js';
+export { readProbeExtras, LOCAL_CUBEMAP_EXTRAS, LOCAL_CUBEMAP_EXTRAS_VERSION } from '../core/gltf/probeExtras.js';
+export type { GLTFProbeDescription } from '../core/gltf/probeExtras.js';
+export { MX_REFLECTION_PROBES } from '../core/gltf/reflectionProbes.js';

@@ -18,8 +18,8 @@ const MAY_IMPORT: Record<string, readonly string[]> = {
 
 /** Inside a part, lower numbers lie below; a folder imports its own files and lower folders only. */
 const LAYER: Record<string, Record<string, number>> = {
-	core: { '.': - 1, utils: 0, math: 1, files: 1, probe: 2, material: 3, xr: 3, helpers: 4 },
-	webgl: { utils: 0, shaders: 1, probe: 2, material: 3, xr: 4, '.': 5 },
+	core: { '.': - 1, utils: 0, math: 1, files: 1, probe: 2, material: 3, xr: 3, helpers: 4, gltf: 4 },
+	webgl: { utils: 0, shaders: 1, probe: 2, material: 3, xr: 4, gltf: 5, '.': 6 },
 	// The WebGPU front-end is one layer: its folders are views of one renderer's binding.
 	webgpu: { '*': 0 },
 	react: { '*': 0 },
