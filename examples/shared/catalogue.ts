@@ -102,6 +102,18 @@ export const EXAMPLES: ExampleEntry[] = [
 		modes: [ { query: 'emulate', label: 'emulated headset' } ],
 	},
 	{
+		name: 'gltf',
+		title: 'Probes from a glTF file',
+		summary: 'A glTF scene whose rooms carry their probes as extras, read by the GLTFLoader plugin',
+		description: 'house.glb, made from the house by scripts/make-gltf-house.mjs: each room\'s probe a box-shaped empty with C and ' +
+			'the influence as child empties (docs/gltf.md). LocalCubemapGLTFPlugin makes the group, applyGLTFLocalCubemaps binds it; the ' +
+				'probes are captured at start-up; the helper on a toggle (?helper).',
+		testFrames: 2,
+		pixelBudget: 0.004,
+		loadTimeout: 240_000,
+		modes: [ { query: 'helper', label: 'the probes (helper)' } ],
+	},
+	{
 		name: 'webgpu',
 		title: 'WebGPURenderer: reflections with node materials',
 		summary: 'The same techniques on WebGPURenderer with node materials',

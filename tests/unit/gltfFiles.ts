@@ -3,38 +3,10 @@
 import type { Object3D } from 'three';
 import { GLTFExporter } from 'three/examples/jsm/exporters/GLTFExporter.js';
 import { GLTFLoader, type GLTF, type GLTFParser } from 'three/examples/jsm/loaders/GLTFLoader.js';
+import { installFileReader } from '../../scripts/gltf-house/nodeFileReader.js';
 
-/** GLTFExporter reads its blobs with FileReader, which node lacks: the part of it the exporter calls. */
-class NodeFileReader {
+installFileReader();
 
-	result: ArrayBuffer | string | null = null;
-	onloadend: ( () => void ) | null = null;
-
-	readAsArrayBuffer( blob: Blob ): void {
-
-		blob.arrayBuffer().then( ( buffer ) => {
-
-			this.result = buffer;
-			this.onloadend?.();
-
-		} );
-
-	}
-
-	readAsDataURL( blob: Blob ): void {
-
-		blob.arrayBuffer().then( ( buffer ) => {
-
-			this.result = `data:${blob.type || 'application/octet-stream'};base64,${Buffer.from( buffer ).toString( 'base64' )}`;
-			this.onloadend?.();
-
-		} );
-
-	}
-
-}
-
-if ( typeof globalThis.FileReader === 'undefined' ) ( globalThis as unknown as { FileReader: unknown } ).FileReader = NodeFileReader;
 
 /** The scene as a .glb, userData as extras (and `userData.gltfExtensions` as extensions). */
 export async function exportGLB( scene: Object3D ): Promise<ArrayBuffer> {
