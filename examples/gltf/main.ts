@@ -1,8 +1,9 @@
 // A glTF scene with its probes inside: public/gltf/house.glb (scripts/make-gltf-house.mjs, the house
 // example with a box-shaped empty per room as extras) loaded by GLTFLoader with
 // LocalCubemapGLTFPlugin, which makes the rooms' LocalCubemapGroup; applyGLTFLocalCubemaps binds it
-// to the file's PBR materials. The probes are baked at start-up (the file carries no bake yet).
-import { Color, DirectionalLight, HemisphereLight, Mesh, MeshStandardMaterial, NeutralToneMapping, PerspectiveCamera, Scene, SphereGeometry, Vector3 } from 'three';
+// to the file's PBR materials. The lights are the file's (the sun and a lamp per room). The probes
+// are captured at start-up (the file carries no bake yet).
+import { Color, Mesh, MeshStandardMaterial, NeutralToneMapping, PerspectiveCamera, Scene, SphereGeometry, Vector3 } from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import GUI from 'lil-gui';
@@ -23,11 +24,8 @@ const DYNAMIC_LAYER = 3;
 const renderer = createRenderer();
 renderer.toneMapping = NeutralToneMapping;
 const scene = new Scene();
+// The sky: the bake command's --background gives its captures the same.
 scene.background = new Color( '#8ec5f0' );
-scene.add( new HemisphereLight( 0xdcecff, 0xd8c8b0, 1.6 ) );
-const sun = new DirectionalLight( 0xffe9c8, 3 );
-sun.position.set( 13.5, 10.5, - 9 );
-scene.add( sun );
 
 const loader = new GLTFLoader();
 loader.register( ( parser ) => new LocalCubemapGLTFPlugin( parser, { renderer } ) );

@@ -1,9 +1,10 @@
 // The house example as a glTF scene with its probes as extras (docs/gltf.md), what an artist's
 // Blender export would hold: each room's probe a box-shaped empty (scale = the room's half size),
 // C and the influence as child empties. The generated textures stay out (colours instead) to keep
-// the file small; the lights are the page's. scripts/make-gltf-house.mjs bundles and runs this.
+// the file small. The lights are in the file (KHR_lights_punctual: the sun and a lamp per room), so
+// that a bake of the file alone sees what the page does. scripts/make-gltf-house.mjs runs this.
 import { writeFileSync } from 'node:fs';
-import { Box3, Color, Object3D, Scene, Vector3, type Material, type MeshLambertMaterial, type MeshStandardMaterial } from 'three';
+import { Box3, Color, DirectionalLight, Object3D, PointLight, Scene, Vector3, type Material, type MeshLambertMaterial, type MeshStandardMaterial } from 'three';
 import { GLTFExporter } from 'three/examples/jsm/exporters/GLTFExporter.js';
 import { buildHouse, type HouseRoom } from '../../examples/house/house.js';
 import { installFileReader } from './nodeFileReader.js';
@@ -57,12 +58,35 @@ function dropTextures( house: ReturnType<typeof buildHouse> ): void {
 
 }
 
+/** The sun, low in the south-east, and a lamp under each room's ceiling. */
+function lights( house: ReturnType<typeof buildHouse> ): Object3D {
+
+	const group = new Object3D();
+	group.name = 'lights';
+	const sun = new DirectionalLight( 0xffe9c8, 3 );
+	sun.name = 'sun';
+	sun.position.set( 13.5, 10.5, - 9 );
+	group.add( sun, sun.target );
+	for ( const room of house.rooms ) {
+
+		const lamp = new PointLight( 0xfff1dc, 9, 0, 2 );
+		lamp.name = `${room.spec.name} lamp`;
+		lamp.position.set( room.probe.x, room.box.max.y - 0.4, room.probe.z );
+		group.add( lamp );
+
+	}
+
+	return group;
+
+}
+
 const house = buildHouse();
 dropTextures( house );
 const scene = new Scene();
 scene.name = 'house';
 scene.add( house.group );
 for ( const room of house.rooms ) scene.add( probeEmpty( room ) );
+scene.add( lights( house ) );
 const bounds = new Box3().setFromObject( house.group );
 const glb = await new GLTFExporter().parseAsync( scene, { binary: true } ) as ArrayBuffer;
 const out = process.argv[ 2 ] ?? 'public/gltf/house.glb';

@@ -122,6 +122,11 @@ export function describeGLTFPlugin( name: string, entry: Entry, label: string ):
 			expect( () => entry.applyGLTFLocalCubemaps( gltf.scene, gltf.userData as never ) ).toThrow( /needs gltf.userData.localCubemaps/ );
 			found.dispose();
 
+			const smaller = ( await loadGLTF( glb, plugin( { resolution: 8 } ) ) ).userData.localCubemaps;
+			expect( smaller.probes.map( probeFaceSize ) ).toEqual( [ 8, 8 ] );
+			smaller.dispose();
+			expect( () => plugin( { resolution: 0.5 } )( {} ) ).toThrow( `${label}: options.resolution must be a positive integer` );
+
 			const apart = await loadGLTF( glb, plugin( { group: false } ) );
 			const alone = apart.userData.localCubemaps;
 			expect( alone.group ).toBeNull();

@@ -38,6 +38,8 @@ export interface GLTFProbeClasses<Probe extends CapturingProbe<Renderer>, Group 
 	Renderer> {
 	where: string;
 	renderer: Renderer | undefined;
+	/** Overrides every extras probe's resolution (the bake command's --resolution), or undefined. */
+	resolution?: number;
 	makeProbe( options: GLTFProbeOptions<Target> ): Probe;
 	makeGroup( probes: Probe[], fallback: Texture | null ): Group;
 	/** A cube render target of `size`² filled from the equirectangular texture. */
@@ -76,7 +78,8 @@ export async function makeGLTFLocalCubemaps<Probe extends CapturingProbe<Rendere
 		for ( const description of found.probes ) {
 
 			const texture = description.equirectTexture === null ? undefined : await cubeOf( description.equirectTexture );
-			const { position, box, boxMatrix, influence, blendDistance, priority, resolution, near, far } = description;
+			const { position, box, boxMatrix, influence, blendDistance, priority, near, far } = description;
+			const resolution = texture ? undefined : classes.resolution ?? description.resolution;
 			let probe: Probe;
 			try {
 

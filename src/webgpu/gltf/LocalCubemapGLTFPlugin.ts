@@ -12,6 +12,8 @@ const WHERE = 'LocalCubemapGLTFPlugin (WebGPU)';
 export interface LocalCubemapGLTFPluginOptions {
 	/** Needed for MX_reflection_probes (their equirectangular images become cubes). */
 	renderer?: WebGPURenderer;
+	/** The face size of every probe to capture, instead of the file's (e.g. smaller on a phone). */
+	resolution?: number;
 	/** Two or more probes become one LocalCubemapGroup (default true); false keeps them apart. */
 	group?: boolean;
 	/** The group's options; the fallback defaults to the scene's MX_reflection_probes environment. */
@@ -34,8 +36,15 @@ export class LocalCubemapGLTFPlugin implements GLTFLoaderPlugin {
 
 	constructor( parser: GLTFParser, options: LocalCubemapGLTFPluginOptions = {} ) {
 
-		if ( ! options || typeof options !== 'object' ) fail( WHERE, `options must be an object { renderer, group, groupOptions }, got ${describeValue( options )}` );
-		assertKnownKeys( WHERE, 'options', options, [ 'renderer', 'group', 'groupOptions' ] );
+		if ( ! options || typeof options !== 'object' ) fail( WHERE, `options must be an object { renderer, resolution, group, groupOptions }, got ${describeValue( options )}` );
+		assertKnownKeys( WHERE, 'options', options, [ 'renderer', 'resolution', 'group', 'groupOptions' ] );
+		const resolution = options.resolution;
+		if ( resolution !== undefined && ! ( Number.isInteger( resolution ) && resolution >= 1 ) ) {
+
+			fail( WHERE, `options.resolution must be a positive integer (a face size), got ${describeValue( resolution )}` );
+
+		}
+
 		this.parser = parser;
 		this.options = options;
 
@@ -43,10 +52,10 @@ export class LocalCubemapGLTFPlugin implements GLTFLoaderPlugin {
 
 	async afterRoot( result: GLTF ): Promise<void> {
 
-		const { renderer, groupOptions } = this.options;
+		const { renderer, resolution, groupOptions } = this.options;
 		result.userData.localCubemaps = await makeGLTFLocalCubemaps<LocalCubemap, LocalCubemapGroup, CubeRenderTarget, WebGPURenderer>(
 			this.parser as never, result.scene, {
-				where: WHERE, renderer,
+				where: WHERE, renderer, resolution,
 				makeProbe: ( options ) => new LocalCubemap( options ),
 				makeGroup: ( probes, fallback ) => new LocalCubemapGroup( probes, { fallback, ...groupOptions } ),
 				fromEquirect: ( r, equirect, size ) => new CubeRenderTarget( size ).fromEquirectangularTexture( r, equirect ),
