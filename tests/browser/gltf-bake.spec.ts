@@ -1,0 +1,81 @@
+// `three-local-cubemap bake` on the committed scene (public/gltf/house.glb): the command exits 0 and
+// writes a group file; loaded, its probes render within 1/255 of a live capture of the same file by
+// the plugin (mirror balls in every room), and the same files with one probe's C moved do not.
+// Bad arguments exit 2 with the usage, a missing Chromium 3 with how to get one.
+import { execFile } from 'node:child_process';
+import { readFileSync, rmSync } from 'node:fs';
+import { resolve } from 'node:path';
+import { promisify } from 'node:util';
+import { expect, test } from '@playwright/test';
+import { watchPage } from './support/page.js';
+import { findChromium } from './support/chromium.js';
+
+const ROOT = resolve( import.meta.dirname, '../..' );
+const CLI = resolve( ROOT, 'bin/three-local-cubemap.mjs' );
+const OUT = 'test-results/gltf-bake';
+const RESOLUTION = 16;
+const SKY = '#8ec5f0';
+const run = promisify( execFile );
+
+/** The command's exit status and output (a non-zero exit is a result here, not an exception). */
+async function cli( ...args: string[] ): Promise<{ code: number; stdout: string; stderr: string }> {
+
+	try {
+
+		const { stdout, stderr } = await run( process.execPath, [ CLI, ...args ], { cwd: ROOT, env: { ...process.env, CHROMIUM_PATH: '' } } );
+		return { code: 0, stdout, stderr };
+
+	} catch ( error ) {
+
+		const e = error as { code: number; stdout: string; stderr: string };
+		return { code: e.code, stdout: e.stdout, stderr: e.stderr };
+
+	}
+
+}
+
+test.setTimeout( 300_000 );
+
+test( 'bake house.glb: the files load and render within 1/255 of a live capture; a moved C does not', async ( { page } ) => {
+
+	// The command serves the built package (dist/): build it from this tree first.
+	await run( 'npx', [ 'vite', 'build' ], { cwd: ROOT } );
+	rmSync( resolve( ROOT, OUT ), { recursive: true, force: true } );
+	const baked = await cli( 'bake', 'public/gltf/house.glb', '--out', OUT, '--resolution', String( RESOLUTION ), '--background', SKY,
+		'--format', 'ktx2', '--chromium', findChromium() );
+	console.log( baked.stdout.trim() );
+	expect( baked.code, baked.stderr ).toBe( 0 );
+	expect( baked.stdout ).toMatch( /^baked 4 probes \(corridor probe, kitchen probe, living room probe, bedroom probe\)/ );
+	expect( baked.stderr, 'progress' ).toContain( '100% prefilter' );
+	const group = JSON.parse( readFileSync( resolve( ROOT, OUT, 'group.json' ), 'utf8' ) );
+	expect( group.probes.map( ( p: { resolution: number; cube: string } ) => [ p.resolution, p.cube ] ) )
+		.toEqual( [ 0, 1, 2, 3 ].map( ( i ) => [ RESOLUTION, `probe${i}-cube.ktx2` ] ) );
+
+	const problems = await watchPage( page );
+	await page.goto( '/tests/browser/pages/gltf-bake.html' );
+	await page.waitForFunction( () => typeof window.compareBake === 'function' );
+	const r = await page.evaluate( ( o ) => window.compareBake( o ),
+		{ scene: '/gltf/house.glb', baked: `/${OUT}/group.json`, resolution: RESOLUTION, background: SKY } );
+	console.log( `bake vs live per room: ${r.over.join( ', ' )} of ${r.total} pixels over 1/255 (largest ${r.max.join( ', ' )}/255); ` +
+		`C moved: ${r.controlOver.join( ', ' )}` );
+	expect( problems.errors ).toEqual( [] );
+	expect( r.probes ).toBe( 4 );
+	for ( const over of r.over ) expect( over ).toBeLessThanOrEqual( r.total * 0.001 );
+	// The control: the moved probe's room (the corridor, probe 0) differs clearly.
+	expect( r.controlOver[ 0 ] ).toBeGreaterThan( r.total * 0.02 );
+
+} );
+
+test( 'bad arguments exit 2 with the usage; no Chromium exits 3 with how to get one', async () => {
+
+	const none = await cli();
+	expect( none.code ).toBe( 2 );
+	expect( none.stderr ).toContain( 'usage: three-local-cubemap bake' );
+	const format = await cli( 'bake', 'public/gltf/house.glb', '--format', 'exr' );
+	expect( [ format.code, format.stderr ] ).toEqual( [ 2, expect.stringContaining( '--format must be auto, png or ktx2, got exr' ) ] );
+	const missing = await cli( 'bake', 'public/gltf/nowhere.glb' );
+	expect( [ missing.code, missing.stderr ] ).toEqual( [ 2, expect.stringContaining( 'no scene file at' ) ] );
+	const chromium = await cli( 'bake', 'public/gltf/house.glb', '--chromium', '/nowhere/chromium' );
+	expect( [ chromium.code, chromium.stderr.trim() ] ).toEqual( [ 3, 'three-local-cubemap bake: no Chromium at /nowhere/chromium (--chromium)' ] );
+
+} );
