@@ -23,7 +23,12 @@ window.bakeScene = async ( { url, resolution, format, background } ) => {
 	const gltf = await loader.loadAsync( url );
 	const found = gltf.userData.localCubemaps;
 	if ( found.probes.length === 0 ) throw new Error( 'the file has no probes (no node with extras.localCubemap, no MX_reflection_probes)' );
-	if ( found.uncaptured.length === 0 ) throw new Error( 'every probe of the file brings its own texture (MX_reflection_probes): nothing to bake' );
+	if ( found.uncaptured.length === 0 ) {
+
+		throw new Error( 'every probe of the file brings its own texture (MX_reflection_probes): nothing to bake' );
+
+	}
+
 	const scene = new Scene();
 	scene.add( gltf.scene );
 	if ( background ) scene.background = new Color( background );

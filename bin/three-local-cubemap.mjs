@@ -29,7 +29,8 @@ export function parseArguments( argv ) {
 	if ( command === undefined || command === '--help' || command === '-h' ) throw new UsageError( '' );
 	if ( command !== 'bake' ) throw new UsageError( `unknown command "${command}" (the one command is bake)` );
 	const options = { scene: null, out: null, resolution: undefined, format: 'auto', background: null, chromium: null, quiet: false };
-	const takes = { '--out': 'out', '--resolution': 'resolution', '--format': 'format', '--background': 'background', '--chromium': 'chromium' };
+	const takes = { '--out': 'out', '--resolution': 'resolution', '--format': 'format', '--background': 'background',
+		'--chromium': 'chromium' };
 	for ( let i = 0; i < rest.length; i ++ ) {
 
 		const arg = rest[ i ];
@@ -49,12 +50,14 @@ export function parseArguments( argv ) {
 	if ( options.resolution !== undefined ) {
 
 		const n = Number( options.resolution );
-		if ( ! Number.isInteger( n ) || n < 1 || n > 4096 ) throw new UsageError( `--resolution must be an integer from 1 to 4096, got ${options.resolution}` );
+		const why = `--resolution must be an integer from 1 to 4096, got ${options.resolution}`;
+		if ( ! Number.isInteger( n ) || n < 1 || n > 4096 ) throw new UsageError( why );
 		options.resolution = n;
 
 	}
 
-	if ( ! [ 'auto', 'png', 'ktx2' ].includes( options.format ) ) throw new UsageError( `--format must be auto, png or ktx2, got ${options.format}` );
+	const format = options.format;
+	if ( ! [ 'auto', 'png', 'ktx2' ].includes( format ) ) throw new UsageError( `--format must be auto, png or ktx2, got ${format}` );
 	return options;
 
 }
@@ -83,7 +86,8 @@ export function findChromium( given, playwright ) {
 	}
 
 	if ( bundled && existsSync( bundled ) ) return bundled;
-	throw new NoBrowserError( 'no Chromium found: run `npx playwright install chromium`, or name one with --chromium <path> (or CHROMIUM_PATH)' );
+	throw new NoBrowserError( 'no Chromium found: run `npx playwright install chromium`, or name one with --chromium <path> ' +
+		'(or CHROMIUM_PATH)' );
 
 }
 
@@ -177,7 +181,8 @@ function progressBar( quiet ) {
 		if ( tty ) {
 
 			const filled = Math.round( fraction * 30 );
-			process.stderr.write( `\r  [${'#'.repeat( filled )}${'-'.repeat( 30 - filled )}] ${String( percent ).padStart( 3 )}% ${step.padEnd( 16 )}` );
+			const bar = `${'#'.repeat( filled )}${'-'.repeat( 30 - filled )}`;
+			process.stderr.write( `\r  [${bar}] ${String( percent ).padStart( 3 )}% ${step.padEnd( 16 )}` );
 			if ( fraction >= 1 ) process.stderr.write( '\n' );
 
 		} else if ( Math.floor( percent / 10 ) > Math.floor( last / 10 ) || fraction >= 1 ) process.stderr.write( `  ${percent}% ${step}\n` );
@@ -244,8 +249,10 @@ async function main() {
 		const started = Date.now();
 		const { out, files, probes, group } = await bake( options );
 		const bytes = files.reduce( ( sum, f ) => sum + Math.floor( f.base64.length * 3 / 4 ), 0 );
-		console.log( `baked ${probes.length} probe${probes.length > 1 ? 's' : ''} (${probes.join( ', ' )}) in ${( ( Date.now() - started ) / 1000 ).toFixed( 1 )} s: ` +
-			`${files.length} files, ${( bytes / 1024 ).toFixed( 0 )} kB, in ${out}; load with ${group ? 'LocalCubemapGroup.load( \'…/group.json\' )' : 'LocalCubemap.load( \'…/probe.json\' )'}` );
+		const seconds = ( ( Date.now() - started ) / 1000 ).toFixed( 1 );
+		const load = group ? 'LocalCubemapGroup.load( \'…/group.json\' )' : 'LocalCubemap.load( \'…/probe.json\' )';
+		console.log( `baked ${probes.length} probe${probes.length > 1 ? 's' : ''} (${probes.join( ', ' )}) in ${seconds} s: ` +
+			`${files.length} files, ${( bytes / 1024 ).toFixed( 0 )} kB, in ${out}; load with ${load}` );
 		return 0;
 
 	} catch ( error ) {
@@ -258,7 +265,8 @@ async function main() {
 
 		}
 
-		console.error( `three-local-cubemap bake: ${error instanceof NoBrowserError ? '' : 'failed: '}${error.message.replace( /^page\.evaluate: /, '' )}` );
+		const message = String( error?.message ?? error ).replace( /^page\.evaluate: /, '' );
+		console.error( `three-local-cubemap bake: ${error instanceof NoBrowserError ? '' : 'failed: '}${message}` );
 		return error instanceof NoBrowserError ? 3 : 1;
 
 	}

@@ -76,6 +76,7 @@ test( 'bad arguments exit 2 with the usage; no Chromium exits 3 with how to get 
 	const missing = await cli( 'bake', 'public/gltf/nowhere.glb' );
 	expect( [ missing.code, missing.stderr ] ).toEqual( [ 2, expect.stringContaining( 'no scene file at' ) ] );
 	const chromium = await cli( 'bake', 'public/gltf/house.glb', '--chromium', '/nowhere/chromium' );
-	expect( [ chromium.code, chromium.stderr.trim() ] ).toEqual( [ 3, 'three-local-cubemap bake: no Chromium at /nowhere/chromium (--chromium)' ] );
+	expect( [ chromium.code, chromium.stderr.trim() ] )
+		.toEqual( [ 3, 'three-local-cubemap bake: no Chromium at /nowhere/chromium (--chromium)' ] );
 
 } );
