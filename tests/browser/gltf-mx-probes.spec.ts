@@ -7,6 +7,8 @@ import type { MXResult, MXVariant } from './pages/gltf-mx-probes.js';
 
 test( 'MX_reflection_probes: the loaded probe reflects its texture with the local correction', async ( { page } ) => {
 
+	test.setTimeout( 240_000 );
+
 	const problems = await watchPage( page );
 	await page.goto( '/tests/browser/pages/gltf-mx-probes.html' );
 	await page.waitForFunction( () => typeof window.runMXOracle === 'function' );
@@ -38,6 +40,11 @@ test( 'MX_reflection_probes: the loaded probe reflects its texture with the loca
 
 	}
 
+	// Memory: loading the file, drawing with its probe and disposing it 20 times leaves renderer.info where it was.
+	const life = await page.evaluate( () => window.runMXLifecycle( 20 ) );
+	console.log( `20 loads and disposals: geometries, textures ${life.before} → ${life.after}; held while bound in ${life.bound} of 20` );
+	expect( life.bound, 'each load held its cube while bound (the measure sees it)' ).toBe( 20 );
+	expect( life.after ).toEqual( life.before );
 	expect( problems.errors ).toEqual( [] );
 
 } );

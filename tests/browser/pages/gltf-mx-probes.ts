@@ -27,7 +27,10 @@ export interface MXResult extends OracleResult {
 }
 
 declare global {
-	interface Window { runMXOracle: ( variant: MXVariant ) => Promise<MXResult> }
+	interface Window {
+		runMXOracle: ( variant: MXVariant ) => Promise<MXResult>;
+		runMXLifecycle: ( cycles: number ) => Promise<{ before: number[]; after: number[]; bound: number }>;
+	}
 }
 
 const PANORAMA = [ 1024, 512 ];
@@ -76,12 +79,20 @@ function mxFile( matrix: Matrix4, centreLocal: Vector3, size: Vector3, panorama:
 const renderer = createOracleRenderer( WIDTH, HEIGHT );
 const loaded = new Map<boolean, Promise<GLTFLocalCubemaps>>();
 
+const files = new Map<boolean, object>();
+
 async function load( oriented: boolean ): Promise<GLTFLocalCubemaps> {
 
 	const { matrix, room } = oracleRoom( oriented );
 	const centreLocal = new Box3( LOCAL_MIN, LOCAL_MAX ).getCenter( new Vector3() );
-	const panorama = paintPanorama( room, centreLocal.clone().applyMatrix4( matrix ) );
-	const file = mxFile( matrix, centreLocal, LOCAL_MAX.clone().sub( LOCAL_MIN ), panorama );
+	if ( ! files.has( oriented ) ) {
+
+		const panorama = paintPanorama( room, centreLocal.clone().applyMatrix4( matrix ) );
+		files.set( oriented, mxFile( matrix, centreLocal, LOCAL_MAX.clone().sub( LOCAL_MIN ), panorama ) );
+
+	}
+
+	const file = files.get( oriented )!;
 	const loader = new GLTFLoader();
 	loader.register( ( parser ) => new LocalCubemapGLTFPlugin( parser, { renderer } ) );
 	const gltf = await loader.parseAsync( JSON.stringify( file ), '' );
@@ -119,6 +130,35 @@ window.runMXOracle = async ( variant: MXVariant ): Promise<MXResult> => {
 		...result, probes: found.probes.length, faceSize: Array.isArray( image ) ? image[ 0 ].width : image.width,
 		position: probe.position.toArray(), box: [ ...probe.box.min.toArray(), ...probe.box.max.toArray() ],
 	};
+
+};
+
+/** Loads the file, binds a mirror to its probe, draws a frame and frees it all, `cycles` times: renderer.info.memory before and after. */
+window.runMXLifecycle = async ( cycles: number ) => {
+
+	const memory = () => [ renderer.info.memory.geometries, renderer.info.memory.textures ];
+	const { matrix, sphereWorld } = oracleRoom( false );
+	const camera = oracleCamera( matrix, sphereWorld );
+	const geometry = new SphereGeometry( SPHERE_RADIUS, 32, 16 );
+	const before = memory();
+	let bound = 0;
+	for ( let i = 0; i < cycles; i ++ ) {
+
+		const found = await load( false );
+		const material = applyLocalCubemap( new MeshBasicMaterial(), found.probes[ 0 ] );
+		const scene = new Scene();
+		scene.add( new Mesh( geometry, material ) );
+		renderer.render( scene, camera );
+		bound += memory()[ 1 ] > before[ 1 ] ? 1 : 0;
+		removeLocalCubemap( material );
+		material.dispose();
+		found.dispose();
+
+	}
+
+	geometry.dispose();
+	renderer.renderLists.dispose();
+	return { before, after: memory(), bound };
 
 };
 
