@@ -60,7 +60,9 @@ function expectedPackedFiles(): string[] {
 		.map( ( f ) => `dist/${f.replace( /\.ts$/, '.d.ts' )}` );
 	const glsl = readdirSync( join( ROOT, 'shaders' ) ).filter( ( f ) => f.endsWith( '.glsl' ) ).map( ( f ) => `shaders/${f}` );
 	const entries = [ 'dist/three-local-cubemap.js', 'dist/shaders.js', 'dist/webgpu.js' ];
-	return [ 'LICENSE', 'README.md', 'package.json', ...entries, ...declarations, ...glsl ].sort();
+	// The bake command (package.json's bin) and the page it opens.
+	const bin = readdirSync( join( ROOT, 'bin' ) ).map( ( f ) => `bin/${f}` );
+	return [ 'LICENSE', 'README.md', 'package.json', ...entries, ...declarations, ...glsl, ...bin ].sort();
 
 }
 
@@ -127,7 +129,7 @@ describe( 'the packed package', () => {
 	let tarball = '';
 	let files: string[] = [];
 
-	it( 'packs dist, shaders, the README and the LICENSE, and nothing of the sources or tests', () => {
+	it( 'packs dist, shaders, the bake command, the README and the LICENSE, and nothing of the sources or tests', () => {
 
 		npm( [ 'run', 'build' ], ROOT );
 		const report = JSON.parse( npm( [ 'pack', '--json', '--ignore-scripts', '--pack-destination', work ], ROOT ) ) as Array<{ filename: string; size: number; files: Array<{ path: string }> }>;
