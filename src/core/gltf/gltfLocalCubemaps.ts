@@ -1,7 +1,10 @@
 import type { Box3, Material, Matrix4, Object3D, Texture, Vector3 } from 'three';
 import { reasonOf } from '../errors.js';
+import type { ParsedProbe } from '../files/probeFile.js';
 import type { ProgressiveCaptureOptions } from '../probe/probeOptions.js';
 import { describeValue, fail } from '../utils/validation.js';
+import { nodeName } from './probeExtras.js';
+import { assertBakeMatchesNode, embeddedBakeOf } from './embeddedBake.js';
 import { bindableMaterials, equirectFaceSize, readGLTFProbes, uprightEquirect, type GLTFParserLike } from './reflectionProbes.js';
 
 /** What the plugins put at `gltf.userData.localCubemaps` (either entry's probes and group). */
@@ -14,7 +17,7 @@ export interface GLTFLocalCubemaps<Probe, Group, Renderer> {
 	group: Group | null;
 	/** What to bind: the group, the one probe, or null for a file without probes. */
 	source: Probe | Group | null;
-	/** The probes whose cube is still to be baked (those of the extras convention): `capture()` bakes them. */
+	/** The probes whose cube is still to be baked (those of the extras convention without an embedded bake): `capture()` bakes them. */
 	uncaptured: Probe[];
 	/** The scene's MX_reflection_probes environment as a cube (the group's fallback), or null. */
 	environment: Texture | null;
@@ -51,6 +54,11 @@ export interface GLTFProbeClasses<Probe extends CapturingProbe<Renderer>, Group 
 	makeGroup( probes: Probe[], fallback: Texture | null ): Group;
 	/** A cube render target of `size`² filled from the equirectangular texture. */
 	fromEquirect( renderer: Renderer, equirect: Texture, size: number ): Target;
+	/**
+	 * A probe from an embedded bake (EXT_local_cubemap_bake; its KTX2 cube at the URL `parsed.faces[ 0 ]`),
+	 * as the entry's LocalCubemap.load makes it; absent where the entry cannot load one (those probes are captured).
+	 */
+	loadBaked?( where: string, parsed: ParsedProbe ): Promise<Probe>;
 }
 
 interface LoaderParser extends GLTFParserLike { getDependency( type: string, index: number ): Promise<unknown> }
@@ -64,6 +72,32 @@ export async function makeGLTFLocalCubemaps<Probe extends CapturingProbe<Rendere
 
 	const { where } = classes;
 	const found = readGLTFProbes( parser, scene, ( parser.json as { scene?: number } ).scene ?? 0 );
+	const baked = new Set<number>();
+	const loadBaked = async ( i: number ): Promise<Probe | null> => {
+
+		const description = found.probes[ i ];
+		const bake = classes.loadBaked && description.equirectTexture === null ? embeddedBakeOf( parser, description ) : null;
+		if ( ! bake ) return null;
+		const where = `${classes.where} ${nodeName( description.object )} (its embedded bake)`;
+		const [ { parseProbeJSON }, bytes ] = await Promise.all( [ import( '../files/probeParse.js' ),
+			parser.getDependency( 'bufferView', bake.bufferView ) as Promise<ArrayBuffer> ] );
+		// The cube goes through the entry's KTX2 load (one decoder): a blob: URL of the buffer view's bytes.
+		const cube = URL.createObjectURL( new Blob( [ bytes ], { type: 'image/ktx2' } ) );
+		try {
+
+			const parsed = parseProbeJSON( where, { ...bake.json, imageFormat: 'ktx2', cube } );
+			assertBakeMatchesNode( where, parsed, description );
+			const probe = await classes.loadBaked!( where, parsed );
+			baked.add( i );
+			return probe;
+
+		} finally {
+
+			URL.revokeObjectURL( cube );
+
+		}
+
+	};
 	const made: Array<{ dispose(): void }> = [];
 	const targets: Array<{ dispose(): void }> = [];
 	const cubeOf = async ( textureIndex: number ) => {
@@ -82,7 +116,16 @@ export async function makeGLTFLocalCubemaps<Probe extends CapturingProbe<Rendere
 
 		const environment = found.environmentTexture === null ? null : ( await cubeOf( found.environmentTexture ) ).texture;
 		const probes: Probe[] = [];
-		for ( const description of found.probes ) {
+		for ( const [ i, description ] of found.probes.entries() ) {
+
+			const loaded = await loadBaked( i );
+			if ( loaded ) {
+
+				made.push( loaded );
+				probes.push( loaded );
+				continue;
+
+			}
 
 			const texture = description.equirectTexture === null ? undefined : await cubeOf( description.equirectTexture );
 			const { position, box, boxMatrix, influence, blendDistance, priority, near, far } = description;
@@ -106,7 +149,7 @@ export async function makeGLTFLocalCubemaps<Probe extends CapturingProbe<Rendere
 		}
 
 		const group = probes.length > 1 && grouped ? classes.makeGroup( probes, environment ) : null;
-		const uncaptured = probes.filter( ( _, i ) => found.probes[ i ].equirectTexture === null );
+		const uncaptured = probes.filter( ( _, i ) => found.probes[ i ].equirectTexture === null && ! baked.has( i ) );
 		const objects = found.probes.map( ( description ) => description.object );
 		return {
 			probes, group, source: group ?? probes[ 0 ] ?? null, uncaptured, environment,

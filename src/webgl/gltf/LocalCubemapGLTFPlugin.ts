@@ -25,7 +25,7 @@ export type GLTFLocalCubemaps = Found<LocalCubemap, LocalCubemapGroup, WebGLRend
 /**
  * A GLTFLoader plugin that reads the probes of a glTF file (the `extras.localCubemap` convention and
  * MX_reflection_probes, see docs/gltf.md) into LocalCubemaps (a LocalCubemapGroup for two or more),
- * put at `gltf.userData.localCubemaps`:
+ * put at `gltf.userData.localCubemaps`; a probe with an embedded bake (EXT_local_cubemap_bake) is loaded, not captured:
  * `loader.register( ( parser ) => new LocalCubemapGLTFPlugin( parser, { renderer } ) )`.
  */
 export class LocalCubemapGLTFPlugin implements GLTFLoaderPlugin {
@@ -59,6 +59,7 @@ export class LocalCubemapGLTFPlugin implements GLTFLoaderPlugin {
 				makeProbe: ( options ) => new LocalCubemap( options ),
 				makeGroup: ( probes, fallback ) => new LocalCubemapGroup( probes, { fallback, ...groupOptions } ),
 				fromEquirect: ( r, equirect, size ) => new WebGLCubeRenderTarget( size ).fromEquirectangularTexture( r, equirect ),
+				loadBaked: ( where, parsed ) => LocalCubemap.fromParsed( where, parsed.faces[ 0 ], parsed, { renderer } ),
 			}, this.options.group !== false );
 
 	}

@@ -25,7 +25,8 @@ export type GLTFLocalCubemaps = Found<LocalCubemap, LocalCubemapGroup, WebGPURen
 
 /**
  * The main entry's LocalCubemapGLTFPlugin on WebGPURenderer: reads the probes of a glTF file (the
- * `extras.localCubemap` convention and MX_reflection_probes) into this entry's LocalCubemaps, put at
+ * `extras.localCubemap` convention and MX_reflection_probes) into this entry's LocalCubemaps (an embedded
+ * bake, EXT_local_cubemap_bake, is not read: this entry has no LocalCubemap.load; those probes are captured), put at
  * `gltf.userData.localCubemaps`: `loader.register( ( parser ) => new LocalCubemapGLTFPlugin( parser, { renderer } ) )`.
  */
 export class LocalCubemapGLTFPlugin implements GLTFLoaderPlugin {
