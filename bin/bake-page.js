@@ -1,6 +1,6 @@
 // The page `three-local-cubemap bake` opens in a headless Chromium: loads the scene with
 // LocalCubemapGLTFPlugin, captures every probe as a page would (captureAsync, progress reported),
-// and hands back the files toFiles() writes. Served by bin/three-local-cubemap.mjs.
+// and hands back the files toFiles() writes (and each probe's glTF node, for --embed). Served by bin/three-local-cubemap.mjs.
 import { Color, Scene, WebGLRenderer } from 'three';
 import { GLTFLoader } from 'three/examples/jsm/loaders/GLTFLoader.js';
 import { LocalCubemapGLTFPlugin } from 'three-local-cubemap';
@@ -37,16 +37,23 @@ window.bakeScene = async ( { url, resolution, format, background } ) => {
 	await source.captureAsync( renderer, scene, { onProgress } );
 	const files = await source.toFiles( renderer, { format } );
 	const names = [];
+	const objectOf = new Map();
 	gltf.scene.traverse( ( object ) => {
 
-		if ( found.probeOf( object ) ) names.push( object.userData.name ?? object.name );
+		const probe = found.probeOf( object );
+		if ( ! probe ) return;
+		names.push( object.userData.name ?? object.name );
+		objectOf.set( probe, object );
 
 	} );
+	// The glTF node of each probe, in the files' order (--embed puts each bake on its node).
+	const nodes = ( found.group ? found.group.probes : [ source ] )
+		.map( ( probe ) => gltf.parser.associations.get( objectOf.get( probe ) ).nodes );
 	const out = [];
 	for ( const file of files ) out.push( { name: file.name, base64: await base64Of( file.data ) } );
 	found.dispose();
 	renderer.dispose();
-	return { files: out, probes: names, group: found.group !== null };
+	return { files: out, probes: names, nodes, group: found.group !== null };
 
 };
 

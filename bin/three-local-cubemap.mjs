@@ -1,7 +1,8 @@
 #!/usr/bin/env node
 // `npx three-local-cubemap bake scene.glb`: bakes the probes of a glTF file (docs/gltf.md) offline,
 // in a headless Chromium, as a page would capture them, and writes the files toFiles() writes
-// (probe.json or group.json with the cubes) for LocalCubemap.load / LocalCubemapGroup.load.
+// (probe.json or group.json with the cubes) for LocalCubemap.load / LocalCubemapGroup.load, or with
+// --embed a copy of the .glb carrying them (EXT_local_cubemap_bake) that the plugin loads with no capture.
 // Exit status: 0 baked, 1 the bake failed (the message says why), 2 bad arguments or input file,
 // 3 no Chromium or no Playwright to drive it.
 import { createReadStream, existsSync, mkdirSync, realpathSync, statSync, writeFileSync } from 'node:fs';
@@ -14,6 +15,9 @@ const PACKAGE = resolve( dirname( fileURLToPath( import.meta.url ) ), '..' );
 const USAGE = `usage: three-local-cubemap bake <scene.glb|scene.gltf> [options]
 
   --out <dir>          where the files go (default: <scene>-probes/ beside the scene)
+  --embed              write a .glb with the baked cubes inside instead (--out <file.glb>, default: <scene>-baked.glb
+                       beside the scene); the plugin loads its probes with no capture
+  --files <dir>        with --embed, also write the probe files there
   --resolution <n>     face size of every probe (default: each probe's extras.localCubemap.resolution, else 256)
   --format <f>         auto (default: KTX2 where radiance exceeds 1), png or ktx2
   --background <css>   the scene's background colour during the capture (a page's scene.background), e.g. '#8ec5f0'
@@ -28,13 +32,15 @@ export function parseArguments( argv ) {
 	const [ command, ...rest ] = argv;
 	if ( command === undefined || command === '--help' || command === '-h' ) throw new UsageError( '' );
 	if ( command !== 'bake' ) throw new UsageError( `unknown command "${command}" (the one command is bake)` );
-	const options = { scene: null, out: null, resolution: undefined, format: 'auto', background: null, chromium: null, quiet: false };
+	const options = { scene: null, out: null, resolution: undefined, format: 'auto', background: null, chromium: null, quiet: false,
+		embed: false, files: null };
 	const takes = { '--out': 'out', '--resolution': 'resolution', '--format': 'format', '--background': 'background',
-		'--chromium': 'chromium' };
+		'--chromium': 'chromium', '--files': 'files' };
 	for ( let i = 0; i < rest.length; i ++ ) {
 
 		const arg = rest[ i ];
 		if ( arg === '--quiet' ) options.quiet = true;
+		else if ( arg === '--embed' ) options.embed = true;
 		else if ( arg in takes ) {
 
 			if ( rest[ i + 1 ] === undefined ) throw new UsageError( `${arg} needs a value` );
@@ -58,6 +64,14 @@ export function parseArguments( argv ) {
 
 	const format = options.format;
 	if ( ! [ 'auto', 'png', 'ktx2' ].includes( format ) ) throw new UsageError( `--format must be auto, png or ktx2, got ${format}` );
+	if ( options.embed && format === 'png' ) throw new UsageError( '--embed stores KTX2 cubes (linear radiance): drop --format png' );
+	if ( options.files !== null && ! options.embed ) throw new UsageError( '--files goes with --embed (without it, --out names the files\' folder)' );
+	if ( options.embed && options.out !== null && extname( options.out ).toLowerCase() !== '.glb' ) {
+
+		throw new UsageError( `with --embed, --out names the .glb to write, got ${options.out}` );
+
+	}
+
 	return options;
 
 }
@@ -193,6 +207,13 @@ function progressBar( quiet ) {
 
 }
 
+function writeFiles( folder, files ) {
+
+	mkdirSync( folder, { recursive: true } );
+	for ( const file of files ) writeFileSync( join( folder, file.name ), Buffer.from( file.base64, 'base64' ) );
+
+}
+
 export async function bake( options ) {
 
 	const scene = resolve( options.scene );
@@ -204,7 +225,9 @@ export async function bake( options ) {
 
 	}
 
-	const out = resolve( options.out ?? join( dirname( scene ), `${basename( scene, extname( scene ) )}-probes` ) );
+	const stem = join( dirname( scene ), basename( scene, extname( scene ) ) );
+	const out = resolve( options.out ?? ( options.embed ? `${stem}-baked.glb` : `${stem}-probes` ) );
+	if ( options.embed && out === scene ) throw new UsageError( `--out ${options.out} is the scene itself: --embed writes a copy` );
 	const playwright = await loadPlaywright();
 	const executablePath = findChromium( options.chromium, playwright );
 	const server = await serve( scene );
@@ -225,10 +248,22 @@ export async function bake( options ) {
 
 		} );
 		const url = `/scene/${encodeURIComponent( basename( scene ) )}`;
+		const format = options.embed ? 'ktx2' : options.format;
 		const result = await page.evaluate( ( o ) => window.bakeScene( o ),
-			{ url, resolution: options.resolution, format: options.format, background: options.background } );
-		mkdirSync( out, { recursive: true } );
-		for ( const file of result.files ) writeFileSync( join( out, file.name ), Buffer.from( file.base64, 'base64' ) );
+			{ url, resolution: options.resolution, format, background: options.background } );
+		const folder = options.embed ? options.files && resolve( options.files ) : out;
+		if ( folder ) writeFiles( folder, result.files );
+		if ( options.embed ) {
+
+			// Only --embed needs glTF-Transform: imported here, not at the top.
+			const { embedBake } = await import( './embed.mjs' );
+			const glb = await embedBake( scene, result.files, result.nodes );
+			mkdirSync( dirname( out ), { recursive: true } );
+			writeFileSync( out, glb );
+			return { out, ...result, bytes: glb.byteLength };
+
+		}
+
 		return { out, ...result };
 
 	} finally {
@@ -247,12 +282,16 @@ async function main() {
 
 		options = parseArguments( process.argv.slice( 2 ) );
 		const started = Date.now();
-		const { out, files, probes, group } = await bake( options );
+		const { out, files, probes, group, bytes: glb } = await bake( options );
 		const bytes = files.reduce( ( sum, f ) => sum + Math.floor( f.base64.length * 3 / 4 ), 0 );
 		const seconds = ( ( Date.now() - started ) / 1000 ).toFixed( 1 );
 		const load = group ? 'LocalCubemapGroup.load( \'…/group.json\' )' : 'LocalCubemap.load( \'…/probe.json\' )';
-		console.log( `baked ${probes.length} probe${probes.length > 1 ? 's' : ''} (${probes.join( ', ' )}) in ${seconds} s: ` +
-			`${files.length} files, ${( bytes / 1024 ).toFixed( 0 )} kB, in ${out}; load with ${load}` );
+		const baked = `baked ${probes.length} probe${probes.length > 1 ? 's' : ''} (${probes.join( ', ' )}) in ${seconds} s: `;
+		if ( options.embed ) {
+
+			console.log( `${baked}${out} (${( glb / 1024 ).toFixed( 0 )} kB, the cubes inside); load it with LocalCubemapGLTFPlugin: no capture` );
+
+		} else console.log( `${baked}${files.length} files, ${( bytes / 1024 ).toFixed( 0 )} kB, in ${out}; load with ${load}` );
 		return 0;
 
 	} catch ( error ) {

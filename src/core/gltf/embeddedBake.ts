@@ -50,9 +50,9 @@ export function assertBakeMatchesNode( where: string, parsed: ParsedProbe, probe
 		[ 'box', boxArray( parsed.box ), boxArray( probe.box ) ],
 		[ 'box orientation', matrixArray( parsed.boxMatrix ), matrixArray( probe.boxMatrix ) ],
 		[ 'influence', boxArray( parsed.influence ?? parsed.box ), boxArray( probe.influence ?? probe.box ) ],
-		[ 'blendDistance', [ parsed.blendDistance ], [ probe.blendDistance ] ],
-		[ 'priority', [ parsed.priority ], [ probe.priority ] ],
-		[ 'distanceRoughness', [ parsed.distanceRoughness ], [ probe.distanceRoughness ] ],
+		[ 'blendDistance', [ parsed.blendDistance ], [ probe.blendDistance ]],
+		[ 'priority', [ parsed.priority ], [ probe.priority ]],
+		[ 'distanceRoughness', [ parsed.distanceRoughness ], [ probe.distanceRoughness ]],
 	];
 	const changed = checks.filter( ( [ , baked, now ] ) => ! near( baked, now ) );
 	if ( changed.length === 0 ) return;

@@ -98,6 +98,7 @@ export async function makeGLTFLocalCubemaps<Probe extends CapturingProbe<Rendere
 		}
 
 	};
+
 	const made: Array<{ dispose(): void }> = [];
 	const targets: Array<{ dispose(): void }> = [];
 	const cubeOf = async ( textureIndex: number ) => {
