@@ -1,6 +1,8 @@
 // `three-local-cubemap bake` on the committed scene (public/gltf/house.glb): the command exits 0 and
 // writes a group file; loaded, its probes render within 1/255 of a live capture of the same file by
-// the plugin (mirror balls in every room), and the same files with one probe's C moved do not.
+// the plugin (mirror balls in every room), and the same files with one probe's C moved do not. The one
+// run is --embed (with --files): the .glb it writes loads with no capture, renders as the files do, and
+// the same .glb with a probe's capture node moved is refused as a stale bake.
 // Bad arguments exit 2 with the usage, a missing Chromium 3 with how to get one.
 import { execFile } from 'node:child_process';
 import { readFileSync, rmSync } from 'node:fs';
@@ -13,6 +15,7 @@ import { findChromium } from './support/chromium.js';
 const ROOT = resolve( import.meta.dirname, '../..' );
 const CLI = resolve( ROOT, 'bin/three-local-cubemap.mjs' );
 const OUT = 'test-results/gltf-bake';
+const EMBEDDED = `${OUT}/house-baked.glb`;
 const RESOLUTION = 16;
 const SKY = '#8ec5f0';
 const run = promisify( execFile );
@@ -41,11 +44,11 @@ test( 'bake house.glb: the files load and render within 1/255 of a live capture;
 	// The command serves the built package (dist/): build it from this tree first.
 	await run( 'npx', [ 'vite', 'build' ], { cwd: ROOT } );
 	rmSync( resolve( ROOT, OUT ), { recursive: true, force: true } );
-	const baked = await cli( 'bake', 'public/gltf/house.glb', '--out', OUT, '--resolution', String( RESOLUTION ), '--background', SKY,
-		'--format', 'ktx2', '--chromium', findChromium() );
+	const baked = await cli( 'bake', 'public/gltf/house.glb', '--embed', '--out', EMBEDDED, '--files', OUT, '--resolution', String( RESOLUTION ),
+		'--background', SKY, '--format', 'ktx2', '--chromium', findChromium() );
 	console.log( baked.stdout.trim() );
 	expect( baked.code, baked.stderr ).toBe( 0 );
-	expect( baked.stdout ).toMatch( /^baked 4 probes \(corridor probe, kitchen probe, living room probe, bedroom probe\)/ );
+	expect( baked.stdout ).toMatch( /^baked 4 probes \(corridor probe, kitchen probe, living room probe, bedroom probe\) in .* s: .*house-baked\.glb/ );
 	expect( baked.stderr, 'progress' ).toContain( '100% prefilter' );
 	const group = JSON.parse( readFileSync( resolve( ROOT, OUT, 'group.json' ), 'utf8' ) );
 	expect( group.probes.map( ( p: { resolution: number; cube: string } ) => [ p.resolution, p.cube ] ) )
@@ -55,7 +58,7 @@ test( 'bake house.glb: the files load and render within 1/255 of a live capture;
 	await page.goto( '/tests/browser/pages/gltf-bake.html' );
 	await page.waitForFunction( () => typeof window.compareBake === 'function' );
 	const r = await page.evaluate( ( o ) => window.compareBake( o ),
-		{ scene: '/gltf/house.glb', baked: `/${OUT}/group.json`, resolution: RESOLUTION, background: SKY } );
+		{ scene: '/gltf/house.glb', baked: `/${OUT}/group.json`, embedded: `/${EMBEDDED}`, resolution: RESOLUTION, background: SKY } );
 	console.log( `bake vs live per room: ${r.over.join( ', ' )} of ${r.total} pixels over 1/255 (largest ${r.max.join( ', ' )}/255); ` +
 		`C moved: ${r.controlOver.join( ', ' )}` );
 	expect( problems.errors ).toEqual( [] );
@@ -63,6 +66,13 @@ test( 'bake house.glb: the files load and render within 1/255 of a live capture;
 	for ( const over of r.over ) expect( over ).toBeLessThanOrEqual( r.total * 0.001 );
 	// The control: the moved probe's room (the corridor, probe 0) differs clearly.
 	expect( r.controlOver[ 0 ] ).toBeGreaterThan( r.total * 0.02 );
+
+	const e = r.embedded;
+	console.log( `--embed vs live per room: ${e.over.join( ', ' )} pixels over 1/255 (largest ${e.max.join( ', ' )}/255); ` +
+		`${e.renders} renders during its load; C moved: ${e.movedC}` );
+	expect( [ e.probes, e.uncaptured, e.renders ] ).toEqual( [ 4, 0, 0 ] );
+	for ( const over of e.over ) expect( over ).toBeLessThanOrEqual( r.total * 0.001 );
+	expect( e.movedC ).toMatch( /node "corridor probe" \(its embedded bake\): the embedded bake is stale: the node's capture point C changed since/ );
 
 } );
 

@@ -57,7 +57,7 @@ export function assertBakeMatchesNode( where: string, parsed: ParsedProbe, probe
 	const changed = checks.filter( ( [ , baked, now ] ) => ! near( baked, now ) );
 	if ( changed.length === 0 ) return;
 	const [ name, baked, now ] = changed[ 0 ];
-	fail( where, `the embedded bake is stale: its ${changed.map( ( c ) => c[ 0 ] ).join( ', ' )} differ from the node's (${name} baked ` +
+	fail( where, `the embedded bake is stale: the node's ${changed.map( ( c ) => c[ 0 ] ).join( ', ' )} changed since (${name} baked ` +
 		`${JSON.stringify( baked )}, now ${JSON.stringify( now )}); bake the file again (npx three-local-cubemap bake --embed)` );
 
 }

@@ -2,6 +2,8 @@
 // of house.glb (MeshBasicMaterial, so the cube itself is what they show), bound to the group the
 // plugin captures here and to the group LocalCubemapGroup.load() makes of the command's output,
 // rendered from one view per room; a copy of the output with one probe's C moved is the control.
+// The --embed output (the cubes inside the .glb) loads through the plugin with no render at all and
+// renders as the live capture; the same .glb with a capture node moved is refused as a stale bake.
 import {
 	Color, LinearSRGBColorSpace, Mesh, MeshBasicMaterial, NoToneMapping, PerspectiveCamera, Scene, SphereGeometry, Vector3, WebGLRenderer,
 } from 'three';
@@ -11,8 +13,9 @@ import { LocalCubemapGroup, LocalCubemapGLTFPlugin, applyLocalCubemap, type GLTF
 const SIZE = [ 160, 120 ];
 
 declare global {
-	interface Window { compareBake: ( options: { scene: string; baked: string; resolution: number; background: string } ) => Promise<{
-		probes: number; over: number[]; controlOver: number[]; total: number; max: number[] }> }
+	interface Window { compareBake: ( options: { scene: string; baked: string; embedded: string; resolution: number; background: string } ) =>
+		Promise<{ probes: number; over: number[]; controlOver: number[]; total: number; max: number[];
+			embedded: { probes: number; uncaptured: number; renders: number; over: number[]; max: number[]; movedC: string } }> }
 }
 
 const renderer = new WebGLRenderer( { preserveDrawingBuffer: true } );
@@ -98,7 +101,58 @@ async function movedC( url: string ): Promise<string> {
 
 }
 
-window.compareBake = async ( { scene: sceneUrl, baked, resolution, background } ) => {
+/** A .glb's bytes with its JSON chunk edited (the binary chunk kept). */
+function editGLB( glb: ArrayBuffer, edit: ( json: { nodes: Array<{ name?: string; translation?: number[] }> } ) => void ): ArrayBuffer {
+
+	const view = new DataView( glb );
+	const jsonLength = view.getUint32( 12, true );
+	const json = JSON.parse( new TextDecoder().decode( new Uint8Array( glb, 20, jsonLength ) ) );
+	edit( json );
+	const text = new TextEncoder().encode( JSON.stringify( json ) );
+	const padded = Math.ceil( text.length / 4 ) * 4;
+	const rest = new Uint8Array( glb, 20 + jsonLength );
+	const out = new Uint8Array( 20 + padded + rest.length );
+	const header = new DataView( out.buffer );
+	header.setUint32( 0, 0x46546c67, true );
+	header.setUint32( 4, 2, true );
+	header.setUint32( 8, out.length, true );
+	header.setUint32( 12, padded, true );
+	header.setUint32( 16, 0x4e4f534a, true );
+	out.fill( 0x20, 20, 20 + padded );
+	out.set( text, 20 );
+	out.set( rest, 20 + padded );
+	return out.buffer;
+
+}
+
+/** The --embed output through the plugin: renders made during the load, and the group it made. */
+async function loadEmbedded( glb: ArrayBuffer ): Promise<{ found: GLTFLocalCubemaps; renders: number }> {
+
+	const loader = new GLTFLoader();
+	loader.register( ( parser ) => new LocalCubemapGLTFPlugin( parser, { renderer } ) );
+	const render = renderer.render;
+	let renders = 0;
+	renderer.render = ( ...args ) => {
+
+		renders ++;
+		render.apply( renderer, args );
+
+	};
+
+	try {
+
+		const gltf = await loader.parseAsync( glb, '' );
+		return { found: gltf.userData.localCubemaps as GLTFLocalCubemaps, renders };
+
+	} finally {
+
+		renderer.render = render;
+
+	}
+
+}
+
+window.compareBake = async ( { scene: sceneUrl, baked, embedded: embeddedUrl, resolution, background } ) => {
 
 	const loader = new GLTFLoader();
 	loader.register( ( parser ) => new LocalCubemapGLTFPlugin( parser, { renderer, resolution } ) );
@@ -117,10 +171,23 @@ window.compareBake = async ( { scene: sceneUrl, baked, resolution, background } 
 	const moved = await LocalCubemapGroup.load( await movedC( baked ), { renderer } );
 	const same = compare( render( loaded, at ), liveImages );
 	const control = compare( render( moved, at ), liveImages );
+
+	const glb = await ( await fetch( embeddedUrl ) ).arrayBuffer();
+	const { found, renders } = await loadEmbedded( glb );
+	const fromGLB = compare( render( found.group!, at ), liveImages );
+	const movedGLB = editGLB( glb, ( json ) => {
+
+		json.nodes.find( ( node ) => node.name === 'corridor C' )!.translation![ 0 ] += 0.25;
+
+	} );
+	const stale = await loadEmbedded( movedGLB ).then( ( { found: f } ) => ( f.dispose(), 'loaded' ), ( error: Error ) => error.message );
+	const embedded = { probes: found.probes.length, uncaptured: found.uncaptured.length, renders, over: fromGLB.over, max: fromGLB.max,
+		movedC: stale };
 	live.dispose();
 	loaded.dispose();
 	moved.dispose();
-	return { probes, over: same.over, max: same.max, controlOver: control.over, total: SIZE[ 0 ] * SIZE[ 1 ] };
+	found.dispose();
+	return { probes, over: same.over, max: same.max, controlOver: control.over, total: SIZE[ 0 ] * SIZE[ 1 ], embedded };
 
 };
 
