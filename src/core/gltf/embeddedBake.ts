@@ -2,6 +2,7 @@ import type { Box3, Matrix4 } from 'three';
 import type { ParsedProbe } from '../files/probeFile.js';
 import { describeValue, fail } from '../utils/validation.js';
 import { nodeName, type GLTFProbeDescription } from './probeExtras.js';
+import type { LoaderParser } from './gltfLocalCubemaps.js';
 import type { GLTFParserLike } from './reflectionProbes.js';
 
 /**
@@ -59,5 +60,33 @@ export function assertBakeMatchesNode( where: string, parsed: ParsedProbe, probe
 	const [ name, baked, now ] = changed[ 0 ];
 	fail( where, `the embedded bake is stale: the node's ${changed.map( ( c ) => c[ 0 ] ).join( ', ' )} changed since (${name} baked ` +
 		`${JSON.stringify( baked )}, now ${JSON.stringify( now )}); bake the file again (npx three-local-cubemap bake --embed)` );
+
+}
+
+/**
+ * The probe of a node's embedded bake, or null when it has none: its JSON checked as a probe file
+ * and against the node, its cube handed to the entry's KTX2 load (`fromParsed`, one decoder) as a
+ * blob: URL of the buffer view's bytes.
+ */
+export async function loadEmbeddedBake<Probe>( where: string, parser: LoaderParser, description: GLTFProbeDescription,
+	fromParsed: ( where: string, parsed: ParsedProbe ) => Promise<Probe> ): Promise<Probe | null> {
+
+	const bake = embeddedBakeOf( parser, description );
+	if ( ! bake ) return null;
+	const at = `${where} ${nodeName( description.object )} (its embedded bake)`;
+	const [ { parseProbeJSON }, bytes ] = await Promise.all( [ import( '../files/probeParse.js' ),
+		parser.getDependency( 'bufferView', bake.bufferView ) as Promise<ArrayBuffer> ] );
+	const cube = URL.createObjectURL( new Blob( [ bytes ], { type: 'image/ktx2' } ) );
+	try {
+
+		const parsed = parseProbeJSON( at, { ...bake.json, imageFormat: 'ktx2', cube } );
+		assertBakeMatchesNode( at, parsed, description );
+		return await fromParsed( at, parsed );
+
+	} finally {
+
+		URL.revokeObjectURL( cube );
+
+	}
 
 }

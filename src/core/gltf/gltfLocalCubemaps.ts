@@ -1,10 +1,8 @@
 import type { Box3, Material, Matrix4, Object3D, Texture, Vector3 } from 'three';
 import { reasonOf } from '../errors.js';
-import type { ParsedProbe } from '../files/probeFile.js';
 import type { ProgressiveCaptureOptions } from '../probe/probeOptions.js';
 import { describeValue, fail } from '../utils/validation.js';
-import { nodeName } from './probeExtras.js';
-import { assertBakeMatchesNode, embeddedBakeOf } from './embeddedBake.js';
+import type { GLTFProbeDescription } from './probeExtras.js';
 import { bindableMaterials, equirectFaceSize, readGLTFProbes, uprightEquirect, type GLTFParserLike } from './reflectionProbes.js';
 
 /** What the plugins put at `gltf.userData.localCubemaps` (either entry's probes and group). */
@@ -55,13 +53,13 @@ export interface GLTFProbeClasses<Probe extends CapturingProbe<Renderer>, Group 
 	/** A cube render target of `size`² filled from the equirectangular texture. */
 	fromEquirect( renderer: Renderer, equirect: Texture, size: number ): Target;
 	/**
-	 * A probe from an embedded bake (EXT_local_cubemap_bake; its KTX2 cube at the URL `parsed.faces[ 0 ]`),
-	 * as the entry's LocalCubemap.load makes it; absent where the entry cannot load one (those probes are captured).
+	 * The probe of a node's embedded bake (EXT_local_cubemap_bake, see loadEmbeddedBake), or null when the
+	 * node has none; absent where the entry cannot load one (those probes are captured).
 	 */
-	loadBaked?( where: string, parsed: ParsedProbe ): Promise<Probe>;
+	loadBaked?( parser: LoaderParser, probe: GLTFProbeDescription ): Promise<Probe | null>;
 }
 
-interface LoaderParser extends GLTFParserLike { getDependency( type: string, index: number ): Promise<unknown> }
+export interface LoaderParser extends GLTFParserLike { getDependency( type: string, index: number ): Promise<unknown> }
 
 /** Reads the probes of a loaded file and makes them (see the plugins); frees what it made if anything fails. */
 export async function makeGLTFLocalCubemaps<Probe extends CapturingProbe<Renderer>, Group extends Capturing<Renderer>,
@@ -76,26 +74,9 @@ export async function makeGLTFLocalCubemaps<Probe extends CapturingProbe<Rendere
 	const loadBaked = async ( i: number ): Promise<Probe | null> => {
 
 		const description = found.probes[ i ];
-		const bake = classes.loadBaked && description.equirectTexture === null ? embeddedBakeOf( parser, description ) : null;
-		if ( ! bake ) return null;
-		const where = `${classes.where} ${nodeName( description.object )} (its embedded bake)`;
-		const [ { parseProbeJSON }, bytes ] = await Promise.all( [ import( '../files/probeParse.js' ),
-			parser.getDependency( 'bufferView', bake.bufferView ) as Promise<ArrayBuffer> ] );
-		// The cube goes through the entry's KTX2 load (one decoder): a blob: URL of the buffer view's bytes.
-		const cube = URL.createObjectURL( new Blob( [ bytes ], { type: 'image/ktx2' } ) );
-		try {
-
-			const parsed = parseProbeJSON( where, { ...bake.json, imageFormat: 'ktx2', cube } );
-			assertBakeMatchesNode( where, parsed, description );
-			const probe = await classes.loadBaked!( where, parsed );
-			baked.add( i );
-			return probe;
-
-		} finally {
-
-			URL.revokeObjectURL( cube );
-
-		}
+		const probe = description.equirectTexture === null ? await classes.loadBaked?.( parser, description ) ?? null : null;
+		if ( probe ) baked.add( i );
+		return probe;
 
 	};
 

@@ -4,6 +4,7 @@ import { LocalCubemap } from '../probe/LocalCubemap.js';
 import { LocalCubemapGroup, type LocalCubemapGroupOptions } from '../probe/LocalCubemapGroup.js';
 import { applyLocalCubemap, type LocalCubemapMaterial, type LocalCubemapMaterialOptions } from '../material/applyLocalCubemap.js';
 import { gltfBindTargets, makeGLTFLocalCubemaps, type GLTFLocalCubemaps as Found } from '../../core/gltf/gltfLocalCubemaps.js';
+import { loadEmbeddedBake } from '../../core/gltf/embeddedBake.js';
 import { assertKnownKeys, describeValue, fail } from '../../core/utils/validation.js';
 
 const WHERE = 'LocalCubemapGLTFPlugin';
@@ -59,7 +60,8 @@ export class LocalCubemapGLTFPlugin implements GLTFLoaderPlugin {
 				makeProbe: ( options ) => new LocalCubemap( options ),
 				makeGroup: ( probes, fallback ) => new LocalCubemapGroup( probes, { fallback, ...groupOptions } ),
 				fromEquirect: ( r, equirect, size ) => new WebGLCubeRenderTarget( size ).fromEquirectangularTexture( r, equirect ),
-				loadBaked: ( where, parsed ) => LocalCubemap.fromParsed( where, parsed.faces[ 0 ], parsed, { renderer } ),
+				loadBaked: ( parser, probe ) => loadEmbeddedBake( WHERE, parser, probe,
+					( where, parsed ) => LocalCubemap.fromParsed( where, parsed.faces[ 0 ], parsed, { renderer } ) ),
 			}, this.options.group !== false );
 
 	}
