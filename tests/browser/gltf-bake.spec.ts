@@ -83,6 +83,14 @@ test( 'bad arguments exit 2 with the usage; no Chromium exits 3 with how to get 
 	expect( none.stderr ).toContain( 'usage: three-local-cubemap bake' );
 	const format = await cli( 'bake', 'public/gltf/house.glb', '--format', 'exr' );
 	expect( [ format.code, format.stderr ] ).toEqual( [ 2, expect.stringContaining( '--format must be auto, png or ktx2, got exr' ) ] );
+	const png = await cli( 'bake', 'public/gltf/house.glb', '--embed', '--format', 'png' );
+	expect( [ png.code, png.stderr ] ).toEqual( [ 2, expect.stringContaining( '--embed stores KTX2 cubes (linear radiance): drop --format png' ) ] );
+	const files = await cli( 'bake', 'public/gltf/house.glb', '--files', 'x' );
+	expect( [ files.code, files.stderr ] ).toEqual( [ 2, expect.stringContaining( '--files goes with --embed' ) ] );
+	const folder = await cli( 'bake', 'public/gltf/house.glb', '--embed', '--out', 'baked' );
+	expect( [ folder.code, folder.stderr ] ).toEqual( [ 2, expect.stringContaining( 'with --embed, --out names the .glb to write, got baked' ) ] );
+	const itself = await cli( 'bake', 'public/gltf/house.glb', '--embed', '--out', 'public/gltf/house.glb', '--chromium', '/nowhere/chromium' );
+	expect( [ itself.code, itself.stderr ] ).toEqual( [ 2, expect.stringContaining( 'is the scene itself: --embed writes a copy' ) ] );
 	const missing = await cli( 'bake', 'public/gltf/nowhere.glb' );
 	expect( [ missing.code, missing.stderr ] ).toEqual( [ 2, expect.stringContaining( 'no scene file at' ) ] );
 	const chromium = await cli( 'bake', 'public/gltf/house.glb', '--chromium', '/nowhere/chromium' );
