@@ -72,6 +72,9 @@ test( 'bake house.glb: the files load and render within 1/255 of a live capture;
 		`${e.renders} renders during its load; C moved: ${e.movedC}` );
 	expect( [ e.probes, e.uncaptured, e.renders ] ).toEqual( [ 4, 0, 0 ] );
 	for ( const over of e.over ) expect( over ).toBeLessThanOrEqual( r.total * 0.001 );
+	console.log( `20 loads of the --embed file, drawn and disposed: renderer.info.memory ${JSON.stringify( r.lifecycle.before )} → ` +
+		JSON.stringify( r.lifecycle.after ) );
+	expect( r.lifecycle.after ).toEqual( r.lifecycle.before );
 	expect( e.movedC ).toMatch( /node "corridor probe" \(its embedded bake\): the embedded bake is stale: the node's capture point C changed since/ );
 
 } );

@@ -15,7 +15,8 @@ const SIZE = [ 160, 120 ];
 declare global {
 	interface Window { compareBake: ( options: { scene: string; baked: string; embedded: string; resolution: number; background: string } ) =>
 		Promise<{ probes: number; over: number[]; controlOver: number[]; total: number; max: number[];
-			embedded: { probes: number; uncaptured: number; renders: number; over: number[]; max: number[]; movedC: string } }> }
+			embedded: { probes: number; uncaptured: number; renders: number; over: number[]; max: number[]; movedC: string };
+			lifecycle: { before: object; after: object } }> }
 }
 
 const renderer = new WebGLRenderer( { preserveDrawingBuffer: true } );
@@ -187,7 +188,19 @@ window.compareBake = async ( { scene: sceneUrl, baked, embedded: embeddedUrl, re
 	loaded.dispose();
 	moved.dispose();
 	found.dispose();
-	return { probes, over: same.over, max: same.max, controlOver: control.over, total: SIZE[ 0 ] * SIZE[ 1 ], embedded };
+	// Lifecycle: 20 loads of the .glb, each drawn and disposed, leave the renderer's memory as it was.
+	const memory = () => ( { ...renderer.info.memory } );
+	const before = memory();
+	for ( let i = 0; i < 20; i ++ ) {
+
+		const again = ( await loadEmbedded( glb ) ).found;
+		render( again.group!, at );
+		again.dispose();
+
+	}
+
+	const lifecycle = { before, after: memory() };
+	return { probes, over: same.over, max: same.max, controlOver: control.over, total: SIZE[ 0 ] * SIZE[ 1 ], embedded, lifecycle };
 
 };
 
