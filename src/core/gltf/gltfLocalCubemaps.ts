@@ -2,6 +2,7 @@ import type { Box3, Material, Matrix4, Object3D, Texture, Vector3 } from 'three'
 import { reasonOf } from '../errors.js';
 import type { ProgressiveCaptureOptions } from '../probe/probeOptions.js';
 import { describeValue, fail } from '../utils/validation.js';
+import type { GLTFProbeDescription } from './probeExtras.js';
 import { bindableMaterials, equirectFaceSize, readGLTFProbes, uprightEquirect, type GLTFParserLike } from './reflectionProbes.js';
 
 /** What the plugins put at `gltf.userData.localCubemaps` (either entry's probes and group). */
@@ -14,7 +15,7 @@ export interface GLTFLocalCubemaps<Probe, Group, Renderer> {
 	group: Group | null;
 	/** What to bind: the group, the one probe, or null for a file without probes. */
 	source: Probe | Group | null;
-	/** The probes whose cube is still to be baked (those of the extras convention): `capture()` bakes them. */
+	/** The probes whose cube is still to be baked (those of the extras convention without an embedded bake): `capture()` bakes them. */
 	uncaptured: Probe[];
 	/** The scene's MX_reflection_probes environment as a cube (the group's fallback), or null. */
 	environment: Texture | null;
@@ -51,9 +52,14 @@ export interface GLTFProbeClasses<Probe extends CapturingProbe<Renderer>, Group 
 	makeGroup( probes: Probe[], fallback: Texture | null ): Group;
 	/** A cube render target of `size`² filled from the equirectangular texture. */
 	fromEquirect( renderer: Renderer, equirect: Texture, size: number ): Target;
+	/**
+	 * The probe of a node's embedded bake (EXT_local_cubemap_bake, see loadEmbeddedBake), or null when the
+	 * node has none; absent where the entry cannot load one (those probes are captured).
+	 */
+	loadBaked?( parser: LoaderParser, probe: GLTFProbeDescription ): Promise<Probe | null>;
 }
 
-interface LoaderParser extends GLTFParserLike { getDependency( type: string, index: number ): Promise<unknown> }
+export interface LoaderParser extends GLTFParserLike { getDependency( type: string, index: number ): Promise<unknown> }
 
 /** Reads the probes of a loaded file and makes them (see the plugins); frees what it made if anything fails. */
 export async function makeGLTFLocalCubemaps<Probe extends CapturingProbe<Renderer>, Group extends Capturing<Renderer>,
@@ -64,6 +70,16 @@ export async function makeGLTFLocalCubemaps<Probe extends CapturingProbe<Rendere
 
 	const { where } = classes;
 	const found = readGLTFProbes( parser, scene, ( parser.json as { scene?: number } ).scene ?? 0 );
+	const baked = new Set<number>();
+	const loadBaked = async ( i: number ): Promise<Probe | null> => {
+
+		const description = found.probes[ i ];
+		const probe = description.equirectTexture === null ? await classes.loadBaked?.( parser, description ) ?? null : null;
+		if ( probe ) baked.add( i );
+		return probe;
+
+	};
+
 	const made: Array<{ dispose(): void }> = [];
 	const targets: Array<{ dispose(): void }> = [];
 	const cubeOf = async ( textureIndex: number ) => {
@@ -82,7 +98,16 @@ export async function makeGLTFLocalCubemaps<Probe extends CapturingProbe<Rendere
 
 		const environment = found.environmentTexture === null ? null : ( await cubeOf( found.environmentTexture ) ).texture;
 		const probes: Probe[] = [];
-		for ( const description of found.probes ) {
+		for ( const [ i, description ] of found.probes.entries() ) {
+
+			const loaded = await loadBaked( i );
+			if ( loaded ) {
+
+				made.push( loaded );
+				probes.push( loaded );
+				continue;
+
+			}
 
 			const texture = description.equirectTexture === null ? undefined : await cubeOf( description.equirectTexture );
 			const { position, box, boxMatrix, influence, blendDistance, priority, near, far } = description;
@@ -106,7 +131,7 @@ export async function makeGLTFLocalCubemaps<Probe extends CapturingProbe<Rendere
 		}
 
 		const group = probes.length > 1 && grouped ? classes.makeGroup( probes, environment ) : null;
-		const uncaptured = probes.filter( ( _, i ) => found.probes[ i ].equirectTexture === null );
+		const uncaptured = probes.filter( ( _, i ) => found.probes[ i ].equirectTexture === null && ! baked.has( i ) );
 		const objects = found.probes.map( ( description ) => description.object );
 		return {
 			probes, group, source: group ?? probes[ 0 ] ?? null, uncaptured, environment,
