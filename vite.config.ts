@@ -1,6 +1,7 @@
-// Library build: dist/three-local-cubemap.js, dist/shaders.js, dist/webgpu.js and their declarations
-// (dist/index.d.ts, dist/webgl/shaders/index.d.ts, dist/webgpu/index.d.ts). Code both entries use lands
-// in shared chunks; three, three/webgpu and three/tsl stay external (peer).
+// Library build: dist/three-local-cubemap.js, dist/shaders.js, dist/webgpu.js, dist/react.js and their
+// declarations (dist/index.d.ts, dist/webgl/shaders/index.d.ts, dist/webgpu/index.d.ts,
+// dist/react/index.d.ts). Code two entries use lands in shared chunks; three (three/webgpu,
+// three/tsl), react and @react-three/* stay external (peers).
 //
 // - No publicDir: public/ is the examples' (probes, icons, manifest), not the library's.
 // - No source maps: the output is not minified and keeps the doc comments, so it reads as the
@@ -30,6 +31,9 @@ function compactGLSLImports(): Plugin {
 
 }
 
+/** The peers, left to the consumer's install: three, and React's for the react entry. */
+const PEERS = [ 'three', 'react', 'react-dom', '@react-three/fiber', '@react-three/xr' ];
+
 export default defineConfig( {
 	publicDir: false,
 	build: {
@@ -38,6 +42,7 @@ export default defineConfig( {
 				'three-local-cubemap': resolve( import.meta.dirname, 'src/index.ts' ),
 				shaders: resolve( import.meta.dirname, 'src/webgl/shaders/index.ts' ),
 				webgpu: resolve( import.meta.dirname, 'src/webgpu/index.ts' ),
+				react: resolve( import.meta.dirname, 'src/react/index.ts' ),
 			},
 			formats: [ 'es' ],
 		},
@@ -46,7 +51,7 @@ export default defineConfig( {
 		sourcemap: false,
 		minify: false,
 		rollupOptions: {
-			external: ( id ) => id === 'three' || id.startsWith( 'three/' ),
+			external: ( id ) => PEERS.some( ( peer ) => id === peer || id.startsWith( `${peer}/` ) ),
 			// Shared and lazily imported code apart from the entries (the package test lists dist/ by it).
 			output: { chunkFileNames: 'chunks/[name]-[hash].js' },
 		},

@@ -58,7 +58,20 @@ export const CONSUMER_APPS: ConsumerApp[] = [
 		const scene = new Scene();
 		${PROBE}
 		export const material = applyLocalCubemap( new MeshStandardNodeMaterial(), probe );` },
+	{ name: 'React entry', source: `
+		import { jsx, jsxs } from 'react/jsx-runtime';
+		import { LocalCubemap, useLocalCubemapMaterial } from 'three-local-cubemap/react';
+		function Ball() {
+
+			const bind = useLocalCubemapMaterial();
+			return jsx( 'mesh', { children: jsx( 'meshStandardMaterial', { ref: bind, metalness: 1, roughness: 0 } ) } );
+
+		}
+		export const Room = () => jsxs( LocalCubemap, { position: [ 0, 1, 0 ], box: [ [ - 2, 0, - 2 ], [ 2, 3, 2 ] ], children: [ jsx( Ball, {} ) ] } );` },
 ];
+
+/** What a consumer installs beside the package (its peers): not part of what the package adds. */
+const PEERS = [ 'three', 'three/*', 'react', 'react/*', 'react-dom', 'react-dom/*', '@react-three/*' ];
 
 export interface BundleSize {
 	/** The entry chunk, minified: what the page loads up front. */
@@ -80,7 +93,7 @@ export async function bundleApp( project: string, app: ConsumerApp ): Promise<Bu
 	writeFileSync( join( dir, 'main.js' ), app.source );
 	const result = await build( {
 		entryPoints: [ join( dir, 'main.js' ) ], bundle: true, minify: true, format: 'esm', splitting: true, metafile: true,
-		outdir: join( dir, 'out' ), write: false, external: [ 'three', 'three/*' ], logLevel: 'silent', absWorkingDir: project,
+		outdir: join( dir, 'out' ), write: false, external: PEERS, logLevel: 'silent', absWorkingDir: project,
 	} );
 	// Up front: the entry chunk and what it imports statically (shared chunks), transitively.
 	const outputs = result.metafile.outputs;

@@ -12,7 +12,8 @@ const MAY_IMPORT: Record<string, readonly string[]> = {
 	core: [],
 	webgl: [ 'core' ],
 	webgpu: [ 'core' ],
-	react: [ 'core', 'entry', 'webgpu-entry' ],
+	// The React entry wraps the main entry (WebGLRenderer): never the WebGPU front-end.
+	react: [ 'core', 'entry' ],
 	entry: [ 'core', 'webgl' ],
 };
 
@@ -29,6 +30,16 @@ const LAYER: Record<string, Record<string, number>> = {
 /** Classes of three only WebGLRenderer uses: the core imports none (not even as a type), nor does the WebGPU front-end. */
 const WEBGL_ONLY = /\b(WebGLRenderer|WebGLRenderTarget|WebGLCubeRenderTarget|WebGL3DRenderTarget|WebGLArrayRenderTarget|PMREMGenerator|ShaderChunk|ShaderLib|UniformsLib|ShaderMaterial|RawShaderMaterial)\b/;
 const WEBGPU_ONLY = /from\s+['"]three\/(webgpu|tsl)['"]/;
+/** The packages the React entry may import (besides three); no other part imports any of them. */
+const REACT_PACKAGES = [ 'react', 'react/jsx-runtime', '@react-three/fiber', '@react-three/xr' ];
+const REACT_PACKAGE = /^(react|react-dom|@react-three)(\/|$)/;
+
+/** Every bare module a file imports (`from 'x'`, `import 'x'`). */
+function bareImports( text: string ): string[] {
+
+	return [ ...text.matchAll( /(?:import|export)\s[^;]*?from\s+['"]([^'".][^'"]*)['"]|import\s+['"]([^'".][^'"]*)['"]/g ) ].map( ( m ) => m[ 1 ] ?? m[ 2 ] );
+
+}
 
 function sources( dir: string ): string[] {
 
@@ -98,8 +109,15 @@ export function problems( file: string, text: string ): string[] {
 	const webglClass = WEBGL_ONLY.exec( fromThree )?.[ 0 ];
 	if ( ( from.part === 'core' || from.part.startsWith( 'webgpu' ) )
 		&& webglClass ) found.push( `${relative( SRC, file )} imports a WebGL-only class (${webglClass})` );
-	if ( ( from.part === 'core' || from.part === 'webgl' || from.part === 'entry' )
+	if ( ( from.part === 'core' || from.part === 'webgl' || from.part === 'entry' || from.part === 'react' )
 		&& WEBGPU_ONLY.test( text ) ) found.push( `${relative( SRC, file )} imports three/webgpu or three/tsl` );
+	for ( const module of bareImports( text ) ) {
+
+		const allowed = from.part === 'react' ? module === 'three' || REACT_PACKAGES.includes( module ) : ! REACT_PACKAGE.test( module );
+		if ( ! allowed ) found.push( `${relative( SRC, file )} imports ${module}${from.part === 'react' ? '' : ' (React is the react entry\'s only)'}` );
+
+	}
+
 	return found;
 
 }
@@ -144,9 +162,21 @@ describe( 'the layers of src/', () => {
 		expect( problems( at( 'webgl/probe/capture.ts' ), 'import { x } from \'../material/applyLocalCubemap.js\';' ) ).toHaveLength( 1 );
 		expect( problems( at( 'webgl/probe/capture.ts' ), 'import x from \'../../../shaders/a.glsl?raw\';' ) ).toHaveLength( 1 );
 		expect( problems( at( 'index.ts' ), 'export * from \'./webgpu/index.js\';' ) ).toHaveLength( 1 );
+		// The React entry reaching the WebGPU front-end or another package; React outside the React entry.
+		expect( problems( at( 'react/LocalCubemap.tsx' ), 'import { LocalCubemap } from \'../webgpu/index.js\';' ) ).toHaveLength( 1 );
+		expect( problems( at( 'react/LocalCubemap.tsx' ), 'import { x } from \'../webgpu/capture.js\';' ) ).toHaveLength( 1 );
+		expect( problems( at( 'react/LocalCubemap.tsx' ), 'import { uniform } from \'three/tsl\';' ) ).toHaveLength( 2 ); // three/tsl, and not a package it may import
+		expect( problems( at( 'react/LocalCubemap.tsx' ), 'import { suspend } from \'suspend-react\';' ) ).toHaveLength( 1 );
+		expect( problems( at( 'webgl/probe/LocalCubemap.ts' ), 'import { useState } from \'react\';' ) ).toHaveLength( 1 );
+		expect( problems( at( 'core/probe/probeGroup.ts' ), 'import { useFrame } from \'@react-three/fiber\';' ) ).toHaveLength( 1 );
+		expect( problems( at( 'index.ts' ), 'export * from \'./react/index.js\';' ) ).toHaveLength( 1 );
 		// What is allowed stays allowed (a comment naming a class is no import).
 		expect( problems( at( 'webgpu/capture.ts' ), 'import { PMREMGenerator } from \'three/webgpu\'; // not WebGLRenderer\'s' ) ).toEqual( [] );
 		expect( problems( at( 'webgl/shaders/index.ts' ), 'import x from \'../../../shaders/a.glsl?raw\';' ) ).toEqual( [] );
+		expect( problems( at( 'react/LocalCubemap.tsx' ), [
+			'import { useState } from \'react\';', 'import { useFrame } from \'@react-three/fiber\';', 'import { Box3 } from \'three\';',
+			'import { LocalCubemap } from \'../index.js\';', 'import { fail } from \'../core/utils/validation.js\';',
+		].join( '\n' ) ) ).toEqual( [] );
 
 	} );
 

@@ -49,17 +49,17 @@ function filesUnder( dir: string, base = dir ): string[] {
 }
 
 /**
- * The files the tarball must hold, from the sources: the three entries, one declaration per source
+ * The files the tarball must hold, from the sources: the four entries, one declaration per source
  * module, the GLSL files, the README, the LICENSE and package.json. Shared chunks (named by the
  * bundler) are checked apart: ES modules under dist/chunks/.
  */
 function expectedPackedFiles(): string[] {
 
 	const declarations = filesUnder( join( ROOT, 'src' ) )
-		.filter( ( f ) => f.endsWith( '.ts' ) && ! f.endsWith( '.d.ts' ) )
-		.map( ( f ) => `dist/${f.replace( /\.ts$/, '.d.ts' )}` );
+		.filter( ( f ) => /\.tsx?$/.test( f ) && ! f.endsWith( '.d.ts' ) )
+		.map( ( f ) => `dist/${f.replace( /\.tsx?$/, '.d.ts' )}` );
 	const glsl = readdirSync( join( ROOT, 'shaders' ) ).filter( ( f ) => f.endsWith( '.glsl' ) ).map( ( f ) => `shaders/${f}` );
-	const entries = [ 'dist/three-local-cubemap.js', 'dist/shaders.js', 'dist/webgpu.js' ];
+	const entries = [ 'dist/three-local-cubemap.js', 'dist/shaders.js', 'dist/webgpu.js', 'dist/react.js' ];
 	return [ 'LICENSE', 'README.md', 'package.json', ...entries, ...declarations, ...glsl ].sort();
 
 }
@@ -116,6 +116,32 @@ function namesImportedFrom( entry: string, module: string ): Set<string> {
 	visit( entry );
 	names.delete( '' );
 	return names;
+
+}
+
+/**
+ * Signs of React in a built file: an import of react, react-dom or @react-three/*, or React's own
+ * code inlined (its element symbols, its hooks' dispatcher, the JSX runtime).
+ */
+const REACT_SIGNS = [ /["'](react|react-dom|@react-three\/[\w-]+)(\/[\w/-]*)?["']/, /Symbol\.for\(\s*["']react\./, /__CLIENT_INTERNALS|ReactCurrentDispatcher|jsx-runtime/ ];
+
+/** The files a built entry loads (itself and the chunks it imports, transitively) that show a sign of React. */
+function reactIn( entry: string ): string[] {
+
+	const found: string[] = [];
+	const seen = new Set<string>();
+	const visit = ( file: string ) => {
+
+		if ( seen.has( file ) ) return;
+		seen.add( file );
+		const text = readFileSync( file, 'utf8' );
+		if ( REACT_SIGNS.some( ( sign ) => sign.test( text ) ) ) found.push( relative( ROOT, file ) );
+		for ( const m of text.matchAll( /(?:\bfrom\s*|\bimport\s*\(?\s*)["'](\.[^"']+)["']/g ) ) visit( resolve( dirname( file ), m[ 1 ] ) );
+
+	};
+
+	visit( entry );
+	return found;
 
 }
 
@@ -180,6 +206,29 @@ describe( 'the packed package', () => {
 		writeFileSync( join( fake, 'gpu.js' ), 'import { a } from "./chunk-2.js";\nexport { a };\n' );
 		writeFileSync( join( fake, 'chunk-2.js' ), 'import { Vector3, WebGLCubeRenderTarget as W } from "three";\nexport const a = [ Vector3, W ];\n' );
 		expect( [ ...namesImportedFrom( join( fake, 'gpu.js' ), 'three' ) ].filter( ( n ) => WEBGL_ONLY.includes( n ) ) ).toEqual( [ 'WebGLCubeRenderTarget' ] );
+
+	} );
+
+	it( 'the main and WebGPU entries (and their chunks) carry no React code; the React entry imports React and the main entry\'s chunks', () => {
+
+		expect( reactIn( join( ROOT, 'dist/three-local-cubemap.js' ) ) ).toEqual( [] );
+		expect( reactIn( join( ROOT, 'dist/webgpu.js' ) ) ).toEqual( [] );
+		expect( reactIn( join( ROOT, 'dist/shaders.js' ) ) ).toEqual( [] );
+		const react = bareImportsOf( join( ROOT, 'dist/react.js' ) );
+		expect( [ ...react ].sort() ).toEqual( [ '@react-three/fiber', 'react', 'react/jsx-runtime', 'three' ] );
+		expect( reactIn( join( ROOT, 'dist/react.js' ) ) ).toEqual( [ 'dist/react.js' ] );
+		// It shares the main entry's chunks (one copy of the probes in an app that imports both), never the WebGPU entry's code.
+		expect( namesImportedFrom( join( ROOT, 'dist/react.js' ), 'three' ).has( 'PMREMGenerator' ) ).toBe( true );
+		expect( react.has( 'three/webgpu' ) || react.has( 'three/tsl' ) ).toBe( false );
+
+		// The check itself can fail: a main bundle whose shared chunk inlined React, one that imports the JSX runtime.
+		const fake = join( work, 'fake-react' );
+		mkdirSync( fake, { recursive: true } );
+		writeFileSync( join( fake, 'main.js' ), 'import { a } from "./chunk-1.js";\nexport { a };\n' );
+		writeFileSync( join( fake, 'chunk-1.js' ), 'const REACT_ELEMENT_TYPE = Symbol.for("react.transitional.element");\nexport const a = REACT_ELEMENT_TYPE;\n' );
+		writeFileSync( join( fake, 'jsx.js' ), 'import { jsx } from "react/jsx-runtime";\nexport const b = jsx;\n' );
+		expect( reactIn( join( fake, 'main.js' ) ) ).toEqual( [ relative( ROOT, join( fake, 'chunk-1.js' ) ) ] );
+		expect( reactIn( join( fake, 'jsx.js' ) ) ).toHaveLength( 1 );
 
 	} );
 
@@ -346,6 +395,7 @@ describe( 'the packed package', () => {
 			'StereoReflector': { minified: 111_700, gzip: 32_300 },
 			'toFiles/load': { minified: 94_500, gzip: 27_000 },
 			'WebGPU entry': { minified: 45_200, gzip: 15_300 },
+			'React entry': { minified: 999_999, gzip: 999_999 },
 		};
 		const sizes: Record<string, BundleSize> = {};
 		for ( const consumer of CONSUMER_APPS ) {
@@ -360,6 +410,7 @@ describe( 'the packed package', () => {
 
 			const alone = name === 'WebGPU entry' || name === 'three only';
 			const base = name === 'quick start' ? sizes[ 'three only' ] : alone ? null : sizes[ 'quick start' ];
+			// The React entry's app is the quick start in components: what it adds is the components' code.
 			const adds = base ? `+${size.minified - base.minified} B min, +${size.gzip - base.gzip} B gzip` : '';
 			const lazy = `lazy ${size.lazyMinified} B min, ${size.lazyGzip} B gzip`;
 			return `${name.padEnd( 16 )} ${size.minified} B min, ${size.gzip} B gzip up front (${adds || 'alone'}); ${lazy}`;

@@ -1,0 +1,40 @@
+import { createContext, useContext } from 'react';
+import type { Material } from 'three';
+import { removeLocalCubemap, getLocalCubemap, type LocalCubemap, type LocalCubemapGroup } from '../index.js';
+
+/** What a `<LocalCubemap>` or `<LocalCubemapGroup>` gives the materials, reflectors and helpers inside it. */
+export interface ProbeScope {
+	/** The component that provides it (for the errors of what uses it). */
+	readonly component: string;
+	/** The probe or group bound to; null until it exists (it is made after the first render). */
+	readonly source: LocalCubemap | LocalCubemapGroup | null;
+	/** Materials bound through this scope, and whether the probe's own capture sees them. */
+	readonly bound: Map<Material, { captured: boolean }>;
+}
+
+export const ProbeContext = createContext<ProbeScope | null>( null );
+
+/** A `<LocalCubemapGroup>`'s side of its probes: each `<LocalCubemap>` inside joins while it lives. */
+export interface GroupMembers {
+	join( probe: LocalCubemap ): void;
+	leave( probe: LocalCubemap ): void;
+}
+
+export const GroupContext = createContext<GroupMembers | null>( null );
+
+/** The nearest probe scope, or null. */
+export function useProbeScope(): ProbeScope | null {
+
+	return useContext( ProbeContext );
+
+}
+
+/**
+ * Unbinds what the scope bound to `source`, before the provider disposes of it: the main entry
+ * would unbind them too, with a warning for a probe disposed while in use.
+ */
+export function unbindScope( bound: ProbeScope[ 'bound' ], source: LocalCubemap | LocalCubemapGroup ): void {
+
+	for ( const material of bound.keys() ) if ( getLocalCubemap( material ) === source ) removeLocalCubemap( material );
+
+}
