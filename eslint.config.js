@@ -21,10 +21,11 @@ export default defineConfig( [
 
 	{
 		name: 'three.js style',
-		files: [ '**/*.ts', '**/*.js', '**/*.mjs' ],
+		files: [ '**/*.ts', '**/*.tsx', '**/*.js', '**/*.mjs' ],
 		languageOptions: {
 			ecmaVersion: 2022,
 			sourceType: 'module',
+			parserOptions: { ecmaFeatures: { jsx: true } },
 			globals: { ...globals.browser, ...globals.node },
 		},
 		rules: {

@@ -54,6 +54,7 @@ export default defineConfig( ( { command } ) => ( {
 		alias: [
 			{ find: /^three-local-cubemap\/shaders$/, replacement: resolve( ROOT, 'src/webgl/shaders/index.ts' ) },
 			{ find: /^three-local-cubemap\/webgpu$/, replacement: resolve( ROOT, 'src/webgpu/index.ts' ) },
+			{ find: /^three-local-cubemap\/react$/, replacement: resolve( ROOT, 'src/react/index.ts' ) },
 			{ find: /^three-local-cubemap$/, replacement: resolve( ROOT, 'src/index.ts' ) },
 			...threeAliases(),
 		],
@@ -66,7 +67,13 @@ export default defineConfig( ( { command } ) => ( {
 		: { host: '127.0.0.1', port: 5173 },
 	// three/webgpu and three/tsl too: found late, a fresh server would answer their first import 504 "Outdated Optimize Dep" (no HMR to reload
 	// the page in tests).
-	optimizeDeps: { include: [ THREE_PACKAGE, `${THREE_PACKAGE}/webgpu`, `${THREE_PACKAGE}/tsl`, 'lil-gui', 'iwer' ] },
+	// React's too (the React entry's pages), for the same reason.
+	optimizeDeps: {
+		include: [
+			THREE_PACKAGE, `${THREE_PACKAGE}/webgpu`, `${THREE_PACKAGE}/tsl`, 'lil-gui', 'iwer',
+			'react', 'react/jsx-runtime', 'react/jsx-dev-runtime', 'react-dom/client', '@react-three/fiber', '@react-three/xr',
+		],
+	},
 	build: {
 		outDir: process.env.EXAMPLES_OUT_DIR ? resolve( process.env.EXAMPLES_OUT_DIR ) : resolve( ROOT, 'dist-examples' ),
 		emptyOutDir: true,

@@ -7,6 +7,7 @@ export default defineConfig( {
 		alias: [
 			{ find: /^three-local-cubemap\/shaders$/, replacement: resolve( import.meta.dirname, 'src/webgl/shaders/index.ts' ) },
 			{ find: /^three-local-cubemap\/webgpu$/, replacement: resolve( import.meta.dirname, 'src/webgpu/index.ts' ) },
+			{ find: /^three-local-cubemap\/react$/, replacement: resolve( import.meta.dirname, 'src/react/index.ts' ) },
 			{ find: /^three-local-cubemap$/, replacement: resolve( import.meta.dirname, 'src/index.ts' ) },
 			...threeAliases(),
 		],

@@ -232,6 +232,24 @@ export function LocalCubemap( props: LocalCubemapProps ): ReactNode {
 
 	}, [ probe, props.distanceRoughness ] );
 
+	// What binds to the probe waits for its first cubemap (a bake, a file, a texture given): bound
+	// before, a PBR material would have no envMap for a frame (the main entry warns of it).
+	const [ ready, setReady ] = useState<Probe | null>( null );
+	useLayoutEffect( () => {
+
+		if ( ! probe ) return;
+		if ( loaded || props.texture ) setReady( probe );
+		const onCapture = () => setReady( probe );
+		probe.addEventListener( 'capture', onCapture );
+		return () => {
+
+			probe.removeEventListener( 'capture', onCapture );
+			setReady( ( current ) => current === probe ? null : current );
+
+		};
+
+	}, [ probe, loaded, props.texture ] );
+
 	useImperativeHandle<Probe | null, Probe | null>( props.ref, () => probe, [ probe ] );
 
 	useFrame( () => {
@@ -243,7 +261,7 @@ export function LocalCubemap( props: LocalCubemapProps ): ReactNode {
 
 	} );
 
-	const scope = useMemo<ProbeScope>( () => ( { component: COMPONENT, source: probe, bound } ), [ probe, bound ] );
+	const scope = useMemo<ProbeScope>( () => ( { component: COMPONENT, source: ready, bound } ), [ ready, bound ] );
 	return (
 		<ProbeContext value={scope}>
 			<group ref={shell}>{children}</group>

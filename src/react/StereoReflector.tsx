@@ -35,7 +35,12 @@ export function StereoReflector( props: StereoReflectorProps ): ReactNode {
 	const { geometry, combined, probe: given, ref, ...rest } = props;
 	const options: Record<string, unknown> = {};
 	const meshProps: Record<string, unknown> = {};
-	for ( const [ key, value ] of Object.entries( rest ) ) ( ( OPTION_KEYS as readonly string[] ).includes( key ) ? options : meshProps )[ key ] = value;
+	for ( const [ key, value ] of Object.entries( rest ) ) {
+
+		( ( OPTION_KEYS as readonly string[] ).includes( key ) ? options : meshProps )[ key ] = value;
+
+	}
+
 	if ( combined && given === undefined && ! scope ) {
 
 		fail( tag( COMPONENT ), 'combined needs a probe: put it inside a <LocalCubemap> or <LocalCubemapGroup>, or give it probe' );

@@ -6,7 +6,7 @@ import { removeLocalCubemap, getLocalCubemap, type LocalCubemap, type LocalCubem
 export interface ProbeScope {
 	/** The component that provides it (for the errors of what uses it). */
 	readonly component: string;
-	/** The probe or group bound to; null until it exists (it is made after the first render). */
+	/** The probe or group to bind to; null until it has a cubemap (made after the first render, baked at the first frame). */
 	readonly source: LocalCubemap | LocalCubemapGroup | null;
 	/** Materials bound through this scope, and whether the probe's own capture sees them. */
 	readonly bound: Map<Material, { captured: boolean }>;

@@ -51,11 +51,23 @@ export function useLocalCubemapMaterial<M extends LocalCubemapMaterial>(
 	const [ material, setMaterial ] = useState<M | null>( null );
 	const last = useRef<Applied<M>>( { material: null, source: null, binding: null } );
 
+	// Known to the scope from the start, so that the probe's first bake already leaves it out.
+	useLayoutEffect( () => {
+
+		if ( ! material || ! scope ) return;
+		scope.bound.set( material, { captured } );
+		return () => {
+
+			scope.bound.delete( material );
+
+		};
+
+	}, [ material, scope, captured ] );
+
 	useLayoutEffect( () => {
 
 		const was = last.current;
 		if ( ! material || ! source ) return;
-		scope?.bound.set( material, { captured } );
 		const same = was.material === material && was.source === source && sameValue( was.binding, binding );
 		if ( same && getLocalCubemap( material ) === source ) return;
 		asComponent( HOOK, () => applyLocalCubemap( material, source as LocalCubemap, binding ) );
@@ -70,12 +82,11 @@ export function useLocalCubemapMaterial<M extends LocalCubemapMaterial>(
 		return () => {
 
 			if ( getLocalCubemap( material ) === source ) removeLocalCubemap( material );
-			scope?.bound.delete( material );
 			last.current = { material: null, source: null, binding: null };
 
 		};
 
-	}, [ material, source, scope ] );
+	}, [ material, source ] );
 
 	return useCallback( ( next: M | null ) => setMaterial( next ), [] );
 

@@ -16,3 +16,16 @@ export function watchLibraryWarnings( page: Page ): string[] {
 	return warnings;
 
 }
+
+/**
+ * R3F 9's clock is three's THREE.Clock, which three r187 deprecates with a warning at every
+ * <Canvas>: not the package's, and not one a React page can avoid.
+ */
+export const R3F_CLOCK_WARNING = 'THREE.Clock: This module has been deprecated. Please use THREE.Timer instead.';
+
+/** The warnings of a page with a <Canvas>, R3F's clock deprecation left out. */
+export function withoutR3FClock( warnings: string[] ): string[] {
+
+	return warnings.filter( ( warning ) => warning !== R3F_CLOCK_WARNING );
+
+}
