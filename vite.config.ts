@@ -36,6 +36,9 @@ const PEERS = [ 'three', 'react', 'react-dom', '@react-three/fiber', '@react-thr
 
 export default defineConfig( {
 	publicDir: false,
+	// The React entry's JSX as the automatic runtime's production calls (react/jsx-runtime), whatever
+	// NODE_ENV the build runs under (a test runner's 'test' would pick react/jsx-dev-runtime).
+	oxc: { jsx: { runtime: 'automatic', development: false } },
 	build: {
 		lib: {
 			entry: {

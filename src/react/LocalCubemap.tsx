@@ -2,7 +2,7 @@ import { use, useContext, useImperativeHandle, useLayoutEffect, useMemo, useRef,
 import { useFrame, useThree } from '@react-three/fiber';
 import type { CubeTexture, Group, Layers, Material, Matrix4, Mesh, Object3D, TextureDataType, WebGLCubeRenderTarget } from 'three';
 import { LocalCubemap as Probe, type LocalCubemapOptions } from '../index.js';
-import { GroupContext, ProbeContext, unbindScope, type ProbeScope } from './context.js';
+import { GroupContext, ProbeContext, newScopeParts, unbindScope, type ProbeScope } from './context.js';
 import { claimProbe, loadProbe } from './loadedProbes.js';
 import { asComponent, checkFrames, sameValue, tag, toBox, toVector, useInsideCanvas, type BoxProp, type VectorProp } from './props.js';
 import { describeValue, fail } from '../core/utils/validation.js';
@@ -155,7 +155,7 @@ export function LocalCubemap( props: LocalCubemapProps ): ReactNode {
 	const shapeNow = useRef( shape );
 	shapeNow.current = shape;
 
-	const [ bound ] = useState<ProbeScope[ 'bound' ]>( () => new Map() );
+	const [ parts ] = useState( newScopeParts );
 	const [ probe, setProbe ] = useState<Probe | null>( null );
 	const shell = useRef<Group>( null );
 	const framesLeft = useRef( 0 );
@@ -194,12 +194,12 @@ export function LocalCubemap( props: LocalCubemapProps ): ReactNode {
 		return () => {
 
 			members?.leave( made );
-			unbindScope( bound, made );
+			unbindScope( parts, made );
 			release();
 
 		};
 
-	}, [ loaded, renderer, members, madeWith.resolution, madeWith.type, madeWith.texture, madeWith.near, madeWith.far ] );
+	}, [ loaded, renderer, members, parts, madeWith.resolution, madeWith.type, madeWith.texture, madeWith.near, madeWith.far ] );
 
 	// The shape, each time it says something new: the uniforms follow, and the cubemap is baked again.
 	const applied = useRef<{ probe: Probe | null; shape: Shape | null }>( { probe: null, shape: null } );
@@ -257,11 +257,11 @@ export function LocalCubemap( props: LocalCubemapProps ): ReactNode {
 		if ( ! probe || framesLeft.current <= 0 ) return;
 		framesLeft.current -= 1;
 		const root = layers ? scene : shell.current;
-		if ( root ) bake( probe, renderer, root, bound, { layers, bounces } );
+		if ( root ) bake( probe, renderer, root, parts.bound, { layers, bounces } );
 
 	} );
 
-	const scope = useMemo<ProbeScope>( () => ( { component: COMPONENT, source: ready, bound } ), [ ready, bound ] );
+	const scope = useMemo<ProbeScope>( () => ( { component: COMPONENT, source: ready, ...parts } ), [ ready, parts ] );
 	return (
 		<ProbeContext value={scope}>
 			<group ref={shell}>{children}</group>

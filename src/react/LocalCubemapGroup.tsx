@@ -1,7 +1,7 @@
 import { useImperativeHandle, useLayoutEffect, useMemo, useState, type ReactNode, type Ref } from 'react';
 import type { Texture } from 'three';
 import { LocalCubemapGroup as Group, type LocalCubemap } from '../index.js';
-import { GroupContext, ProbeContext, unbindScope, type GroupMembers, type ProbeScope } from './context.js';
+import { GroupContext, ProbeContext, newScopeParts, unbindScope, type GroupMembers, type ProbeScope } from './context.js';
 import { asComponent, useInsideCanvas } from './props.js';
 
 const COMPONENT = 'LocalCubemapGroup';
@@ -50,7 +50,7 @@ export function LocalCubemapGroup( props: LocalCubemapGroupProps ): ReactNode {
 	useInsideCanvas( COMPONENT );
 	const { fallback, maxProbesPerMaterial, children } = props;
 	const [ members ] = useState( () => new Members() );
-	const [ bound ] = useState<ProbeScope[ 'bound' ]>( () => new Map() );
+	const [ parts ] = useState( newScopeParts );
 	const [ group, setGroup ] = useState<Group | null>( null );
 
 	useLayoutEffect( () => {
@@ -61,7 +61,7 @@ export function LocalCubemapGroup( props: LocalCubemapGroupProps ): ReactNode {
 		setGroup( made );
 		return () => {
 
-			unbindScope( bound, made );
+			unbindScope( parts, made );
 			members.group = null;
 			// The probes are their components' to dispose.
 			for ( const probe of [ ...made.probes ] ) made.remove( probe );
@@ -69,10 +69,10 @@ export function LocalCubemapGroup( props: LocalCubemapGroupProps ): ReactNode {
 
 		};
 
-	}, [ members, bound, fallback, maxProbesPerMaterial ] );
+	}, [ members, parts, fallback, maxProbesPerMaterial ] );
 
 	useImperativeHandle<Group | null, Group | null>( props.ref, () => group, [ group ] );
-	const scope = useMemo<ProbeScope>( () => ( { component: COMPONENT, source: group, bound } ), [ group, bound ] );
+	const scope = useMemo<ProbeScope>( () => ( { component: COMPONENT, source: group, ...parts } ), [ group, parts ] );
 	return (
 		<GroupContext value={members}>
 			<ProbeContext value={scope}>{children}</ProbeContext>

@@ -75,6 +75,28 @@ export function StereoReflector( props: StereoReflectorProps ): ReactNode {
 
 	}, [ reflector, probe ] );
 
+	// Combined mode lets go of a probe from context before its provider disposes of it (else the
+	// main entry warns); the probe's bake leaves the mirror out (its pass would run for each face).
+	useLayoutEffect( () => {
+
+		if ( ! reflector || ! scope ) return;
+		const letGo = ( source: unknown ) => {
+
+			if ( reflector.probe === source ) reflector.probe = null;
+
+		};
+
+		scope.users.add( letGo );
+		scope.bound.set( reflector.material, { captured: false } );
+		return () => {
+
+			scope.users.delete( letGo );
+			scope.bound.delete( reflector.material );
+
+		};
+
+	}, [ reflector, scope ] );
+
 	useImperativeHandle<Reflector | null, Reflector | null>( ref, () => reflector, [ reflector ] );
 	return reflector ? <primitive object={reflector} {...meshProps} /> : null;
 

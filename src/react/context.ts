@@ -10,6 +10,8 @@ export interface ProbeScope {
 	readonly source: LocalCubemap | LocalCubemapGroup | null;
 	/** Materials bound through this scope, and whether the probe's own capture sees them. */
 	readonly bound: Map<Material, { captured: boolean }>;
+	/** What else uses the source (a combined-mode reflector): each lets go of it before the provider disposes of it. */
+	readonly users: Set<( source: LocalCubemap | LocalCubemapGroup ) => void>;
 }
 
 export const ProbeContext = createContext<ProbeScope | null>( null );
@@ -29,12 +31,21 @@ export function useProbeScope(): ProbeScope | null {
 
 }
 
+/** A provider's scope's parts that outlive its source (the probe or group is made again when its options change). */
+export function newScopeParts(): Pick<ProbeScope, 'bound' | 'users'> {
+
+	return { bound: new Map(), users: new Set() };
+
+}
+
 /**
  * Unbinds what the scope bound to `source`, before the provider disposes of it: the main entry
- * would unbind them too, with a warning for a probe disposed while in use.
+ * would unbind them too, with a warning for a probe disposed while in use. (React cleans a
+ * parent up before its children: the provider goes first.)
  */
-export function unbindScope( bound: ProbeScope[ 'bound' ], source: LocalCubemap | LocalCubemapGroup ): void {
+export function unbindScope( scope: Pick<ProbeScope, 'bound' | 'users'>, source: LocalCubemap | LocalCubemapGroup ): void {
 
-	for ( const material of bound.keys() ) if ( getLocalCubemap( material ) === source ) removeLocalCubemap( material );
+	for ( const material of scope.bound.keys() ) if ( getLocalCubemap( material ) === source ) removeLocalCubemap( material );
+	for ( const user of scope.users ) user( source );
 
 }

@@ -395,7 +395,7 @@ describe( 'the packed package', () => {
 			'StereoReflector': { minified: 111_700, gzip: 32_300 },
 			'toFiles/load': { minified: 94_500, gzip: 27_000 },
 			'WebGPU entry': { minified: 45_200, gzip: 15_300 },
-			'React entry': { minified: 999_999, gzip: 999_999 },
+			'React entry': { minified: 100_200, gzip: 29_200 },
 		};
 		const sizes: Record<string, BundleSize> = {};
 		for ( const consumer of CONSUMER_APPS ) {
