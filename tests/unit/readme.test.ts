@@ -40,7 +40,7 @@ function snippetProblems( file: string, markdown = read( file ) ): string[] {
 	const problems: string[] = [];
 	for ( const block of codeBlocks( markdown ) ) {
 
-		if ( ! [ 'ts', 'js', 'typescript', 'javascript' ].includes( block.lang ) ) continue;
+		if ( ! [ 'ts', 'tsx', 'js', 'jsx', 'typescript', 'javascript' ].includes( block.lang ) ) continue;
 		if ( block.marker === null ) {
 
 			problems.push( `${file} line ${block.line}: a code block without <!-- snippet: file --> above it` );
