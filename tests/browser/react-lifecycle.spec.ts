@@ -38,7 +38,7 @@ for ( const strict of [ false, true ] ) {
 			+ ` ${result.captures / 20} bakes and ${result.disposals / 20} probe disposals a cycle` );
 		expect( result.errors ).toEqual( [] );
 		expect( result.end ).toEqual( result.start );
-		// Each cycle: both probes bake at mount, the first again after its C moved.
+		// Each cycle: both probes bake at mount, the first again after its C moved (StrictMode's first mount bakes nothing).
 		expect( result.captures ).toBe( 20 * 3 );
 		// StrictMode mounts each probe twice (the first is disposed at once, unbaked); plain React once.
 		expect( result.disposals ).toBe( 20 * ( strict ? 4 : 2 ) );

@@ -132,6 +132,13 @@ const frames = ( count: number ) => waitFrames( canvas, count );
 const counts = (): Counts => ( {
 	programs: renderer!.info.programs!.length, textures: renderer!.info.memory.textures, geometries: renderer!.info.memory.geometries,
 } );
+/** Until `count` bakes were made in all (a bake more than asked for is counted all the same), or `patience` frames. */
+async function bakes( count: number, patience = 60 ): Promise<void> {
+
+	for ( let i = 0; i < patience && captures.length < count; i ++ ) await frames( 1 );
+
+}
+
 /** Until renderer.info is back to `start` (R3F disposes what it made at the scheduler's idle time), or `patience` frames. */
 async function settle( start: Counts, patience = 30 ): Promise<void> {
 
@@ -147,10 +154,12 @@ window.reactLifecycle = {
 		const [ capturesBefore, disposalsBefore ] = [ captures.length, disposals ];
 		for ( let i = 0; i < count; i ++ ) {
 
+			const before = captures.length;
 			show( A );
-			await frames( 2 );
+			await bakes( before + 2 ); // React commits when its scheduler runs: a frame or a few later
 			show( B ); // C moved (a bake), the ball refracting too (a rebinding)
-			await frames( 2 );
+			await bakes( before + 3 );
+			await frames( 1 );
 			show( null );
 			await settle( start );
 
