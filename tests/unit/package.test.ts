@@ -398,7 +398,7 @@ describe( 'the packed package', () => {
 			'toFiles/load': { minified: 72_000, gzip: 20_900 },
 			'WebGPU entry': { minified: 37_600, gzip: 13_100 },
 			'WebGPU group': { minified: 51_900, gzip: 17_300 },
-			'React entry': { minified: 100_200, gzip: 29_200 },
+			'React entry': { minified: 78_200, gzip: 23_500 },
 		};
 		const sizes: Record<string, BundleSize> = {};
 		for ( const consumer of CONSUMER_APPS ) {
