@@ -1,7 +1,7 @@
 import type { Box3, Material, Matrix4, Object3D, Texture, Vector3 } from 'three';
 import { reasonOf } from '../errors.js';
 import type { ProgressiveCaptureOptions } from '../probe/probeOptions.js';
-import { describeValue, fail } from '../utils/validation.js';
+import { assertKnownKeys, describeValue, fail } from '../utils/validation.js';
 import type { GLTFProbeDescription } from './probeExtras.js';
 import { bindableMaterials, equirectFaceSize, readGLTFProbes, uprightEquirect, type GLTFParserLike } from './reflectionProbes.js';
 
@@ -57,6 +57,20 @@ export interface GLTFProbeClasses<Probe extends CapturingProbe<Renderer>, Group 
 	 * node has none; absent where the entry cannot load one (those probes are captured).
 	 */
 	loadBaked?( parser: LoaderParser, probe: GLTFProbeDescription ): Promise<Probe | null>;
+}
+
+/** Checks a plugin's options (both entries' plugins take the same keys): refused before any file is read. */
+export function checkGLTFPluginOptions( where: string, options: unknown ): void {
+
+	if ( ! options || typeof options !== 'object' ) fail( where, `options must be an object { renderer, resolution, group, groupOptions }, got ${describeValue( options )}` );
+	assertKnownKeys( where, 'options', options as object, [ 'renderer', 'resolution', 'group', 'groupOptions' ] );
+	const resolution = ( options as { resolution?: unknown } ).resolution;
+	if ( resolution !== undefined && ! ( Number.isInteger( resolution ) && ( resolution as number ) >= 1 ) ) {
+
+		fail( where, `options.resolution must be a positive integer (a face size), got ${describeValue( resolution )}` );
+
+	}
+
 }
 
 export interface LoaderParser extends GLTFParserLike { getDependency( type: string, index: number ): Promise<unknown> }

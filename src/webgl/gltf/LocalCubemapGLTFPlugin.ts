@@ -3,9 +3,8 @@ import type { GLTF, GLTFLoaderPlugin, GLTFParser } from 'three/examples/jsm/load
 import { LocalCubemap } from '../probe/LocalCubemap.js';
 import { LocalCubemapGroup, type LocalCubemapGroupOptions } from '../probe/LocalCubemapGroup.js';
 import { applyLocalCubemap, type LocalCubemapMaterial, type LocalCubemapMaterialOptions } from '../material/applyLocalCubemap.js';
-import { gltfBindTargets, makeGLTFLocalCubemaps, type GLTFLocalCubemaps as Found } from '../../core/gltf/gltfLocalCubemaps.js';
+import { checkGLTFPluginOptions, gltfBindTargets, makeGLTFLocalCubemaps, type GLTFLocalCubemaps as Found } from '../../core/gltf/gltfLocalCubemaps.js';
 import { loadEmbeddedBake } from '../../core/gltf/embeddedBake.js';
-import { assertKnownKeys, describeValue, fail } from '../../core/utils/validation.js';
 
 const WHERE = 'LocalCubemapGLTFPlugin';
 
@@ -37,15 +36,7 @@ export class LocalCubemapGLTFPlugin implements GLTFLoaderPlugin {
 
 	constructor( parser: GLTFParser, options: LocalCubemapGLTFPluginOptions = {} ) {
 
-		if ( ! options || typeof options !== 'object' ) fail( WHERE, `options must be an object { renderer, resolution, group, groupOptions }, got ${describeValue( options )}` );
-		assertKnownKeys( WHERE, 'options', options, [ 'renderer', 'resolution', 'group', 'groupOptions' ] );
-		const resolution = options.resolution;
-		if ( resolution !== undefined && ! ( Number.isInteger( resolution ) && resolution >= 1 ) ) {
-
-			fail( WHERE, `options.resolution must be a positive integer (a face size), got ${describeValue( resolution )}` );
-
-		}
-
+		checkGLTFPluginOptions( WHERE, options );
 		this.parser = parser;
 		this.options = options;
 
