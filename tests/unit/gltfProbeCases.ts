@@ -64,6 +64,18 @@ export function describeGLTFPlugin( name: string, entry: Entry, label: string ):
 
 		const plugin = ( options = {} ) => ( parser: unknown ) => new entry.LocalCubemapGLTFPlugin( parser as never, options );
 
+		it( 'refuses bad plugin options at construction, naming the option', () => {
+
+			const make = ( options: unknown ) => () => new entry.LocalCubemapGLTFPlugin( {} as never, options as never );
+			expect( make( 'fast' ) ).toThrow( `three-local-cubemap: ${label}: options must be an object { renderer, resolution, group, ` +
+				'groupOptions }, got the string \'fast\'' );
+			expect( make( { resolution: 0 } ) ).toThrow( `three-local-cubemap: ${label}: options.resolution must be a positive integer ` +
+				'(a face size), got number 0' );
+			expect( make( { resoluton: 64 } ) ).toThrow( /resoluton/ );
+			expect( make( { resolution: 64, group: false } ) ).not.toThrow();
+
+		} );
+
 		it( 'reads every field of the extras convention from a GLTFExporter .glb', async () => {
 
 			const gltf = await loadGLTF( await exportGLB( houseScene() ), plugin() );
